@@ -170,6 +170,8 @@ int body_build(tg_sim *s, yt_error *err)
         dBodySetLinearVel(b, vel[g][0] - wz * (cy - pos[g][1]), vel[g][1] + wz * (cx - pos[g][0]), 0);
         dBodySetAngularVel(b, 0, 0, wz);
         dBodySetAutoDisableFlag(b, 0);
+        s->proj_cs[g][0] = 1;
+        s->proj_cs[g][1] = 0;
         dBodySetGyroscopicMode(b, 0);
         for (int i = 0; i < p->nseg; i++)
             if (group[i] == g) s->body[i] = b;
@@ -234,6 +236,13 @@ int body_build(tg_sim *s, yt_error *err)
     return 0;
 }
 
+/* The rotation by the angle whose cosine and sine are cs, about z. */
+void body_set_planar_rotation(dBodyID b, const double cs[2])
+{
+    dMatrix3 Rz = { cs[0], -cs[1], 0, 0, cs[1], cs[0], 0, 0, 0, 0, 1, 0 };
+    dBodySetRotation(b, Rz);
+}
+
 /* planar = ball_projection: put every body back onto the sagittal plane after a step (z,
  * its velocity, and the rotations about x and y set to zero). Each hinge is then a ball joint
  * with the same planar dynamics: 3 constraint rows instead of 5, and no plane-2d joint. */
@@ -247,8 +256,9 @@ void body_project(tg_sim *s)
         const dReal *x = dBodyGetPosition(b), *v = dBodyGetLinearVel(b), *w = dBodyGetAngularVel(b);
         const dReal *R = dBodyGetRotation(b);
         double c = R[0], sn = R[4], r = sqrt(c * c + sn * sn);
-        dMatrix3 Rz = { c / r, -sn / r, 0, 0, sn / r, c / r, 0, 0, 0, 0, 1, 0 };
-        dBodySetRotation(b, Rz);
+        s->proj_cs[i][0] = c / r;
+        s->proj_cs[i][1] = sn / r;
+        body_set_planar_rotation(b, s->proj_cs[i]);
         dBodySetPosition(b, x[0], x[1], 0);
         dBodySetLinearVel(b, v[0], v[1], 0);
         dBodySetAngularVel(b, 0, 0, w[2]);

@@ -13,6 +13,7 @@
 #include <cvode/cvode_diag.h>
 #include <nvector/nvector_serial.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sundials/sundials_context.h>
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
@@ -25,12 +26,19 @@ struct tg_cpg_cvode {
     N_Vector y;
     SUNMatrix A;
     SUNLinearSolver LS;
-    int n, started;
+    int n, started, diagonal;
+    double rtol, atol;
     long steps; /* internal steps over every reinitialisation */
     int flag;   /* CVODE's last return flag */
     double t;
     const tg_cpg *cpg;
     const double *S, *sg;
+    /* The inputs since the last (re)initialisation, so that a saved state can rebuild the
+     * solver's history bit for bit by replaying them (snapshot.c): the state it restarted
+     * from, then per physics step t1, S and the global state. */
+    double t_init, *x_init;
+    double *log;    /* rows of 1 + n + TG_NSTATE doubles */
+    size_t nlog, caplog;
 };
 
 static int rhs(realtype t, N_Vector y, N_Vector ydot, void *data)
@@ -77,32 +85,73 @@ static void quiet(int code, const char *module, const char *function, char *msg,
     (void)code; (void)module; (void)function; (void)msg; (void)data; /* failures are returned */
 }
 
+/* The solver proper, started at t0 from the state in c->y. Every restart builds it anew, so
+ * that nothing of its history before the restart (the linear solver's Jacobian, step-size and
+ * convergence estimates, which CVodeReInit keeps) carries over: the history since the last
+ * restart is then all a saved state needs to rebuild it (cvode_replay). */
+static void solver_free(tg_cpg_cvode *c)
+{
+    if (c->mem) CVodeFree(&c->mem);
+    if (c->LS) SUNLinSolFree(c->LS);
+    if (c->A) SUNMatDestroy(c->A);
+    c->mem = NULL;
+    c->LS = NULL;
+    c->A = NULL;
+}
+
+static int solver_init(tg_cpg_cvode *c, double t0)
+{
+    solver_free(c);
+    c->mem = CVodeCreate(CV_BDF, c->ctx);
+    if (!c->mem) return -1;
+    if (CVodeInit(c->mem, rhs, t0, c->y) || CVodeSStolerances(c->mem, c->rtol, c->atol) ||
+        CVodeSetUserData(c->mem, c) || CVodeSetMaxNumSteps(c->mem, 100000) ||
+        CVodeSetMaxErrTestFails(c->mem, 50) || CVodeSetMaxConvFails(c->mem, 50) ||
+        CVodeSetErrHandlerFn(c->mem, quiet, NULL))
+        return -1;
+    if (c->diagonal) return CVDiag(c->mem) ? -1 : 0;
+    c->A = SUNDenseMatrix(2 * c->n, 2 * c->n, c->ctx);
+    c->LS = c->A ? SUNLinSol_Dense(c->y, c->A, c->ctx) : NULL;
+    if (!c->LS || CVodeSetLinearSolver(c->mem, c->LS, c->A) || CVodeSetJacFn(c->mem, jacobian)) return -1;
+    return 0;
+}
+
 tg_cpg_cvode *cvode_create(int n, double rtol, double atol, int diagonal)
 {
     tg_cpg_cvode *c = calloc(1, sizeof *c);
     if (!c) return NULL;
     c->n = n;
+    c->rtol = rtol;
+    c->atol = atol;
+    c->diagonal = diagonal;
+    c->x_init = calloc(2 * (size_t)n, sizeof *c->x_init);
+    if (!c->x_init) goto fail;
     if (SUNContext_Create(NULL, &c->ctx)) goto fail;
     c->y = N_VNew_Serial(2 * n, c->ctx);
-    c->mem = CVodeCreate(CV_BDF, c->ctx);
-    if (!c->y || !c->mem) goto fail;
+    if (!c->y) goto fail;
     N_VConst(0.0, c->y);
-    if (CVodeInit(c->mem, rhs, 0.0, c->y) || CVodeSStolerances(c->mem, rtol, atol) ||
-        CVodeSetUserData(c->mem, c) || CVodeSetMaxNumSteps(c->mem, 100000) ||
-        CVodeSetMaxErrTestFails(c->mem, 50) || CVodeSetMaxConvFails(c->mem, 50) ||
-        CVodeSetErrHandlerFn(c->mem, quiet, NULL))
-        goto fail;
-    if (diagonal) {
-        if (CVDiag(c->mem)) goto fail;
-    } else {
-        c->A = SUNDenseMatrix(2 * n, 2 * n, c->ctx);
-        c->LS = c->A ? SUNLinSol_Dense(c->y, c->A, c->ctx) : NULL;
-        if (!c->LS || CVodeSetLinearSolver(c->mem, c->LS, c->A) || CVodeSetJacFn(c->mem, jacobian)) goto fail;
-    }
+    if (solver_init(c, 0.0)) goto fail;
     return c;
 fail:
     cvode_free(c);
     return NULL;
+}
+
+static int log_input(tg_cpg_cvode *c, double t1, const double *S, const double *sg)
+{
+    size_t row = 1 + (size_t)c->n + TG_NSTATE;
+    if (c->nlog == c->caplog) {
+        size_t cap = c->caplog ? 2 * c->caplog : 1024;
+        double *b = realloc(c->log, cap * row * sizeof *b);
+        if (!b) return -1;
+        c->log = b;
+        c->caplog = cap;
+    }
+    double *r = c->log + c->nlog++ * row;
+    r[0] = t1;
+    memcpy(r + 1, S, (size_t)c->n * sizeof *S);
+    memcpy(r + 1 + c->n, sg, TG_NSTATE * sizeof *sg);
+    return 0;
 }
 
 int cvode_advance(tg_cpg_cvode *c, const tg_cpg *cpg, double *u, double *v, const double *S,
@@ -119,10 +168,15 @@ int cvode_advance(tg_cpg_cvode *c, const tg_cpg *cpg, double *u, double *v, cons
         for (int i = 0; i < c->n; i++) {
             x[i] = u[i];
             x[c->n + i] = v[i];
+            c->x_init[i] = u[i];
+            c->x_init[c->n + i] = v[i];
         }
-        if (CVodeReInit(c->mem, t0, c->y)) return -1;
+        c->t_init = t0;
+        c->nlog = 0;
+        if (solver_init(c, t0)) return -1;
         c->started = 1;
     }
+    if (log_input(c, t1, S, sg)) return -1;
     if (CVodeSetStopTime(c->mem, t1)) return -1;
     realtype tret;
     c->flag = CVode(c->mem, t1, c->y, &tret, CV_NORMAL);
@@ -150,10 +204,44 @@ const char *cvode_failure(const tg_cpg_cvode *c)
 void cvode_free(tg_cpg_cvode *c)
 {
     if (!c) return;
-    if (c->mem) CVodeFree(&c->mem);
-    if (c->LS) SUNLinSolFree(c->LS);
-    if (c->A) SUNMatDestroy(c->A);
+    solver_free(c);
     if (c->y) N_VDestroy(c->y);
     if (c->ctx) SUNContext_Free(&c->ctx);
+    free(c->x_init);
+    free(c->log);
     free(c);
+}
+
+int cvode_history(const tg_cpg_cvode *c, cvode_hist *h)
+{
+    memset(h, 0, sizeof *h);
+    if (!c || !c->started) return 0;
+    h->started = 1;
+    h->steps_before = c->steps;
+    h->t_init = c->t_init;
+    h->x_init = c->x_init;
+    h->log = c->log;
+    h->nlog = c->nlog;
+    return 0;
+}
+
+int cvode_replay(tg_cpg_cvode *c, const tg_cpg *cpg, const cvode_hist *h, double *u, double *v)
+{
+    if (!h->started) return 0;
+    size_t row = 1 + (size_t)c->n + TG_NSTATE;
+    double t0 = h->t_init;
+    for (int i = 0; i < c->n; i++) {
+        u[i] = h->x_init[i];
+        v[i] = h->x_init[c->n + i];
+    }
+    c->started = 0;
+    for (size_t k = 0; k < h->nlog; k++) {
+        const double *r = h->log + k * row;
+        if (cvode_advance(c, cpg, u, v, r + 1, r + 1 + c->n, t0, r[0], k == 0)) return -1;
+        t0 = r[0];
+    }
+    c->steps = h->steps_before;
+    /* the inputs now point into the replayed log: the next advance sets them again */
+    c->S = c->sg = NULL;
+    return 0;
 }

@@ -50,11 +50,10 @@ static void add_contact(tg_sim *s, dContactGeom *cg, dBodyID body, int tag)
     s->rec[r].contact = tag;
 }
 
-static void near_cb(void *data, dGeomID o1, dGeomID o2)
+/* One walker geom against the ground plane: contact joints for the contact points, and for any
+ * segment once the walker has fallen; a segment marked fall_contact that touches is reported. */
+static void collide_geom(tg_sim *s, dGeomID g)
 {
-    tg_sim *s = data;
-    dGeomID g = o1 == s->plane ? o2 : o1;
-    if ((o1 == s->plane) == (o2 == s->plane)) return; /* only walker against ground */
     int tag = (int)(intptr_t)dGeomGetData(g);
     dContactGeom cg[4];
     int n = dCollide(g, s->plane, 4, cg, sizeof cg[0]);
@@ -65,6 +64,28 @@ static void near_cb(void *data, dGeomID o1, dGeomID o2)
         if (!s->fallen) return;
     }
     for (int i = 0; i < n; i++) add_contact(s, &cg[i], dGeomGetBody(g), tag);
+}
+
+static void near_cb(void *data, dGeomID o1, dGeomID o2)
+{
+    tg_sim *s = data;
+    if ((o1 == s->plane) == (o2 == s->plane)) return; /* only walker against ground */
+    collide_geom(s, o1 == s->plane ? o2 : o1);
+}
+
+/* A segment's capsule (or sphere) touches the plane y = 0 when its lowest capping sphere's
+ * centre is no higher than its radius: ODE's capsule-plane and sphere-plane test, here from
+ * the segment's own end points, so that no collision is computed for a segment that cannot
+ * make a contact (before a fall only the contact points do). */
+static int segment_touches(const tg_sim *s, int seg)
+{
+    const tg_segment *sg = &s->p->seg[seg];
+    double cap = sg->length - 2 * sg->radius > 0 ? sg->radius / sg->length : 0.5;
+    double a[2], b[2];
+    body_point(s, seg, cap, a);
+    if (a[1] <= sg->radius) return 1;
+    body_point(s, seg, 1 - cap, b);
+    return b[1] <= sg->radius;
 }
 
 static void spring_forces(tg_sim *s)
@@ -116,7 +137,26 @@ void ground_before_step(tg_sim *s)
     s->nrec = 0;
     memset(s->segment_touch, 0, sizeof s->segment_touch);
     if (s->p->ground == GROUND_SPRING) spring_forces(s);
-    else dSpaceCollide2(s->plane, (dGeomID)s->space, s, near_cb);
+    else if (s->step == 0) dSpaceCollide2(s->plane, (dGeomID)s->space, s, near_cb);
+    else {
+        /* The walker's geoms in the order ODE's simple space keeps them, which is the order of
+         * its collision pass: the first pass (step 0) cleaned every geom, the step after it
+         * moved them to the front in a fixed order, and with no pass since (a pass only
+         * computes bounding boxes here: the plane's is infinite) they keep that order, the
+         * order every later pass would have found. */
+        if (!s->ngeom_order) {
+            s->ngeom_order = dSpaceGetNumGeoms(s->space);
+            for (int i = 0; i < s->ngeom_order; i++) {
+                s->geom_order[i] = dSpaceGetGeom(s->space, i);
+                s->geom_tag[i] = (int)(intptr_t)dGeomGetData(s->geom_order[i]);
+            }
+        }
+        for (int i = 0; i < s->ngeom_order; i++) {
+            int tag = s->geom_tag[i];
+            if (tag >= 0 || s->fallen) collide_geom(s, s->geom_order[i]);
+            else if (s->p->seg[-1 - tag].fall_contact && segment_touches(s, -1 - tag)) s->segment_touch[-1 - tag] = 1;
+        }
+    }
 }
 
 void ground_after_step(tg_sim *s)

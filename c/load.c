@@ -97,6 +97,39 @@ static void zero_lines(ynode *n)
     }
 }
 
+int load_apply_set(ynode *root, const char *set, yt_error *err)
+{
+    const char *eq = strchr(set, '=');
+    if (!eq || eq == set) {
+        yt_fail(err, "--set %s: expected path=value, e.g. --set neurons.u0=5.5", set);
+        return -1;
+    }
+    char path[512];
+    snprintf(path, sizeof path, "%.*s", (int)(eq - set), set);
+    char origin[600];
+    snprintf(origin, sizeof origin, "--set %.100s%s", set, strlen(set) > 100 ? "..." : "");
+    ynode *v = yt_parse_string(eq + 1, origin, 1, err);
+    if (!v) return -1;
+    if (v->kind == YT_MAP && v->n == 0 && !*(eq + 1)) {
+        yt_free(v);
+        v = yt_new_scalar("", origin, 1);
+    }
+    zero_lines(v); /* a command-line value has no line */
+    return yt_set_path(root, path, v, err);
+}
+
+int load_merge_layer(ynode *root, ynode *layer, yt_error *err)
+{
+    if (layer->kind != YT_MAP) {
+        yt_fail(err, "%s:%d: a parameter file is a mapping of blocks, found a %s", layer->file, layer->line,
+                layer->kind == YT_SEQ ? "list" : "single value");
+        yt_free(layer);
+        return -1;
+    }
+    yt_remove(layer, "extends");
+    return merge_layer(root, layer, err);
+}
+
 ynode *load_layers(int nfiles, char *const *files, int nsets, char *const *sets, yt_error *err)
 {
     if (nfiles < 1) {
@@ -110,26 +143,8 @@ ynode *load_layers(int nfiles, char *const *files, int nsets, char *const *sets,
         if (!root) root = t;
         else if (merge_layer(root, t, err)) { yt_free(root); return NULL; }
     }
-    for (int i = 0; i < nsets; i++) {
-        const char *eq = strchr(sets[i], '=');
-        if (!eq || eq == sets[i]) {
-            yt_fail(err, "--set %s: expected path=value, e.g. --set neurons.u0=5.5", sets[i]);
-            yt_free(root);
-            return NULL;
-        }
-        char path[512];
-        snprintf(path, sizeof path, "%.*s", (int)(eq - sets[i]), sets[i]);
-        char origin[600];
-        snprintf(origin, sizeof origin, "--set %s", sets[i]);
-        ynode *v = yt_parse_string(eq + 1, origin, 1, err);
-        if (!v) { yt_free(root); return NULL; }
-        if (v->kind == YT_MAP && v->n == 0 && !*(eq + 1)) {
-            yt_free(v);
-            v = yt_new_scalar("", origin, 1);
-        }
-        zero_lines(v); /* a command-line value has no line */
-        if (yt_set_path(root, path, v, err)) { yt_free(root); return NULL; }
-    }
+    for (int i = 0; i < nsets; i++)
+        if (load_apply_set(root, sets[i], err)) { yt_free(root); return NULL; }
     return root;
 }
 

@@ -9,18 +9,23 @@
 
 #include "blocks.h"
 #include "load.h"
+#include "odeguard.h"
 #include "outcome.h"
 #include "output.h"
 #include "params.h"
+#include "schedule.h"
 #include "sim.h"
+#include "snapshot.h"
 #include "sources.h"
 #include "version.h"
+#include "ynum.h"
 
 static const char *USAGE =
     "usage: taga run FILE... [--set PATH=VALUE]... [--duration S] [--out DIR] [--trace-every S]\n"
     "                        [--no-trace] [--quiet | --progress]\n"
+    "                        [--save-state FILE [--save-state-at T|change]] [--load-state FILE]\n"
     "       taga check FILE... [--set PATH=VALUE]... [--sources]\n"
-    "       taga resolve FILE... [--set PATH=VALUE]... [--hash]\n"
+    "       taga resolve FILE... [--set PATH=VALUE]... [--hash | --numbers]\n"
     "       taga --help | --version\n";
 
 static const char *HELP =
@@ -34,7 +39,8 @@ static const char *HELP =
     "           params.resolved.yaml (running that file alone reproduces the run bit for bit)\n"
     "  check    validate the parameters and build the model without running it\n"
     "  resolve  print the fully resolved parameters (YAML) on standard output; with --hash,\n"
-    "           only their hash (as summary.json params_hash) and the program version\n"
+    "           only their hash (as summary.json params_hash) and the program version; with\n"
+    "           --numbers, every value read as a number or a boolean, as JSON (path: value)\n"
     "\n"
     "parameters, applied in this order:\n"
     "  FILE...             a model file (params/models/*.yaml), then scenario files\n"
@@ -50,13 +56,23 @@ static const char *HELP =
     "  --no-trace          do not write trace.csv (faster for sweeps)\n"
     "  --progress          progress on standard error (default when it is a terminal)\n"
     "  --quiet             no progress and no closing line\n"
+    "  --save-state FILE   write the run's whole state to FILE when it ends (bodies, neurons,\n"
+    "                      filter, CVODE, outcome tracking, schedule position, events, trace)\n"
+    "  --save-state-at T   end the run at t = T s and save it there; `change`: just before its\n"
+    "                      first scheduled change fires (the prefix a sweep's runs share)\n"
+    "  --load-state FILE   continue a saved run bit for bit: its trace.csv, events.csv and\n"
+    "                      summary.json are those of the run never split (timing aside). The\n"
+    "                      parameters must be the saved run's, except run.* and the numbers of\n"
+    "                      scheduled changes that had not fired (at, value, factor, ramp, ...)\n"
     "\n"
     "check options:\n"
     "  --sources           also require every value in the files to carry its source\n"
     "\n"
     "exit status: 0 when the run completed (a walker that falls or explodes is a result, see\n"
-    "summary.json `outcome`), 2 for bad input (nothing is written), 1 when the output cannot be\n"
-    "written. The README documents the files, the conventions and the fall rule.\n";
+    "summary.json `outcome`; so is a failure inside ODE: exploded), 2 for bad input (nothing is\n"
+    "written), 1 when the output cannot be written or another run holds DIR (a run locks DIR and\n"
+    "replaces it whole when it is complete). The README documents the files, the limits of the\n"
+    "input, the conventions and the fall rule.\n";
 
 typedef struct {
     const char *cmd;
@@ -65,7 +81,10 @@ typedef struct {
     char **sets;
     int nsets;
     const char *out;
-    int trace, quiet, progress, sources, help, hash;
+    int trace, quiet, progress, sources, help, hash, numbers;
+    const char *save_state, *load_state;
+    int save_at_change;
+    double save_at; /* < 0: at the end */
 } opts;
 
 static int bad(const char *fmt, const char *arg)
@@ -81,6 +100,7 @@ static int parse_args(int argc, char **argv, opts *o)
     memset(o, 0, sizeof *o);
     o->trace = 1;
     o->progress = -1;
+    o->save_at = -1;
     o->cmd = argv[1];
     o->files = calloc((size_t)argc, sizeof *o->files);
     o->sets = calloc((size_t)argc * 2, sizeof *o->sets);
@@ -103,16 +123,32 @@ static int parse_args(int argc, char **argv, opts *o)
         } else if (!strcmp(a, "--out")) {
             if (++i >= argc) return bad("--out needs a folder", "");
             o->out = argv[i];
+        } else if (!strcmp(a, "--save-state") || !strcmp(a, "--load-state")) {
+            if (++i >= argc) return bad("%s needs a file", a);
+            if (a[2] == 's') o->save_state = argv[i];
+            else o->load_state = argv[i];
+        } else if (!strcmp(a, "--save-state-at")) {
+            if (++i >= argc) return bad("%s needs a time in seconds or `change`", a);
+            char *end = NULL;
+            if (!strcmp(argv[i], "change")) o->save_at_change = 1;
+            else {
+                o->save_at = strtod(argv[i], &end);
+                if (end == argv[i] || *end || !isfinite(o->save_at) || o->save_at < 0)
+                    return bad("--save-state-at %s: a time >= 0 in seconds, or `change`", argv[i]);
+            }
         } else if (!strcmp(a, "--no-trace")) o->trace = 0;
         else if (!strcmp(a, "--quiet")) o->quiet = 1;
         else if (!strcmp(a, "--progress")) o->progress = 1;
         else if (!strcmp(a, "--sources")) o->sources = 1;
         else if (!strcmp(a, "--hash")) o->hash = 1;
+        else if (!strcmp(a, "--numbers")) o->numbers = 1;
         else if (!strcmp(a, "--help") || !strcmp(a, "-h")) o->help = 1;
         else if (a[0] == '-' && a[1]) return bad("unknown option %s", a);
         else o->files[o->nfiles++] = (char *)a;
     }
     if (o->nfiles == 0 && !o->help) return bad("%s needs at least one parameter file", o->cmd);
+    if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
+    if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
     return 0;
 }
 
@@ -158,7 +194,7 @@ static int load(const opts *o, loaded *l)
 static tg_sim *build(loaded *l)
 {
     yt_error err = { { 0 } };
-    tg_sim *s = sim_create(l->p, l->reg, &err);
+    tg_sim *s = odeguard_create(l->p, l->reg, &err); /* ODE's own failures: exit 2, not abort */
     if (!s) fprintf(stderr, "taga: %s\n", err.msg);
     return s;
 }
@@ -188,6 +224,8 @@ static int cmd_resolve(const opts *o)
         char hash[65];
         rc = tree_hash(l.root, hash) ? 1 : 0;
         if (!rc) printf("%s %s\n", hash, TAGA_VERSION);
+    } else if (o->numbers) {
+        rc = yn_dump_numbers(stdout, l.root) ? 1 : 0;
     } else {
         rc = yt_emit_file(stdout, l.root, 1) ? 1 : 0;
     }
@@ -209,6 +247,58 @@ static int cmd_run(const opts *o)
     yt_error err = { { 0 } };
     char hash[65];
     tree_hash(root, hash);
+    /* a saved state: what it must share with this run, and the parameters as the run began */
+    tg_params *p0 = NULL;
+    char *compat = NULL;
+    snapshot_loaded ld = { 0 };
+    if (o->save_state || o->load_state) {
+        p0 = malloc(sizeof *p0);
+        compat = snapshot_compat_text(root);
+        if (!p0 || !compat) {
+            fprintf(stderr, "taga: out of memory\n");
+            free(p0);
+            free(compat);
+            sim_destroy(s);
+            unload(&l);
+            return 1;
+        }
+        *p0 = *p;
+    }
+    snapshot_info info = { TAGA_VERSION, compat, p0, NULL, 0, 0 };
+    if ((o->save_state || o->load_state) && p->planar != PLANAR_BALL_PROJECTION) {
+        /* ODE renormalises a quaternion it is given, and not every quaternion a step leaves
+         * is the result of a normalisation: only the projection's planar rotations are */
+        fprintf(stderr, "taga: --save-state/--load-state need numerics.planar: ball_projection (with %s, "
+                "ODE cannot be given back a body's rotation bit for bit)\n", "hinge_plane2d");
+        free(p0);
+        free(compat);
+        sim_destroy(s);
+        unload(&l);
+        return 2;
+    }
+    if (o->load_state) {
+        const char *why = NULL;
+        if (snapshot_load(o->load_state, s, &info, &ld, &err)) why = err.msg;
+        else if (o->trace && !ld.has_trace)
+            why = "the state's run wrote no trace.csv, so this one cannot write the whole trace: load it with "
+                  "--no-trace, or save the state from a run with a trace";
+        if (!why && o->trace) {
+            size_t hl = 0;
+            char *h = output_trace_header_text(p, &hl);
+            if (!h || ld.trace_len < hl || memcmp(h, ld.trace, hl))
+                why = "the state's trace.csv has other columns than this run's (another schedule or model)";
+            free(h);
+        }
+        if (why) {
+            fprintf(stderr, "taga: %s%s\n", why == err.msg ? "" : "--load-state: ", why);
+            free(ld.trace);
+            free(p0);
+            free(compat);
+            sim_destroy(s);
+            unload(&l);
+            return 2;
+        }
+    }
     char outdir[4096];
     if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);
     else { /* runs/<name of the last file, without folder and extension> */
@@ -219,6 +309,9 @@ static int cmd_run(const opts *o)
     tg_output out;
     if (output_open(&out, outdir, o->trace, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
+        free(ld.trace);
+        free(p0);
+        free(compat);
         sim_destroy(s);
         unload(&l);
         return 1;
@@ -228,19 +321,40 @@ static int cmd_run(const opts *o)
     if (trace_k < 1) trace_k = 1;
     long nsteps = lround(p->duration / p->dt);
     long progress_k = lround(1.0 / p->dt);
-    output_trace_header(&out, p);
-    output_trace_row(&out, s);
+    long save_k = o->save_at >= 0 ? lround(o->save_at / p->dt) : -1;
+    if (o->load_state) {
+        output_trace_raw(&out, ld.trace, ld.trace_len);
+        free(ld.trace);
+    } else {
+        output_trace_header(&out, p);
+        output_trace_row(&out, s);
+    }
+    int over = ld.over, saved = 0, rc = 0;
     double t0 = now();
-    while (s->step < nsteps) {
-        int done = sim_step(s);
+    while (!over && s->step < nsteps) {
+        if (o->save_state && (s->step == save_k || (o->save_at_change && schedule_would_fire(s)))) break;
+        int done = odeguard_step(s); /* an ODE failure: exploded, with ODE's message */
         if (s->step % trace_k == 0 || done) output_trace_row(&out, s);
         if (progress && s->step % progress_k == 0) {
             double el = now() - t0;
             fprintf(stderr, "\rtaga: t = %6.1f / %.1f s  x = %6.2f m  %5.1fx real time ", s->t, p->duration,
                     s->s.cog[0], el > 0 ? s->t / el : 0);
         }
-        if (done) break;
+        if (done) over = 1;
     }
+    if (o->save_state) {
+        /* before outcome_finish, which closes the open stride */
+        info.over = over;
+        info.trace = o->trace ? output_trace_text(&out, &info.trace_len) : NULL;
+        if ((o->trace && !info.trace) || snapshot_save(o->save_state, s, &info, &err)) {
+            if (o->trace && !info.trace) snprintf(err.msg, sizeof err.msg, "--save-state %s: cannot read back trace.csv", o->save_state);
+            fprintf(stderr, "taga: %s\n", err.msg);
+            rc = 1;
+        } else saved = 1;
+        free((char *)info.trace);
+    }
+    free(p0);
+    free(compat);
     double wall = now() - t0;
     if (progress) fprintf(stderr, "\n");
     outcome_finish(s);
@@ -261,8 +375,10 @@ static int cmd_run(const opts *o)
     json_t *sets = json_array();
     for (int i = 0; i < o->nsets; i++) json_array_append_new(sets, json_string(o->sets[i]));
     json_object_set_new(sum, "sets", sets);
-    int rc = 0;
-    if (output_finish(&out, s, root, sum, &err)) {
+    if (saved) json_object_set_new(sum, "state_saved", json_pack("{s:s, s:f}", "file", o->save_state, "time", s->t));
+    if (rc) {
+        /* the state could not be written: the run's files are not written either */
+    } else if (output_finish(&out, s, root, sum, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         rc = 1;
     } else if (!o->quiet) {

@@ -1,7 +1,9 @@
 /* output.c: trace.csv, events.csv, summary.json and params.resolved.yaml.
  *
- * Every file is written as NAME.part and renamed into place only when the run has ended, with
- * summary.json last, so an interrupted run never leaves a file that looks complete.
+ * The run holds the lock of its --out folder and writes into a temporary sibling folder
+ * (outdir.c), every file as NAME.part, renamed when the run has ended, summary.json last, each
+ * synced to disk; then that folder replaces --out in one rename. An interrupted run never
+ * leaves a file that looks complete, and --out keeps the previous whole run until then.
  */
 #include "output.h"
 
@@ -12,6 +14,7 @@
 #include <unistd.h>
 
 #include "body.h"
+#include "outdir.h"
 #include "schedule.h"
 
 static const char *FILES[] = { "trace.csv", "events.csv", "params.resolved.yaml", "summary.json" };
@@ -22,41 +25,25 @@ static void part_path(const tg_output *o, const char *name, int part, char *out,
     snprintf(out, n, "%s/%s%s", o->dir, name, part ? ".part" : "");
 }
 
-static int mkdir_p(const char *dir)
-{
-    char buf[4096];
-    snprintf(buf, sizeof buf, "%s", dir);
-    for (char *p = buf + 1; *p; p++) {
-        if (*p != '/') continue;
-        *p = 0;
-        if (mkdir(buf, 0777) && errno != EEXIST) return -1;
-        *p = '/';
-    }
-    if (mkdir(buf, 0777) && errno != EEXIST) return -1;
-    return 0;
-}
-
 int output_open(tg_output *o, const char *dir, int trace, yt_error *err)
 {
     memset(o, 0, sizeof *o);
-    snprintf(o->dir, sizeof o->dir, "%s", dir);
-    if (mkdir_p(dir)) {
-        yt_fail(err, "--out %s: cannot create the folder: %s", dir, strerror(errno));
+    o->od = calloc(1, sizeof *o->od);
+    if (!o->od) return -1;
+    if (outdir_begin(o->od, dir, FILES, NFILES, err)) {
+        free(o->od);
+        o->od = NULL;
         return -1;
     }
+    snprintf(o->dir, sizeof o->dir, "%.4000s", o->od->tmp);
     char path[4200];
-    for (int i = 0; i < NFILES; i++) { /* a stale complete-looking result must not survive */
-        part_path(o, FILES[i], 0, path, sizeof path);
-        unlink(path);
-        part_path(o, FILES[i], 1, path, sizeof path);
-        unlink(path);
-    }
     o->had_trace = trace;
     if (trace) {
         part_path(o, "trace.csv", 1, path, sizeof path);
         o->trace = fopen(path, "w");
         if (!o->trace) {
             yt_fail(err, "--out %s: cannot write %s: %s", dir, path, strerror(errno));
+            output_abort(o);
             return -1;
         }
         o->tbuf = malloc(1 << 20);
@@ -86,6 +73,53 @@ void output_trace_header(tg_output *o, const tg_params *p)
     for (int c = 0; c < p->ncontact; c++) fprintf(f, ",F_%s_x,F_%s_y", p->contact[c].name, p->contact[c].name);
     for (int i = 0; i < p->nsched; i++) fprintf(f, ",sched_%s", p->sched[i].name);
     fputc('\n', f);
+}
+
+char *output_trace_text(tg_output *o, size_t *len)
+{
+    if (!o->trace || fflush(o->trace)) return NULL;
+    char path[4200];
+    part_path(o, "trace.csv", 1, path, sizeof path);
+    FILE *f = fopen(path, "rb");
+    if (!f) return NULL;
+    char *text = NULL;
+    size_t n = 0, cap = 0;
+    for (;;) {
+        if (cap - n < 65536) {
+            size_t c = cap ? 2 * cap : 1 << 20;
+            char *b = realloc(text, c + 1);
+            if (!b) { free(text); fclose(f); return NULL; }
+            text = b;
+            cap = c;
+        }
+        size_t r = fread(text + n, 1, cap - n, f);
+        n += r;
+        if (r == 0) break;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (bad) { free(text); return NULL; }
+    text[n] = 0;
+    *len = n;
+    return text;
+}
+
+char *output_trace_header_text(const tg_params *p, size_t *len)
+{
+    tg_output tmp;
+    memset(&tmp, 0, sizeof tmp);
+    char *text = NULL;
+    tmp.trace = open_memstream(&text, len);
+    if (!tmp.trace) return NULL;
+    output_trace_header(&tmp, p);
+    if (fclose(tmp.trace)) { free(text); return NULL; }
+    return text;
+}
+
+int output_trace_raw(tg_output *o, const char *text, size_t len)
+{
+    if (!o->trace) return 0;
+    return fwrite(text, 1, len, o->trace) == len ? 0 : -1;
 }
 
 void output_trace_row(tg_output *o, const tg_sim *s)
@@ -131,8 +165,10 @@ static int write_text(const tg_output *o, const char *name, const char *text, si
     char path[4200];
     part_path(o, name, 1, path, sizeof path);
     FILE *f = fopen(path, "w");
-    if (!f || fwrite(text, 1, len, f) != len || fclose(f)) {
-        yt_fail(err, "cannot write %s: %s", path, strerror(errno));
+    int bad = !f || fwrite(text, 1, len, f) != len || fflush(f) || fsync(fileno(f));
+    int e = errno;
+    if ((f && fclose(f)) || bad) {
+        yt_fail(err, "cannot write %s: %s", path, strerror(bad ? e : errno));
         return -1;
     }
     return 0;
@@ -141,7 +177,8 @@ static int write_text(const tg_output *o, const char *name, const char *text, si
 int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *summary, yt_error *err)
 {
     if (o->trace) {
-        if (fclose(o->trace)) {
+        int bad = fflush(o->trace) || fsync(fileno(o->trace));
+        if (fclose(o->trace) || bad) {
             yt_fail(err, "cannot write %s/trace.csv: %s", o->dir, strerror(errno));
             o->trace = NULL;
             return -1;
@@ -193,7 +230,7 @@ int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *
             return -1;
         }
     }
-    return 0;
+    return o->od ? outdir_commit(o->od, err) : 0;
 }
 
 void output_abort(tg_output *o)
@@ -202,4 +239,9 @@ void output_abort(tg_output *o)
     o->trace = NULL;
     free(o->tbuf);
     o->tbuf = NULL;
+    if (o->od) {
+        outdir_end(o->od); /* after a failure the temporary folder goes; --out keeps what it had */
+        free(o->od);
+        o->od = NULL;
+    }
 }

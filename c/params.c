@@ -11,6 +11,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "ynum.h"
+
 typedef struct {
     yt_error *err;
     int failed;
@@ -117,16 +119,25 @@ static const ynode *bmap(B *b, const ynode *map, const char *key, const char *al
     return n;
 }
 
-static int parse_double(const ynode *n, double *out)
+/* A number as both readers read it (include/ynum.h); why gets the reason it is not one. */
+static int parse_double_why(const ynode *n, double *out, char *why, size_t wn)
 {
-    if (n->kind != YT_SCALAR || n->quoted) return -1;
-    char *end;
-    const char *t = n->text;
-    double v = strtod(t, &end);
-    if (end == t || *end || !isfinite(v)) return -1;
-    *out = v;
+    if (why) why[0] = 0;
+    if (n->kind != YT_SCALAR) return -1;
+    if (n->quoted) {
+        if (why && yn_number(n->text, out, NULL, 0) == 0)
+            snprintf(why, wn, "it is written as text (quoted or !!str): write it without quotes");
+        return -1;
+    }
+    if (yn_number(n->text, out, why, wn)) return -1;
+    if (fabs(*out) > TG_MAX_MAGNITUDE) {
+        if (why) snprintf(why, wn, "out of range: every number is at most %g in magnitude", TG_MAX_MAGNITUDE);
+        return -1;
+    }
     return 0;
 }
+
+static int parse_double(const ynode *n, double *out) { return parse_double_why(n, out, NULL, 0); }
 
 enum { R_ANY = 0, R_POS = 1, R_NONNEG = 2, R_UNIT = 3, R_OPEN_UNIT = 4 };
 
@@ -147,13 +158,37 @@ static int check_range(B *b, const ynode *n, const char *key, double v, int rang
     return 0;
 }
 
+/* v must lie in [lo, hi] (unit for the message); the node at map[key] is blamed. */
+static void bound(B *b, const ynode *map, const char *key, double v, double lo, double hi, const char *unit)
+{
+    if (b->failed || (v >= lo && v <= hi)) return;
+    const ynode *n = yt_get(map, key);
+    bfail(b, n ? n : map, key, "%s is out of range (allowed: %g to %g%s%s)", n && n->kind == YT_SCALAR ? n->text : "the value",
+          lo, hi, unit[0] ? " " : "", unit);
+}
+
+/* Both entries of a [x, y] list at map[key] within [-hi, hi]. */
+static void bound2(B *b, const ynode *map, const char *key, const double v[2], double hi, const char *unit)
+{
+    if (b->failed) return;
+    for (int i = 0; i < 2; i++)
+        if (!(fabs(v[i]) <= hi)) {
+            const ynode *n = yt_get(map, key);
+            bfail(b, n ? n : map, key, "%g is out of range (allowed: each of the two within -%g to %g %s)", v[i], hi,
+                  hi, unit);
+            return;
+        }
+}
+
 static double num_node(B *b, const ynode *n, const char *key, int range)
 {
     double v = 0;
+    char why[300];
     if (b->failed) return 0;
-    if (parse_double(n, &v)) {
-        bfail(b, n, key, "expected a number, found %s%s%s", n->kind == YT_SCALAR ? "'" : "",
-              n->kind == YT_SCALAR ? n->text : kind_name(n), n->kind == YT_SCALAR ? "'" : "");
+    if (parse_double_why(n, &v, why, sizeof why)) {
+        bfail(b, n, key, "expected a number, found %s%s%s%s%s%s", n->kind == YT_SCALAR ? "'" : "",
+              n->kind == YT_SCALAR ? n->text : kind_name(n), n->kind == YT_SCALAR ? "'" : "", why[0] ? " (" : "",
+              why, why[0] ? ")" : "");
         return 0;
     }
     check_range(b, n, key, v, range);
@@ -190,14 +225,15 @@ static int bint(B *b, const ynode *map, const char *key, int lo, int hi)
 {
     const ynode *n = child(b, map, key, YT_SCALAR, 1);
     if (!n) return lo;
-    char *end;
-    long v = strtol(n->text, &end, 10);
-    if (n->quoted || end == n->text || *end) {
-        bfail(b, n, key, "expected a whole number, found '%s'", n->text);
+    double v;
+    char why[300];
+    if (parse_double_why(n, &v, why, sizeof why) || v != floor(v)) {
+        bfail(b, n, key, "expected a whole number, found '%s'%s%s%s", n->text, why[0] ? " (" : "", why,
+              why[0] ? ")" : "");
         return lo;
     }
     if (v < lo || v > hi) {
-        bfail(b, n, key, "%ld is out of range (allowed: %d to %d)", v, lo, hi);
+        bfail(b, n, key, "%s is out of range (allowed: %d to %d)", n->text, lo, hi);
         return lo;
     }
     return (int)v;
@@ -208,8 +244,8 @@ static int bbool(B *b, const ynode *map, const char *key)
     const ynode *n = child(b, map, key, YT_SCALAR, 1);
     if (!n) return 0;
     const char *t = n->text;
-    if (!n->quoted && (!strcmp(t, "true") || !strcmp(t, "yes") || !strcmp(t, "on"))) return 1;
-    if (!n->quoted && (!strcmp(t, "false") || !strcmp(t, "no") || !strcmp(t, "off"))) return 0;
+    int v;
+    if (!n->quoted && yn_bool(t, &v) == 0) return v;
     bfail(b, n, key, "expected true or false, found '%s'", t);
     return 0;
 }
@@ -429,10 +465,10 @@ static void bmatrix(B *b, const ynode *n, const char *key, double m[TG_MAX_NEURO
             int ij[2];
             for (int q = 0; q < 2; q++) {
                 const ynode *x = t->items[q];
-                char *end;
-                long v = x->kind == YT_SCALAR ? strtol(x->text, &end, 10) : 0;
-                if (x->kind == YT_SCALAR && end != x->text && !*end) {
-                    if (v < 1 || v > N) { bfail(b, x, idx, "neuron index %ld out of range 1..%d", v, N); break; }
+                double v = 0;
+                if (x->kind == YT_SCALAR && !parse_double(x, &v)) {
+                    if (v != floor(v)) { bfail(b, x, idx, "a neuron index is a whole number"); break; }
+                    if (v < 1 || v > N) { bfail(b, x, idx, "neuron index %s out of range 1..%d", x->text, N); break; }
                     ij[q] = (int)v - 1;
                 } else {
                     ij[q] = resolve_ref(b, x, idx, REF_NEURON);
@@ -499,6 +535,7 @@ static void bind_world(B *b, const ynode *root, tg_params *p)
     if (!w) return;
     push(b, "world");
     bnum(b, w, "g", R_NONNEG, &p->g, 0);
+    bound(b, w, "g", p->g, 0, TG_MAX_G, "m/s^2");
     bnum(b, w, "slope", R_ANY, &p->slope, 0);
     if (!b->failed && fabs(p->slope) >= M_PI / 2) bfail(b, yt_get(w, "slope"), "slope", "a slope is between -pi/2 and pi/2 (radians)");
     p->grav_mode = (tg_grav_mode)benum(b, w, "gravity", "world|per_body");
@@ -559,8 +596,11 @@ static void bind_segments(B *b, const ynode *root, tg_params *p)
         snprintf(sg->name, TG_NAME, "%s", name);
         push(b, name);
         bnum(b, m, "mass", R_POS, &sg->mass, 0);
+        bound(b, m, "mass", sg->mass, TG_MIN_MASS, TG_MAX_MASS, "kg");
         bnum(b, m, "length", R_NONNEG, &sg->length, 0);
+        bound(b, m, "length", sg->length, 0, TG_MAX_SIZE, "m");
         bnum(b, m, "radius", R_POS, &sg->radius, 0);
+        bound(b, m, "radius", sg->radius, TG_MIN_SIZE, TG_MAX_SIZE, "m");
         bnum(b, m, "com", R_UNIT, &sg->com, 0);
         const ynode *in = child(b, m, "inertia", YT_SCALAR, 1);
         if (in && !strcmp(in->text, "cylinder"))
@@ -575,6 +615,11 @@ static void bind_segments(B *b, const ynode *root, tg_params *p)
             sg->inertia = v;
             reg(b, "inertia", &sg->inertia, 1, 1, 1, 0);
         }
+        /* ODE needs a positive-definite inertia: refuse what it would abort on */
+        if (in && !b->failed && !(sg->inertia >= TG_MIN_INERTIA && sg->inertia <= TG_MAX_INERTIA))
+            bfail(b, in, "inertia", "%s gives %g kg m^2 with mass %g kg, length %g m, radius %g m (allowed: %g to %g "
+                  "kg m^2; rod = mL^2/12 needs a length > 0)", in->text, sg->inertia, sg->mass, sg->length,
+                  sg->radius, TG_MIN_INERTIA, TG_MAX_INERTIA);
         sg->fall_contact = bbool(b, m, "fall_contact");
         pop(b);
         p->nseg++;
@@ -650,6 +695,7 @@ static void bind_contacts(B *b, const ynode *root, tg_params *p)
         push(b, name);
         bpoint(b, m, "segment", "at", &c->at);
         bnum(b, m, "radius", R_POS, &c->radius, 0);
+        bound(b, m, "radius", c->radius, TG_MIN_SIZE, TG_MAX_SIZE, "m");
         c->foot = benum(b, m, "foot", "right|left");
         pop(b);
         p->ncontact++;
@@ -693,6 +739,7 @@ static void bind_neurons(B *b, const ynode *root, tg_params *p)
     blist(b, n, "tau_prime", N, p->tau_prime, R_POS, TG_GROUP_TIME);
     bnum(b, n, "beta", R_NONNEG, &p->beta, 0);
     bnum(b, n, "u0", R_ANY, &p->u0, 0);
+    bound(b, n, "u0", p->u0, -TG_MAX_U0, TG_MAX_U0, "");
     bnum(b, n, "feedback_scale", R_NONNEG, &p->feedback_scale, TG_GROUP_FEEDBACK);
     const ynode *w0 = yt_get(n, "w0");
     if (!w0 && !b->failed) bfail(b, n, "w0", "missing (required)");
@@ -985,7 +1032,9 @@ static void bind_initial(B *b, const ynode *root, tg_params *p)
     if (r) {
         bpoint(b, r, "segment", "at", &p->root);
         bvec2(b, r, "position", p->root_pos);
+        bound2(b, r, "position", p->root_pos, TG_MAX_POSITION, "m");
         bvec2(b, r, "velocity", p->root_vel);
+        bound2(b, r, "velocity", p->root_vel, TG_MAX_VELOCITY, "m/s");
     }
     p->plane_root = p->root.seg;
     pop(b);
@@ -1004,6 +1053,7 @@ static void bind_initial(B *b, const ynode *root, tg_params *p)
             key.kind = YT_SCALAR;
             int s = resolve_ref(b, &key, a->keys[k], REF_SEG);
             if (s >= 0) bnum(b, a, a->keys[k], R_ANY, &dst[s], 0);
+            if (s >= 0 && q) bound(b, a, a->keys[k], dst[s], -TG_MAX_ANGVEL, TG_MAX_ANGVEL, "rad/s");
         }
         pop(b);
     }
@@ -1109,6 +1159,7 @@ static void bind_schedule(B *b, const ynode *root, tg_params *p)
             }
         }
         if (c->action == SCH_SET) bnum(b, m, "value", act == 5 ? R_NONNEG : R_ANY, &c->value, 0);
+        if (act == 5) bound(b, m, "value", c->value, 0, TG_MAX_G, "m/s^2");
         if (c->action == SCH_SCALE) bnum(b, m, "factor", R_NONNEG, &c->value, 0);
         if (c->action == SCH_FORCE || c->action == SCH_ADD_MASS) {
             c->point.seg = bref(b, m, "segment", REF_SEG);
@@ -1123,6 +1174,28 @@ static void bind_schedule(B *b, const ynode *root, tg_params *p)
         pop(b);
         p->nsched++;
     }
+    /* A body's mass must stay positive (ODE aborts otherwise) through every ramp of every
+     * change, in whatever order they fire: its mass plus all removals on it, plus all additions. */
+    for (int i = 0; i < p->nsched && !b->failed; i++) {
+        const tg_sched *c = &p->sched[i];
+        if (c->action != SCH_ADD_MASS || c->point.seg < 0) continue;
+        const tg_segment *sg = &p->seg[c->point.seg];
+        double lo = sg->mass, hi = sg->mass;
+        for (int k = 0; k < p->nsched; k++)
+            if (p->sched[k].action == SCH_ADD_MASS && p->sched[k].point.seg == c->point.seg) {
+                if (p->sched[k].value < 0) lo += p->sched[k].value;
+                else hi += p->sched[k].value;
+            }
+        if (lo < TG_MIN_MASS || hi > TG_MAX_MASS) {
+            snprintf(idx, sizeof idx, "%d", i);
+            push(b, idx);
+            bfail(b, yt_get(s->items[i], "mass"), "mass", "%s on %s (%g kg) would make its mass %g kg in the course of "
+                  "the schedule (allowed: a mass stays within %g to %g kg at every scheduled change)",
+                  yt_get(s->items[i], "mass")->text, sg->name, sg->mass, lo < TG_MIN_MASS ? lo : hi, TG_MIN_MASS,
+                  TG_MAX_MASS);
+            pop(b);
+        }
+    }
     pop(b);
 }
 
@@ -1133,6 +1206,17 @@ static void bind_run(B *b, const ynode *root, tg_params *p)
     push(b, "run");
     bnum(b, r, "duration", R_POS, &p->duration, 0);
     bnum(b, r, "trace_every", R_POS, &p->trace_every, 0);
+    /* the step loop counts whole steps: at least one, at most TG_MAX_STEPS; a trace row at most
+     * every step and at least once in the run */
+    if (!b->failed && p->dt > 0) {
+        double steps = p->duration / p->dt;
+        if (!(steps >= 1 - 1e-9 && steps <= TG_MAX_STEPS))
+            bfail(b, yt_get(r, "duration"), "duration", "%g s at numerics.dt = %g s is %.3g steps (allowed: from one step "
+                  "to %g steps; run.duration / numerics.dt)", p->duration, p->dt, steps, TG_MAX_STEPS);
+        else if (!(p->trace_every >= p->dt * (1 - 1e-9) && p->trace_every <= p->duration * (1 + 1e-9)))
+            bfail(b, yt_get(r, "trace_every"), "trace_every", "%g s is out of range (allowed: from numerics.dt = %g s to "
+                  "run.duration = %g s)", p->trace_every, p->dt, p->duration);
+    }
     pop(b);
 }
 

@@ -19,6 +19,7 @@
 
 #include "blocks.h"
 #include "body.h"
+#include "snapio.h"
 
 typedef struct {
     double *ptr;
@@ -36,6 +37,8 @@ typedef struct {
 
 struct tg_schedule {
     sched_state st[TG_MAX_SCHED];
+    int track_x;  /* an unfired change waits for a place: the furthest root x seen so far */
+    double x_max;
 };
 
 static int forbidden(const char *path)
@@ -138,7 +141,12 @@ void schedule_apply(tg_sim *s)
         sched_state *st = &s->schedule->st[i];
         if (st->done) continue;
         if (!st->fired) {
-            if (c->at_x ? root_x(s) < c->at : s->t < c->at - 1e-12) continue;
+            double x = c->at_x ? root_x(s) : 0;
+            if (c->at_x) {
+                if (!s->schedule->track_x || x > s->schedule->x_max) s->schedule->x_max = x;
+                s->schedule->track_x = 1;
+            }
+            if (c->at_x ? x < c->at : s->t < c->at - 1e-12) continue;
             st->fired = 1;
             st->t_fired = s->t;
             for (size_t k = 0; k < st->ntg; k++) st->tg[k].base = *st->tg[k].ptr;
@@ -206,4 +214,63 @@ double schedule_value(const tg_sim *s, int i)
         return m.mass;
     }
     return st && st->ntg ? *st->tg[0].ptr : 0.0;
+}
+
+int schedule_would_fire(const tg_sim *s)
+{
+    const tg_params *p = s->p;
+    if (!s->schedule) return 0;
+    for (int i = 0; i < p->nsched; i++) {
+        const tg_sched *c = &p->sched[i];
+        const sched_state *st = &s->schedule->st[i];
+        if (st->fired) continue;
+        if (c->at_x ? root_x(s) >= c->at : s->t >= c->at - 1e-12) return 1;
+    }
+    return 0;
+}
+
+int schedule_fired_flag(const tg_sim *s, int i)
+{
+    return s->schedule && s->schedule->st[i].fired;
+}
+
+int schedule_x_max(const tg_sim *s, double *x)
+{
+    if (!s->schedule || !s->schedule->track_x) return 0;
+    *x = s->schedule->x_max;
+    return 1;
+}
+
+/* The schedule's position: per change whether and when it fired, whether it is done, and the
+ * values it started from. A change that had not fired when the state was saved takes its
+ * numbers from the continuing run. */
+int schedule_io(tg_sim *s, snap_io *io, int nsched_saved)
+{
+    if (!s->schedule) {
+        if (!io->loading) return nsched_saved == 0 ? 0 : -1;
+        if (nsched_saved) return -1;
+        return 0;
+    }
+    struct tg_schedule *sc = s->schedule;
+    SNAP(io, sc->track_x);
+    SNAP(io, sc->x_max);
+    for (int i = 0; i < nsched_saved; i++) {
+        sched_state *st = &sc->st[i];
+        sched_state tmp = *st;
+        SNAP(io, tmp.fired);
+        SNAP(io, tmp.done);
+        SNAP(io, tmp.t_fired);
+        SNAP(io, tmp.mass_base);
+        size_t n = st->ntg;
+        SNAP(io, n);
+        if (io->loading && n != st->ntg) return -1;
+        for (size_t k = 0; k < n; k++) SNAP(io, st->tg[k].base);
+        if (io->loading) {
+            st->fired = tmp.fired;
+            st->done = tmp.done;
+            st->t_fired = tmp.t_fired;
+            st->mass_base = tmp.mass_base;
+        }
+    }
+    return io->failed ? -1 : 0;
 }

@@ -5,7 +5,10 @@
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <yaml.h>
+
+#include "ynum.h"
 
 void yt_fail(yt_error *err, const char *fmt, ...)
 {
@@ -158,11 +161,36 @@ typedef struct {
     const char *origin;
     int line_offset;
     yt_error *err;
+    FILE *in;       /* a file read through read_limited */
+    size_t nread;   /* bytes read from it so far */
+    int too_large;
 } pstate;
+
+/* libyaml's input from a file, refusing more than YT_MAX_BYTES (a pipe or a growing file). */
+static int read_limited(void *data, unsigned char *buffer, size_t size, size_t *size_read)
+{
+    pstate *ps = data;
+    *size_read = 0;
+    if (ps->nread >= YT_MAX_BYTES) {
+        if (fgetc(ps->in) == EOF) return !ferror(ps->in);
+        ps->too_large = 1;
+        return 0;
+    }
+    if (size > YT_MAX_BYTES - ps->nread) size = YT_MAX_BYTES - ps->nread;
+    *size_read = fread(buffer, 1, size, ps->in);
+    ps->nread += *size_read;
+    return !ferror(ps->in);
+}
+
+static void too_large(pstate *ps)
+{
+    yt_fail(ps->err, "%s: larger than a parameter file may be (at most %d bytes)", ps->origin, YT_MAX_BYTES);
+}
 
 static int next_event(pstate *ps, yaml_event_t *ev)
 {
     if (!yaml_parser_parse(&ps->parser, ev)) {
+        if (ps->too_large) { too_large(ps); return -1; }
         yt_fail(ps->err, "%s:%d: malformed YAML: %s", ps->origin,
                 (int)ps->parser.problem_mark.line + 1 + ps->line_offset,
                 ps->parser.problem ? ps->parser.problem : "parse error");
@@ -171,9 +199,21 @@ static int next_event(pstate *ps, yaml_event_t *ev)
     return 0;
 }
 
-static ynode *parse_node(pstate *ps, yaml_event_t *ev);
+static ynode *parse_node(pstate *ps, yaml_event_t *ev, int depth);
 
-static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end)
+/* A mapping key must be text for both readers: PyYAML resolves plain keys as it does values
+ * (`on:` is the boolean true, `017:` the number 15), and `<<` is its merge key. */
+static int check_key(pstate *ps, const yaml_event_t *ev, int line)
+{
+    const char *key = (const char *)ev->data.scalar.value;
+    yn_kind k = yn_pyyaml_kind(key);
+    if (k == YN_STR) return 0;
+    yt_fail(ps->err, "%s:%d: key '%s': PyYAML (YAML 1.1) reads it as %s, not as a name (a key is a word "
+            "such as mass or r_thigh)", ps->origin, line, key, yn_kind_name(k));
+    return -1;
+}
+
+static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int depth)
 {
     for (;;) {
         yaml_event_t ev;
@@ -187,8 +227,15 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end)
                 yt_free(n);
                 return NULL;
             }
-            char *key = xstrdup((const char *)ev.data.scalar.value);
             int kline = (int)ev.start_mark.line + 1 + ps->line_offset;
+            if (ev.data.scalar.tag || check_key(ps, &ev, kline)) {
+                if (ev.data.scalar.tag)
+                    yt_fail(ps->err, "%s:%d: a mapping key must be a plain word (no YAML tag)", ps->origin, kline);
+                yaml_event_delete(&ev);
+                yt_free(n);
+                return NULL;
+            }
+            char *key = xstrdup((const char *)ev.data.scalar.value);
             yaml_event_delete(&ev);
             if (yt_index(n, key) >= 0) {
                 yt_fail(ps->err, "%s:%d: key '%s' appears twice in the same mapping", ps->origin,
@@ -199,37 +246,58 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end)
             }
             yaml_event_t vev;
             if (next_event(ps, &vev)) { free(key); yt_free(n); return NULL; }
-            ynode *v = parse_node(ps, &vev);
+            ynode *v = parse_node(ps, &vev, depth + 1);
             if (!v) { free(key); yt_free(n); return NULL; }
             grow(n);
             n->keys[n->n] = key;
             n->key_lines[n->n] = kline;
             n->items[n->n++] = v;
         } else {
-            ynode *v = parse_node(ps, &ev);
+            ynode *v = parse_node(ps, &ev, depth + 1);
             if (!v) { yt_free(n); return NULL; }
             yt_seq_push(n, v);
         }
     }
 }
 
-/* Consumes ev. */
-static ynode *parse_node(pstate *ps, yaml_event_t *ev)
+/* The YAML tags a parameter file may carry: !!str (or the non-specific !) makes a value text,
+ * as quotes do; !!map and !!seq change nothing. Anything else (!!float, !!binary, !!set,
+ * local tags) the two readers would not read alike. */
+static int tag_ok(pstate *ps, const yaml_char_t *tag, const char *want, int line)
+{
+    if (!tag || !strcmp((const char *)tag, want)) return 0;
+    if (!strcmp(want, "tag:yaml.org,2002:str") && !strcmp((const char *)tag, "!")) return 0;
+    yt_fail(ps->err, "%s:%d: YAML tag '%s' is not supported in parameter files (allowed: !!str on a value, to make "
+            "it text)", ps->origin, line, (const char *)tag);
+    return -1;
+}
+
+/* Consumes ev. depth is the number of collections around it. */
+static ynode *parse_node(pstate *ps, yaml_event_t *ev, int depth)
 {
     int line = (int)ev->start_mark.line + 1 + ps->line_offset;
     ynode *n = NULL;
+    if ((ev->type == YAML_SEQUENCE_START_EVENT || ev->type == YAML_MAPPING_START_EVENT) && depth >= YT_MAX_DEPTH) {
+        yt_fail(ps->err, "%s:%d: lists and mappings nest more than %d levels deep (at most %d are allowed)",
+                ps->origin, line, YT_MAX_DEPTH, YT_MAX_DEPTH);
+        yaml_event_delete(ev);
+        return NULL;
+    }
     switch (ev->type) {
     case YAML_SCALAR_EVENT:
+        if (tag_ok(ps, ev->data.scalar.tag, "tag:yaml.org,2002:str", line)) { yaml_event_delete(ev); return NULL; }
         n = yt_new_scalar((const char *)ev->data.scalar.value, ps->origin, line);
-        n->quoted = ev->data.scalar.style != YAML_PLAIN_SCALAR_STYLE;
+        n->quoted = ev->data.scalar.style != YAML_PLAIN_SCALAR_STYLE || ev->data.scalar.tag != NULL;
         yaml_event_delete(ev);
         return n;
     case YAML_SEQUENCE_START_EVENT:
+        if (tag_ok(ps, ev->data.sequence_start.tag, "tag:yaml.org,2002:seq", line)) { yaml_event_delete(ev); return NULL; }
         yaml_event_delete(ev);
-        return parse_children(ps, yt_new_seq(ps->origin, line), YAML_SEQUENCE_END_EVENT);
+        return parse_children(ps, yt_new_seq(ps->origin, line), YAML_SEQUENCE_END_EVENT, depth);
     case YAML_MAPPING_START_EVENT:
+        if (tag_ok(ps, ev->data.mapping_start.tag, "tag:yaml.org,2002:map", line)) { yaml_event_delete(ev); return NULL; }
         yaml_event_delete(ev);
-        return parse_children(ps, yt_new_map(ps->origin, line), YAML_MAPPING_END_EVENT);
+        return parse_children(ps, yt_new_map(ps->origin, line), YAML_MAPPING_END_EVENT, depth);
     case YAML_ALIAS_EVENT:
         yt_fail(ps->err, "%s:%d: YAML anchors and aliases are not supported in parameter files",
                 ps->origin, line);
@@ -255,7 +323,7 @@ static ynode *parse_stream(pstate *ps)
     }
     yaml_event_delete(&ev); /* document start */
     if (next_event(ps, &ev)) return NULL;
-    root = parse_node(ps, &ev);
+    root = parse_node(ps, &ev, 0);
     if (!root) return NULL;
     if (next_event(ps, &ev)) { yt_free(root); return NULL; } /* document end */
     yaml_event_delete(&ev);
@@ -278,9 +346,21 @@ ynode *yt_parse_file(const char *path, yt_error *err)
         yt_fail(err, "%s: cannot read: %s", path, strerror(errno));
         return NULL;
     }
-    pstate ps = { .origin = path, .line_offset = 0, .err = err };
+    pstate ps = { .origin = path, .line_offset = 0, .err = err, .in = f };
+    struct stat st;
+    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
+        yt_fail(err, "%s: cannot read: it is a folder", path);
+        fclose(f);
+        return NULL;
+    }
+    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > YT_MAX_BYTES) {
+        yt_fail(err, "%s: %lld bytes, larger than a parameter file may be (at most %d bytes)", path,
+                (long long)st.st_size, YT_MAX_BYTES);
+        fclose(f);
+        return NULL;
+    }
     yaml_parser_initialize(&ps.parser);
-    yaml_parser_set_input_file(&ps.parser, f);
+    yaml_parser_set_input(&ps.parser, read_limited, &ps);
     ynode *root = parse_stream(&ps);
     yaml_parser_delete(&ps.parser);
     fclose(f);
@@ -290,6 +370,10 @@ ynode *yt_parse_file(const char *path, yt_error *err)
 ynode *yt_parse_string(const char *text, const char *origin, int line, yt_error *err)
 {
     pstate ps = { .origin = origin, .line_offset = line > 0 ? line - 1 : 0, .err = err };
+    if (strlen(text) > YT_MAX_BYTES) {
+        too_large(&ps);
+        return NULL;
+    }
     yaml_parser_initialize(&ps.parser);
     yaml_parser_set_input_string(&ps.parser, (const unsigned char *)text, strlen(text));
     ynode *root = parse_stream(&ps);
@@ -358,6 +442,13 @@ int yt_set_path(ynode *root, const char *path, ynode *value, yt_error *err)
         char *next = strtok_r(NULL, ".", &save);
         long idx;
         if (cur->kind == YT_MAP) {
+            yn_kind k = yt_index(cur, part) < 0 ? yn_pyyaml_kind(part) : YN_STR;
+            if (k != YN_STR) { /* a key both readers read as text, as in a file */
+                yt_fail(err, "--set %s: '%s' is not a key of %s:%d (PyYAML reads it as %s, not as a name)", path, part,
+                        cur->file, cur->line, yn_kind_name(k));
+                yt_free(value);
+                return -1;
+            }
             if (!next) { yt_map_put(cur, part, value); return 0; }
             ynode *child = yt_get(cur, part);
             if (!child) {
@@ -408,19 +499,22 @@ static int flowable(const ynode *n)
     return 1;
 }
 
-static int emit_scalar(yaml_emitter_t *em, const char *text, int quoted)
+/* key: a mapping key, always text (the parser made sure), so it may be quoted without a tag
+ * when it cannot be written plain. */
+static int emit_scalar(yaml_emitter_t *em, const char *text, int quoted, int flow, int key)
 {
     yaml_event_t ev;
+    if (!quoted && !*text && flow) text = "~"; /* flow style has no empty plain scalar: null stays null */
     yaml_scalar_event_initialize(&ev, NULL, NULL, (yaml_char_t *)text, (int)strlen(text), !quoted,
-                                 quoted, quoted ? YAML_DOUBLE_QUOTED_SCALAR_STYLE
-                                                : YAML_PLAIN_SCALAR_STYLE);
+                                 quoted || key, quoted ? YAML_DOUBLE_QUOTED_SCALAR_STYLE
+                                                       : YAML_PLAIN_SCALAR_STYLE);
     return yaml_emitter_emit(em, &ev) ? 0 : -1;
 }
 
 static int emit_node(yaml_emitter_t *em, const ynode *n, int sources, int flow, int in_seq)
 {
     yaml_event_t ev;
-    if (n->kind == YT_SCALAR) return emit_scalar(em, n->text, n->quoted);
+    if (n->kind == YT_SCALAR) return emit_scalar(em, n->text, n->quoted, flow, 0);
     if (n->kind == YT_SEQ) {
         int f = flow || all_scalars(n);
         yaml_sequence_start_event_initialize(&ev, NULL, NULL, 1,
@@ -437,7 +531,7 @@ static int emit_node(yaml_emitter_t *em, const ynode *n, int sources, int flow, 
     if (!yaml_emitter_emit(em, &ev)) return -1;
     for (size_t i = 0; i < n->n; i++) {
         if (!sources && strcmp(n->keys[i], "source") == 0) continue;
-        if (emit_scalar(em, n->keys[i], 0)) return -1;
+        if (emit_scalar(em, n->keys[i], 0, f, 1)) return -1;
         if (emit_node(em, n->items[i], sources, f, 0)) return -1;
     }
     yaml_mapping_end_event_initialize(&ev);

@@ -33,6 +33,20 @@ int cvode_advance(tg_cpg_cvode *c, const tg_cpg *cpg, double *u, double *v, cons
 long cvode_steps(const tg_cpg_cvode *c); /* internal steps taken so far */
 const char *cvode_failure(const tg_cpg_cvode *c); /* CVODE's name for the last failure */
 void cvode_free(tg_cpg_cvode *c);
+/* The solver's history since its last (re)initialisation, as the inputs that built it: the
+ * state and time it restarted from, then one row per physics step (t1, S[n], sg[6]). A saved
+ * state carries it; cvode_replay feeds it to a new solver, which then holds the same history
+ * bit for bit and leaves u, v at the values the original reached. */
+typedef struct {
+    int started;
+    long steps_before; /* internal steps before the last reinitialisation */
+    double t_init;
+    const double *x_init; /* 2n: u then v */
+    const double *log;
+    size_t nlog;
+} cvode_hist;
+int cvode_history(const tg_cpg_cvode *c, cvode_hist *h);
+int cvode_replay(tg_cpg_cvode *c, const tg_cpg *cpg, const cvode_hist *h, double *u, double *v);
 
 /* Sensory input S_i (feedback.c). */
 void feedback_compute(const tg_params *p, const tg_sense *s, double *S);

@@ -10,6 +10,7 @@ void body_point(const tg_sim *s, int seg, double frac, double out[2]);
 void body_point_vel(const tg_sim *s, int seg, double frac, double out[2]);
 void body_gravity(tg_sim *s);
 void body_project(tg_sim *s);
+void body_set_planar_rotation(dBodyID b, const double cs[2]);
 void body_apply_joint_torques(tg_sim *s);
 void body_cog(const tg_sim *s, double cog[2], double cogv[2]);
 

@@ -12,6 +12,11 @@
  * Returns the merged tree or NULL with err. */
 ynode *load_layers(int nfiles, char *const *files, int nsets, char *const *sets, yt_error *err);
 
+/* One "path=value" of --set applied to root (the value is YAML). 0 or -1 with err. */
+int load_apply_set(ynode *root, const char *set, yt_error *err);
+/* A later layer (consumed: its extends ignored, its set block applied) merged into root. */
+int load_merge_layer(ynode *root, ynode *layer, yt_error *err);
+
 /* SHA-256 of the tree without its `source` keys, as 64 hex digits. */
 int tree_hash(const ynode *root, char out[65]);
 

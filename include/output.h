@@ -7,16 +7,26 @@
 
 #include "sim.h"
 
+struct tg_outdir_s;
+
 typedef struct {
-    char dir[4096];
+    char dir[4096]; /* where the files are written: the temporary folder of --out */
     FILE *trace;
     char *tbuf;
     int had_trace;
+    struct tg_outdir_s *od; /* the lock and the folder swap (outdir.h) */
 } tg_output;
 
+/* Locks dir (exit 1 when another run holds it) and opens the run's files in its temporary
+ * folder. output_finish puts them in place; output_abort (always called last) releases. */
 int output_open(tg_output *o, const char *dir, int trace, yt_error *err);
 void output_trace_header(tg_output *o, const tg_params *p);
 void output_trace_row(tg_output *o, const tg_sim *s);
+/* The trace written so far (flushed first; caller frees), the header alone as this run would
+ * write it, and rows written as they are (a loaded state's trace). */
+char *output_trace_text(tg_output *o, size_t *len);
+char *output_trace_header_text(const tg_params *p, size_t *len);
+int output_trace_raw(tg_output *o, const char *text, size_t len);
 int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *summary, yt_error *err);
 void output_abort(tg_output *o);
 

@@ -30,6 +30,22 @@
 #define TG_NSTATE 6
 #define TG_GROUND (-1)
 
+/* Limits of the input (README, "Parameter files"): generous for the physics, and so that no
+ * value reaching ODE or the step loop can overflow it. */
+#define TG_MAX_MAGNITUDE 1e12   /* every number */
+#define TG_MAX_G 1000.0         /* world.g and gravity changes, m/s^2 (about 100 g) */
+#define TG_MIN_MASS 1e-6        /* segment masses, also with every scheduled add_mass, kg */
+#define TG_MAX_MASS 1e4
+#define TG_MIN_SIZE 1e-6        /* radii, m */
+#define TG_MAX_SIZE 100.0       /* lengths and radii, m */
+#define TG_MIN_INERTIA 1e-9     /* a segment's inertia, given or derived, kg m^2 */
+#define TG_MAX_INERTIA 1e6
+#define TG_MAX_U0 1000.0        /* |neurons.u0| */
+#define TG_MAX_POSITION 1e4     /* |initial.root.position|, m */
+#define TG_MAX_VELOCITY 100.0   /* |initial.root.velocity|, m/s */
+#define TG_MAX_ANGVEL 1000.0    /* |initial.angular_velocities|, rad/s */
+#define TG_MAX_STEPS 1e9        /* run.duration / numerics.dt */
+
 typedef struct {
     char name[TG_NAME];
     double mass, length, radius;

@@ -13,4 +13,12 @@ double schedule_fired(const tg_sim *s, int i);
 /* The value change i acts on now (its first number, the body's mass, or 1/0 for a force). */
 double schedule_value(const tg_sim *s, int i);
 
+/* 1 when a change that has not fired yet fires at this step (before it runs). */
+int schedule_would_fire(const tg_sim *s);
+int schedule_fired_flag(const tg_sim *s, int i);
+/* The furthest root x seen while a change waited for a place: 1 and *x, or 0 if none did. */
+int schedule_x_max(const tg_sim *s, double *x);
+/* Save or load the schedule's position (snapshot.c); nsched_saved changes in the state. */
+#include "snapio.h"
+int schedule_io(tg_sim *s, snap_io *io, int nsched_saved);
 #endif

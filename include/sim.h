@@ -91,6 +91,7 @@ typedef struct tg_sim {
     double axis0[TG_MAX_SEG][2]; /* segment axis (top to bottom) in the body frame */
     double com_off[TG_MAX_SEG][2]; /* segment centre of mass in its ODE body's frame */
     int primary[TG_MAX_SEG];       /* the first segment of its ODE body (merged fixed joints) */
+    double proj_cs[TG_MAX_SEG][2]; /* ball_projection: cos and sin of the rotation last set */
     double mass_total;
 
     /* ground */
@@ -100,6 +101,9 @@ typedef struct tg_sim {
     int spring_active[TG_MAX_CONTACT];
     double spring_anchor[TG_MAX_CONTACT][2];
     int segment_touch[TG_MAX_SEG]; /* a non-foot segment touched the ground this step */
+    dGeomID geom_order[TG_MAX_SEG + TG_MAX_CONTACT]; /* the space's order after step 0 (ground.c) */
+    int geom_tag[TG_MAX_SEG + TG_MAX_CONTACT];
+    int ngeom_order; /* 0: not read yet */
 
     /* neural system */
     double u[TG_MAX_NEURON], v[TG_MAX_NEURON], y[TG_MAX_NEURON], S[TG_MAX_NEURON];

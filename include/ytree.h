@@ -25,13 +25,19 @@ typedef struct ynode {
 } ynode;
 
 #define YT_ERR_LEN 1024
+/* Limits of a parameter file (or a --set value): its size in bytes and how deep lists and
+ * mappings may nest (the tree is built recursively). */
+#define YT_MAX_BYTES (1 << 20)
+#define YT_MAX_DEPTH 64
 typedef struct {
     char msg[YT_ERR_LEN];
 } yt_error;
 
 void yt_fail(yt_error *err, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
-/* Parse one YAML document. Returns NULL and fills err on failure. */
+/* Parse one YAML document. Returns NULL and fills err on failure: malformed YAML, more than
+ * YT_MAX_BYTES, nesting deeper than YT_MAX_DEPTH, anchors, tags other than !!str, or a mapping
+ * key PyYAML would not read as text. A scalar written quoted or tagged !!str is `quoted`. */
 ynode *yt_parse_file(const char *path, yt_error *err);
 ynode *yt_parse_string(const char *text, const char *origin, int line, yt_error *err);
 

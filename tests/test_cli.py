@@ -87,12 +87,14 @@ def test_interrupted_run_leaves_nothing_that_looks_complete(taga, tmp_path):
     out = tmp_path / "killed"
     p = subprocess.Popen([str(taga), "run", str(MODEL91), "--duration", "600", "--out", str(out), "--quiet"],
                          cwd=ROOT)
+    part = tmp_path / ".killed.taga-tmp" / "trace.csv.part"  # a run writes beside --out (README)
     deadline = time.time() + 30
-    while time.time() < deadline and not (out / "trace.csv.part").exists():
+    while time.time() < deadline and not part.exists():
         time.sleep(0.05)
     time.sleep(0.3)
     p.send_signal(signal.SIGKILL)
     p.wait()
-    assert (out / "trace.csv.part").exists()
+    assert part.exists()
     for name in ("summary.json", "trace.csv", "events.csv", "params.resolved.yaml"):
         assert not (out / name).exists(), name
+        assert not (part.parent / name).exists(), name

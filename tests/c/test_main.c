@@ -18,6 +18,7 @@ void tests_global(void);
 void tests_tables(void);
 void tests_parser(void);
 void tests_cvode(void);
+void tests_hardening(void);
 
 int main(void)
 {
@@ -27,6 +28,7 @@ int main(void)
     tests_tables();
     tests_parser();
     tests_cvode();
+    tests_hardening();
     printf("%d checks, %d failed\n", check_count, check_failures);
     return check_failures ? 1 : 0;
 }

@@ -1,0 +1,618 @@
+/* snapshot.c: a run's whole state in a file (see include/snapshot.h for what it holds).
+ *
+ * The file: a text line "taga-state 1", then length-prefixed blocks: the program version, the
+ * compatibility text, the parameters as the run began and as they are now, the simulation's
+ * fields (one list, sim_io, for both directions), the ODE bodies, the schedule, the CVODE
+ * histories and the trace so far; last the SHA-256 of everything before it, so that a
+ * truncated or altered file is refused instead of half loaded.
+ */
+#include "snapshot.h"
+
+#include <errno.h>
+#include <fcntl.h>
+#include <math.h>
+#include <openssl/evp.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "blocks.h"
+#include "body.h"
+#include "schedule.h"
+#include "snapio.h"
+
+#define MAGIC "taga-state 1\n"
+#define MAX_STATE_BYTES (1ul << 30)
+
+void snap_bytes(snap_io *io, void *ptr, size_t n)
+{
+    if (io->failed) return;
+    if (io->loading) {
+        if (io->pos + n > io->len) { io->failed = 1; return; }
+        memcpy(ptr, io->buf + io->pos, n);
+        io->pos += n;
+        return;
+    }
+    if (io->len + n > io->cap) {
+        size_t cap = io->cap ? io->cap : 1 << 16;
+        while (cap < io->len + n) cap *= 2;
+        unsigned char *b = realloc(io->buf, cap);
+        if (!b) { io->failed = 1; return; }
+        io->buf = b;
+        io->cap = cap;
+    }
+    memcpy(io->buf + io->len, ptr, n);
+    io->len += n;
+}
+
+void snap_array(snap_io *io, void **ptr, size_t *n, size_t *cap, size_t size)
+{
+    size_t count = *n;
+    SNAP(io, count);
+    if (io->failed) return;
+    if (io->loading) {
+        if (count > (io->len - io->pos) / (size ? size : 1)) { io->failed = 1; return; }
+        free(*ptr);
+        *ptr = NULL;
+        *n = *cap = 0;
+        if (count) {
+            *ptr = malloc(count * size);
+            if (!*ptr) { io->failed = 1; return; }
+            *cap = count;
+        }
+        *n = count;
+    }
+    if (count) snap_bytes(io, *ptr, count * size);
+}
+
+/* A block of variable length (text, a parameter struct): its length, then its bytes. */
+static void snap_blob(snap_io *io, void *ptr, size_t n)
+{
+    size_t len = n;
+    SNAP(io, len);
+    if (io->loading && len != n) { io->failed = 1; return; }
+    snap_bytes(io, ptr, n);
+}
+
+/* Load only: a block of any length, allocated (NUL-terminated for text). */
+static char *snap_read_blob(snap_io *io, size_t *n)
+{
+    size_t len = 0;
+    SNAP(io, len);
+    if (io->failed || len > io->len - io->pos) { io->failed = 1; return NULL; }
+    char *b = malloc(len + 1);
+    if (!b) { io->failed = 1; return NULL; }
+    snap_bytes(io, b, len);
+    b[len] = 0;
+    *n = len;
+    return b;
+}
+
+static void save_text(snap_io *io, const char *text, size_t n)
+{
+    SNAP(io, n);
+    snap_bytes(io, (void *)text, n);
+}
+
+/* Every field of the simulation that carries over from one step to the next, apart from the
+ * ODE world (bodies below), the schedule (schedule_io) and CVODE (histories below). The
+ * fields derived from the parameters at build (axes, offsets, merged bodies) are rebuilt. */
+static void sim_io(snap_io *io, tg_sim *s)
+{
+    SNAP(io, s->proj_cs);
+    SNAP(io, s->rec);
+    SNAP(io, s->nrec);
+    SNAP(io, s->spring_active);
+    SNAP(io, s->spring_anchor);
+    SNAP(io, s->segment_touch);
+    SNAP(io, s->u);
+    SNAP(io, s->v);
+    SNAP(io, s->y);
+    SNAP(io, s->S);
+    SNAP(io, s->cvode_state);
+    SNAP(io, s->cpg_changed);
+    SNAP(io, s->u_sh);
+    SNAP(io, s->v_sh);
+    SNAP(io, s->sh_sq);
+    SNAP(io, s->sh_max);
+    SNAP(io, s->sh_n);
+    SNAP(io, s->sh_failed);
+    SNAP(io, s->Tm);
+    SNAP(io, s->Tr);
+    SNAP(io, s->Ti);
+    SNAP(io, s->Tp);
+    SNAP(io, s->Tj);
+    SNAP(io, s->th_raw);
+    SNAP(io, s->w_raw);
+    SNAP(io, s->w_filt);
+    SNAP(io, s->s);
+    SNAP(io, s->phi_prev);
+    SNAP(io, s->dphi_filt);
+    SNAP(io, s->t);
+    SNAP(io, s->step);
+    SNAP(io, s->start_height);
+    SNAP(io, s->fallen);
+    SNAP(io, s->exploded);
+    SNAP(io, s->fall_time);
+    SNAP(io, s->fall_rule);
+    SNAP(io, s->deb_on);
+    SNAP(io, s->raw_on_prev);
+    SNAP(io, s->raw_on_since);
+    SNAP(io, s->deb_state);
+    SNAP(io, s->raw_state);
+    SNAP(io, s->raw_state_since);
+    snap_array(io, (void **)&s->td, &s->ntd, &s->captd, sizeof *s->td);
+    snap_array(io, (void **)&s->stride, &s->nstride, &s->capstride, sizeof *s->stride);
+    SNAP(io, s->cur);
+    SNAP(io, s->cur_open);
+    snap_array(io, (void **)&s->seq, &s->nseq, &s->capseq, sizeof *s->seq);
+    snap_array(io, (void **)&s->ev, &s->nev, &s->capev, sizeof *s->ev);
+    SNAP(io, s->x_start);
+    SNAP(io, s->x_settle);
+    SNAP(io, s->flight_time);
+    SNAP(io, s->have_settle);
+}
+
+/* One ODE body as ODE holds it. */
+typedef struct {
+    dReal pos[3], q[4], R[12], lvel[3], avel[3];
+    dMass mass;
+} body_state;
+
+static void body_get(dBodyID b, body_state *st)
+{
+    memset(st, 0, sizeof *st);
+    memcpy(st->pos, dBodyGetPosition(b), sizeof st->pos);
+    memcpy(st->q, dBodyGetQuaternion(b), sizeof st->q);
+    memcpy(st->R, dBodyGetRotation(b), sizeof st->R);
+    memcpy(st->lvel, dBodyGetLinearVel(b), sizeof st->lvel);
+    memcpy(st->avel, dBodyGetAngularVel(b), sizeof st->avel);
+    dBodyGetMass(b, &st->mass);
+}
+
+/* ODE normalises a quaternion it is given, which may move its last bits. The saved one came
+ * out of a normalisation, so a neighbour one unit in the last place away in some components
+ * normalises to it: try the saved quaternion, then those neighbours, until ODE holds exactly
+ * the saved quaternion and rotation. */
+static void set_quaternion(dBodyID b, const body_state *st)
+{
+    for (int k = 0; k < 81; k++) {
+        dQuaternion q;
+        for (int i = 0, c = k; i < 4; i++, c /= 3) {
+            int d = c % 3; /* 0: as saved, 1: one ulp up, 2: one ulp down */
+            q[i] = d == 0 ? st->q[i] : nextafter(st->q[i], d == 1 ? INFINITY : -INFINITY);
+        }
+        dBodySetQuaternion(b, q);
+        if (!memcmp(dBodyGetQuaternion(b), st->q, sizeof st->q) && !memcmp(dBodyGetRotation(b), st->R, sizeof st->R))
+            return;
+    }
+    dBodySetQuaternion(b, st->q); /* the caller reports that it is not bit for bit */
+}
+
+/* Put a body back. Its rotation is set the way the run set it last (the projection's planar
+ * rotation, or ODE's own quaternion), and the result is compared with the saved one bit for
+ * bit: -1 if ODE did not reproduce it. */
+static int body_put(const tg_sim *s, int seg, const body_state *st)
+{
+    dBodyID b = s->body[seg];
+    int same = !memcmp(dBodyGetQuaternion(b), st->q, sizeof st->q) && !memcmp(dBodyGetRotation(b), st->R, sizeof st->R);
+    if (same) {
+        /* as built (a state saved before the first step): setting it would turn 0 into -0 */
+    } else if (s->p->planar == PLANAR_BALL_PROJECTION) body_set_planar_rotation(b, s->proj_cs[seg]);
+    else set_quaternion(b, st);
+    dBodySetPosition(b, st->pos[0], st->pos[1], st->pos[2]);
+    dBodySetLinearVel(b, st->lvel[0], st->lvel[1], st->lvel[2]);
+    dBodySetAngularVel(b, st->avel[0], st->avel[1], st->avel[2]);
+    dMass m = st->mass;
+    dBodySetMass(b, &m);
+    dBodySetForce(b, 0, 0, 0);
+    dBodySetTorque(b, 0, 0, 0);
+    body_state back;
+    body_get(b, &back);
+    return memcmp(&back, st, sizeof back) ? -1 : 0;
+}
+
+/* ODE's simple space keeps its geoms in a list that a geom moves to the front of when it is
+ * marked moved, and collision reports contacts in the list's order, which decides the order of
+ * the contact rows in the next step. The order is therefore part of the state: saved as the
+ * geoms' tags, front first, and rebuilt by cleaning every geom (a collision pass with no
+ * callback work) and then marking them moved back to front. */
+#define MAX_GEOMS (TG_MAX_SEG + TG_MAX_CONTACT)
+
+static void space_order_get(const tg_sim *s, int tags[MAX_GEOMS], int *n)
+{
+    *n = dSpaceGetNumGeoms(s->space);
+    if (*n > MAX_GEOMS) *n = MAX_GEOMS;
+    for (int i = 0; i < *n; i++) tags[i] = (int)(intptr_t)dGeomGetData(dSpaceGetGeom(s->space, i));
+}
+
+static dGeomID geom_of(const tg_sim *s, int tag)
+{
+    return tag >= 0 ? (tag < s->p->ncontact ? s->contact_geom[tag] : NULL)
+                    : (-1 - tag < s->p->nseg ? s->seg_geom[-1 - tag] : NULL);
+}
+
+static void no_pairs(void *data, dGeomID a, dGeomID b)
+{
+    (void)data; (void)a; (void)b;
+}
+
+static int space_order_put(tg_sim *s, const int tags[MAX_GEOMS], int n)
+{
+    if (n != dSpaceGetNumGeoms(s->space)) return -1;
+    dSpaceCollide(s->space, NULL, no_pairs);
+    for (int i = n - 1; i >= 0; i--) {
+        dGeomID g = geom_of(s, tags[i]);
+        if (!g) return -1;
+        dVector3 off;
+        dGeomCopyOffsetPosition(g, off);
+        dGeomSetOffsetPosition(g, off[0], off[1], off[2]);
+    }
+    int now[MAX_GEOMS], m;
+    space_order_get(s, now, &m);
+    return m == n && !memcmp(now, tags, (size_t)n * sizeof *now) ? 0 : -1;
+}
+
+/* A CVODE history: whether there is one, then its counters, start and input rows. */
+static void save_history(snap_io *io, const tg_cpg_cvode *c, int n)
+{
+    cvode_hist h;
+    cvode_history(c, &h);
+    SNAP(io, h.started);
+    if (!h.started) return;
+    SNAP(io, h.steps_before);
+    SNAP(io, h.t_init);
+    snap_bytes(io, (void *)h.x_init, 2 * (size_t)n * sizeof *h.x_init);
+    SNAP(io, h.nlog);
+    snap_bytes(io, (void *)h.log, h.nlog * (1 + (size_t)n + TG_NSTATE) * sizeof *h.log);
+}
+
+/* Load a history and replay it into a new solver *c; u, v must come out as saved. */
+static int load_history(snap_io *io, tg_sim *s, tg_cpg_cvode **c, double *u, double *v, yt_error *err,
+                        const char *what)
+{
+    const tg_params *p = s->p;
+    int n = p->nneuron;
+    cvode_hist h;
+    memset(&h, 0, sizeof h);
+    SNAP(io, h.started);
+    if (io->failed || !h.started) return io->failed ? -1 : 0;
+    SNAP(io, h.steps_before);
+    SNAP(io, h.t_init);
+    size_t row = 1 + (size_t)n + TG_NSTATE;
+    double *x = malloc(2 * (size_t)n * sizeof *x);
+    if (!x) return -1;
+    snap_bytes(io, x, 2 * (size_t)n * sizeof *x);
+    SNAP(io, h.nlog);
+    if (io->failed || h.nlog > (io->len - io->pos) / (row * sizeof(double))) {
+        free(x);
+        io->failed = 1;
+        return -1;
+    }
+    h.x_init = x;
+    double *log = malloc(h.nlog * row * sizeof *log + 1);
+    if (!log) { free(x); return -1; }
+    snap_bytes(io, log, h.nlog * row * sizeof *log);
+    h.log = log;
+    if (!*c) *c = cvode_create(n, p->cvode_rtol, p->cvode_atol, p->cvode_diagonal);
+    double uu[TG_MAX_NEURON], vv[TG_MAX_NEURON];
+    int rc = *c ? cvode_replay(*c, &s->cpg, &h, uu, vv) : -1;
+    free(x);
+    free(log);
+    if (rc) {
+        yt_fail(err, "the %s's CVODE history could not be replayed (%s)", what, cvode_failure(*c));
+        return -1;
+    }
+    if (memcmp(uu, u, (size_t)n * sizeof *u) || memcmp(vv, v, (size_t)n * sizeof *v)) {
+        yt_fail(err, "the %s's CVODE history, replayed, does not reach the saved neuron state", what);
+        return -1;
+    }
+    return 0;
+}
+
+char *snapshot_compat_text(const ynode *root)
+{
+    ynode *c = yt_clone(root);
+    if (!c) return NULL;
+    yt_remove(c, "run");
+    yt_remove(c, "schedule");
+    size_t len;
+    char *text = yt_emit_string(c, 0, &len);
+    yt_free(c);
+    return text;
+}
+
+static int digest(const unsigned char *buf, size_t n, unsigned char md[32])
+{
+    unsigned int mdlen = 0;
+    return EVP_Digest(buf, n, md, &mdlen, EVP_sha256(), NULL) && mdlen == 32 ? 0 : -1;
+}
+
+static int write_all(const char *path, const unsigned char *buf, size_t n, yt_error *err)
+{
+    char part[4200];
+    snprintf(part, sizeof part, "%s.part", path);
+    int fd = open(part, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if (fd < 0) {
+        yt_fail(err, "--save-state %s: cannot write %s: %s", path, part, strerror(errno));
+        return -1;
+    }
+    size_t off = 0;
+    while (off < n) {
+        ssize_t w = write(fd, buf + off, n - off);
+        if (w < 0 && errno == EINTR) continue;
+        if (w <= 0) break;
+        off += (size_t)w;
+    }
+    int ok = off == n && fsync(fd) == 0;
+    int saved = errno;
+    if (close(fd)) ok = 0;
+    if (!ok || rename(part, path)) {
+        yt_fail(err, "--save-state %s: cannot write: %s", path, strerror(ok ? errno : saved));
+        unlink(part);
+        return -1;
+    }
+    return 0;
+}
+
+int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_error *err)
+{
+    const tg_params *p = s->p;
+    snap_io io = { 0 };
+    snap_bytes(&io, MAGIC, strlen(MAGIC));
+    save_text(&io, info->version, strlen(info->version));
+    save_text(&io, info->compat, strlen(info->compat));
+    snap_blob(&io, (void *)info->p0, sizeof *info->p0);
+    snap_blob(&io, (void *)p, sizeof *p);
+    int over = info->over;
+    SNAP(&io, over);
+    sim_io(&io, s);
+    for (int i = 0; i < p->nseg; i++) {
+        if (!s->primary[i]) continue;
+        body_state st;
+        body_get(s->body[i], &st);
+        SNAP(&io, st);
+    }
+    int tags[MAX_GEOMS], ngeom;
+    space_order_get(s, tags, &ngeom);
+    SNAP(&io, ngeom);
+    SNAP(&io, tags);
+    int nsched = p->nsched;
+    SNAP(&io, nsched);
+    if (schedule_io(s, &io, nsched)) io.failed = 1;
+    unsigned long seed = dRandGetSeed();
+    SNAP(&io, seed);
+    save_history(&io, s->cvode, p->nneuron);
+    save_history(&io, s->shadow, p->nneuron);
+    int has_trace = info->trace != NULL;
+    SNAP(&io, has_trace);
+    if (has_trace) save_text(&io, info->trace, info->trace_len);
+    unsigned char md[32];
+    if (io.failed || digest(io.buf, io.len, md)) {
+        free(io.buf);
+        yt_fail(err, "--save-state %s: out of memory", path);
+        return -1;
+    }
+    snap_bytes(&io, md, sizeof md);
+    int rc = io.failed ? -1 : write_all(path, io.buf, io.len, err);
+    if (io.failed) yt_fail(err, "--save-state %s: out of memory", path);
+    free(io.buf);
+    return rc;
+}
+
+/* The first line where two texts differ, for the message. */
+static void first_difference(const char *a, const char *b, char *out, size_t n)
+{
+    int line = 1;
+    const char *la = a, *lb = b;
+    while (*a && *a == *b) {
+        if (*a == '\n') { line++; la = a + 1; lb = b + 1; }
+        a++;
+        b++;
+    }
+    int na = (int)strcspn(la, "\n"), nb = (int)strcspn(lb, "\n");
+    snprintf(out, n, "line %d of the resolved parameters: saved '%.*s', this run '%.*s'", line,
+             na > 80 ? 80 : na, la, nb > 80 ? 80 : nb, lb);
+}
+
+/* The continuing run may change what the state's run had not done yet: a scheduled change
+ * that had not fired, in its numbers only, and only if it would not have fired already. */
+static int check_schedule(const tg_sim *s, const tg_params *saved0, const int *fired, double x_max,
+                          int have_x, const char *path, yt_error *err)
+{
+    const tg_params *p = s->p;
+    if (p->nsched != saved0->nsched) {
+        yt_fail(err, "--load-state %s: the state's run had %d scheduled changes, this run has %d", path,
+                saved0->nsched, p->nsched);
+        return -1;
+    }
+    double t_last = s->step > 0 ? (s->step - 1) * p->dt : -1; /* the last time the schedule looked */
+    for (int i = 0; i < p->nsched; i++) {
+        const tg_sched *a = &saved0->sched[i], *b = &p->sched[i];
+        if (fired[i]) {
+            if (memcmp(a, b, sizeof *a)) {
+                yt_fail(err, "--load-state %s: schedule.%d (%s) had already fired in the state's run and "
+                        "must not change", path, i, a->name);
+                return -1;
+            }
+            continue;
+        }
+        if (strcmp(a->name, b->name) || a->action != b->action || a->at_x != b->at_x ||
+            strcmp(a->path, b->path) || a->group != b->group || a->point.seg != b->point.seg ||
+            a->point.frac != b->point.frac) {
+            yt_fail(err, "--load-state %s: schedule.%d is '%s' in the state's run and '%s' here: only its "
+                    "numbers (at, value, ramp, force, duration) may differ", path, i, a->name, b->name);
+            return -1;
+        }
+        if (!b->at_x && t_last >= b->at - 1e-12) {
+            yt_fail(err, "--load-state %s: schedule.%d (%s) fires at t = %g s, before the state's time "
+                    "%g s, so the state's run would not have been its prefix", path, i, b->name, b->at, s->t);
+            return -1;
+        }
+        if (b->at_x && (!have_x || x_max >= b->at)) {
+            yt_fail(err, "--load-state %s: schedule.%d (%s) fires at x = %g m, %s", path, i, b->name, b->at,
+                    have_x ? "which the walker had already passed in the state's run"
+                           : "and the state's run did not follow the walker's x");
+            return -1;
+        }
+    }
+    return 0;
+}
+
+static unsigned char *read_file(const char *path, size_t *n, yt_error *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        yt_fail(err, "--load-state %s: cannot read: %s", path, strerror(errno));
+        return NULL;
+    }
+    struct stat st;
+    if (fstat(fileno(f), &st) || st.st_size < 0 || (unsigned long)st.st_size > MAX_STATE_BYTES) {
+        yt_fail(err, "--load-state %s: not a state file (size past %lu bytes)", path, MAX_STATE_BYTES);
+        fclose(f);
+        return NULL;
+    }
+    size_t len = (size_t)st.st_size;
+    unsigned char *b = malloc(len ? len : 1);
+    if (!b || fread(b, 1, len, f) != len) {
+        yt_fail(err, "--load-state %s: cannot read: %s", path, b ? "short read" : "out of memory");
+        free(b);
+        fclose(f);
+        return NULL;
+    }
+    fclose(f);
+    *n = len;
+    return b;
+}
+
+int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapshot_loaded *out,
+                  yt_error *err)
+{
+    memset(out, 0, sizeof *out);
+    size_t len = 0;
+    unsigned char *buf = read_file(path, &len, err);
+    if (!buf) return -1;
+    snap_io io = { .loading = 1, .buf = buf, .len = len };
+    unsigned char md[32];
+    size_t mlen = strlen(MAGIC);
+    if (len < mlen + 32 || memcmp(buf, MAGIC, mlen)) {
+        yt_fail(err, "--load-state %s: not a taga state file (it must start with '%.*s')", path,
+                (int)mlen - 1, MAGIC);
+        goto fail;
+    }
+    if (digest(buf, len - 32, md) || memcmp(md, buf + len - 32, 32)) {
+        yt_fail(err, "--load-state %s: damaged (its SHA-256 does not match: truncated or altered)", path);
+        goto fail;
+    }
+    io.len = len - 32;
+    io.pos = mlen;
+    size_t n;
+    char *version = snap_read_blob(&io, &n);
+    if (version && strcmp(version, info->version)) {
+        yt_fail(err, "--load-state %s: saved by taga %s; this is taga %s (a state continues only on the "
+                "build that saved it)", path, version, info->version);
+        free(version);
+        goto fail;
+    }
+    free(version);
+    char *compat = snap_read_blob(&io, &n);
+    if (compat && strcmp(compat, info->compat)) {
+        char diff[400];
+        first_difference(compat, info->compat, diff, sizeof diff);
+        yt_fail(err, "--load-state %s: this run's parameters differ from the state's run beyond run.* and "
+                "the schedule's unfired changes: %s", path, diff);
+        free(compat);
+        goto fail;
+    }
+    free(compat);
+    tg_params *saved0 = malloc(sizeof *saved0), *now = malloc(sizeof *now);
+    if (!saved0 || !now) {
+        free(saved0);
+        free(now);
+        yt_fail(err, "--load-state %s: out of memory", path);
+        goto fail;
+    }
+    snap_blob(&io, saved0, sizeof *saved0);
+    snap_blob(&io, now, sizeof *now);
+    int over = 0;
+    SNAP(&io, over);
+    tg_params *p = s->p;
+    /* the saved run's values (what the schedule made of them) in this run's parameters,
+     * except this run's own duration, trace interval and schedule */
+    double duration = p->duration, trace_every = p->trace_every;
+    int nsched = p->nsched;
+    tg_sched sched[TG_MAX_SCHED];
+    memcpy(sched, p->sched, sizeof sched);
+    if (!io.failed) {
+        *p = *now;
+        p->duration = duration;
+        p->trace_every = trace_every;
+        p->nsched = nsched;
+        memcpy(p->sched, sched, sizeof sched);
+        cpg_build(p, &s->cpg);
+    }
+    free(now);
+    sim_io(&io, s);
+    int bad_body = -1;
+    for (int i = 0; i < p->nseg && !io.failed; i++) {
+        if (!s->primary[i]) continue;
+        body_state st;
+        SNAP(&io, st);
+        if (!io.failed && body_put(s, i, &st) && bad_body < 0) bad_body = i;
+    }
+    int tags[MAX_GEOMS], ngeom = 0;
+    SNAP(&io, ngeom);
+    SNAP(&io, tags);
+    if (!io.failed && (ngeom < 0 || ngeom > MAX_GEOMS || space_order_put(s, tags, ngeom))) {
+        yt_fail(err, "--load-state %s: the collision space's order could not be rebuilt", path);
+        goto fail;
+    }
+    s->ngeom_order = 0; /* ground.c reads the rebuilt order again */
+    int nsaved = 0;
+    SNAP(&io, nsaved);
+    int fired[TG_MAX_SCHED] = { 0 };
+    if (!io.failed && (nsaved != nsched || schedule_io(s, &io, nsaved))) {
+        yt_fail(err, "--load-state %s: the state's schedule (%d changes) does not fit this run's (%d)", path,
+                nsaved, nsched);
+        free(saved0);
+        goto fail;
+    }
+    for (int i = 0; i < nsched; i++) fired[i] = schedule_fired_flag(s, i);
+    double x_max = 0;
+    int have_x = schedule_x_max(s, &x_max);
+    if (!io.failed && check_schedule(s, saved0, fired, x_max, have_x, path, err)) {
+        free(saved0);
+        goto fail;
+    }
+    free(saved0);
+    unsigned long seed = 0;
+    SNAP(&io, seed);
+    if (!io.failed) dRandSetSeed(seed);
+    if (!io.failed && bad_body >= 0) {
+        yt_fail(err, "--load-state %s: ODE did not restore body '%s' bit for bit", path, p->seg[bad_body].name);
+        goto fail;
+    }
+    if (!io.failed && load_history(&io, s, &s->cvode, s->u, s->v, err, "integrator")) goto fail_msg;
+    if (!io.failed && load_history(&io, s, &s->shadow, s->u_sh, s->v_sh, err, "shadow")) goto fail_msg;
+    SNAP(&io, out->has_trace);
+    if (!io.failed && out->has_trace) out->trace = snap_read_blob(&io, &out->trace_len);
+    if (io.failed || io.pos != io.len) {
+        yt_fail(err, "--load-state %s: damaged or of another layout (it ends %s)", path,
+                io.failed ? "too early" : "with unread bytes");
+        goto fail;
+    }
+    out->over = over;
+    out->t = s->t;
+    free(buf);
+    return 0;
+fail_msg:
+    if (io.failed) yt_fail(err, "--load-state %s: damaged (it ends too early)", path);
+fail:
+    free(out->trace);
+    out->trace = NULL;
+    free(buf);
+    return -1;
+}

@@ -1,0 +1,130 @@
+/* fuzz_params.c: libFuzzer target for the YAML tree builder, --set parsing and the parameter
+ * binding, then the model built in ODE and a few steps (make fuzz FUZZ_S=N, README).
+ *
+ * An input is zero or more lines `--set PATH=VALUE` followed by a YAML parameter layer. The
+ * layer is merged over the 1991 model (TAGA_FUZZ_BASE overrides), the sets are applied, the tree
+ * is emitted and read back (the resolved file must reproduce the same tree), bound, and when it
+ * binds, built and stepped under the ODE guard. Anything that passes the checks and still makes
+ * ODE fail at set-up is a finding: the checks before ODE should have refused it.
+ */
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "load.h"
+#include "odeguard.h"
+#include "params.h"
+#include "sim.h"
+#include "ynum.h"
+#include "ytree.h"
+
+#define FUZZ_STEPS 20
+#define FUZZ_MAX_SETS 8
+
+static ynode *base;
+
+int LLVMFuzzerInitialize(int *argc, char ***argv)
+{
+    (void)argc;
+    (void)argv;
+    const char *path = getenv("TAGA_FUZZ_BASE") ? getenv("TAGA_FUZZ_BASE") : "params/models/taga1991.yaml";
+    yt_error err = { { 0 } };
+    char *files[] = { (char *)path };
+    base = load_layers(1, files, 0, NULL, &err);
+    if (!base) {
+        fprintf(stderr, "fuzz_params: %s\n", err.msg);
+        exit(1);
+    }
+    return 0;
+}
+
+/* The same parameters: a plain scalar may come back quoted when both readers read it as text
+ * (the emitter quotes plain text that flow style cannot hold, e.g. "a, b"). */
+static int differ(const ynode *a, const ynode *b)
+{
+    fprintf(stderr, "fuzz_params: %s:%d '%s'%s reads back as %s:%d '%s'%s\n", a->file, a->line, a->text ? a->text : "",
+            a->quoted ? " (quoted)" : "", b->file, b->line, b->text ? b->text : "", b->quoted ? " (quoted)" : "");
+    return 0;
+}
+
+static int same_tree(const ynode *a, const ynode *b)
+{
+    if (a->kind != b->kind || a->n != b->n) return differ(a, b);
+    if (a->kind == YT_SCALAR) {
+        if (yt_is_null(a) && yt_is_null(b)) return 1; /* an empty value is written ~ in flow style */
+        if (strcmp(a->text, b->text)) return differ(a, b);
+        double v;
+        if (a->quoted == b->quoted || (yn_pyyaml_kind(a->text) == YN_STR && yn_number(a->text, &v, NULL, 0))) return 1;
+        return differ(a, b);
+    }
+    for (size_t i = 0; i < a->n; i++) {
+        if (a->kind == YT_MAP && strcmp(a->keys[i], b->keys[i])) return differ(a, b);
+        if (!same_tree(a->items[i], b->items[i])) return 0;
+    }
+    return 1;
+}
+
+static void roundtrip(const ynode *root)
+{
+    size_t la;
+    char *a = yt_emit_string(root, 1, &la);
+    if (!a) return;
+    yt_error err = { { 0 } };
+    ynode *back = yt_parse_string(a, "emitted", 1, &err);
+    if (!back) {
+        fprintf(stderr, "fuzz_params: the emitted tree does not read back: %s\n", err.msg);
+        abort();
+    }
+    if (!same_tree(root, back)) {
+        fprintf(stderr, "fuzz_params: the emitted tree reads back differently\n");
+        abort();
+    }
+    free(a);
+    yt_free(back);
+}
+
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+{
+    char *text = malloc(size + 1);
+    if (!text) return 0;
+    memcpy(text, data, size);
+    text[size] = 0;
+    char *sets[FUZZ_MAX_SETS];
+    int nsets = 0;
+    char *rest = text;
+    while (nsets < FUZZ_MAX_SETS && !strncmp(rest, "--set ", 6)) {
+        char *nl = strchr(rest, '\n');
+        sets[nsets++] = rest + 6;
+        if (!nl) { rest += strlen(rest); break; }
+        *nl = 0;
+        rest = nl + 1;
+    }
+    yt_error err = { { 0 } };
+    ynode *root = yt_clone(base);
+    ynode *layer = yt_parse_string(rest, "fuzz.yaml", 1, &err);
+    int ok = layer && load_merge_layer(root, layer, &err) == 0;
+    for (int i = 0; ok && i < nsets; i++) ok = load_apply_set(root, sets[i], &err) == 0;
+    if (ok) {
+        roundtrip(root);
+        char hash[65];
+        tree_hash(root, hash);
+        tg_params *p = calloc(1, sizeof *p);
+        tg_registry *reg = calloc(1, sizeof *reg);
+        if (p && reg && params_bind(root, p, reg, &err) == 0) {
+            tg_sim *s = odeguard_create(p, reg, &err);
+            if (!s && strstr(err.msg, "ODE refused")) {
+                fprintf(stderr, "fuzz_params: passed the checks, then %s\n", err.msg);
+                abort();
+            }
+            for (int i = 0; s && i < FUZZ_STEPS; i++)
+                if (odeguard_step(s)) break;
+            sim_destroy(s);
+        }
+        free(p);
+        free(reg);
+    }
+    yt_free(root);
+    free(text);
+    return 0;
+}

@@ -1,0 +1,117 @@
+"""State snapshots: a run split anywhere, saved and loaded, is the run never split, bit for bit."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from conftest import MODEL91, MODEL95, ROOT
+
+TIMING = ("wall_time", "real_time_factor", "step_cost_us")
+
+
+def physics(summary: dict) -> dict:
+    return {k: v for k, v in summary.items() if k not in TIMING and k != "state_saved"}
+
+
+def same_run(a: Path, b: Path) -> None:
+    assert (a / "trace.csv").read_bytes() == (b / "trace.csv").read_bytes()
+    assert (a / "events.csv").read_bytes() == (b / "events.csv").read_bytes()
+    assert physics(json.loads((a / "summary.json").read_text())) == physics(json.loads((b / "summary.json").read_text()))
+
+
+@pytest.mark.parametrize("model,duration,splits", [
+    (MODEL95, 5.0, [0.0, 0.37, 1.3, 2.6]),   # at the start, inside the 65 ms force, at the hold's end, mid-stride
+    (MODEL91, 5.0, [0.5, 3.3]),
+])
+def test_split_runs_are_the_unsplit_run(run_taga, tmp_path, model, duration, splits):
+    full = run_taga("run", model, "--duration", str(duration), "--trace-every", "0.005", out="full")
+    assert full.code == 0, full.stderr
+    for t in splits:
+        state = tmp_path / f"s{t}.state"
+        first = run_taga("run", model, "--duration", str(duration), "--trace-every", "0.005",
+                         "--save-state", state, "--save-state-at", str(t), out=f"a{t}")
+        assert first.code == 0, first.stderr
+        assert first.summary["state_saved"]["time"] == pytest.approx(t, abs=1e-3)
+        assert first.summary["simulated_time"] < duration
+        cont = run_taga("run", model, "--duration", str(duration), "--trace-every", "0.005",
+                        "--load-state", state, out=f"b{t}")
+        assert cont.code == 0, cont.stderr
+        same_run(full.out, cont.out)
+
+
+def test_chained_splits_and_cvode(run_taga, tmp_path):
+    args = [MODEL95, "--duration", "3", "--set", "numerics.cpg_integrator=cvode"]
+    full = run_taga("run", *args, out="full")
+    s1, s2 = tmp_path / "1.state", tmp_path / "2.state"
+    assert run_taga("run", *args, "--save-state", s1, "--save-state-at", "1.1", out="a").code == 0
+    mid = run_taga("run", *args, "--load-state", s1, "--save-state", s2, "--save-state-at", "2.2", out="b")
+    assert mid.code == 0, mid.stderr
+    end = run_taga("run", *args, "--load-state", s2, out="c")
+    assert end.code == 0, end.stderr
+    same_run(full.out, end.out)
+    assert end.summary["cpg_steps"] == full.summary["cpg_steps"]
+
+
+def test_shadow_and_scheduled_ramp(run_taga, tmp_path):
+    """Euler's CVODE shadow, and a split in the middle of a slope ramp (the schedule writes
+    into the parameters while it ramps)."""
+    args = [ROOT / "params/scenarios/slope-progressive-up.yaml", "--duration", "6", "--set",
+            "numerics.cpg_shadow=cvode"]
+    full = run_taga("run", *args, out="full")
+    state = tmp_path / "s.state"
+    assert run_taga("run", *args, "--save-state", state, "--save-state-at", "4.2", out="a").code == 0
+    cont = run_taga("run", *args, "--load-state", state, out="b")
+    assert cont.code == 0, cont.stderr
+    same_run(full.out, cont.out)
+    assert cont.summary["cpg_shadow"] == full.summary["cpg_shadow"]
+
+
+def test_a_sweep_shares_its_prefix(run_taga, tmp_path):
+    """Saved just before the change fires, the prefix continues into any factor of the sweep."""
+    scen = ROOT / "params/scenarios/robustness-feedback.yaml"
+    state = tmp_path / "prefix.state"
+    pre = run_taga("run", scen, "--duration", "6", "--no-trace", "--save-state", state,
+                   "--save-state-at", "change", out="pre")
+    assert pre.code == 0, pre.stderr
+    assert pre.summary["state_saved"]["time"] == pytest.approx(3.0, abs=1e-3)  # the scenario's change
+    for factor in ("0.7", "1.3"):
+        alone = run_taga("run", scen, "--duration", "6", "--no-trace", "--set", f"schedule.0.factor={factor}",
+                         out=f"alone{factor}")
+        cont = run_taga("run", scen, "--duration", "6", "--no-trace", "--set", f"schedule.0.factor={factor}",
+                        "--load-state", state, out=f"cont{factor}")
+        assert cont.code == 0, cont.stderr
+        assert physics(cont.summary) == physics(alone.summary)
+        assert (cont.out / "events.csv").read_bytes() == (alone.out / "events.csv").read_bytes()
+
+
+def test_states_that_cannot_continue_are_refused(run_taga, tmp_path):
+    scen = ROOT / "params/scenarios/robustness-feedback.yaml"
+    state = tmp_path / "prefix.state"
+    assert run_taga("run", scen, "--duration", "4", "--no-trace", "--save-state", state,
+                    "--save-state-at", "change", out="pre").code == 0
+    cases = {
+        "neurons.u0": (["--set", "neurons.u0=3"], "line"),
+        "an earlier change": (["--set", "schedule.0.at.time=1"], "before the state's time"),
+        "a trace it lacks": ([], "no trace.csv"),
+    }
+    for name, (extra, message) in cases.items():
+        r = run_taga("run", scen, "--duration", "4", *extra, *([] if name == "a trace it lacks" else ["--no-trace"]),
+                     "--load-state", state, out="x")
+        assert r.code == 2, name
+        assert message in r.stderr, (name, r.stderr)
+        assert not (tmp_path / "x" / "summary.json").exists()
+    damaged = tmp_path / "damaged.state"
+    damaged.write_bytes(state.read_bytes()[:-100])
+    r = run_taga("run", scen, "--no-trace", "--load-state", damaged, out="y")
+    assert r.code == 2 and "damaged" in r.stderr
+    other = tmp_path / "other.state"
+    other.write_bytes(b"not a state\n" * 10)
+    r = run_taga("run", scen, "--no-trace", "--load-state", other, out="z")
+    assert r.code == 2 and "not a taga state" in r.stderr
+    r = run_taga("run", MODEL95, "--set", "numerics.planar=hinge_plane2d", "--save-state", tmp_path / "h.state",
+                 out="h")
+    assert r.code == 2 and "ball_projection" in r.stderr
+    r = run_taga("run", MODEL95, "--save-state-at", "1", out="n")
+    assert r.code == 2 and "--save-state FILE" in r.stderr
