@@ -8,9 +8,10 @@ PYTHON ?= python3
 VENV := .venv
 PY := $(VENV)/bin/python
 
-# Debian packages the build, the tests and the report need.
-APT_PACKAGES := pkg-config libode-dev libyaml-dev libjansson-dev libsundials-dev libssl-dev \
-                poppler-utils libpango-1.0-0 libpangoft2-1.0-0 fonts-dejavu-core python3-venv
+# Debian packages the build, the tests and the report need (the compiler and make too, for a
+# bare machine: there, `apt-get install make` first, see README "Quick start").
+APT_PACKAGES := gcc libc6-dev make pkg-config libode-dev libyaml-dev libjansson-dev libsundials-dev libssl-dev \
+                poppler-utils libpango-1.0-0 libpangoft2-1.0-0 fonts-dejavu-core python3-venv util-linux
 PKGS := ode yaml-0.1 jansson libcrypto
 SUNDIALS_LIBS := -lsundials_cvode -lsundials_nvecserial -lsundials_sunlinsoldense -lsundials_sunmatrixdense
 
@@ -36,7 +37,7 @@ LIB_OBJ := $(LIB_SRC:c/%.c=$(BUILD)/obj/%.o)
 TEST_OBJ := $(TEST_SRC:tests/c/%.c=$(BUILD)/obj/tests/%.o)
 DEPS_STAMP := $(BUILD)/.deps-system
 
-.PHONY: all build deps deps-system deps-python test test-c test-py asan clean help calibrate stick bench report regress unlock bench-report
+.PHONY: all build deps deps-system deps-python test test-c test-py asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
 
 all: build
 
@@ -44,11 +45,14 @@ help:
 	@echo "make            build build/taga"
 	@echo "make test       install what is missing, build, run the C unit tests and pytest"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
+	@echo "make fuzz [FUZZ_S=60]   libFuzzer on the parameter reader for FUZZ_S seconds (tests/fuzz)"
 	@echo "make deps       install missing Debian packages and the Python environment (.venv)"
 	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995.free.yaml,"
-	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate)"
+	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"
+	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) goes to CAL_APPLY=params/models/taga1995.yaml)"
 	@echo "make stick RUN=DIR [EVERY=0.09]   stick figure of a run (DIR/stick.png)"
-	@echo "make bench      speed of each model (bench/RESULTS.md)"
+	@echo "make gait RUN=DIR [LAST=N] [FROM=T]   gait card of a run against human walking (DIR/gait.json, DIR/gait.png)"
+	@echo "make bench [REF=OLD_TAGA]   speed of each model (bench/RESULTS.md); REF: side by side with another build"
 	@echo "make bench-report [CORES=N] [KEEP=DIR]   wall time of make report from empty (bench/RESULTS.md)"
 	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR]   the pipeline and the report (DIR/report/)"
 	@echo "make regress [UPDATE=1]   robustness ranges and steady gait against pipeline/regress/baseline.yaml"
@@ -69,7 +73,7 @@ $(DEPS_STAMP): Makefile
 	if [ -n "$$missing" ]; then \
 	  echo "make deps: installing Debian packages:$$missing"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
-	  $$SUDO apt-get update -qq && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq $$missing >/dev/null \
+	  $$SUDO apt-get update && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y $$missing \
 	    || { echo "make deps: apt-get failed; install by hand:$$missing" >&2; exit 1; }; \
 	fi
 	@mkdir -p $(BUILD) && touch $@
@@ -77,9 +81,10 @@ $(DEPS_STAMP): Makefile
 deps-python: $(VENV)/.installed
 
 $(VENV)/.installed: requirements.txt | $(DEPS_STAMP)
-	@[ -x $(PY) ] || $(PYTHON) -m venv $(VENV)
-	@echo "make deps: installing Python packages into $(VENV) (requirements.txt)"
-	@$(PY) -m pip install -q --disable-pip-version-check -r requirements.txt
+	@[ -x $(PY) ] || { echo "make deps: creating $(VENV) ($(PYTHON) -m venv)"; $(PYTHON) -m venv $(VENV); }
+	@echo "make deps: installing Python packages into $(VENV) (requirements.txt):" \
+	  $$(sed -e 's/#.*//' requirements.txt | tr -s ' \n' ' ')
+	@$(PY) -m pip install --disable-pip-version-check -r requirements.txt
 	@touch $@
 
 # ---- build ------------------------------------------------------------------------------
@@ -119,20 +124,73 @@ asan: deps
 	ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 TAGA_BIN=$(abspath build/asan/taga) TAGA_SANITIZED=1 \
 	  $(PY) -m pytest -q tests
 
+# ---- fuzzing ------------------------------------------------------------------------------
+# libFuzzer (Debian's clang) under ASan and UBSan on the YAML tree builder, --set parsing and the
+# parameter binding, then the model built in ODE (tests/fuzz/fuzz_params.c), seeded with every
+# file in params/. The library objects are built with clang into build/fuzz. The inputs in
+# tests/fuzz/regress/ (crashes found and fixed) are replayed first; a new crash stops the run
+# and is left as build/fuzz/crash-* (once fixed, copy it to tests/fuzz/regress/).
+FUZZ_S ?= 60
+FUZZ_APT := clang libclang-rt-dev
+FUZZ_BUILD := build/fuzz
+FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
+FUZZ_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1
+fuzz: deps
+	@missing=""; for p in $(FUZZ_APT); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  echo "make fuzz: installing Debian packages:$$missing"; \
+	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
+	  $$SUDO apt-get update && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y $$missing \
+	    || { echo "make fuzz: apt-get failed; install by hand:$$missing" >&2; exit 1; }; \
+	fi
+	$(MAKE) BUILD=$(FUZZ_BUILD) CC=clang OPT="-O1 -g" SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_BUILD)/fuzz_params
+	@rm -rf $(FUZZ_BUILD)/seeds && mkdir -p $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/corpus
+	@find params -type f | while read -r f; do cp "$$f" "$(FUZZ_BUILD)/seeds/$$(echo "$$f" | tr / _)"; done
+	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_params tests/fuzz/regress/*
+	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_params -max_total_time=$(FUZZ_S) -max_len=65536 -timeout=20 -rss_limit_mb=2048 \
+	  -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_BUILD)/corpus $(FUZZ_BUILD)/seeds
+
+$(BUILD)/fuzz_params: $(LIB_OBJ) tests/fuzz/fuzz_params.c | $(DEPS_STAMP)
+	$(CC) $(CFLAGS_ALL) -fsanitize=fuzzer $(LIB_OBJ) tests/fuzz/fuzz_params.c -o $@ $(PKG_LIBS)
+
+# The simulator of this BUILD, for the pipeline and the calibration (pipeline/taga/runner.py).
+TAGA_ENV = TAGA_BIN=$(abspath $(BUILD)/taga)
+# An exclusive lock on a results folder for the recipe's whole life (flock(1) of util-linux,
+# on fd 9, which every process the recipe starts inherits): a second `make report`, `regress`
+# or `calibrate` on the same folder stops at once instead of running the same jobs.
+# (Snakemake's own lock cannot do it: any Snakemake of the checkout that finishes removes
+# .snakemake/locks.) $(1) is the folder.
+LOCK = mkdir -p "$(1)" && exec 9>"$(1)/.lock" && flock -n 9 || { echo "make $@: $(1) is in use by another make report, regress or calibrate (it holds $(1)/.lock); wait for it to end, or use another folder" >&2; exit 1; }
+# Before Snakemake: remove the summaries that fail their check (pipeline/taga/validate.py), so they are rerun.
+PURGE = $(TAGA_ENV) $(PY) -m pipeline.taga.validate purge --results $(RESULTS) --quick $(QUICK) $(if $(MODEL),--model $(MODEL))
+
 # ---- calibration, figures, benchmarks --------------------------------------------------
 CALIBRATION ?= params/calibration/taga1995.free.yaml
 CAL_ARGS ?=
+CAL_APPLY ?= params/models/taga1995.yaml
+# The search, then --apply of the same folder (--out DIR of CAL_ARGS, else the default) to CAL_APPLY.
 calibrate: deps build
-	$(PY) -m pipeline.taga.calibrate $(CALIBRATION) $(CAL_ARGS)
-	$(PY) -m pipeline.taga.calibrate $(CALIBRATION) --apply params/models/taga1995.yaml
+	@out=results/calibration/$$(basename $(CALIBRATION) | cut -d. -f1); set -- $(CAL_ARGS); \
+	while [ $$# -gt 0 ]; do case "$$1" in --out) out="$$2"; shift;; --out=*) out="$${1#--out=}";; esac; shift; done; \
+	$(call LOCK,$$out); \
+	echo "$(PY) -m pipeline.taga.calibrate $(CALIBRATION) $(CAL_ARGS)"; \
+	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(CALIBRATION) $(CAL_ARGS) && \
+	echo "$(PY) -m pipeline.taga.calibrate $(CALIBRATION) --out $$out --apply $(CAL_APPLY)" && \
+	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(CALIBRATION) --out "$$out" --apply $(CAL_APPLY)
 
 EVERY ?= 0.09
 stick: deps
 	@[ -n "$(RUN)" ] || { echo "usage: make stick RUN=DIR [EVERY=0.09]" >&2; exit 2; }
 	$(PY) report/stick.py $(RUN) --every $(EVERY)
 
+gait: deps
+	@[ -n "$(RUN)" ] || { echo "usage: make gait RUN=DIR [LAST=N] [FROM=T]" >&2; exit 2; }
+	$(PY) -m pipeline.taga.gait $(RUN) $(if $(LAST),--last $(LAST)) $(if $(FROM),--from $(FROM))
+
 bench: deps build
-	$(PY) bench/bench.py
+	$(PY) bench/bench.py $(if $(REF),--ref $(REF))
 
 bench-report: deps build
 	$(PY) bench/bench.py --report --quick --cores $(CORES) $(if $(KEEP),--results $(KEEP))
@@ -146,11 +204,14 @@ SNAKE_OPTS = --cores $(CORES) --rerun-incomplete --rerun-triggers params input c
              --config quick=$(QUICK) results=$(RESULTS) $(if $(MODEL),model=$(MODEL))
 
 report: deps build
-	$(SNAKEMAKE) $(SNAKE_OPTS)
-	@echo "make report: $(RESULTS)/report/index.html and $(RESULTS)/report/report.pdf"
+	@$(call LOCK,$(RESULTS)); \
+	$(PURGE) && echo "$(SNAKEMAKE) $(SNAKE_OPTS)" && $(TAGA_ENV) $(SNAKEMAKE) $(SNAKE_OPTS) && \
+	echo "make report: $(RESULTS)/report/index.html and $(RESULTS)/report/report.pdf"
 
 regress: deps build
-	$(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS)
+	@$(call LOCK,$(RESULTS)); \
+	$(PURGE) && echo "$(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS)" && \
+	$(TAGA_ENV) $(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) && \
 	$(PY) -m pipeline.taga.regress compare --measures $(RESULTS)/regress/measures.json \
 	  --baseline pipeline/regress/baseline$(if $(filter 1,$(QUICK)),-quick).yaml $(if $(filter 1,$(UPDATE)),--update)
 

@@ -1,8 +1,11 @@
 """Speed of the simulator: steps per second and real-time factor of a 10 s run per model and
 setting (`make bench`), and the wall time of the whole pipeline from empty (`make bench-report`).
 Each writes its own section of bench/RESULTS.md (and prints it), leaving the other section as it was.
+With --ref, every case runs alternately on the reference build and on this one (the machine's
+speed drifts: only figures measured side by side compare), and the table gives both medians and
+their ratio; `make bench REF=PATH` passes it.
 
-    .venv/bin/python bench/bench.py [--repeats 3] [--duration 10]
+    .venv/bin/python bench/bench.py [--repeats 3] [--duration 10] [--ref OLD_TAGA] [--cases WORD]
     .venv/bin/python bench/bench.py --report [--cores 2] [--quick]
 """
 from __future__ import annotations
@@ -99,6 +102,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--duration", type=float, default=10.0)
     ap.add_argument("--out", type=Path, default=ROOT / "bench" / "RESULTS.md")
+    ap.add_argument("--ref", type=Path, default=None, help="a reference build of taga, run alternately")
+    ap.add_argument("--cases", default="", help="only the cases whose label contains this text")
     ap.add_argument("--report", action="store_true", help="time `make report` from empty instead")
     ap.add_argument("--cores", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="with --report: QUICK=1 as well as the full report")
@@ -122,15 +127,26 @@ def main(argv: list[str] | None = None) -> int:
         print(text)
         return 0
     version = subprocess.run([str(taga_bin()), "--version"], capture_output=True, text=True).stdout.strip()
+    bins = [taga_bin()] + ([a.ref.resolve()] if a.ref else [])
     rows = []
     for label, model, sets in CASES:
-        res = [run([ROOT / model], {**sets, "run.duration": a.duration}) for _ in range(a.repeats)]
-        cost = statistics.median(r["step_cost_us"] for r in res)
+        if a.cases not in label:
+            continue
+        costs: dict[Path, list[float]] = {b: [] for b in bins}
+        res = []
+        for _ in range(a.repeats):
+            for b in bins:  # alternately, so that both see the same machine
+                r = run([ROOT / model], {**sets, "run.duration": a.duration}, binary=b)
+                costs[b].append(r["step_cost_us"])
+                res.append(r)
+        cost = statistics.median(costs[bins[0]])
+        ref = statistics.median(costs[bins[1]]) if a.ref else None
         r0 = res[0]
         rows.append((label, r0["outcome"], r0["simulated_time"], cost, 1e6 / cost, r0["dt"] / (cost * 1e-6),
-                     cost * 1e-6 / r0["dt"]))
-        print(f"bench: {label}: {cost:.2f} us/step, {r0['dt'] / (cost * 1e-6):.1f}x real time ({r0['outcome']})",
-              file=sys.stderr)
+                     cost * 1e-6 / r0["dt"], ref))
+        print(f"bench: {label}: {cost:.2f} us/step, {r0['dt'] / (cost * 1e-6):.1f}x real time ({r0['outcome']})"
+              + (f"; reference {ref:.2f} us/step, {ref / cost:.3f}x" if ref else ""), file=sys.stderr)
+    refcols = " reference us per step | speed-up |" if a.ref else ""
     lines = [
         "## The simulator",
         "",
@@ -138,12 +154,19 @@ def main(argv: list[str] | None = None) -> int:
         f"trace.csv, the median of {a.repeats} runs. Machine: {cpu()}, {platform.machine()}; `{version}`.",
         "The step cost is the wall time of the stepping loop divided by the steps (summary.json",
         "`step_cost_us`); a run that falls stops half a second after the fall.",
-        "",
-        "| case | outcome | simulated (s) | us per step | steps per s | real-time factor | wall s per simulated s |",
-        "|---|---|---|---|---|---|---|",
     ]
-    for label, out, sim, cost, sps, rtf, wps in rows:
-        lines.append(f"| {label} | {out} | {sim:.2f} | {cost:.2f} | {sps:,.0f} | {rtf:.1f} | {wps:.3f} |")
+    if a.ref:
+        lines += [f"Reference: `{a.ref}`, run alternately with this build in the same loop; speed-up is the",
+                  "reference's median step cost over this build's."]
+    lines += [
+        "",
+        "| case | outcome | simulated (s) | us per step | steps per s | real-time factor | wall s per simulated s |"
+        + refcols,
+        "|---|---|---|---|---|---|---|" + ("---|---|" if a.ref else ""),
+    ]
+    for label, out, sim, cost, sps, rtf, wps, ref in rows:
+        extra = f" {ref:.2f} | {ref / cost:.3f} |" if ref else ""
+        lines.append(f"| {label} | {out} | {sim:.2f} | {cost:.2f} | {sps:,.0f} | {rtf:.1f} | {wps:.3f} |" + extra)
     text = "\n".join(lines) + "\n"
     write_section(a.out, "simulator", text)
     print(text)

@@ -36,6 +36,8 @@ integrators:
   substeps: [1, 5]
   robustness_groups: []
   robustness_rtol: 1.0e-6
+  robustness_solver: diagonal
+  shadow_solver: diagonal
   gait_rtol: 0.01               # Euler's gait "matches" CVODE's: speed and stride within this fraction
 durations:                      # seconds, per scenario, replacing the scenario's own
   steady: 6.0

@@ -4,6 +4,16 @@
 
 model: params/models/taga1995.yaml      # the walker every experiment runs on
 results: results                        # where runs, figures and the report go
+# Seconds one run may take (wall time); a run still going then is killed and recorded as
+# outcome `timeout`. The costliest setting measured, CVODE at rtol 1e-8, takes 2.5 s of wall time
+# per simulated second (bench/RESULTS.md): under a minute for a 20 s run; 600 s leaves room for a
+# loaded machine.
+run_timeout_s: 600
+
+# Every run of a sweep starts from its sweep's shared prefix: the scenario simulated once up to
+# its scheduled change and saved (README, "State snapshots"); the results are the same bit for
+# bit as runs from t = 0, which `prefixes: false` gives.
+prefixes: true
 
 # Short names for the parameter paths a run key may set (results/runs/<scenario>/<key>).
 axes:
@@ -16,6 +26,7 @@ axes:
   substeps: numerics.cpg_substeps
   shadow: numerics.cpg_shadow
   rtol: numerics.cvode.rtol
+  solver: numerics.cvode.linear_solver
   duration: run.duration
 
 # Values every run gets, and per-scenario durations replacing the scenario's own (quick mode).
@@ -91,4 +102,8 @@ integrators:
   substeps: [1, 2, 5, 10, 20]
   robustness_groups: [feedback]
   robustness_rtol: 1.0e-6
+  robustness_solver: diagonal   # CVODE's diagonal Jacobian (0.38x the CPU of dense); the points on
+                                # either side of each edge are run again with the dense solver, and
+                                # the report compares the two verdicts
+  shadow_solver: diagonal       # Euler's CVODE shadow (the same tolerance; the solver sets the cost)
   gait_rtol: 0.01               # Euler's gait "matches" CVODE's: speed and stride within this fraction       # CVODE's tolerance in those sweeps (1e-8 costs 6x more; bench/)

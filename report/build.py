@@ -9,10 +9,12 @@ every table are also written to <results>/report/numbers.json.
 from __future__ import annotations
 
 import argparse
+import atexit
 import csv
 import datetime as dt
 import json
 import math
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -27,17 +29,23 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 import figures as F  # noqa: E402
-from pipeline.taga import naming  # noqa: E402
+from pipeline.taga import atomic, naming, validate  # noqa: E402
 from pipeline.taga.runner import taga_bin  # noqa: E402
 from pipeline.taga.trace import read_events, read_trace, survived  # noqa: E402
 from stick import stick_plot  # noqa: E402
 
 
 def load(p: Path) -> dict | None:
-    try:
-        return json.loads(p.read_text())
-    except (OSError, json.JSONDecodeError):
+    """A JSON file of the results, None when there is none; a damaged one stops the report, named."""
+    if not p.exists():
         return None
+    try:
+        d = json.loads(p.read_text())
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise validate.InvalidSummary(p, f"not valid JSON ({e})") from e
+    if not isinstance(d, dict):
+        raise validate.InvalidSummary(p, "expected a JSON object")
+    return d
 
 
 def pct(f: float | None) -> str:
@@ -55,16 +63,21 @@ def num(x, fmt: str = "{:.3f}") -> str:
 
 
 class Results:
-    def __init__(self, res: Path):
+    def __init__(self, res: Path, checker: validate.Checker | None = None):
         self.res = res
-        self.runs: dict[tuple[str, str], dict] = {}
-        for s in sorted(res.glob("runs/*/*/summary.json")):
-            d = load(s)
-            if d is not None:
-                self.runs[(s.parent.parent.name, s.parent.name)] = d
+        self.check = checker
+        self.runs: dict[Path, dict] = {}
+
+    def summary(self, path: Path) -> dict | None:
+        """A run's summary, checked (pipeline/taga/validate.py); None when the run is absent."""
+        if not path.exists():
+            return None
+        if path not in self.runs:
+            self.runs[path] = self.check.summary(path) if self.check else validate.read(path)
+        return self.runs[path]
 
     def run(self, scenario: str, key: str = "default") -> dict | None:
-        return self.runs.get((scenario, key))
+        return self.summary(self.dir(scenario, key) / "summary.json")
 
     def dir(self, scenario: str, key: str = "default") -> Path:
         return self.res / "runs" / scenario / key
@@ -182,20 +195,33 @@ def frequency(tr, col: str, t0: float) -> float | None:
 
 
 def main(argv: list[str] | None = None) -> int:
+    """build(), naming the file when a result is damaged. The report is built in
+    <results>/report.part and replaces <results>/report only when complete."""
+    try:
+        return build(argv)
+    except validate.InvalidSummary as e:
+        return validate.fail("report", e)
+
+
+def build(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", type=Path, default=ROOT / "results")
     ap.add_argument("--model", default="params/models/taga1995.yaml")
     ap.add_argument("--quick", action="store_true")
     a = ap.parse_args(argv)
     res = a.results if a.results.is_absolute() else ROOT / a.results
-    out = res / "report"
+    final = res / "report"
+    atomic.recover_dir(final)
+    out = res / "report.part"  # the previous report stays whole until this one is complete
+    shutil.rmtree(out, ignore_errors=True)
+    atexit.register(shutil.rmtree, out, True)  # a build that fails leaves no half report behind
     figdir = out / "figures"
     figdir.mkdir(parents=True, exist_ok=True)
-    R = Results(res)
     ref = yaml.safe_load((HERE / "reference.yaml").read_text())
     sys.path.insert(0, str(ROOT))
     from pipeline.taga import pconfig
     cfg = pconfig.load({"quick": "1" if a.quick else "0", "results": str(a.results), "model": a.model})
+    R = Results(res, validate.Checker(cfg))
     numbers: dict = {}
     figs: dict[str, str] = {}
 
@@ -265,7 +291,7 @@ def main(argv: list[str] | None = None) -> int:
         for p in fb:
             if not fb_iv[0] - 1e-9 <= p["value"] <= fb_iv[1] + 1e-9:
                 continue
-            s = load(Path(p["run"]) / "summary.json") if Path(p["run"]).is_absolute() else load(ROOT / p["run"] / "summary.json")
+            s = R.summary(Path(p["run"]) / "summary.json" if Path(p["run"]).is_absolute() else ROOT / p["run"] / "summary.json")
             ch = (s or {}).get("changes") or [{}]
             after = (ch[0].get("after") or {}).get("mean_speed")
             if p["stable"] and after is not None:
@@ -281,6 +307,14 @@ def main(argv: list[str] | None = None) -> int:
     cv_groups = cfg["integrators"].get("robustness_groups") or []
     cv_rows, _ = robustness(R, ref, cv_groups, "robustness-cvode")
     numbers["robustness_cvode"] = {r["group"]: {"range": r["ours"], "intervals": r["intervals"]} for r in cv_rows}
+    solver = cfg["integrators"].get("robustness_solver", "dense")
+    cv_dense = []  # the sweep's verdicts at its edges, again with the dense solver
+    for g in cv_groups:
+        d = R.sweep("robustness-cvode", f"{g}.dense")
+        if d:
+            cv_dense.append({"group": g, "what": next((r["what"] for r in cv_rows if r["group"] == g), g),
+                             "points": d["points"], "agree": d["agree"], "compared": d["compared"]})
+    numbers["robustness_cvode_solvers"] = {"sweep_solver": solver, "checks": cv_dense}
 
     # ---- slopes (4.2) and gravity (4.3) ----
     slope_rows = limits(R, "slopes", list(cfg["slopes"]["sweeps"]), math.degrees)
@@ -440,7 +474,7 @@ def main(argv: list[str] | None = None) -> int:
     numbers["checks"] = checks
 
     ctx = {"title": "Taga's walker on ODE: chapter 4 of the thesis, rerun", "date": dt.date.today().isoformat(),
-           "model": a.model, "quick": a.quick, "figs": figs, "n": numbers, "rob": rob_rows, "rob_cv": cv_rows,
+           "model": a.model, "quick": a.quick, "figs": figs, "n": numbers, "rob": rob_rows, "rob_cv": cv_rows, "cv_dense": cv_dense, "cv_solver": solver,
            "slopes": slope_rows, "gravity": grav_rows, "pw": pw, "ga": ga, "ts": ts, "integ": integ, "cv": cv,
            "checks": checks, "steady": steady or {}, "num": num, "pct": pct, "ref": ref, "enough": enough,
            "gait_rtol": gait_rtol, "fine": cfg["robustness"]["fine"], "hold": measure.get("hold_time"),
@@ -448,13 +482,12 @@ def main(argv: list[str] | None = None) -> int:
            "ga_from": (resolved(R, "no-global-angle").get("global_angle") or {}).get("per_state_from")}
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(HERE / "templates"), autoescape=True)
     html = env.get_template("report.html.j2").render(**ctx)
-    (out / "index.html.part").write_text(html)
-    (out / "index.html.part").replace(out / "index.html")
+    (out / "index.html").write_text(html)
     (out / "numbers.json").write_text(json.dumps(numbers, indent=1, default=str))
     import weasyprint  # noqa: PLC0415
-    weasyprint.HTML(filename=str(out / "index.html"), base_url=str(out)).write_pdf(str(out / "report.pdf.part"))
-    (out / "report.pdf.part").replace(out / "report.pdf")
-    print(f"report: {out / 'index.html'} and {out / 'report.pdf'}")
+    weasyprint.HTML(filename=str(out / "index.html"), base_url=str(out)).write_pdf(str(out / "report.pdf"))
+    atomic.replace_dir(out, final)  # fsyncs every file, then swaps the folders
+    print(f"report: {final / 'index.html'} and {final / 'report.pdf'}")
     return 0
 
 

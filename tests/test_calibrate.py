@@ -2,8 +2,10 @@
 from __future__ import annotations
 
 import csv
+import fcntl
 import json
 import math
+import os
 import subprocess
 import sys
 import time
@@ -12,6 +14,7 @@ import pytest
 import yaml
 
 from conftest import MODEL95, ROOT, SANITIZED
+from pipeline.taga.runner import taga_bin
 
 FREE = ROOT / "params" / "calibration" / "taga1995.free.yaml"
 
@@ -69,7 +72,7 @@ def test_calibration_resumes_after_a_kill(tmp_path):
             "--duration", "1.0", "--jobs", "2", "--generations", "3"]
     p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 120
-    while time.time() < deadline and not (out / "state.pkl").exists():
+    while time.time() < deadline and not (out / "state.json").exists():
         time.sleep(0.1)
     p.kill()
     p.wait()
@@ -111,3 +114,109 @@ def test_a_stage_in_progress_may_change_its_budget_but_not_its_set_up():
     assert cfg.digest(2) != before[2]          # a later stage: where stage 2 ended counts
     cfg.stages[1].raw = {**cfg.stages[1].raw, "duration": 1.0}
     assert cfg.digest(1) != before[1]          # anything else of the stage counts
+
+
+# ---- issue 10, item 5: the state is JSON, resumes exactly, refuses other settings -------------
+TINY = ["--generations", "2", "--population", "4", "--duration", "0.3", "--jobs", "2"]
+
+
+def rows(path):
+    return list(csv.DictReader(path.open()))
+
+
+def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path):
+    whole, parts = tmp_path / "whole", tmp_path / "parts"
+    assert calibrate("--out", str(whole), *TINY, "--until", "3").returncode == 0
+    assert calibrate("--out", str(parts), *TINY, "--until", "1").returncode == 0
+    r = calibrate("--out", str(parts), *TINY, "--until", "3")
+    assert r.returncode == 0, r.stderr[-2000:]
+    assert "resuming" in r.stderr
+    state = json.loads((parts / "state.json").read_text())  # plain JSON: no pickle to load
+    assert state["gen"] == 3 and len(state["history"]) == state["stage_gen"]
+    a, b = rows(whole / "evaluations.csv"), rows(parts / "evaluations.csv")
+    assert [(e["generation"], e["x"], e["f"]) for e in a] == [(e["generation"], e["x"], e["f"]) for e in b]
+    assert [(g["generation"], g["best"], g["median"]) for g in rows(whole / "generations.csv")] == \
+           [(g["generation"], g["best"], g["median"]) for g in rows(parts / "generations.csv")]
+
+
+def test_resume_refuses_other_settings_naming_them(tmp_path):
+    out = tmp_path / "cal"
+    assert calibrate("--out", str(out), *TINY, "--until", "1").returncode == 0
+    before = (out / "state.json").read_bytes()
+    r = calibrate("--out", str(out), "--generations", "2", "--population", "6", "--duration", "0.4", "--jobs", "2",
+                  "--until", "2")
+    assert r.returncode == 2
+    assert "--population: saved 4, now 6" in r.stderr
+    assert "--duration of stage 1 (assisted): saved 0.3 s, now 0.4 s" in r.stderr
+    assert (out / "state.json").read_bytes() == before
+    # the budget of the stage in progress may change (README, "Calibration")
+    ok = calibrate("--out", str(out), "--generations", "3", "--population", "4", "--duration", "0.3", "--jobs", "2",
+                   "--until", "2")
+    assert ok.returncode == 0, ok.stderr[-2000:]
+
+
+def test_a_generation_logged_but_not_saved_is_logged_once(tmp_path):
+    out = tmp_path / "cal"
+    assert calibrate("--out", str(out), *TINY, "--until", "2").returncode == 0
+    # a kill after generation 3's log rows, before its state: the rows are there, the state says 2
+    g, e = out / "generations.csv", out / "evaluations.csv"
+    g.write_text(g.read_text() + "2,3,99,1,1,1,0.1,1.0\n2,4,9")
+    e.write_text(e.read_text() + '2,3,0,1,"{}","[0.5]"\n')
+    r = calibrate("--out", str(out), *TINY, "--until", "3")
+    assert r.returncode == 0, r.stderr[-2000:]
+    gens = [int(x["generation"]) for x in rows(g)]
+    assert gens == [1, 2, 3]
+    assert rows(g)[-1]["evaluations"] != "99"
+    assert [int(x["generation"]) for x in rows(e)].count(3) == 4  # one row per candidate of the rerun generation
+    assert all(x["terms"] != "{}" for x in rows(e))
+
+
+def test_a_damaged_or_pickled_state_is_refused_naming_the_file(tmp_path):
+    import pickle
+
+    out = tmp_path / "cal"
+    assert calibrate("--out", str(out), *TINY, "--until", "1").returncode == 0
+    st = out / "state.json"
+    st.write_text(st.read_text()[:150])
+    for args in ([*TINY, "--until", "2"], ["--apply", str(tmp_path / "m.yaml")]):
+        r = calibrate("--out", str(out), *args)
+        assert r.returncode == 2, r.stderr
+        assert f"calibrate: {st}: damaged: not readable JSON" in r.stderr and "Traceback" not in r.stderr
+    assert not (tmp_path / "m.yaml").exists()
+    # a state.pkl (the old format) is never loaded: loading this one would create a file
+    old = tmp_path / "old"
+    old.mkdir()
+    witness = tmp_path / "pwned"
+
+    class Evil:
+        def __reduce__(self):
+            return (open, (str(witness), "w"))
+
+    (old / "state.pkl").write_bytes(pickle.dumps(Evil()))
+    r = calibrate("--out", str(old), *TINY, "--until", "1")
+    assert r.returncode == 2 and "old pickle format" in r.stderr and str(old / "state.pkl") in r.stderr
+    assert not witness.exists()
+
+
+def make(*args: str) -> subprocess.CompletedProcess:
+    build = os.path.relpath(taga_bin().parent, ROOT)
+    return subprocess.run(["make", f"BUILD={build}", *args], cwd=ROOT, capture_output=True, text=True, timeout=600)
+
+
+def test_make_calibrate_applies_the_folder_it_searched_and_holds_its_lock(tmp_path):
+    out, model = tmp_path / "cal", tmp_path / "model.yaml"
+    args = f"CAL_ARGS=--out {out} {' '.join(TINY)} --until 1"
+    p = make("calibrate", args, f"CAL_APPLY={model}")
+    assert p.returncode == 0, p.stdout[-2000:] + p.stderr[-2000:]
+    st = json.loads((out / "state.json").read_text())
+    text = model.read_text()
+    assert f"generation {st['best_gen']}," in text and f"objective {st['best_f']:.4f})" in text
+    assert f"--out {out} --apply {model}" in p.stdout
+    # a second make calibrate on the same folder while the first runs: refused at once
+    with open(out / ".lock", "w") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        t0 = time.time()
+        q = make("calibrate", args, f"CAL_APPLY={tmp_path / 'other.yaml'}")
+    assert q.returncode != 0 and time.time() - t0 < 60
+    assert f"{out} is in use by another make report, regress or calibrate" in q.stderr
+    assert not (tmp_path / "other.yaml").exists()

@@ -2,6 +2,7 @@
 regression against its baseline, resuming after a kill, bad config, the cluster profile."""
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import re
@@ -15,13 +16,18 @@ import pytest
 import yaml
 
 from conftest import ROOT, SANITIZED
+from pipeline.taga.runner import taga_bin
 
 pytestmark = pytest.mark.skipif(SANITIZED, reason="the pipeline runs the plain build; its pieces are tested under the sanitizers")
 SNAKEMAKE = [str(ROOT / ".venv" / "bin" / "snakemake"), "-s", "pipeline/Snakefile", "--cores", "2"]
 
 
-def make(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
-    return subprocess.run(["make", *args], cwd=ROOT, capture_output=True, text=True, timeout=timeout)
+BUILD = os.path.relpath(taga_bin().parent, ROOT)  # make builds and runs the binary under test ($TAGA_BIN)
+
+
+def make(*args: str, timeout: float = 600, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run(["make", f"BUILD={BUILD}", *args], cwd=ROOT, capture_output=True, text=True, timeout=timeout,
+                          env=env)
 
 
 @pytest.fixture(scope="module")
@@ -156,3 +162,93 @@ def test_slurm_profile_dry_run():
     assert p.returncode == 0, p.stderr[-2000:]
     assert "This was a dry-run" in p.stdout + p.stderr
     assert "run " in p.stdout + p.stderr
+
+
+# ---- issue 10: the cache, the locks, the report, the set-up ---------------------------------
+def test_a_damaged_summary_stops_the_report_naming_it_and_the_previous_report_stays(quick, tmp_path):
+    res = Path(shutil.copytree(quick, tmp_path / "res", ignore=shutil.ignore_patterns("trace.csv")))
+    for s in quick.glob("runs/*/*/trace.csv"):  # the traces, linked: the report only reads them
+        (res / s.relative_to(quick)).symlink_to(s)
+    before = {f: f.read_bytes() for f in (res / "report").rglob("*") if f.is_file()}
+    bad = res / "runs" / "steady" / "default" / "summary.json"
+    bad.write_text(bad.read_text()[:300])
+    py = str(ROOT / ".venv" / "bin" / "python")
+    p = subprocess.run([py, "report/build.py", "--results", str(res), "--quick"], cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 2
+    assert f"report: cannot go on: {bad}: not valid JSON" in p.stderr and "Traceback" not in p.stderr
+    after = {f: f.read_bytes() for f in (res / "report").rglob("*") if f.is_file()}
+    assert after == before  # the previous report, whole
+    assert not (res / "report.part").exists()
+    # the same under Snakemake: the report job fails, and Snakemake neither deletes nor keeps half of it
+    sm = subprocess.run(SNAKEMAKE + ["--rerun-triggers", "params", "input", "code", "--config", "quick=1",
+                                     f"results={res}", "--allowed-rules", "report", "all", "--forcerun", "report"],
+                        cwd=ROOT, capture_output=True, text=True, timeout=300)
+    assert sm.returncode != 0
+    assert f"report: cannot go on: {bad}" in sm.stdout + sm.stderr
+    assert {f: f.read_bytes() for f in (res / "report").rglob("*") if f.is_file()} == before
+    # `make report` first removes what fails its check (validate purge), so Snakemake reruns it
+    q = subprocess.run([py, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert q.returncode == 0 and f"validate: removing {bad}" in q.stderr and not bad.exists()
+
+
+@pytest.mark.parametrize("target", ["report", "regress"])
+def test_a_second_make_on_the_same_results_is_refused_at_once(tmp_path, target):
+    res = tmp_path / "res"
+    res.mkdir()
+    with open(res / ".lock", "w") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)  # as the first `make report` holds it, through every process it starts
+        t0 = time.time()
+        p = make(target, "QUICK=1", f"RESULTS={res}")
+    assert p.returncode != 0 and time.time() - t0 < 60
+    assert f"make {target}: {res} is in use by another make report, regress or calibrate" in p.stderr
+    assert not (res / "runs").exists()
+
+
+def test_make_deps_installs_the_compiler_and_shows_what_it_installs(tmp_path):
+    """On a bare machine (here: dpkg-query says nothing is installed, apt-get is a stand-in)."""
+    bin_ = tmp_path / "bin"
+    bin_.mkdir()
+    (bin_ / "dpkg-query").write_text("#!/bin/sh\nexit 1\n")
+    (bin_ / "apt-get").write_text("#!/bin/sh\necho \"apt-get $*\"\necho \"Setting up stand-in (1.0) ...\"\n")
+    (bin_ / "sudo").write_text('#!/bin/sh\nexec "$@"\n')
+    for f in bin_.iterdir():
+        f.chmod(0o755)
+    env = {**os.environ, "PATH": f"{bin_}:{os.environ['PATH']}"}
+    p = subprocess.run(["make", f"BUILD={tmp_path / 'build'}", "deps-system"], cwd=ROOT, capture_output=True, text=True,
+                       env=env, timeout=60)
+    assert p.returncode == 0, p.stderr
+    line = next(x for x in p.stdout.splitlines() if x.startswith("make deps: installing Debian packages:"))
+    for pkg in ("gcc", "make", "pkg-config", "libode-dev", "python3-venv"):
+        assert f" {pkg}" in line + " ", pkg
+    assert "apt-get update" in p.stdout  # apt's own output is shown, not hidden
+    assert "apt-get install -y gcc" in p.stdout and "Setting up stand-in" in p.stdout
+    assert (tmp_path / "build" / ".deps-system").exists()
+
+
+def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_path):
+    """Every run of a sweep continued its sweep's shared prefix (README, "State snapshots"), and
+    gave what the same run from t = 0 gives (timing aside)."""
+    from pipeline.taga import naming, pconfig
+    cfg = pconfig.load({"quick": "1", "results": str(quick)})
+    states = sorted(quick.glob("prefix/*/*.state"))
+    assert states and all(s.stat().st_size > 0 for s in states)
+    checked = 0
+    for summary in sorted(quick.glob("runs/*/*/summary.json")):
+        scenario, key = summary.parent.parent.name, summary.parent.name
+        if not pconfig.prefix_state(cfg, scenario, key):
+            continue
+        assert "refused" not in (summary.parent / "run.log").read_text()
+        if checked >= 2:
+            continue
+        sets = [x for p, v in pconfig.run_sets(cfg, scenario, key) for x in ("--set", f"{p}={v}")]
+        out = tmp_path / f"{scenario}-{checked}"
+        p = subprocess.run([str(taga_bin()), "run", cfg["model"], f"params/scenarios/{scenario}.yaml", *sets,
+                            "--no-trace", "--quiet", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+        timing = {"wall_time", "real_time_factor", "step_cost_us"}
+        a = {k: v for k, v in json.loads(summary.read_text()).items() if k not in timing}
+        b = {k: v for k, v in json.loads((out / "summary.json").read_text()).items() if k not in timing}
+        assert a == b, (scenario, key)
+        checked += 1
+    assert checked == 2

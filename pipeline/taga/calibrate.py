@@ -8,14 +8,22 @@ The free-parameter file names the model, each free coefficient (one or more para
 that share a value, bounds, log scale or not), the objective's targets and weights, the
 conditions every candidate is run under, the seed and the budget. Candidates run as
 `build/taga run` in parallel. Each generation is logged (DIR/generations.csv, every
-candidate's terms in DIR/evaluations.csv) and the optimiser's state saved (DIR/state.pkl),
-so an interrupted calibration continues from its last generation. DIR/best.yaml is the best
+candidate's terms in DIR/evaluations.csv) and the search's state saved (DIR/state.json), so an
+interrupted calibration continues from its last generation, exactly as if it had not stopped:
+the state is JSON (no pickle: reading it runs no code) holding, for the stage in progress, its
+starting point and every generation's objective values, from which the CMA-ES optimiser is
+rebuilt by replaying ask/tell from its seed (each generation's candidates are checked against
+their recorded SHA-256). A resume refuses other settings (--population, --duration, the
+--generations of finished stages) naming them, and rewrites the logs to the saved generations
+first, so that a generation interrupted between its log rows and its state is logged once. DIR/best.yaml is the best
 candidate of the last stage run as a parameter file (DIR/best-<stage>.yaml, of each stage);
 every candidate's point in the unit cube is in evaluations.csv (column x). After the last
 stage (or at global generation GEN with --until) the file's `finish` steps run on the best
 candidate: a scan of one vector's direction at a fixed magnitude (the thesis's 1118 N start-up
 force, whose direction the thesis does not give), scored by the conditions of the stage reached.
---apply writes the best as the model file that ships.
+--apply writes the best of DIR (--out) as the model file that ships. A damaged state stops
+with exit 2 naming the file. Every file is written through pipeline/taga/atomic.py (fsync,
+rename); the logs are fsynced before the state that counts their rows.
 """
 from __future__ import annotations
 
@@ -25,7 +33,6 @@ import hashlib
 import json
 import math
 import os
-import pickle
 import statistics
 import sys
 import time
@@ -36,7 +43,7 @@ from typing import Any, Sequence
 
 import yaml
 
-from . import objective
+from . import atomic, objective, yamltext
 from .runner import ROOT, TagaError, run, taga_bin
 from .sweep import grid
 from .trace import survived
@@ -264,10 +271,119 @@ def write_overlay(cfg: Config, x: Sequence[float], gen: int, dest: Path, f: floa
         tag += f"; {finish['note']}"
     lines += [f"extends: {rel}", "set:", f'  source: "{tag}"']
     for p, v in finished_sets(cfg, x, finish).items():
-        lines.append(f"  {p}: {v!r}")
-    tmp = dest.with_suffix(".part")
-    tmp.write_text("\n".join(lines) + "\n")
-    tmp.replace(dest)
+        lines.append(f"  {p}: {yamltext.text(v)}")
+    atomic.write_text(dest, "\n".join(lines) + "\n")
+
+
+# ---- the saved state: JSON, rebuilt by replay --------------------------------------------
+STATE_FORMAT = 1
+GEN_HEADER = ["stage", "generation", "evaluations", "best", "median", "best_so_far", "wall_s", "evals_per_s"]
+EVAL_HEADER = ["stage", "generation", "candidate", "f", "terms", "x"]
+
+
+class StateError(ValueError):
+    pass
+
+
+def settings_of(cfg: Config) -> dict:
+    """What the command line may change and a resume must keep (see changed_settings)."""
+    return {"population": cfg.population,
+            "stages": [{"name": st.name, "duration": st.duration, "generations": st.generations} for st in cfg.stages]}
+
+
+def changed_settings(saved: dict, now: dict, stage: int) -> list[str]:
+    """The settings a saved state was searched with that differ now, up to its stage: the
+    population, each stage's duration, and the budget of the stages already finished (the
+    stage in progress may be lengthened or shortened)."""
+    out = []
+    if saved.get("population") != now["population"]:
+        out.append(f"--population: saved {saved.get('population')}, now {now['population']}")
+    old = saved.get("stages") or []
+    for k in range(min(stage + 1, len(now["stages"]))):
+        a, b = (old[k] if k < len(old) else {}), now["stages"][k]
+        if a.get("duration") != b["duration"]:
+            out.append(f"--duration of stage {k + 1} ({b['name']}): saved {a.get('duration')} s, now {b['duration']:g} s")
+        if k < stage and a.get("generations") != b["generations"]:
+            out.append(f"--generations of the finished stage {k + 1} ({b['name']}): saved {a.get('generations')}, "
+                       f"now {b['generations']}")
+    return out
+
+
+def xs_digest(xs: Sequence[Sequence[float]]) -> str:
+    import numpy as np  # noqa: PLC0415
+
+    return hashlib.sha256(np.asarray(xs, dtype=float).tobytes()).hexdigest()
+
+
+def save_state(path: Path, state: dict) -> None:
+    """Everything but the optimiser itself (rebuilt by replay); Python's json keeps every float
+    exactly (an infinite objective is written Infinity)."""
+    atomic.write_text(path, json.dumps({k: v for k, v in state.items() if k != "es"}, indent=1) + "\n")
+
+
+STATE_KEYS: dict[str, type | tuple[type, ...]] = {
+    "format": int, "digest": str, "settings": dict, "stage": int, "stage_gen": int, "gen": int, "evals": int,
+    "wall": (int, float), "best_f": (int, float), "best_x": list, "best_gen": int, "stage_start": list, "history": list}
+
+
+def load_state(path: Path, cfg: Config) -> dict:
+    """A saved state, checked; StateError names the file and what is wrong."""
+    try:
+        st = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+        raise StateError(f"{path}: damaged: not readable JSON ({e})") from e
+    if not isinstance(st, dict):
+        raise StateError(f"{path}: damaged: expected a JSON object")
+    for k, t in STATE_KEYS.items():
+        if k not in st or not isinstance(st[k], t) or isinstance(st[k], bool):
+            raise StateError(f"{path}: damaged: '{k}' missing or not {getattr(t, '__name__', t)}")
+    if st["format"] != STATE_FORMAT:
+        raise StateError(f"{path}: format {st['format']}, this program reads format {STATE_FORMAT}")
+    if not 0 <= st["stage"] < len(cfg.stages):
+        raise StateError(f"{path}: damaged: stage {st['stage']} (the file has {len(cfg.stages)} stages)")
+    n = len(cfg.free)
+    for name in ("best_x", "stage_start"):
+        if len(st[name]) != n or not all(isinstance(z, (int, float)) for z in st[name]):
+            raise StateError(f"{path}: damaged: '{name}' is not {n} numbers")
+    if len(st["history"]) != st["stage_gen"] or not all(
+            isinstance(h, dict) and isinstance(h.get("fs"), list) and isinstance(h.get("xs"), str) for h in st["history"]):
+        raise StateError(f"{path}: damaged: 'history' does not hold the {st['stage_gen']} generations of the stage")
+    return st
+
+
+def rebuild_es(state: dict, make_es, path: Path):
+    """The stage's optimiser, exactly: a new one from its seed and start, then every saved
+    generation's ask (checked against the recorded candidates) and tell (the recorded values)."""
+    es = make_es(state["stage_start"], state["stage"])
+    for g, rec in enumerate(state["history"], 1):
+        es.stop()  # as the search loop calls it before each ask
+        xs = es.ask()
+        if xs_digest(xs) != rec["xs"]:
+            raise StateError(f"{path}: generation {g} of stage {state['stage'] + 1} does not replay to the candidates "
+                             "it recorded (another cma version, or a damaged state); use --restart")
+        es.tell(xs, [float(f) for f in rec["fs"]])
+    return es
+
+
+def trim_log(path: Path, header: list[str], last_gen: int) -> None:
+    """Keep the log rows of generations up to the saved state's (a generation logged but not
+    saved is run again, and logged again)."""
+    rows = []
+    if path.exists():
+        with path.open(newline="") as f:
+            for row in csv.reader(f):
+                try:
+                    if row != header and int(row[1]) <= last_gen:
+                        rows.append(row)
+                except (IndexError, ValueError):
+                    continue
+    import io  # noqa: PLC0415
+
+    buf = io.StringIO()
+    w = csv.writer(buf)
+    w.writerow(header)
+    w.writerows(rows)
+    atomic.write_text(path, buf.getvalue())
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -297,13 +413,20 @@ def main(argv: list[str] | None = None) -> int:
             st.duration = a.duration
     out = a.out or ROOT / "results" / "calibration" / a.config.name.split(".")[0]
     out.mkdir(parents=True, exist_ok=True)
-    state_file = out / "state.pkl"
+    state_file = out / "state.json"
+    old_pickle = out / "state.pkl"  # the format before: never read (loading a pickle can run code)
 
     if a.apply:
         if not state_file.exists():
-            print(f"calibrate: no calibration in {out} to apply", file=sys.stderr)
+            print(f"calibrate: no calibration in {out} to apply (no {state_file.name}"
+                  f"{'; state.pkl is of the old format, which is not read' if old_pickle.exists() else ''})",
+                  file=sys.stderr)
             return 2
-        saved = pickle.loads(state_file.read_bytes())
+        try:
+            saved = load_state(state_file, cfg)
+        except StateError as e:
+            print(f"calibrate: {e}", file=sys.stderr)
+            return 2
         fin = saved.get("finish")
         write_overlay(cfg, saved["best_x"], saved["best_gen"], a.apply, saved["best_f"],
                       fin if fin and fin.get("gen") == saved["best_gen"] else None)
@@ -320,32 +443,49 @@ def main(argv: list[str] | None = None) -> int:
         print(f"calibrate: {cfg.model}: a free parameter path does not resolve: {e}", file=sys.stderr)
         return 2
 
-    def new_stage(k: int, start: list[float], prev: dict | None) -> dict:
-        st = cfg.stages[k]
-        es = cma.CMAEvolutionStrategy(start, st.sigma0, {"bounds": [0, 1], "seed": cfg.seed + k,
-                                                          "popsize": cfg.population, "verbose": -9})
-        base = prev or {"evals": 0, "wall": 0.0, "gen": 0}
-        return {"digest": cfg.digest(k), "stage": k, "stage_gen": 0, "gen": base["gen"], "evals": base["evals"],
-                "wall": base["wall"], "best_f": math.inf, "best_x": start, "best_gen": base["gen"], "es": es}
+    def make_es(start: list[float], k: int):
+        return cma.CMAEvolutionStrategy(start, cfg.stages[k].sigma0, {"bounds": [0, 1], "seed": cfg.seed + k,
+                                                                      "popsize": cfg.population, "verbose": -9})
 
-    if state_file.exists() and not a.restart:
-        state = pickle.loads(state_file.read_bytes())
-        if state.get("digest") != cfg.digest(state.get("stage", 0)):
-            print(f"calibrate: {state_file} belongs to another configuration; use --restart", file=sys.stderr)
+    def new_stage(k: int, start: list[float], prev: dict | None) -> dict:
+        base = prev or {"evals": 0, "wall": 0.0, "gen": 0}
+        return {"format": STATE_FORMAT, "digest": cfg.digest(k), "settings": settings_of(cfg), "stage": k,
+                "stage_gen": 0, "gen": base["gen"], "evals": base["evals"], "wall": base["wall"], "best_f": math.inf,
+                "best_x": list(start), "best_gen": base["gen"], "stage_start": list(start), "history": [],
+                "es": make_es(start, k)}
+
+    gen_log, eval_log = out / "generations.csv", out / "evaluations.csv"
+    if a.restart:
+        state_file.unlink(missing_ok=True)
+        old_pickle.unlink(missing_ok=True)
+    if state_file.exists():
+        try:
+            state = load_state(state_file, cfg)
+            changed = changed_settings(state["settings"], settings_of(cfg), state["stage"])
+            if changed:
+                raise StateError(f"{state_file} was searched with other settings: {'; '.join(changed)}. Resume with "
+                                 "the same ones, or start again with --restart")
+            if state["digest"] != cfg.digest(state["stage"]):
+                raise StateError(f"{state_file} belongs to another configuration; use --restart")
+            state["es"] = rebuild_es(state, make_es, state_file)
+        except StateError as e:
+            print(f"calibrate: {e}", file=sys.stderr)
             return 2
+        state["settings"] = settings_of(cfg)  # the stage in progress may have another budget now
+        trim_log(gen_log, GEN_HEADER, state["gen"])
+        trim_log(eval_log, EVAL_HEADER, state["gen"])
         print(f"calibrate: resuming {out}: stage {state['stage'] + 1} ({cfg.stages[state['stage']].name}), "
               f"generation {state['gen'] + 1}", file=sys.stderr)
+    elif old_pickle.exists():
+        print(f"calibrate: {old_pickle} is a state of the old pickle format, which is not read (loading a pickle "
+              "can run code); use --restart to start again", file=sys.stderr)
+        return 2
     else:
         state = new_stage(0, x0, None)
-        for name in ("generations.csv", "evaluations.csv"):
-            (out / name).unlink(missing_ok=True)
-    gen_log, eval_log = out / "generations.csv", out / "evaluations.csv"
-    new = not gen_log.exists()
+        trim_log(gen_log, GEN_HEADER, 0)
+        trim_log(eval_log, EVAL_HEADER, 0)
     with gen_log.open("a", newline="") as gf, eval_log.open("a", newline="") as ef, ThreadPoolExecutor(a.jobs) as pool:
         gw, ew = csv.writer(gf), csv.writer(ef)
-        if new:
-            gw.writerow(["stage", "generation", "evaluations", "best", "median", "best_so_far", "wall_s", "evals_per_s"])
-            ew.writerow(["stage", "generation", "candidate", "f", "terms", "x"])
         while True:
             k = state["stage"]
             st, es = cfg.stages[k], state["es"]
@@ -370,6 +510,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"calibrate: every candidate was refused by build/taga: {errors[0]}", file=sys.stderr)
                 return 2
             es.tell(xs, fs)
+            state["history"].append({"fs": [float(f) for f in fs], "xs": xs_digest(xs)})
             state["gen"] += 1
             state["stage_gen"] += 1
             state["evals"] += len(xs) * len(st.conditions)
@@ -377,7 +518,7 @@ def main(argv: list[str] | None = None) -> int:
             state["wall"] += dt
             i = min(range(len(fs)), key=fs.__getitem__)
             if fs[i] < state["best_f"]:
-                state.update(best_f=fs[i], best_x=list(xs[i]), best_gen=state["gen"], best_terms=results[i][1])
+                state.update(best_f=fs[i], best_x=[float(z) for z in xs[i]], best_gen=state["gen"], best_terms=results[i][1])
                 write_overlay(cfg, xs[i], state["gen"], out / "best.yaml", fs[i])
                 write_overlay(cfg, xs[i], state["gen"], out / f"best-{st.name}.yaml", fs[i])
             for c, (x, r) in enumerate(zip(xs, results)):
@@ -387,11 +528,10 @@ def main(argv: list[str] | None = None) -> int:
             rate = len(xs) * len(st.conditions) / dt
             gw.writerow([k + 1, state["gen"], state["evals"], f"{fs[i]:.6g}", f"{med:.6g}", f"{state['best_f']:.6g}",
                          f"{state['wall']:.1f}", f"{rate:.2f}"])
-            gf.flush()
-            ef.flush()
-            tmp = state_file.with_suffix(".part")
-            tmp.write_bytes(pickle.dumps(state))
-            tmp.replace(state_file)
+            for f in (gf, ef):  # the rows are on disk before the state that counts them
+                f.flush()
+                os.fsync(f.fileno())
+            save_state(state_file, state)
             print(f"calibrate: stage {k + 1}/{len(cfg.stages)} ({st.name}) generation {state['stage_gen']}/"
                   f"{st.generations}  best {fs[i]:.4f}  median {med:.4f}  best of the stage {state['best_f']:.4f} "
                   f"(gen {state['best_gen']})  {rate:.2f} evals/s", file=sys.stderr)
@@ -399,9 +539,7 @@ def main(argv: list[str] | None = None) -> int:
             state["finish"] = run_finish(cfg, state, tree, a.config.parent, pool)
             state["evals"] += state["finish"]["evals"]
             state["wall"] += state["finish"]["wall"]
-            tmp = state_file.with_suffix(".part")
-            tmp.write_bytes(pickle.dumps(state))
-            tmp.replace(state_file)
+            save_state(state_file, state)
         if state.get("finish"):
             write_overlay(cfg, state["best_x"], state["best_gen"], out / "best.yaml", state["best_f"], state["finish"])
     print(f"calibrate: done: {state['evals']} evaluations in {state['wall']:.0f} s; best {state['best_f']:.4f} "

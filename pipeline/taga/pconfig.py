@@ -11,8 +11,8 @@ from . import naming
 from .runner import ROOT
 from .sweep import grid
 
-REQUIRED = ["model", "results", "axes", "extra_sets", "durations", "model_sets", "traced", "trace_every", "single",
-            "robustness", "slopes", "gravity", "timestep", "integrators"]
+REQUIRED = ["model", "results", "run_timeout_s", "axes", "extra_sets", "durations", "model_sets", "traced",
+            "trace_every", "single", "robustness", "slopes", "gravity", "timestep", "integrators"]
 
 
 class ConfigError(ValueError):
@@ -49,6 +49,9 @@ def check(c: dict) -> None:
     for k in REQUIRED:
         _need(k in c, f"missing key '{k}'")
     _need((ROOT / c["model"]).exists(), f"model: {c['model']} does not exist")
+    t = c["run_timeout_s"]
+    _need(isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t) and t > 0,
+          f"run_timeout_s: seconds a run may take, a number > 0 (found {t!r})")
     scen = {p.stem for p in (ROOT / "params" / "scenarios").glob("*.yaml")}
     def scenario(name: str, where: str) -> None:
         _need(name in scen, f"{where}: unknown scenario '{name}' (known: {', '.join(sorted(scen))})")
@@ -84,6 +87,8 @@ def check(c: dict) -> None:
     _need(all(isinstance(n, int) and n >= 1 for n in c["integrators"]["substeps"]), "integrators.substeps: whole numbers >= 1")
     for g in c["integrators"].get("robustness_groups") or []:
         _need(g in rb["groups"], f"integrators.robustness_groups: '{g}' is not one of robustness.groups")
+    for k in ("robustness_solver", "shadow_solver"):
+        _need(c["integrators"].get(k) in ("dense", "diagonal"), f"integrators.{k}: dense or diagonal")
     r = c["integrators"].get("robustness_rtol")
     _need(isinstance(r, (int, float)) and 0 < r < 1, "integrators.robustness_rtol: a tolerance between 0 and 1")
     for k, v in c["extra_sets"].items():
@@ -94,6 +99,7 @@ def check(c: dict) -> None:
             scenario(sc, f"model_sets.{m}")
     for k in c["axes"]:
         _need(k.isidentifier(), f"axes: '{k}' is not a name")
+    _need(isinstance(c.get("prefixes", True), bool), "prefixes: true or false")
 
 
 # ---- the plan -------------------------------------------------------------------------
@@ -108,9 +114,11 @@ SWEEP_SECTION = {"robustness": "robustness", "robustness-cvode": "robustness", "
 def sweep_runs(c: dict, kind: str, name: str, values: list[float]) -> list[str]:
     if kind == "robustness":
         return [run(c["robustness"]["groups"][name], factor=v) for v in values]
-    if kind == "robustness-cvode":
+    if kind in ("robustness-cvode", "robustness-cvode-dense"):
         rtol = c["integrators"]["robustness_rtol"]
-        return [run(c["robustness"]["groups"][name], factor=v, integrator="cvode", rtol=rtol) for v in values]
+        solver = "dense" if kind.endswith("dense") else c["integrators"]["robustness_solver"]
+        return [run(c["robustness"]["groups"][name], factor=v, integrator="cvode", rtol=rtol, solver=solver)
+                for v in values]
     return [run(c[kind]["sweeps"][name]["scenario"], value=v) for v in values]
 
 
@@ -147,8 +155,24 @@ def timestep_runs(c: dict) -> list[str]:
 
 def integrator_runs(c: dict) -> list[str]:
     out = [run("steady", integrator=i) for i in c["integrators"]["steady"] if i != "euler"]
-    out += [run("steady", shadow="cvode", substeps=n) for n in c["integrators"]["substeps"]]
+    out += [run("steady", shadow="cvode", substeps=n, solver=c["integrators"]["shadow_solver"])
+            for n in c["integrators"]["substeps"]]
     return out
+
+
+def edge_values(points: list[dict]) -> list[float]:
+    """The values on either side of every change of verdict in a sweep's points."""
+    pts = sorted(points, key=lambda p: p["value"])
+    out: set[float] = set()
+    for a, b in zip(pts, pts[1:]):
+        if bool(a["stable"]) != bool(b["stable"]):
+            out |= {a["value"], b["value"]}
+    return sorted(out)
+
+
+def robustness_cvode_dense(c: dict, group: str, final: dict) -> list[str]:
+    """The dense-solver runs that check the diagonal CVODE sweep's verdicts at its edges."""
+    return sweep_runs(c, "robustness-cvode-dense", group, edge_values(final["points"]))
 
 
 def robustness_coarse_cvode(c: dict, group: str) -> list[str]:
@@ -166,6 +190,24 @@ def traced_runs(c: dict) -> list[str]:
 def traced(c: dict, scenario: str, key: str) -> bool:
     keys = c["traced"].get(scenario) or []
     return key in keys or "*" in keys
+
+
+def prefix_key(c: dict, scenario: str, key: str) -> str | None:
+    """The key of the shared prefix a run starts from (`taga run --load-state`): its key without
+    the axes that set a scheduled change (schedule.*), which cannot act before that change
+    fires. None when the run sets no such axis, is traced (its trace must start at t = 0), or
+    the config turns prefixes off (`prefixes: false`)."""
+    if not c.get("prefixes", True) or traced(c, scenario, key):
+        return None
+    over = naming.decode(key)
+    kept = {k: v for k, v in over.items() if not c["axes"][k].startswith("schedule.")}
+    return naming.encode(kept) if len(kept) < len(over) else None
+
+
+def prefix_state(c: dict, scenario: str, key: str) -> list[str]:
+    """The state file of a run's prefix under the results folder, or [] (see prefix_key)."""
+    pk = prefix_key(c, scenario, key)
+    return [f"{c['results']}/prefix/{scenario}/{pk}.state"] if pk else []
 
 
 def run_sets(c: dict, scenario: str, key: str) -> list[tuple[str, Any]]:

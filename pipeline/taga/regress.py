@@ -2,11 +2,14 @@
 baseline committed in the repository, each with its tolerance.
 
     python -m pipeline.taga.regress collect --sweeps ROBUSTNESS.json... --steady SUMMARY.json --out M.json
+        [--quick 0|1 --model M]
     python -m pipeline.taga.regress compare --measures M.json --baseline B.yaml [--update]
 
 `compare` prints measure, baseline, now and verdict, and exits 1 when any measure drifted past
 its tolerance (2 when the baseline cannot be read). --update rewrites the baseline's values
-from the measures (keeping the tolerances) after a deliberate change.
+from the measures (keeping the tolerances) after a deliberate change. `collect` checks the
+steady summary first (pipeline/taga/validate.py) and stops with exit 2 naming an invalid
+summary or sweep file.
 """
 from __future__ import annotations
 
@@ -18,20 +21,27 @@ from pathlib import Path
 
 import yaml
 
+from . import atomic, validate
+
 STEADY = ["mean_speed", "stride_period", "step_length", "phi_amplitude", "dphi_mean", "cycles"]
 DEFAULT_TOL = {"range": 0.015, "mean_speed": 0.02, "stride_period": 0.02, "step_length": 0.02,
                "phi_amplitude": 0.01, "dphi_mean": 0.02, "cycles": 1}
 
 
-def collect(sweeps: list[Path], steady: Path) -> dict:
+def collect(sweeps: list[Path], steady: Path, checker: validate.Checker | None = None) -> dict:
     """The measures from the robustness sweeps (one file per group) and the steady run."""
     m: dict = {}
     for f in sorted(sweeps):
-        sw = json.loads(f.read_text())
+        try:
+            sw = json.loads(f.read_text())
+        except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+            raise validate.InvalidSummary(f, f"not a readable sweep ({e})") from e
+        if not isinstance(sw, dict) or "containing_reference" not in sw:
+            raise validate.InvalidSummary(f, "not a sweep (no 'containing_reference')")
         iv = sw.get("containing_reference")
         m[f"robustness.{f.stem}.low"] = iv[0] if iv else None
         m[f"robustness.{f.stem}.high"] = iv[1] if iv else None
-    s = json.loads(steady.read_text())
+    s = checker.summary(steady) if checker else validate.read(steady)
     m["steady.outcome"] = s.get("outcome")
     for k in STEADY:
         m[f"steady.{k}"] = s.get(k)
@@ -82,20 +92,27 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--measures", type=Path)
     ap.add_argument("--baseline", type=Path)
     ap.add_argument("--update", action="store_true")
+    validate.add_config_args(ap)
     a = ap.parse_args(argv)
     if a.step == "collect":
-        m = collect(a.sweeps, a.steady)
-        a.out.parent.mkdir(parents=True, exist_ok=True)
-        a.out.write_text(json.dumps(m, indent=1))
+        try:
+            m = collect(a.sweeps, a.steady, validate.checker_from_args(a))
+        except validate.InvalidSummary as e:
+            return validate.fail("regress", e)
+        atomic.write_json(a.out, m)
         return 0
-    measures = json.loads(a.measures.read_text())
+    try:
+        measures = json.loads(a.measures.read_text())
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+        print(f"regress: cannot read the measures {a.measures}: {e}", file=sys.stderr)
+        return 2
     if a.update:
         old = yaml.safe_load(a.baseline.read_text()) if a.baseline.exists() else {}
         tols = {k: v.get("tolerance") for k, v in (old.get("measures") or {}).items()}
         base = {"source": old.get("source", "regression baseline: `make regress UPDATE=1`"),
                 "measures": {k: {"value": v, "tolerance": tols.get(k) if tols.get(k) is not None else tolerance_for(k)}
                              for k, v in sorted(measures.items())}}
-        a.baseline.write_text("# Written by `make regress UPDATE=1`; tolerances are kept across updates.\n"
+        atomic.write_text(a.baseline, "# Written by `make regress UPDATE=1`; tolerances are kept across updates.\n"
                               + yaml.safe_dump(base, sort_keys=False))
         print(f"regress: baseline {a.baseline} updated ({len(measures)} measures)")
         return 0

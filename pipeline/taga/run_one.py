@@ -1,19 +1,33 @@
 """One pipeline run: build/taga on the model and a scenario, with the overrides of its key.
 
-A run that crashes (the simulator exits with an error) still writes summary.json, with
-outcome `crashed` and the message, so that the tables show it instead of dropping it.
+A run whose simulator fails still writes summary.json, so that the tables show it instead of
+dropping it: outcome `crashed` (the simulator exited with an error: a model failure, or a
+summary that is not valid), `killed` (it was killed by a signal twice: the run is tried
+once more at once, since an out-of-memory kill looks the same), `timeout` (it ran longer
+than --timeout seconds, the config's `run_timeout_s`). The record carries the run's
+params_hash, so that the pipeline's cache check (validate.py) accepts it.
 
     python -m pipeline.taga.run_one --model M --scenario S --key K --axes JSON --out DIR [--trace]
+        [--timeout S]
 """
 from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 import sys
 from pathlib import Path
 
-from . import naming
-from .runner import TagaError, run
+from . import atomic, naming, validate
+from .runner import ROOT, TagaError, TagaTimeout, run, set_args, taga_bin
+
+
+def resolved_hash(files: list[str], sets: list) -> tuple[str | None, str | None]:
+    """(params_hash, version) of the run's parameters, as `taga resolve --hash` prints them."""
+    p = subprocess.run([str(taga_bin()), "resolve", *files, *set_args(sets), "--hash"], capture_output=True,
+                       text=True, cwd=ROOT)
+    words = p.stdout.split() if p.returncode == 0 else []
+    return (words[0] if words else None, words[1] if len(words) > 1 else None)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -26,20 +40,48 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--trace", action="store_true")
     ap.add_argument("--trace-every", default=None)
     ap.add_argument("--extra", action="append", default=[], help="PATH=VALUE applied to every run (config)")
+    ap.add_argument("--timeout", type=float, default=0.0, help="seconds a run may take (0: no limit)")
+    ap.add_argument("--load-state", type=Path, default=None,
+                    help="start from this saved prefix (the sweep's shared state; an empty file: none)")
     a = ap.parse_args(argv)
     sets = naming.sets(a.key, json.loads(a.axes)) + [tuple(e.split("=", 1)) for e in a.extra]
     if a.trace and a.trace_every:
         sets.append(("run.trace_every", a.trace_every))
-    try:
-        run([a.model, a.scenario], sets, out=a.out, trace=a.trace)
-    except TagaError as e:
-        a.out.mkdir(parents=True, exist_ok=True)
-        tmp = a.out / "summary.json.part"
-        tmp.write_text(json.dumps({"outcome": "crashed", "exit": e.code, "error": str(e),
-                                   "stable": False, "files": [a.model, a.scenario],
-                                   "sets": [f"{p}={v}" for p, v in sets]}, indent=2))
-        tmp.replace(a.out / "summary.json")
-        print(f"run_one: {a.scenario} {a.key}: taga failed ({e.code}): {e}", file=sys.stderr)
+    files = [a.model, a.scenario]
+    record: dict = {}
+    state = a.load_state if a.load_state and a.load_state.is_file() and a.load_state.stat().st_size else None
+    for attempt in (1, 2):
+        try:
+            try:
+                run(files, sets, out=a.out, trace=a.trace, timeout=a.timeout or None,
+                    extra=["--load-state", str(state)] if state else [])
+            except TagaError as e:
+                if not state or e.code != 2:
+                    raise
+                # the prefix does not fit this run: the whole run instead, the same result
+                print(f"run_one: {a.scenario} {a.key}: prefix {state} refused ({e}); running from t = 0",
+                      file=sys.stderr)
+                state = None
+                run(files, sets, out=a.out, trace=a.trace, timeout=a.timeout or None)
+            validate.read(a.out / "summary.json")
+            return 0
+        except TagaTimeout as e:
+            record = {"outcome": "timeout", "exit": None, "error": str(e), "timeout_s": e.timeout}
+        except TagaError as e:
+            if e.signal is not None and attempt == 1:
+                print(f"run_one: {a.scenario} {a.key}: {e}; trying once more", file=sys.stderr)
+                continue
+            record = {"outcome": "killed" if e.signal is not None else "crashed", "exit": e.code, "error": str(e)}
+            if e.signal is not None:
+                record["signal"] = e.signal
+        except (ValueError, OSError) as e:  # InvalidSummary, or runner's own read of it
+            record = {"outcome": "crashed", "exit": 0, "error": f"the simulator wrote no valid summary: {e}"}
+        record["attempts"] = attempt
+        break
+    phash, version = resolved_hash(files, sets)
+    record.update(stable=False, files=files, sets=[f"{p}={v}" for p, v in sets], params_hash=phash, version=version)
+    atomic.write_json(a.out / "summary.json", record, indent=2)
+    print(f"run_one: {a.scenario} {a.key}: {record['outcome']} ({record['exit']}): {record['error']}", file=sys.stderr)
     return 0
 
 

@@ -4,10 +4,13 @@ from __future__ import annotations
 import json
 import os
 import shutil
+import signal
 import subprocess
 import tempfile
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
+
+from . import yamltext
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -21,26 +24,34 @@ def set_args(sets: Mapping[str, Any] | Iterable[tuple[str, Any]]) -> list[str]:
     items = sets.items() if isinstance(sets, Mapping) else sets
     args: list[str] = []
     for path, value in items:
-        if isinstance(value, float):
-            text = repr(value)
-        elif isinstance(value, bool):
-            text = "true" if value else "false"
-        else:
-            text = json.dumps(value) if isinstance(value, (list, dict)) else str(value)
-        args += ["--set", f"{path}={text}"]
+        args += ["--set", f"{path}={yamltext.text(value)}"]  # numbers as both readers read them
     return args
 
 
 class TagaError(RuntimeError):
-    """build/taga refused the input (exit 2) or could not write its output (exit 1)."""
+    """build/taga refused the input (exit 2), could not write its output (exit 1), or was
+    killed by a signal (code -N: `signal` is N)."""
 
     def __init__(self, message: str, code: int | None = None):
         super().__init__(message)
         self.code = code
 
+    @property
+    def signal(self) -> int | None:
+        return -self.code if self.code is not None and self.code < 0 else None
+
+
+class TagaTimeout(TagaError):
+    """build/taga did not finish within the timeout (it was killed)."""
+
+    def __init__(self, message: str, timeout: float):
+        super().__init__(message, None)
+        self.timeout = timeout
+
 
 def run(files: Sequence[str | Path], sets: Mapping[str, Any] | Iterable[tuple[str, Any]] = (),
-        out: str | Path | None = None, trace: bool = False, timeout: float | None = None) -> dict:
+        out: str | Path | None = None, trace: bool = False, timeout: float | None = None,
+        binary: Path | None = None, extra: Sequence[str] = ()) -> dict:
     """Run one simulation and return summary.json as a dict.
 
     Without `out` the run goes to a temporary folder that is removed afterwards."""
@@ -48,11 +59,22 @@ def run(files: Sequence[str | Path], sets: Mapping[str, Any] | Iterable[tuple[st
     if out is None:
         tmp = tempfile.mkdtemp(prefix="taga-")
         out = tmp
-    cmd = [str(taga_bin()), "run", *map(str, files), *set_args(sets), "--out", str(out), "--quiet"]
+    cmd = [str(binary or taga_bin()), "run", *map(str, files), *set_args(sets), "--out", str(out), "--quiet",
+           *extra]
     if not trace:
         cmd.append("--no-trace")
     try:
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        try:
+            proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+        except subprocess.TimeoutExpired as e:
+            raise TagaTimeout(f"taga did not finish within {timeout:g} s (killed)", float(timeout or 0)) from e
+        if proc.returncode < 0:
+            try:
+                name = signal.Signals(-proc.returncode).name
+            except ValueError:
+                name = f"signal {-proc.returncode}"
+            msg = f"taga was killed by {name}"
+            raise TagaError(msg + (f": {proc.stderr.strip()[-500:]}" if proc.stderr.strip() else ""), proc.returncode)
         if proc.returncode != 0:
             raise TagaError(proc.stderr.strip() or f"taga exited with {proc.returncode}", proc.returncode)
         return json.loads((Path(out) / "summary.json").read_text())

@@ -16,6 +16,7 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from . import atomic
 from .runner import ROOT, run
 from .sweep import grid
 
@@ -71,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
                 print(f"\rscan1991: {i}/{len(grid)} runs, {walk} walking, "
                       f"{i / (time.monotonic() - t0):.1f} runs/s", end="", file=sys.stderr)
     print(file=sys.stderr)
-    tmp.replace(a.out)
+    atomic.finish_file(tmp, a.out)  # fsync, rename, fsync the folder
     for r in rows:
         if r["outcome"] == "walking":
             print(f"walking: u0={r['u0']} p_af={r['p_af']} p_ae={r['p_ae']} speed={r['mean_speed']:.3f} "

@@ -27,10 +27,23 @@ def _hash(model: str, scenario: str, sets: tuple) -> str:
     return p.stdout.strip()
 
 
+def run_hash(cfg: dict, scenario: str, key: str) -> str:
+    """`HASH VERSION` of a run: the resolved parameters with exactly the --set values run_one
+    passes (a traced run's trace_every too), so that it equals the summary's params_hash."""
+    sets = [(k, str(v)) for k, v in pconfig.run_sets(cfg, scenario, key)]
+    if pconfig.traced(cfg, scenario, key):
+        sets.append(("run.trace_every", str(cfg["trace_every"])))
+    return _hash(cfg["model"], scenario, tuple(sets))
+
+
 def content(cfg: dict, scenario: str, key: str) -> str:
-    sets = tuple((k, str(v)) for k, v in pconfig.run_sets(cfg, scenario, key))
     trace = pconfig.traced(cfg, scenario, key)
-    return f"{_hash(cfg['model'], scenario, sets)} trace={trace}"
+    return f"{run_hash(cfg, scenario, key)} trace={trace}"
+
+
+def prefix_args(cfg: dict, scenario: str, pkey: str) -> str:
+    """The --set arguments of a prefix run (the sweep's scenario with its own change values)."""
+    return " ".join(shlex.quote(x) for x in set_args(pconfig.run_sets(cfg, scenario, pkey)))
 
 
 def args(cfg: dict, scenario: str, key: str) -> str:
@@ -42,4 +55,6 @@ def args(cfg: dict, scenario: str, key: str) -> str:
         out += ["--extra", e]
     if pconfig.traced(cfg, scenario, key):
         out += ["--trace", "--trace-every", str(cfg["trace_every"])]
+    for state in pconfig.prefix_state(cfg, scenario, key):
+        out += ["--load-state", state]
     return " ".join(shlex.quote(x) for x in out)

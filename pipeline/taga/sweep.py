@@ -49,9 +49,8 @@ def containing(ivs: Sequence[tuple[float, float]], x: float) -> tuple[float, flo
     return None
 
 
-def read_points(files: Iterable[str | Path], value_of) -> list[tuple[float, bool, dict]]:
-    out = []
-    for f in files:
-        s = json.loads(Path(f).read_text())
-        out.append((value_of(f), stable_of(s), s))
-    return out
+def read_points(files: Iterable[str | Path], value_of, load=None) -> list[tuple[float, bool, dict]]:
+    """(value, stable, summary) of each file; `load` reads them all (validate.Checker.summaries)."""
+    files = list(files)
+    sums = load(files) if load else [json.loads(Path(f).read_text()) for f in files]
+    return [(value_of(f), stable_of(s), s) for f, s in zip(files, sums)]

@@ -1,0 +1,1033 @@
+"""The gait card of a run: does it walk like a person? (issue 12, item 1)
+
+    python -m pipeline.taga.gait RUN_DIR [--last N] [--from T] [--checks FILE]
+    make gait RUN=DIR
+
+Reads RUN_DIR/trace.csv, events.csv, params.resolved.yaml (and summary.json when present, for
+the fall time) and writes RUN_DIR/gait.json and RUN_DIR/gait.png: per stride (right heel strike
+to right heel strike; each foot's own measures over its own strides) and as mean and SD over
+the last N strides that begin at or after T (default N: the run's outcome.measure.last_cycles,
+else 10; default T: outcome.measure.settle_time, else 0) and end before a fall. The checks and
+the human bands are data: params/sources/gait-checks.yaml (bands of issue 12 item 2, key points
+of params/sources/NORMS.md).
+
+Conventions: from the project's to the human ones of NORMS.md
+-------------------------------------------------------------
+The project's segment angles are Taga's (README "Conventions"): from the forward horizontal,
+clockwise, along the segment from its top to its bottom end, so a segment pointing straight
+down is pi/2, a thigh swung forward is below pi/2 and a shank whose knee is ahead of its ankle
+is above pi/2. A joint's angle is th = angle(body1) - angle(body2) (trace column th_<joint>).
+In the 1995 model (params/models/taga1995-uncalibrated.yaml):
+
+- hip: body1 thigh, body2 pelvis. A thigh ahead of the pelvis axis has a smaller angle than the
+  pelvis, so th_hip < 0 is flexion: **hip flexion = -th_hip** (the limit range [-1.3, 0.35] rad
+  is 74 deg of flexion to 20 deg of extension).
+- knee: body1 thigh, body2 shank. A flexed knee puts the ankle behind the knee, the shank's
+  angle above the thigh's, so th_knee < 0 is flexion: **knee flexion = -th_knee**; the
+  extension stop is the limit's upper bound (0: straight).
+- ankle: body1 the rear part of the foot (ankle to heel), body2 the shank. Toes toward the shank
+  turn the foot anticlockwise (its angle falls) or the shank clockwise over the foot (its angle
+  rises): both lower th_ankle, so **ankle dorsiflexion = th0 - th_ankle**, th0 being the joint
+  angle at which the foot is perpendicular to the shank. The foot's reference angle is the
+  model's choice (a segment from the ankle to the heel), so th0 is derived from the foot's
+  geometry: the foot is the rigid body of the heel and toe contact points (the rear and front
+  parts glued by their fixed joint, their relative angle from `initial.angles`), and
+  "perpendicular to the shank" is read as the sole, the line from the heel to the toe contact
+  point, perpendicular to the shank. Then standing upright with the foot flat (shank vertical,
+  heel and toe at the same height) is 0, as NORMS.md's "0 in upright standing" asks; for the
+  1995 body th0 = 0.662 rad, the neutral the model file states for its ankle limits, which then
+  read 20.2 deg of dorsiflexion (0.31 rad) to 28.5 deg of plantarflexion (1.16 rad). The line
+  from the ankle to the toe alone (the front part of the foot) points 17.8 deg below the sole
+  (the ankle sits above it), so that reading would put upright standing at 17.8 deg of
+  plantarflexion; its neutral is also written to gait.json (`conventions.ankle_neutral_toe_line`)
+  and shifts the ankle curve only, not its range.
+- trunk (HAT) pitch: the HAT's angle; its range per stride.
+
+Other definitions
+-----------------
+- Strides and stance: touchdowns and lift-offs of events.csv (debounced by the simulator,
+  `measure.debounce`). Cadence = 2 steps per stride, 120 / stride time (steps/min). Speed and
+  stride length: the centre of gravity's forward travel over the stride. Double support: the
+  share of the stride with both feet down (both periods together); flight: seconds with none.
+- Body: mass = sum of the segment masses (a scheduled `add_mass` is not counted); BW = m g;
+  height = the lengths of the segments from the foot up to `outcome.fall.height_segment` (the
+  HAT) along the joints, plus the ankle height, the distance from the ankle to the heel-toe line
+  (the 1 cm contact spheres not counted): 1.70 m for the 1995 body.
+- Roll-over: a contact point is loaded while its vertical force (F_<point>_y) exceeds
+  LOAD_BW x BW. At each touchdown the first point loaded touched first (both in the same trace
+  sample: the larger force); foot flat = first sample with heel and toe loaded, heel off = last
+  sample with the heel loaded before lift-off, toe off = the lift-off, all in % of that foot's
+  cycle. Heel loaded = share of stance with the heel point loaded.
+- Penetration: the contact points' positions from their segment's end points in the trace and
+  the contact's `at`; penetration as the ground model measures it: with `ode_contact`
+  radius - y (the contact sphere's overlap with y = 0, the depth ODE's contact joint acts on),
+  with Taga's `spring` ground -y; and the point's own depth below 0 (`max_below_ground`, -y).
+  The check uses the first (gait-checks.yaml names the path).
+- Ground force per foot (grf_<r|l>_x, _y) in BW: raw peaks and the peaks of a centred moving
+  average over AVG_WINDOW_S (rounded to whole trace samples, the window used is in gait.json).
+- Torques per joint with a T_<joint> column (fixed joints excluded): RMS of the total T and of
+  its rhythmic Tr, impedance Ti and passive-limit Tp terms over the analysed strides; each
+  term's share = its RMS / RMS of T (terms can cancel, so these need not add to 1; `share_of_terms`
+  divides by the sum of the three RMS instead and adds to 1); time in
+  a limit = share of samples with Tp != 0; in the knee's extension stop = Tp != 0 with the knee
+  past the middle of its limit range. Peak |T| per kg of body mass.
+- Positive joint work per stride: sum over joints of the integral of max(0, P), P = T x d th/dt
+  (T turns body1 by +T and body2 by -T; with `reaction: false` P = T x d angle(body1)/dt).
+  Mechanical cost of transport = positive work / (m g stride length).
+- The filter's unreacted torque (numerics.angular_velocity_filter) is not in trace.csv; read
+  from columns Tf_<segment> when a run has them, else null with a note.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import sys
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+import yaml
+
+from pipeline.taga.trace import Trace, read_events, read_trace
+
+ROOT = Path(__file__).resolve().parents[2]
+CHECKS_FILE = ROOT / "params" / "sources" / "gait-checks.yaml"
+NPCT = 101                 # samples of a normalised cycle, 0..100 %
+LOAD_BW = 0.01             # a contact point is loaded above 1 % of body weight
+AVG_WINDOW_S = 0.020       # moving average of the ground forces
+FINE_TRACE_S = 0.001       # a trace coarser than this gets a warning (force peaks, averages)
+SIDES = {"right": "r", "left": "l"}
+
+
+class GaitInputError(Exception):
+    """Missing or unusable input: the CLI prints it and exits 2."""
+
+
+@dataclass
+class Run:
+    path: Path
+    trace: Trace
+    events: list[dict]
+    params: dict
+    summary: dict | None
+
+
+# ---- reading ---------------------------------------------------------------------------------
+
+def load_run(path: str | Path) -> Run:
+    d = Path(path)
+    if not d.is_dir():
+        raise GaitInputError(f"{d}: not a run folder")
+    for name in ("trace.csv", "events.csv", "params.resolved.yaml"):
+        if not (d / name).is_file():
+            raise GaitInputError(f"{d / name}: missing (a run folder written by `taga run` with its trace)")
+    try:
+        trace = read_trace(d)
+    except (ValueError, StopIteration) as e:
+        raise GaitInputError(f"{d / 'trace.csv'}: cannot be read ({e})") from e
+    if trace.data.shape[0] < 3:
+        raise GaitInputError(f"{d / 'trace.csv'}: fewer than 3 rows")
+    events = read_events(d)
+    if events and not {"t", "kind", "detail"} <= set(events[0]):
+        raise GaitInputError(f"{d / 'events.csv'}: needs the columns t, kind, detail")
+    try:
+        params = yaml.safe_load((d / "params.resolved.yaml").read_text())
+    except yaml.YAMLError as e:
+        raise GaitInputError(f"{d / 'params.resolved.yaml'}: {e}") from e
+    if not isinstance(params, dict):
+        raise GaitInputError(f"{d / 'params.resolved.yaml'}: not a mapping")
+    for key in ("segments", "joints", "contacts"):
+        if not isinstance(params.get(key), dict):
+            raise GaitInputError(f"{d / 'params.resolved.yaml'}: key '{key}' missing or not a mapping")
+    summary = json.loads((d / "summary.json").read_text()) if (d / "summary.json").is_file() else None
+    run = Run(d, trace, events, params, summary)
+    missing = [c for c in required_columns(run) if not trace.has(c)]
+    if missing:
+        raise GaitInputError(f"{d / 'trace.csv'}: missing columns {', '.join(missing)}")
+    return run
+
+
+def entries(block: dict) -> dict[str, dict]:
+    """The named entries of a params block, without its `source`."""
+    return {k: v for k, v in block.items() if k != "source" and isinstance(v, dict)}
+
+
+def torque_joints(params: dict) -> dict[str, dict]:
+    return {k: v for k, v in entries(params["joints"]).items() if v.get("type") != "fixed"}
+
+
+def required_columns(run: Run) -> list[str]:
+    p = run.params
+    cols = ["t", "cog_x", "cog_y", "grf_r_x", "grf_r_y", "grf_l_x", "grf_l_y"]
+    for j, spec in torque_joints(p).items():
+        cols += [f"{x}_{j}" for x in ("T", "Tr", "Ti", "Tp", "th")]
+        if not spec.get("reaction", True) and spec.get("body1") in p["segments"]:
+            cols.append(f"{spec['body1']}_th")
+    for c, spec in entries(p["contacts"]).items():
+        seg = spec["segment"]
+        cols += [f"F_{c}_y", f"{seg}_top_x", f"{seg}_top_y", f"{seg}_bot_x", f"{seg}_bot_y"]
+    trunk = trunk_segment(p)
+    if trunk:
+        cols.append(f"{trunk}_th")
+    return list(dict.fromkeys(cols))
+
+
+def trunk_segment(params: dict) -> str | None:
+    seg = (params.get("outcome") or {}).get("fall", {}).get("tilt_segment")
+    segs = entries(params["segments"])
+    return seg if seg in segs else ("hat" if "hat" in segs else None)
+
+
+# ---- body -----------------------------------------------------------------------------------
+
+def point_fraction(at: Any, seg: dict) -> float:
+    if at == "top":
+        return 0.0
+    if at == "bottom":
+        return 1.0
+    if at == "com":
+        return float(seg.get("com", 0.5))
+    return float(at)
+
+
+def direction(theta: float) -> np.ndarray:
+    """Unit vector from a segment's top to its bottom end (Taga's angle)."""
+    return np.array([math.cos(theta), -math.sin(theta)])
+
+
+def taga_angle(v: np.ndarray) -> float:
+    return math.atan2(-v[1], v[0])
+
+
+def body_mass(params: dict) -> float:
+    return float(sum(s["mass"] for s in entries(params["segments"]).values()))
+
+
+def gravity(params: dict) -> float:
+    return float((params.get("world") or {}).get("g", 9.81))
+
+
+def foot_contacts(params: dict, side: str) -> dict[str, str]:
+    """{'heel': name, 'toe': name} of a foot's contact points (by name), those present."""
+    out: dict[str, str] = {}
+    for name, c in entries(params["contacts"]).items():
+        if c.get("foot") != side:
+            continue
+        for part in ("heel", "toe"):
+            if part in name:
+                out[part] = name
+    return out
+
+
+def foot_pose(params: dict, side: str) -> dict[str, np.ndarray] | None:
+    """Ankle, heel and toe points of a foot in the pose of `initial.angles`, ankle at the origin.
+
+    None when the foot has no hinge ankle, no heel and toe, or is not one rigid body."""
+    ankle = entries(params["joints"]).get(f"{SIDES[side]}_ankle")
+    pts = foot_contacts(params, side)
+    if not ankle or ankle.get("type") != "hinge" or set(pts) != {"heel", "toe"}:
+        return None
+    segs = entries(params["segments"])
+    angles = (params.get("initial") or {}).get("angles") or {}
+    contacts = entries(params["contacts"])
+    foot = ankle["body1"]
+    if foot not in angles:
+        return None
+    # place the ankle's body1 with its ankle point at the origin, then the segments glued to it
+    top: dict[str, np.ndarray] = {}
+    f_a = point_fraction(ankle["at1"], segs[foot])
+    top[foot] = -f_a * segs[foot]["length"] * direction(angles[foot])
+    for j in entries(params["joints"]).values():
+        if j.get("type") != "fixed" or foot not in (j["body1"], j["body2"]):
+            continue
+        a, b = (j["body1"], j["body2"]) if j["body1"] == foot else (j["body2"], j["body1"])
+        fa, fb = (j["at1"], j["at2"]) if j["body1"] == foot else (j["at2"], j["at1"])
+        if b not in angles or b not in segs:
+            continue
+        p = top[a] + point_fraction(fa, segs[a]) * segs[a]["length"] * direction(angles[a])
+        top[b] = p - point_fraction(fb, segs[b]) * segs[b]["length"] * direction(angles[b])
+    out = {"ankle": np.zeros(2), "foot_angle": np.array(float(angles[foot]))}
+    for part, name in pts.items():
+        s = contacts[name]["segment"]
+        if s not in top:
+            return None
+        out[part] = top[s] + point_fraction(contacts[name]["at"], segs[s]) * segs[s]["length"] * direction(angles[s])
+    return out
+
+
+def ankle_neutral(params: dict, side: str) -> dict[str, float] | None:
+    """Joint angle (rad) at which the sole (heel to toe) and, for comparison, the ankle-to-toe
+    line are perpendicular to the shank."""
+    pose = foot_pose(params, side)
+    if pose is None:
+        return None
+    theta_foot = float(pose["foot_angle"])
+    sole = taga_angle(pose["toe"] - pose["heel"])
+    toe_line = taga_angle(pose["toe"] - pose["ankle"])
+    return {"sole": theta_foot - sole - math.pi / 2, "toe_line": theta_foot - toe_line - math.pi / 2}
+
+
+def ankle_height(params: dict, side: str = "right") -> float:
+    """Distance from the ankle to the heel-toe line (the foot flat); 0 without a foot."""
+    pose = foot_pose(params, side)
+    if pose is None:
+        return 0.0
+    s = pose["toe"] - pose["heel"]
+    a = pose["ankle"] - pose["heel"]
+    return float(abs(s[0] * a[1] - s[1] * a[0]) / np.linalg.norm(s))
+
+
+def body_height(params: dict) -> tuple[float | None, str]:
+    """Standing height: segments from the right foot up to the HAT along the joints, plus the
+    ankle height. Returns (height, how)."""
+    segs = entries(params["segments"])
+    joints = [j for j in entries(params["joints"]).values() if j.get("body1") in segs and j.get("body2") in segs]
+    pts = foot_contacts(params, "right")
+    start = entries(params["contacts"])[pts["heel"]]["segment"] if "heel" in pts else None
+    if start is None:
+        cs = [c for c in entries(params["contacts"]).values() if c.get("foot") == "right"]
+        start = cs[0]["segment"] if cs else None
+    goal = trunk_segment(params)
+    if start is None or goal is None:
+        return None, "no right foot contact or no trunk segment"
+    prev: dict[str, str | None] = {start: None}
+    queue = [start]
+    while queue:
+        s = queue.pop(0)
+        for j in joints:
+            for a, b in ((j["body1"], j["body2"]), (j["body2"], j["body1"])):
+                if a == s and b not in prev:
+                    prev[b] = s
+                    queue.append(b)
+    if goal not in prev:
+        return None, f"no chain of joints from {start} to {goal}"
+    path = []
+    s: str | None = goal
+    while s is not None:
+        path.append(s)
+        s = prev[s]
+    foot = set()
+    for side in ("right",):
+        for name in foot_contacts(params, side).values():
+            foot.add(entries(params["contacts"])[name]["segment"])
+    ankle = entries(params["joints"]).get("r_ankle")
+    if ankle and ankle.get("body1") in segs:
+        foot.add(ankle["body1"])
+    chain = [p for p in reversed(path) if p not in foot]
+    h = sum(float(segs[p]["length"]) for p in chain) + ankle_height(params)
+    how = " + ".join(chain) + f" lengths + ankle height {ankle_height(params):.4f} m (ankle to heel-toe line)"
+    return h, how
+
+
+# ---- events and strides ---------------------------------------------------------------------
+
+def contact_intervals(events: list[dict], side: str, t_end: float, t_start: float = 0.0) -> list[tuple[float, float]]:
+    """The foot's ground contacts (touchdown, lift-off) from events.csv. A foot whose first event
+    is a lift-off was down from t_start."""
+    evs = [(float(e["t"]), e["kind"]) for e in events
+           if e["kind"] in ("touchdown", "liftoff") and e["detail"] == side]
+    out: list[tuple[float, float]] = []
+    on: float | None = None
+    if evs and evs[0][1] == "liftoff":
+        on = t_start
+    for t, kind in evs:
+        if kind == "touchdown" and on is None:
+            on = t
+        elif kind == "liftoff" and on is not None:
+            out.append((on, t))
+            on = None
+    if on is not None:
+        out.append((on, t_end))
+    return out
+
+
+def heel_strikes(events: list[dict], side: str) -> np.ndarray:
+    return np.array([float(e["t"]) for e in events if e["kind"] == "touchdown" and e["detail"] == side])
+
+
+def end_time(run: Run) -> float:
+    t_end = float(run.trace.t[-1])
+    fall = (run.summary or {}).get("fall")
+    if fall and fall.get("time") is not None:
+        t_end = min(t_end, float(fall["time"]))
+    for e in run.events:
+        if e["kind"] in ("fall", "explosion"):
+            t_end = min(t_end, float(e["t"]))
+    return t_end
+
+
+def select_strides(strikes: np.ndarray, t_from: float, t_end: float, last: int) -> list[tuple[float, float]]:
+    s = strikes[strikes >= t_from - 1e-12]
+    pairs = [(float(a), float(b)) for a, b in zip(s[:-1], s[1:]) if b <= t_end + 1e-12]
+    return pairs[-last:] if last > 0 else pairs
+
+
+def overlap(intervals: list[tuple[float, float]], a: float, b: float) -> float:
+    return float(sum(max(0.0, min(b, y) - max(a, x)) for x, y in intervals))
+
+
+def intersect(p: list[tuple[float, float]], q: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    out = []
+    for a, b in p:
+        for c, d in q:
+            lo, hi = max(a, c), min(b, d)
+            if hi > lo:
+                out.append((lo, hi))
+    return out
+
+
+def liftoff_in(intervals: list[tuple[float, float]], t0: float, t1: float) -> float | None:
+    """End of the contact that starts at t0 (the stance), if it ends before t1."""
+    for a, b in intervals:
+        if a <= t0 + 1e-9 and b > t0:
+            return b if b < t1 - 1e-9 else None
+    return None
+
+
+# ---- numbers --------------------------------------------------------------------------------
+
+def clean(x: Any) -> Any:
+    """JSON-safe: numpy to Python, NaN and inf to None."""
+    if isinstance(x, dict):
+        return {k: clean(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [clean(v) for v in x]
+    if isinstance(x, np.ndarray):
+        return clean(x.tolist())
+    if isinstance(x, (np.floating, float)):
+        return float(x) if math.isfinite(float(x)) else None
+    if isinstance(x, (np.integer,)):
+        return int(x)
+    if isinstance(x, np.bool_):
+        return bool(x)
+    return x
+
+
+def stat(values: list[float | None]) -> dict[str, Any]:
+    v = np.array([x for x in values if x is not None and math.isfinite(x)], dtype=float)
+    if v.size == 0:
+        return {"mean": None, "sd": None, "min": None, "max": None, "per_stride": list(values)}
+    return {"mean": float(v.mean()), "sd": float(v.std(ddof=1)) if v.size > 1 else 0.0,
+            "min": float(v.min()), "max": float(v.max()), "per_stride": list(values)}
+
+
+def normalise(t: np.ndarray, y: np.ndarray, t0: float, t1: float, n: int = NPCT) -> np.ndarray:
+    return np.interp(np.linspace(t0, t1, n), t, y)
+
+
+def curve_stat(curves: list[np.ndarray]) -> dict[str, list[float]]:
+    c = np.vstack(curves)
+    return {"mean": c.mean(axis=0).tolist(), "sd": (c.std(axis=0, ddof=1) if len(curves) > 1 else 0 * c[0]).tolist()}
+
+
+def moving_average(x: np.ndarray, n: int) -> np.ndarray:
+    """Centred moving mean over n samples (the ends over the samples available)."""
+    if n <= 1:
+        return x.copy()
+    k = np.ones(n)
+    return np.convolve(x, k, mode="same") / np.convolve(np.ones_like(x), k, mode="same")
+
+
+def rms(x: np.ndarray) -> float:
+    return float(np.sqrt(np.mean(x * x))) if x.size else float("nan")
+
+
+def in_stride(t: np.ndarray, t0: float, t1: float) -> np.ndarray:
+    return (t >= t0) & (t < t1)
+
+
+def pct(t: float | None, t0: float, t1: float) -> float | None:
+    return None if t is None else 100.0 * (t - t0) / (t1 - t0)
+
+
+# ---- the card's blocks ----------------------------------------------------------------------
+
+def human_angles(run: Run, side: str) -> dict[str, np.ndarray]:
+    """Hip flexion, knee flexion and ankle dorsiflexion (deg) of one leg, per trace sample."""
+    tr, s = run.trace, SIDES[side]
+    joints = entries(run.params["joints"])
+    out: dict[str, np.ndarray] = {}
+    if joints.get(f"{s}_hip", {}).get("type") == "hinge":
+        out["hip"] = -np.degrees(tr[f"th_{s}_hip"])
+    if joints.get(f"{s}_knee", {}).get("type") == "hinge":
+        out["knee"] = -np.degrees(tr[f"th_{s}_knee"])
+    neutral = ankle_neutral(run.params, side)
+    if neutral is not None:
+        out["ankle"] = np.degrees(neutral["sole"] - tr[f"th_{s}_ankle"])
+    return out
+
+
+def knee_stop_mask(run: Run, side: str) -> np.ndarray:
+    s = SIDES[side]
+    tr = run.trace
+    lim = entries(run.params["joints"]).get(f"{s}_knee", {}).get("limit")
+    if not lim:
+        return np.zeros(len(tr.t), dtype=bool)
+    lo, hi = lim.get("lower"), lim.get("upper")
+    if hi is None:
+        return np.zeros(len(tr.t), dtype=bool)
+    mid = hi - 0.5 if lo is None else 0.5 * (lo + hi)
+    return (tr[f"Tp_{s}_knee"] != 0) & (tr[f"th_{s}_knee"] > mid)
+
+
+def kinematics(run: Run, side: str, strides: list[tuple[float, float]],
+               contacts: list[tuple[float, float]]) -> dict[str, Any]:
+    t = run.trace.t
+    ang = human_angles(run, side)
+    stop = knee_stop_mask(run, side)
+    out: dict[str, Any] = {}
+    for joint, y in ang.items():
+        curves = [normalise(t, y, a, b) for a, b in strides]
+        block: dict[str, Any] = {
+            "at_heel_strike": stat([c[0] for c in curves]),
+            "max": stat([float(c.max()) for c in curves]),
+            "max_at_pct": stat([float(np.argmax(c)) for c in curves]),
+            "min": stat([float(c.min()) for c in curves]),
+            "min_at_pct": stat([float(np.argmin(c)) for c in curves]),
+            "range": stat([float(c.max() - c.min()) for c in curves]),
+            "curve": curve_stat(curves),
+        }
+        if joint == "knee":
+            stance_pk, swing_pk, in_stop = [], [], []
+            for (a, b), c in zip(strides, curves):
+                off = pct(liftoff_in(contacts, a, b), a, b)
+                if off is None:
+                    stance_pk.append(None)
+                    swing_pk.append(None)
+                else:
+                    stance_pk.append(float(c[: int(off / 2) + 1].max()))   # first half of stance
+                    swing_pk.append(float(c[int(math.ceil(off)):].max()))
+                m = in_stride(t, a, b)
+                in_stop.append(100.0 * float(stop[m].mean()) if m.any() else None)
+            block["stance_peak"] = stat(stance_pk)
+            block["swing_peak"] = stat(swing_pk)
+            block["in_extension_stop_pct"] = stat(in_stop)
+        out[joint] = block
+    return out
+
+
+def stance_block(side_strides: list[tuple[float, float]], contacts: list[tuple[float, float]]) -> dict[str, Any]:
+    st = [100.0 * overlap(contacts, a, b) / (b - a) for a, b in side_strides]
+    return {"stance_pct": stat(st), "swing_pct": stat([100.0 - x for x in st]),
+            "toe_off_pct": stat([pct(liftoff_in(contacts, a, b), a, b) for a, b in side_strides])}
+
+
+def spatiotemporal(run: Run, strides: list[tuple[float, float]], right: list[tuple[float, float]],
+                   left: list[tuple[float, float]], height: float | None) -> dict[str, Any]:
+    t, x = run.trace.t, run.trace["cog_x"]
+    T = [b - a for a, b in strides]
+    L = [float(np.interp(b, t, x) - np.interp(a, t, x)) for a, b in strides]
+    both = intersect(right, left)
+    ds = [100.0 * overlap(both, a, b) / (b - a) for a, b in strides]
+    flight = [(b - a) - overlap(right, a, b) - overlap(left, a, b) + overlap(both, a, b) for a, b in strides]
+    return {
+        "speed": stat([l / d for l, d in zip(L, T)]),
+        "cadence": stat([120.0 / d for d in T]),
+        "stride_time": stat(T),
+        "stride_length": stat(L),
+        "stride_length_per_height": stat([l / height for l in L] if height else [None] * len(L)),
+        "double_support_pct": stat(ds),
+        "flight_time": stat([max(0.0, f) for f in flight]),
+    }
+
+
+def loaded_masks(run: Run, side: str) -> dict[str, np.ndarray]:
+    bw = body_mass(run.params) * gravity(run.params)
+    return {part: run.trace[f"F_{name}_y"] > LOAD_BW * bw for part, name in foot_contacts(run.params, side).items()}
+
+
+def rollover_side(run: Run, side: str, strides: list[tuple[float, float]],
+                  contacts: list[tuple[float, float]]) -> tuple[dict[str, Any] | None, list[str]]:
+    """Roll-over per stride of one foot, and which point touched first at each touchdown."""
+    pts = foot_contacts(run.params, side)
+    if set(pts) != {"heel", "toe"}:
+        return None, []
+    t = run.trace.t
+    L = loaded_masks(run, side)
+    F = {p: run.trace[f"F_{n}_y"] for p, n in pts.items()}
+    first, flat, heel_off, toe_off, heel_share = [], [], [], [], []
+    for a, b in strides:
+        lo = liftoff_in(contacts, a, b)
+        end = lo if lo is not None else b
+        m = np.nonzero((t >= a - 1e-9) & (t <= end))[0]
+        any_l = L["heel"][m] | L["toe"][m]
+        if not any_l.any():
+            first.append("none")
+            flat.append(None)
+            heel_off.append(None)
+        else:
+            i = m[np.argmax(any_l)]
+            if L["heel"][i] and L["toe"][i]:
+                first.append("heel" if F["heel"][i] >= F["toe"][i] else "toe")
+            else:
+                first.append("heel" if L["heel"][i] else "toe")
+            bothm = L["heel"][m] & L["toe"][m]
+            flat.append(pct(float(t[m[np.argmax(bothm)]]), a, b) if bothm.any() else None)
+            hl = np.nonzero(L["heel"][m])[0]
+            heel_off.append(pct(float(t[m[hl[-1]]]), a, b) if hl.size else None)
+        toe_off.append(pct(lo, a, b))
+        dt = np.diff(t).mean()
+        heel_share.append(100.0 * float(L["heel"][m].sum()) * dt / (end - a) if end > a else None)
+    return ({"first_contact": first,
+             "heel_strike_first_pct": 100.0 * first.count("heel") / len(first) if first else None,
+             "foot_flat_pct": stat(flat), "heel_off_pct": stat(heel_off), "toe_off_pct": stat(toe_off),
+             "heel_loaded_pct_of_stance": stat(heel_share)}, first)
+
+
+def contact_positions(run: Run) -> dict[str, tuple[np.ndarray, np.ndarray, float]]:
+    """(x, y, radius) of every contact point over the trace."""
+    tr = run.trace
+    segs = entries(run.params["segments"])
+    out = {}
+    for name, c in entries(run.params["contacts"]).items():
+        s = c["segment"]
+        f = point_fraction(c["at"], segs[s])
+        x = tr[f"{s}_top_x"] + f * (tr[f"{s}_bot_x"] - tr[f"{s}_top_x"])
+        y = tr[f"{s}_top_y"] + f * (tr[f"{s}_bot_y"] - tr[f"{s}_top_y"])
+        out[name] = (x, y, float(c.get("radius", 0.0)))
+    return out
+
+
+def penetration(run: Run, window: np.ndarray, strides: list[tuple[float, float]]) -> dict[str, Any]:
+    """How deep each contact point sinks, as the ground model measures it: with ODE contacts
+    (`ode_contact`) the contact sphere's overlap with the ground, radius - y; with Taga's spring
+    ground (`spring`) the point's own depth, -y. `max_below_ground` is -y for either."""
+    t = run.trace.t
+    model = ((run.params.get("world") or {}).get("ground") or {}).get("model", "ode_contact")
+    pts = {}
+    for name, (_, y, r) in contact_positions(run).items():
+        depth = (r if model == "ode_contact" else 0.0) - y
+        pts[name] = {"radius": r, "max_depth": max(0.0, float(depth[window].max())),
+                     "max_below_ground": max(0.0, float(-y[window].min())),
+                     "depth_per_stride": stat([max(0.0, float(depth[in_stride(t, a, b)].max())) for a, b in strides])}
+    worst = max(pts, key=lambda k: pts[k]["max_depth"])
+    return {"points": pts, "max_depth": pts[worst]["max_depth"], "worst_point": worst,
+            "max_below_ground": max(v["max_below_ground"] for v in pts.values()), "ground_model": model,
+            "definition": ("radius - y of the contact sphere's centre" if model == "ode_contact" else "-y of the point")
+                          + " (m), the deepest sample of the analysed strides; max_below_ground: -y"}
+
+
+def ground_forces(run: Run, side: str, strides: list[tuple[float, float]], n_avg: int) -> dict[str, Any]:
+    t = run.trace.t
+    bw = body_mass(run.params) * gravity(run.params)
+    s = SIDES[side]
+    fy, fx = run.trace[f"grf_{s}_y"] / bw, run.trace[f"grf_{s}_x"] / bw
+    ay, ax = moving_average(fy, n_avg), moving_average(fx, n_avg)
+    out: dict[str, Any] = {}
+    for key, series, fn in (("vertical_peak_raw", fy, np.max), ("vertical_peak_avg", ay, np.max),
+                            ("braking_peak_raw", fx, np.min), ("braking_peak_avg", ax, np.min),
+                            ("propulsive_peak_raw", fx, np.max), ("propulsive_peak_avg", ax, np.max)):
+        out[key] = stat([float(fn(series[in_stride(t, a, b)])) for a, b in strides])
+    out["vertical_curve_avg"] = curve_stat([normalise(t, ay, a, b) for a, b in strides])
+    out["horizontal_curve_avg"] = curve_stat([normalise(t, ax, a, b) for a, b in strides])
+    return out
+
+
+def torques(run: Run, window: np.ndarray) -> tuple[dict[str, Any], dict[str, Any]]:
+    tr = run.trace
+    m = body_mass(run.params)
+    out: dict[str, Any] = {}
+    for j in torque_joints(run.params):
+        T = tr[f"T_{j}"][window]
+        if not np.any(T) and not np.any(tr[f"th_{j}"][window] - tr[f"th_{j}"][window][0]):
+            continue       # a joint that never moves nor acts (e.g. a glued one)
+        r = {k: rms(tr[f"{k}_{j}"][window]) for k in ("T", "Tr", "Ti", "Tp")}
+        share = (lambda v: v / r["T"] if r["T"] > 0 else None)
+        out[j] = {"rms": r["T"], "rhythmic_rms": r["Tr"], "impedance_rms": r["Ti"], "passive_rms": r["Tp"],
+                  "rhythmic_share": share(r["Tr"]), "impedance_share": share(r["Ti"]),
+                  "passive_share": share(r["Tp"]),
+                  "share_of_terms": {k: (r[k] / (r["Tr"] + r["Ti"] + r["Tp"]) if r["Tr"] + r["Ti"] + r["Tp"] > 0 else None)
+                                     for k in ("Tr", "Ti", "Tp")},
+                  "time_in_limit_pct": 100.0 * float(np.mean(tr[f"Tp_{j}"][window] != 0)),
+                  "peak": float(np.abs(T).max()), "peak_per_kg": float(np.abs(T).max()) / m}
+    worst = max(out, key=lambda k: out[k]["peak"]) if out else None
+    return out, {"peak_per_kg": out[worst]["peak_per_kg"] if worst else None, "peak_joint": worst,
+                 "body_mass": m}
+
+
+def joint_power(run: Run, j: str, spec: dict) -> np.ndarray:
+    tr = run.trace
+    if spec.get("reaction", True) or spec.get("body1") not in entries(run.params["segments"]):
+        angle = tr[f"th_{j}"]
+    else:
+        angle = np.unwrap(tr[f"{spec['body1']}_th"])
+    return tr[f"T_{j}"] * np.gradient(angle, tr.t)
+
+
+def energetics(run: Run, strides: list[tuple[float, float]]) -> dict[str, Any]:
+    t, x = run.trace.t, run.trace["cog_x"]
+    mg = body_mass(run.params) * gravity(run.params)
+    per_joint: dict[str, list[float]] = {}
+    for j, spec in torque_joints(run.params).items():
+        p = np.maximum(joint_power(run, j, spec), 0.0)
+        per_joint[j] = [float(np.trapezoid(p[in_stride(t, a, b)], t[in_stride(t, a, b)])) for a, b in strides]
+    total = [float(sum(v[i] for v in per_joint.values())) for i in range(len(strides))]
+    dist = [float(np.interp(b, t, x) - np.interp(a, t, x)) for a, b in strides]
+    cot = [w / (mg * d) if d > 0 else None for w, d in zip(total, dist)]
+    return {"positive_work": stat(total), "positive_work_per_joint": {j: stat(v) for j, v in per_joint.items()},
+            "cost_of_transport": stat(cot)}
+
+
+def trunk_and_com(run: Run, strides: list[tuple[float, float]]) -> dict[str, Any]:
+    t = run.trace.t
+    out: dict[str, Any] = {}
+    seg = trunk_segment(run.params)
+    if seg:
+        th = np.degrees(np.unwrap(run.trace[f"{seg}_th"]))
+        out["trunk"] = {"segment": seg, "pitch_range": stat([float(np.ptp(th[in_stride(t, a, b)])) for a, b in strides]),
+                        "pitch_mean_from_vertical": stat([float(np.mean(th[in_stride(t, a, b)]) - 90.0) for a, b in strides])}
+    y = run.trace["cog_y"]
+    out["com"] = {"vertical_excursion": stat([float(np.ptp(y[in_stride(t, a, b)])) for a, b in strides])}
+    return out
+
+
+def filter_torque(run: Run, window: np.ndarray) -> dict[str, Any]:
+    cols = run.trace.prefixed("Tf_")
+    if not cols:
+        mode = ((run.params.get("numerics") or {}).get("angular_velocity_filter") or {}).get("mode")
+        return {"rms": None, "mode": mode, "note": "needs trace column Tf_<segment>"}
+    return {"rms": {s: rms(run.trace[f"Tf_{s}"][window]) for s in cols}, "note": "from trace columns Tf_<segment>"}
+
+
+# ---- the card -------------------------------------------------------------------------------
+
+def default_last(params: dict) -> int:
+    return int(((params.get("outcome") or {}).get("measure") or {}).get("last_cycles") or 10)
+
+
+def default_from(params: dict) -> float:
+    return float(((params.get("outcome") or {}).get("measure") or {}).get("settle_time") or 0.0)
+
+
+def gait_card(run: Run, last: int | None = None, t_from: float | None = None) -> dict[str, Any]:
+    p = run.params
+    last = default_last(p) if last is None else last
+    t_from = default_from(p) if t_from is None else t_from
+    t = run.trace.t
+    t_end = end_time(run)
+    contacts = {side: contact_intervals(run.events, side, t_end, float(t[0])) for side in SIDES}
+    strides = {side: select_strides(heel_strikes(run.events, side), t_from, t_end, last) for side in SIDES}
+    for side in SIDES:
+        if len(strides[side]) < 1:
+            raise GaitInputError(f"{run.path}: no complete {side} stride (heel strike to heel strike) "
+                                 f"between t = {t_from:g} s and t = {t_end:g} s (events.csv)")
+    right = strides["right"]
+    window = (t >= right[0][0]) & (t < right[-1][1])
+    dt = float(np.median(np.diff(t)))
+    n_avg = max(1, int(round(AVG_WINDOW_S / dt)))
+    height, how = body_height(p)
+    m = body_mass(p)
+    neutral = {side: ankle_neutral(p, side) for side in SIDES}
+    card: dict[str, Any] = {
+        "run": str(run.path),
+        "model": (p.get("model") or {}).get("name"),
+        "outcome": (run.summary or {}).get("outcome"),
+        "analysis": {"from": t_from, "last": last, "end": t_end,
+                     "strides": {side: [list(x) for x in v] for side, v in strides.items()},
+                     "trace_every": dt, "force_average_window": n_avg * dt, "force_average_samples": n_avg,
+                     "load_threshold_bw": LOAD_BW},
+        "body": {"mass": m, "weight": m * gravity(p), "height": height, "height_from": how},
+        "conventions": {
+            "hip": "flexion + = -th_hip (deg)", "knee": "flexion + = -th_knee (deg)",
+            "ankle": "dorsiflexion + = neutral - th_ankle (deg), neutral: the sole (heel-toe line) perpendicular to the shank",
+            "ankle_neutral_sole": {s: (v or {}).get("sole") for s, v in neutral.items()},
+            "ankle_neutral_toe_line": {s: (v or {}).get("toe_line") for s, v in neutral.items()},
+            "cycle": "0-100 % from each foot's heel strike (touchdown in events.csv)"},
+    }
+    card["spatiotemporal"] = spatiotemporal(run, right, contacts["right"], contacts["left"], height)
+    card["stance"] = {side: stance_block(strides[side], contacts[side]) for side in SIDES}
+    card["kinematics"] = {side: kinematics(run, side, strides[side], contacts[side]) for side in SIDES}
+    roll: dict[str, Any] = {}
+    firsts: list[str] = []
+    for side in SIDES:
+        block, first = rollover_side(run, side, strides[side], contacts[side])
+        roll[side] = block
+        firsts += first
+    roll["heel_strike_first_pct"] = 100.0 * firsts.count("heel") / len(firsts) if firsts else None
+    roll["touchdowns"] = len(firsts)
+    card["rollover"] = roll
+    card["penetration"] = penetration(run, window, right)
+    card["grf"] = {side: ground_forces(run, side, strides[side], n_avg) for side in SIDES}
+    card["torques"], card["torques_summary"] = torques(run, window)
+    card["energetics"] = energetics(run, right)
+    card.update(trunk_and_com(run, right))
+    card["filter_torque"] = filter_torque(run, window)
+    card["warnings"] = warnings(card)
+    return card
+
+
+def warnings(card: dict[str, Any]) -> list[str]:
+    out = []
+    dt = card["analysis"]["trace_every"]
+    if dt > FINE_TRACE_S + 1e-9:
+        out.append(f"trace every {dt * 1000:.2f} ms: force peaks and {AVG_WINDOW_S * 1000:.0f} ms averages are "
+                   f"under-resolved; run with --trace-every 0.0005")
+    for side, v in card["analysis"]["strides"].items():
+        if len(v) < card["analysis"]["last"]:
+            out.append(f"only {len(v)} {side} strides (asked for {card['analysis']['last']})")
+    return out
+
+
+# ---- checks ---------------------------------------------------------------------------------
+
+def load_checks(path: Path = CHECKS_FILE) -> dict[str, Any]:
+    try:
+        doc = yaml.safe_load(Path(path).read_text())
+    except (OSError, yaml.YAMLError) as e:
+        raise GaitInputError(f"{path}: {e}") from e
+    if not isinstance(doc, dict) or not isinstance(doc.get("checks"), list):
+        raise GaitInputError(f"{path}: needs a list 'checks'")
+    for i, c in enumerate(doc["checks"]):
+        for k in ("id", "label", "value", "band", "unit", "source"):
+            if k not in c:
+                raise GaitInputError(f"{path}: checks.{i} needs '{k}'")
+        if not (isinstance(c["band"], list) and len(c["band"]) == 2):
+            raise GaitInputError(f"{path}: checks.{i}.band must be [lo, hi] (null for an open end)")
+    return doc
+
+
+def lookup(obj: Any, path: str) -> dict[str, Any]:
+    """Values at a dotted path; `*` matches every key at its level. Returns {matched keys: value}
+    (key '' for a path without `*`), only where the whole path resolves."""
+    parts = path.split(".")
+
+    def walk(o: Any, i: int, key: str) -> dict[str, Any]:
+        if i == len(parts):
+            return {key: o}
+        if not isinstance(o, dict):
+            return {}
+        if parts[i] == "*":
+            out: dict[str, Any] = {}
+            for k, v in o.items():
+                out.update(walk(v, i + 1, f"{key}.{k}" if key else k))
+            return out
+        return walk(o[parts[i]], i + 1, key) if parts[i] in o else {}
+    return walk(obj, 0, "")
+
+
+def in_band(v: Any, band: list) -> bool:
+    if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
+        return False
+    lo, hi = band
+    return (lo is None or v >= lo - 1e-12) and (hi is None or v <= hi + 1e-12)
+
+
+def evaluate_checks(card: dict[str, Any], checks: dict[str, Any]) -> list[dict[str, Any]]:
+    rows = []
+    for c in checks["checks"]:
+        vals = lookup(card, c["value"])
+        ok = bool(vals) and all(in_band(v, c["band"]) for v in vals.values())
+        rows.append({"id": c["id"], "label": c["label"], "unit": c["unit"], "band": c["band"],
+                     "source": c["source"], "path": c["value"],
+                     "value": vals.get("") if list(vals) == [""] else (vals or None),
+                     "pass": ok})
+    return rows
+
+
+# ---- output ---------------------------------------------------------------------------------
+
+def write_json_atomic(path: Path, obj: Any) -> None:
+    part = path.with_name(path.name + ".part")
+    with part.open("w") as f:
+        json.dump(clean(obj), f, indent=1)
+        f.write("\n")
+    os.replace(part, path)
+
+
+def fmt_number(x: Any) -> str:
+    if x is None:
+        return "n/a"
+    ax = abs(x)
+    return f"{x:.3f}" if ax < 1 else f"{x:.2f}" if ax < 10 else f"{x:.1f}" if ax < 100 else f"{x:.0f}"
+
+
+def short_key(k: str) -> str:
+    k = k.split(".")[0]
+    return {"right": "R", "left": "L"}.get(k, k)
+
+
+def fmt_value(v: Any, band: list | None = None) -> str:
+    """A check's value: one number, both feet, or for more keys the worst against the band."""
+    if not isinstance(v, dict):
+        return fmt_number(v)
+    if len(v) <= 2 or band is None:
+        return "  ".join(f"{short_key(k)} {fmt_number(x)}" for k, x in v.items())
+    nums = {k: x for k, x in v.items() if isinstance(x, (int, float))}
+    if len(nums) < len(v):
+        bad = next(k for k in v if k not in nums)
+        return f"{short_key(bad)} n/a"
+    lo, hi = band
+    worst = max(nums, key=lambda k: nums[k]) if hi is not None else min(nums, key=lambda k: nums[k])
+    return f"worst {short_key(worst)} {fmt_number(nums[worst])} (of {len(v)})"
+
+
+def fmt_band(b: list) -> str:
+    lo, hi = b
+    if lo is not None and hi is not None:
+        return f"{lo:g}" if lo == hi else f"{lo:g} - {hi:g}"
+    return f">= {lo:g}" if lo is not None else f"<= {hi:g}"
+
+
+def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]], out: Path) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    from matplotlib.patches import Rectangle
+
+    x = np.linspace(0, 100, NPCT)
+    fig = plt.figure(figsize=(17, 12.5))
+    gs = fig.add_gridspec(3, 3, height_ratios=[1, 1, 1.25], hspace=0.42, wspace=0.22)
+    colors = {"right": "tab:blue", "left": "tab:orange"}
+    styles = {"right": "-", "left": "--"}
+    titles = {"hip": "hip flexion (+) / extension (-)", "knee": "knee flexion",
+              "ankle": "ankle dorsiflexion (+) / plantarflexion (-)"}
+    kp = checks.get("keypoints", {})
+    for i, joint in enumerate(("hip", "knee", "ankle")):
+        ax = fig.add_subplot(gs[0, i])
+        for k in kp.get(joint, []):
+            (p0, p1), (d0, d1) = k["pct"], k["deg"]
+            if p1 - p0 < 2:
+                p0, p1 = p0 - 1, p1 + 1
+            ax.add_patch(Rectangle((p0, d0), p1 - p0, d1 - d0, color="0.55", alpha=0.45, lw=0, zorder=1))
+        for side in SIDES:
+            blk = card["kinematics"][side].get(joint)
+            if not blk:
+                continue
+            mu, sd = np.array(blk["curve"]["mean"]), np.array(blk["curve"]["sd"])
+            ax.fill_between(x, mu - sd, mu + sd, color=colors[side], alpha=0.2, lw=0, zorder=2)
+            ax.plot(x, mu, color=colors[side], lw=1.6, zorder=3, ls=styles[side],
+                    label=f"{side} (n={len(card['analysis']['strides'][side])}, mean +- SD)")
+            off = card["stance"][side]["toe_off_pct"]["mean"]
+            if off is not None:
+                ax.axvline(off, color=colors[side], ls=":", lw=1)
+        ax.axhline(0, color="k", lw=0.5)
+        ax.set_xlim(0, 100)
+        ax.set_title(titles[joint], fontsize=11)
+        ax.set_xlabel("gait cycle (% from heel strike)")
+        ax.set_ylabel("angle (deg)")
+        ax.grid(alpha=0.3)
+        if i == 0:
+            ax.add_patch(Rectangle((0, 0), 0, 0, color="0.55", alpha=0.45, label="human key points, mean (NORMS.md)"))
+            ax.plot([], [], "k:", lw=1, label="toe off (mean)")
+            fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncol=4, fontsize=9,
+                       bbox_to_anchor=(0.5, 0.955), frameon=False)
+    gk = checks.get("grf_keypoints", {})
+    for i, (key, name) in enumerate((("vertical", "vertical ground force"), ("horizontal", "horizontal ground force"))):
+        ax = fig.add_subplot(gs[1, i])
+        for k in gk.get(key, []):
+            (p0, p1), (b0, b1) = k["pct"], k["bw"]
+            ax.add_patch(Rectangle((p0, b0), p1 - p0, b1 - b0, color="0.55", alpha=0.45, lw=0, zorder=1))
+        for side in SIDES:
+            c = card["grf"][side][f"{key}_curve_avg"]
+            mu, sd = np.array(c["mean"]), np.array(c["sd"])
+            ax.fill_between(x, mu - sd, mu + sd, color=colors[side], alpha=0.2, lw=0)
+            ax.plot(x, mu, color=colors[side], lw=1.6, ls=styles[side], label=f"{side} foot")
+        ax.axhline(0, color="k", lw=0.5)
+        if key == "vertical":
+            ax.axhline(1.0, color="k", lw=0.5, ls="--")
+        ax.set_xlim(0, 100)
+        win = card["analysis"]["force_average_window"] * 1000
+        ax.set_title(f"{name} ({win:.0f} ms average), own foot's cycle", fontsize=11)
+        ax.set_xlabel("gait cycle (% from that foot's heel strike)")
+        ax.set_ylabel("force (body weights)")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8, loc="best")
+    ax = fig.add_subplot(gs[1, 2])
+    tq = card["torques"]
+    names = list(tq)
+    pos = np.arange(len(names))
+    w = 0.27
+    for k, (term, col, lab) in enumerate((("rhythmic_rms", "tab:green", "rhythmic Tr"),
+                                          ("impedance_rms", "tab:purple", "impedance Ti"),
+                                          ("passive_rms", "tab:red", "passive limit Tp"))):
+        ax.bar(pos + (k - 1) * w, [tq[n][term] or 0 for n in names], w, color=col, label=lab)
+    ax.plot(pos, [tq[n]["rms"] for n in names], "kD", ms=5, label="total T")
+    ax.set_xticks(pos, names, rotation=30, fontsize=8)
+    ax.set_ylabel("torque RMS (N m)")
+    ax.set_title("joint torque RMS by term (analysed strides)", fontsize=11)
+    ax.grid(alpha=0.3, axis="y")
+    ax.set_ylim(0, ax.get_ylim()[1] * 1.3)
+    ax.legend(fontsize=8, ncol=2, loc="upper left", framealpha=0.9)
+    ax = fig.add_subplot(gs[2, :])
+    ax.axis("off")
+    lines = [f"{'check (issue 12 item 2)':44s} {'value':>28s}   {'band':>12s} {'unit':13s} verdict"]
+    for r in rows:
+        lines.append(f"{r['label'][:44]:44s} {fmt_value(r['value'], r['band'])[:28]:>28s}   "
+                     f"{fmt_band(r['band']):>12s} {r['unit'][:13]:13s} {'pass' if r['pass'] else 'FAIL'}")
+    passed = sum(r["pass"] for r in rows)
+    lines.append(f"{passed} of {len(rows)} checks pass")
+    ax.text(0.0, 1.0, "\n".join(lines), family="monospace", fontsize=8.6, va="top", ha="left",
+            transform=ax.transAxes)
+    st, tr = card["spatiotemporal"], card.get("trunk", {})
+    info = [f"speed {fmt_value(st['speed']['mean'])} m/s", f"cadence {fmt_value(st['cadence']['mean'])} steps/min",
+            f"stride {fmt_value(st['stride_length']['mean'])} m in {fmt_value(st['stride_time']['mean'])} s",
+            f"body {card['body']['mass']:.1f} kg, {card['body']['height'] or float('nan'):.2f} m",
+            f"positive work {fmt_value(card['energetics']['positive_work']['mean'])} J/stride",
+            f"trunk pitch range {fmt_value(tr.get('pitch_range', {}).get('mean'))} deg",
+            f"CoM vertical excursion {fmt_value(card['com']['vertical_excursion']['mean'])} m",
+            f"peak joint torque {fmt_value(card['torques_summary']['peak_per_kg'])} N m/kg "
+            f"({card['torques_summary']['peak_joint']})",
+            "filter torque RMS: " + ("n/a (no Tf_ column)" if card["filter_torque"]["rms"] is None else
+                                     ", ".join(f"{k} {v:.1f}" for k, v in card["filter_torque"]["rms"].items())[:40]),
+            f"trace every {card['analysis']['trace_every'] * 1000:.2f} ms"]
+    ax.text(0.78, 1.0, "\n".join(info), family="monospace", fontsize=8.6, va="top", ha="left", transform=ax.transAxes)
+    a = card["analysis"]
+    fig.suptitle(f"Gait card: {card['model']} ({card['run']}), last {len(a['strides']['right'])} strides "
+                 f"from t = {a['from']:g} s", fontsize=13)
+    part = out.with_name(out.name + ".part")
+    fig.savefig(part, dpi=90, format="png", bbox_inches="tight")
+    plt.close(fig)
+    os.replace(part, out)
+
+
+def write_card(run_dir: str | Path, last: int | None = None, t_from: float | None = None,
+               checks_file: Path = CHECKS_FILE, png: bool = True) -> dict[str, Any]:
+    """Compute the card of a run and write gait.json (and gait.png); returns the card."""
+    run = load_run(run_dir)
+    checks = load_checks(checks_file)
+    card = gait_card(run, last, t_from)
+    rows = evaluate_checks(clean(card), checks)
+    card["checks"] = rows
+    card["checks_passed"] = sum(r["pass"] for r in rows)
+    card["checks_total"] = len(rows)
+    card["checks_file"] = str(checks_file)
+    if png:
+        plot(clean(card), checks, rows, run.path / "gait.png")
+    write_json_atomic(run.path / "gait.json", card)
+    return clean(card)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m pipeline.taga.gait", description=__doc__.split("\n\n")[0],
+                                 epilog="Writes RUN_DIR/gait.json and RUN_DIR/gait.png; exit 2 on missing input.")
+    ap.add_argument("run", metavar="RUN_DIR", help="a run folder (trace.csv, events.csv, params.resolved.yaml)")
+    ap.add_argument("--last", type=int, default=None, metavar="N",
+                    help="the last N strides (default: outcome.measure.last_cycles of the run, else 10)")
+    ap.add_argument("--from", dest="t_from", type=float, default=None, metavar="T",
+                    help="only strides that begin at or after T s (default: outcome.measure.settle_time)")
+    ap.add_argument("--checks", type=Path, default=CHECKS_FILE, metavar="FILE", help=f"checks and bands (default {CHECKS_FILE.relative_to(ROOT)})")
+    ap.add_argument("--no-png", action="store_true", help="write gait.json only")
+    a = ap.parse_args(argv)
+    if a.last is not None and a.last < 1:
+        ap.error("--last must be 1 or more")
+    try:
+        card = write_card(a.run, a.last, a.t_from, a.checks, png=not a.no_png)
+    except GaitInputError as e:
+        print(f"gait: {e}", file=sys.stderr)
+        return 2
+    rows = card["checks"]
+    for r in rows:
+        print(f"{'pass' if r['pass'] else 'FAIL'}  {r['label']:44s} {fmt_value(clean(r['value']), r['band']):>28s}  "
+              f"band {fmt_band(r['band'])} {r['unit']}")
+    for w in card["warnings"]:
+        print(f"warning: {w}", file=sys.stderr)
+    print(f"{card['checks_passed']} of {card['checks_total']} checks pass; wrote {Path(a.run) / 'gait.json'}"
+          + ("" if a.no_png else f" and {Path(a.run) / 'gait.png'}"))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

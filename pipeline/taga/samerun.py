@@ -1,0 +1,86 @@
+"""Nothing moves: every scenario on both models, run by two builds of taga, must give the same
+trace.csv (SHA-256), events.csv and summary.json physics (every field but the timing and
+version ones).
+
+    python -m pipeline.taga.samerun --ref OLD_TAGA --new NEW_TAGA [--duration S] [--set P=V]...
+
+Exit 0 when every run is the same, 1 with a table of the ones that differ. Use it around any
+change that must not change a result (a refactor, a faster step), on the same machine.
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[2]
+NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "state_saved"}
+
+
+def cases(models: list[Path]) -> list[tuple[str, list[Path]]]:
+    scen = sorted((ROOT / "params" / "scenarios").glob("*.yaml"))
+    out = [(m.stem, [m]) for m in models]
+    for m in models:
+        out += [(f"{m.stem}+{s.stem}", [m, s]) for s in scen]
+    return out
+
+
+def fingerprint(taga: Path, files: list[Path], sets: list[str], out: Path) -> dict:
+    cmd = [str(taga), "run", *map(str, files), *sum((["--set", s] for s in sets), []), "--out", str(out),
+           "--quiet"]
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+    if p.returncode:
+        return {"error": p.stderr.strip() or f"exit {p.returncode}"}
+    summary = json.loads((out / "summary.json").read_text())
+    return {
+        "trace": hashlib.sha256((out / "trace.csv").read_bytes()).hexdigest(),
+        "events": hashlib.sha256((out / "events.csv").read_bytes()).hexdigest(),
+        "summary": {k: v for k, v in summary.items() if k not in NOT_PHYSICS},
+        "outcome": summary.get("outcome"),
+    }
+
+
+def differences(a: dict, b: dict) -> list[str]:
+    if "error" in a or "error" in b:  # both refused the input: the same (their words may differ)
+        return [] if "error" in a and "error" in b else [f"error: {a.get('error')} / {b.get('error')}"]
+    diff = [k for k in ("trace", "events") if a[k] != b[k]]
+    diff += [f"summary.{k}" for k in sorted(set(a["summary"]) | set(b["summary"]))
+             if a["summary"].get(k) != b["summary"].get(k)]
+    return diff
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--ref", required=True, type=Path, help="the build to compare against")
+    ap.add_argument("--new", required=True, type=Path, help="the build under test")
+    ap.add_argument("--duration", type=float, default=8.0, help="seconds per run (default 8)")
+    ap.add_argument("--set", action="append", default=[], help="PATH=VALUE for every run")
+    ap.add_argument("--models", nargs="+", type=Path,
+                    default=[ROOT / "params/models/taga1995.yaml", ROOT / "params/models/taga1991.yaml"])
+    ap.add_argument("--jobs", type=int, default=2)
+    a = ap.parse_args(argv)
+    sets = [f"run.duration={a.duration}", *a.set]
+    todo = cases(a.models)
+    bad = 0
+    with tempfile.TemporaryDirectory(prefix="samerun-") as tmp, ThreadPoolExecutor(a.jobs) as pool:
+        def one(i: int) -> tuple[str, list[str], str]:
+            name, files = todo[i]
+            # the 1991 walker has no pelvis: its added weight goes to the HAT (pipeline config)
+            extra = ["schedule.0.segment=hat"] if "taga1991" in name and "added-weight" in name else []
+            r = fingerprint(a.ref, files, sets + extra, Path(tmp) / f"r{i}")
+            n = fingerprint(a.new, files, sets + extra, Path(tmp) / f"n{i}")
+            return name, differences(r, n), str(n.get("outcome", n.get("error")))
+        for name, diff, outcome in pool.map(one, range(len(todo))):
+            bad += bool(diff)
+            print(f"{'DIFFERS' if diff else 'same   '}  {name:45s} {outcome:10s} {' '.join(diff)}")
+    print(f"{len(todo) - bad} same, {bad} differ ({len(todo)} runs of {a.duration:g} s per build)")
+    return 1 if bad else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,263 @@
+"""What the pipeline's cache holds is checked before anything uses it.
+
+A run's summary.json is valid when it parses as a JSON object with the keys and types of its
+kind (a simulator's summary, or the record run_one writes when the simulator failed) and its
+`params_hash` and `version` equal the rule's (`taga resolve --hash` on the run's parameters,
+pipeline/taga/stamps.py). The sweep steps, the regression and the report load summaries
+through `Checker.summary`, which raises InvalidSummary naming the file.
+
+    python -m pipeline.taga.validate purge --results DIR [--quick 0|1] [--model M]
+
+removes every invalid summary under DIR/runs (and any sweep or measures file that is not a
+JSON object), so that Snakemake recomputes them; `make report` and `make regress` run it
+before Snakemake starts. It also removes the records of runs killed by a signal (tried
+again), and of runs that timed out under a smaller `run_timeout_s` than the config's now.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import re
+import sys
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any, Callable
+
+SIM_OUTCOMES = ("walking", "stalled", "fell", "exploded")
+FAIL_OUTCOMES = ("crashed", "killed", "timeout")  # written by run_one, never by the simulator
+
+
+class InvalidSummary(ValueError):
+    def __init__(self, path: str | Path, reason: str):
+        super().__init__(f"{path}: {reason}")
+        self.path = Path(path)
+        self.reason = reason
+
+
+# ---- a small typed checker --------------------------------------------------------------
+def _num(v: Any) -> bool:
+    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
+
+
+def _int(v: Any) -> bool:
+    return isinstance(v, int) and not isinstance(v, bool)
+
+
+def _opt(f: Callable[[Any], bool]) -> Callable[[Any], bool]:
+    return lambda v: v is None or f(v)
+
+
+def _hash(v: Any) -> bool:
+    return isinstance(v, str) and re.fullmatch(r"[0-9a-f]{64}", v) is not None
+
+
+Check = tuple[Callable[[Any], bool], str]
+NUMBER: Check = (_num, "a finite number")
+OPT_NUMBER: Check = (_opt(_num), "a finite number or null")
+OPT_INT: Check = (_opt(_int), "a whole number or null")
+STRING: Check = (lambda v: isinstance(v, str), "a string")
+LIST: Check = (lambda v: isinstance(v, list), "a list")
+
+# What a consumer of a simulator's summary may rely on (README, "What a run writes").
+SIM_KEYS: dict[str, Check] = {
+    "outcome": (lambda v: v in SIM_OUTCOMES, f"one of {', '.join(SIM_OUTCOMES)}"),
+    "stable": (lambda v: v is None or isinstance(v, bool), "true, false or null"),
+    "simulated_time": NUMBER,
+    "steps": (_int, "a whole number"),
+    "distance": OPT_NUMBER,
+    "cycles": OPT_INT,
+    "mean_speed": OPT_NUMBER,
+    "stride_period": OPT_NUMBER,
+    "step_length": OPT_NUMBER,
+    "phi_amplitude": OPT_NUMBER,
+    "dphi_mean": OPT_NUMBER,
+    "changes": LIST,
+    "duration": NUMBER,
+    "dt": NUMBER,
+    "params_hash": (_hash, "64 hexadecimal digits"),
+    "version": STRING,
+    "files": LIST,
+    "sets": LIST,
+}
+# The record of a run whose simulator failed (pipeline/taga/run_one.py).
+FAIL_KEYS: dict[str, Check] = {
+    "outcome": (lambda v: v in FAIL_OUTCOMES, f"one of {', '.join(FAIL_OUTCOMES)}"),
+    "stable": (lambda v: v is False, "false"),
+    "error": STRING,
+    "exit": OPT_INT,
+    "params_hash": (_opt(_hash), "64 hexadecimal digits or null"),
+    "version": (_opt(lambda v: isinstance(v, str)), "a string or null"),
+    "files": LIST,
+    "sets": LIST,
+}
+
+
+def check(summary: Any, path: str | Path, expected: tuple[str, str] | None = None) -> dict:
+    """The summary itself if it is valid, else InvalidSummary. `expected` is the rule's
+    (params_hash, version); None when the run is not one the plan can name."""
+    if not isinstance(summary, dict):
+        raise InvalidSummary(path, f"expected a JSON object, found {type(summary).__name__}")
+    out = summary.get("outcome")
+    keys = FAIL_KEYS if out in FAIL_OUTCOMES else SIM_KEYS
+    for k, (ok, what) in keys.items():
+        if k not in summary:
+            raise InvalidSummary(path, f"missing key '{k}' (outcome {out!r})")
+        if not ok(summary[k]):
+            raise InvalidSummary(path, f"'{k}' is {summary[k]!r}: expected {what}")
+    if expected is not None:
+        h, v = expected
+        if summary["params_hash"] != h:
+            raise InvalidSummary(path, f"params_hash {summary['params_hash']} is not the rule's {h} "
+                                       "(the summary is of other parameters)")
+        if summary.get("version") is not None and v and summary["version"] != v:
+            raise InvalidSummary(path, f"version {summary['version']} is not the simulator's {v}")
+    return summary
+
+
+def read(path: str | Path, expected: tuple[str, str] | None = None) -> dict:
+    path = Path(path)
+    try:
+        text = path.read_text()
+    except OSError as e:
+        raise InvalidSummary(path, f"cannot be read: {e.strerror or e}") from e
+    try:
+        s = json.loads(text)
+    except (json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InvalidSummary(path, f"not valid JSON ({e})") from e
+    return check(s, path, expected)
+
+
+# ---- the rule's hash for a run folder ---------------------------------------------------
+class Checker:
+    """Validates summaries against the plan of a pipeline config (pconfig.load)."""
+
+    def __init__(self, cfg: dict):
+        self.cfg = cfg
+        self._expected: dict[tuple[str, str], tuple[str, str] | None] = {}
+
+    def expected(self, path: str | Path) -> tuple[str, str] | None:
+        """(params_hash, version) the rule gives runs/<scenario>/<key>/summary.json, or None when
+        the folder is not one the plan can name (no such scenario, a key of unknown axes)."""
+        from . import naming, stamps  # noqa: PLC0415
+        from .runner import ROOT  # noqa: PLC0415
+
+        d = Path(path).parent
+        sc, key = d.parent.name, d.name
+        if (sc, key) not in self._expected:
+            exp = None
+            if (ROOT / "params" / "scenarios" / f"{sc}.yaml").exists():
+                try:
+                    naming.sets(key, self.cfg["axes"])
+                    words = stamps.run_hash(self.cfg, sc, key).split()
+                    exp = (words[0], words[1] if len(words) > 1 else "") if words and words[0] != "unbuilt" else None
+                except (ValueError, stamps.pconfig.ConfigError):
+                    exp = None
+            self._expected[(sc, key)] = exp
+        return self._expected[(sc, key)]
+
+    def summary(self, path: str | Path) -> dict:
+        return read(path, self.expected(path))
+
+    def summaries(self, paths: list[str | Path], jobs: int = 4) -> list[dict]:
+        """Every summary, in order; the first invalid one raises (after the hashes are computed
+        in parallel, `taga resolve --hash` taking a few milliseconds each)."""
+        with ThreadPoolExecutor(jobs) as pool:
+            list(pool.map(self.expected, paths))
+        return [self.summary(p) for p in paths]
+
+
+def add_config_args(ap: argparse.ArgumentParser) -> None:
+    """The options that name the pipeline config a consumer checks summaries against."""
+    ap.add_argument("--quick", default="0", help="1: config-quick.yaml on top of config.yaml")
+    ap.add_argument("--model", default=None, help="the model every run is on (config `model`)")
+
+
+def checker_from_args(a: argparse.Namespace) -> Checker:
+    from . import pconfig  # noqa: PLC0415
+
+    over: dict[str, Any] = {"quick": a.quick}
+    if a.model:
+        over["model"] = a.model
+    return Checker(pconfig.load(over))
+
+
+def config_args(cfg: dict) -> str:
+    """The same options on a command line (for the Snakefile's rules)."""
+    return f"--quick {1 if cfg.get('quick') else 0} --model {cfg['model']}"
+
+
+def fail(prog: str, e: InvalidSummary) -> int:
+    print(f"{prog}: cannot go on: {e}\n{prog}: delete that file (or run `make report` / `make regress`, "
+          "which remove invalid summaries first) so that the run is recomputed", file=sys.stderr)
+    return 2
+
+
+# ---- purge ------------------------------------------------------------------------------
+def stale_reason(s: dict, timeout_s: float | None) -> str | None:
+    """Why a valid record is nevertheless not kept: a kill is not a result of the model."""
+    if s.get("outcome") == "killed":
+        return "the simulator was killed by a signal: tried again"
+    if s.get("outcome") == "timeout" and timeout_s and float(s.get("timeout_s") or 0) < timeout_s:
+        return f"timed out under {s.get('timeout_s')} s, the limit is now {timeout_s} s"
+    return None
+
+
+def purge(results: Path, checker: Checker, log=print) -> list[Path]:
+    """Remove the invalid summaries (and sweep/measure files) under `results`; return them."""
+    removed: list[Path] = []
+    paths = sorted(results.glob("runs/*/*/summary.json"))
+    with ThreadPoolExecutor(4) as pool:
+        list(pool.map(checker.expected, paths))
+    timeout_s = checker.cfg.get("run_timeout_s")
+    for p in paths:
+        try:
+            why = stale_reason(checker.summary(p), timeout_s)
+        except InvalidSummary as e:
+            why = e.reason
+        if why:
+            log(f"validate: removing {p}: {why}")
+            p.unlink(missing_ok=True)
+            removed.append(p)
+    for p in sorted(results.glob("sweeps/*/*.json")) + sorted(results.glob("regress/*.json")):
+        try:
+            ok = isinstance(json.loads(p.read_text()), dict)
+        except (OSError, json.JSONDecodeError, UnicodeDecodeError):
+            ok = False
+        if not ok:
+            log(f"validate: removing {p}: not a JSON object")
+            p.unlink(missing_ok=True)
+            removed.append(p)
+    return removed
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("step", choices=["purge", "check"])
+    ap.add_argument("--results", type=Path, default=Path("results"))
+    add_config_args(ap)
+    ap.add_argument("summaries", nargs="*", type=Path, help="check: these summaries")
+    a = ap.parse_args(argv)
+    from . import pconfig  # noqa: PLC0415
+
+    try:
+        ch = checker_from_args(a)
+    except pconfig.ConfigError as e:
+        print(f"validate: {e}", file=sys.stderr)
+        return 2
+    if a.step == "check":
+        try:
+            ch.summaries(a.summaries)
+        except InvalidSummary as e:
+            return fail("validate", e)
+        return 0
+    if a.results.exists():
+        n = len(purge(a.results, ch, log=lambda m: print(m, file=sys.stderr)))
+        if n:
+            print(f"validate: {n} invalid or stale result(s) removed from {a.results}; they are recomputed",
+                  file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

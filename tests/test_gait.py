@@ -1,0 +1,390 @@
+"""The gait card (pipeline/taga/gait.py): a posed synthetic walker with known answers, its
+command line, and the card of a short real run of the 1995 walker."""
+from __future__ import annotations
+
+import csv
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from conftest import MODEL95, ROOT
+from pipeline.taga import gait
+
+# ---- the posed walker ---------------------------------------------------------------------
+T = 1.0                    # stride time (s)
+V = 1.2                    # forward speed (m/s)
+DT = 0.001                 # trace interval (s)
+DURATION = 7.2
+STANCE = 0.62              # stance fraction of each foot
+HEEL_OFF, FOOT_FLAT = 0.30, 0.08
+BW_PEAK, SPIKE = 1.2, 2.0  # half-sine vertical force peak, 4 ms impact spike (BW)
+HIP_MEAN, HIP_AMP = 10.0, 20.0        # hip flexion 10 + 20 cos(2 pi phase): 30 at heel strike, range 40
+KNEE_PEAK_PCT = 72.0                   # knee flexion 30 + 30 cos(2 pi (phase - 0.72)): 60 at 72 %, 0 at 22 %
+ANKLE_AMP = 15.0                       # dorsiflexion 15 sin(2 pi phase): range 30
+TRUNK_AMP, COM_AMP = 2.0, 0.02         # deg, m: ranges 4 deg and 4 cm
+TOE_FIRST_LEFT = 4.5                   # the one touchdown that lands toe first
+HIP_TR, KNEE_TP = 30.0, -150.0         # hip rhythmic amplitude (N m); knee limit pulse (N m)
+KNEE_STOP = 0.04                       # ... over 4 % of the cycle, the knee straight
+SEGS = {"hat": (34.0, 0.70), "pelvis": (9.0, 0.10), "r_thigh": (6.5, 0.42), "l_thigh": (6.5, 0.42),
+        "r_shank": (3.0, 0.42), "l_shank": (3.0, 0.42), "r_foot_rear": (0.3, 0.1), "l_foot_rear": (0.3, 0.1),
+        "r_foot_front": (0.7, 0.2), "l_foot_front": (0.7, 0.2)}
+MASS = sum(m for m, _ in SEGS.values())
+G = 9.81
+BW = MASS * G
+REAR_ANGLE = 3 * math.pi / 4                     # the heel 45 deg behind and below the ankle
+FRONT_ANGLE = math.asin(0.1 * math.sin(REAR_ANGLE) / 0.2)   # toe at the heel's height: sole flat
+NEUTRAL = REAR_ANGLE - math.pi / 2               # sole flat with the shank vertical: pi/4
+ANKLE_HEIGHT = 0.1 * math.sin(REAR_ANGLE)
+HEIGHT = 0.70 + 0.10 + 0.42 + 0.42 + ANKLE_HEIGHT
+
+
+def phase(t: np.ndarray, side: str) -> np.ndarray:
+    return np.mod(t / T - (0.5 if side == "l" else 0.0), 1.0)
+
+
+def hip_flex(ph): return HIP_MEAN + HIP_AMP * np.cos(2 * np.pi * ph)
+def knee_flex(ph): return 30.0 + 30.0 * np.cos(2 * np.pi * (ph - KNEE_PEAK_PCT / 100))
+def ankle_dorsi(ph): return ANKLE_AMP * np.sin(2 * np.pi * ph)
+
+
+def torque_terms(t: np.ndarray, side: str, joint: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    ph = phase(t, side)
+    if joint == "hip":
+        return HIP_TR * np.sin(2 * np.pi * ph), 0 * t, 0 * t
+    if joint == "knee":
+        return 20 * np.sin(2 * np.pi * ph), 10 * np.cos(2 * np.pi * ph), np.where((ph >= 0.20) & (ph < 0.20 + KNEE_STOP), KNEE_TP, 0.0)
+    return 40 * np.cos(2 * np.pi * ph), 15 * np.sin(2 * np.pi * ph), 0 * t
+
+
+def joint_angle(t: np.ndarray, side: str, joint: str) -> np.ndarray:
+    ph = phase(t, side)
+    return {"hip": -np.radians(hip_flex(ph)), "knee": -np.radians(knee_flex(ph)),
+            "ankle": NEUTRAL - np.radians(ankle_dorsi(ph))}[joint]
+
+
+def joint_rate(t: np.ndarray, side: str, joint: str) -> np.ndarray:
+    """d th/dt of joint_angle, by hand."""
+    ph, w = phase(t, side), 2 * np.pi / T
+    return {"hip": np.radians(HIP_AMP) * w * np.sin(2 * np.pi * ph),
+            "knee": np.radians(30.0) * w * np.sin(2 * np.pi * (ph - KNEE_PEAK_PCT / 100)),
+            "ankle": -np.radians(ANKLE_AMP) * w * np.cos(2 * np.pi * ph)}[joint]
+
+
+def stance_forces(t: np.ndarray, side: str) -> dict[str, np.ndarray]:
+    ph = phase(t, side)
+    s = ph / STANCE
+    on = s < 1
+    fy = np.where(on, BW_PEAK * np.sin(np.pi * np.clip(s, 0, 1)), 0.0)
+    fy = fy + np.where((ph >= 0.02) & (ph < 0.024), SPIKE, 0.0)
+    fx = np.where(on, -0.2 * np.sin(2 * np.pi * np.clip(s, 0, 1)), 0.0)
+    heel = np.where(ph < FOOT_FLAT, 1.0, np.where(ph < HEEL_OFF, 0.5, 0.0))
+    if side == "l":   # the touchdown at TOE_FIRST_LEFT lands on the toe
+        first = (t >= TOE_FIRST_LEFT - 1e-9) & (t < TOE_FIRST_LEFT + FOOT_FLAT * T)
+        heel = np.where(first, 0.0, heel)
+    return {"y": fy * BW, "x": fx * BW, "heel": fy * heel * BW, "toe": fy * (1 - heel) * BW}
+
+
+def contact_y(t: np.ndarray, name: str) -> np.ndarray:
+    if name == "r_heel":
+        return 0.03 + 0.035 * np.sin(2 * np.pi * t)          # lowest -0.005: 1.5 cm of sphere overlap
+    if name == "r_toe":
+        ph = phase(t, "r")
+        return np.where((ph > 0.3) & (ph < 0.4), -0.01, 0.01)  # -0.01: 2 cm, the deepest
+    return 0.01 + 0 * t
+
+
+def params() -> dict:
+    lim = {"k": 100.0, "b": 1.0, "damping": "constant", "spring": "linear"}
+    joints = {"abdomen": {"type": "hinge", "body1": "hat", "at1": "bottom", "body2": "pelvis", "at2": "top",
+                          "reaction": True, "limit": {"lower": -0.4, "upper": 0.4, **lim}}}
+    for s in "rl":
+        joints[f"{s}_hip"] = {"type": "hinge", "body1": f"{s}_thigh", "at1": "top", "body2": "pelvis", "at2": "bottom",
+                              "reaction": True, "limit": {"lower": -1.3, "upper": 0.35, **lim}}
+        joints[f"{s}_knee"] = {"type": "hinge", "body1": f"{s}_thigh", "at1": "bottom", "body2": f"{s}_shank",
+                               "at2": "top", "reaction": True, "limit": {"lower": -2.4, "upper": 0.0, **lim}}
+        joints[f"{s}_ankle"] = {"type": "hinge", "body1": f"{s}_foot_rear", "at1": "top", "body2": f"{s}_shank",
+                                "at2": "bottom", "reaction": True, "limit": {"lower": 0.3, "upper": 1.2, **lim}}
+        joints[f"{s}_foot"] = {"type": "fixed", "body1": f"{s}_foot_rear", "at1": "top", "body2": f"{s}_foot_front",
+                               "at2": "top", "reaction": True}
+    contacts = {f"{s}_{p}": {"segment": f"{s}_foot_{'rear' if p == 'heel' else 'front'}", "at": "bottom",
+                             "radius": 0.01, "foot": {"r": "right", "l": "left"}[s]}
+                for s in "rl" for p in ("heel", "toe")}
+    return {"model": {"name": "posed"}, "world": {"g": G, "ground": {"model": "ode_contact"}},
+            "segments": {k: {"mass": m, "length": L, "com": 0.5} for k, (m, L) in SEGS.items()},
+            "joints": joints, "contacts": contacts,
+            "initial": {"angles": {f"{s}_foot_{p}": (REAR_ANGLE if p == "rear" else FRONT_ANGLE)
+                                   for s in "rl" for p in ("rear", "front")}},
+            "numerics": {"angular_velocity_filter": {"mode": "bodies", "alpha": 0.9}},
+            "outcome": {"fall": {"tilt_segment": "hat"}, "measure": {"settle_time": 1.0, "last_cycles": 4}}}
+
+
+def write_posed_run(d: Path) -> Path:
+    d.mkdir(parents=True, exist_ok=True)
+    t = np.round(np.arange(0, DURATION + DT / 2, DT), 9)
+    cols: dict[str, np.ndarray] = {"t": t}
+    ph = phase(t, "r")
+    cols["hat_th"] = np.pi / 2 + np.radians(TRUNK_AMP) * np.sin(4 * np.pi * ph)
+    for seg in ("r_foot_rear", "r_foot_front", "l_foot_rear", "l_foot_front"):
+        name = seg[0] + ("_heel" if "rear" in seg else "_toe")
+        x = V * t + (0.1 if "front" in seg else -0.05)
+        y = contact_y(t, name)
+        cols |= {f"{seg}_top_x": x - 0.05, f"{seg}_top_y": y + 0.07, f"{seg}_bot_x": x, f"{seg}_bot_y": y}
+    cols["cog_x"] = V * t
+    cols["cog_y"] = 0.9 + COM_AMP * np.cos(4 * np.pi * ph)
+    zero = 0 * t
+    cols |= {"T_abdomen": zero, "Tr_abdomen": zero, "Ti_abdomen": zero, "Tp_abdomen": zero, "th_abdomen": zero}
+    for s in "rl":
+        for j in ("hip", "knee", "ankle"):
+            tr, ti, tp = torque_terms(t, s, j)
+            cols |= {f"T_{s}_{j}": tr + ti + tp, f"Tr_{s}_{j}": tr, f"Ti_{s}_{j}": ti, f"Tp_{s}_{j}": tp,
+                     f"th_{s}_{j}": joint_angle(t, s, j)}
+        f = stance_forces(t, s)
+        cols |= {f"grf_{s}_x": f["x"], f"grf_{s}_y": f["y"], f"F_{s}_heel_y": f["heel"], f"F_{s}_toe_y": f["toe"]}
+    names = list(cols)
+    np.savetxt(d / "trace.csv", np.column_stack([cols[n] for n in names]), delimiter=",",
+               header=",".join(names), comments="", fmt="%.9g")
+    ev = []
+    for k in range(8):
+        for side, t0 in (("right", k * T), ("left", (k + 0.5) * T)):
+            if t0 <= DURATION:
+                ev.append((t0, "touchdown", side))
+            if t0 + STANCE * T <= DURATION:
+                ev.append((t0 + STANCE * T, "liftoff", side))
+    ev.append(((STANCE - 0.5) * T, "liftoff", "left"))   # the left foot was down at t = 0
+    with (d / "events.csv").open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["t", "kind", "detail"])
+        for row in sorted(ev):
+            w.writerow([f"{row[0]:.6f}", row[1], row[2]])
+    (d / "params.resolved.yaml").write_text(yaml.safe_dump(params()))
+    (d / "summary.json").write_text(json.dumps({"outcome": "walking", "fall": None}))
+    return d
+
+
+@pytest.fixture(scope="module")
+def posed(tmp_path_factory) -> tuple[Path, dict]:
+    d = write_posed_run(tmp_path_factory.mktemp("posed") / "run")
+    return d, gait.write_card(d)
+
+
+# ---- the posed walker's card ----------------------------------------------------------------
+
+def test_strides_are_the_last_n_after_the_settle_time(posed):
+    _, c = posed
+    assert c["analysis"]["strides"]["right"] == [[3.0, 4.0], [4.0, 5.0], [5.0, 6.0], [6.0, 7.0]]
+    assert c["analysis"]["strides"]["left"] == [[2.5, 3.5], [3.5, 4.5], [4.5, 5.5], [5.5, 6.5]]
+    d, _ = posed
+    c2 = gait.gait_card(gait.load_run(d), last=2, t_from=1.0)
+    assert c2["analysis"]["strides"]["right"] == [[5.0, 6.0], [6.0, 7.0]]
+
+
+def test_body_geometry_and_ankle_neutral(posed):
+    _, c = posed
+    assert c["body"]["mass"] == pytest.approx(MASS)
+    assert c["body"]["height"] == pytest.approx(HEIGHT, abs=1e-9)
+    assert c["conventions"]["ankle_neutral_sole"]["right"] == pytest.approx(NEUTRAL, abs=1e-9)
+    assert c["conventions"]["ankle_neutral_toe_line"]["left"] == pytest.approx(REAR_ANGLE - FRONT_ANGLE - math.pi / 2)
+
+
+def test_spatiotemporal(posed):
+    _, c = posed
+    st = c["spatiotemporal"]
+    assert st["speed"]["mean"] == pytest.approx(V, rel=1e-6)
+    assert st["speed"]["sd"] == pytest.approx(0, abs=1e-6)
+    assert st["cadence"]["mean"] == pytest.approx(120.0, rel=1e-6)
+    assert st["stride_time"]["mean"] == pytest.approx(T)
+    assert st["stride_length"]["mean"] == pytest.approx(V * T, rel=1e-6)
+    assert st["stride_length_per_height"]["mean"] == pytest.approx(V * T / HEIGHT, rel=1e-6)
+    assert st["double_support_pct"]["mean"] == pytest.approx(2 * (STANCE - 0.5) * 100, abs=1e-6)
+    assert st["flight_time"]["max"] == pytest.approx(0, abs=1e-9)
+    for side in ("right", "left"):
+        assert c["stance"][side]["stance_pct"]["mean"] == pytest.approx(STANCE * 100, abs=1e-6)
+        assert c["stance"][side]["swing_pct"]["mean"] == pytest.approx(100 - STANCE * 100, abs=1e-6)
+
+
+def test_joint_angles_in_human_conventions(posed):
+    _, c = posed
+    for side in ("right", "left"):
+        k = c["kinematics"][side]
+        assert k["hip"]["at_heel_strike"]["mean"] == pytest.approx(HIP_MEAN + HIP_AMP, abs=0.01)
+        assert k["hip"]["range"]["mean"] == pytest.approx(2 * HIP_AMP, abs=0.05)
+        assert k["hip"]["min_at_pct"]["mean"] == pytest.approx(50, abs=1)
+        assert k["knee"]["swing_peak"]["mean"] == pytest.approx(60.0, abs=0.05)
+        assert k["knee"]["max_at_pct"]["mean"] == pytest.approx(KNEE_PEAK_PCT, abs=1)
+        # stance peak: the largest flexion in the first half of stance, here at heel strike
+        assert k["knee"]["stance_peak"]["mean"] == pytest.approx(float(knee_flex(np.array(0.0))), abs=0.05)
+        assert k["knee"]["in_extension_stop_pct"]["mean"] == pytest.approx(100 * KNEE_STOP, abs=0.15)
+        assert k["ankle"]["range"]["mean"] == pytest.approx(2 * ANKLE_AMP, abs=0.05)
+        assert k["ankle"]["at_heel_strike"]["mean"] == pytest.approx(0.0, abs=0.01)
+        assert k["ankle"]["max_at_pct"]["mean"] == pytest.approx(25, abs=1)
+        mean = np.array(k["ankle"]["curve"]["mean"])
+        assert mean == pytest.approx(ankle_dorsi(np.linspace(0, 1, 101)), abs=0.01)
+        assert max(k["hip"]["curve"]["sd"]) < 1e-6
+
+
+def test_rollover(posed):
+    _, c = posed
+    r = c["rollover"]
+    assert r["touchdowns"] == 8
+    assert r["heel_strike_first_pct"] == pytest.approx(100 * 7 / 8)
+    assert r["right"]["first_contact"] == ["heel"] * 4 and r["left"]["first_contact"].count("toe") == 1
+    for side in ("right", "left"):
+        assert r[side]["foot_flat_pct"]["mean"] == pytest.approx(FOOT_FLAT * 100, abs=0.15)
+        assert r[side]["toe_off_pct"]["mean"] == pytest.approx(STANCE * 100, abs=1e-6)
+    assert r["right"]["heel_off_pct"]["mean"] == pytest.approx(HEEL_OFF * 100, abs=0.15)
+    # the heel carries from heel strike (less the first ms below 1 % BW) to heel off
+    assert r["right"]["heel_loaded_pct_of_stance"]["mean"] == pytest.approx(100 * HEEL_OFF / STANCE, abs=0.5)
+
+
+def test_penetration_of_every_contact_point(posed):
+    _, c = posed
+    p = c["penetration"]
+    assert p["points"]["r_heel"]["max_depth"] == pytest.approx(0.015, abs=2e-4)
+    assert p["points"]["r_toe"]["max_depth"] == pytest.approx(0.02, abs=1e-9)
+    assert p["points"]["l_heel"]["max_depth"] == pytest.approx(0.0, abs=1e-9)
+    assert p["worst_point"] == "r_toe" and p["max_depth"] == pytest.approx(0.02)
+    assert p["max_below_ground"] == pytest.approx(0.01)
+
+
+def test_ground_forces_raw_and_averaged(posed):
+    _, c = posed
+    assert c["analysis"]["force_average_window"] == pytest.approx(0.020)
+    for side in ("right", "left"):
+        g = c["grf"][side]
+        spike_base = BW_PEAK * math.sin(math.pi * 0.02 / STANCE)
+        assert g["vertical_peak_raw"]["max"] == pytest.approx(SPIKE + spike_base, abs=0.03)
+        assert g["vertical_peak_avg"]["max"] == pytest.approx(BW_PEAK, abs=0.005)   # the 4 ms spike averaged away
+        assert g["braking_peak_avg"]["mean"] == pytest.approx(-0.2, abs=0.002)
+        assert g["propulsive_peak_raw"]["mean"] == pytest.approx(0.2, abs=0.001)
+
+
+def test_torque_terms_limits_work_and_cost_of_transport(posed):
+    d, c = posed
+    t = np.round(np.arange(3.0, 7.0, DT), 9)
+    tq = c["torques"]
+    assert "r_foot" not in tq and "abdomen" not in tq            # fixed, and never acting nor moving
+    tr, ti, tp = torque_terms(t, "r", "knee")
+    total = tr + ti + tp
+    rms = lambda x: float(np.sqrt(np.mean(x * x)))                  # noqa: E731
+    assert tq["r_knee"]["passive_rms"] == pytest.approx(abs(KNEE_TP) * math.sqrt(KNEE_STOP), rel=0.01)
+    assert tq["r_knee"]["passive_share"] == pytest.approx(rms(tp) / rms(total), rel=0.01)
+    assert tq["r_knee"]["rhythmic_share"] == pytest.approx((20 / math.sqrt(2)) / rms(total), rel=0.01)
+    assert tq["r_knee"]["time_in_limit_pct"] == pytest.approx(100 * KNEE_STOP, abs=0.15)
+    assert tq["r_hip"]["time_in_limit_pct"] == 0.0 and tq["r_hip"]["passive_share"] == 0.0
+    assert sum(tq["r_ankle"]["share_of_terms"].values()) == pytest.approx(1.0)
+    assert c["torques_summary"]["peak_per_kg"] == pytest.approx(float(np.abs(total).max()) / MASS, rel=1e-3)
+    assert c["torques_summary"]["peak_joint"] in ("r_knee", "l_knee")
+    # positive work: the hip's by hand (T and d th/dt in phase: c A pi per stride), the total
+    # against a fine integration of the formulas
+    w = c["energetics"]["positive_work_per_joint"]
+    assert w["r_hip"]["mean"] == pytest.approx(HIP_TR * math.radians(HIP_AMP) * math.pi, rel=0.005)
+    tf = np.linspace(3.0, 4.0, 200001)
+    expected = 0.0
+    for s in "rl":
+        for j in ("hip", "knee", "ankle"):
+            p = np.maximum(sum(torque_terms(tf, s, j)) * joint_rate(tf, s, j), 0)
+            expected += float(np.trapezoid(p, tf))
+    assert c["energetics"]["positive_work"]["mean"] == pytest.approx(expected, rel=0.01)
+    assert c["energetics"]["cost_of_transport"]["mean"] == pytest.approx(expected / (BW * V * T), rel=0.01)
+
+
+def test_trunk_com_and_filter(posed):
+    _, c = posed
+    assert c["trunk"]["pitch_range"]["mean"] == pytest.approx(2 * TRUNK_AMP, abs=0.01)
+    assert c["com"]["vertical_excursion"]["mean"] == pytest.approx(2 * COM_AMP, abs=1e-4)
+    assert c["filter_torque"]["rms"] is None and "needs trace column" in c["filter_torque"]["note"]
+
+
+def test_filter_torque_read_when_the_trace_has_it(tmp_path):
+    d = write_posed_run(tmp_path / "run")
+    rows = list(csv.reader((d / "trace.csv").open()))
+    rows[0].append("Tf_hat")
+    for i, r in enumerate(rows[1:]):
+        r.append("3.0" if i % 2 else "-3.0")
+    with (d / "trace.csv").open("w", newline="") as fh:
+        csv.writer(fh).writerows(rows)
+    c = gait.gait_card(gait.load_run(d))
+    assert c["filter_torque"]["rms"]["hat"] == pytest.approx(3.0)
+
+
+def test_check_table(posed):
+    d, c = posed
+    rows = {r["id"]: r for r in c["checks"]}
+    spec = yaml.safe_load((ROOT / "params" / "sources" / "gait-checks.yaml").read_text())
+    assert list(rows) == [x["id"] for x in spec["checks"]]
+    assert all(r["source"] and r["unit"] for r in rows.values())
+    expect = {"speed": True, "cadence": True, "stance": True, "double_support": True, "flight": True,
+              "hip_flexion_heel_strike": True, "hip_range": True, "knee_swing_peak": True,
+              "knee_stance_peak": True,           # 24.4 deg, at heel strike
+              "knee_extension_stop": True,        # 4 % <= 5 %
+              "ankle_range": True, "heel_strike_first": False, "heel_loaded": True,
+              "vertical_force": True, "penetration": False}
+    for k, v in expect.items():
+        assert rows[k]["pass"] is v, (k, rows[k])
+    assert rows["stance"]["value"] == {"right": pytest.approx(62.0), "left": pytest.approx(62.0)}
+    assert set(rows["passive_limit_share"]["value"]) == {"r_hip", "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"}
+    assert rows["passive_limit_share"]["pass"] is False    # the knees' 150 N m pulse
+    on_disk = json.loads((d / "gait.json").read_text())
+    assert on_disk["checks_total"] == len(rows) and on_disk["checks_passed"] == sum(r["pass"] for r in rows.values())
+    assert (d / "gait.png").stat().st_size > 20000
+    assert not list(d.glob("*.part"))
+
+
+# ---- the command line -----------------------------------------------------------------------
+
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "pipeline.taga.gait", *args], capture_output=True, text=True,
+                          cwd=ROOT, timeout=300)
+
+
+def test_cli_help_and_bad_input(tmp_path):
+    r = cli("--help")
+    assert r.returncode == 0 and "--last" in r.stdout and "--from" in r.stdout
+    r = cli(str(tmp_path / "nowhere"))
+    assert r.returncode == 2 and "not a run folder" in r.stderr
+    d = write_posed_run(tmp_path / "run")
+    (d / "events.csv").rename(d / "events.bak")
+    r = cli(str(d))
+    assert r.returncode == 2 and "events.csv: missing" in r.stderr
+    (d / "events.bak").rename(d / "events.csv")
+    rows = list(csv.reader((d / "trace.csv").open()))
+    i = rows[0].index("Tp_r_knee")
+    with (d / "trace.csv").open("w", newline="") as fh:
+        csv.writer(fh).writerows([r[:i] + r[i + 1:] for r in rows])
+    r = cli(str(d))
+    assert r.returncode == 2 and "missing columns Tp_r_knee" in r.stderr
+    assert not (d / "gait.json").exists() and not (d / "gait.png").exists()
+
+
+def test_cli_too_few_strides(tmp_path):
+    d = write_posed_run(tmp_path / "run")
+    r = cli(str(d), "--from", "6.5")
+    assert r.returncode == 2 and "no complete" in r.stderr
+    r = cli(str(d), "--last", "2", "--no-png")
+    assert r.returncode == 0, r.stderr
+    assert json.loads((d / "gait.json").read_text())["analysis"]["strides"]["right"] == [[5.0, 6.0], [6.0, 7.0]]
+
+
+# ---- a real run -----------------------------------------------------------------------------
+
+def test_card_of_a_real_run(run_taga):
+    r = run_taga("run", str(MODEL95), "--duration", "8", "--trace-every", "0.002", "--quiet")
+    assert r.code == 0, r.stderr
+    p = cli(str(r.out))
+    assert p.returncode == 0, p.stderr
+    c = json.loads((r.out / "gait.json").read_text())
+    spec = yaml.safe_load((ROOT / "params" / "sources" / "gait-checks.yaml").read_text())
+    assert [x["id"] for x in c["checks"]] == [x["id"] for x in spec["checks"]]
+    for row in c["checks"]:
+        assert row["value"] is not None, row["id"]
+        assert isinstance(row["pass"], bool)
+    assert len(c["analysis"]["strides"]["right"]) >= 3
+    assert c["body"]["height"] == pytest.approx(1.70, abs=0.005)
+    assert 0.5 < c["spatiotemporal"]["speed"]["mean"] < 2.0
+    assert (r.out / "gait.png").stat().st_size > 20000

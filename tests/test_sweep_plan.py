@@ -1,0 +1,62 @@
+"""The plan's pieces that decide what runs: shared prefixes, and the edges a second CVODE solver checks."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+from conftest import ROOT
+from pipeline.taga import pconfig
+
+
+def cfg(**over):
+    c = pconfig.load({"quick": "0", "results": "R"})
+    c.update(over)
+    return c
+
+
+def test_prefix_key_drops_only_the_scheduled_change():
+    c = cfg()
+    assert pconfig.prefix_key(c, "robustness-feedback", "factor=0.8") == "default"
+    assert pconfig.prefix_key(c, "robustness-feedback", "factor=0.8+integrator=cvode+rtol=1e-06") == \
+        "integrator=cvode+rtol=1e-06"
+    assert pconfig.prefix_state(c, "gravity-increase", "value=11.81") == ["R/prefix/gravity-increase/default.state"]
+    assert pconfig.prefix_key(c, "timestep", "dt=0.0005+gravity=world") is None  # no scheduled change
+    assert pconfig.prefix_key(c, "steady", "default") is None
+    traced = next(k for k in c["traced"]["slope-progressive-up"])
+    assert pconfig.prefix_key(c, "slope-progressive-up", traced) is None  # its trace starts at t = 0
+    assert pconfig.prefix_key(cfg(prefixes=False), "robustness-feedback", "factor=0.8") is None
+
+
+def test_edge_values_are_both_sides_of_every_change_of_verdict():
+    pts = [{"value": v, "stable": s} for v, s in
+           [(0.4, False), (0.5, True), (1.0, True), (1.6, True), (1.7, False), (1.8, True), (1.9, False)]]
+    assert pconfig.edge_values(pts) == [0.4, 0.5, 1.6, 1.7, 1.8, 1.9]
+    assert pconfig.edge_values([{"value": 1, "stable": True}, {"value": 2, "stable": True}]) == []
+
+
+def test_solvers_step_compares_verdicts_point_by_point(run_taga, tmp_path):
+    real = run_taga("run", ROOT / "params/models/taga1991.yaml", "--duration", "0.5", "--no-trace", out="real")
+    assert real.code == 0, real.stderr
+    runs = {}
+    for v, st in ((0.5, True), (0.6, False)):
+        d = tmp_path / "runs" / "a-scenario-of-this-test" / f"factor={v}"  # no such scenario: no hash to check
+        d.mkdir(parents=True)
+        (d / "summary.json").write_text(json.dumps({**real.summary, "outcome": "walking" if st else "fell",
+                                                    "stable": st}))
+        runs[v] = d / "summary.json"
+    final = tmp_path / "final.json"
+    final.write_text(json.dumps({"points": [{"value": 0.5, "stable": True}, {"value": 0.6, "stable": True}]}))
+    out = tmp_path / "dense.json"
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.sweep_step", "solvers", "--axis", "factor", "--final",
+                        str(final), "--out", str(out), *map(str, runs.values())], cwd=ROOT, capture_output=True,
+                       text=True)
+    assert p.returncode == 0, p.stderr
+    res = json.loads(out.read_text())
+    assert [(r["value"], r["sweep"], r["check"], r["agree"]) for r in res["points"]] == \
+        [(0.5, True, True, True), (0.6, True, False, False)]
+    assert (res["agree"], res["compared"]) == (1, 2)
+    # a sweep without an edge has no runs to check
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.sweep_step", "solvers", "--axis", "factor", "--final",
+                        str(final), "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 0 and json.loads(out.read_text())["compared"] == 0
