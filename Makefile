@@ -37,16 +37,19 @@ LIB_OBJ := $(LIB_SRC:c/%.c=$(BUILD)/obj/%.o)
 TEST_OBJ := $(TEST_SRC:tests/c/%.c=$(BUILD)/obj/tests/%.o)
 DEPS_STAMP := $(BUILD)/.deps-system
 
-.PHONY: all build deps deps-system deps-python test test-c test-py asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
+.PHONY: lint all build deps deps-system deps-python test test-fast test-c test-py asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
 
 all: build
 
 help:
 	@echo "make            build build/taga"
+	@echo "make [BUILD=DIR] [CC=gcc] [OPT=-O2]   build DIR/taga (default build/); every target takes BUILD"
 	@echo "make test       install what is missing, build, run the C unit tests and pytest"
+	@echo "make test-fast  the C unit tests and pytest -m 'not slow' (about 35 s of CPU: the edit-compile-test loop)"
+	@echo "make lint       gcc -fanalyzer on c/ (findings are errors) and no call cycle between its modules"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60]   libFuzzer on the parameter reader for FUZZ_S seconds (tests/fuzz)"
-	@echo "make deps       install missing Debian packages and the Python environment (.venv)"
+	@echo "make deps [PYTHON=python3]   install missing Debian packages and the Python environment (.venv)"
 	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995.free.yaml,"
 	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"
 	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) goes to CAL_APPLY=params/models/taga1995.yaml)"
@@ -54,7 +57,8 @@ help:
 	@echo "make gait RUN=DIR [LAST=N] [FROM=T]   gait card of a run against human walking (DIR/gait.json, DIR/gait.png)"
 	@echo "make bench [REF=OLD_TAGA]   speed of each model (bench/RESULTS.md); REF: side by side with another build"
 	@echo "make bench-report [CORES=N] [KEEP=DIR]   wall time of make report from empty (bench/RESULTS.md)"
-	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR]   the pipeline and the report (DIR/report/)"
+	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR] [MODEL=FILE]   the pipeline and the report (DIR/report/);"
+	@echo "                MODEL: the walker every experiment runs on (default: model: of pipeline/config.yaml)"
 	@echo "make regress [UPDATE=1]   robustness ranges and steady gait against pipeline/regress/baseline.yaml"
 	@echo "make unlock [QUICK=1] [RESULTS=DIR]   remove Snakemake's lock after a hard kill"
 	@echo "make clean      remove build/"
@@ -114,8 +118,20 @@ test: deps build $(BUILD)/test_units
 	$(BUILD)/test_units
 	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q tests
 
+# The edit-compile-test loop: the C unit tests and pytest without the tests marked slow (the
+# pipeline, the CMA-ES searches, the CVODE snapshot splits, the README's examples run as written).
+test-fast: deps build $(BUILD)/test_units
+	$(BUILD)/test_units
+	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" tests
+
 test-c: $(BUILD)/test_units
 	$(BUILD)/test_units
+
+# The simulator's sources under gcc's static analyzer (-fanalyzer, every finding an error), and
+# the module graph without cycles (tests/lint/cycles.py, from the symbols of the objects).
+lint: deps
+	$(MAKE) BUILD=build/lint OPT="-O1 -fanalyzer" build/lint/taga
+	$(PY) tests/lint/cycles.py build/lint/obj
 
 asan: deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g" SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \

@@ -4,12 +4,12 @@
  *   tau'_i dv_i/dt = -v_i + f(u_i),       Q_i = sum_k s_gk sum_j wk_ij f(u_j)
  *
  * numerics.v_update selects tau'_i (eq. 2.1, the default) or tau_i (eq. 3.1 as printed) in
- * the v equation. Euler runs numerics.cpg_substeps steps of dt/N per physics step (thesis 3.3);
- * S and the global state are held over the physics step. CVODE is in cpg_cvode.c.
+ * the v equation. The integrators: Euler (here) and CVODE (cpg_cvode.c); neural.c runs the
+ * configured one over each physics step.
  */
 #include <math.h>
 
-#include "blocks.h"
+#include "cpg.h"
 
 static void compress(const double m[TG_MAX_NEURON][TG_MAX_NEURON], int n, int *start,
                      unsigned char *col, double *val)
@@ -78,43 +78,4 @@ void cpg_euler_step(const tg_cpg *c, double *u, double *v, const double *S, cons
         u[i] += h * du[i];
         v[i] += h * dv[i];
     }
-}
-
-/* Advance a CVODE copy of the generator (the integrator, or Euler's shadow) over the physics
- * step, creating it on first use and restarting it only where the right-hand side jumped: a
- * change of global state or of the neural parameters (only one copy runs in a simulation). */
-static int cvode_step(tg_sim *s, tg_cpg_cvode **c, double *u, double *v, double dt)
-{
-    const tg_params *p = s->p;
-    if (!*c) {
-        *c = cvode_create(p->nneuron, p->cvode_rtol, p->cvode_atol, p->cvode_diagonal);
-        if (!*c) return -1;
-    }
-    int restart = s->s.state != s->cvode_state || s->cpg_changed;
-    s->cvode_state = s->s.state;
-    s->cpg_changed = 0;
-    return cvode_advance(*c, &s->cpg, u, v, s->S, s->s.sg, s->t, s->t + dt, restart);
-}
-
-int cpg_advance(tg_sim *s, double dt)
-{
-    const tg_params *p = s->p;
-    if (p->cpg_integrator == CPG_CVODE) return cvode_step(s, &s->cvode, s->u, s->v, dt);
-    if (p->cpg_shadow && !s->sh_failed) {
-        /* the same inputs, integrated by CVODE alone from the same start: Euler's error */
-        if (!s->shadow)
-            for (int i = 0; i < p->nneuron; i++) { s->u_sh[i] = s->u[i]; s->v_sh[i] = s->v[i]; }
-        if (cvode_step(s, &s->shadow, s->u_sh, s->v_sh, dt)) s->sh_failed = 1;
-    }
-    double h = dt / p->cpg_substeps;
-    for (int k = 0; k < p->cpg_substeps; k++) cpg_euler_step(&s->cpg, s->u, s->v, s->S, s->s.sg, h);
-    if (p->cpg_shadow && !s->sh_failed) {
-        for (int i = 0; i < p->nneuron; i++) {
-            double d = fabs(tg_f(s->u[i]) - tg_f(s->u_sh[i]));
-            s->sh_sq[i] += d * d;
-            if (d > s->sh_max[i]) s->sh_max[i] = d;
-        }
-        s->sh_n++;
-    }
-    return 0;
 }

@@ -6,8 +6,10 @@
  * with the exact Jacobian (numerics.cvode.linear_solver: dense) or with CVODE's diagonal
  * approximation of the Jacobian (diagonal). A stop time at the end of
  * each physics step keeps the solver from stepping past it with the old input. The solver's
- * history carries over from step to step; it is reinitialised only where the right-hand side
+ * history carries over from step to step; it is built anew only where the right-hand side
  * jumps: a change of global state, or a change of the neural parameters by the schedule.
+ * Every SUNDIALS call is checked and a failure names the call (cvode_failure). It builds with
+ * SUNDIALS 6 and 7 (7 removed realtype and CVodeSetErrHandlerFn, and takes a SUNComm).
  */
 #include <cvode/cvode.h>
 #include <cvode/cvode_diag.h>
@@ -18,7 +20,15 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
-#include "blocks.h"
+#include "cpg_cvode.h"
+
+#include <stdio.h>
+
+#if SUNDIALS_VERSION_MAJOR >= 7
+#define TG_SUN_COMM SUN_COMM_NULL
+#else
+#define TG_SUN_COMM NULL
+#endif
 
 struct tg_cpg_cvode {
     SUNContext ctx;
@@ -29,7 +39,9 @@ struct tg_cpg_cvode {
     int n, started, diagonal;
     double rtol, atol;
     long steps; /* internal steps over every reinitialisation */
-    int flag;   /* CVODE's last return flag */
+    int flag;   /* the failing call's return flag */
+    const char *failed; /* the SUNDIALS call that failed, or NULL */
+    char why[96];
     double t;
     const tg_cpg *cpg;
     const double *S, *sg;
@@ -41,7 +53,7 @@ struct tg_cpg_cvode {
     size_t nlog, caplog;
 };
 
-static int rhs(realtype t, N_Vector y, N_Vector ydot, void *data)
+static int rhs(sunrealtype t, N_Vector y, N_Vector ydot, void *data)
 {
     (void)t;
     tg_cpg_cvode *c = data;
@@ -52,7 +64,7 @@ static int rhs(realtype t, N_Vector y, N_Vector ydot, void *data)
 }
 
 /* The Jacobian of eq. 2.1-2.2, exact where f is differentiable (f' = 1 above 0, else 0). */
-static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data, N_Vector t1, N_Vector t2,
+static int jacobian(sunrealtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data, N_Vector t1, N_Vector t2,
                     N_Vector t3)
 {
     (void)t; (void)fy; (void)t1; (void)t2; (void)t3;
@@ -80,9 +92,27 @@ static int jacobian(realtype t, N_Vector y, N_Vector fy, SUNMatrix J, void *data
     return 0;
 }
 
+#if SUNDIALS_VERSION_MAJOR < 7
 static void quiet(int code, const char *module, const char *function, char *msg, void *data)
 {
     (void)code; (void)module; (void)function; (void)msg; (void)data; /* failures are returned */
+}
+#endif
+
+/* A SUNDIALS call's flag (0 success, < 0 failure; CVode's positive returns are successes):
+ * on failure the call's name is kept for cvode_failure, and -1. */
+static int ck(tg_cpg_cvode *c, int flag, const char *call)
+{
+    if (flag >= 0) return 0;
+    c->flag = flag;
+    c->failed = call;
+    return -1;
+}
+
+/* A constructor's result: NULL is a failure of that call. */
+static int ck_new(tg_cpg_cvode *c, const void *made, const char *call)
+{
+    return made ? 0 : ck(c, -1, call);
 }
 
 /* The solver proper, started at t0 from the state in c->y. Every restart builds it anew, so
@@ -103,16 +133,25 @@ static int solver_init(tg_cpg_cvode *c, double t0)
 {
     solver_free(c);
     c->mem = CVodeCreate(CV_BDF, c->ctx);
-    if (!c->mem) return -1;
-    if (CVodeInit(c->mem, rhs, t0, c->y) || CVodeSStolerances(c->mem, c->rtol, c->atol) ||
-        CVodeSetUserData(c->mem, c) || CVodeSetMaxNumSteps(c->mem, 100000) ||
-        CVodeSetMaxErrTestFails(c->mem, 50) || CVodeSetMaxConvFails(c->mem, 50) ||
-        CVodeSetErrHandlerFn(c->mem, quiet, NULL))
+    if (ck_new(c, c->mem, "CVodeCreate") ||
+        ck(c, CVodeInit(c->mem, rhs, t0, c->y), "CVodeInit") ||
+        ck(c, CVodeSStolerances(c->mem, c->rtol, c->atol), "CVodeSStolerances") ||
+        ck(c, CVodeSetUserData(c->mem, c), "CVodeSetUserData") ||
+        ck(c, CVodeSetMaxNumSteps(c->mem, 100000), "CVodeSetMaxNumSteps") ||
+        ck(c, CVodeSetMaxErrTestFails(c->mem, 50), "CVodeSetMaxErrTestFails") ||
+        ck(c, CVodeSetMaxConvFails(c->mem, 50), "CVodeSetMaxConvFails"))
         return -1;
-    if (c->diagonal) return CVDiag(c->mem) ? -1 : 0;
+#if SUNDIALS_VERSION_MAJOR < 7
+    if (ck(c, CVodeSetErrHandlerFn(c->mem, quiet, NULL), "CVodeSetErrHandlerFn")) return -1;
+#endif
+    if (c->diagonal) return ck(c, CVDiag(c->mem), "CVDiag");
     c->A = SUNDenseMatrix(2 * c->n, 2 * c->n, c->ctx);
-    c->LS = c->A ? SUNLinSol_Dense(c->y, c->A, c->ctx) : NULL;
-    if (!c->LS || CVodeSetLinearSolver(c->mem, c->LS, c->A) || CVodeSetJacFn(c->mem, jacobian)) return -1;
+    if (ck_new(c, c->A, "SUNDenseMatrix")) return -1;
+    c->LS = SUNLinSol_Dense(c->y, c->A, c->ctx);
+    if (ck_new(c, c->LS, "SUNLinSol_Dense") ||
+        ck(c, CVodeSetLinearSolver(c->mem, c->LS, c->A), "CVodeSetLinearSolver") ||
+        ck(c, CVodeSetJacFn(c->mem, jacobian), "CVodeSetJacFn"))
+        return -1;
     return 0;
 }
 
@@ -126,9 +165,13 @@ tg_cpg_cvode *cvode_create(int n, double rtol, double atol, int diagonal)
     c->diagonal = diagonal;
     c->x_init = calloc(2 * (size_t)n, sizeof *c->x_init);
     if (!c->x_init) goto fail;
-    if (SUNContext_Create(NULL, &c->ctx)) goto fail;
+    if (ck(c, SUNContext_Create(TG_SUN_COMM, &c->ctx), "SUNContext_Create")) goto fail;
+#if SUNDIALS_VERSION_MAJOR >= 7
+    /* failures are returned and named here: SUNDIALS' own handler would print them */
+    if (ck(c, SUNContext_ClearErrHandlers(c->ctx), "SUNContext_ClearErrHandlers")) goto fail;
+#endif
     c->y = N_VNew_Serial(2 * n, c->ctx);
-    if (!c->y) goto fail;
+    if (ck_new(c, c->y, "N_VNew_Serial")) goto fail;
     N_VConst(0.0, c->y);
     if (solver_init(c, 0.0)) goto fail;
     return c;
@@ -163,7 +206,7 @@ int cvode_advance(tg_cpg_cvode *c, const tg_cpg *cpg, double *u, double *v, cons
     double *x = N_VGetArrayPointer(c->y);
     if (!c->started || restart) {
         long k = 0;
-        if (c->started) CVodeGetNumSteps(c->mem, &k);
+        if (c->started && ck(c, CVodeGetNumSteps(c->mem, &k), "CVodeGetNumSteps")) return -1;
         c->steps += k;
         for (int i = 0; i < c->n; i++) {
             x[i] = u[i];
@@ -176,11 +219,10 @@ int cvode_advance(tg_cpg_cvode *c, const tg_cpg *cpg, double *u, double *v, cons
         if (solver_init(c, t0)) return -1;
         c->started = 1;
     }
-    if (log_input(c, t1, S, sg)) return -1;
-    if (CVodeSetStopTime(c->mem, t1)) return -1;
-    realtype tret;
-    c->flag = CVode(c->mem, t1, c->y, &tret, CV_NORMAL);
-    if (c->flag < 0) return -1;
+    if (log_input(c, t1, S, sg)) return ck(c, -1, "realloc (the input log)");
+    if (ck(c, CVodeSetStopTime(c->mem, t1), "CVodeSetStopTime")) return -1;
+    sunrealtype tret;
+    if (ck(c, CVode(c->mem, t1, c->y, &tret, CV_NORMAL), "CVode")) return -1;
     for (int i = 0; i < c->n; i++) {
         u[i] = x[i];
         v[i] = x[c->n + i];
@@ -196,9 +238,14 @@ long cvode_steps(const tg_cpg_cvode *c)
     return c ? c->steps + n : 0;
 }
 
-const char *cvode_failure(const tg_cpg_cvode *c)
+const char *cvode_failure(tg_cpg_cvode *c)
 {
-    return c ? CVodeGetReturnFlagName(c->flag) : "CVODE could not be created";
+    if (!c) return "CVODE could not be created";
+    if (!c->failed) return "no failure";
+    char *name = CVodeGetReturnFlagName(c->flag); /* allocated by SUNDIALS */
+    snprintf(c->why, sizeof c->why, "%s: %s", c->failed, name ? name : "failed");
+    free(name);
+    return c->why;
 }
 
 void cvode_free(tg_cpg_cvode *c)

@@ -1,6 +1,6 @@
 /* feedback.c: sensory input S_i, a sum of rows gain x feature x gate (thesis 2.4), all
  * multiplied by neurons.feedback_scale (the factor F of thesis 4.7.2). */
-#include "blocks.h"
+#include "feedback.h"
 
 double gate_value(const tg_gate *g, const tg_sense *s)
 {

@@ -6,9 +6,9 @@
  * angular velocity of the COG about the COP (global_angle.rate = cog_velocity) or the
  * difference of successive values (difference).
  */
-#include <math.h>
+#include "globalstate.h"
 
-#include "blocks.h"
+#include <math.h>
 
 double global_angle(const double cop[2], const double cog[2])
 {

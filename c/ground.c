@@ -14,8 +14,10 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "blocks.h"
+#include "ground.h"
+
 #include "body.h"
+#include "run.h"
 
 void contact_erp_cfm(double h, double k, double b, double *erp, double *cfm)
 {
@@ -26,7 +28,10 @@ void contact_erp_cfm(double h, double k, double b, double *erp, double *cfm)
 
 static void add_contact(tg_sim *s, dContactGeom *cg, dBodyID body, int tag)
 {
-    if (s->nrec >= TG_MAX_GROUND_REC) return;
+    if (s->nrec >= TG_MAX_GROUND_REC) { /* cannot happen: 4 per geom at most (run.h) */
+        s->failure = "more ground contacts than TG_MAX_GROUND_REC";
+        return;
+    }
     const tg_params *p = s->p;
     dContact c;
     memset(&c, 0, sizeof c);
@@ -105,7 +110,8 @@ static void spring_forces(tg_sim *s)
         double fx = -p->ground_k * (x[0] - s->spring_anchor[c][0]) - p->ground_b * v[0];
         double fy = -p->ground_k * (x[1] - s->spring_anchor[c][1]) + p->ground_b * (v[1] < 0 ? -v[1] : 0);
         dBodyAddForceAtPos(s->body[ct->at.seg], fx, fy, 0, x[0], x[1], 0);
-        if (s->nrec < TG_MAX_GROUND_REC) {
+        if (s->nrec >= TG_MAX_GROUND_REC) s->failure = "more ground contacts than TG_MAX_GROUND_REC";
+        else {
             tg_ground_rec *r = &s->rec[s->nrec++];
             r->pos[0] = x[0];
             r->pos[1] = x[1];
@@ -168,4 +174,11 @@ void ground_after_step(tg_sim *s)
         }
         dJointGroupEmpty(s->contact_group);
     }
+}
+
+void ground_foot_load(const tg_sim *s, double load[2])
+{
+    load[0] = load[1] = 0;
+    for (int r = 0; r < s->nrec; r++)
+        if (s->rec[r].contact >= 0 && s->rec[r].f[1] > 0) load[s->p->contact[s->rec[r].contact].foot] += s->rec[r].f[1];
 }

@@ -1,4 +1,5 @@
 /* main.c: the taga command line. */
+#include <getopt.h>
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -7,15 +8,17 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "blocks.h"
+#include "cpg_cvode.h"
 #include "load.h"
 #include "odeguard.h"
+#include "measures.h"
 #include "outcome.h"
 #include "output.h"
 #include "params.h"
 #include "schedule.h"
 #include "sim.h"
 #include "snapshot.h"
+#include "summary.h"
 #include "sources.h"
 #include "version.h"
 #include "ynum.h"
@@ -47,7 +50,7 @@ static const char *HELP =
     "                      (params/scenarios/*.yaml). A first file with `extends: PATH` builds on\n"
     "                      the file it names; later files only add to or override what is there.\n"
     "  --set PATH=VALUE    override one value; PATH is dotted (neurons.u0, world.ground.k,\n"
-    "                      muscles.r_hip_ext.terms.0.gain), VALUE is YAML (5.5, [1, 0], true)\n"
+    "                      muscles.m04_r_hip_extensor.terms.0.gain), VALUE is YAML (5.5, [1, 0], true)\n"
     "  --duration S        same as --set run.duration=S\n"
     "  --trace-every S     same as --set run.trace_every=S (seconds between trace rows)\n"
     "\n"
@@ -78,8 +81,10 @@ typedef struct {
     const char *cmd;
     char **files;
     int nfiles;
-    char **sets;
+    char **sets;  /* PATH=VALUE in the order given (--duration and --trace-every among them) */
     int nsets;
+    char **owned; /* the sets this parser wrote, freed with the options */
+    int nowned;
     const char *out;
     int trace, quiet, progress, sources, help, hash, numbers;
     const char *save_state, *load_state;
@@ -87,12 +92,53 @@ typedef struct {
     double save_at; /* < 0: at the end */
 } opts;
 
+static void opts_free(opts *o)
+{
+    for (int i = 0; i < o->nowned; i++) free(o->owned[i]);
+    free(o->owned);
+    free(o->files);
+    free(o->sets);
+}
+
 static int bad(const char *fmt, const char *arg)
 {
     fprintf(stderr, "taga: ");
     fprintf(stderr, fmt, arg);
     fprintf(stderr, "\n%s", USAGE);
     return 2;
+}
+
+enum { OPT_SET = 256, OPT_DURATION, OPT_TRACE_EVERY, OPT_OUT, OPT_NO_TRACE, OPT_QUIET, OPT_PROGRESS, OPT_SOURCES,
+       OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE };
+
+static const struct option LONG_OPTS[] = {
+    { "set", required_argument, NULL, OPT_SET },
+    { "duration", required_argument, NULL, OPT_DURATION },
+    { "trace-every", required_argument, NULL, OPT_TRACE_EVERY },
+    { "out", required_argument, NULL, OPT_OUT },
+    { "no-trace", no_argument, NULL, OPT_NO_TRACE },
+    { "quiet", no_argument, NULL, OPT_QUIET },
+    { "progress", no_argument, NULL, OPT_PROGRESS },
+    { "sources", no_argument, NULL, OPT_SOURCES },
+    { "hash", no_argument, NULL, OPT_HASH },
+    { "numbers", no_argument, NULL, OPT_NUMBERS },
+    { "save-state", required_argument, NULL, OPT_SAVE_STATE },
+    { "save-state-at", required_argument, NULL, OPT_SAVE_STATE_AT },
+    { "load-state", required_argument, NULL, OPT_LOAD_STATE },
+    { "help", no_argument, NULL, 'h' },
+    { NULL, 0, NULL, 0 },
+};
+
+/* A set written by the parser (run.duration=S, run.trace_every=S). */
+static int add_owned_set(opts *o, const char *path, const char *value)
+{
+    size_t n = strlen(path) + strlen(value) + 2;
+    char *t = malloc(n);
+    if (!t) return -1;
+    snprintf(t, n, "%s=%s", path, value);
+    o->owned[o->nowned++] = t;
+    o->sets[o->nsets++] = t;
+    return 0;
 }
 
 static int parse_args(int argc, char **argv, opts *o)
@@ -103,49 +149,57 @@ static int parse_args(int argc, char **argv, opts *o)
     o->save_at = -1;
     o->cmd = argv[1];
     o->files = calloc((size_t)argc, sizeof *o->files);
-    o->sets = calloc((size_t)argc * 2, sizeof *o->sets);
-    static char bufs[4][128];
-    int nb = 0;
-    for (int i = 2; i < argc; i++) {
-        const char *a = argv[i];
-        const char *val = NULL;
-        if (!strncmp(a, "--set=", 6)) val = a + 6;
-        else if (!strcmp(a, "--set")) {
-            if (++i >= argc) return bad("--set needs PATH=VALUE", "");
-            val = argv[i];
-        }
-        if (val) { o->sets[o->nsets++] = (char *)val; continue; }
-        if (!strcmp(a, "--duration") || !strcmp(a, "--trace-every")) {
-            if (++i >= argc) return bad("%s needs a number of seconds", a);
-            if (nb >= 4) return bad("%s given too often", a);
-            snprintf(bufs[nb], sizeof bufs[nb], "%s=%s", !strcmp(a, "--duration") ? "run.duration" : "run.trace_every", argv[i]);
-            o->sets[o->nsets++] = bufs[nb++];
-        } else if (!strcmp(a, "--out")) {
-            if (++i >= argc) return bad("--out needs a folder", "");
-            o->out = argv[i];
-        } else if (!strcmp(a, "--save-state") || !strcmp(a, "--load-state")) {
-            if (++i >= argc) return bad("%s needs a file", a);
-            if (a[2] == 's') o->save_state = argv[i];
-            else o->load_state = argv[i];
-        } else if (!strcmp(a, "--save-state-at")) {
-            if (++i >= argc) return bad("%s needs a time in seconds or `change`", a);
-            char *end = NULL;
-            if (!strcmp(argv[i], "change")) o->save_at_change = 1;
+    o->sets = calloc((size_t)argc, sizeof *o->sets);
+    o->owned = calloc((size_t)argc, sizeof *o->owned);
+    if (!o->files || !o->sets || !o->owned) return bad("out of memory%s", "");
+    /* the options follow the command: getopt_long sees argv[1..] as its program and options */
+    int n = argc - 1;
+    char **av = argv + 1;
+    optind = 1;
+    opterr = 0;
+    for (;;) {
+        int c = getopt_long(n, av, "h", LONG_OPTS, NULL);
+        if (c == -1) break;
+        switch (c) {
+        case OPT_SET: o->sets[o->nsets++] = optarg; break;
+        case OPT_DURATION:
+            if (add_owned_set(o, "run.duration", optarg)) return bad("out of memory%s", "");
+            break;
+        case OPT_TRACE_EVERY:
+            if (add_owned_set(o, "run.trace_every", optarg)) return bad("out of memory%s", "");
+            break;
+        case OPT_OUT: o->out = optarg; break;
+        case OPT_NO_TRACE: o->trace = 0; break;
+        case OPT_QUIET: o->quiet = 1; break;
+        case OPT_PROGRESS: o->progress = 1; break;
+        case OPT_SOURCES: o->sources = 1; break;
+        case OPT_HASH: o->hash = 1; break;
+        case OPT_NUMBERS: o->numbers = 1; break;
+        case OPT_SAVE_STATE: o->save_state = optarg; break;
+        case OPT_LOAD_STATE: o->load_state = optarg; break;
+        case OPT_SAVE_STATE_AT:
+            if (!strcmp(optarg, "change")) o->save_at_change = 1;
             else {
-                o->save_at = strtod(argv[i], &end);
-                if (end == argv[i] || *end || !isfinite(o->save_at) || o->save_at < 0)
-                    return bad("--save-state-at %s: a time >= 0 in seconds, or `change`", argv[i]);
+                char *end = NULL;
+                o->save_at = strtod(optarg, &end);
+                if (end == optarg || *end || !isfinite(o->save_at) || o->save_at < 0)
+                    return bad("--save-state-at %s: a time >= 0 in seconds, or `change`", optarg);
             }
-        } else if (!strcmp(a, "--no-trace")) o->trace = 0;
-        else if (!strcmp(a, "--quiet")) o->quiet = 1;
-        else if (!strcmp(a, "--progress")) o->progress = 1;
-        else if (!strcmp(a, "--sources")) o->sources = 1;
-        else if (!strcmp(a, "--hash")) o->hash = 1;
-        else if (!strcmp(a, "--numbers")) o->numbers = 1;
-        else if (!strcmp(a, "--help") || !strcmp(a, "-h")) o->help = 1;
-        else if (a[0] == '-' && a[1]) return bad("unknown option %s", a);
-        else o->files[o->nfiles++] = (char *)a;
+            break;
+        case 'h': o->help = 1; break;
+        case ':': return bad("%s needs a value", av[optind - 1]);
+        default:
+            if (optopt && optopt < 256) {
+                char opt[3] = { '-', (char)optopt, 0 };
+                return bad("unknown option %s", opt);
+            }
+            /* a long option that needs a value and got none, or one that does not exist */
+            for (const struct option *lo = LONG_OPTS; lo->name; lo++)
+                if (lo->val == optopt && optopt) return bad("%s needs a value", av[optind - 1]);
+            return bad("unknown option %s", av[optind - 1]);
+        }
     }
+    for (int i = optind; i < n; i++) o->files[o->nfiles++] = av[i];
     if (o->nfiles == 0 && !o->help) return bad("%s needs at least one parameter file", o->cmd);
     if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
     if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
@@ -233,132 +287,33 @@ static int cmd_resolve(const opts *o)
     return rc;
 }
 
-static int cmd_run(const opts *o)
+/* A loaded state, checked against this run (trace columns included): 0, or 2 with a message. */
+static int load_state(const opts *o, tg_sim *s, const snapshot_info *info, snapshot_loaded *ld)
 {
-    loaded l;
-    if (load(o, &l)) return 2;
-    tg_sim *s = build(&l);
-    if (!s) {
-        unload(&l);
-        return 2;
-    }
-    tg_params *p = l.p;
-    ynode *root = l.root;
     yt_error err = { { 0 } };
-    char hash[65];
-    tree_hash(root, hash);
-    /* a saved state: what it must share with this run, and the parameters as the run began */
-    tg_params *p0 = NULL;
-    char *compat = NULL;
-    snapshot_loaded ld = { 0 };
-    if (o->save_state || o->load_state) {
-        p0 = malloc(sizeof *p0);
-        compat = snapshot_compat_text(root);
-        if (!p0 || !compat) {
-            fprintf(stderr, "taga: out of memory\n");
-            free(p0);
-            free(compat);
-            sim_destroy(s);
-            unload(&l);
-            return 1;
-        }
-        *p0 = *p;
+    const char *why = NULL;
+    if (snapshot_load(o->load_state, s, info, ld, &err)) why = err.msg;
+    else if (o->trace && !ld->has_trace)
+        why = "--load-state: the state's run wrote no trace.csv, so this one cannot write the whole trace: "
+              "load it with --no-trace, or save the state from a run with a trace";
+    if (!why && o->trace) {
+        size_t hl = 0;
+        char *h = output_trace_header_text(s->model, &hl);
+        if (!h || ld->trace_len < hl || memcmp(h, ld->trace, hl))
+            why = "--load-state: the state's trace.csv has other columns than this run's (another schedule or model)";
+        free(h);
     }
-    snapshot_info info = { TAGA_VERSION, compat, p0, NULL, 0, 0 };
-    if ((o->save_state || o->load_state) && p->planar != PLANAR_BALL_PROJECTION) {
-        /* ODE renormalises a quaternion it is given, and not every quaternion a step leaves
-         * is the result of a normalisation: only the projection's planar rotations are */
-        fprintf(stderr, "taga: --save-state/--load-state need numerics.planar: ball_projection (with %s, "
-                "ODE cannot be given back a body's rotation bit for bit)\n", "hinge_plane2d");
-        free(p0);
-        free(compat);
-        sim_destroy(s);
-        unload(&l);
-        return 2;
-    }
-    if (o->load_state) {
-        const char *why = NULL;
-        if (snapshot_load(o->load_state, s, &info, &ld, &err)) why = err.msg;
-        else if (o->trace && !ld.has_trace)
-            why = "the state's run wrote no trace.csv, so this one cannot write the whole trace: load it with "
-                  "--no-trace, or save the state from a run with a trace";
-        if (!why && o->trace) {
-            size_t hl = 0;
-            char *h = output_trace_header_text(p, &hl);
-            if (!h || ld.trace_len < hl || memcmp(h, ld.trace, hl))
-                why = "the state's trace.csv has other columns than this run's (another schedule or model)";
-            free(h);
-        }
-        if (why) {
-            fprintf(stderr, "taga: %s%s\n", why == err.msg ? "" : "--load-state: ", why);
-            free(ld.trace);
-            free(p0);
-            free(compat);
-            sim_destroy(s);
-            unload(&l);
-            return 2;
-        }
-    }
-    char outdir[4096];
-    if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);
-    else { /* runs/<name of the last file, without folder and extension> */
-        const char *last = o->files[o->nfiles - 1], *slash = strrchr(last, '/');
-        const char *base = slash ? slash + 1 : last, *dot = strrchr(base, '.');
-        snprintf(outdir, sizeof outdir, "runs/%.*s", dot ? (int)(dot - base) : (int)strlen(base), base);
-    }
-    tg_output out;
-    if (output_open(&out, outdir, o->trace, &err)) {
-        fprintf(stderr, "taga: %s\n", err.msg);
-        free(ld.trace);
-        free(p0);
-        free(compat);
-        sim_destroy(s);
-        unload(&l);
-        return 1;
-    }
-    int progress = o->quiet ? 0 : o->progress >= 0 ? o->progress : isatty(2);
-    long trace_k = lround(p->trace_every / p->dt);
-    if (trace_k < 1) trace_k = 1;
-    long nsteps = lround(p->duration / p->dt);
-    long progress_k = lround(1.0 / p->dt);
-    long save_k = o->save_at >= 0 ? lround(o->save_at / p->dt) : -1;
-    if (o->load_state) {
-        output_trace_raw(&out, ld.trace, ld.trace_len);
-        free(ld.trace);
-    } else {
-        output_trace_header(&out, p);
-        output_trace_row(&out, s);
-    }
-    int over = ld.over, saved = 0, rc = 0;
-    double t0 = now();
-    while (!over && s->step < nsteps) {
-        if (o->save_state && (s->step == save_k || (o->save_at_change && schedule_would_fire(s)))) break;
-        int done = odeguard_step(s); /* an ODE failure: exploded, with ODE's message */
-        if (s->step % trace_k == 0 || done) output_trace_row(&out, s);
-        if (progress && s->step % progress_k == 0) {
-            double el = now() - t0;
-            fprintf(stderr, "\rtaga: t = %6.1f / %.1f s  x = %6.2f m  %5.1fx real time ", s->t, p->duration,
-                    s->s.cog[0], el > 0 ? s->t / el : 0);
-        }
-        if (done) over = 1;
-    }
-    if (o->save_state) {
-        /* before outcome_finish, which closes the open stride */
-        info.over = over;
-        info.trace = o->trace ? output_trace_text(&out, &info.trace_len) : NULL;
-        if ((o->trace && !info.trace) || snapshot_save(o->save_state, s, &info, &err)) {
-            if (o->trace && !info.trace) snprintf(err.msg, sizeof err.msg, "--save-state %s: cannot read back trace.csv", o->save_state);
-            fprintf(stderr, "taga: %s\n", err.msg);
-            rc = 1;
-        } else saved = 1;
-        free((char *)info.trace);
-    }
-    free(p0);
-    free(compat);
-    double wall = now() - t0;
-    if (progress) fprintf(stderr, "\n");
-    outcome_finish(s);
-    json_t *sum = outcome_summary(s);
+    if (!why) return 0;
+    fprintf(stderr, "taga: %s\n", why);
+    return 2;
+}
+
+/* The summary of a run: the measures, then what main knows (files, timing, hash). */
+static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, double wall, int saved)
+{
+    const tg_params *p = s->model;
+    json_t *sum = summary_json(s);
+    if (!sum) return NULL;
     json_object_set_new(sum, "model", json_string(p->model_name));
     json_object_set_new(sum, "duration", json_real(p->duration));
     json_object_set_new(sum, "dt", json_real(p->dt));
@@ -376,26 +331,130 @@ static int cmd_run(const opts *o)
     for (int i = 0; i < o->nsets; i++) json_array_append_new(sets, json_string(o->sets[i]));
     json_object_set_new(sum, "sets", sets);
     if (saved) json_object_set_new(sum, "state_saved", json_pack("{s:s, s:f}", "file", o->save_state, "time", s->t));
-    if (rc) {
-        /* the state could not be written: the run's files are not written either */
-    } else if (output_finish(&out, s, root, sum, &err)) {
+    return sum;
+}
+
+static int cmd_run(const opts *o)
+{
+    loaded l;
+    if (load(o, &l)) return 2;
+    tg_sim *s = build(&l);
+    if (!s) {
+        unload(&l);
+        return 2;
+    }
+    const tg_params *p = s->model;
+    yt_error err = { { 0 } };
+    int rc = 0, opened = 0, saved = 0;
+    char *compat = NULL;
+    json_t *sum = NULL;
+    snapshot_loaded ld = { 0 };
+    tg_output out;
+    char hash[65];
+    if (tree_hash(l.root, hash)) {
+        fprintf(stderr, "taga: out of memory\n");
+        rc = 1;
+        goto done;
+    }
+    if (o->save_state || o->load_state) {
+        if (p->planar != PLANAR_BALL_PROJECTION) {
+            /* ODE renormalises a quaternion it is given, and not every quaternion a step
+             * leaves is the result of a normalisation: only the projection's rotations are */
+            fprintf(stderr, "taga: --save-state/--load-state need numerics.planar: ball_projection (with "
+                    "hinge_plane2d, ODE cannot be given back a body's rotation bit for bit)\n");
+            rc = 2;
+            goto done;
+        }
+        if (!(compat = snapshot_compat_text(l.root))) {
+            fprintf(stderr, "taga: out of memory\n");
+            rc = 1;
+            goto done;
+        }
+    }
+    snapshot_info info = { TAGA_VERSION, compat, s->model, NULL, 0, 0 };
+    if (o->load_state && (rc = load_state(o, s, &info, &ld))) goto done;
+    char outdir[4096];
+    if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);
+    else { /* runs/<name of the last file, without folder and extension> */
+        const char *last = o->files[o->nfiles - 1], *slash = strrchr(last, '/');
+        const char *base = slash ? slash + 1 : last, *dot = strrchr(base, '.');
+        snprintf(outdir, sizeof outdir, "runs/%.*s", dot ? (int)(dot - base) : (int)strlen(base), base);
+    }
+    if (output_open(&out, outdir, o->trace, &err)) {
+        fprintf(stderr, "taga: %s\n", err.msg);
+        rc = 1;
+        goto done;
+    }
+    opened = 1;
+    int progress = o->quiet ? 0 : o->progress >= 0 ? o->progress : isatty(2);
+    long trace_k = lround(p->trace_every / p->dt);
+    if (trace_k < 1) trace_k = 1;
+    long nsteps = lround(p->duration / p->dt);
+    long progress_k = lround(1.0 / p->dt);
+    long save_k = o->save_at >= 0 ? lround(o->save_at / p->dt) : -1;
+    if (o->load_state) output_trace_raw(&out, ld.trace, ld.trace_len);
+    else {
+        output_trace_header(&out, p);
+        output_trace_row(&out, s);
+    }
+    int over = ld.over;
+    double t0 = now();
+    while (!over && s->step < nsteps) {
+        if (o->save_state && (s->step == save_k || (o->save_at_change && schedule_would_fire(s)))) break;
+        int done = odeguard_step(s); /* an ODE failure: exploded, with ODE's message */
+        if (s->step % trace_k == 0 || done) output_trace_row(&out, s);
+        if (progress && s->step % progress_k == 0) {
+            double el = now() - t0;
+            fprintf(stderr, "\rtaga: t = %6.1f / %.1f s  x = %6.2f m  %5.1fx real time ", s->t, p->duration,
+                    s->s.cog[0], el > 0 ? s->t / el : 0);
+        }
+        if (done) over = 1;
+    }
+    double wall = now() - t0;
+    if (progress) fprintf(stderr, "\n");
+    if (s->failure) { /* not the walker's doing: the run could not go on (out of memory) */
+        fprintf(stderr, "taga: the run stopped at t = %.4f s: %s\n", s->t, s->failure);
+        rc = 1;
+        goto done;
+    }
+    if (o->save_state) {
+        /* before outcome_finish, which closes the open stride */
+        info.over = over;
+        info.trace = o->trace ? output_trace_text(&out, &info.trace_len) : NULL;
+        if (o->trace && !info.trace) {
+            fprintf(stderr, "taga: --save-state %s: cannot read back trace.csv\n", o->save_state);
+            rc = 1;
+        } else if (snapshot_save(o->save_state, s, &info, &err)) {
+            fprintf(stderr, "taga: %s\n", err.msg);
+            rc = 1;
+        } else saved = 1;
+        free((char *)info.trace);
+        if (rc) goto done; /* the state could not be written: neither are the run's files */
+    }
+    outcome_finish(s);
+    if (!(sum = run_summary(o, s, hash, wall, saved))) {
+        fprintf(stderr, "taga: out of memory\n");
+        rc = 1;
+    } else if (output_finish(&out, s, l.root, sum, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         rc = 1;
     } else if (!o->quiet) {
         json_t *sp = json_object_get(sum, "mean_speed"), *per = json_object_get(sum, "stride_period");
-        fprintf(stderr, "taga: %s: %s after %.2f s, distance %.2f m", p->model_name, outcome_name(s), s->t,
+        fprintf(stderr, "taga: %s: %s after %.2f s, distance %.2f m", p->model_name, measures_outcome(s), s->t,
                 json_real_value(json_object_get(sum, "distance")));
         if (json_is_real(sp)) fprintf(stderr, ", speed %.3f m/s", json_real_value(sp));
         if (json_is_real(per)) fprintf(stderr, ", stride %.3f s", json_real_value(per));
         fprintf(stderr, "; %.1fx real time; results in %s\n", wall > 0 ? s->t / wall : 0, outdir);
     }
-    output_abort(&out);
+done:
+    if (opened) output_abort(&out);
     json_decref(sum);
+    free(ld.trace);
+    free(compat);
     sim_destroy(s);
     unload(&l);
     return rc;
 }
-
 
 int main(int argc, char **argv)
 {
@@ -414,6 +473,12 @@ int main(int argc, char **argv)
         return bad("unknown command '%s'", argv[1]);
     opts o;
     int rc = parse_args(argc, argv, &o);
+    int ode = !rc;
+    if (ode && !dInitODE2(0)) { /* once for the process */
+        fprintf(stderr, "taga: ODE could not be initialised\n");
+        opts_free(&o);
+        return 1;
+    }
     if (!rc && o.help) {
         printf("%s%s", USAGE, HELP);
         rc = -1;
@@ -423,7 +488,7 @@ int main(int argc, char **argv)
         else if (!strcmp(o.cmd, "check")) rc = cmd_check(&o);
         else rc = cmd_resolve(&o);
     }
-    free(o.files);
-    free(o.sets);
+    if (ode) dCloseODE();
+    opts_free(&o);
     return rc < 0 ? 0 : rc;
 }

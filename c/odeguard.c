@@ -13,6 +13,8 @@
 
 #include <ode/ode.h>
 
+#include "events.h"
+
 #define ODE_MESSAGES_SHOWN 3
 
 typedef struct guard {
@@ -73,7 +75,7 @@ int odeguard_call(void (*fn)(void *), void *arg, char *msg, size_t n)
 }
 
 typedef struct {
-    tg_params *p;
+    const tg_params *p;
     tg_registry *reg;
     yt_error *err;
     tg_sim *s;
@@ -85,7 +87,7 @@ static void create_fn(void *a)
     c->s = sim_create(c->p, c->reg, c->err);
 }
 
-tg_sim *odeguard_create(tg_params *p, tg_registry *reg, yt_error *err)
+tg_sim *odeguard_create(const tg_params *p, tg_registry *reg, yt_error *err)
 {
     create_args c = { p, reg, err, NULL };
     char msg[160];

@@ -17,8 +17,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "blocks.h"
 #include "body.h"
+#include "cpg.h"
+#include "events.h"
 #include "snapio.h"
 
 typedef struct {
@@ -58,13 +59,27 @@ static int under(const char *entry, const char *path)
     return !strncmp(entry, path, n) && (entry[n] == 0 || entry[n] == '.');
 }
 
-static void add_targets(sched_state *st, const tg_reg_entry *e)
+/* The registry names each number by its place in the model; the schedule changes the same
+ * number in the run's copy (s->cur), at the same offset, and never the model itself. */
+static int add_targets(tg_sim *s, sched_state *st, const tg_reg_entry *e, yt_error *err)
 {
     size_t add = (size_t)(e->rows * e->cols);
-    st->tg = realloc(st->tg, (st->ntg + add) * sizeof *st->tg);
-    if (!st->tg) { fprintf(stderr, "taga: out of memory\n"); exit(3); }
+    const char *base = (const char *)s->model, *at = (const char *)e->ptr;
+    size_t off = (size_t)(at - base);
+    if (at < base || off + (size_t)(((e->rows - 1) * e->stride + e->cols) * (int)sizeof(double)) > sizeof *s->model) {
+        yt_fail(err, "schedule: %s is not a number of the model (the registry and the model disagree)", e->path);
+        return -1;
+    }
+    target *t = realloc(st->tg, (st->ntg + add) * sizeof *st->tg);
+    if (!t) {
+        yt_fail(err, "schedule: out of memory");
+        return -1;
+    }
+    st->tg = t;
+    double *cur = (double *)((char *)&s->cur + off);
     for (int r = 0; r < e->rows; r++)
-        for (int c = 0; c < e->cols; c++) st->tg[st->ntg++].ptr = e->ptr + r * e->stride + c;
+        for (int c = 0; c < e->cols; c++) st->tg[st->ntg++].ptr = cur + r * e->stride + c;
+    return 0;
 }
 
 int schedule_init(tg_sim *s, yt_error *err)
@@ -95,7 +110,7 @@ int schedule_init(tg_sim *s, yt_error *err)
         for (size_t k = 0; k < s->reg->n; k++) {
             const tg_reg_entry *e = &s->reg->e[k];
             if (c->group ? (e->group & c->group) != 0 : under(e->path, c->path)) {
-                add_targets(st, e);
+                if (add_targets(s, st, e, err)) return -1;
                 st->neural |= under(e->path, "neurons");
             }
         }
@@ -178,7 +193,7 @@ void schedule_apply(tg_sim *s)
         }
     }
     if (neural) {
-        cpg_build(p, &s->cpg);
+        cpg_build(s->p, &s->cpg);
         s->cpg_changed = 1;
     }
 }

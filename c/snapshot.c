@@ -19,54 +19,15 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "blocks.h"
+#include "atomicfile.h"
 #include "body.h"
+#include "cpg.h"
+#include "cpg_cvode.h"
 #include "schedule.h"
 #include "snapio.h"
 
 #define MAGIC "taga-state 1\n"
 #define MAX_STATE_BYTES (1ul << 30)
-
-void snap_bytes(snap_io *io, void *ptr, size_t n)
-{
-    if (io->failed) return;
-    if (io->loading) {
-        if (io->pos + n > io->len) { io->failed = 1; return; }
-        memcpy(ptr, io->buf + io->pos, n);
-        io->pos += n;
-        return;
-    }
-    if (io->len + n > io->cap) {
-        size_t cap = io->cap ? io->cap : 1 << 16;
-        while (cap < io->len + n) cap *= 2;
-        unsigned char *b = realloc(io->buf, cap);
-        if (!b) { io->failed = 1; return; }
-        io->buf = b;
-        io->cap = cap;
-    }
-    memcpy(io->buf + io->len, ptr, n);
-    io->len += n;
-}
-
-void snap_array(snap_io *io, void **ptr, size_t *n, size_t *cap, size_t size)
-{
-    size_t count = *n;
-    SNAP(io, count);
-    if (io->failed) return;
-    if (io->loading) {
-        if (count > (io->len - io->pos) / (size ? size : 1)) { io->failed = 1; return; }
-        free(*ptr);
-        *ptr = NULL;
-        *n = *cap = 0;
-        if (count) {
-            *ptr = malloc(count * size);
-            if (!*ptr) { io->failed = 1; return; }
-            *cap = count;
-        }
-        *n = count;
-    }
-    if (count) snap_bytes(io, *ptr, count * size);
-}
 
 /* A block of variable length (text, a parameter struct): its length, then its bytes. */
 static void snap_blob(snap_io *io, void *ptr, size_t n)
@@ -146,7 +107,7 @@ static void sim_io(snap_io *io, tg_sim *s)
     SNAP(io, s->raw_state_since);
     snap_array(io, (void **)&s->td, &s->ntd, &s->captd, sizeof *s->td);
     snap_array(io, (void **)&s->stride, &s->nstride, &s->capstride, sizeof *s->stride);
-    SNAP(io, s->cur);
+    SNAP(io, s->cur_stride);
     SNAP(io, s->cur_open);
     snap_array(io, (void **)&s->seq, &s->nseq, &s->capseq, sizeof *s->seq);
     snap_array(io, (void **)&s->ev, &s->nev, &s->capev, sizeof *s->ev);
@@ -331,31 +292,14 @@ static int digest(const unsigned char *buf, size_t n, unsigned char md[32])
     return EVP_Digest(buf, n, md, &mdlen, EVP_sha256(), NULL) && mdlen == 32 ? 0 : -1;
 }
 
+/* The file in whole or not at all (atomicfile.c), its messages under --save-state. */
 static int write_all(const char *path, const unsigned char *buf, size_t n, yt_error *err)
 {
-    char part[4200];
-    snprintf(part, sizeof part, "%s.part", path);
-    int fd = open(part, O_WRONLY | O_CREAT | O_TRUNC, 0666);
-    if (fd < 0) {
-        yt_fail(err, "--save-state %s: cannot write %s: %s", path, part, strerror(errno));
-        return -1;
-    }
-    size_t off = 0;
-    while (off < n) {
-        ssize_t w = write(fd, buf + off, n - off);
-        if (w < 0 && errno == EINTR) continue;
-        if (w <= 0) break;
-        off += (size_t)w;
-    }
-    int ok = off == n && fsync(fd) == 0;
-    int saved = errno;
-    if (close(fd)) ok = 0;
-    if (!ok || rename(part, path)) {
-        yt_fail(err, "--save-state %s: cannot write: %s", path, strerror(ok ? errno : saved));
-        unlink(part);
-        return -1;
-    }
-    return 0;
+    if (atomic_write(path, buf, n, err) == 0) return 0;
+    char inner[YT_ERR_LEN];
+    snprintf(inner, sizeof inner, "%s", err->msg);
+    yt_fail(err, "--save-state %s: %s", path, inner);
+    return -1;
 }
 
 int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_error *err)
@@ -528,7 +472,7 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
         goto fail;
     }
     free(compat);
-    tg_params *saved0 = malloc(sizeof *saved0), *now = malloc(sizeof *now);
+    tg_params *saved0 = calloc(1, sizeof *saved0), *now = calloc(1, sizeof *now);
     if (!saved0 || !now) {
         free(saved0);
         free(now);
@@ -539,7 +483,7 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
     snap_blob(&io, now, sizeof *now);
     int over = 0;
     SNAP(&io, over);
-    tg_params *p = s->p;
+    const tg_params *p = s->p;
     /* the saved run's values (what the schedule made of them) in this run's parameters,
      * except this run's own duration, trace interval and schedule */
     double duration = p->duration, trace_every = p->trace_every;
@@ -547,11 +491,11 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
     tg_sched sched[TG_MAX_SCHED];
     memcpy(sched, p->sched, sizeof sched);
     if (!io.failed) {
-        *p = *now;
-        p->duration = duration;
-        p->trace_every = trace_every;
-        p->nsched = nsched;
-        memcpy(p->sched, sched, sizeof sched);
+        s->cur = *now;
+        s->cur.duration = duration;
+        s->cur.trace_every = trace_every;
+        s->cur.nsched = nsched;
+        memcpy(s->cur.sched, sched, sizeof sched);
         cpg_build(p, &s->cpg);
     }
     free(now);

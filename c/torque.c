@@ -9,7 +9,9 @@
  */
 #include <math.h>
 
-#include "blocks.h"
+#include "torque.h"
+
+#include "feedback.h"
 
 void muscles_compute(const tg_params *p, const double *y, const tg_sense *s, double *Tm)
 {

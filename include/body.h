@@ -2,7 +2,7 @@
 #ifndef TAGA_BODY_H
 #define TAGA_BODY_H
 
-#include "sim.h"
+#include "run.h"
 
 int body_build(tg_sim *s, yt_error *err);
 void body_read(tg_sim *s);
@@ -13,9 +13,5 @@ void body_project(tg_sim *s);
 void body_set_planar_rotation(dBodyID b, const double cs[2]);
 void body_apply_joint_torques(tg_sim *s);
 void body_cog(const tg_sim *s, double cog[2], double cogv[2]);
-
-/* ground.c */
-void ground_before_step(tg_sim *s);
-void ground_after_step(tg_sim *s);
 
 #endif

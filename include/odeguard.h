@@ -15,7 +15,7 @@
 #include "sim.h"
 
 /* sim_create under the guard. An ODE failure: NULL and err = "ODE refused the model: ...". */
-tg_sim *odeguard_create(tg_params *p, tg_registry *reg, yt_error *err);
+tg_sim *odeguard_create(const tg_params *p, tg_registry *reg, yt_error *err);
 
 /* sim_step under the guard. An ODE failure ends the run as exploded: the event "exploded"
  * with "ODE: <message>", and 1 (the run is over). */

@@ -5,7 +5,7 @@
 #include <jansson.h>
 #include <stdio.h>
 
-#include "sim.h"
+#include "run.h"
 
 struct tg_outdir_s;
 

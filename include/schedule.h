@@ -2,7 +2,7 @@
 #ifndef TAGA_SCHEDULE_H
 #define TAGA_SCHEDULE_H
 
-#include "sim.h"
+#include "run.h"
 
 int schedule_init(tg_sim *s, yt_error *err);
 void schedule_apply(tg_sim *s);  /* parameter changes, before sensing */

@@ -23,7 +23,7 @@
 
 #include <stddef.h>
 
-#include "sim.h"
+#include "run.h"
 #include "ytree.h"
 
 /* The parameters a state must share with the run that continues it, as text (the resolved

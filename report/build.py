@@ -17,6 +17,7 @@ import math
 import shutil
 import subprocess
 import sys
+from dataclasses import dataclass, field
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
@@ -25,11 +26,12 @@ sys.path.insert(0, str(ROOT))
 sys.path.insert(0, str(HERE))
 
 import jinja2  # noqa: E402
+import jinja2.meta  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 import figures as F  # noqa: E402
-from pipeline.taga import atomic, naming, validate  # noqa: E402
+from pipeline.taga import atomic, naming, pconfig, validate  # noqa: E402
 from pipeline.taga.runner import taga_bin  # noqa: E402
 from pipeline.taga.trace import read_events, read_trace, survived  # noqa: E402
 from stick import stick_plot  # noqa: E402
@@ -137,7 +139,7 @@ def fired(summary: dict) -> tuple[float, float] | None:
     return None
 
 
-# ---- sections ---------------------------------------------------------------------------
+# ---- helpers of the sections ----------------------------------------------------------------
 def robustness(R: Results, ref: dict, cfg_groups: list[str], kind: str = "robustness") -> tuple[list[dict], dict]:
     rows, points = [], {}
     for g in cfg_groups:
@@ -194,6 +196,425 @@ def frequency(tr, col: str, t0: float) -> float | None:
     return float(freqs[int(np.argmax(spec))])
 
 
+# ---- the sections of the report -----------------------------------------------------------
+# Each section function reads what it needs from the runs and returns a Part: its share of the
+# template's context, of numbers.json and of the claims checked (section 8). build() merges the
+# parts in the order of the report, which is also the order of numbers.json.
+class Figures:
+    """The report's figures, drawn into <report>/figures, each named for the template by a key."""
+
+    def __init__(self, out: Path):
+        self.out = out
+        self.dir = out / "figures"
+        self.dir.mkdir(parents=True, exist_ok=True)
+        self.paths: dict[str, str] = {}
+
+    def add(self, key: str, path: Path) -> None:
+        self.paths[key] = str(path.relative_to(self.out))
+
+
+@dataclass
+class Part:
+    """One section's share of the report: template context, numbers.json entries, claims checked."""
+    context: dict = field(default_factory=dict)
+    numbers: dict = field(default_factory=dict)
+    checks: list[dict] = field(default_factory=list)
+
+
+STEADY_NUMBERS = ("outcome", "mean_speed", "stride_period", "step_length", "cycles", "phi_amplitude", "phi_mean",
+                  "dphi_mean", "dphi_amplitude", "states_in_order", "state_order_violations", "real_time_factor",
+                  "step_cost_us", "params_hash", "distance", "tilt_mean")
+
+
+def stick_every(ref: dict) -> float:
+    """The thesis's interval between stick figures (s)."""
+    return ref["steady"]["stick_every_s"]["thesis"]
+
+
+def steady_measure(R: Results) -> dict:
+    """outcome.measure of the steady run (settle and hold times)."""
+    return (resolved(R, "steady").get("outcome") or {}).get("measure") or {}
+
+
+def steady_figures(R: Results, st_tr, figs: Figures, every: float) -> list[float] | None:
+    """Figs. 4.1-4.7 from the steady run's trace; the last stride drawn, None when there is none."""
+    d = figs.dir
+    figs.add("stick_steady", stick_plot(st_tr, d / "fig4_2_stick_steady.png", every,
+                                        title=f"Steady walking, traced every {every:g} s (Figs. 4.1-4.2)"))
+    figs.add("global_steady", F.global_angle(st_tr, d / "fig4_3_global.png",
+                                             "Global angle, its velocity and the global states (Fig. 4.3)"))
+    cyc = F.last_cycle(st_tr, touchdowns(R.dir("steady")))
+    if cyc:
+        mus = [(f"Tm_{m}", m) for m in st_tr.prefixed("Tm_")]
+        figs.add("torques_rhythmic", F.cycle_panels(st_tr, cyc, mus, d / "fig4_4a_rhythmic.png",
+                                                    "Rhythmic force controller, per muscle (Fig. 4.4 left)", "N m", ncols=5))
+        joints = list(st_tr.prefixed("Ti_"))
+        figs.add("torques_impedance", F.cycle_panels(st_tr, cyc, [(f"Ti_{j}", j) for j in joints], d / "fig4_4b_impedance.png",
+                                                     "Impedance controller, per joint (Fig. 4.4 right)", "N m"))
+        figs.add("torques_joints", F.cycle_panels(st_tr, cyc, [(f"T_{j}", j) for j in joints], d / "fig4_5_joints.png",
+                                                  "Torques at the joints (Fig. 4.5)", "N m"))
+        segs = list(st_tr.segments())
+        figs.add("angles", F.cycle_panels(st_tr, cyc, [(f"{s}_th", s) for s in segs], d / "fig4_6_angles.png",
+                                          "Segment angles, pi/2 drawn (Fig. 4.6)", "rad", ncols=5, hline=math.pi / 2))
+    figs.add("neurons", F.neurons(st_tr, d / "fig4_7_neurons.png", "Neuron outputs (Fig. 4.7)"))
+    return list(cyc) if cyc else None
+
+
+def steady_claims(st_tr, t0: float, ref: dict) -> Part:
+    """The qualitative claims of 4.1, measured on the steady trace after t0 (the start-up)."""
+    part = Part()
+    lo2, hi2 = ref["claims"]["abdomen_twice"]["ratio"]
+    rise_min = ref["claims"]["phi_rises_slowly"]["rising_fraction"]
+    names = st_tr.prefixed("y_")
+    if "abd_f" in names and "rhip_f" in names:
+        fa = frequency(st_tr, "y_abd_f", t0)
+        fh = frequency(st_tr, "y_rhip_f", t0)
+        ratio = fa / fh if fa and fh else None
+        part.numbers["abdomen_to_hip_frequency"] = ratio
+        part.checks.append({"claim": "Neurons 1-2 (abdomen) oscillate at twice the frequency of the others", "section": "4.1",
+                            "measure": f"frequency ratio abdomen / hip {num(ratio, '{:.2f}')} (twice: {lo2:g} to {hi2:g})",
+                            "verdict": ratio is not None and lo2 <= ratio <= hi2})
+    # Phi itself (not its rate about the centre of pressure, which jumps with the COP)
+    sel = st_tr.t >= t0
+    dphi = np.diff(st_tr["phi"][sel])
+    rising = float((dphi > 0).mean()) if len(dphi) else None
+    part.numbers["phi_rising_fraction"] = rising
+    part.checks.append({"claim": "The global angle rises slowly and drops fast", "section": "4.1",
+                        "measure": f"Phi rises {num(rising * 100 if rising is not None else None, '{:.0f}')}% of the time "
+                                   f"(slowly: more than {rise_min * 100:g}%)",
+                        "verdict": rising is not None and rising > rise_min})
+    return part
+
+
+def steady_section(R: Results, ref: dict, figs: Figures) -> Part:
+    """Section 1, steady walking (4.1, Figs. 4.1-4.7): its measures, figures and claims."""
+    steady = R.run("steady")
+    st_tr = R.trace("steady")
+    measure = steady_measure(R)
+    every = stick_every(ref)
+    nums = {k: (steady or {}).get(k) for k in STEADY_NUMBERS}
+    part = Part(context={"steady_summary": steady or {}, "hold_time": measure.get("hold_time"), "stick_every": every},
+                numbers={"steady": nums})
+    if st_tr is not None and steady:
+        cyc = steady_figures(R, st_tr, figs, every)
+        if cyc:
+            nums["cycle"] = cyc
+        claims = steady_claims(st_tr, measure.get("settle_time", 0.0), ref)  # after the start-up, as the outcome's measures
+        nums.update(claims.numbers)
+        part.checks += claims.checks
+    return part
+
+
+def feedback_speed(R: Results, fb_points: list[dict] | None, figs: Figures) -> Part:
+    """Fig. 4.21's claim: the mean speed after the change against F, within the stable range containing 1."""
+    part = Part()
+    fb_iv = (R.sweep("robustness", "feedback") or {}).get("containing_reference")
+    if not fb_points or not fb_iv:
+        return part
+    pts = []
+    for p in fb_points:
+        if not fb_iv[0] - 1e-9 <= p["value"] <= fb_iv[1] + 1e-9:
+            continue
+        s = R.summary(Path(p["run"]) / "summary.json" if Path(p["run"]).is_absolute() else ROOT / p["run"] / "summary.json")
+        ch = (s or {}).get("changes") or [{}]
+        after = (ch[0].get("after") or {}).get("mean_speed")
+        if p["stable"] and after is not None:
+            pts.append({"value": p["value"], "speed": after})
+    if not pts:
+        return part
+    figs.add("feedback_speed", F.speed_vs(pts, figs.dir / "fig4_21_speed_vs_F.png",
+                                          "Mean speed against the sensory factor F in the stable range containing 1 (4.7.2)", "F"))
+    sp = sorted(pts, key=lambda x: x["value"])
+    part.numbers["feedback_speed"] = sp
+    part.checks.append({"claim": "Within the stable range, mean speed increases with F", "section": "4.7.2",
+                        "measure": f"{num(sp[0]['speed'])} m/s at F = {sp[0]['value']:g}, "
+                                   f"{num(sp[-1]['speed'])} m/s at F = {sp[-1]['value']:g}",
+                        "verdict": len(sp) >= 3 and sp[-1]["speed"] > sp[0]["speed"]})
+    return part
+
+
+def robustness_section(R: Results, ref: dict, cfg: dict, figs: Figures) -> Part:
+    """Section 2, robustness (4.7): the stable ranges of every group, and mean speed against F."""
+    rows, points = robustness(R, ref, list(cfg["robustness"]["groups"]))
+    if points:
+        figs.add("robustness", F.stability(points, figs.dir / "fig4_7x_robustness.png",
+                                           "Stable gait against the factor of each group (4.7.1-4.7.5)", "factor",
+                                           {g: (ref["robustness"][g]["thesis"], ref["robustness"][g]["taga"]) for g in points}))
+    fb = feedback_speed(R, points.get("feedback"), figs)
+    return Part(context={"robustness_rows": rows, "fine_step": cfg["robustness"]["fine"]},
+                numbers={"robustness": {r["group"]: {"range": r["ours"], "intervals": r["intervals"]} for r in rows},
+                         **fb.numbers},
+                checks=fb.checks)
+
+
+def cvode_robustness_section(R: Results, ref: dict, cfg: dict) -> Part:
+    """Section 7's robustness with CVODE: the ranges, and the verdicts at its edges with the dense solver."""
+    groups = cfg["integrators"].get("robustness_groups") or []
+    rows, _ = robustness(R, ref, groups, "robustness-cvode")
+    solver = cfg["integrators"].get("robustness_solver", "dense")
+    dense = []  # the sweep's verdicts at its edges, again with the dense solver
+    for g in groups:
+        d = R.sweep("robustness-cvode", f"{g}.dense")
+        if d:
+            dense.append({"group": g, "what": next((r["what"] for r in rows if r["group"] == g), g),
+                          "points": d["points"], "agree": d["agree"], "compared": d["compared"]})
+    return Part(context={"cvode_robustness_rows": rows, "cvode_dense_checks": dense, "cvode_sweep_solver": solver},
+                numbers={"robustness_cvode": {r["group"]: {"range": r["ours"], "intervals": r["intervals"]} for r in rows},
+                         "robustness_cvode_solvers": {"sweep_solver": solver, "checks": dense}})
+
+
+def slopes_gravity_section(R: Results, cfg: dict, figs: Figures) -> Part:
+    """Section 3, slopes (4.2) and gravity (4.3): the limits of each sweep and their figures."""
+    slope_rows = limits(R, "slopes", list(cfg["slopes"]["sweeps"]), math.degrees)
+    grav_rows = limits(R, "gravity", list(cfg["gravity"]["sweeps"]), lambda v: v)
+    sl_pts = {n: R.sweep("slopes", n)["points"] for n in cfg["slopes"]["sweeps"] if R.sweep("slopes", n)}
+    if sl_pts:
+        figs.add("slopes", F.stability(sl_pts, figs.dir / "fig4_9_slopes.png", "Stable gait against the slope (4.2)",
+                                       "slope (degrees)", transform=math.degrees))
+    gr_pts = {n: R.sweep("gravity", n)["points"] for n in cfg["gravity"]["sweeps"] if R.sweep("gravity", n)}
+    if gr_pts:
+        figs.add("gravity_sweep", F.stability(gr_pts, figs.dir / "fig4_14x_gravity.png",
+                                              "Stable gait against the gravity reached (4.3)", "g (m/s^2)"))
+    return Part(context={"slope_rows": slope_rows, "gravity_rows": grav_rows},
+                numbers={"slopes_deg": {r["name"]: r["limit"] for r in slope_rows},
+                         "gravity": {r["name"]: r["limit"] for r in grav_rows}})
+
+
+def response_title(R: Results, scen: str, key: str) -> str:
+    """The title of a traced run's response figure: the thesis's figure and the change, from the run."""
+    ga_from = (resolved(R, scen, key).get("global_angle") or {}).get("per_state_from", 0)
+    return {"push-forward": f"{describe_change(R, scen, key)} (Fig. 4.16)",
+            "push-backward": f"{describe_change(R, scen, key)} (Fig. 4.16)",
+            "added-weight": f"{describe_change(R, scen, key)} (Fig. 4.17)",
+            "slope-progressive-up": f"Progressive slope, {key} rad: {describe_change(R, scen, key)} (Figs. 4.8-4.9)",
+            "slope-sudden-up": f"Sudden slope, {key} rad: {describe_change(R, scen, key)} (Figs. 4.11-4.13)",
+            "gravity-increase": f"Gradual increase of gravity: {describe_change(R, scen, key)} (Fig. 4.14)",
+            "gravity-decrease": f"Gradual decrease of gravity: {describe_change(R, scen, key)} (Fig. 4.15)",
+            "states-without-phi": "States without the global angle, eq. 4.4 (Fig. 4.18)",
+            "no-global-angle": f"No global angle in states or sensory input from t = {ga_from:g} s (Fig. 4.19)"}.get(scen, scen)
+
+
+def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part:
+    """The response figures of the traced runs (sections 3 to 5): stick figures, Phi and the change."""
+    for scen, keys in cfg["traced"].items():
+        for key in keys:
+            if key == "*":
+                continue
+            s, tr = R.run(scen, key), R.trace(scen, key)
+            if not s or tr is None or scen in ("steady",):
+                continue
+            f = fired(s)
+            extra, label = None, ""
+            if scen.startswith("slope"):
+                extra, label = "sched_slope", "slope (rad)"
+            elif scen.startswith("gravity"):
+                extra, label = "sched_gravity", "g (m/s^2)"
+            if scen.startswith(("push", "added")):  # the stick figures from two seconds before the change
+                t0, t1, step = max(0.0, f[0] - 2.0) if f else 0.0, s.get("simulated_time", 10), every
+            else:
+                t0, t1, step = 0.0, s.get("simulated_time", 10), 0.3
+            figs.add(f"resp_{scen}", F.response(tr, figs.dir / f"resp_{scen}.png", f"{response_title(R, scen, key)}: {s.get('outcome')}",
+                                                t0, t1, step, f, extra if tr.has(extra or "") else None, label))
+    return Part()
+
+
+PERTURBATIONS = ("push-forward", "push-backward", "added-weight")
+
+
+def perturbation_claim(R: Results, ref: dict, r: dict) -> dict:
+    """4.4's claim on one perturbation row: a push is survived; the weight lowers Phi's amplitude and mean dPhi/dt."""
+    if r["scenario"].startswith("push"):
+        return {"claim": f"{describe_change(R, r['scenario'])}: survived", "section": "4.4.1",
+                "measure": f"outcome {r['outcome']}, stable {num(r['stable'])}", "verdict": r["stable"] is True}
+    a0, a1 = r["phi_amp"]
+    d0, d1 = r["dphi_mean"]
+    v0, v1 = r["dphi_amp"]
+    same = ref["claims"]["weight_dphi_amp_same"]["relative"]
+    ok = None not in (a0, a1, d0, d1, v0, v1) and a1 < a0 and d1 < d0 and abs(v1 - v0) <= same * abs(v0)
+    return {"claim": f"{describe_change(R, r['scenario'])}: Phi amplitude and mean dPhi/dt decrease, "
+                     "dPhi/dt amplitude about the same",
+            "section": "4.4.2", "measure": f"Phi amp {num(a0)} -> {num(a1)}, mean dPhi {num(d0)} -> {num(d1)}, "
+                                          f"dPhi amp {num(v0)} -> {num(v1)} (the same: within {same * 100:g}%)",
+            "verdict": ok}
+
+
+def perturbations_section(R: Results, ref: dict) -> Part:
+    """Section 4, pushes and weight (4.4): the gait before and after each change."""
+    rows = []
+    for scen in PERTURBATIONS:
+        s = R.run(scen)
+        if not s:
+            continue
+        ch = (s.get("changes") or [{}])[0]
+        b, af = ch.get("before") or {}, ch.get("after") or {}
+        rows.append({"scenario": scen, "outcome": s.get("outcome"), "stable": s.get("stable"),
+                     "phi_amp": [b.get("phi_amplitude"), af.get("phi_amplitude")],
+                     "dphi_mean": [b.get("dphi_mean"), af.get("dphi_mean")],
+                     "dphi_amp": [b.get("dphi_amplitude"), af.get("dphi_amplitude")],
+                     "speed": [b.get("mean_speed"), af.get("mean_speed")]})
+    return Part(context={"perturbation_rows": rows, "change_text": {sc: describe_change(R, sc) for sc in PERTURBATIONS}},
+                numbers={"perturbations": rows}, checks=[perturbation_claim(R, ref, r) for r in rows])
+
+
+def global_angle_section(R: Results) -> Part:
+    """Section 5, the global-angle variants (4.5): each still walks?"""
+    rows = []
+    for scen in ("steady", "states-without-phi", "no-global-angle"):
+        s = R.run(scen)
+        if s:
+            rows.append({"scenario": scen, "outcome": s.get("outcome"), "speed": s.get("mean_speed"),
+                         "period": s.get("stride_period"), "in_order": s.get("states_in_order")})
+    checks = [{"claim": f"{r['scenario']} still walks", "section": "4.5", "measure": f"outcome {r['outcome']}",
+               "verdict": r["outcome"] == "walking"} for r in rows[1:]]
+    per_state_from = (resolved(R, "no-global-angle").get("global_angle") or {}).get("per_state_from")
+    return Part(context={"global_angle_rows": rows, "per_state_from": per_state_from},
+                numbers={"global_angle_variants": rows}, checks=checks)
+
+
+def timestep_claim(rows: list[dict], dts: list[float]) -> tuple[dict, dict]:
+    """3.6.1's claim: per-body gravity walks at a step over ten times world gravity's largest.
+    Returns the largest walking steps (numbers.json) and the check."""
+    def largest_walking(mode: str) -> float | None:
+        ok = [r["dt"] for r in rows if r["gravity"] == mode and r["outcome"] == "walking"]
+        return max(ok) if ok else None
+    lp, lw = largest_walking("per_body"), largest_walking("world")
+    check = {"claim": "Per-body gravity allows a time step more than ten times larger than world gravity",
+             "section": "3.6.1", "measure": f"largest walking step: per-body {num(lp and lp * 1e3, '{:g}')} ms, "
+                                            f"world {num(lw and lw * 1e3, '{:g}')} ms",
+             # per-body walking at the largest step swept only bounds its limit from below
+             "verdict": True if lp and lw and lp >= 10 * lw
+             else None if lp is not None and lp >= max(dts) else False}
+    return {"per_body": lp, "world": lw}, check
+
+
+def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
+    """Section 6, time step and gravity mode (4.6, 3.6.1)."""
+    tcfg = cfg["timestep"]
+    rows = []
+    for d in tcfg["dt"]:
+        for g in tcfg["gravity"]:
+            key = naming.encode({"dt": d, "gravity": g})
+            s = R.run(tcfg["scenario"], key)
+            if not s:
+                continue
+            rows.append({"dt": d, "gravity": g, "outcome": s.get("outcome"), "survived": survived(s),
+                         "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key})
+    part = Part(context={"timestep_rows": rows}, numbers={"timestep": rows})
+    if not rows:
+        return part
+    figs.add("timestep", F.timestep(rows, figs.dir / "fig4_20_timestep.png", "Time step and gravity mode (Figs. 3.6, 4.20)"))
+    sticks = []
+    for r in rows:
+        if r["gravity"] == "per_body":
+            tr = R.trace(tcfg["scenario"], r["key"])
+            if tr is not None:
+                sticks.append((f"dt = {r['dt'] * 1e3:g} ms", tr))
+    if sticks:
+        figs.add("timestep_sticks", F.stick_rows(sticks[:6], figs.dir / "fig4_20_sticks.png", 0.3,
+                                                 "Stick figures at several time steps, per-body gravity (Fig. 4.20)"))
+    largest, check = timestep_claim(rows, tcfg["dt"])
+    part.numbers["timestep_largest_walking"] = largest
+    part.checks.append(check)
+    return part
+
+
+def integrators_section(R: Results, cfg: dict, figs: Figures) -> Part:
+    """Section 7, Euler against CVODE (issue 6): Euler's error by sub-steps and the fewest that match CVODE's gait."""
+    rows = []
+    for n in cfg["integrators"]["substeps"]:
+        s = R.run("steady", naming.encode({"shadow": "cvode", "substeps": n}))
+        if s and s.get("cpg_shadow"):
+            rows.append({"substeps": n, "rms": s["cpg_shadow"]["rms"], "max": s["cpg_shadow"]["max"],
+                         "speed": s.get("mean_speed"), "period": s.get("stride_period"), "outcome": s.get("outcome"),
+                         "cost_us": s.get("step_cost_us")})
+    cv = R.run("steady", naming.encode({"integrator": "cvode"}))
+    gait_rtol = cfg["integrators"]["gait_rtol"]
+    enough = None  # the fewest sub-steps whose gait is within gait_rtol of CVODE's (speed and stride)
+    if cv and cv.get("mean_speed") and cv.get("stride_period"):
+        for r in sorted(rows, key=lambda x: x["substeps"]):
+            if r["speed"] and r["period"] and abs(r["speed"] / cv["mean_speed"] - 1) < gait_rtol \
+                    and abs(r["period"] / cv["stride_period"] - 1) < gait_rtol:
+                enough = r["substeps"]
+                break
+    if rows:
+        figs.add("integrators", F.integrators(rows, figs.dir / "integrators.png", "Euler against CVODE on the same inputs (steady walk)"))
+    return Part(context={"integrator_rows": rows, "cvode_run": cv, "fewest_substeps": enough, "gait_rtol": gait_rtol},
+                numbers={"integrators_enough": enough, "integrators": {"substeps": rows, "cvode": None if not cv else {
+                    "outcome": cv.get("outcome"), "speed": cv.get("mean_speed"), "period": cv.get("stride_period"),
+                    "cost_us": cv.get("step_cost_us")}}})
+
+
+def sh(cmd: list[str]) -> str:
+    """A command's standard output, stripped; empty when it cannot be run."""
+    try:
+        return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT).stdout.strip()
+    except OSError:
+        return ""
+
+
+def provenance_section(R: Results, model: str) -> Part:
+    """Section 9, provenance: commit, program, model and its sources, runs and their time."""
+    steady = R.run("steady") or {}
+    nruns, wall, cpu = R.benchmarks()
+    prov = {"commit": sh(["git", "rev-parse", "HEAD"]) or "unknown",
+            "dirty": bool(sh(["git", "status", "--porcelain", "--untracked-files=no"])),
+            "version": sh([str(taga_bin()), "--version"]), "runs": nruns, "wall_s": wall, "cpu_s": cpu,
+            "model": model, "model_hash": steady.get("params_hash"), "dt": steady.get("dt"),
+            "source_kinds": source_kinds(ROOT / model), "check": sh([str(taga_bin()), "check", model, "--sources"])}
+    return Part(context={"provenance": prov}, numbers={"provenance": prov})
+
+
+def sections(R: Results, cfg: dict, ref: dict, figs: Figures, model: str) -> list[Part]:
+    """Every section's part, in the order of the report and of numbers.json."""
+    return [steady_section(R, ref, figs),
+            robustness_section(R, ref, cfg, figs),
+            cvode_robustness_section(R, ref, cfg),
+            slopes_gravity_section(R, cfg, figs),
+            response_figures(R, cfg, figs, stick_every(ref)),
+            perturbations_section(R, ref),
+            global_angle_section(R),
+            timestep_section(R, cfg, figs),
+            integrators_section(R, cfg, figs),
+            provenance_section(R, model)]
+
+
+def merge(parts: list[Part]) -> tuple[dict, dict]:
+    """The template context and numbers.json of all the parts; the claims checked, in order, as
+    numbers.json "checks" and the context's claim_checks (section 8)."""
+    context: dict = {}
+    numbers: dict = {}
+    checks: list[dict] = []
+    for p in parts:
+        for mine, theirs in ((context, p.context), (numbers, p.numbers)):
+            dup = mine.keys() & theirs.keys()
+            if dup:
+                raise ValueError(f"two sections give {sorted(dup)}")
+            mine.update(theirs)
+        checks += p.checks
+    numbers["checks"] = checks
+    context["claim_checks"] = checks
+    return context, numbers
+
+
+def render(context: dict, template: str = "report.html.j2") -> str:
+    """The report's HTML; every name the template uses must be in the context (a renamed key
+    would otherwise print as empty)."""
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(HERE / "templates"), autoescape=True)
+    used = jinja2.meta.find_undeclared_variables(env.parse(env.loader.get_source(env, template)[0]))
+    missing = used - context.keys()
+    if missing:
+        raise ValueError(f"{template} uses {sorted(missing)}, which no section gives")
+    return env.get_template(template).render(**context)
+
+
+def parse_args(argv: list[str] | None) -> argparse.Namespace:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--results", type=Path, default=ROOT / "results", help="the results folder (default results/)")
+    ap.add_argument("--model", default="params/models/taga1995.yaml", help="the model the pipeline ran")
+    ap.add_argument("--quick", action="store_true", help="the results are of the quick pipeline (QUICK=1)")
+    return ap.parse_args(argv)
+
+
 def main(argv: list[str] | None = None) -> int:
     """build(), naming the file when a result is damaged. The report is built in
     <results>/report.part and replaces <results>/report only when complete."""
@@ -204,285 +625,22 @@ def main(argv: list[str] | None = None) -> int:
 
 
 def build(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--results", type=Path, default=ROOT / "results")
-    ap.add_argument("--model", default="params/models/taga1995.yaml")
-    ap.add_argument("--quick", action="store_true")
-    a = ap.parse_args(argv)
+    """Every section's part (sections()), rendered into index.html, numbers.json and report.pdf."""
+    a = parse_args(argv)
     res = a.results if a.results.is_absolute() else ROOT / a.results
     final = res / "report"
     atomic.recover_dir(final)
     out = res / "report.part"  # the previous report stays whole until this one is complete
     shutil.rmtree(out, ignore_errors=True)
     atexit.register(shutil.rmtree, out, True)  # a build that fails leaves no half report behind
-    figdir = out / "figures"
-    figdir.mkdir(parents=True, exist_ok=True)
+    figs = Figures(out)
     ref = yaml.safe_load((HERE / "reference.yaml").read_text())
-    sys.path.insert(0, str(ROOT))
-    from pipeline.taga import pconfig
     cfg = pconfig.load({"quick": "1" if a.quick else "0", "results": str(a.results), "model": a.model})
     R = Results(res, validate.Checker(cfg))
-    numbers: dict = {}
-    figs: dict[str, str] = {}
-
-    def fig(name: str, path: Path) -> None:
-        figs[name] = str(path.relative_to(out))
-
-    # ---- steady walking (4.1, Figs. 4.1-4.7) ----
-    steady = R.run("steady")
-    st_tr = R.trace("steady")
-    numbers["steady"] = {k: (steady or {}).get(k) for k in (
-        "outcome", "mean_speed", "stride_period", "step_length", "cycles", "phi_amplitude", "phi_mean", "dphi_mean",
-        "dphi_amplitude", "states_in_order", "state_order_violations", "real_time_factor", "step_cost_us", "params_hash",
-        "distance", "tilt_mean")}
-    checks = []
-    every = ref["steady"]["stick_every_s"]["thesis"]
-    measure = (resolved(R, "steady").get("outcome") or {}).get("measure") or {}
-    settle = measure.get("settle_time", 0.0)
-    lo2, hi2 = ref["claims"]["abdomen_twice"]["ratio"]
-    rise_min = ref["claims"]["phi_rises_slowly"]["rising_fraction"]
-    if st_tr is not None and steady:
-        fig("stick_steady", stick_plot(st_tr, figdir / "fig4_2_stick_steady.png", every,
-                                       title=f"Steady walking, traced every {every:g} s (Figs. 4.1-4.2)"))
-        fig("global_steady", F.global_angle(st_tr, figdir / "fig4_3_global.png", "Global angle, its velocity and the global states (Fig. 4.3)"))
-        cyc = F.last_cycle(st_tr, touchdowns(R.dir("steady")))
-        if cyc:
-            mus = [(f"Tm_{m}", m) for m in st_tr.prefixed("Tm_")]
-            fig("torques_rhythmic", F.cycle_panels(st_tr, cyc, mus, figdir / "fig4_4a_rhythmic.png", "Rhythmic force controller, per muscle (Fig. 4.4 left)", "N m", ncols=5))
-            joints = [j for j in st_tr.prefixed("Ti_")]
-            fig("torques_impedance", F.cycle_panels(st_tr, cyc, [(f"Ti_{j}", j) for j in joints], figdir / "fig4_4b_impedance.png", "Impedance controller, per joint (Fig. 4.4 right)", "N m"))
-            fig("torques_joints", F.cycle_panels(st_tr, cyc, [(f"T_{j}", j) for j in joints], figdir / "fig4_5_joints.png", "Torques at the joints (Fig. 4.5)", "N m"))
-            segs = [s for s in st_tr.segments()]
-            fig("angles", F.cycle_panels(st_tr, cyc, [(f"{s}_th", s) for s in segs], figdir / "fig4_6_angles.png", "Segment angles, pi/2 drawn (Fig. 4.6)", "rad", ncols=5, hline=math.pi / 2))
-            numbers["steady"]["cycle"] = list(cyc)
-        fig("neurons", F.neurons(st_tr, figdir / "fig4_7_neurons.png", "Neuron outputs (Fig. 4.7)"))
-        # qualitative claims of 4.1, measured
-        t0 = settle  # after the start-up, as every measure of the outcome
-        names = st_tr.prefixed("y_")
-        if "abd_f" in names and "rhip_f" in names:
-            fa = frequency(st_tr, "y_abd_f", t0)
-            fh = frequency(st_tr, "y_rhip_f", t0)
-            ratio = fa / fh if fa and fh else None
-            numbers["steady"]["abdomen_to_hip_frequency"] = ratio
-            checks.append({"claim": "Neurons 1-2 (abdomen) oscillate at twice the frequency of the others", "section": "4.1",
-                           "measure": f"frequency ratio abdomen / hip {num(ratio, '{:.2f}')} (twice: {lo2:g} to {hi2:g})",
-                           "verdict": ratio is not None and lo2 <= ratio <= hi2})
-        # Phi itself (not its rate about the centre of pressure, which jumps with the COP)
-        sel = st_tr.t >= t0
-        dphi = np.diff(st_tr["phi"][sel])
-        rising = float((dphi > 0).mean()) if len(dphi) else None
-        numbers["steady"]["phi_rising_fraction"] = rising
-        checks.append({"claim": "The global angle rises slowly and drops fast", "section": "4.1",
-                       "measure": f"Phi rises {num(rising * 100 if rising is not None else None, '{:.0f}')}% of the time "
-                                  f"(slowly: more than {rise_min * 100:g}%)",
-                       "verdict": rising is not None and rising > rise_min})
-
-    # ---- robustness (4.7) ----
-    groups = list(cfg["robustness"]["groups"])
-    rob_rows, rob_points = robustness(R, ref, groups)
-    numbers["robustness"] = {r["group"]: {"range": r["ours"], "intervals": r["intervals"]} for r in rob_rows}
-    if rob_points:
-        fig("robustness", F.stability(rob_points, figdir / "fig4_7x_robustness.png", "Stable gait against the factor of each group (4.7.1-4.7.5)",
-                                      "factor", {g: (ref["robustness"][g]["thesis"], ref["robustness"][g]["taga"]) for g in rob_points}))
-    fb = rob_points.get("feedback")
-    fb_iv = (R.sweep("robustness", "feedback") or {}).get("containing_reference")
-    if fb and fb_iv:
-        pts = []
-        for p in fb:
-            if not fb_iv[0] - 1e-9 <= p["value"] <= fb_iv[1] + 1e-9:
-                continue
-            s = R.summary(Path(p["run"]) / "summary.json" if Path(p["run"]).is_absolute() else ROOT / p["run"] / "summary.json")
-            ch = (s or {}).get("changes") or [{}]
-            after = (ch[0].get("after") or {}).get("mean_speed")
-            if p["stable"] and after is not None:
-                pts.append({"value": p["value"], "speed": after})
-        if pts:
-            fig("feedback_speed", F.speed_vs(pts, figdir / "fig4_21_speed_vs_F.png", "Mean speed against the sensory factor F in the stable range containing 1 (4.7.2)", "F"))
-            sp = sorted(pts, key=lambda x: x["value"])
-            incr = len(sp) >= 3 and sp[-1]["speed"] > sp[0]["speed"]
-            numbers["feedback_speed"] = sp
-            checks.append({"claim": "Within the stable range, mean speed increases with F", "section": "4.7.2",
-                           "measure": f"{num(sp[0]['speed'])} m/s at F = {sp[0]['value']:g}, {num(sp[-1]['speed'])} m/s at F = {sp[-1]['value']:g}",
-                           "verdict": incr})
-    cv_groups = cfg["integrators"].get("robustness_groups") or []
-    cv_rows, _ = robustness(R, ref, cv_groups, "robustness-cvode")
-    numbers["robustness_cvode"] = {r["group"]: {"range": r["ours"], "intervals": r["intervals"]} for r in cv_rows}
-    solver = cfg["integrators"].get("robustness_solver", "dense")
-    cv_dense = []  # the sweep's verdicts at its edges, again with the dense solver
-    for g in cv_groups:
-        d = R.sweep("robustness-cvode", f"{g}.dense")
-        if d:
-            cv_dense.append({"group": g, "what": next((r["what"] for r in cv_rows if r["group"] == g), g),
-                             "points": d["points"], "agree": d["agree"], "compared": d["compared"]})
-    numbers["robustness_cvode_solvers"] = {"sweep_solver": solver, "checks": cv_dense}
-
-    # ---- slopes (4.2) and gravity (4.3) ----
-    slope_rows = limits(R, "slopes", list(cfg["slopes"]["sweeps"]), math.degrees)
-    grav_rows = limits(R, "gravity", list(cfg["gravity"]["sweeps"]), lambda v: v)
-    numbers["slopes_deg"] = {r["name"]: r["limit"] for r in slope_rows}
-    numbers["gravity"] = {r["name"]: r["limit"] for r in grav_rows}
-    sl_pts = {n: R.sweep("slopes", n)["points"] for n in cfg["slopes"]["sweeps"] if R.sweep("slopes", n)}
-    if sl_pts:
-        fig("slopes", F.stability(sl_pts, figdir / "fig4_9_slopes.png", "Stable gait against the slope (4.2)", "slope (degrees)", transform=math.degrees))
-    gr_pts = {n: R.sweep("gravity", n)["points"] for n in cfg["gravity"]["sweeps"] if R.sweep("gravity", n)}
-    if gr_pts:
-        fig("gravity_sweep", F.stability(gr_pts, figdir / "fig4_14x_gravity.png", "Stable gait against the gravity reached (4.3)", "g (m/s^2)"))
-    for scen, keys in cfg["traced"].items():
-        for key in keys:
-            if key == "*":
-                continue
-            s, tr = R.run(scen, key), R.trace(scen, key)
-            if not s or tr is None or scen in ("steady",):
-                continue
-            f = fired(s)
-            extra = None
-            label = ""
-            if scen.startswith("slope"):
-                extra, label = "sched_slope", "slope (rad)"
-            elif scen.startswith("gravity"):
-                extra, label = "sched_gravity", "g (m/s^2)"
-            if scen.startswith(("push", "added")):  # the stick figures from two seconds before the change
-                t0, t1, step = max(0.0, f[0] - 2.0) if f else 0.0, s.get("simulated_time", 10), every
-            else:
-                t0, t1, step = 0.0, s.get("simulated_time", 10), 0.3
-            ga_from = (resolved(R, scen, key).get("global_angle") or {}).get("per_state_from", 0)
-            title = {"push-forward": f"{describe_change(R, scen, key)} (Fig. 4.16)",
-                     "push-backward": f"{describe_change(R, scen, key)} (Fig. 4.16)",
-                     "added-weight": f"{describe_change(R, scen, key)} (Fig. 4.17)",
-                     "slope-progressive-up": f"Progressive slope, {key} rad: {describe_change(R, scen, key)} (Figs. 4.8-4.9)",
-                     "slope-sudden-up": f"Sudden slope, {key} rad: {describe_change(R, scen, key)} (Figs. 4.11-4.13)",
-                     "gravity-increase": f"Gradual increase of gravity: {describe_change(R, scen, key)} (Fig. 4.14)",
-                     "gravity-decrease": f"Gradual decrease of gravity: {describe_change(R, scen, key)} (Fig. 4.15)",
-                     "states-without-phi": "States without the global angle, eq. 4.4 (Fig. 4.18)",
-                     "no-global-angle": f"No global angle in states or sensory input from t = {ga_from:g} s (Fig. 4.19)"}.get(scen, scen)
-            fig(f"resp_{scen}", F.response(tr, figdir / f"resp_{scen}.png", f"{title}: {s.get('outcome')}", t0, t1, step,
-                                           f, extra if tr.has(extra or "") else None, label))
-
-    # pushes and weight (4.4): before and after
-    pw = []
-    for scen in ("push-forward", "push-backward", "added-weight"):
-        s = R.run(scen)
-        if not s:
-            continue
-        ch = (s.get("changes") or [{}])[0]
-        b, af = ch.get("before") or {}, ch.get("after") or {}
-        pw.append({"scenario": scen, "outcome": s.get("outcome"), "stable": s.get("stable"),
-                   "phi_amp": [b.get("phi_amplitude"), af.get("phi_amplitude")],
-                   "dphi_mean": [b.get("dphi_mean"), af.get("dphi_mean")],
-                   "dphi_amp": [b.get("dphi_amplitude"), af.get("dphi_amplitude")],
-                   "speed": [b.get("mean_speed"), af.get("mean_speed")]})
-    numbers["perturbations"] = pw
-    for r in pw:
-        if r["scenario"].startswith("push"):
-            checks.append({"claim": f"{describe_change(R, r['scenario'])}: survived", "section": "4.4.1",
-                           "measure": f"outcome {r['outcome']}, stable {num(r['stable'])}", "verdict": r["stable"] is True})
-        else:
-            a0, a1 = r["phi_amp"]
-            d0, d1 = r["dphi_mean"]
-            v0, v1 = r["dphi_amp"]
-            same = ref["claims"]["weight_dphi_amp_same"]["relative"]
-            ok = None not in (a0, a1, d0, d1, v0, v1) and a1 < a0 and d1 < d0 and abs(v1 - v0) <= same * abs(v0)
-            checks.append({"claim": f"{describe_change(R, r['scenario'])}: Phi amplitude and mean dPhi/dt decrease, "
-                                    "dPhi/dt amplitude about the same",
-                           "section": "4.4.2", "measure": f"Phi amp {num(a0)} -> {num(a1)}, mean dPhi {num(d0)} -> {num(d1)}, "
-                                                         f"dPhi amp {num(v0)} -> {num(v1)} (the same: within {same * 100:g}%)",
-                           "verdict": ok})
-
-    # global angle variants (4.5)
-    ga = []
-    for scen in ("steady", "states-without-phi", "no-global-angle"):
-        s = R.run(scen)
-        if s:
-            ga.append({"scenario": scen, "outcome": s.get("outcome"), "speed": s.get("mean_speed"),
-                       "period": s.get("stride_period"), "in_order": s.get("states_in_order")})
-    numbers["global_angle_variants"] = ga
-    for r in ga[1:]:
-        checks.append({"claim": f"{r['scenario']} still walks", "section": "4.5", "measure": f"outcome {r['outcome']}",
-                       "verdict": r["outcome"] == "walking"})
-
-    # time step (4.6, 3.6.1)
-    ts = []
-    for d in cfg["timestep"]["dt"]:
-        for g in cfg["timestep"]["gravity"]:
-            key = naming.encode({"dt": d, "gravity": g})
-            s = R.run(cfg["timestep"]["scenario"], key)
-            if not s:
-                continue
-            ts.append({"dt": d, "gravity": g, "outcome": s.get("outcome"), "survived": survived(s),
-                       "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key})
-    numbers["timestep"] = ts
-    if ts:
-        fig("timestep", F.timestep(ts, figdir / "fig4_20_timestep.png", "Time step and gravity mode (Figs. 3.6, 4.20)"))
-        tr_rows = []
-        for r in ts:
-            if r["gravity"] == "per_body":
-                tr = R.trace(cfg["timestep"]["scenario"], r["key"])
-                if tr is not None:
-                    tr_rows.append((f"dt = {r['dt'] * 1e3:g} ms", tr))
-        if tr_rows:
-            fig("timestep_sticks", F.stick_rows(tr_rows[:6], figdir / "fig4_20_sticks.png", 0.3, "Stick figures at several time steps, per-body gravity (Fig. 4.20)"))
-
-        def largest_walking(mode):
-            ok = [r["dt"] for r in ts if r["gravity"] == mode and r["outcome"] == "walking"]
-            return max(ok) if ok else None
-        lp, lw = largest_walking("per_body"), largest_walking("world")
-        numbers["timestep_largest_walking"] = {"per_body": lp, "world": lw}
-        checks.append({"claim": "Per-body gravity allows a time step more than ten times larger than world gravity",
-                       "section": "3.6.1", "measure": f"largest walking step: per-body {num(lp and lp * 1e3, '{:g}')} ms, world {num(lw and lw * 1e3, '{:g}')} ms",
-                       # per-body walking at the largest step swept only bounds its limit from below
-                       "verdict": True if lp and lw and lp >= 10 * lw
-                       else None if lp is not None and lp >= max(cfg["timestep"]["dt"]) else False})
-
-    # integrators (issue 6)
-    integ = []
-    for n in cfg["integrators"]["substeps"]:
-        s = R.run("steady", naming.encode({"shadow": "cvode", "substeps": n}))
-        if s and s.get("cpg_shadow"):
-            integ.append({"substeps": n, "rms": s["cpg_shadow"]["rms"], "max": s["cpg_shadow"]["max"],
-                          "speed": s.get("mean_speed"), "period": s.get("stride_period"), "outcome": s.get("outcome"),
-                          "cost_us": s.get("step_cost_us")})
-    cv = R.run("steady", naming.encode({"integrator": "cvode"}))
-    gait_rtol = cfg["integrators"]["gait_rtol"]
-    enough = None  # the fewest sub-steps whose gait is within gait_rtol of CVODE's (speed and stride)
-    if cv and cv.get("mean_speed") and cv.get("stride_period"):
-        for r in sorted(integ, key=lambda x: x["substeps"]):
-            if r["speed"] and r["period"] and abs(r["speed"] / cv["mean_speed"] - 1) < gait_rtol \
-                    and abs(r["period"] / cv["stride_period"] - 1) < gait_rtol:
-                enough = r["substeps"]
-                break
-    numbers["integrators_enough"] = enough
-    numbers["integrators"] = {"substeps": integ, "cvode": None if not cv else {
-        "outcome": cv.get("outcome"), "speed": cv.get("mean_speed"), "period": cv.get("stride_period"), "cost_us": cv.get("step_cost_us")}}
-    if integ:
-        fig("integrators", F.integrators(integ, figdir / "integrators.png", "Euler against CVODE on the same inputs (steady walk)"))
-
-    # ---- provenance ----
-    def sh(cmd):
-        try:
-            return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT).stdout.strip()
-        except OSError:
-            return ""
-    commit = sh(["git", "rev-parse", "HEAD"]) or "unknown"
-    dirty = bool(sh(["git", "status", "--porcelain", "--untracked-files=no"]))
-    version = sh([str(taga_bin()), "--version"])
-    nruns, wall, cpu = R.benchmarks()
-    sources = sh([str(taga_bin()), "check", a.model, "--sources"])
-    kinds = source_kinds(ROOT / a.model)
-    numbers["provenance"] = {"commit": commit, "dirty": dirty, "version": version, "runs": nruns, "wall_s": wall,
-                             "cpu_s": cpu, "model": a.model, "model_hash": (steady or {}).get("params_hash"),
-                             "dt": (steady or {}).get("dt"), "source_kinds": kinds, "check": sources}
-    numbers["checks"] = checks
-
-    ctx = {"title": "Taga's walker on ODE: chapter 4 of the thesis, rerun", "date": dt.date.today().isoformat(),
-           "model": a.model, "quick": a.quick, "figs": figs, "n": numbers, "rob": rob_rows, "rob_cv": cv_rows, "cv_dense": cv_dense, "cv_solver": solver,
-           "slopes": slope_rows, "gravity": grav_rows, "pw": pw, "ga": ga, "ts": ts, "integ": integ, "cv": cv,
-           "checks": checks, "steady": steady or {}, "num": num, "pct": pct, "ref": ref, "enough": enough,
-           "gait_rtol": gait_rtol, "fine": cfg["robustness"]["fine"], "hold": measure.get("hold_time"),
-           "every": every, "change": {sc: describe_change(R, sc) for sc in ("push-forward", "push-backward", "added-weight")},
-           "ga_from": (resolved(R, "no-global-angle").get("global_angle") or {}).get("per_state_from")}
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(HERE / "templates"), autoescape=True)
-    html = env.get_template("report.html.j2").render(**ctx)
-    (out / "index.html").write_text(html)
+    context, numbers = merge(sections(R, cfg, ref, figs, a.model))
+    context.update({"title": "Taga's walker on ODE: chapter 4 of the thesis, rerun", "date": dt.date.today().isoformat(),
+                    "model": a.model, "quick": a.quick, "figs": figs.paths, "num": num, "pct": pct, "reference": ref})
+    (out / "index.html").write_text(render(context))
     (out / "numbers.json").write_text(json.dumps(numbers, indent=1, default=str))
     import weasyprint  # noqa: PLC0415
     weasyprint.HTML(filename=str(out / "index.html"), base_url=str(out)).write_pdf(str(out / "report.pdf"))

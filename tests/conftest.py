@@ -20,6 +20,12 @@ MODEL95U = ROOT / "params" / "models" / "taga1995-uncalibrated.yaml"
 SANITIZED = bool(os.environ.get("TAGA_SANITIZED"))
 
 
+def pytest_configure(config):
+    # `make test-fast` runs -m "not slow": the edit-compile-test loop; `make test` runs everything
+    config.addinivalue_line("markers", "slow: a long test (the pipeline, a calibration, a long walk), "
+                                       "left out of `make test-fast`")
+
+
 @pytest.fixture(scope="session")
 def taga() -> Path:
     b = taga_bin()

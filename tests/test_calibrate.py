@@ -6,6 +6,7 @@ import fcntl
 import json
 import math
 import os
+import re
 import subprocess
 import sys
 import time
@@ -24,6 +25,7 @@ def calibrate(*args: str) -> subprocess.CompletedProcess:
                           capture_output=True, text=True, timeout=600)
 
 
+@pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_tiny_calibration_end_to_end(tmp_path, run_taga):
     out = tmp_path / "cal"
     p = calibrate("--out", str(out), "--generations", "1", "--population", "4", "--duration", "0.5", "--jobs", "2")
@@ -44,16 +46,26 @@ def test_tiny_calibration_end_to_end(tmp_path, run_taga):
     assert a.returncode == 0, a.stderr
     text = model.read_text()
     assert "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation" in text
-    # the finish step: the thesis's 1118 N back in place of the searched forward component
-    assert "finish start_push_direction: 1118 at 345 deg" in p.stderr
+    # the finish step: the thesis's 1118 N back in place of the searched forward component, tried
+    # in every direction of the file's scan (0 to 345 degrees by 15), the best of them written
+    tried = {float(a): float(f) for a, f in
+             re.findall(r"finish start_push_direction: 1118 at ([0-9.]+) deg: objective (\S+)", p.stderr)}
+    assert sorted(tried) == [15.0 * i for i in range(24)], sorted(tried)
     assert "corrections.forces.0.force.0" not in text
     vec = yaml.safe_load(text)["set"]["corrections.forces.0.force"]
     assert math.hypot(*vec) == pytest.approx(1118.0, rel=1e-9)
+    # the vector's components are rounded to 1e-9 N (calibrate.Finish.sets): its direction is a
+    # scanned one to 1e-6 degrees
+    chosen = round(math.degrees(math.atan2(vec[1], vec[0])) % 360.0, 6) % 360.0
+    assert chosen in tried, chosen
+    # and the best: the log prints each objective to 4 decimals, so to within 1e-4 of the lowest
+    assert tried[chosen] <= min(tried.values()) + 1e-4, (chosen, tried)
     assert run_taga("check", model, "--sources").code == 0
     r = run_taga("run", model, "--duration", "0.3", "--no-trace")
     assert r.code == 0
 
 
+@pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_until_ends_the_search_at_a_global_generation_then_finishes(tmp_path):
     out = tmp_path / "cal"
     p = calibrate("--out", str(out), "--generations", "1", "--population", "4", "--duration", "0.3", "--jobs", "2",
@@ -66,6 +78,7 @@ def test_until_ends_the_search_at_a_global_generation_then_finishes(tmp_path):
     assert "start_push_direction 1118 at" in best and "stage held-5s" in best
 
 
+@pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_calibration_resumes_after_a_kill(tmp_path):
     out = tmp_path / "cal"
     args = [sys.executable, "-m", "pipeline.taga.calibrate", str(FREE), "--out", str(out), "--population", "4",
@@ -100,6 +113,10 @@ def test_shipped_1995_walker_walks_20_s(run_taga):
     assert r.code == 0
     s = r.summary
     assert s["outcome"] == "walking", s["fall"]
+    # The band the calibration must reach (params/calibration/taga1995.free.yaml `targets`:
+    # human walking, 0.9-1.8 m/s with a 0.8-1.4 s stride, around its 1.0-1.6 m/s and 0.9-1.3 s
+    # targets). Wide on purpose: this checks that the shipped walker walks like a person, not that
+    # its gait is unchanged (the regression baseline's tolerances do that, `make regress`).
     assert 0.9 <= s["mean_speed"] <= 1.8
     assert 0.8 <= s["stride_period"] <= 1.4
 
@@ -124,6 +141,7 @@ def rows(path):
     return list(csv.DictReader(path.open()))
 
 
+@pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path):
     whole, parts = tmp_path / "whole", tmp_path / "parts"
     assert calibrate("--out", str(whole), *TINY, "--until", "3").returncode == 0
@@ -139,6 +157,7 @@ def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path):
            [(g["generation"], g["best"], g["median"]) for g in rows(parts / "generations.csv")]
 
 
+@pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_resume_refuses_other_settings_naming_them(tmp_path):
     out = tmp_path / "cal"
     assert calibrate("--out", str(out), *TINY, "--until", "1").returncode == 0
@@ -155,6 +174,7 @@ def test_resume_refuses_other_settings_naming_them(tmp_path):
     assert ok.returncode == 0, ok.stderr[-2000:]
 
 
+@pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_a_generation_logged_but_not_saved_is_logged_once(tmp_path):
     out = tmp_path / "cal"
     assert calibrate("--out", str(out), *TINY, "--until", "2").returncode == 0
@@ -171,6 +191,7 @@ def test_a_generation_logged_but_not_saved_is_logged_once(tmp_path):
     assert all(x["terms"] != "{}" for x in rows(e))
 
 
+@pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_a_damaged_or_pickled_state_is_refused_naming_the_file(tmp_path):
     import pickle
 
@@ -203,6 +224,7 @@ def make(*args: str) -> subprocess.CompletedProcess:
     return subprocess.run(["make", f"BUILD={build}", *args], cwd=ROOT, capture_output=True, text=True, timeout=600)
 
 
+@pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_make_calibrate_applies_the_folder_it_searched_and_holds_its_lock(tmp_path):
     out, model = tmp_path / "cal", tmp_path / "model.yaml"
     args = f"CAL_ARGS=--out {out} {' '.join(TINY)} --until 1"

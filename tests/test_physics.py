@@ -33,9 +33,13 @@ def test_1991_walker_walks_20_s(run_taga):
     assert r.code == 0
     s = r.summary
     assert s["outcome"] == "walking"
-    assert 0.8 < s["mean_speed"] < 1.0
-    assert 0.8 < s["stride_period"] < 0.9
-    assert s["cycles"] >= 15
+    # Its limit cycle, which any start from 0.5 to 1.5 m/s reaches (params/README.md): 0.889 m/s
+    # with a 0.843 s stride, the same with either planar realisation. The tolerance (10 % on the
+    # speed, 5 % on the stride) admits another ODE build or solver setting, and still tells this
+    # gait from the others the scan of params/README.md found (1.9 m/s with the ankle gains 10, 75).
+    assert s["mean_speed"] == pytest.approx(0.889, rel=0.10)
+    assert s["stride_period"] == pytest.approx(0.843, rel=0.05)
+    assert s["cycles"] >= 15  # 20 s at 0.843 s a stride is 23 strides, less the start-up
 
 
 def test_1991_walker_falls_from_rest(run_taga):

@@ -18,7 +18,8 @@ import yaml
 from conftest import ROOT, SANITIZED
 from pipeline.taga.runner import taga_bin
 
-pytestmark = pytest.mark.skipif(SANITIZED, reason="the pipeline runs the plain build; its pieces are tested under the sanitizers")
+pytestmark = [pytest.mark.skipif(SANITIZED, reason="the pipeline runs the plain build; its pieces are tested under the sanitizers"),
+              pytest.mark.slow]  # minutes: the quick pipeline; left out of `make test-fast`
 SNAKEMAKE = [str(ROOT / ".venv" / "bin" / "snakemake"), "-s", "pipeline/Snakefile", "--cores", "2"]
 
 

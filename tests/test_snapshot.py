@@ -41,6 +41,7 @@ def test_split_runs_are_the_unsplit_run(run_taga, tmp_path, model, duration, spl
         same_run(full.out, cont.out)
 
 
+@pytest.mark.slow  # 3 s of CVODE three times: 10 s of CPU, left out of `make test-fast`
 def test_chained_splits_and_cvode(run_taga, tmp_path):
     args = [MODEL95, "--duration", "3", "--set", "numerics.cpg_integrator=cvode"]
     full = run_taga("run", *args, out="full")
@@ -54,6 +55,7 @@ def test_chained_splits_and_cvode(run_taga, tmp_path):
     assert end.summary["cpg_steps"] == full.summary["cpg_steps"]
 
 
+@pytest.mark.slow  # 6 s with CVODE's shadow three times: 20 s of CPU, left out of `make test-fast`
 def test_shadow_and_scheduled_ramp(run_taga, tmp_path):
     """Euler's CVODE shadow, and a split in the middle of a slope ramp (the schedule writes
     into the parameters while it ramps)."""

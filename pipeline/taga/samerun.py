@@ -3,9 +3,15 @@ trace.csv (SHA-256), events.csv and summary.json physics (every field but the ti
 version ones).
 
     python -m pipeline.taga.samerun --ref OLD_TAGA --new NEW_TAGA [--duration S] [--set P=V]...
+    python -m pipeline.taga.samerun --new TAGA --record FILE [--duration S]
+    python -m pipeline.taga.samerun --new TAGA --against FILE
 
 Exit 0 when every run is the same, 1 with a table of the ones that differ. Use it around any
-change that must not change a result (a refactor, a faster step), on the same machine.
+change that must not change a result (a refactor, a faster step), on the same machine. With
+--record the fingerprints of one build are written to FILE (JSON, with the duration and sets
+they were made with); --against compares a build with them (tests/test_nothing_moves.py does,
+with tests/reference/fingerprints.json: a change of any result fails it until the file is
+recorded again, deliberately).
 """
 from __future__ import annotations
 
@@ -19,7 +25,7 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "state_saved"}
+NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "state_saved", "files"}
 
 
 def cases(models: list[Path]) -> list[tuple[str, list[Path]]]:
@@ -56,7 +62,9 @@ def differences(a: dict, b: dict) -> list[str]:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--ref", required=True, type=Path, help="the build to compare against")
+    ap.add_argument("--ref", type=Path, default=None, help="the build to compare against")
+    ap.add_argument("--record", type=Path, default=None, help="write --new's fingerprints to this file")
+    ap.add_argument("--against", type=Path, default=None, help="compare --new with the fingerprints in this file")
     ap.add_argument("--new", required=True, type=Path, help="the build under test")
     ap.add_argument("--duration", type=float, default=8.0, help="seconds per run (default 8)")
     ap.add_argument("--set", action="append", default=[], help="PATH=VALUE for every run")
@@ -64,20 +72,35 @@ def main(argv: list[str] | None = None) -> int:
                     default=[ROOT / "params/models/taga1995.yaml", ROOT / "params/models/taga1991.yaml"])
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args(argv)
+    if sum(x is not None for x in (a.ref, a.record, a.against)) != 1:
+        ap.error("give one of --ref, --record, --against")
+    recorded = json.loads(a.against.read_text()) if a.against else None
+    if recorded:
+        a.duration, a.set = recorded["duration"], recorded["sets"]
     sets = [f"run.duration={a.duration}", *a.set]
     todo = cases(a.models)
     bad = 0
+    prints: dict[str, dict] = {}
     with tempfile.TemporaryDirectory(prefix="samerun-") as tmp, ThreadPoolExecutor(a.jobs) as pool:
-        def one(i: int) -> tuple[str, list[str], str]:
+        def one(i: int) -> tuple[str, list[str], str, dict]:
             name, files = todo[i]
             # the 1991 walker has no pelvis: its added weight goes to the HAT (pipeline config)
             extra = ["schedule.0.segment=hat"] if "taga1991" in name and "added-weight" in name else []
-            r = fingerprint(a.ref, files, sets + extra, Path(tmp) / f"r{i}")
             n = fingerprint(a.new, files, sets + extra, Path(tmp) / f"n{i}")
-            return name, differences(r, n), str(n.get("outcome", n.get("error")))
-        for name, diff, outcome in pool.map(one, range(len(todo))):
+            if a.record:
+                return name, [], str(n.get("outcome", n.get("error"))), n
+            r = recorded["runs"].get(name, {"error": "not recorded"}) if recorded else \
+                fingerprint(a.ref, files, sets + extra, Path(tmp) / f"r{i}")
+            return name, differences(r, n), str(n.get("outcome", n.get("error"))), n
+        for name, diff, outcome, n in pool.map(one, range(len(todo))):
             bad += bool(diff)
+            prints[name] = n
             print(f"{'DIFFERS' if diff else 'same   '}  {name:45s} {outcome:10s} {' '.join(diff)}")
+    if a.record:
+        a.record.write_text(json.dumps({"duration": a.duration, "sets": a.set, "runs": prints}, indent=1,
+                                       sort_keys=True) + "\n")
+        print(f"samerun: {len(prints)} fingerprints written to {a.record}")
+        return 0
     print(f"{len(todo) - bad} same, {bad} differ ({len(todo)} runs of {a.duration:g} s per build)")
     return 1 if bad else 0
 

@@ -5,6 +5,8 @@
 #include "blocks.h"
 #include "check.h"
 #include "helpers.h"
+#include "sense.h"
+#include "sim.h"
 
 static void angle_formula(void)
 {
@@ -73,7 +75,7 @@ static void posed_body(void)
     s->nrec = 2;
     s->rec[0] = (tg_ground_rec){ .pos = { xr, 0 }, .f = { 10, 300 }, .contact = 0 };
     s->rec[1] = (tg_ground_rec){ .pos = { xl, 0 }, .f = { -5, 100 }, .contact = 1 };
-    sim_sense(s);
+    sense_read(s);
     CHECK_NEAR(s->s.cog[0], cog[0], 1e-12);
     CHECK_NEAR(s->s.cog[1], cog[1], 1e-12);
     double cop = (300 * xr + 100 * xl) / 400;
@@ -89,14 +91,15 @@ static void posed_body(void)
     /* only the left foot loaded: single left support, left behind: COG ahead of the COP */
     s->nrec = 1;
     s->rec[0] = (tg_ground_rec){ .pos = { xl, 0 }, .f = { 0, 500 }, .contact = 1 };
-    sim_sense(s);
+    sense_read(s);
     CHECK(s->s.on[0] == 0 && s->s.on[1] == 1);
     CHECK_NEAR(s->s.cop[0], xl, 1e-12);
     CHECK(s->s.phi_meas > M_PI / 2);
     CHECK(s->s.state == 6);
-    /* per-state constants replace what the neurons sense, not the measurement */
-    p->phi_source = PHI_PER_STATE;
-    sim_sense(s);
+    /* per-state constants replace what the neurons sense, not the measurement (the run's
+     * parameters are its own copy of the model: s->cur) */
+    s->cur.phi_source = PHI_PER_STATE;
+    sense_read(s);
     CHECK_NEAR(s->s.phi, p->phi_const[5], 0);
     CHECK_NEAR(s->s.dphi, p->dphi_const[5], 0);
     CHECK(s->s.phi_meas > M_PI / 2 && s->s.phi_meas != s->s.phi);

@@ -9,6 +9,7 @@
 #include "helpers.h"
 #include "odeguard.h"
 #include "outcome.h"
+#include "summary.h"
 #include "ynum.h"
 #include "ytree.h"
 
@@ -62,7 +63,7 @@ static void guard_step(void)
         if (s->nev > 0) CHECK_CONTAINS(s->ev[s->nev - 1].detail, "ODE: ");
         if (s->nev > 0) CHECK_CONTAINS(s->ev[s->nev - 1].detail, "failed in dBodySetMass()"); /* ODE's message, whole */
         outcome_finish(s);
-        json_t *sum = outcome_summary(s);
+        json_t *sum = summary_json(s);
         CHECK(!strcmp(json_string_value(json_object_get(sum, "outcome")), "exploded"));
         const char *why = json_string_value(json_object_get(json_object_get(sum, "explosion"), "reason"));
         CHECK(why && strstr(why, "ODE: "));

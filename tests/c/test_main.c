@@ -1,4 +1,5 @@
 /* test_main.c: runs every C unit test (make test-c). */
+#include <ode/ode.h>
 #include <stdio.h>
 
 #include "check.h"
@@ -22,6 +23,7 @@ void tests_hardening(void);
 
 int main(void)
 {
+    dInitODE2(0); /* once for the process, as taga's main does */
     tests_cpg();
     tests_ground();
     tests_global();
@@ -29,6 +31,7 @@ int main(void)
     tests_parser();
     tests_cvode();
     tests_hardening();
+    dCloseODE();
     printf("%d checks, %d failed\n", check_count, check_failures);
     return check_failures ? 1 : 0;
 }

@@ -19,6 +19,8 @@
 #include "ynum.h"
 #include "ytree.h"
 
+#include <ode/ode.h>
+
 #define FUZZ_STEPS 20
 #define FUZZ_MAX_SETS 8
 
@@ -28,6 +30,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc;
     (void)argv;
+    dInitODE2(0); /* once for the process, as taga's main does */
     const char *path = getenv("TAGA_FUZZ_BASE") ? getenv("TAGA_FUZZ_BASE") : "params/models/taga1991.yaml";
     yt_error err = { { 0 } };
     char *files[] = { (char *)path };

@@ -1,0 +1,101 @@
+/* measures.c: the gait measures of a run (mean speed, stride, global-angle amplitudes over
+ * strides), its outcome name, and the one "stable" rule the whole project uses. */
+#include "measures.h"
+
+#include <math.h>
+#include <string.h>
+
+#include "body.h"
+#include "schedule.h"
+
+const char *measures_outcome(const tg_sim *s)
+{
+    if (s->exploded) return "exploded";
+    if (s->fallen) return "fell";
+    /* survived: walking, unless long enough to judge and no forward stride came after the
+     * start-up (standing, stepping in place, or going backwards) */
+    const tg_params *p = s->p;
+    if (!s->have_settle || s->t <= p->settle_time) return "walking";
+    tg_gait g = measures_gait(s, p->settle_time, s->t, p->last_cycles);
+    double cog[2], cogv[2];
+    body_cog(s, cog, cogv);
+    double progress = (cog[0] - s->x_settle) / (s->t - p->settle_time);
+    if (g.n == 0 || !(progress >= p->min_speed)) return "stalled";
+    return "walking";
+}
+
+tg_gait measures_gait(const tg_sim *s, double t0, double t1, int last)
+{
+    tg_gait g;
+    memset(&g, 0, sizeof g);
+    g.period = g.speed = g.step_length = g.phi_amp = g.phi_mean = g.dphi_mean = g.dphi_amp = NAN;
+    size_t first = s->nstride, end = 0;
+    for (size_t i = 0; i < s->nstride; i++) {
+        if (s->stride[i].t0 < t0 || s->stride[i].t1 > t1) continue;
+        if (first == s->nstride) first = i;
+        end = i + 1;
+    }
+    if (first >= end) return g;
+    if (last > 0 && end - first > (size_t)last) first = end - (size_t)last;
+    double per = 0, amp = 0, damp = 0, dsum = 0, mid = 0;
+    long n = 0;
+    for (size_t i = first; i < end; i++) {
+        const tg_stride *st = &s->stride[i];
+        per += st->t1 - st->t0;
+        amp += (st->phi_max - st->phi_min) / 2;
+        mid += (st->phi_max + st->phi_min) / 2;
+        damp += (st->dphi_max - st->dphi_min) / 2;
+        dsum += st->dphi_sum;
+        n += st->n;
+    }
+    g.n = (int)(end - first);
+    g.first = first;
+    g.period = per / g.n;
+    g.phi_amp = amp / g.n;
+    g.phi_mean = mid / g.n;
+    g.dphi_amp = damp / g.n;
+    g.dphi_mean = dsum / (double)n;
+    g.speed = (s->stride[end - 1].x1 - s->stride[first].x0) / (s->stride[end - 1].t1 - s->stride[first].t0);
+    double sl = 0;
+    int ns = 0;
+    for (size_t k = 0; k < s->ntd; k++)
+        if (s->td[k].t >= s->stride[first].t0 && s->td[k].t <= s->stride[end - 1].t1) {
+            sl += s->td[k].x_self - s->td[k].x_other;
+            ns++;
+        }
+    if (ns) g.step_length = sl / ns;
+    return g;
+}
+
+/* When scheduled change i has finished changing (fired + ramp or duration), or -1. */
+double measures_change_done(const tg_sim *s, int i)
+{
+    double t = schedule_fired(s, i);
+    if (t < 0) return -1;
+    const tg_sched *c = &s->p->sched[i];
+    return t + (c->action == SCH_FORCE ? c->duration : c->ramp);
+}
+
+/* The definition of "stable" the whole project uses (README, "Outcome"): the walker neither
+ * fell nor exploded until hold_time after the last scheduled change had finished (the start
+ * when there is none), the run lasted that long, and it walked forward at min_speed or more
+ * over the strides that began after_settle after that change. A run that ends earlier without
+ * falling is too short to judge (null in summary.json). */
+int measures_stable(const tg_sim *s, double *since) /* 1, 0, or -1: too short to judge */
+{
+    const tg_params *p = s->p;
+    double t0 = p->settle_time;
+    for (int i = 0; i < p->nsched; i++) {
+        double d = measures_change_done(s, i);
+        if (d < 0) { *since = -1; return 0; } /* a change that never came */
+        if (d > t0) t0 = d;
+    }
+    *since = t0;
+    double end = s->fallen ? s->fall_time : s->t;
+    if (!s->fallen && !s->exploded && end < t0 + p->hold_time - 1e-9) return -1;
+    if (s->exploded || end < t0 + p->hold_time - 1e-9) return 0;
+    double from = t0 > p->settle_time ? t0 + p->after_settle : t0;
+    tg_gait g = measures_gait(s, from, end, 0);
+    return g.n > 0 && g.speed >= p->min_speed;
+}
+

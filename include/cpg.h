@@ -1,0 +1,34 @@
+/* cpg.h: the neural rhythm generator of eq. 2.1-2.2 (cpg.c), free of ODE.
+ *
+ *   tau_i du_i/dt  = -u_i - beta f(v_i) + sum_j w0_ij f(u_j) + u0 + Q_i + S_i
+ *   tau'_i dv_i/dt = -v_i + f(u_i),       Q_i = sum_k s_gk sum_j wk_ij f(u_j)
+ */
+#ifndef TAGA_CPG_H
+#define TAGA_CPG_H
+
+#include "params.h"
+
+/* f(u) = max(0, u) */
+static inline double tg_f(double u) { return u > 0 ? u : 0; }
+
+/* The generator's coefficients as the integrators use them: the weight matrices as compressed
+ * rows of their non-zero entries. */
+typedef struct {
+    int n;                               /* neurons */
+    double tau[TG_MAX_NEURON];           /* tau_i (s), [n] */
+    double tv[TG_MAX_NEURON];            /* the v equation's time constant: tau'_i, or tau_i (eq. 3.1), [n] */
+    double beta, u0;                     /* adaptation gain (1), tonic input (1) */
+    int start[TG_NSTATE + 1][TG_MAX_NEURON + 1]; /* row starts; matrix 0 is w0, 1..6 are w^k, [7][n+1] */
+    unsigned char col[TG_NSTATE + 1][TG_MAX_NEURON * TG_MAX_NEURON]; /* column of each entry */
+    double val[TG_NSTATE + 1][TG_MAX_NEURON * TG_MAX_NEURON];        /* its weight */
+} tg_cpg;
+
+/* Built from the parameters; rebuild it whenever a neural parameter changes. */
+void cpg_build(const tg_params *p, tg_cpg *c);
+/* du/dt and dv/dt, with S (the sensory input, [n]) and sg (the global states, [6]) held. */
+void cpg_rhs(const tg_cpg *c, const double *u, const double *v, const double *S, const double *sg,
+             double *du, double *dv);
+/* One explicit Euler step of length h (eq. 3.1); u, v updated in place. */
+void cpg_euler_step(const tg_cpg *c, double *u, double *v, const double *S, const double *sg, double h);
+
+#endif
