@@ -1,0 +1,190 @@
+"""A calibration objective built on the gait card (issue 12 item 2): does the candidate walk like a person?
+
+    .venv/bin/python -m pipeline.taga.gaitobjective FILE... [--set PATH=VALUE]... [--duration S]
+        [--out DIR] [--last N] [--from T] [--png]
+
+runs one candidate (`taga run`, trace every 1 ms), computes its gait card in-process
+(pipeline/taga/gait.py, the checks of params/sources/gait-checks.yaml) and prints the card's
+checks and the objective's terms. `evaluate()` is what a search calls.
+
+Terms (all >= 0, lower is better):
+  survival  a fall or explosion: 1000 + 1000 x (1 - survived / duration); no other term counts
+  nocard    survived but not walking forward (no complete stride to judge, or a card speed below
+            MIN_SPEED): 300 + 300 x (1 - distance / (MIN_SPEED x duration)), clipped to [300, 600];
+            the checks are not counted, so that a backward or standing shuffle never pays
+  checks    for every check of the card, the distance of its value outside the band divided by
+            a scale (the band's width when both ends are given, else SCALES[id]); a check that
+            matches several values (each foot, each joint) counts their mean violation
+  failed    the number of checks that fail (a small step on top of the smooth distances)
+  speed     |speed - target| / 0.3 (target speed 1.2 m/s)
+  cot       mechanical cost of transport / 0.25
+  passive   mean over joints of the passive-limit torque share (RMS Tp / RMS T)
+Weights: WEIGHTS below (or `weights:` of the free file).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import shutil
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+import yaml
+
+from . import gait, yamltext
+from .runner import taga_bin
+from .trace import Trace, read_events, survived
+
+# scales of the open-ended checks (the unit of the value; one scale = one unit of penalty)
+SCALES: dict[str, float] = {
+    "speed": 0.5, "cadence": 35.0, "stride_length": 0.1, "flight": 0.02, "stance": 10.0, "double_support": 16.0,
+    "hip_flexion_heel_strike": 10.0, "hip_range": 10.0, "knee_swing_peak": 15.0, "knee_stance_peak": 20.0,
+    "knee_extension_stop": 20.0, "ankle_range": 20.0, "heel_strike_first": 30.0, "heel_loaded": 20.0,
+    "vertical_force": 0.5, "penetration": 0.01, "passive_limit_share": 0.2, "peak_joint_torque": 2.0,
+    "cost_of_transport": 0.25,
+}
+WEIGHTS: dict[str, float] = {"survival": 1.0, "nocard": 1.0, "checks": 1.0, "failed": 0.3, "speed": 1.0,
+                             "cot": 0.5, "passive": 1.0}
+TARGET_SPEED = 1.2
+MIN_SPEED = 0.6
+TRACE_EVERY = 0.001
+
+
+def fast_trace(path: Path) -> Trace:
+    import pandas as pd  # noqa: PLC0415  (loadtxt is ~10x slower on these traces)
+    df = pd.read_csv(path / "trace.csv")
+    return Trace(list(df.columns), df.to_numpy(dtype=float))
+
+
+def load_run(d: Path) -> gait.Run:
+    params = yaml.safe_load((d / "params.resolved.yaml").read_text())
+    summary = json.loads((d / "summary.json").read_text()) if (d / "summary.json").is_file() else None
+    return gait.Run(d, fast_trace(d), read_events(d), params, summary)
+
+
+def violation(v: Any, band: list, scale: float) -> float:
+    if not isinstance(v, (int, float)) or isinstance(v, bool) or not math.isfinite(v):
+        return 3.0
+    lo, hi = band
+    if lo is not None and hi is not None and hi > lo:
+        scale = hi - lo
+    d = 0.0
+    if lo is not None and v < lo:
+        d = lo - v
+    if hi is not None and v > hi:
+        d = v - hi
+    return min(d / scale, 20.0)
+
+
+def check_terms(card: dict, checks: dict) -> tuple[float, int, dict[str, float]]:
+    total, failed, per = 0.0, 0, {}
+    for c in checks["checks"]:
+        vals = gait.lookup(card, c["value"])
+        if not vals:
+            x = 3.0
+        else:
+            x = float(np.mean([violation(v, c["band"], SCALES.get(c["id"], 1.0)) for v in vals.values()]))
+        ok = bool(vals) and all(gait.in_band(v, c["band"]) for v in vals.values())
+        failed += not ok
+        per[c["id"]] = round(x, 4)
+        total += x
+    return total, failed, per
+
+
+def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration: float,
+          weights: Mapping[str, float] = WEIGHTS, target_speed: float = TARGET_SPEED) -> tuple[float, dict]:
+    t: dict[str, Any] = {k: 0.0 for k in WEIGHTS}
+    outcome = summary.get("outcome")
+    if outcome in ("fell", "exploded"):
+        t["survival"] = 1000.0 + 1000.0 * (1.0 - min(1.0, survived(summary) / duration))
+    elif card is None or not (((card.get("spatiotemporal") or {}).get("speed") or {}).get("mean") or 0.0) >= MIN_SPEED:
+        prog = max(0.0, min(1.0, float(summary.get("distance") or 0.0) / (MIN_SPEED * duration)))
+        t["nocard"] = 300.0 + 300.0 * (1.0 - prog)
+    else:
+        t["checks"], t["failed"], t["per_check"] = check_terms(card, checks)
+        v = ((card.get("spatiotemporal") or {}).get("speed") or {}).get("mean")
+        t["speed"] = abs(v - target_speed) / 0.3 if v is not None else 3.0
+        cot = ((card.get("energetics") or {}).get("cost_of_transport") or {}).get("mean")
+        t["cot"] = cot / 0.25 if cot is not None and math.isfinite(cot) else 3.0
+        sh = [x.get("passive_share") for x in (card.get("torques") or {}).values() if isinstance(x, dict)]
+        sh = [x for x in sh if isinstance(x, (int, float)) and math.isfinite(x)]
+        t["passive"] = float(np.mean(sh)) if sh else 1.0
+        t["passed"] = len(checks["checks"]) - t["failed"]
+    f = sum(weights.get(k, 0.0) * float(t[k]) for k in WEIGHTS)
+    return f, t
+
+
+def run_candidate(files: Sequence[str | Path], sets: Mapping[str, Any], out: Path, duration: float,
+                  timeout: float = 600.0, nice: int = 10) -> dict:
+    cmd = ["nice", "-n", str(nice), str(taga_bin()), "run", *map(str, files)]
+    for p, v in sets.items():
+        cmd += ["--set", f"{p}={yamltext.text(v)}"]
+    cmd += ["--set", f"run.duration={duration}", "--set", f"run.trace_every={TRACE_EVERY}",
+            "--set", "outcome.stop_after_fall=0.0", "--out", str(out), "--quiet"]
+    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    if proc.returncode != 0:
+        raise RuntimeError(proc.stderr.strip()[-400:] or f"taga exited with {proc.returncode}")
+    return json.loads((out / "summary.json").read_text())
+
+
+def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: float, checks: dict,
+             keep: Path | None = None, weights: Mapping[str, float] = WEIGHTS, last: int | None = None,
+             t_from: float | None = None) -> tuple[float, dict, dict | None]:
+    """Run one candidate and score it; keep the run folder at `keep` (else a temporary one)."""
+    tmp = Path(tempfile.mkdtemp(prefix="gaitobj-")) if keep is None else keep
+    tmp.mkdir(parents=True, exist_ok=True)
+    try:
+        try:
+            s = run_candidate(files, sets, tmp, duration)
+        except (RuntimeError, subprocess.TimeoutExpired) as e:
+            return 5000.0, {"error": str(e)[:200]}, None
+        card = None
+        if s.get("outcome") not in ("fell", "exploded"):
+            try:
+                card = gait.clean(gait.gait_card(load_run(tmp), last, t_from))
+            except (gait.GaitInputError, ValueError, IndexError, KeyError, ZeroDivisionError) as e:
+                card = None
+                s = {**s, "card_error": str(e)[:200]}
+        f, t = score(s, card, checks, duration, weights)
+        t["walked_s"] = survived(s)
+        return f, t, card
+    finally:
+        if keep is None:
+            shutil.rmtree(tmp, ignore_errors=True)
+
+
+def brief(card: dict | None, checks: dict) -> str:
+    if card is None:
+        return "(no card)"
+    rows = gait.evaluate_checks(card, checks)
+    return "\n".join(f"{'pass' if r['pass'] else 'FAIL'}  {r['id']:24s} {gait.fmt_value(r['value'], r['band']):>26s}"
+                     f"  band {gait.fmt_band(r['band'])}" for r in rows)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="python -m pipeline.taga.gaitobjective", description=__doc__.split("\n\n")[0])
+    ap.add_argument("files", nargs="+")
+    ap.add_argument("--set", dest="sets", action="append", default=[], metavar="PATH=VALUE")
+    ap.add_argument("--duration", type=float, default=20.0)
+    ap.add_argument("--out", type=Path, default=None)
+    ap.add_argument("--last", type=int, default=None)
+    ap.add_argument("--from", dest="t_from", type=float, default=None)
+    a = ap.parse_args(argv)
+    sets = {}
+    for s in a.sets:
+        p, _, v = s.partition("=")
+        sets[p] = yaml.safe_load(v)
+    checks = gait.load_checks()
+    f, t, card = evaluate(a.files, sets, a.duration, checks, keep=a.out, last=a.last, t_from=a.t_from)
+    print(brief(card, checks))
+    print(json.dumps({"f": round(f, 3), **{k: (round(v, 3) if isinstance(v, float) else v) for k, v in t.items()}}))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
