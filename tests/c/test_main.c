@@ -20,6 +20,7 @@ void tests_tables(void);
 void tests_parser(void);
 void tests_cvode(void);
 void tests_hardening(void);
+void tests_measures(void);
 
 int main(void)
 {
@@ -31,6 +32,7 @@ int main(void)
     tests_parser();
     tests_cvode();
     tests_hardening();
+    tests_measures();
     dCloseODE();
     printf("%d checks, %d failed\n", check_count, check_failures);
     return check_failures ? 1 : 0;
