@@ -103,7 +103,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--duration", type=float, default=10.0)
     ap.add_argument("--out", type=Path, default=ROOT / "bench" / "RESULTS.md")
     ap.add_argument("--ref", type=Path, default=None, help="a reference build of taga, run alternately")
-    ap.add_argument("--cases", default="", help="only the cases whose label contains one of these texts (comma-separated)")
+    ap.add_argument("--cases", default="", help="only the cases whose label contains one of these texts (separated by |)")
     ap.add_argument("--report", action="store_true", help="time `make report` from empty instead")
     ap.add_argument("--cores", type=int, default=2)
     ap.add_argument("--quick", action="store_true", help="with --report: QUICK=1 as well as the full report")
@@ -130,7 +130,7 @@ def main(argv: list[str] | None = None) -> int:
     bins = [taga_bin()] + ([a.ref.resolve()] if a.ref else [])
     rows = []
     for label, model, sets in CASES:
-        if a.cases and not any(c.strip() in label for c in a.cases.split(",")):
+        if a.cases and not any(c.strip() in label for c in a.cases.split("|")):
             continue
         costs: dict[Path, list[float]] = {b: [] for b in bins}
         res = []

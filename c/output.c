@@ -190,7 +190,7 @@ int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *
     /* events */
     size_t cap = 64 + s->nev * 100, len = 0;
     char *ev = malloc(cap);
-    if (!ev) return -1;
+    if (!ev) { yt_fail(err, "out of memory writing events.csv"); return -1; }
     len += (size_t)snprintf(ev, cap, "t,kind,detail\n");
     for (size_t i = 0; i < s->nev; i++)
         len += (size_t)snprintf(ev + len, cap - len, "%.6f,%s,%s\n", s->ev[i].t, s->ev[i].kind, s->ev[i].detail);
@@ -203,7 +203,7 @@ int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *
     static const char head[] = "# Fully resolved parameters of this run: `taga run` on this file alone reproduces it.\n";
     size_t hl = sizeof head - 1;
     char *full = malloc(hl + ylen + 1);
-    if (!full) { free(y); return -1; }
+    if (!full) { free(y); yt_fail(err, "out of memory writing params.resolved.yaml"); return -1; }
     memcpy(full, head, hl);
     memcpy(full + hl, y, ylen);
     rc = write_text(o, "params.resolved.yaml", full, hl + ylen, err);
@@ -211,9 +211,10 @@ int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *
     free(y);
     if (rc) return -1;
     char *js = json_dumps(summary, JSON_INDENT(2) | JSON_REAL_PRECISION(10));
-    if (!js) return -1;
+    if (!js) { yt_fail(err, "out of memory writing summary.json"); return -1; }
     size_t jl = strlen(js);
     char *jsn = malloc(jl + 2);
+    if (!jsn) { free(js); yt_fail(err, "out of memory writing summary.json"); return -1; }
     memcpy(jsn, js, jl);
     jsn[jl] = '\n';
     rc = write_text(o, "summary.json", jsn, jl + 1, err);

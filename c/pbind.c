@@ -148,10 +148,14 @@ void pb_bound(pb_ctx *b, const ynode *map, const char *key, double v, double lo,
 
 void pb_reg(pb_ctx *b, const char *key, double *ptr, int rows, int cols, int stride, unsigned group)
 {
-    if (!b->reg || b->failed || b->reg->n >= TG_MAX_REG) return;
+    if (!b->reg || b->failed) return;
+    if (b->reg->n >= TG_MAX_REG) {
+        pb_fail(b, NULL, key, "more than %d numbers in the parameters (TG_MAX_REG)", TG_MAX_REG);
+        return;
+    }
     tg_reg_entry *e = &b->reg->e[b->reg->n++];
     path_of(b, key, e->path, sizeof e->path);
-    e->ptr = ptr;
+    e->off = (size_t)((char *)ptr - (char *)b->p);
     e->rows = rows;
     e->cols = cols;
     e->stride = stride;

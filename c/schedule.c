@@ -64,9 +64,7 @@ static int under(const char *entry, const char *path)
 static int add_targets(tg_sim *s, sched_state *st, const tg_reg_entry *e, yt_error *err)
 {
     size_t add = (size_t)(e->rows * e->cols);
-    const char *base = (const char *)s->model, *at = (const char *)e->ptr;
-    size_t off = (size_t)(at - base);
-    if (at < base || off + (size_t)(((e->rows - 1) * e->stride + e->cols) * (int)sizeof(double)) > sizeof *s->model) {
+    if (e->off + (size_t)((e->rows - 1) * e->stride + e->cols) * sizeof(double) > sizeof s->cur) {
         yt_fail(err, "schedule: %s is not a number of the model (the registry and the model disagree)", e->path);
         return -1;
     }
@@ -76,7 +74,7 @@ static int add_targets(tg_sim *s, sched_state *st, const tg_reg_entry *e, yt_err
         return -1;
     }
     st->tg = t;
-    double *cur = (double *)((char *)&s->cur + off);
+    double *cur = (double *)((char *)&s->cur + e->off);
     for (int r = 0; r < e->rows; r++)
         for (int c = 0; c < e->cols; c++) st->tg[st->ntg++].ptr = cur + r * e->stride + c;
     return 0;

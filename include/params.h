@@ -264,10 +264,11 @@ typedef struct {
     double duration, trace_every;
 } tg_params;
 
-/* A registry of every numeric leaf bound, path -> address, for the schedule. */
+/* A registry of every numeric leaf bound, path -> place in the model (an offset into
+ * tg_params), for the schedule, which changes the same place in the run's own copy. */
 typedef struct {
     char path[96];
-    double *ptr;
+    size_t off;             /* where the first number sits: its byte offset in tg_params */
     int rows, cols, stride; /* a scalar is 1 x 1; a list 1 x n; a matrix n x n */
     int group;              /* bit set of TG_GROUP_* this value belongs to */
 } tg_reg_entry;

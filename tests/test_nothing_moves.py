@@ -1,8 +1,8 @@
 """Nothing moves: every scenario on both models gives the trace.csv, events.csv and summary.json
-physics recorded in tests/reference/fingerprints.json (2 s runs). A change that must not change a
+physics recorded in tests/reference/fingerprints.json (6 s runs: the start-up and most scheduled changes). A change that must not change a
 result (a refactor, a faster step) keeps this test green; a deliberate change of the physics
 records the file again (`python -m pipeline.taga.samerun --new build/taga --record
-tests/reference/fingerprints.json --duration 2`) and says why in its commit."""
+tests/reference/fingerprints.json --duration 6`) and says why in its commit."""
 from __future__ import annotations
 
 import subprocess

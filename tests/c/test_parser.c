@@ -70,7 +70,7 @@ static void set_overrides(void)
     /* the registry knows every numeric value by its path */
     int found = 0;
     for (size_t i = 0; i < reg->n; i++)
-        if (!strcmp(reg->e[i].path, "neurons.u0")) found = reg->e[i].ptr == &p->u0;
+        if (!strcmp(reg->e[i].path, "neurons.u0")) found = reg->e[i].off == offsetof(tg_params, u0);
     CHECK(found);
     const char *bad[] = { "neurons.tau.40=1", NULL };
     CHECK(load_params(files, bad, p, reg, &err) != 0);
