@@ -505,9 +505,12 @@ static int emit_scalar(yaml_emitter_t *em, const char *text, int quoted, int flo
 {
     yaml_event_t ev;
     if (!quoted && !*text && flow) text = "~"; /* flow style has no empty plain scalar: null stays null */
-    yaml_scalar_event_initialize(&ev, NULL, NULL, (yaml_char_t *)text, (int)strlen(text), !quoted,
-                                 quoted || key, quoted ? YAML_DOUBLE_QUOTED_SCALAR_STYLE
-                                                       : YAML_PLAIN_SCALAR_STYLE);
+    /* libyaml refuses text that is not UTF-8 (a --set path may be) and then leaves ev as it
+     * was: emitting it anyway would hand libyaml a stale event */
+    if (!yaml_scalar_event_initialize(&ev, NULL, NULL, (yaml_char_t *)text, (int)strlen(text), !quoted,
+                                      quoted || key, quoted ? YAML_DOUBLE_QUOTED_SCALAR_STYLE
+                                                            : YAML_PLAIN_SCALAR_STYLE))
+        return -1;
     return yaml_emitter_emit(em, &ev) ? 0 : -1;
 }
 
@@ -517,25 +520,25 @@ static int emit_node(yaml_emitter_t *em, const ynode *n, int sources, int flow, 
     if (n->kind == YT_SCALAR) return emit_scalar(em, n->text, n->quoted, flow, 0);
     if (n->kind == YT_SEQ) {
         int f = flow || all_scalars(n);
-        yaml_sequence_start_event_initialize(&ev, NULL, NULL, 1,
-                                             f ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE);
-        if (!yaml_emitter_emit(em, &ev)) return -1;
+        if (!yaml_sequence_start_event_initialize(&ev, NULL, NULL, 1,
+                                                  f ? YAML_FLOW_SEQUENCE_STYLE : YAML_BLOCK_SEQUENCE_STYLE) ||
+            !yaml_emitter_emit(em, &ev))
+            return -1;
         for (size_t i = 0; i < n->n; i++)
             if (emit_node(em, n->items[i], sources, f, 1)) return -1;
-        yaml_sequence_end_event_initialize(&ev);
-        return yaml_emitter_emit(em, &ev) ? 0 : -1;
+        return yaml_sequence_end_event_initialize(&ev) && yaml_emitter_emit(em, &ev) ? 0 : -1;
     }
     int f = flow || (in_seq && flowable(n));
-    yaml_mapping_start_event_initialize(&ev, NULL, NULL, 1,
-                                        f ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE);
-    if (!yaml_emitter_emit(em, &ev)) return -1;
+    if (!yaml_mapping_start_event_initialize(&ev, NULL, NULL, 1,
+                                             f ? YAML_FLOW_MAPPING_STYLE : YAML_BLOCK_MAPPING_STYLE) ||
+        !yaml_emitter_emit(em, &ev))
+        return -1;
     for (size_t i = 0; i < n->n; i++) {
         if (!sources && strcmp(n->keys[i], "source") == 0) continue;
         if (emit_scalar(em, n->keys[i], 0, f, 1)) return -1;
         if (emit_node(em, n->items[i], sources, f, 0)) return -1;
     }
-    yaml_mapping_end_event_initialize(&ev);
-    return yaml_emitter_emit(em, &ev) ? 0 : -1;
+    return yaml_mapping_end_event_initialize(&ev) && yaml_emitter_emit(em, &ev) ? 0 : -1;
 }
 
 typedef struct {
@@ -561,15 +564,11 @@ static int emit_doc(yaml_emitter_t *em, const ynode *root, int sources)
     yaml_event_t ev;
     yaml_emitter_set_width(em, 100);
     yaml_emitter_set_unicode(em, 1);
-    yaml_stream_start_event_initialize(&ev, YAML_UTF8_ENCODING);
-    if (!yaml_emitter_emit(em, &ev)) return -1;
-    yaml_document_start_event_initialize(&ev, NULL, NULL, NULL, 1);
-    if (!yaml_emitter_emit(em, &ev)) return -1;
+    if (!yaml_stream_start_event_initialize(&ev, YAML_UTF8_ENCODING) || !yaml_emitter_emit(em, &ev)) return -1;
+    if (!yaml_document_start_event_initialize(&ev, NULL, NULL, NULL, 1) || !yaml_emitter_emit(em, &ev)) return -1;
     if (emit_node(em, root, sources, 0, 0)) return -1;
-    yaml_document_end_event_initialize(&ev, 1);
-    if (!yaml_emitter_emit(em, &ev)) return -1;
-    yaml_stream_end_event_initialize(&ev);
-    if (!yaml_emitter_emit(em, &ev)) return -1;
+    if (!yaml_document_end_event_initialize(&ev, 1) || !yaml_emitter_emit(em, &ev)) return -1;
+    if (!yaml_stream_end_event_initialize(&ev) || !yaml_emitter_emit(em, &ev)) return -1;
     return yaml_emitter_flush(em) ? 0 : -1;
 }
 

@@ -54,6 +54,6 @@ def run_taga(taga: Path, tmp_path: Path):
         if out is not None and args and args[0] == "run":
             outdir = tmp_path / out
             cmd += ["--out", str(outdir)]
-        proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, cwd=ROOT)
+        proc = subprocess.run(cmd, capture_output=True, text=True, errors="backslashreplace", timeout=timeout, cwd=ROOT)
         return Result(proc, outdir)
     return _run

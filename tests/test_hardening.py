@@ -256,13 +256,17 @@ REGRESS = sorted(p for p in (ROOT / "tests" / "fuzz" / "regress").iterdir() if p
 
 @pytest.mark.parametrize("case", REGRESS, ids=[p.name for p in REGRESS])
 def test_fuzz_regressions(run_taga, tmp_path, case):
-    """Each input crashed the simulator before issue 10; now it is refused (exit 2) or accepted."""
-    text = case.read_text()
+    """Each input crashed the simulator (or the fuzzer's round trip through the emitter) before;
+    now it is refused (exit 2), by `check` and by `resolve`, which emits the tree. An input may
+    hold bytes that are not UTF-8: they are passed on as they are."""
+    text = case.read_bytes().decode("utf-8", "surrogateescape")
     sets, lines = [], text.split("\n")
     while lines and lines[0].startswith("--set "):
         sets += ["--set", lines.pop(0)[6:]]
     layer = tmp_path / "layer.yaml"
-    layer.write_text("\n".join(lines))
+    layer.write_bytes("\n".join(lines).encode("utf-8", "surrogateescape"))
     r = run_taga("check", MODEL91, layer, *sets)
     assert r.code in (0, 2), (r.code, r.stderr)
     assert r.code == 2 and "taga: " in r.stderr  # every one of them is bad input
+    r = run_taga("resolve", MODEL91, layer, *sets)
+    assert r.code in (0, 2), (r.code, r.stderr)
