@@ -48,7 +48,7 @@ help:
 	@echo "make test-fast  the C unit tests and pytest -m 'not slow' (about 35 s of CPU: the edit-compile-test loop)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors) and no call cycle between its modules"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
-	@echo "make fuzz [FUZZ_S=60]   libFuzzer on the parameter reader for FUZZ_S seconds (tests/fuzz)"
+	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader for FUZZ_S seconds (tests/fuzz)"
 	@echo "make deps [PYTHON=python3]   install missing Debian packages and the Python environment (.venv)"
 	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995.free.yaml,"
 	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"
@@ -147,6 +147,9 @@ asan: deps
 # tests/fuzz/regress/ (crashes found and fixed) are replayed first; a new crash stops the run
 # and is left as build/fuzz/crash-* (once fixed, copy it to tests/fuzz/regress/).
 FUZZ_S ?= 60
+# The fuzzer's random seed: fixed, so that CI's run on a clean clone (an empty corpus) is a
+# prefix of the same sequence as a longer run here; FUZZ_SEED=0 draws one.
+FUZZ_SEED ?= 1
 FUZZ_APT := clang libclang-rt-dev
 FUZZ_BUILD := build/fuzz
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
@@ -165,7 +168,7 @@ fuzz: deps
 	@rm -rf $(FUZZ_BUILD)/seeds && mkdir -p $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/corpus
 	@find params -type f | while read -r f; do cp "$$f" "$(FUZZ_BUILD)/seeds/$$(echo "$$f" | tr / _)"; done
 	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_params tests/fuzz/regress/*
-	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_params -max_total_time=$(FUZZ_S) -max_len=65536 -timeout=20 -rss_limit_mb=2048 \
+	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_params -max_total_time=$(FUZZ_S) -seed=$(FUZZ_SEED) -max_len=65536 -timeout=20 -rss_limit_mb=2048 \
 	  -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_BUILD)/corpus $(FUZZ_BUILD)/seeds
 
 $(BUILD)/fuzz_params: $(LIB_OBJ) tests/fuzz/fuzz_params.c | $(DEPS_STAMP)
