@@ -47,8 +47,12 @@ def stick_figure(run: str | Path, out: str | Path, every: float = 0.09, t0: floa
 
 def stick_plot(tr: Trace, out: str | Path, every: float, t0: float = 0.0, t1: float | None = None,
                title: str = "") -> Path:
-    """Segments drawn every `every` seconds along x, scale in metres (the thesis's figures)."""
+    """Segments drawn every `every` seconds along x, scale in metres (the thesis's figures).
+    ValueError when the trace holds no row between t0 and t1 (e.g. the run ended before t0)."""
     sel = (tr.t >= t0) & (tr.t <= (tr.t[-1] if t1 is None else t1))
+    if not sel.any():
+        raise ValueError(f"the trace has no row from t = {t0:g} to {'its end' if t1 is None else f't = {t1:g}'} s "
+                         f"(it runs from {tr.t[0]:g} to {tr.t[-1]:g} s)")
     xmin = min(tr[f"{s}_bot_x"][sel].min() for s in tr.segments())
     xmax = max(tr[f"{s}_bot_x"][sel].max() for s in tr.segments())
     width = max(4.0, min(24.0, (xmax - xmin) * 1.2 + 1))
@@ -78,7 +82,11 @@ def main(argv: list[str] | None = None) -> int:
     if not (Path(a.run) / "trace.csv").exists():
         print(f"stick: {a.run}/trace.csv not found (run build/taga run ... --out {a.run} first)", file=sys.stderr)
         return 2
-    out = stick_figure(a.run, a.out or Path(a.run) / "stick.png", a.every, a.t0, a.t1)
+    try:
+        out = stick_figure(a.run, a.out or Path(a.run) / "stick.png", a.every, a.t0, a.t1)
+    except ValueError as e:
+        print(f"stick: {a.run}: {e}", file=sys.stderr)
+        return 2
     print(out)
     return 0
 
