@@ -68,18 +68,24 @@ build: $(BUILD)/taga
 # ---- set-up -----------------------------------------------------------------------------
 deps: deps-system deps-python
 
-deps-system: $(DEPS_STAMP)
-
-$(DEPS_STAMP): Makefile
-	@missing=""; for p in $(APT_PACKAGES); do \
+# $(call apt_install,WHO,PACKAGES): install the Debian packages that are missing, showing their
+# names and then apt's own output (with sudo when not root).
+define apt_install
+	@missing=""; for p in $(2); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
-	  echo "make deps: installing Debian packages:$$missing"; \
+	  echo "make $(1): installing Debian packages:$$missing"; \
 	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
 	  $$SUDO apt-get update && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y $$missing \
-	    || { echo "make deps: apt-get failed; install by hand:$$missing" >&2; exit 1; }; \
+	    || { echo "make $(1): apt-get failed; install by hand:$$missing" >&2; exit 1; }; \
 	fi
+endef
+
+deps-system: $(DEPS_STAMP)
+
+$(DEPS_STAMP): Makefile
+	$(call apt_install,deps,$(APT_PACKAGES))
 	@mkdir -p $(BUILD) && touch $@
 
 deps-python: $(VENV)/.installed
@@ -156,15 +162,7 @@ FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-fra
 FUZZ_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
             LSAN_OPTIONS=suppressions=$(abspath tests/fuzz/lsan.supp)
 fuzz: deps
-	@missing=""; for p in $(FUZZ_APT); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q "install ok installed" || missing="$$missing $$p"; \
-	done; \
-	if [ -n "$$missing" ]; then \
-	  echo "make fuzz: installing Debian packages:$$missing"; \
-	  SUDO=""; [ "$$(id -u)" = 0 ] || SUDO=sudo; \
-	  $$SUDO apt-get update && DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y $$missing \
-	    || { echo "make fuzz: apt-get failed; install by hand:$$missing" >&2; exit 1; }; \
-	fi
+	$(call apt_install,fuzz,$(FUZZ_APT))
 	$(MAKE) BUILD=$(FUZZ_BUILD) CC=clang OPT="-O1 -g" SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_BUILD)/fuzz_params
 	@rm -rf $(FUZZ_BUILD)/seeds && mkdir -p $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/corpus
 	@find params -type f | while read -r f; do cp "$$f" "$(FUZZ_BUILD)/seeds/$$(echo "$$f" | tr / _)"; done

@@ -357,11 +357,8 @@ static int cmd_run(const opts *o)
         goto done;
     }
     if (o->save_state || o->load_state) {
-        if (p->planar != PLANAR_BALL_PROJECTION) {
-            /* ODE renormalises a quaternion it is given, and not every quaternion a step
-             * leaves is the result of a normalisation: only the projection's rotations are */
-            fprintf(stderr, "taga: --save-state/--load-state need numerics.planar: ball_projection (with "
-                    "hinge_plane2d, ODE cannot be given back a body's rotation bit for bit)\n");
+        if (!snapshot_supported(p, &err)) { /* refused before any step is simulated */
+            fprintf(stderr, "taga: %s\n", err.msg);
             rc = 2;
             goto done;
         }
@@ -371,7 +368,7 @@ static int cmd_run(const opts *o)
             goto done;
         }
     }
-    snapshot_info info = { TAGA_VERSION, compat, s->model, NULL, 0, 0 };
+    snapshot_info info = { TAGA_VERSION, compat, NULL, 0, 0 };
     if (o->load_state && (rc = load_state(o, s, &info, &ld))) goto done;
     char outdir[4096];
     if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);

@@ -10,7 +10,6 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <math.h>
 #include <openssl/evp.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -134,36 +133,27 @@ static void body_get(dBodyID b, body_state *st)
     dBodyGetMass(b, &st->mass);
 }
 
-/* ODE normalises a quaternion it is given, which may move its last bits. The saved one came
- * out of a normalisation, so a neighbour one unit in the last place away in some components
- * normalises to it: try the saved quaternion, then those neighbours, until ODE holds exactly
- * the saved quaternion and rotation. */
-static void set_quaternion(dBodyID b, const body_state *st)
+int snapshot_supported(const tg_params *p, yt_error *err)
 {
-    for (int k = 0; k < 81; k++) {
-        dQuaternion q;
-        for (int i = 0, c = k; i < 4; i++, c /= 3) {
-            int d = c % 3; /* 0: as saved, 1: one ulp up, 2: one ulp down */
-            q[i] = d == 0 ? st->q[i] : nextafter(st->q[i], d == 1 ? INFINITY : -INFINITY);
-        }
-        dBodySetQuaternion(b, q);
-        if (!memcmp(dBodyGetQuaternion(b), st->q, sizeof st->q) && !memcmp(dBodyGetRotation(b), st->R, sizeof st->R))
-            return;
-    }
-    dBodySetQuaternion(b, st->q); /* the caller reports that it is not bit for bit */
+    if (p->planar == PLANAR_BALL_PROJECTION) return 1;
+    /* ODE renormalises a quaternion it is given, and not every quaternion a step leaves is the
+     * result of a normalisation (about a third to two thirds are, measured): only the
+     * projection's planar rotations, set again the way the run set them, come back exactly */
+    yt_fail(err, "--save-state/--load-state need numerics.planar: ball_projection (with hinge_plane2d, "
+            "ODE cannot be given back a body's rotation bit for bit)");
+    return 0;
 }
 
 /* Put a body back. Its rotation is set the way the run set it last (the projection's planar
- * rotation, or ODE's own quaternion), and the result is compared with the saved one bit for
- * bit: -1 if ODE did not reproduce it. */
+ * rotation), and the result is compared with the saved one bit for bit: -1 if ODE did not
+ * reproduce it. */
 static int body_put(const tg_sim *s, int seg, const body_state *st)
 {
     dBodyID b = s->body[seg];
     int same = !memcmp(dBodyGetQuaternion(b), st->q, sizeof st->q) && !memcmp(dBodyGetRotation(b), st->R, sizeof st->R);
     if (same) {
         /* as built (a state saved before the first step): setting it would turn 0 into -0 */
-    } else if (s->p->planar == PLANAR_BALL_PROJECTION) body_set_planar_rotation(b, s->proj_cs[seg]);
-    else set_quaternion(b, st);
+    } else body_set_planar_rotation(b, s->proj_cs[seg]);
     dBodySetPosition(b, st->pos[0], st->pos[1], st->pos[2]);
     dBodySetLinearVel(b, st->lvel[0], st->lvel[1], st->lvel[2]);
     dBodySetAngularVel(b, st->avel[0], st->avel[1], st->avel[2]);
@@ -304,12 +294,13 @@ static int write_all(const char *path, const unsigned char *buf, size_t n, yt_er
 
 int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_error *err)
 {
+    if (!snapshot_supported(s->model, err)) return -1;
     const tg_params *p = s->p;
     snap_io io = { 0 };
     snap_bytes(&io, MAGIC, strlen(MAGIC));
     save_text(&io, info->version, strlen(info->version));
     save_text(&io, info->compat, strlen(info->compat));
-    snap_blob(&io, (void *)info->p0, sizeof *info->p0);
+    snap_blob(&io, (void *)s->model, sizeof *s->model);
     snap_blob(&io, (void *)p, sizeof *p);
     int over = info->over;
     SNAP(&io, over);
@@ -436,6 +427,7 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
                   yt_error *err)
 {
     memset(out, 0, sizeof *out);
+    if (!snapshot_supported(s->model, err)) return -1;
     size_t len = 0;
     unsigned char *buf = read_file(path, &len, err);
     if (!buf) return -1;

@@ -33,11 +33,14 @@ char *snapshot_compat_text(const ynode *root);
 typedef struct {
     const char *version;  /* the program's version: a state continues only on the same build */
     const char *compat;   /* snapshot_compat_text of the run's parameters */
-    const tg_params *p0;  /* the parameters as the run began */
     const char *trace;    /* trace.csv written so far (NULL: the run wrote none) */
     size_t trace_len;
     int over;             /* the run had ended (fall, explosion) when it was saved */
 } snapshot_info;
+
+/* 1 when a run of these parameters can be saved and continued bit for bit (planar =
+ * ball_projection), else 0 with err. */
+int snapshot_supported(const tg_params *p, yt_error *err);
 
 /* Write the state of s to path (atomically: path.part, fsync, rename). 0, or -1 with err. */
 int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_error *err);
@@ -51,7 +54,7 @@ typedef struct {
 } snapshot_loaded;
 
 /* Restore the state in path into s, a simulation just created from the continuing run's
- * parameters (info->p0 those parameters, info->compat their text). 0, or -1 with err. */
+ * parameters (info->compat their text). 0, or -1 with err. */
 int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapshot_loaded *out,
                   yt_error *err);
 

@@ -102,7 +102,7 @@ integrators:
   substeps: [1, 2, 5, 10, 20]
   robustness_groups: [feedback]
   robustness_rtol: 1.0e-6
-  robustness_solver: diagonal   # CVODE's diagonal Jacobian (0.38x the CPU of dense); the points on
+  robustness_solver: diagonal   # CVODE's diagonal Jacobian (a third of the dense one's cost a step: bench/RESULTS.md); the points on
                                 # either side of each edge are run again with the dense solver, and
                                 # the report compares the two verdicts
   shadow_solver: diagonal       # Euler's CVODE shadow (the same tolerance; the solver sets the cost)
