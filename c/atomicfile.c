@@ -3,18 +3,12 @@
 
 #include <errno.h>
 #include <fcntl.h>
-#include <stdio.h>
 #include <string.h>
 #include <unistd.h>
 
-/* fsync the folder that holds path, so that a rename into it survives a crash */
-static int sync_folder(const char *path)
+int atomic_sync_path(const char *path)
 {
-    char dir[4200];
-    const char *slash = strrchr(path, '/');
-    if (!slash) snprintf(dir, sizeof dir, ".");
-    else snprintf(dir, sizeof dir, "%.*s", slash == path ? 1 : (int)(slash - path), path);
-    int fd = open(dir, O_RDONLY | O_CLOEXEC);
+    int fd = open(path, O_RDONLY | O_CLOEXEC);
     if (fd < 0) return -1;
     int rc = fsync(fd), e = errno;
     close(fd);
@@ -22,44 +16,89 @@ static int sync_folder(const char *path)
     return rc;
 }
 
-int atomic_write(const char *path, const void *buf, size_t n, yt_error *err)
+int atomic_sync_parent(const char *path)
 {
-    char part[4200];
-    if (snprintf(part, sizeof part, "%s.part", path) >= (int)sizeof part) {
+    char dir[ATOMIC_PATH_MAX];
+    const char *slash = strrchr(path, '/');
+    if (!slash) snprintf(dir, sizeof dir, ".");
+    else snprintf(dir, sizeof dir, "%.*s", slash == path ? 1 : (int)(slash - path), path);
+    return atomic_sync_path(dir);
+}
+
+int atomic_open(atomic_file *a, const char *path, yt_error *err)
+{
+    a->f = NULL;
+    if (snprintf(a->path, sizeof a->path, "%s", path) >= (int)sizeof a->path ||
+        snprintf(a->part, sizeof a->part, "%s.part", path) >= (int)sizeof a->part) {
         yt_fail(err, "cannot write %s: %s", path, strerror(ENAMETOOLONG));
+        a->path[0] = a->part[0] = 0;
         return -1;
     }
-    int fd = open(part, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    int fd = open(a->part, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
     if (fd < 0) {
-        yt_fail(err, "cannot write %s: %s", part, strerror(errno));
+        yt_fail(err, "cannot write %s: %s", a->part, strerror(errno));
         return -1;
     }
-    const unsigned char *p = buf;
-    size_t off = 0;
-    int e = 0;
-    while (off < n && !e) {
-        ssize_t w = write(fd, p + off, n - off);
-        if (w < 0 && errno == EINTR) continue;
-        if (w < 0) e = errno;
-        else if (w == 0) e = ENOSPC;
-        else off += (size_t)w;
-    }
-    if (!e && fsync(fd)) e = errno;
-    if (close(fd) && !e) e = errno;
-    int ok = !e;
-    if (!ok) {
-        yt_fail(err, "cannot write %s: %s", part, strerror(e));
-        unlink(part);
-        return -1;
-    }
-    if (rename(part, path)) {
-        yt_fail(err, "cannot write %s: %s", path, strerror(errno));
-        unlink(part);
-        return -1;
-    }
-    if (sync_folder(path)) {
-        yt_fail(err, "cannot write %s: syncing its folder: %s", path, strerror(errno));
+    a->f = fdopen(fd, "w");
+    if (!a->f) {
+        int e = errno;
+        close(fd);
+        unlink(a->part);
+        yt_fail(err, "cannot write %s: %s", a->part, strerror(e));
         return -1;
     }
     return 0;
+}
+
+/* After a failure: the .part file goes, err says why (e, an errno). */
+static int failed(atomic_file *a, int e, yt_error *err)
+{
+    yt_fail(err, "cannot write %s: %s", a->part, strerror(e));
+    unlink(a->part);
+    return -1;
+}
+
+int atomic_commit(atomic_file *a, yt_error *err)
+{
+    FILE *f = a->f;
+    a->f = NULL;
+    if (!f) return failed(a, EBADF, err);
+    int e = 0;
+    errno = 0;
+    if (fflush(f) || ferror(f)) e = errno ? errno : EIO;
+    if (!e && fsync(fileno(f))) e = errno;
+    if (fclose(f) && !e) e = errno;
+    if (e) return failed(a, e, err);
+    if (rename(a->part, a->path)) {
+        yt_fail(err, "cannot write %s: %s", a->path, strerror(errno));
+        unlink(a->part);
+        return -1;
+    }
+    if (atomic_sync_parent(a->path)) {
+        yt_fail(err, "cannot write %s: syncing its folder: %s", a->path, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
+void atomic_abort(atomic_file *a)
+{
+    if (!a->f) return;
+    fclose(a->f);
+    a->f = NULL;
+    unlink(a->part);
+}
+
+int atomic_write(const char *path, const void *buf, size_t n, yt_error *err)
+{
+    atomic_file a;
+    if (atomic_open(&a, path, err)) return -1;
+    errno = 0;
+    if (n && fwrite(buf, 1, n, a.f) != n) {
+        int e = errno ? errno : EIO;
+        atomic_abort(&a);
+        yt_fail(err, "cannot write %s: %s", a.part, strerror(e));
+        return -1;
+    }
+    return atomic_commit(&a, err);
 }

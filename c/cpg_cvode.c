@@ -24,6 +24,8 @@
 
 #include <stdio.h>
 
+#include "grow.h"
+
 #if SUNDIALS_VERSION_MAJOR >= 7
 #define TG_SUN_COMM SUN_COMM_NULL
 #else
@@ -183,13 +185,9 @@ fail:
 static int log_input(tg_cpg_cvode *c, double t1, const double *S, const double *sg)
 {
     size_t row = 1 + (size_t)c->n + TG_NSTATE;
-    if (c->nlog == c->caplog) {
-        size_t cap = c->caplog ? 2 * c->caplog : 1024;
-        double *b = realloc(c->log, cap * row * sizeof *b);
-        if (!b) return -1;
-        c->log = b;
-        c->caplog = cap;
-    }
+    double *b = grow_to(c->log, &c->caplog, c->nlog + 1, row * sizeof *b, 1024);
+    if (!b) return -1;
+    c->log = b;
     double *r = c->log + c->nlog++ * row;
     r[0] = t1;
     memcpy(r + 1, S, (size_t)c->n * sizeof *S);
@@ -219,7 +217,7 @@ int cvode_advance(tg_cpg_cvode *c, const tg_cpg *cpg, double *u, double *v, cons
         if (solver_init(c, t0)) return -1;
         c->started = 1;
     }
-    if (log_input(c, t1, S, sg)) return ck(c, -1, "realloc (the input log)");
+    if (log_input(c, t1, S, sg)) return ck(c, CV_MEM_FAIL, "growing the input log");
     if (ck(c, CVodeSetStopTime(c->mem, t1), "CVodeSetStopTime")) return -1;
     sunrealtype tret;
     if (ck(c, CVode(c->mem, t1, c->y, &tret, CV_NORMAL), "CVode")) return -1;

@@ -12,6 +12,8 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "atomicfile.h"
+
 static int owned(const tg_outdir *d, const char *name)
 {
     for (int i = 0; i < d->nnames; i++) {
@@ -33,17 +35,6 @@ static int mkdir_p(const char *dir)
     }
     if (mkdir(buf, 0777) && errno != EEXIST) return -1;
     return 0;
-}
-
-int outdir_sync_path(const char *path)
-{
-    int fd = open(path, O_RDONLY | O_CLOEXEC);
-    if (fd < 0) return -1;
-    int rc = fsync(fd);
-    int e = errno;
-    close(fd);
-    errno = e;
-    return rc;
 }
 
 /* Move every entry of `from` that is not a run's file into `to`; -1 on the first failure. */
@@ -212,10 +203,7 @@ int outdir_begin(tg_outdir *d, const char *dir, const char *const *names, int nn
 
 int outdir_commit(tg_outdir *d, yt_error *err)
 {
-    char parent[4096];
-    snprintf(parent, sizeof parent, "%s", d->tmp);
-    *strrchr(parent, '/') = 0;
-    if (outdir_sync_path(d->tmp)) {
+    if (atomic_sync_path(d->tmp)) {
         yt_fail(err, "cannot sync %s: %s", d->tmp, strerror(errno));
         return -1;
     }
@@ -252,8 +240,8 @@ int outdir_commit(tg_outdir *d, yt_error *err)
         yt_fail(err, "cannot move %s into place of %s: %s", d->tmp, d->final, strerror(errno));
         return -1;
     }
-    if (outdir_sync_path(parent)) {
-        yt_fail(err, "cannot sync %s: %s", parent, strerror(errno));
+    if (atomic_sync_parent(d->final)) { /* the folder of DIR and of the temporary folder */
+        yt_fail(err, "cannot sync the folder of %s: %s", d->final, strerror(errno));
         return -1;
     }
     return 0;

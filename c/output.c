@@ -2,27 +2,26 @@
  *
  * The run holds the lock of its --out folder and writes into a temporary sibling folder
  * (outdir.c), every file as NAME.part, renamed when the run has ended, summary.json last, each
- * synced to disk; then that folder replaces --out in one rename. An interrupted run never
- * leaves a file that looks complete, and --out keeps the previous whole run until then.
+ * synced to disk (atomicfile.c); then that folder replaces --out in one rename. An interrupted
+ * run never leaves a file that looks complete, and --out keeps the previous whole run until then.
  */
 #include "output.h"
 
-#include <errno.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
+#include "atomicfile.h"
 #include "body.h"
+#include "grow.h"
 #include "outdir.h"
 #include "schedule.h"
 
 static const char *FILES[] = { "trace.csv", "events.csv", "params.resolved.yaml", "summary.json" };
 #define NFILES 4
 
-static void part_path(const tg_output *o, const char *name, int part, char *out, size_t n)
+static void file_path(const tg_output *o, const char *name, char *out, size_t n)
 {
-    snprintf(out, n, "%s/%s%s", o->dir, name, part ? ".part" : "");
+    snprintf(out, n, "%s/%s", o->dir, name);
 }
 
 int output_open(tg_output *o, const char *dir, int trace, yt_error *err)
@@ -37,15 +36,15 @@ int output_open(tg_output *o, const char *dir, int trace, yt_error *err)
     }
     snprintf(o->dir, sizeof o->dir, "%.4000s", o->od->tmp);
     char path[4200];
-    o->had_trace = trace;
     if (trace) {
-        part_path(o, "trace.csv", 1, path, sizeof path);
-        o->trace = fopen(path, "w");
-        if (!o->trace) {
-            yt_fail(err, "--out %s: cannot write %s: %s", dir, path, strerror(errno));
+        file_path(o, "trace.csv", path, sizeof path);
+        yt_error inner = { { 0 } };
+        if (atomic_open(&o->trace_file, path, &inner)) {
+            yt_fail(err, "--out %s: %s", dir, inner.msg);
             output_abort(o);
             return -1;
         }
+        o->trace = o->trace_file.f;
         o->tbuf = malloc(1 << 20);
         if (o->tbuf) setvbuf(o->trace, o->tbuf, _IOFBF, 1 << 20);
     }
@@ -77,22 +76,16 @@ void output_trace_header(tg_output *o, const tg_params *p)
 
 char *output_trace_text(tg_output *o, size_t *len)
 {
-    if (!o->trace || fflush(o->trace)) return NULL;
-    char path[4200];
-    part_path(o, "trace.csv", 1, path, sizeof path);
-    FILE *f = fopen(path, "rb");
+    if (!o->trace || !o->trace_file.f || fflush(o->trace)) return NULL;
+    FILE *f = fopen(o->trace_file.part, "rb");
     if (!f) return NULL;
     char *text = NULL;
-    size_t n = 0, cap = 0;
+    size_t n = 0, cap = 0; /* bytes allocated: room for 64 KiB more and the terminating zero */
     for (;;) {
-        if (cap - n < 65536) {
-            size_t c = cap ? 2 * cap : 1 << 20;
-            char *b = realloc(text, c + 1);
-            if (!b) { free(text); fclose(f); return NULL; }
-            text = b;
-            cap = c;
-        }
-        size_t r = fread(text + n, 1, cap - n, f);
+        char *b = grow_to(text, &cap, n + 65536 + 1, 1, (1 << 20) + 1);
+        if (!b) { free(text); fclose(f); return NULL; }
+        text = b;
+        size_t r = fread(text + n, 1, cap - 1 - n, f);
         n += r;
         if (r == 0) break;
     }
@@ -160,32 +153,22 @@ void output_trace_row(tg_output *o, const tg_sim *s)
     fputc('\n', f);
 }
 
+/* One of the run's files, whole (atomicfile.c). */
 static int write_text(const tg_output *o, const char *name, const char *text, size_t len, yt_error *err)
 {
     char path[4200];
-    part_path(o, name, 1, path, sizeof path);
-    FILE *f = fopen(path, "w");
-    int bad = !f || fwrite(text, 1, len, f) != len || fflush(f) || fsync(fileno(f));
-    int e = errno;
-    if ((f && fclose(f)) || bad) {
-        yt_fail(err, "cannot write %s: %s", path, strerror(bad ? e : errno));
-        return -1;
-    }
-    return 0;
+    file_path(o, name, path, sizeof path);
+    return atomic_write(path, text, len, err);
 }
 
 int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *summary, yt_error *err)
 {
     if (o->trace) {
-        int bad = fflush(o->trace) || fsync(fileno(o->trace));
-        if (fclose(o->trace) || bad) {
-            yt_fail(err, "cannot write %s/trace.csv: %s", o->dir, strerror(errno));
-            o->trace = NULL;
-            return -1;
-        }
         o->trace = NULL;
+        int rc = atomic_commit(&o->trace_file, err); /* closes it, also on failure */
         free(o->tbuf);
         o->tbuf = NULL;
+        if (rc) return -1;
     }
     /* events */
     size_t cap = 64 + s->nev * 100, len = 0;
@@ -221,22 +204,12 @@ int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *
     free(jsn);
     free(js);
     if (rc) return -1;
-    char from[4200], to[4200];
-    for (int i = 0; i < NFILES; i++) {
-        if (!strcmp(FILES[i], "trace.csv") && !o->had_trace) continue;
-        part_path(o, FILES[i], 1, from, sizeof from);
-        part_path(o, FILES[i], 0, to, sizeof to);
-        if (rename(from, to)) {
-            yt_fail(err, "cannot move %s into place: %s", from, strerror(errno));
-            return -1;
-        }
-    }
     return o->od ? outdir_commit(o->od, err) : 0;
 }
 
 void output_abort(tg_output *o)
 {
-    if (o->trace) fclose(o->trace);
+    atomic_abort(&o->trace_file);
     o->trace = NULL;
     free(o->tbuf);
     o->tbuf = NULL;

@@ -20,6 +20,7 @@
 #include "body.h"
 #include "cpg.h"
 #include "events.h"
+#include "grow.h"
 #include "snapio.h"
 
 typedef struct {
@@ -31,7 +32,7 @@ typedef struct {
     int fired, done;
     double t_fired;
     target *tg;
-    size_t ntg;
+    size_t ntg, captg;
     int neural;       /* it changes a coefficient of the rhythm generator (neurons.*) */
     double mass_base; /* add_mass: the body's mass when it fired */
 } sched_state;
@@ -68,7 +69,8 @@ static int add_targets(tg_sim *s, sched_state *st, const tg_reg_entry *e, yt_err
         yt_fail(err, "schedule: %s is not a number of the model (the registry and the model disagree)", e->path);
         return -1;
     }
-    target *t = realloc(st->tg, (st->ntg + add) * sizeof *st->tg);
+    if (add == 0) return 0;
+    target *t = grow_to(st->tg, &st->captg, st->ntg + add, sizeof *st->tg, 16);
     if (!t) {
         yt_fail(err, "schedule: out of memory");
         return -1;

@@ -3,54 +3,157 @@
 
 #include <jansson.h>
 #include <math.h>
-#include <regex.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-/* PyYAML's implicit resolvers (yaml/resolver.py, YAML 1.1), as POSIX extended expressions,
- * then the forms the C side accepts. Compiled once: a constant table, not run state. */
-enum { RX_BOOL, RX_FLOAT, RX_INT, RX_NULL, RX_TIME, RX_OK_INT, RX_OK_HEX, RX_OK_FLOAT, RX_OK_DOT, RX_OCTAL12, RX_N };
-static const char *const PATTERNS[RX_N] = {
-    "^(yes|Yes|YES|no|No|NO|true|True|TRUE|false|False|FALSE|on|On|ON|off|Off|OFF)$",
-    "^([-+]?[0-9][0-9_]*\\.[0-9_]*([eE][-+][0-9]+)?|\\.[0-9][0-9_]*([eE][-+][0-9]+)?"
-    "|[-+]?[0-9][0-9_]*(:[0-5]?[0-9])+\\.[0-9_]*|[-+]?\\.(inf|Inf|INF)|\\.(nan|NaN|NAN))$",
-    "^([-+]?0b[0-1_]+|[-+]?0[0-7_]+|[-+]?(0|[1-9][0-9_]*)|[-+]?0x[0-9a-fA-F_]+"
-    "|[-+]?[1-9][0-9_]*(:[0-5]?[0-9])+)$",
-    "^(~|null|Null|NULL|)$",
-    "^([0-9]{4}-[0-9]{2}-[0-9]{2}|[0-9]{4}-[0-9]{1,2}-[0-9]{1,2}([Tt]|[ \t]+)[0-9]{1,2}:[0-9]{2}:[0-9]{2}"
-    "(\\.[0-9]*)?([ \t]*(Z|[-+][0-9]{1,2}(:[0-9]{2})?))?)$",
-    "^[-+]?(0|[1-9][0-9]*)$",
-    "^[-+]?0x[0-9a-fA-F]+$",
-    "^[-+]?[0-9]+\\.[0-9]*([eE][-+][0-9]+)?$",
-    "^\\.[0-9]+([eE][-+][0-9]+)?$",
-    "^[-+]?0o[0-7]+$",
-};
-static regex_t RX[RX_N];
-static int rx_ready;
+/* PyYAML's implicit resolvers (yaml/resolver.py, YAML 1.1) and the forms the C side accepts,
+ * each a function of the text alone. A scalar matches a form only as a whole; each form's
+ * regular expression, as PyYAML writes it, is given above its function. Every piece of a form
+ * that is a run of characters is followed by a character that cannot continue the run (or by
+ * the end), so the longest run is the only one that can match and no backtracking is needed. */
 
-static int match(int which, const char *text)
+static const char DIGITS[] = "0123456789";
+static const char DIGITS_[] = "0123456789_";
+
+static int is_digit(char c) { return c >= '0' && c <= '9'; }
+
+/* The characters at p past one optional sign. */
+static const char *past_sign(const char *p) { return p + (*p == '-' || *p == '+'); }
+
+/* A run of lo to hi characters of set at p, and nothing of set after it: its end, or NULL. */
+static const char *run(const char *p, const char *set, size_t lo, size_t hi)
 {
-    if (!rx_ready) {
-        for (int i = 0; i < RX_N; i++)
-            if (regcomp(&RX[i], PATTERNS[i], REG_EXTENDED | REG_NOSUB)) {
-                fprintf(stderr, "taga: internal error: bad pattern %d\n", i);
-                exit(3);
-            }
-        rx_ready = 1;
+    size_t n = strspn(p, set);
+    return n >= lo && n <= hi ? p + n : NULL;
+}
+
+/* ([eE][-+][0-9]+)?$ at p */
+static int exponent_then_end(const char *p)
+{
+    if (!*p) return 1;
+    if ((p[0] != 'e' && p[0] != 'E') || (p[1] != '-' && p[1] != '+')) return 0;
+    const char *q = run(p + 2, DIGITS, 1, (size_t)-1);
+    return q && !*q;
+}
+
+/* (:[0-5]?[0-9])+ at p, the base-60 digits: their end, or NULL. What follows them (a dot or
+ * the end) is no digit, so each group is a colon and one digit, or two with the first 0-5. */
+static const char *base60_groups(const char *p)
+{
+    const char *q = p;
+    while (*q == ':') {
+        const char *e = run(q + 1, DIGITS, 1, 2);
+        if (!e || (e - q == 3 && q[1] > '5')) return NULL;
+        q = e;
     }
-    return regexec(&RX[which], text, 0, NULL, 0) == 0;
+    return q == p ? NULL : q;
+}
+
+/* ^(yes|Yes|YES|no|No|NO|true|True|TRUE|false|False|FALSE|on|On|ON|off|Off|OFF)$ */
+static int is_bool(const char *t)
+{
+    static const char *const WORDS[] = { "yes", "Yes", "YES", "no", "No", "NO", "true", "True", "TRUE",
+                                         "false", "False", "FALSE", "on", "On", "ON", "off", "Off", "OFF" };
+    for (size_t i = 0; i < sizeof WORDS / sizeof *WORDS; i++)
+        if (!strcmp(t, WORDS[i])) return 1;
+    return 0;
+}
+
+/* ^([-+]?[0-9][0-9_]*\.[0-9_]*([eE][-+][0-9]+)?|\.[0-9][0-9_]*([eE][-+][0-9]+)?
+ *  |[-+]?[0-9][0-9_]*(:[0-5]?[0-9])+\.[0-9_]*|[-+]?\.(inf|Inf|INF)|\.(nan|NaN|NAN))$ */
+static int is_pyyaml_float(const char *t)
+{
+    const char *p = past_sign(t);
+    if (is_digit(*p)) {
+        p += strspn(p, DIGITS_);
+        if (*p == '.') return exponent_then_end(p + 1 + strspn(p + 1, DIGITS_));
+        p = *p == ':' ? base60_groups(p) : NULL;
+        return p && *p == '.' && !p[1 + strspn(p + 1, DIGITS_)];
+    }
+    if (*p != '.') return 0;
+    if (!strcmp(p + 1, "inf") || !strcmp(p + 1, "Inf") || !strcmp(p + 1, "INF")) return 1;
+    if (p != t) return 0; /* the forms below take no sign */
+    if (!strcmp(p + 1, "nan") || !strcmp(p + 1, "NaN") || !strcmp(p + 1, "NAN")) return 1;
+    return is_digit(p[1]) && exponent_then_end(p + 1 + strspn(p + 1, DIGITS_));
+}
+
+/* ^([-+]?0b[0-1_]+|[-+]?0[0-7_]+|[-+]?(0|[1-9][0-9_]*)|[-+]?0x[0-9a-fA-F_]+
+ *  |[-+]?[1-9][0-9_]*(:[0-5]?[0-9])+)$ */
+static int is_pyyaml_int(const char *t)
+{
+    const char *p = past_sign(t), *q;
+    if (p[0] == '0' && p[1] == 'b') return (q = run(p + 2, "01_", 1, (size_t)-1)) && !*q;
+    if (p[0] == '0' && p[1] == 'x') return (q = run(p + 2, "0123456789abcdefABCDEF_", 1, (size_t)-1)) && !*q;
+    if (p[0] == '0') return !p[1] || ((q = run(p + 1, "01234567_", 1, (size_t)-1)) && !*q);
+    if (p[0] < '1' || p[0] > '9') return 0;
+    p += strspn(p, DIGITS_);
+    if (!*p) return 1;
+    return *p == ':' && (q = base60_groups(p)) && !*q;
+}
+
+/* ^(~|null|Null|NULL|)$ */
+static int is_null(const char *t)
+{
+    return !*t || !strcmp(t, "~") || !strcmp(t, "null") || !strcmp(t, "Null") || !strcmp(t, "NULL");
+}
+
+/* ^([0-9]{4}-[0-9]{2}-[0-9]{2}|[0-9]{4}-[0-9]{1,2}-[0-9]{1,2}([Tt]|[ \t]+)[0-9]{1,2}:[0-9]{2}:[0-9]{2}
+ *  (\.[0-9]*)?([ \t]*(Z|[-+][0-9]{1,2}(:[0-9]{2})?))?)$ */
+static int is_timestamp(const char *t)
+{
+    const char *p = run(t, DIGITS, 4, 4), *q;
+    if (!p || *p != '-') return 0;
+    const char *m = run(p + 1, DIGITS, 1, 2), *d;
+    if (!m || *m != '-' || !(d = run(m + 1, DIGITS, 1, 2))) return 0;
+    if (!*d) return m - p == 3 && d - m == 3; /* a date alone: two digits each */
+    if (*d == 'T' || *d == 't') d++;
+    else if ((q = d + strspn(d, " \t")) != d) d = q;
+    else return 0;
+    if (!(d = run(d, DIGITS, 1, 2)) || *d != ':' || !(d = run(d + 1, DIGITS, 2, 2)) || *d != ':' ||
+        !(d = run(d + 1, DIGITS, 2, 2)))
+        return 0;
+    if (*d == '.') d += 1 + strspn(d + 1, DIGITS);
+    if (!*d) return 1;
+    d += strspn(d, " \t");
+    if (*d == 'Z') return !d[1];
+    if (*d != '-' && *d != '+') return 0;
+    if (!(d = run(d + 1, DIGITS, 1, 2))) return 0;
+    if (!*d) return 1;
+    return *d == ':' && (d = run(d + 1, DIGITS, 2, 2)) && !*d;
+}
+
+/* The forms the C side reads as numbers: ^[-+]?(0|[1-9][0-9]*)$, ^[-+]?0x[0-9a-fA-F]+$,
+ * ^[-+]?[0-9]+\.[0-9]*([eE][-+][0-9]+)?$ and ^\.[0-9]+([eE][-+][0-9]+)?$ */
+static int is_accepted_number(const char *t)
+{
+    const char *p = past_sign(t), *q;
+    if (p[0] == '0' && !p[1]) return 1;
+    if (p[0] >= '1' && p[0] <= '9' && !p[strspn(p, DIGITS)]) return 1;
+    if (p[0] == '0' && p[1] == 'x') return (q = run(p + 2, "0123456789abcdefABCDEF", 1, (size_t)-1)) && !*q;
+    if (is_digit(p[0])) {
+        p += strspn(p, DIGITS);
+        return *p == '.' && exponent_then_end(p + 1 + strspn(p + 1, DIGITS));
+    }
+    return t[0] == '.' && is_digit(t[1]) && exponent_then_end(t + 1 + strspn(t + 1, DIGITS));
+}
+
+/* ^[-+]?0o[0-7]+$, YAML 1.2's octal, which PyYAML reads as text */
+static int is_octal12(const char *t)
+{
+    const char *p = past_sign(t), *q;
+    return p[0] == '0' && p[1] == 'o' && (q = run(p + 2, "01234567", 1, (size_t)-1)) && !*q;
 }
 
 yn_kind yn_pyyaml_kind(const char *t)
 {
     /* PyYAML tries its resolvers in this order (bool, float, int, merge, null, timestamp, value) */
-    if (match(RX_BOOL, t)) return YN_BOOL;
-    if (match(RX_FLOAT, t)) return YN_FLOAT;
-    if (match(RX_INT, t)) return YN_INT;
+    if (is_bool(t)) return YN_BOOL;
+    if (is_pyyaml_float(t)) return YN_FLOAT;
+    if (is_pyyaml_int(t)) return YN_INT;
     if (!strcmp(t, "<<") || !strcmp(t, "=")) return YN_OTHER;
-    if (match(RX_NULL, t)) return YN_NULL;
-    if (match(RX_TIME, t)) return YN_OTHER;
+    if (is_null(t)) return YN_NULL;
+    if (is_timestamp(t)) return YN_OTHER;
     return YN_STR;
 }
 
@@ -95,7 +198,7 @@ int yn_number(const char *t, double *out, char *why, size_t n)
     yn_kind k = yn_pyyaml_kind(t);
     double v;
     if (k == YN_INT || k == YN_FLOAT) {
-        if (match(RX_OK_INT, t) || match(RX_OK_HEX, t) || match(RX_OK_FLOAT, t) || match(RX_OK_DOT, t)) {
+        if (is_accepted_number(t)) {
             if (!full_strtod(t, &v)) return -1;
             if (!isfinite(v)) {
                 snprintf(why, n, "too large: not a finite number");
@@ -122,7 +225,7 @@ int yn_number(const char *t, double *out, char *why, size_t n)
         return -1;
     }
     if (k == YN_STR) {
-        if (match(RX_OCTAL12, t)) {
+        if (is_octal12(t)) {
             snprintf(why, n, "PyYAML (YAML 1.1) reads the YAML 1.2 octal form as text; write it in decimal");
         } else if (full_strtod(t, &v)) {
             const char *d = t + (*t == '-' || *t == '+');
@@ -144,7 +247,7 @@ int yn_number(const char *t, double *out, char *why, size_t n)
 
 int yn_bool(const char *t, int *out)
 {
-    if (!match(RX_BOOL, t)) return -1;
+    if (!is_bool(t)) return -1;
     *out = t[0] == 'y' || t[0] == 'Y' || t[0] == 't' || t[0] == 'T' || !strcmp(t, "on") || !strcmp(t, "On") ||
            !strcmp(t, "ON");
     return 0;

@@ -3,11 +3,13 @@
 
 #include <errno.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <yaml.h>
 
+#include "grow.h"
 #include "ynum.h"
 
 void yt_fail(yt_error *err, const char *fmt, ...)
@@ -19,55 +21,63 @@ void yt_fail(yt_error *err, const char *fmt, ...)
     va_end(ap);
 }
 
-static void *xrealloc(void *p, size_t n)
-{
-    void *q = realloc(p, n);
-    if (!q) { fprintf(stderr, "taga: out of memory\n"); exit(3); }
-    return q;
-}
-
-static char *xstrdup(const char *s)
+/* Every allocation of the tree is a realloc (NULL for a new block), and every one may fail:
+ * the failure goes back to the caller as NULL or -1, and from the parser as "out of memory". */
+static char *dup_text(const char *s)
 {
     size_t n = strlen(s) + 1;
-    char *d = xrealloc(NULL, n);
-    memcpy(d, s, n);
+    char *d = realloc(NULL, n);
+    if (d) memcpy(d, s, n);
     return d;
 }
 
 static ynode *new_node(yt_kind kind, const char *file, int line)
 {
-    ynode *n = xrealloc(NULL, sizeof *n);
+    ynode *n = realloc(NULL, sizeof *n);
+    if (!n) return NULL;
     memset(n, 0, sizeof *n);
     n->kind = kind;
-    n->file = xstrdup(file ? file : "?");
     n->line = line;
+    n->file = dup_text(file ? file : "?");
+    if (!n->file) { free(n); return NULL; }
     return n;
 }
 
 ynode *yt_new_scalar(const char *text, const char *file, int line)
 {
     ynode *n = new_node(YT_SCALAR, file, line);
-    n->text = xstrdup(text);
+    if (n && !(n->text = dup_text(text))) { yt_free(n); return NULL; }
     return n;
 }
 ynode *yt_new_map(const char *file, int line) { return new_node(YT_MAP, file, line); }
 ynode *yt_new_seq(const char *file, int line) { return new_node(YT_SEQ, file, line); }
 
-static void grow(ynode *n)
+/* Room for one more child: 0, or -1 with n as it was (its arrays hold n->cap or more). */
+static int grow(ynode *n)
 {
-    if (n->n < n->cap) return;
-    n->cap = n->cap ? 2 * n->cap : 8;
-    n->items = xrealloc(n->items, n->cap * sizeof *n->items);
+    if (n->n < n->cap) return 0;
+    size_t cap = n->cap;
+    struct ynode **items = grow_to(n->items, &cap, n->n + 1, sizeof *n->items, 8);
+    if (!items) return -1;
+    n->items = items;
     if (n->kind == YT_MAP) {
-        n->keys = xrealloc(n->keys, n->cap * sizeof *n->keys);
-        n->key_lines = xrealloc(n->key_lines, n->cap * sizeof *n->key_lines);
+        size_t ck = n->cap, cl = n->cap;
+        char **keys = grow_to(n->keys, &ck, n->n + 1, sizeof *n->keys, 8);
+        if (!keys) return -1;
+        n->keys = keys;
+        int *lines = grow_to(n->key_lines, &cl, n->n + 1, sizeof *n->key_lines, 8);
+        if (!lines) return -1;
+        n->key_lines = lines;
     }
+    n->cap = cap;
+    return 0;
 }
 
-void yt_seq_push(ynode *seq, ynode *value)
+int yt_seq_push(ynode *seq, ynode *value)
 {
-    grow(seq);
+    if (!value || grow(seq)) { yt_free(value); return -1; }
     seq->items[seq->n++] = value;
+    return 0;
 }
 
 int yt_index(const ynode *map, const char *key)
@@ -84,18 +94,21 @@ ynode *yt_get(const ynode *map, const char *key)
     return i < 0 ? NULL : map->items[i];
 }
 
-void yt_map_put(ynode *map, const char *key, ynode *value)
+int yt_map_put(ynode *map, const char *key, ynode *value)
 {
+    if (!value) return -1;
     int i = yt_index(map, key);
     if (i >= 0) {
         yt_free(map->items[i]);
         map->items[i] = value;
-        return;
+        return 0;
     }
-    grow(map);
-    map->keys[map->n] = xstrdup(key);
+    char *k = grow(map) ? NULL : dup_text(key);
+    if (!k) { yt_free(value); return -1; }
+    map->keys[map->n] = k;
     map->key_lines[map->n] = value->line;
     map->items[map->n++] = value;
+    return 0;
 }
 
 int yt_remove(ynode *map, const char *key)
@@ -125,15 +138,22 @@ ynode *yt_clone(const ynode *n)
 {
     if (!n) return NULL;
     ynode *c = new_node(n->kind, n->file, n->line);
+    if (!c) return NULL;
     c->quoted = n->quoted;
-    if (n->text) c->text = xstrdup(n->text);
+    if (n->text && !(c->text = dup_text(n->text))) { yt_free(c); return NULL; }
     for (size_t i = 0; i < n->n; i++) {
-        grow(c);
+        char *key = NULL;
+        ynode *item = NULL;
+        if (grow(c) || (n->kind == YT_MAP && !(key = dup_text(n->keys[i]))) || !(item = yt_clone(n->items[i]))) {
+            free(key);
+            yt_free(c);
+            return NULL;
+        }
         if (n->kind == YT_MAP) {
-            c->keys[i] = xstrdup(n->keys[i]);
+            c->keys[i] = key;
             c->key_lines[i] = n->key_lines[i];
         }
-        c->items[i] = yt_clone(n->items[i]);
+        c->items[i] = item;
         c->n++;
     }
     return c;
@@ -187,10 +207,18 @@ static void too_large(pstate *ps)
     yt_fail(ps->err, "%s: larger than a parameter file may be (at most %d bytes)", ps->origin, YT_MAX_BYTES);
 }
 
+/* An allocation failed (the tree's or libyaml's): NULL, for the caller to return. */
+static ynode *out_of_memory(yt_error *err)
+{
+    yt_fail(err, "out of memory");
+    return NULL;
+}
+
 static int next_event(pstate *ps, yaml_event_t *ev)
 {
     if (!yaml_parser_parse(&ps->parser, ev)) {
         if (ps->too_large) { too_large(ps); return -1; }
+        if (ps->parser.error == YAML_MEMORY_ERROR) { out_of_memory(ps->err); return -1; }
         yt_fail(ps->err, "%s:%d: malformed YAML: %s", ps->origin,
                 (int)ps->parser.problem_mark.line + 1 + ps->line_offset,
                 ps->parser.problem ? ps->parser.problem : "parse error");
@@ -235,8 +263,9 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
                 yt_free(n);
                 return NULL;
             }
-            char *key = xstrdup((const char *)ev.data.scalar.value);
+            char *key = dup_text((const char *)ev.data.scalar.value);
             yaml_event_delete(&ev);
+            if (!key) { yt_free(n); return out_of_memory(ps->err); }
             if (yt_index(n, key) >= 0) {
                 yt_fail(ps->err, "%s:%d: key '%s' appears twice in the same mapping", ps->origin,
                         kline, key);
@@ -248,14 +277,19 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
             if (next_event(ps, &vev)) { free(key); yt_free(n); return NULL; }
             ynode *v = parse_node(ps, &vev, depth + 1);
             if (!v) { free(key); yt_free(n); return NULL; }
-            grow(n);
+            if (grow(n)) {
+                free(key);
+                yt_free(v);
+                yt_free(n);
+                return out_of_memory(ps->err);
+            }
             n->keys[n->n] = key;
             n->key_lines[n->n] = kline;
             n->items[n->n++] = v;
         } else {
             ynode *v = parse_node(ps, &ev, depth + 1);
             if (!v) { yt_free(n); return NULL; }
-            yt_seq_push(n, v);
+            if (yt_seq_push(n, v)) { yt_free(n); return out_of_memory(ps->err); }
         }
     }
 }
@@ -287,17 +321,19 @@ static ynode *parse_node(pstate *ps, yaml_event_t *ev, int depth)
     case YAML_SCALAR_EVENT:
         if (tag_ok(ps, ev->data.scalar.tag, "tag:yaml.org,2002:str", line)) { yaml_event_delete(ev); return NULL; }
         n = yt_new_scalar((const char *)ev->data.scalar.value, ps->origin, line);
-        n->quoted = ev->data.scalar.style != YAML_PLAIN_SCALAR_STYLE || ev->data.scalar.tag != NULL;
+        if (n) n->quoted = ev->data.scalar.style != YAML_PLAIN_SCALAR_STYLE || ev->data.scalar.tag != NULL;
         yaml_event_delete(ev);
-        return n;
+        return n ? n : out_of_memory(ps->err);
     case YAML_SEQUENCE_START_EVENT:
         if (tag_ok(ps, ev->data.sequence_start.tag, "tag:yaml.org,2002:seq", line)) { yaml_event_delete(ev); return NULL; }
         yaml_event_delete(ev);
-        return parse_children(ps, yt_new_seq(ps->origin, line), YAML_SEQUENCE_END_EVENT, depth);
+        if (!(n = yt_new_seq(ps->origin, line))) return out_of_memory(ps->err);
+        return parse_children(ps, n, YAML_SEQUENCE_END_EVENT, depth);
     case YAML_MAPPING_START_EVENT:
         if (tag_ok(ps, ev->data.mapping_start.tag, "tag:yaml.org,2002:map", line)) { yaml_event_delete(ev); return NULL; }
         yaml_event_delete(ev);
-        return parse_children(ps, yt_new_map(ps->origin, line), YAML_MAPPING_END_EVENT, depth);
+        if (!(n = yt_new_map(ps->origin, line))) return out_of_memory(ps->err);
+        return parse_children(ps, n, YAML_MAPPING_END_EVENT, depth);
     case YAML_ALIAS_EVENT:
         yt_fail(ps->err, "%s:%d: YAML anchors and aliases are not supported in parameter files",
                 ps->origin, line);
@@ -319,7 +355,8 @@ static ynode *parse_stream(pstate *ps)
     if (next_event(ps, &ev)) return NULL;
     if (ev.type == YAML_STREAM_END_EVENT) {
         yaml_event_delete(&ev);
-        return yt_new_map(ps->origin, 1); /* an empty file is an empty mapping */
+        root = yt_new_map(ps->origin, 1); /* an empty file is an empty mapping */
+        return root ? root : out_of_memory(ps->err);
     }
     yaml_event_delete(&ev); /* document start */
     if (next_event(ps, &ev)) return NULL;
@@ -359,7 +396,10 @@ ynode *yt_parse_file(const char *path, yt_error *err)
         fclose(f);
         return NULL;
     }
-    yaml_parser_initialize(&ps.parser);
+    if (!yaml_parser_initialize(&ps.parser)) {
+        fclose(f);
+        return out_of_memory(err);
+    }
     yaml_parser_set_input(&ps.parser, read_limited, &ps);
     ynode *root = parse_stream(&ps);
     yaml_parser_delete(&ps.parser);
@@ -374,7 +414,7 @@ ynode *yt_parse_string(const char *text, const char *origin, int line, yt_error 
         too_large(&ps);
         return NULL;
     }
-    yaml_parser_initialize(&ps.parser);
+    if (!yaml_parser_initialize(&ps.parser)) return out_of_memory(err);
     yaml_parser_set_input_string(&ps.parser, (const unsigned char *)text, strlen(text));
     ynode *root = parse_stream(&ps);
     yaml_parser_delete(&ps.parser);
@@ -383,20 +423,19 @@ ynode *yt_parse_string(const char *text, const char *origin, int line, yt_error 
 
 /* ---- merging and paths ------------------------------------------------------------------ */
 
-void yt_merge(ynode *dst, ynode *src)
+int yt_merge(ynode *dst, ynode *src)
 {
-    if (dst->kind != YT_MAP || src->kind != YT_MAP) return;
-    for (size_t i = 0; i < src->n; i++) {
+    if (dst->kind != YT_MAP || src->kind != YT_MAP) return 0;
+    int rc = 0;
+    for (size_t i = 0; i < src->n && !rc; i++) {
         ynode *sv = src->items[i];
         src->items[i] = NULL;
         ynode *dv = yt_get(dst, src->keys[i]);
-        if (dv && dv->kind == YT_MAP && sv->kind == YT_MAP) {
-            yt_merge(dv, sv); /* consumes sv */
-        } else {
-            yt_map_put(dst, src->keys[i], sv);
-        }
+        if (dv && dv->kind == YT_MAP && sv->kind == YT_MAP) rc = yt_merge(dv, sv); /* consumes sv */
+        else rc = yt_map_put(dst, src->keys[i], sv);
     }
-    yt_free(src);
+    yt_free(src); /* with what a failure left unmerged */
+    return rc;
 }
 
 static int is_index(const char *s, long *out)
@@ -428,6 +467,10 @@ ynode *yt_find_path(ynode *root, const char *path)
 int yt_set_path(ynode *root, const char *path, ynode *value, yt_error *err)
 {
     char buf[512];
+    if (!value) { /* a value that could not be made */
+        out_of_memory(err);
+        return -1;
+    }
     if (strlen(path) >= sizeof buf || !*path || path[0] == '.' || strstr(path, "..") ||
         path[strlen(path) - 1] == '.') {
         yt_fail(err, "--set %s: not a valid parameter path (write it as a.b.c)", path);
@@ -449,11 +492,18 @@ int yt_set_path(ynode *root, const char *path, ynode *value, yt_error *err)
                 yt_free(value);
                 return -1;
             }
-            if (!next) { yt_map_put(cur, part, value); return 0; }
+            if (!next) {
+                if (yt_map_put(cur, part, value)) { out_of_memory(err); return -1; }
+                return 0;
+            }
             ynode *child = yt_get(cur, part);
             if (!child) {
                 child = yt_new_map(value->file, value->line);
-                yt_map_put(cur, part, child);
+                if (yt_map_put(cur, part, child)) {
+                    out_of_memory(err);
+                    yt_free(value);
+                    return -1;
+                }
             }
             cur = child;
         } else if (cur->kind == YT_SEQ && is_index(part, &idx)) {
@@ -549,10 +599,9 @@ typedef struct {
 static int sbuf_write(void *data, unsigned char *buffer, size_t size)
 {
     sbuf *s = data;
-    if (s->len + size + 1 > s->cap) {
-        while (s->len + size + 1 > s->cap) s->cap = s->cap ? 2 * s->cap : 4096;
-        s->buf = xrealloc(s->buf, s->cap);
-    }
+    char *b = size > SIZE_MAX - 1 - s->len ? NULL : grow_to(s->buf, &s->cap, s->len + size + 1, 1, 4096);
+    if (!b) return 0; /* libyaml's emitter then fails, and yt_emit_string returns NULL */
+    s->buf = b;
     memcpy(s->buf + s->len, buffer, size);
     s->len += size;
     s->buf[s->len] = 0;
@@ -576,12 +625,12 @@ char *yt_emit_string(const ynode *root, int sources, size_t *len)
 {
     yaml_emitter_t em;
     sbuf s = { 0 };
-    yaml_emitter_initialize(&em);
+    if (!yaml_emitter_initialize(&em)) return NULL;
     yaml_emitter_set_output(&em, sbuf_write, &s);
     int rc = emit_doc(&em, root, sources);
     yaml_emitter_delete(&em);
     if (rc) { free(s.buf); return NULL; }
-    if (!s.buf) sbuf_write(&s, (unsigned char *)"", 0);
+    if (!s.buf && !sbuf_write(&s, (unsigned char *)"", 0)) return NULL;
     if (len) *len = s.len;
     return s.buf;
 }

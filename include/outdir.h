@@ -6,7 +6,8 @@
  * place (one rename), so DIR always holds one whole run: the previous complete result stays
  * until the new one is complete. Files in DIR that a run does not write (a log, a figure) are
  * kept. A DIR that holds a folder, or more than OUTDIR_MAX_OTHER other files, is refused: a
- * run's folder holds its results.
+ * run's folder holds its results. The files in the temporary folder are written whole by
+ * atomicfile.h, which also syncs the folders swapped here.
  */
 #ifndef TAGA_OUTDIR_H
 #define TAGA_OUTDIR_H
@@ -31,7 +32,5 @@ int outdir_begin(tg_outdir *d, const char *dir, const char *const *names, int nn
 int outdir_commit(tg_outdir *d, yt_error *err);
 /* Remove what is left of the temporary folder and release the lock. */
 void outdir_end(tg_outdir *d);
-/* fsync a file or a folder by path: 0 or -1 (errno). */
-int outdir_sync_path(const char *path);
 
 #endif

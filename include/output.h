@@ -5,20 +5,22 @@
 #include <jansson.h>
 #include <stdio.h>
 
+#include "atomicfile.h"
 #include "run.h"
 
 struct tg_outdir_s;
 
 typedef struct {
-    char dir[4096]; /* where the files are written: the temporary folder of --out */
-    FILE *trace;
-    char *tbuf;
-    int had_trace;
-    struct tg_outdir_s *od; /* the lock and the folder swap (outdir.h) */
+    char dir[4096];          /* where the files are written: the temporary folder of --out */
+    FILE *trace;             /* where trace rows go: trace_file.f (or a memory stream), NULL for none */
+    atomic_file trace_file;  /* trace.csv, written as trace.csv.part until the run ends */
+    char *tbuf;              /* trace's stdio buffer */
+    struct tg_outdir_s *od;  /* the lock and the folder swap (outdir.h) */
 } tg_output;
 
 /* Locks dir (exit 1 when another run holds it) and opens the run's files in its temporary
- * folder. output_finish puts them in place; output_abort (always called last) releases. */
+ * folder. output_finish writes the others and puts them in place, each whole or not at all
+ * (atomicfile.h), summary.json last; output_abort (always called last) releases. */
 int output_open(tg_output *o, const char *dir, int trace, yt_error *err);
 void output_trace_header(tg_output *o, const tg_params *p);
 void output_trace_row(tg_output *o, const tg_sim *s);
