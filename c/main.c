@@ -8,7 +8,9 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "atomicfile.h"
 #include "cpg_cvode.h"
+#include "floquet.h"
 #include "load.h"
 #include "odeguard.h"
 #include "measures.h"
@@ -27,6 +29,8 @@ static const char *USAGE =
     "usage: taga run FILE... [--set PATH=VALUE]... [--duration S] [--out DIR] [--trace-every S]\n"
     "                        [--no-trace] [--quiet | --progress]\n"
     "                        [--save-state FILE [--save-state-at T|change]] [--load-state FILE]\n"
+    "       taga floquet FILE... [--set PATH=VALUE]... [--duration S] [--at T] [--eps E] [--phases K]\n"
+    "                            --out DIR [--quiet]\n"
     "       taga check FILE... [--set PATH=VALUE]... [--sources]\n"
     "       taga resolve FILE... [--set PATH=VALUE]... [--hash | --numbers]\n"
     "       taga --help | --version\n";
@@ -40,6 +44,12 @@ static const char *HELP =
     "commands:\n"
     "  run      simulate and write DIR/summary.json, trace.csv, events.csv and\n"
     "           params.resolved.yaml (running that file alone reproduces the run bit for bit)\n"
+    "  floquet  the gait's Floquet multipliers: run to the first right heel strike after T where\n"
+    "           the gait has converged (outcome.limit_cycle.tol, outcome.limit_cycle.strides),\n"
+    "           save the state there (DIR/section.state), perturb each coordinate of the reduced\n"
+    "           state on the section by +-E of its scale, simulate a stride from each, and write\n"
+    "           DIR/floquet.json: the return map's Jacobian (rows and columns named), its\n"
+    "           eigenvalues and the largest |multiplier| (below 1: the limit cycle is stable)\n"
     "  check    validate the parameters and build the model without running it\n"
     "  resolve  print the fully resolved parameters (YAML) on standard output; with --hash,\n"
     "           only their hash (as summary.json params_hash) and the program version; with\n"
@@ -68,8 +78,24 @@ static const char *HELP =
     "                      parameters must be the saved run's, except run.* and the numbers of\n"
     "                      scheduled changes that had not fired (at, value, factor, ramp, ...)\n"
     "\n"
+    "floquet options:\n"
+    "  --at T              look for the section after t = T s (default outcome.measure.settle_time);\n"
+    "                      the run goes on to run.duration (--duration) for the gait to converge\n"
+    "  --eps E             the perturbation, in units of each coordinate's scale (default 1:\n"
+    "                      1 cm, 0.01 rad, 0.1 m/s or rad/s, 0.1 in u and v; at most 10)\n"
+    "  --phases K          average each stride over K starts within a time step (default 4,\n"
+    "                      1 to 64): the steps make the return map a fine staircase\n"
+    "  --out DIR           the folder for floquet.json and section.state (required)\n"
+    "\n"
     "check options:\n"
     "  --sources           also require every value in the files to carry its source\n"
+    "\n"
+    "summary.json also gives the gait's return map at right heel strike: return_map,\n"
+    "return_map_distance and converged (outcome.limit_cycle.tol, outcome.limit_cycle.strides);\n"
+    "with --set outcome.stop_when_converged=true a run ends where it has converged\n"
+    "(stopped_early). `stable` follows outcome.measure.stable_rule: hold (hold_time after the\n"
+    "last change) or horizon (outcome.measure.horizon; the global states in order and no flight\n"
+    "over the last strides; a run that converged before it is judged where it ended).\n"
     "\n"
     "exit status: 0 when the run completed (a walker that falls or explodes is a result, see\n"
     "summary.json `outcome`; so is a failure inside ODE: exploded), 2 for bad input (nothing is\n"
@@ -90,6 +116,8 @@ typedef struct {
     const char *save_state, *load_state;
     int save_at_change;
     double save_at; /* < 0: at the end */
+    double at, eps; /* floquet: < 0 for the defaults */
+    int phases;     /* floquet: 0 for the default */
 } opts;
 
 static void opts_free(opts *o)
@@ -109,7 +137,7 @@ static int bad(const char *fmt, const char *arg)
 }
 
 enum { OPT_SET = 256, OPT_DURATION, OPT_TRACE_EVERY, OPT_OUT, OPT_NO_TRACE, OPT_QUIET, OPT_PROGRESS, OPT_SOURCES,
-       OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE };
+       OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE, OPT_AT, OPT_EPS, OPT_PHASES };
 
 static const struct option LONG_OPTS[] = {
     { "set", required_argument, NULL, OPT_SET },
@@ -125,6 +153,9 @@ static const struct option LONG_OPTS[] = {
     { "save-state", required_argument, NULL, OPT_SAVE_STATE },
     { "save-state-at", required_argument, NULL, OPT_SAVE_STATE_AT },
     { "load-state", required_argument, NULL, OPT_LOAD_STATE },
+    { "at", required_argument, NULL, OPT_AT },
+    { "eps", required_argument, NULL, OPT_EPS },
+    { "phases", required_argument, NULL, OPT_PHASES },
     { "help", no_argument, NULL, 'h' },
     { NULL, 0, NULL, 0 },
 };
@@ -147,6 +178,7 @@ static int parse_args(int argc, char **argv, opts *o)
     o->trace = 1;
     o->progress = -1;
     o->save_at = -1;
+    o->at = o->eps = -1;
     o->cmd = argv[1];
     o->files = calloc((size_t)argc, sizeof *o->files);
     o->sets = calloc((size_t)argc, sizeof *o->sets);
@@ -186,6 +218,25 @@ static int parse_args(int argc, char **argv, opts *o)
                     return bad("--save-state-at %s: a time >= 0 in seconds, or `change`", optarg);
             }
             break;
+        case OPT_AT:
+        case OPT_EPS: {
+            char *end = NULL;
+            double v = strtod(optarg, &end);
+            int is_at = c == OPT_AT;
+            if (end == optarg || *end || !isfinite(v) || (is_at ? v < 0 || v > 1e9 : v <= 0 || v > FLOQUET_MAX_EPS))
+                return bad(is_at ? "--at %s: a time >= 0 in seconds"
+                                 : "--eps %s: a number > 0 and at most 10 (units of each coordinate's scale)", optarg);
+            *(is_at ? &o->at : &o->eps) = v;
+            break;
+        }
+        case OPT_PHASES: {
+            char *end = NULL;
+            long v = strtol(optarg, &end, 10);
+            if (end == optarg || *end || v < 1 || v > FLOQUET_MAX_PHASES)
+                return bad("--phases %s: a whole number from 1 to 64", optarg);
+            o->phases = (int)v;
+            break;
+        }
         case 'h': o->help = 1; break;
         case ':': return bad("%s needs a value", av[optind - 1]);
         default:
@@ -203,6 +254,9 @@ static int parse_args(int argc, char **argv, opts *o)
     if (o->nfiles == 0 && !o->help) return bad("%s needs at least one parameter file", o->cmd);
     if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
     if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
+    if ((o->at >= 0 || o->eps > 0 || o->phases) && strcmp(o->cmd, "floquet"))
+        return bad("--at, --eps and --phases are options of floquet, not %s", o->cmd);
+    if (!strcmp(o->cmd, "floquet") && !o->help && !o->out) return bad("floquet needs --out DIR%s", "");
     return 0;
 }
 
@@ -332,6 +386,66 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     json_object_set_new(sum, "sets", sets);
     if (saved) json_object_set_new(sum, "state_saved", json_pack("{s:s, s:f}", "file", o->save_state, "time", s->t));
     return sum;
+}
+
+/* taga floquet: the gait's Floquet multipliers (floquet.c) into DIR/floquet.json. */
+static int cmd_floquet(const opts *o)
+{
+    loaded l;
+    if (load(o, &l)) return 2;
+    tg_sim *s = build(&l); /* the model must build in ODE */
+    if (!s) {
+        unload(&l);
+        return 2;
+    }
+    sim_destroy(s);
+    yt_error err = { { 0 } };
+    int rc = 0;
+    char hash[65], *compat = NULL, *text = NULL;
+    json_t *out = NULL;
+    if (!snapshot_supported(l.p, &err)) {
+        fprintf(stderr, "taga: floquet: %s\n", err.msg);
+        rc = 2;
+        goto done;
+    }
+    if (tree_hash(l.root, hash) || !(compat = snapshot_compat_text(l.root)) || !(out = json_object())) {
+        fprintf(stderr, "taga: out of memory\n");
+        rc = 1;
+        goto done;
+    }
+    snapshot_info info = { TAGA_VERSION, compat, NULL, 0, 0 };
+    floquet_opts fo = { o->at >= 0 ? o->at : l.p->settle_time, o->eps > 0 ? o->eps : FLOQUET_EPS,
+                        o->phases ? o->phases : FLOQUET_PHASES, o->out, o->quiet };
+    if ((rc = floquet_command(l.p, l.reg, &info, &fo, out, &err))) {
+        fprintf(stderr, "taga: %s\n", err.msg);
+        goto done;
+    }
+    json_t *files = json_array(), *sets = json_array();
+    for (int i = 0; i < o->nfiles; i++) json_array_append_new(files, json_string(o->files[i]));
+    for (int i = 0; i < o->nsets; i++) json_array_append_new(sets, json_string(o->sets[i]));
+    json_object_set_new(out, "files", files);
+    json_object_set_new(out, "sets", sets);
+    json_object_set_new(out, "params_hash", json_string(hash));
+    json_object_set_new(out, "version", json_string(TAGA_VERSION));
+    char path[4200];
+    snprintf(path, sizeof path, "%s/floquet.json", o->out);
+    if (!(text = json_dumps(out, JSON_INDENT(1) | JSON_REAL_PRECISION(10)))) {
+        fprintf(stderr, "taga: out of memory\n");
+        rc = 1;
+    } else if (atomic_write(path, text, strlen(text), &err)) {
+        fprintf(stderr, "taga: %s\n", err.msg);
+        rc = 1;
+    } else if (!o->quiet)
+        fprintf(stderr, "taga: %s: largest |multiplier| %.4f (%zu multipliers), %.1f s; results in %s\n",
+                l.p->model_name, json_real_value(json_object_get(out, "max_abs_multiplier")),
+                json_array_size(json_object_get(out, "multipliers")),
+                json_real_value(json_object_get(out, "wall_time")), path);
+done:
+    free(text);
+    json_decref(out);
+    free(compat);
+    unload(&l);
+    return rc;
 }
 
 static int cmd_run(const opts *o)
@@ -466,7 +580,7 @@ int main(int argc, char **argv)
                TAGA_SUNDIALS_VERSION);
         return 0;
     }
-    if (strcmp(argv[1], "run") && strcmp(argv[1], "check") && strcmp(argv[1], "resolve"))
+    if (strcmp(argv[1], "run") && strcmp(argv[1], "check") && strcmp(argv[1], "resolve") && strcmp(argv[1], "floquet"))
         return bad("unknown command '%s'", argv[1]);
     opts o;
     int rc = parse_args(argc, argv, &o);
@@ -482,6 +596,7 @@ int main(int argc, char **argv)
     }
     if (!rc) {
         if (!strcmp(o.cmd, "run")) rc = cmd_run(&o);
+        else if (!strcmp(o.cmd, "floquet")) rc = cmd_floquet(&o);
         else if (!strcmp(o.cmd, "check")) rc = cmd_check(&o);
         else rc = cmd_resolve(&o);
     }

@@ -1,11 +1,14 @@
 /* measures.c: the gait measures of a run (mean speed, stride, global-angle amplitudes over
- * strides), its outcome name, and the one "stable" rule the whole project uses. */
+ * strides), its outcome name, the one "stable" rule the whole project uses (by
+ * outcome.measure.stable_rule: `hold` or `horizon`), and the gait's convergence onto its limit
+ * cycle. */
 #include "measures.h"
 
 #include <math.h>
 #include <string.h>
 
 #include "body.h"
+#include "poincare.h"
 #include "schedule.h"
 
 const char *measures_outcome(const tg_sim *s)
@@ -81,20 +84,102 @@ double measures_change_done(const tg_sim *s, int i)
  * when there is none), the run lasted that long, and it walked forward at min_speed or more
  * over the strides that began after_settle after that change. A run that ends earlier without
  * falling is too short to judge (null in summary.json). */
-int measures_stable(const tg_sim *s, double *since) /* 1, 0, or -1: too short to judge */
+/* When the last scheduled change finished (the settle time when there is none), or -1 when
+ * one has not come; *from: the start of the strides the rules judge after it. */
+static double judged_from(const tg_sim *s, double *from)
 {
     const tg_params *p = s->p;
     double t0 = p->settle_time;
     for (int i = 0; i < p->nsched; i++) {
         double d = measures_change_done(s, i);
-        if (d < 0) { *since = -1; return 0; } /* a change that never came */
+        if (d < 0) { *from = -1; return -1; } /* a change that never came */
         if (d > t0) t0 = d;
     }
+    *from = t0 > p->settle_time ? t0 + p->after_settle : t0;
+    return t0;
+}
+
+long measures_converged(const tg_sim *s, double *at)
+{
+    double from;
+    long k = judged_from(s, &from) < 0 ? -1 : poincare_converged(s, from, s->p->lc_tol, s->p->lc_strides);
+    if (at) *at = k >= 0 ? s->stride[k].t_close : NAN;
+    return k;
+}
+
+void measures_state_order(const tg_sim *s, double t0, double t1, int *violations, int *cycles)
+{
+    int viol = 0, ordered = 0, run = 0, prev = -1;
+    for (size_t i = 0; i < s->nseq; i++) {
+        if (s->seq[i].t < t0 || s->seq[i].t > t1) { prev = s->seq[i].state; continue; }
+        int st = s->seq[i].state;
+        if (prev >= 0) {
+            if (prev >= 1 && st == prev % 6 + 1) {
+                run = st == 1 ? 1 : run + (run > 0);
+                if (st == 6 && run == 6) ordered++;
+            } else {
+                viol++;
+                run = st == 1 ? 1 : 0;
+            }
+        } else run = st == 1 ? 1 : 0;
+        prev = st;
+    }
+    *violations = viol;
+    *cycles = ordered;
+}
+
+int measures_states_in_order(const tg_sim *s, double t0, double t1)
+{
+    int viol, ordered;
+    measures_state_order(s, t0, t1, &viol, &ordered);
+    return viol == 0 && ordered > 0;
+}
+
+/* The horizon rule (issue 13): no fall and no explosion for outcome.measure.horizon seconds
+ * after the last change had finished (t0), and over the strides from `from` to the end of what
+ * is judged: forward speed >= min_speed, and in the last last_cycles of them the global states
+ * in order and no flight. A run that ends before the horizon without falling is judged at its
+ * end if its gait had converged by then (early: it may stop there), else it is too short. */
+static int stable_horizon(const tg_sim *s, double t0, double from, int *early)
+{
+    const tg_params *p = s->p;
+    double end = s->fallen ? s->fall_time : s->t, h = t0 + p->horizon, w;
+    if (s->exploded || (s->fallen && end < h - 1e-9)) return 0;
+    if (end >= h - 1e-9) w = h;
+    else {
+        double at;
+        if (measures_converged(s, &at) < 0 || at > end) return -1;
+        w = end;
+        *early = 1;
+    }
+    tg_gait g = measures_gait(s, from, w, 0);
+    if (g.n == 0 || !(g.speed >= p->min_speed)) return 0;
+    tg_gait last = measures_gait(s, from, w, p->last_cycles);
+    double flight = 0;
+    for (int k = 0; k < last.n; k++) flight += s->stride[last.first + k].flight;
+    const tg_stride *a = &s->stride[last.first], *b = &s->stride[last.first + last.n - 1];
+    return flight == 0 && measures_states_in_order(s, a->t0, b->t1);
+}
+
+int measures_stable(const tg_sim *s, double *since) /* 1, 0, or -1: too short to judge */
+{
+    return measures_stable_rule(s, since, NULL);
+}
+
+int measures_stable_rule(const tg_sim *s, double *since, int *early)
+{
+    const tg_params *p = s->p;
+    int early_ = 0;
+    if (!early) early = &early_;
+    *early = 0;
+    double from;
+    double t0 = judged_from(s, &from);
     *since = t0;
+    if (t0 < 0) return 0;
+    if (p->stable_rule == STABLE_HORIZON) return stable_horizon(s, t0, from, early);
     double end = s->fallen ? s->fall_time : s->t;
     if (!s->fallen && !s->exploded && end < t0 + p->hold_time - 1e-9) return -1;
     if (s->exploded || end < t0 + p->hold_time - 1e-9) return 0;
-    double from = t0 > p->settle_time ? t0 + p->after_settle : t0;
     tg_gait g = measures_gait(s, from, end, 0);
     return g.n > 0 && g.speed >= p->min_speed;
 }

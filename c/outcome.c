@@ -13,6 +13,10 @@
  * (measure.settle_time) without a complete stride after it, or with a mean forward speed
  * since then below measure.min_speed; otherwise it is walking.
  * Contacts and states are debounced: a change counts once it has held for measure.debounce s.
+ * Each right touchdown is also the gait's Poincare section (poincare.h): a stride carries the
+ * reduced state at its start and the return-map distance to the state at its end; with
+ * outcome.stop_when_converged the run ends at the section where the gait has converged
+ * (measures_converged).
  */
 #include "outcome.h"
 
@@ -23,6 +27,8 @@
 #include "body.h"
 #include "events.h"
 #include "ground.h"
+#include "measures.h"
+#include "poincare.h"
 
 static int check_explode(tg_sim *s)
 {
@@ -82,8 +88,24 @@ static void touchdown(tg_sim *s, int foot, double t)
     d->x_self = a[0];
     d->x_other = b[0];
     if (foot == 0) {
+        /* the Poincare section: the reduced state at the heel strike that began this touchdown */
+        double sec[TG_MAX_SEC], tsec = NAN;
+        int ok = poincare_take(s, sec, &tsec);
+        if (s->cur_open) {
+            sec_layout L;
+            poincare_layout(p, &L);
+            s->cur_stride.rm_dist = ok && s->cur_stride.sec_ok ? poincare_distance(&L, s->cur_stride.sec, sec) : NAN;
+            s->cur_stride.t_sec1 = ok ? tsec : NAN;
+            s->cur_stride.t_close = s->t;
+        }
         close_stride(s, t, s->s.cog[0]);
+        tg_section_track keep = s->cur_stride.track;
         memset(&s->cur_stride, 0, sizeof s->cur_stride);
+        s->cur_stride.track = keep;
+        s->cur_stride.sec_ok = ok;
+        if (ok) memcpy(s->cur_stride.sec, sec, sizeof sec);
+        s->cur_stride.t_sec0 = ok ? tsec : NAN;
+        s->cur_stride.t_sec1 = s->cur_stride.rm_dist = NAN;
         s->cur_stride.t0 = t;
         s->cur_stride.x0 = s->s.cog[0];
         s->cur_stride.phi_min = s->cur_stride.dphi_min = INFINITY;
@@ -169,6 +191,8 @@ static void track_fall(tg_sim *s)
 int outcome_track(tg_sim *s)
 {
     if (check_explode(s)) return 1;
+    poincare_track(s);
+    size_t strides = s->nstride;
     track_contacts(s);
     track_state(s);
     if (s->cur_open) {
@@ -197,11 +221,18 @@ int outcome_track(tg_sim *s)
     }
     track_fall(s);
     if (s->t >= s->p->settle_time && !s->fallen && !s->deb_on[0] && !s->deb_on[1]) s->flight_time += s->p->dt;
+    if (s->cur_open && !s->fallen && !s->deb_on[0] && !s->deb_on[1]) s->cur_stride.flight += s->p->dt;
     if (!s->have_settle && s->t >= s->p->settle_time) {
         s->have_settle = 1;
         s->x_settle = s->s.cog[0];
     }
     if (s->fallen && s->t - s->fall_time >= s->p->stop_after_fall) return 1;
+    /* outcome.stop_when_converged: the run ends at the section where the gait has converged */
+    if (s->p->stop_when_converged && s->nstride > strides && !s->fallen &&
+        measures_converged(s, NULL) == (long)s->nstride - 1) {
+        sim_event(s, "stop", "converged: distance < %g for %d strides", s->p->lc_tol, s->p->lc_strides);
+        return 1;
+    }
     return 0;
 }
 

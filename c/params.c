@@ -520,12 +520,20 @@ static const pb_field MEASURE[] = {
     { "last_cycles", K_INT, P(last_cycles), .lo = 1, .hi = 1000 },
     { "min_speed", K_NUM, P(min_speed), .range = R_NONNEG },
     { "after_settle", K_NUM, P(after_settle), .range = R_NONNEG },
-    { "hold_time", K_NUM, P(hold_time), .range = R_POS }, { 0 } };
+    { "hold_time", K_NUM, P(hold_time), .range = R_POS },
+    { "stable_rule", K_ENUM, P(stable_rule), .opts = "hold|horizon" },
+    { "horizon", K_NUM, P(horizon), .lo = TG_MIN_HORIZON, .hi = TG_MAX_HORIZON, .unit = "s" }, { 0 } };
+static const pb_field LIMIT_CYCLE[] = {
+    { "tol", K_NUM, P(lc_tol), .lo = TG_MIN_LC_TOL, .hi = TG_MAX_LC_TOL, .unit = "" },
+    { "strides", K_INT, P(lc_strides), .lo = 1, .hi = TG_MAX_LC_STRIDES }, { 0 } };
 static const pb_field OUTCOME[] = {
     { "fall", K_MAP, .opts = "height_segment height_fraction tilt_segment tilt_max", .sub = FALL },
     { "explode", K_MAP, .opts = "max_velocity max_angular_velocity", .sub = EXPLODE },
     { "stop_after_fall", K_NUM, P(stop_after_fall), .range = R_NONNEG },
-    { "measure", K_MAP, .opts = "settle_time debounce last_cycles min_speed after_settle hold_time", .sub = MEASURE }, { 0 } };
+    { "stop_when_converged", K_BOOL, P(stop_when_converged) },
+    { "limit_cycle", K_MAP, .opts = "tol strides", .sub = LIMIT_CYCLE },
+    { "measure", K_MAP, .opts = "settle_time debounce last_cycles min_speed after_settle hold_time stable_rule horizon",
+      .sub = MEASURE }, { 0 } };
 static const pb_field CHANGE[] = { { "action", K_HOOK, .hook = change }, { 0 } };
 static const pb_field RUN[] = {
     { "duration", K_NUM, P(duration), .range = R_POS },
@@ -554,7 +562,7 @@ static const pb_field ROOT[] = {
     { "global_states", K_MAP, .opts = "definition phi_threshold", .sub = GLOBAL_STATES },
     { "corrections", K_MAP, .opts = "forces stance_hold", .sub = CORRECTIONS },
     { "initial", K_MAP, .opts = "root angles angular_velocities", .sub = INITIAL },
-    { "outcome", K_MAP, .opts = "fall explode stop_after_fall measure", .sub = OUTCOME },
+    { "outcome", K_MAP, .opts = "fall explode stop_after_fall stop_when_converged limit_cycle measure", .sub = OUTCOME },
     { "schedule", K_HOOK, ARR(tg_params, sched, nsched, TG_MAX_SCHED, "scheduled changes"), .hook = schedule,
       .msg = "a scheduled change is a mapping", .sub = CHANGE },
     { "run", K_MAP, .opts = "duration trace_every", .sub = RUN }, { 0 } };

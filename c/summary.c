@@ -1,14 +1,16 @@
 /* summary.c: summary.json of a run: the outcome, the gait measures after the start-up, the
  * ranges of joint and segment angles and torques over the measured strides, the state order,
- * each scheduled change with the gait before and after it, and Euler's error against its CVODE
- * shadow. */
+ * each scheduled change with the gait before and after it, Euler's error against its CVODE
+ * shadow, the stable rule that judged the run, and the gait's return map at right heel strike. */
 #include "summary.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "body.h"
 #include "measures.h"
+#include "poincare.h"
 #include "schedule.h"
 
 static json_t *num(double v) { return isfinite(v) ? json_real(v) : json_null(); }
@@ -19,6 +21,39 @@ static json_t *gait_json(const tg_gait *g)
                      "stride_period", num(g->period), "phi_amplitude", num(g->phi_amp),
                      "phi_mean", num(g->phi_mean), "dphi_mean", num(g->dphi_mean),
                      "dphi_amplitude", num(g->dphi_amp));
+}
+
+/* The gait's return map at right heel strike (poincare.h): per closed stride the time of its
+ * end section and the distance from its start section's reduced state; the last distance,
+ * convergence (measures_converged) and whether the run stopped there. */
+static void limit_cycle_json(const tg_sim *s, json_t *o)
+{
+    const tg_params *p = s->p;
+    sec_layout L;
+    poincare_layout(p, &L);
+    json_t *times = json_array(), *dist = json_array();
+    double last = NAN;
+    for (size_t i = 0; i < s->nstride; i++) {
+        json_array_append_new(times, num(s->stride[i].t_sec1));
+        json_array_append_new(dist, num(s->stride[i].rm_dist));
+        last = s->stride[i].rm_dist;
+    }
+    double at;
+    long k = measures_converged(s, &at);
+    json_object_set_new(o, "return_map", json_pack("{s:s, s:i, s:f, s:i, s:o, s:o}", "section", "right heel strike",
+                        "components", L.n, "tol", p->lc_tol, "strides", p->lc_strides, "times", times,
+                        "distances", dist));
+    json_object_set_new(o, "return_map_distance", num(last));
+    json_object_set_new(o, "converged", json_boolean(k >= 0));
+    json_object_set_new(o, "converged_at", num(at));
+    /* it stopped early when it ended at the step whose touchdown made it converge */
+    int stopped = p->stop_when_converged && k >= 0 && !s->fallen && !s->exploded && fabs(s->t - at) < p->dt / 2;
+    if (stopped) {
+        char why[160];
+        snprintf(why, sizeof why, "converged: return-map distance below %g for %d strides (outcome.stop_when_converged)",
+                 p->lc_tol, p->lc_strides);
+        json_object_set_new(o, "stopped_early", json_pack("{s:f, s:s}", "time", s->t, "reason", why));
+    } else json_object_set_new(o, "stopped_early", json_null());
 }
 
 json_t *summary_json(const tg_sim *s)
@@ -58,21 +93,8 @@ json_t *summary_json(const tg_sim *s)
     json_object_set_new(o, "flight_time", json_real(s->flight_time));
 
     /* global states after the start-up: every change must go to the next state */
-    int viol = 0, ordered = 0, run = 0, prev = -1;
-    for (size_t i = 0; i < s->nseq; i++) {
-        if (s->seq[i].t < p->settle_time || s->seq[i].t > tend) { prev = s->seq[i].state; continue; }
-        int st = s->seq[i].state;
-        if (prev >= 0) {
-            if (prev >= 1 && st == prev % 6 + 1) {
-                run = st == 1 ? 1 : run + (run > 0);
-                if (st == 6 && run == 6) ordered++;
-            } else {
-                viol++;
-                run = st == 1 ? 1 : 0;
-            }
-        } else run = st == 1 ? 1 : 0;
-        prev = st;
-    }
+    int viol, ordered;
+    measures_state_order(s, p->settle_time, tend, &viol, &ordered);
     /* ranges over the measured strides: joint and segment angles, joint torques */
     if (g.n > 0) {
         json_t *jr = json_object(), *tr = json_object(), *sr = json_object();
@@ -111,9 +133,14 @@ json_t *summary_json(const tg_sim *s)
         json_object_set_new(o, "tilt_mean", json_null());
     }
     double since;
-    int st = measures_stable(s, &since);
+    int early = 0;
+    int st = measures_stable_rule(s, &since, &early);
     json_object_set_new(o, "stable", st < 0 ? json_null() : json_boolean(st));
     json_object_set_new(o, "stable_since", num(since));
+    json_object_set_new(o, "stable_rule", json_string(p->stable_rule == STABLE_HORIZON ? "horizon" : "hold"));
+    json_object_set_new(o, "stable_horizon", json_real(p->stable_rule == STABLE_HORIZON ? p->horizon : p->hold_time));
+    json_object_set_new(o, "stable_early", json_boolean(early));
+    limit_cycle_json(s, o);
     /* scheduled changes: the gait before and after each, and when it failed */
     json_t *ch = json_array();
     for (int i = 0; i < p->nsched; i++) {

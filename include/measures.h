@@ -22,7 +22,23 @@ const char *measures_outcome(const tg_sim *s);
 /* When scheduled change i has finished changing (fired + ramp or duration), or -1. */
 double measures_change_done(const tg_sim *s, int i);
 /* "Stable" (README, "Outcome"): 1, 0, or -1 when the run is too short to judge; *since is
- * when the last change finished (the settle time when there is none, -1 if one never came). */
+ * when the last change finished (the settle time when there is none, -1 if one never came).
+ * By outcome.measure.stable_rule: `hold` (the default) or `horizon`. */
 int measures_stable(const tg_sim *s, double *since);
+/* The same, and *early (may be NULL): 1 when the horizon rule judged the run at its
+ * convergence, before the horizon had passed. */
+int measures_stable_rule(const tg_sim *s, double *since, int *early);
+/* The gait's convergence onto its limit cycle (outcome.limit_cycle): the index of the stride
+ * at whose end the return-map distance had been below tol for `strides` consecutive strides,
+ * all beginning after the start-up and after the last scheduled change had finished (as the
+ * stable rule counts them), and *at the time that closing touchdown was confirmed; -1 (and
+ * *at NaN) if it never was, or a scheduled change has not come yet. at may be NULL. */
+long measures_converged(const tg_sim *s, double *at);
+/* Global states over [t0, t1] (the state before t0 counts as where it starts): the changes that
+ * do not go to the next state (*violations) and the whole cycles sg1..sg6 (*cycles), as
+ * summary.json counts state_order_violations and state_cycles. */
+void measures_state_order(const tg_sim *s, double t0, double t1, int *violations, int *cycles);
+/* 1 when over [t0, t1] every change goes to the next state and at least one whole cycle happened. */
+int measures_states_in_order(const tg_sim *s, double t0, double t1);
 
 #endif

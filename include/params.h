@@ -168,6 +168,14 @@ typedef enum { PLANAR_BALL_PROJECTION, PLANAR_HINGE_PLANE2D } tg_planar_mode;
 typedef enum { STATES_EQ43, STATES_EQ44 } tg_states_def;
 typedef enum { PHI_MEASURED, PHI_PER_STATE } tg_phi_source;
 typedef enum { DPHI_COG_VELOCITY, DPHI_DIFFERENCE } tg_dphi_kind;
+typedef enum { STABLE_HOLD, STABLE_HORIZON } tg_stable_rule;
+
+/* Bounds of the limit-cycle and stable-rule parameters (outcome.limit_cycle, measure.horizon). */
+#define TG_MIN_LC_TOL 1e-12   /* outcome.limit_cycle.tol: the scaled return-map distance (poincare.h) */
+#define TG_MAX_LC_TOL 1000.0
+#define TG_MAX_LC_STRIDES 100 /* outcome.limit_cycle.strides */
+#define TG_MIN_HORIZON 0.001   /* outcome.measure.horizon, s */
+#define TG_MAX_HORIZON 1e6
 
 typedef struct {
     char model_name[TG_NAME];
@@ -254,7 +262,12 @@ typedef struct {
     double min_speed;     /* below this mean speed a surviving walker has stalled */
 
     double after_settle;  /* after a scheduled change: seconds before "after" is measured */
-    double hold_time;     /* stable: walking this long after the last change */
+    double hold_time;     /* stable (rule hold): walking this long after the last change */
+    tg_stable_rule stable_rule; /* measure.stable_rule: hold (the first rule) or horizon (issue 13) */
+    double horizon;       /* stable (rule horizon): no fall for this long after the last change (s) */
+    double lc_tol;        /* limit_cycle.tol: converged below this return-map distance (scaled RMS) */
+    int lc_strides;       /* limit_cycle.strides: for this many consecutive strides */
+    int stop_when_converged; /* end the run at the section where the gait has converged */
 
     /* schedule */
     int nsched;

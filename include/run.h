@@ -32,6 +32,22 @@ typedef struct {
     int foot;                         /* 0 right, 1 left */
 } tg_touchdown;
 
+/* The reduced state of the Poincare section (poincare.h): at most the root height and pitch,
+ * one angle per joint, their rates and the root's two velocities, u and v, two numbers per
+ * contact point, one per segment and two for the global angle's rate. */
+#define TG_MAX_SEC (2 * TG_MAX_JOINT + 5 + 2 * TG_MAX_NEURON + 2 * TG_MAX_CONTACT + TG_MAX_SEG + 2)
+
+/* Finding the section between steps (poincare.c). It lives in the open stride (cur_stride) so
+ * that a saved state carries it. */
+typedef struct {
+    double h_prev;              /* m: the right foot's lowest contact point above its contact height, last step */
+    int have_h;                 /* h_prev is set */
+    int prev_ok;                /* prev holds the reduced state of the last step (the foot was about to land) */
+    int cand_ok;                /* cand: the state at the last crossing since the last right touchdown */
+    double cand_t;              /* s: the time of that crossing (interpolated) */
+    double prev[TG_MAX_SEC], cand[TG_MAX_SEC];
+} tg_section_track;
+
 /* A stride, right touchdown to right touchdown, and what the measures need of it. */
 typedef struct {
     double t0, t1;                                   /* s */
@@ -42,6 +58,14 @@ typedef struct {
     double tsq[TG_MAX_JOINT], tpeak[TG_MAX_JOINT];   /* joint torque: sum of squares, peak |T| (N m) */
     double smin[TG_MAX_SEG], smax[TG_MAX_SEG];       /* segment angle extremes (rad), [nseg] */
     double hat_dev;                                  /* sum over steps of |tilt segment angle - pi/2| */
+    double flight;                                   /* s with neither foot down (debounced, before a fall) */
+    double t_close;                                  /* s: the step at which its closing touchdown was confirmed */
+    double t_sec0, t_sec1;                           /* s: its start and end sections (heel strikes); NaN if unknown */
+    double rm_dist;                                  /* return-map distance from its start section to its end
+                                                      * section (poincare.h), NaN when either is unknown */
+    int sec_ok;                                      /* sec holds the reduced state at its start section */
+    double sec[TG_MAX_SEC];
+    tg_section_track track;                          /* the open stride only */
 } tg_stride;
 
 /* A debounced change of global state. */
@@ -54,7 +78,7 @@ typedef struct {
 typedef struct {
     double t;
     char kind[16];
-    char detail[64];
+    char detail[192]; /* the longest text written: "ODE: " and ODE's message of at most 159 characters (odeguard.c) */
 } tg_event;
 
 struct tg_schedule;

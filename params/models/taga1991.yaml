@@ -256,8 +256,22 @@ outcome:
   fall: {height_segment: hat, height_fraction: 0.7, tilt_segment: hat, tilt_max: 0.0}
   explode: {max_velocity: 50.0, max_angular_velocity: 500.0}
   stop_after_fall: 0.5
-  measure: {settle_time: 5.0, debounce: 0.02, last_cycles: 5, min_speed: 0.1,
-            after_settle: 2.0, hold_time: 10.0}
+  stop_when_converged: false
+  limit_cycle:
+    source: "choice: the gait has converged when the return-map distance at right heel strike (a scaled RMS, include/poincare.h) stays below tol for `strides` strides in a row (issue 13)"
+    tol: 1.0
+    strides: 5
+  measure:
+    source: {stable_rule: "choice: hold, the rule every result before issue 13 was judged by (horizon: issue 13's stricter rule)",
+             horizon: "choice: issue 13 (30 s after the last change)"}
+    settle_time: 5.0
+    debounce: 0.02
+    last_cycles: 5
+    min_speed: 0.1
+    after_settle: 2.0
+    hold_time: 10.0
+    stable_rule: hold
+    horizon: 30.0
 
 run:
   source: "choice"

@@ -6,6 +6,13 @@ version ones).
     python -m pipeline.taga.samerun --new TAGA --record FILE [--duration S]
     python -m pipeline.taga.samerun --new TAGA --against FILE
 
+A summary is compared field by field over the reference's fields (the recorded ones, or --ref's):
+a field the build under test adds (a new measure) is no movement, a field it lost or changed is.
+With --against, `params_hash` is checked against `taga resolve --hash` of the same files and sets
+by the build under test, not against the record: it names the parameter files as they were when
+recorded, and the files may gain parameters (new keys with their defaults) without any result
+moving; the results themselves (trace, events, every other field) are compared with the record.
+
 Exit 0 when every run is the same, 1 with a table of the ones that differ. Use it around any
 change that must not change a result (a refactor, a faster step), on the same machine. With
 --record the fingerprints of one build are written to FILE (JSON, with the duration and sets
@@ -26,6 +33,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "state_saved", "files"}
+# What names the parameters, not a result: with --against, checked against `taga resolve --hash`.
+PARAMS_ID = "params_hash"
 
 
 def cases(models: list[Path]) -> list[tuple[str, list[Path]]]:
@@ -43,7 +52,10 @@ def fingerprint(taga: Path, files: list[Path], sets: list[str], out: Path) -> di
     if p.returncode:
         return {"error": p.stderr.strip() or f"exit {p.returncode}"}
     summary = json.loads((out / "summary.json").read_text())
+    h = subprocess.run([str(taga), "resolve", *map(str, files), *sum((["--set", s] for s in sets), []), "--hash"],
+                       capture_output=True, text=True, cwd=ROOT)
     return {
+        "resolved_hash": h.stdout.split()[0] if h.returncode == 0 and h.stdout.split() else None,
         "trace": hashlib.sha256((out / "trace.csv").read_bytes()).hexdigest(),
         "events": hashlib.sha256((out / "events.csv").read_bytes()).hexdigest(),
         "summary": {k: v for k, v in summary.items() if k not in NOT_PHYSICS},
@@ -51,12 +63,20 @@ def fingerprint(taga: Path, files: list[Path], sets: list[str], out: Path) -> di
     }
 
 
-def differences(a: dict, b: dict) -> list[str]:
+MISSING = object()
+
+
+def differences(a: dict, b: dict, recorded: bool = False) -> list[str]:
+    """What differs between the reference a and the build under test b: the trace, the events and
+    every summary field of a (b may add fields). recorded: a is a record (--against), whose
+    params_hash is not compared; b's must be the hash `taga resolve --hash` gives its parameters."""
     if "error" in a or "error" in b:  # both refused the input: the same (their words may differ)
         return [] if "error" in a and "error" in b else [f"error: {a.get('error')} / {b.get('error')}"]
     diff = [k for k in ("trace", "events") if a[k] != b[k]]
-    diff += [f"summary.{k}" for k in sorted(set(a["summary"]) | set(b["summary"]))
-             if a["summary"].get(k) != b["summary"].get(k)]
+    diff += [f"summary.{k}" for k in sorted(a["summary"])
+             if not (recorded and k == PARAMS_ID) and a["summary"][k] != b["summary"].get(k, MISSING)]
+    if recorded and b["summary"].get(PARAMS_ID) != b.get("resolved_hash"):
+        diff.append(f"summary.{PARAMS_ID} (not the hash of its parameters)")
     return diff
 
 
@@ -91,12 +111,21 @@ def main(argv: list[str] | None = None) -> int:
                 return name, [], str(n.get("outcome", n.get("error"))), n
             r = recorded["runs"].get(name, {"error": "not recorded"}) if recorded else \
                 fingerprint(a.ref, files, sets + extra, Path(tmp) / f"r{i}")
-            return name, differences(r, n), str(n.get("outcome", n.get("error"))), n
+            return name, differences(r, n, recorded=recorded is not None), str(n.get("outcome", n.get("error"))), n
         for name, diff, outcome, n in pool.map(one, range(len(todo))):
             bad += bool(diff)
             prints[name] = n
             print(f"{'DIFFERS' if diff else 'same   '}  {name:45s} {outcome:10s} {' '.join(diff)}")
+    if recorded:
+        moved = sorted(name for name, n in prints.items() if "error" not in n and name in recorded["runs"]
+                       and "summary" in recorded["runs"][name]
+                       and recorded["runs"][name]["summary"].get(PARAMS_ID) != n["summary"].get(PARAMS_ID))
+        if moved:
+            print(f"note: the parameters of {len(moved)} runs are not those recorded (params_hash): the files "
+                  "changed since; their results are compared field by field above")
     if a.record:
+        for n in prints.values():
+            n.pop("resolved_hash", None)
         a.record.write_text(json.dumps({"duration": a.duration, "sets": a.set, "runs": prints}, indent=1,
                                        sort_keys=True) + "\n")
         print(f"samerun: {len(prints)} fingerprints written to {a.record}")

@@ -21,6 +21,9 @@ void tests_parser(void);
 void tests_cvode(void);
 void tests_hardening(void);
 void tests_measures(void);
+void tests_limit_cycle(void);
+void tests_grow(void);
+void tests_ynum(void);
 
 int main(void)
 {
@@ -33,6 +36,9 @@ int main(void)
     tests_cvode();
     tests_hardening();
     tests_measures();
+    tests_limit_cycle();
+    tests_grow();
+    tests_ynum();
     dCloseODE();
     printf("%d checks, %d failed\n", check_count, check_failures);
     return check_failures ? 1 : 0;
