@@ -65,6 +65,53 @@ def test_tiny_calibration_end_to_end(tmp_path, run_taga):
     assert r.code == 0
 
 
+HUMAN = ROOT / "params" / "calibration" / "taga1995-human-3.free.yaml"
+
+
+@pytest.mark.slow  # a CMA-ES search scored by the gait card: about half a minute
+def test_tiny_gait_calibration_end_to_end(tmp_path, run_taga):
+    """A stage of objective `kind: gait` (the human-gait search of issue 12): each candidate is
+    scored by its gait card; a candidate that falls is not run under the stage's other conditions."""
+    out = tmp_path / "cal"
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(HUMAN), "--out", str(out),
+                        "--generations", "1", "--population", "4", "--duration", "6", "--jobs", "2"],
+                       cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert p.returncode == 0, p.stderr[-2000:]
+    assert "stage 2/2 (long) generation 1/1" in p.stderr
+    evals = list(csv.DictReader((out / "evaluations.csv").open()))
+    assert len(evals) == 8
+    for row in evals:
+        terms = json.loads(row["terms"])
+        first = terms["nominal"]
+        if first["survival"] > 0:           # fell: no card, and the second condition not run
+            assert first["f"] >= 1000 and first["checks"] == 0
+            assert row["stage"] == "1" or set(terms) == {"nominal"}
+        else:                               # walked: the card's checks and the tracking term counted
+            assert {"checks", "failed", "track", "per_check", "walked_s"} <= set(first)
+            assert set(first["per_check"]) >= {"knee_swing_peak", "heel_loaded", "penetration"}
+            assert first["track"] > 0
+    stage2 = [json.loads(r["terms"]) for r in evals if r["stage"] == "2"]
+    assert any("filter-off" in t for t in stage2) or all(t["nominal"]["survival"] > 0 for t in stage2)
+    model = tmp_path / "human.yaml"
+    a = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(HUMAN), "--out", str(out),
+                        "--apply", str(model)], cwd=ROOT, capture_output=True, text=True, timeout=120)
+    assert a.returncode == 0, a.stderr
+    assert "calibrated: params/calibration/taga1995-human-3.free.yaml, seed 1, generation" in model.read_text()
+    assert run_taga("check", model, "--sources").code == 0
+
+
+def test_a_gait_objective_with_an_unknown_term_is_refused(tmp_path):
+    bad = tmp_path / "bad.free.yaml"
+    raw = yaml.safe_load(HUMAN.read_text())
+    raw["model"] = str(HUMAN.parent / raw["model"])
+    raw["objective"]["weights"]["knees"] = 1.0
+    bad.write_text(yaml.safe_dump(raw))
+    r = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(bad), "--out", str(tmp_path / "o")],
+                       cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert "unknown terms or checks ['knees']" in r.stderr
+
+
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_until_ends_the_search_at_a_global_generation_then_finishes(tmp_path):
     out = tmp_path / "cal"
@@ -242,3 +289,20 @@ def test_make_calibrate_applies_the_folder_it_searched_and_holds_its_lock(tmp_pa
     assert q.returncode != 0 and time.time() - t0 < 60
     assert f"{out} is in use by another make report, regress or calibrate" in q.stderr
     assert not (tmp_path / "other.yaml").exists()
+
+
+def test_the_source_texts_that_a_calibration_overrides_say_so():
+    """Issue 12 item 3: a text such as "Taga 1991 (p_hf = 15)" must not stand beside a calibrated gain."""
+    from pipeline.taga.calibrate import covering_source, overridden_sources
+    tree = {"source": {"impedance": "choice: rows"},
+            "muscles": {"source": {"m03": "Taga 1991 (p_hf = 15)"}, "m03": {"terms": [{"gain": 15.0}]}},
+            "impedance": [{"k": 1.0}, {"source": "Taga 1991 (b1)", "k": 2.0, "b": 10.0}],
+            "initial": {"source": {"root": "choice: 0.9 m/s"}, "root": {"velocity": [0.9, 0.0]}}}
+    assert covering_source(tree, "muscles.m03.terms.0.gain") == ("muscles.source.m03", "Taga 1991 (p_hf = 15)", "terms.0.gain")
+    assert covering_source(tree, "impedance.0.k") == ("source.impedance", "choice: rows", "0.k")
+    assert covering_source(tree, "impedance.1.b") == ("impedance.1.source", "Taga 1991 (b1)", "b")
+    got = overridden_sources(tree, ["muscles.m03.terms.0.gain", "initial.root.velocity.0", "impedance.1.b", "impedance.1.k"],
+                             "calibrated: x, seed 1, generation 3")
+    assert got == {"muscles.source.m03": "Taga 1991 (p_hf = 15) [overridden here: terms.0.gain (calibrated: x, seed 1, generation 3)]",
+                   "initial.source.root": "choice: 0.9 m/s [overridden here: velocity.0 (calibrated: x, seed 1, generation 3)]",
+                   "impedance.1.source": "Taga 1991 (b1) [overridden here: b, k (calibrated: x, seed 1, generation 3)]"}

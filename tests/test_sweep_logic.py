@@ -32,12 +32,13 @@ def test_grid_holds_both_ends_and_every_step_without_drift():
     assert sweep.grid(9.81, 13.81, 2.0) == [9.81, 11.81, 13.81]
 
 
-@pytest.mark.xfail(strict=True, reason="grid() rounds the number of steps, so a step that does not divide hi - lo "
-                                       "can pass hi (grid(0, 1, 0.6) ends at 1.2); pconfig accepts any fine step up "
-                                       "to the coarse step")
 def test_grid_never_passes_its_upper_end():
     for lo, hi, step in ((0.0, 1.0, 0.6), (0.5, 0.6, 0.04), (0.0, 2.0, 0.3)):
         assert max(sweep.grid(lo, hi, step)) <= hi + 1e-9, (lo, hi, step)
+    assert sweep.grid(0.0, 1.0, 0.6) == [0.0, 0.6]
+    # a step that divides the span reaches its end exactly, despite the floating-point quotient
+    assert sweep.grid(0.5, 2.0, 0.1)[-1] == 2.0 and len(sweep.grid(0.5, 2.0, 0.1)) == 16
+    assert sweep.grid(0.7, 0.8, 0.01)[-1] == 0.8 and len(sweep.grid(0.7, 0.8, 0.01)) == 11
 
 
 # ---- refinement -----------------------------------------------------------------------------

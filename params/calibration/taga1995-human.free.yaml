@@ -1,5 +1,6 @@
-# The human-gait search of issue 12 item 2 (pipeline/taga/gaitsearch.py, an exploration beside
-# `make calibrate`): CMA-ES over the free coefficients of the 1995 walker on the structure of
+# The human-gait search of issue 12 item 2 (`make calibrate CALIBRATION=` this file; searches 1-4
+# ran in pipeline/taga/gaitsearch.py, since folded into pipeline/taga/calibrate.py as stages of
+# objective `kind: gait`): CMA-ES over the free coefficients of the 1995 walker on the structure of
 # params/models/taga1995-human-base.yaml, scored by the gait card's checks
 # (pipeline/taga/gaitobjective.py: survival first, then every check of
 # params/sources/gait-checks.yaml as its distance outside the band over a scale, the number of
@@ -15,8 +16,8 @@ model: ../models/taga1995-human-base.yaml
 seed: 1
 population: 16
 # search 4 (from search 3's best, generation 73): the knee and ground checks count more
-weights: {failed: 0.5}
-scales: {knee_swing_peak: 8.0, knee_extension_stop: 8.0, heel_loaded: 10.0, penetration: 0.005, vertical_force: 0.3}
+objective: {kind: gait, weights: {failed: 0.5},
+            scales: {knee_swing_peak: 8.0, knee_extension_stop: 8.0, heel_loaded: 10.0, penetration: 0.005, vertical_force: 0.3}}
 stages:
   - {name: short, duration: 10.0, generations: 400, sigma0: 0.05, conditions: [{name: nominal}]}
   - name: long

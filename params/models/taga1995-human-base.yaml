@@ -1,6 +1,6 @@
 # The shipped 1995 walker (taga1995.yaml) with the structural changes that issue 12 item 2
 # allows in the parts of MODEL.md that are our reconstruction, as the starting point of the
-# human-gait search (params/calibration/taga1995-human.free.yaml, pipeline/taga/gaitsearch.py).
+# human-gait search (params/calibration/taga1995-human.free.yaml, make calibrate).
 # Every value this file sets names its reason; the searched values are set by the candidate
 # files taga1995-human-*.yaml that extend this one.
 #

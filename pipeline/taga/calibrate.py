@@ -21,6 +21,8 @@ every candidate's point in the unit cube is in evaluations.csv (column x). After
 stage (or at global generation GEN with --until) the file's `finish` steps run on the best
 candidate: a scan of one vector's direction at a fixed magnitude (the thesis's 1118 N start-up
 force, whose direction the thesis does not give), scored by the conditions of the stage reached.
+A stage whose objective is `kind: gait` scores each candidate by its gait card instead
+(pipeline/taga/gaitobjective.py; a fall skips the stage's other conditions).
 --apply writes the best of DIR (--out) as the model file that ships. A damaged state stops
 with exit 2 naming the file. Every file is written through pipeline/taga/atomic.py (fsync,
 rename); the logs are fsynced before the state that counts their rows.
@@ -43,7 +45,7 @@ from typing import Any, Sequence
 
 import yaml
 
-from . import atomic, objective, yamltext
+from . import atomic, gait, gaitobjective, objective, yamltext
 from .runner import ROOT, TagaError, run, taga_bin
 from .sweep import grid
 from .trace import survived
@@ -76,15 +78,41 @@ class Free:
 
 
 @dataclass
+class GaitSpec:
+    """A stage objective of `kind: gait`: the gait card's checks (pipeline/taga/gaitobjective.py),
+    with the stage's `weights`, `scales` and `target_speed` over gaitobjective's defaults."""
+    weights: dict[str, float]
+    scales: dict[str, float]
+    target_speed: float
+    checks: dict
+
+    @classmethod
+    def from_config(cls, cfg: dict) -> "GaitSpec":
+        extra = set(cfg) - {"kind", "weights", "scales", "target_speed"}
+        if extra:
+            raise ValueError(f"objective (kind gait): unknown keys {sorted(extra)} (allowed: kind, weights, scales, target_speed)")
+        w, sc = dict(cfg.get("weights") or {}), dict(cfg.get("scales") or {})
+        bad = sorted(set(w) - set(gaitobjective.WEIGHTS)) or sorted(set(sc) - set(gaitobjective.SCALES))
+        if bad:
+            raise ValueError(f"objective (kind gait): unknown terms or checks {bad} (weights: {sorted(gaitobjective.WEIGHTS)}; "
+                             f"scales: {sorted(gaitobjective.SCALES)})")
+        return cls({**gaitobjective.WEIGHTS, **{k: float(v) for k, v in w.items()}},
+                   {**gaitobjective.SCALES, **{k: float(v) for k, v in sc.items()}},
+                   float(cfg.get("target_speed", gaitobjective.TARGET_SPEED)), gait.load_checks())
+
+
+@dataclass
 class Stage:
-    """One stage of the search: its run length, conditions, budget and starting step."""
+    """One stage of the search: its run length, conditions, budget and starting step; scored by
+    `targets` (pipeline/taga/objective.py, `kind: walk`, the default) or by the gait card (`gait`)."""
     name: str
     duration: float
     generations: int
     sigma0: float
     conditions: list[dict]
-    targets: objective.Targets
+    targets: objective.Targets | None
     raw: dict
+    gait: GaitSpec | None = None
 
 
 @dataclass
@@ -162,10 +190,15 @@ def load_config(path: Path) -> Config:
             raise ConfigError(f"{path}: stages.{i}: unknown keys {sorted(extra)}")
         obj = dict(raw.get("objective") or {})
         obj.update(st.get("objective") or {})
+        kind = obj.get("kind", "walk")
+        if kind not in ("walk", "gait"):
+            raise ConfigError(f"{path}: stages.{i}: objective kind {kind!r} (allowed: walk, gait)")
         try:
+            gspec = GaitSpec.from_config(obj) if kind == "gait" else None
+            targets = None if gspec else objective.Targets.from_config({k: v for k, v in obj.items() if k != "kind"})
             stages.append(Stage(str(st.get("name", f"stage{i + 1}")), float(st["duration"]), int(st["generations"]),
                                 float(st["sigma0"]), list(st.get("conditions") or [{"name": "nominal"}]),
-                                objective.Targets.from_config(obj), st))
+                                targets, st, gspec))
         except (KeyError, TypeError, ValueError) as e:
             raise ConfigError(f"{path}: stages.{i}: needs duration, generations, sigma0 ({e})") from e
     if not stages:
@@ -239,10 +272,21 @@ def finished_sets(cfg: Config, x: Sequence[float], finish: dict | None) -> dict[
 def evaluate_sets(cfg: Config, st: Stage, base: dict[str, Any], model_tree: dict,
                   cal_dir: Path) -> tuple[float, dict]:
     total, detail = 0.0, {}
-    for cond in st.conditions:
+    for ci, cond in enumerate(st.conditions):
         sets = condition_sets(cond, base, model_tree)
-        sets["run.duration"] = st.duration
         files = [cfg.model] + [(cal_dir / f).resolve() for f in cond.get("files") or []]
+        if st.gait:
+            g = st.gait
+            f, t, _ = gaitobjective.evaluate(files, sets, st.duration, g.checks, weights=g.weights, scales=g.scales,
+                                             target_speed=g.target_speed)
+            total += f
+            detail[cond.get("name", "?")] = {"f": f, **t}
+            rest = len(st.conditions) - ci - 1
+            if f >= 1000.0 and rest:  # fell: the remaining conditions count as falls at t = 0, unrun
+                total += 2000.0 * rest
+                break
+            continue
+        sets["run.duration"] = st.duration
         try:
             s = run(files, sets)
             f, t = objective.score(s, st.targets)
@@ -270,9 +314,45 @@ def write_overlay(cfg: Config, x: Sequence[float], gen: int, dest: Path, f: floa
         lines.append(f"# Then the finish steps: {finish['note']} (objective {finish['f']:.4f}).")
         tag += f"; {finish['note']}"
     lines += [f"extends: {rel}", "set:", f'  source: "{tag}"']
-    for p, v in finished_sets(cfg, x, finish).items():
+    sets = finished_sets(cfg, x, finish)
+    for p, v in sets.items():
         lines.append(f"  {p}: {yamltext.text(v)}")
+    # the source texts of the model that these values override say so (issue 12 item 3: a text
+    # such as "Taga 1991 (p_hf = 15)" must not stand beside a calibrated gain)
+    for sp, text in overridden_sources(resolved_model(cfg.model), list(sets), tag).items():
+        lines.append(f"  {sp}: {json.dumps(text)}")
     atomic.write_text(dest, "\n".join(lines) + "\n")
+
+
+def covering_source(tree: Any, path: str) -> tuple[str, str, str] | None:
+    """The source text that covers a value: (the text's path, the text, the value's path below it)."""
+    best = None
+    node, here = tree, []
+    parts = path.split(".")
+    for i, part in enumerate(parts):
+        if isinstance(node, dict):
+            src = node.get("source")
+            if isinstance(src, str):
+                best = (".".join(here + ["source"]), src, ".".join(parts[i:]))
+            elif isinstance(src, dict) and isinstance(src.get(part), str):
+                best = (".".join(here + ["source", part]), src[part], ".".join(parts[i + 1:]) or part)
+            node = node.get(part)
+        elif isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        else:
+            break
+        here.append(part)
+    return best
+
+
+def overridden_sources(tree: Any, paths: Sequence[str], tag: str) -> dict[str, str]:
+    """{source path: its text with the overriding values named}, for the texts covering `paths`."""
+    hits: dict[str, tuple[str, list[str]]] = {}
+    for p in paths:
+        c = covering_source(tree, p)
+        if c:
+            hits.setdefault(c[0], (c[1], []))[1].append(c[2])
+    return {sp: f"{text} [overridden here: {', '.join(rel)} ({tag})]" for sp, (text, rel) in hits.items()}
 
 
 # ---- the saved state: JSON, rebuilt by replay --------------------------------------------

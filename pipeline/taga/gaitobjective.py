@@ -19,7 +19,11 @@ Terms (all >= 0, lower is better):
   speed     |speed - target| / 0.3 (target speed 1.2 m/s)
   cot       mechanical cost of transport / 0.25
   passive   mean over joints of the passive-limit torque share (RMS Tp / RMS T)
-Weights: WEIGHTS below (or `weights:` of the free file).
+  track     mean over the human key points of the joint angles (gait-checks.yaml `keypoints`, NORMS.md)
+            of the mean curve's distance from the key point's band inside its window, over 10 deg
+            (a tracking term on the normalised joint curves, sources/METHODS.md); weight 0 unless set
+Weights: WEIGHTS below, scales: SCALES below; a calibration stage of `kind: gait`
+(pipeline/taga/calibrate.py) overrides either with its `weights:` and `scales:`.
 """
 from __future__ import annotations
 
@@ -49,7 +53,8 @@ SCALES: dict[str, float] = {
     "cost_of_transport": 0.25,
 }
 WEIGHTS: dict[str, float] = {"survival": 1.0, "nocard": 1.0, "checks": 1.0, "failed": 0.3, "speed": 1.0,
-                             "cot": 0.5, "passive": 1.0}
+                             "cot": 0.5, "passive": 1.0, "track": 0.0}
+TRACK_SCALE_DEG = 10.0
 TARGET_SPEED = 1.2
 MIN_SPEED = 0.6
 TRACE_EVERY = 0.001
@@ -81,14 +86,14 @@ def violation(v: Any, band: list, scale: float) -> float:
     return min(d / scale, 20.0)
 
 
-def check_terms(card: dict, checks: dict) -> tuple[float, int, dict[str, float]]:
+def check_terms(card: dict, checks: dict, scales: Mapping[str, float] = SCALES) -> tuple[float, int, dict[str, float]]:
     total, failed, per = 0.0, 0, {}
     for c in checks["checks"]:
         vals = gait.lookup(card, c["value"])
         if not vals:
             x = 3.0
         else:
-            x = float(np.mean([violation(v, c["band"], SCALES.get(c["id"], 1.0)) for v in vals.values()]))
+            x = float(np.mean([violation(v, c["band"], scales.get(c["id"], 1.0)) for v in vals.values()]))
         ok = bool(vals) and all(gait.in_band(v, c["band"]) for v in vals.values())
         failed += not ok
         per[c["id"]] = round(x, 4)
@@ -96,8 +101,31 @@ def check_terms(card: dict, checks: dict) -> tuple[float, int, dict[str, float]]
     return total, failed, per
 
 
+def track_term(card: dict, checks: dict) -> float:
+    """Mean distance (over TRACK_SCALE_DEG) of the joint curves from the human key points."""
+    kin = card.get("kinematics") or {}
+    ds: list[float] = []
+    for joint, points in (checks.get("keypoints") or {}).items():
+        if joint == "source":
+            continue
+        curves = [np.asarray(kin[side][joint]["curve"]["mean"], dtype=float)
+                  for side in kin if isinstance(kin.get(side), dict) and (kin[side].get(joint) or {}).get("curve")]
+        if not curves:
+            ds += [3.0] * len(points)
+            continue
+        c = np.mean(curves, axis=0)
+        pct = np.linspace(0.0, 100.0, len(c))
+        for k in points:
+            (p0, p1), (lo, hi) = k["pct"], k["deg"]
+            w = c[(pct >= p0 - 1.0) & (pct <= p1 + 1.0)]
+            d = np.maximum(lo - w, 0.0) + np.maximum(w - hi, 0.0)
+            ds.append(float(np.mean(d)) / TRACK_SCALE_DEG)
+    return float(np.mean(ds)) if ds else 3.0
+
+
 def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration: float,
-          weights: Mapping[str, float] = WEIGHTS, target_speed: float = TARGET_SPEED) -> tuple[float, dict]:
+          weights: Mapping[str, float] = WEIGHTS, target_speed: float = TARGET_SPEED,
+          scales: Mapping[str, float] = SCALES) -> tuple[float, dict]:
     t: dict[str, Any] = {k: 0.0 for k in WEIGHTS}
     outcome = summary.get("outcome")
     if outcome in ("fell", "exploded"):
@@ -106,7 +134,7 @@ def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration:
         prog = max(0.0, min(1.0, float(summary.get("distance") or 0.0) / (MIN_SPEED * duration)))
         t["nocard"] = 300.0 + 300.0 * (1.0 - prog)
     else:
-        t["checks"], t["failed"], t["per_check"] = check_terms(card, checks)
+        t["checks"], t["failed"], t["per_check"] = check_terms(card, checks, scales)
         v = ((card.get("spatiotemporal") or {}).get("speed") or {}).get("mean")
         t["speed"] = abs(v - target_speed) / 0.3 if v is not None else 3.0
         cot = ((card.get("energetics") or {}).get("cost_of_transport") or {}).get("mean")
@@ -114,6 +142,7 @@ def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration:
         sh = [x.get("passive_share") for x in (card.get("torques") or {}).values() if isinstance(x, dict)]
         sh = [x for x in sh if isinstance(x, (int, float)) and math.isfinite(x)]
         t["passive"] = float(np.mean(sh)) if sh else 1.0
+        t["track"] = track_term(card, checks) if weights.get("track", 0.0) else 0.0
         t["passed"] = len(checks["checks"]) - t["failed"]
     f = sum(weights.get(k, 0.0) * float(t[k]) for k in WEIGHTS)
     return f, t
@@ -134,7 +163,8 @@ def run_candidate(files: Sequence[str | Path], sets: Mapping[str, Any], out: Pat
 
 def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: float, checks: dict,
              keep: Path | None = None, weights: Mapping[str, float] = WEIGHTS, last: int | None = None,
-             t_from: float | None = None) -> tuple[float, dict, dict | None]:
+             t_from: float | None = None, scales: Mapping[str, float] = SCALES,
+             target_speed: float = TARGET_SPEED) -> tuple[float, dict, dict | None]:
     """Run one candidate and score it; keep the run folder at `keep` (else a temporary one)."""
     tmp = Path(tempfile.mkdtemp(prefix="gaitobj-")) if keep is None else keep
     tmp.mkdir(parents=True, exist_ok=True)
@@ -150,7 +180,7 @@ def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: flo
             except (gait.GaitInputError, ValueError, IndexError, KeyError, ZeroDivisionError) as e:
                 card = None
                 s = {**s, "card_error": str(e)[:200]}
-        f, t = score(s, card, checks, duration, weights)
+        f, t = score(s, card, checks, duration, weights, target_speed, scales)
         t["walked_s"] = survived(s)
         return f, t, card
     finally:

@@ -4,12 +4,15 @@ resolution without assuming the stable set is one interval."""
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 from typing import Iterable, Sequence
 
 
 def grid(lo: float, hi: float, step: float) -> list[float]:
-    n = int(round((hi - lo) / step))
+    """lo, lo + step, ... up to hi, never past it (a step that does not divide hi - lo stops short;
+    1e-9 of a step absorbs the rounding of a step that does)."""
+    n = int(math.floor((hi - lo) / step + 1e-9))
     return [round(lo + i * step, 10) for i in range(n + 1)]
 
 
