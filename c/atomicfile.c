@@ -25,9 +25,10 @@ int atomic_sync_parent(const char *path)
     return atomic_sync_path(dir);
 }
 
-int atomic_open(atomic_file *a, const char *path, yt_error *err)
+int atomic_open(atomic_file *a, const char *path, int sync, yt_error *err)
 {
     a->f = NULL;
+    a->sync = sync;
     if (snprintf(a->path, sizeof a->path, "%s", path) >= (int)sizeof a->path ||
         snprintf(a->part, sizeof a->part, "%s.part", path) >= (int)sizeof a->part) {
         yt_fail(err, "cannot write %s: %s", path, strerror(ENAMETOOLONG));
@@ -66,7 +67,7 @@ int atomic_commit(atomic_file *a, yt_error *err)
     int e = 0;
     errno = 0;
     if (fflush(f) || ferror(f)) e = errno ? errno : EIO;
-    if (!e && fsync(fileno(f))) e = errno;
+    if (!e && a->sync && fsync(fileno(f))) e = errno;
     if (fclose(f) && !e) e = errno;
     if (e) return failed(a, e, err);
     if (rename(a->part, a->path)) {
@@ -74,7 +75,7 @@ int atomic_commit(atomic_file *a, yt_error *err)
         unlink(a->part);
         return -1;
     }
-    if (atomic_sync_parent(a->path)) {
+    if (a->sync && atomic_sync_parent(a->path)) {
         yt_fail(err, "cannot write %s: syncing its folder: %s", a->path, strerror(errno));
         return -1;
     }
@@ -89,10 +90,10 @@ void atomic_abort(atomic_file *a)
     unlink(a->part);
 }
 
-int atomic_write(const char *path, const void *buf, size_t n, yt_error *err)
+int atomic_write(const char *path, const void *buf, size_t n, int sync, yt_error *err)
 {
     atomic_file a;
-    if (atomic_open(&a, path, err)) return -1;
+    if (atomic_open(&a, path, sync, err)) return -1;
     errno = 0;
     if (n && fwrite(buf, 1, n, a.f) != n) {
         int e = errno ? errno : EIO;

@@ -27,7 +27,7 @@
 
 static const char *USAGE =
     "usage: taga run FILE... [--set PATH=VALUE]... [--duration S] [--out DIR] [--trace-every S]\n"
-    "                        [--no-trace] [--quiet | --progress]\n"
+    "                        [--no-trace] [--no-sync] [--quiet | --progress]\n"
     "                        [--save-state FILE [--save-state-at T|change]] [--load-state FILE]\n"
     "       taga floquet FILE... [--set PATH=VALUE]... [--duration S] [--at T] [--eps E] [--phases K]\n"
     "                            --out DIR [--quiet]\n"
@@ -67,6 +67,9 @@ static const char *HELP =
     "run options:\n"
     "  --out DIR           output folder (default: runs/<name of the last FILE>)\n"
     "  --no-trace          do not write trace.csv (faster for sweeps)\n"
+    "  --no-sync           do not fsync DIR's files and folders: a kill still leaves the old or the\n"
+    "                      new run whole, a power loss may not (for throwaway runs: a calibration's\n"
+    "                      candidates, which it writes to a temporary folder)\n"
     "  --progress          progress on standard error (default when it is a terminal)\n"
     "  --quiet             no progress and no closing line\n"
     "  --save-state FILE   write the run's whole state to FILE when it ends (bodies, neurons,\n"
@@ -112,7 +115,7 @@ typedef struct {
     char **owned; /* the sets this parser wrote, freed with the options */
     int nowned;
     const char *out;
-    int trace, quiet, progress, sources, help, hash, numbers;
+    int trace, quiet, progress, sources, help, hash, numbers, nosync;
     const char *save_state, *load_state;
     int save_at_change;
     double save_at; /* < 0: at the end */
@@ -136,7 +139,7 @@ static int bad(const char *fmt, const char *arg)
     return 2;
 }
 
-enum { OPT_SET = 256, OPT_DURATION, OPT_TRACE_EVERY, OPT_OUT, OPT_NO_TRACE, OPT_QUIET, OPT_PROGRESS, OPT_SOURCES,
+enum { OPT_SET = 256, OPT_DURATION, OPT_TRACE_EVERY, OPT_OUT, OPT_NO_TRACE, OPT_NO_SYNC, OPT_QUIET, OPT_PROGRESS, OPT_SOURCES,
        OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE, OPT_AT, OPT_EPS, OPT_PHASES };
 
 static const struct option LONG_OPTS[] = {
@@ -145,6 +148,7 @@ static const struct option LONG_OPTS[] = {
     { "trace-every", required_argument, NULL, OPT_TRACE_EVERY },
     { "out", required_argument, NULL, OPT_OUT },
     { "no-trace", no_argument, NULL, OPT_NO_TRACE },
+    { "no-sync", no_argument, NULL, OPT_NO_SYNC },
     { "quiet", no_argument, NULL, OPT_QUIET },
     { "progress", no_argument, NULL, OPT_PROGRESS },
     { "sources", no_argument, NULL, OPT_SOURCES },
@@ -202,6 +206,7 @@ static int parse_args(int argc, char **argv, opts *o)
             break;
         case OPT_OUT: o->out = optarg; break;
         case OPT_NO_TRACE: o->trace = 0; break;
+        case OPT_NO_SYNC: o->nosync = 1; break;
         case OPT_QUIET: o->quiet = 1; break;
         case OPT_PROGRESS: o->progress = 1; break;
         case OPT_SOURCES: o->sources = 1; break;
@@ -254,6 +259,7 @@ static int parse_args(int argc, char **argv, opts *o)
     if (o->nfiles == 0 && !o->help) return bad("%s needs at least one parameter file", o->cmd);
     if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
     if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
+    if (o->nosync && strcmp(o->cmd, "run")) return bad("--no-sync is an option of run, not %s", o->cmd);
     if ((o->at >= 0 || o->eps > 0 || o->phases) && strcmp(o->cmd, "floquet"))
         return bad("--at, --eps and --phases are options of floquet, not %s", o->cmd);
     if (!strcmp(o->cmd, "floquet") && !o->help && !o->out) return bad("floquet needs --out DIR%s", "");
@@ -432,7 +438,7 @@ static int cmd_floquet(const opts *o)
     if (!(text = json_dumps(out, JSON_INDENT(1) | JSON_REAL_PRECISION(10)))) {
         fprintf(stderr, "taga: out of memory\n");
         rc = 1;
-    } else if (atomic_write(path, text, strlen(text), &err)) {
+    } else if (atomic_write(path, text, strlen(text), 1, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         rc = 1;
     } else if (!o->quiet)
@@ -491,7 +497,7 @@ static int cmd_run(const opts *o)
         const char *base = slash ? slash + 1 : last, *dot = strrchr(base, '.');
         snprintf(outdir, sizeof outdir, "runs/%.*s", dot ? (int)(dot - base) : (int)strlen(base), base);
     }
-    if (output_open(&out, outdir, o->trace, &err)) {
+    if (output_open(&out, outdir, o->trace, !o->nosync, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         rc = 1;
         goto done;

@@ -149,10 +149,11 @@ static int take_lock(tg_outdir *d, yt_error *err)
     return -1;
 }
 
-int outdir_begin(tg_outdir *d, const char *dir, const char *const *names, int nnames, yt_error *err)
+int outdir_begin(tg_outdir *d, const char *dir, const char *const *names, int nnames, int sync, yt_error *err)
 {
     memset(d, 0, sizeof *d);
     d->lock_fd = -1;
+    d->sync = sync;
     d->names = names;
     d->nnames = nnames;
     size_t len = strlen(dir);
@@ -203,7 +204,7 @@ int outdir_begin(tg_outdir *d, const char *dir, const char *const *names, int nn
 
 int outdir_commit(tg_outdir *d, yt_error *err)
 {
-    if (atomic_sync_path(d->tmp)) {
+    if (d->sync && atomic_sync_path(d->tmp)) {
         yt_fail(err, "cannot sync %s: %s", d->tmp, strerror(errno));
         return -1;
     }
@@ -240,7 +241,7 @@ int outdir_commit(tg_outdir *d, yt_error *err)
         yt_fail(err, "cannot move %s into place of %s: %s", d->tmp, d->final, strerror(errno));
         return -1;
     }
-    if (atomic_sync_parent(d->final)) { /* the folder of DIR and of the temporary folder */
+    if (d->sync && atomic_sync_parent(d->final)) { /* the folder of DIR and of the temporary folder */
         yt_fail(err, "cannot sync the folder of %s: %s", d->final, strerror(errno));
         return -1;
     }

@@ -24,12 +24,13 @@ static void file_path(const tg_output *o, const char *name, char *out, size_t n)
     snprintf(out, n, "%s/%s", o->dir, name);
 }
 
-int output_open(tg_output *o, const char *dir, int trace, yt_error *err)
+int output_open(tg_output *o, const char *dir, int trace, int sync, yt_error *err)
 {
     memset(o, 0, sizeof *o);
+    o->sync = sync;
     o->od = calloc(1, sizeof *o->od);
     if (!o->od) return -1;
-    if (outdir_begin(o->od, dir, FILES, NFILES, err)) {
+    if (outdir_begin(o->od, dir, FILES, NFILES, sync, err)) {
         free(o->od);
         o->od = NULL;
         return -1;
@@ -39,7 +40,7 @@ int output_open(tg_output *o, const char *dir, int trace, yt_error *err)
     if (trace) {
         file_path(o, "trace.csv", path, sizeof path);
         yt_error inner = { { 0 } };
-        if (atomic_open(&o->trace_file, path, &inner)) {
+        if (atomic_open(&o->trace_file, path, sync, &inner)) {
             yt_fail(err, "--out %s: %s", dir, inner.msg);
             output_abort(o);
             return -1;
@@ -158,7 +159,7 @@ static int write_text(const tg_output *o, const char *name, const char *text, si
 {
     char path[4200];
     file_path(o, name, path, sizeof path);
-    return atomic_write(path, text, len, err);
+    return atomic_write(path, text, len, o->sync, err);
 }
 
 int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *summary, yt_error *err)

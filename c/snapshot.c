@@ -285,7 +285,7 @@ static int digest(const unsigned char *buf, size_t n, unsigned char md[32])
 /* The file in whole or not at all (atomicfile.c), its messages under --save-state. */
 static int write_all(const char *path, const unsigned char *buf, size_t n, yt_error *err)
 {
-    if (atomic_write(path, buf, n, err) == 0) return 0;
+    if (atomic_write(path, buf, n, 1, err) == 0) return 0;
     char inner[YT_ERR_LEN];
     snprintf(inner, sizeof inner, "%s", err->msg);
     yt_fail(err, "--save-state %s: %s", path, inner);

@@ -2,7 +2,8 @@
  *
  * A file is written as PATH.part, synced to disk (fsync), renamed to PATH and its folder
  * synced, so that PATH holds either its old content or all of the new one, also after a crash
- * or a kill. Every file taga writes goes through here: the run's files (output.c), a saved
+ * or a kill. Without sync (taga run --no-sync, for throwaway runs) the two fsyncs are left out:
+ * a kill still leaves the old or the new file whole; a power loss may not. Every file taga writes goes through here: the run's files (output.c), a saved
  * state (snapshot.c); outdir.c syncs the folders it swaps with atomic_sync_path. */
 #ifndef TAGA_ATOMICFILE_H
 #define TAGA_ATOMICFILE_H
@@ -18,13 +19,15 @@
  * or atomic_abort (then NULL); part is PATH.part, the file on disk until then. */
 typedef struct {
     FILE *f;
+    int sync; /* fsync the file and its folder (atomic_open's sync) */
     char path[ATOMIC_PATH_MAX];
     char part[ATOMIC_PATH_MAX];
 } atomic_file;
 
-/* Create (truncate) PATH.part for writing: 0, or -1 with err ("cannot write PATH.part: reason"). */
-int atomic_open(atomic_file *a, const char *path, yt_error *err);
-/* Flush, sync and close the stream, then rename PATH.part to PATH and sync the folder: 0, or
+/* Create (truncate) PATH.part for writing: 0, or -1 with err ("cannot write PATH.part: reason").
+ * sync: 1 to fsync at atomic_commit, 0 not to. */
+int atomic_open(atomic_file *a, const char *path, int sync, yt_error *err);
+/* Flush, sync (if asked) and close the stream, then rename PATH.part to PATH and sync the folder: 0, or
  * -1 with err when any of that, or an earlier write to f, failed (the .part file is removed). */
 int atomic_commit(atomic_file *a, yt_error *err);
 /* Close the stream, if it is open, and remove PATH.part. */
@@ -32,7 +35,7 @@ void atomic_abort(atomic_file *a);
 
 /* The whole of a buffer: n bytes of buf as PATH, as atomic_open, fwrite and atomic_commit do.
  * Returns 0, or -1 with err ("cannot write FILE: reason"; the .part file is removed). */
-int atomic_write(const char *path, const void *buf, size_t n, yt_error *err);
+int atomic_write(const char *path, const void *buf, size_t n, int sync, yt_error *err);
 
 /* fsync a file or a folder by its path: 0, or -1 with errno. */
 int atomic_sync_path(const char *path);

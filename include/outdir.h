@@ -24,10 +24,12 @@ typedef struct tg_outdir_s {
     int lock_fd;
     const char *const *names; /* the files a run writes (NAME and NAME.part belong to it) */
     int nnames;
+    int sync; /* fsync the folders swapped (outdir_begin's sync) */
 } tg_outdir;
 
-/* Lock DIR and make its temporary folder (a stale one of a killed run is cleared). */
-int outdir_begin(tg_outdir *d, const char *dir, const char *const *names, int nnames, yt_error *err);
+/* Lock DIR and make its temporary folder (a stale one of a killed run is cleared); sync: 1 to
+ * fsync the folders at outdir_commit (atomicfile.h), 0 not to. */
+int outdir_begin(tg_outdir *d, const char *dir, const char *const *names, int nnames, int sync, yt_error *err);
 /* Put the temporary folder in place of DIR (the files in it must be complete and synced). */
 int outdir_commit(tg_outdir *d, yt_error *err);
 /* Remove what is left of the temporary folder and release the lock. */

@@ -16,12 +16,14 @@ typedef struct {
     atomic_file trace_file;  /* trace.csv, written as trace.csv.part until the run ends */
     char *tbuf;              /* trace's stdio buffer */
     struct tg_outdir_s *od;  /* the lock and the folder swap (outdir.h) */
+    int sync;                /* fsync every file and folder (output_open's sync) */
 } tg_output;
 
 /* Locks dir (exit 1 when another run holds it) and opens the run's files in its temporary
  * folder. output_finish writes the others and puts them in place, each whole or not at all
- * (atomicfile.h), summary.json last; output_abort (always called last) releases. */
-int output_open(tg_output *o, const char *dir, int trace, yt_error *err);
+ * (atomicfile.h), summary.json last; output_abort (always called last) releases. sync: 0 leaves
+ * the fsyncs out (taga run --no-sync). */
+int output_open(tg_output *o, const char *dir, int trace, int sync, yt_error *err);
 void output_trace_header(tg_output *o, const tg_params *p);
 void output_trace_row(tg_output *o, const tg_sim *s);
 /* The trace written so far (flushed first; caller frees), the header alone as this run would

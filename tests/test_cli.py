@@ -7,6 +7,7 @@ import subprocess
 import time
 
 from conftest import MODEL91, MODEL95, MODEL95U, ROOT
+from pipeline.taga.runner import taga_bin
 
 
 def test_help_answers(run_taga):
@@ -65,6 +66,33 @@ def test_run_writes_every_file(run_taga):
     assert s["steps"] == 20000
     kinds = {e["kind"] for e in csv.DictReader((r.out / "events.csv").open())}
     assert {"touchdown", "liftoff", "state"} <= kinds
+
+
+def test_no_sync_writes_the_same_run_without_fsync(run_taga, tmp_path):
+    """--no-sync (a calibration's throwaway candidates) writes the same files, whole, and syncs nothing."""
+    import hashlib
+    import shutil
+    a = run_taga("run", MODEL95, "--duration", "1", "--trace-every", "0.01", out="synced")
+    b = run_taga("run", MODEL95, "--duration", "1", "--trace-every", "0.01", "--no-sync", out="unsynced")
+    assert a.code == 0 and b.code == 0, a.stderr + b.stderr
+    for name in ("trace.csv", "events.csv", "params.resolved.yaml"):
+        assert hashlib.sha256((a.out / name).read_bytes()).digest() == hashlib.sha256((b.out / name).read_bytes()).digest(), name
+    timing = {"wall_time", "real_time_factor", "step_cost_us"}
+    assert {k: v for k, v in a.summary.items() if k not in timing} == {k: v for k, v in b.summary.items() if k not in timing}
+    assert not list(b.out.glob("*.part"))
+    assert run_taga("check", MODEL95, "--no-sync").code == 2
+    strace = shutil.which("strace")
+    if strace:  # the fsyncs themselves: some without the option, none with it
+        def fsyncs(name: str, *extra: str) -> int:
+            log = tmp_path / f"{name}.strace"
+            cmd = [strace, "-f", "-e", "trace=fsync,fdatasync", "-o", str(log), str(taga_bin()), "run", str(MODEL95),
+                   "--duration", "0.2", "--quiet", "--out", str(tmp_path / name), *extra]
+            p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+            assert p.returncode == 0, p.stderr[-500:]
+            return sum("fsync(" in line or "fdatasync(" in line for line in log.read_text().splitlines())
+
+        assert fsyncs("st-synced") > 0
+        assert fsyncs("st-unsynced", "--no-sync") == 0
 
 
 def test_a_fall_is_a_result(run_taga):

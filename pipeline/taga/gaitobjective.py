@@ -149,12 +149,12 @@ def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration:
 
 
 def run_candidate(files: Sequence[str | Path], sets: Mapping[str, Any], out: Path, duration: float,
-                  timeout: float = 600.0, nice: int = 10) -> dict:
+                  timeout: float = 600.0, nice: int = 10, sync: bool = True) -> dict:
     cmd = ["nice", "-n", str(nice), str(taga_bin()), "run", *map(str, files)]
     for p, v in sets.items():
         cmd += ["--set", f"{p}={yamltext.text(v)}"]
     cmd += ["--set", f"run.duration={duration}", "--set", f"run.trace_every={TRACE_EVERY}",
-            "--set", "outcome.stop_after_fall=0.0", "--out", str(out), "--quiet"]
+            "--set", "outcome.stop_after_fall=0.0", "--out", str(out), "--quiet", *([] if sync else ["--no-sync"])]
     proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
     if proc.returncode != 0:
         raise RuntimeError(proc.stderr.strip()[-400:] or f"taga exited with {proc.returncode}")
@@ -170,7 +170,7 @@ def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: flo
     tmp.mkdir(parents=True, exist_ok=True)
     try:
         try:
-            s = run_candidate(files, sets, tmp, duration)
+            s = run_candidate(files, sets, tmp, duration, sync=keep is not None)  # a temporary run needs no fsync
         except (RuntimeError, subprocess.TimeoutExpired) as e:
             return 5000.0, {"error": str(e)[:200]}, None
         card = None

@@ -54,13 +54,14 @@ def run(files: Sequence[str | Path], sets: Mapping[str, Any] | Iterable[tuple[st
         binary: Path | None = None, extra: Sequence[str] = ()) -> dict:
     """Run one simulation and return summary.json as a dict.
 
-    Without `out` the run goes to a temporary folder that is removed afterwards."""
+    Without `out` the run goes to a temporary folder that is removed afterwards, unsynced
+    (`taga run --no-sync`: a throwaway run, such as a calibration's candidate, needs no fsync)."""
     tmp = None
     if out is None:
         tmp = tempfile.mkdtemp(prefix="taga-")
         out = tmp
     cmd = [str(binary or taga_bin()), "run", *map(str, files), *set_args(sets), "--out", str(out), "--quiet",
-           *extra]
+           *(["--no-sync"] if tmp else []), *extra]
     if not trace:
         cmd.append("--no-trace")
     try:
