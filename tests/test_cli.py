@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import csv
+import os
 import signal
 import subprocess
 import time
@@ -87,7 +88,8 @@ def test_no_sync_writes_the_same_run_without_fsync(run_taga, tmp_path):
             log = tmp_path / f"{name}.strace"
             cmd = [strace, "-f", "-e", "trace=fsync,fdatasync", "-o", str(log), str(taga_bin()), "run", str(MODEL95),
                    "--duration", "0.2", "--quiet", "--out", str(tmp_path / name), *extra]
-            p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
+            env = {**os.environ, "ASAN_OPTIONS": "detect_leaks=0"}  # LeakSanitizer cannot run under ptrace
+            p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, env=env)
             assert p.returncode == 0, p.stderr[-500:]
             return sum("fsync(" in line or "fdatasync(" in line for line in log.read_text().splitlines())
 
