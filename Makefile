@@ -218,7 +218,12 @@ CORES ?= 2
 QUICK ?= 0
 RESULTS ?= results
 SNAKEMAKE = $(VENV)/bin/snakemake -s pipeline/Snakefile
+# --max-jobs-per-timespan: Snakemake (9.27) re-examines its waiting jobs once per timespan for
+# every job that has finished while others waited, so with its default (100/1s) its own CPU
+# grows with jobs x minutes (about 45 CPU-s of a full report, bench/RESULTS.md); 5 s makes that
+# a fifth, and its exit waits up to 5 s more. Local runs never come near 1000 jobs per 5 s.
 SNAKE_OPTS = --cores $(CORES) --rerun-incomplete --rerun-triggers params input code --quiet rules \
+             --max-jobs-per-timespan 1000/5s \
              --config quick=$(QUICK) results=$(RESULTS) $(if $(MODEL),model=$(MODEL))
 
 report: deps build

@@ -15,6 +15,14 @@ run_timeout_s: 600
 # bit as runs from t = 0, which `prefixes: false` gives.
 prefixes: true
 
+# Runs per pipeline job (pipeline/taga/batch.py): each step of the plan (a sweep's coarse grid or
+# its refinement, the single runs, ...) is dealt to ceil(runs / batch_size) jobs, and to at least
+# batch_jobs of them when it has that many runs, so that the cores share even a small step. Each
+# run is still its own simulator process and its own cached result; these only set how many
+# Snakemake jobs (and Python processes) carry them.
+batch_size: 10
+batch_jobs: 2
+
 # Short names for the parameter paths a run key may set (results/runs/<scenario>/<key>).
 axes:
   factor: schedule.0.factor

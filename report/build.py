@@ -1,6 +1,11 @@
 """Build the report (HTML and PDF from the same content) from the pipeline's results.
 
     .venv/bin/python report/build.py --results results [--model params/models/taga1995.yaml] [--quick]
+        [--parts DIR | --part NAME --out DIR/NAME.json]
+
+The pipeline builds each section whose figures are costly as its own job (--part, as soon as
+its runs are done), and the last job merges those parts (--parts) with the other sections;
+without --parts every section is built here (pipeline/taga/reportplan.py).
 
 Every number in a table is read from the runs (summary.json, sweeps/*.json); the thesis's and
 Taga's values come from report/reference.yaml (copied, with their citation). The numbers of
@@ -10,7 +15,6 @@ from __future__ import annotations
 
 import argparse
 import atexit
-import csv
 import datetime as dt
 import json
 import math
@@ -19,6 +23,7 @@ import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent
@@ -31,7 +36,7 @@ import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
 import figures as F  # noqa: E402
-from pipeline.taga import atomic, naming, pconfig, validate  # noqa: E402
+from pipeline.taga import atomic, naming, pconfig, reportplan, sourcekinds, validate  # noqa: E402
 from pipeline.taga.runner import taga_bin  # noqa: E402
 from pipeline.taga.trace import read_events, read_trace, survived  # noqa: E402
 from stick import stick_plot  # noqa: E402
@@ -91,15 +96,10 @@ class Results:
     def sweep(self, kind: str, name: str) -> dict | None:
         return load(self.res / "sweeps" / kind / f"{name}.json")
 
-    def benchmarks(self) -> tuple[int, float, float]:
-        n, wall, cpu = 0, 0.0, 0.0
-        for b in self.res.glob("runs/*/*/benchmark.tsv"):
-            rows = list(csv.DictReader(b.open(), delimiter="\t"))
-            if rows:
-                n += 1
-                wall += float(rows[-1]["s"])
-                cpu += float(rows[-1].get("cpu_time") or 0)
-        return n, wall, cpu
+    def count_runs(self) -> int:
+        """How many runs the results hold (their summaries); no timing: what the pipeline
+        measures on a shared machine is no cost (costs are `make bench`'s, bench/RESULTS.md)."""
+        return sum(1 for _ in self.res.glob("runs/*/*/summary.json"))
 
 
 def touchdowns(run_dir: Path) -> list[float]:
@@ -553,29 +553,60 @@ def sh(cmd: list[str]) -> str:
 
 
 def provenance_section(R: Results, model: str) -> Part:
-    """Section 9, provenance: commit, program, model and its sources, runs and their time."""
+    """Section 9, provenance: commit, program, model and its sources, how many runs."""
     steady = R.run("steady") or {}
-    nruns, wall, cpu = R.benchmarks()
     prov = {"commit": sh(["git", "rev-parse", "HEAD"]) or "unknown",
             "dirty": bool(sh(["git", "status", "--porcelain", "--untracked-files=no"])),
-            "version": sh([str(taga_bin()), "--version"]), "runs": nruns, "wall_s": wall, "cpu_s": cpu,
+            "version": sh([str(taga_bin()), "--version"]), "runs": R.count_runs(),
             "model": model, "model_hash": steady.get("params_hash"), "dt": steady.get("dt"),
-            "source_kinds": source_kinds(ROOT / model), "check": sh([str(taga_bin()), "check", model, "--sources"])}
+            "source_kinds": sourcekinds.source_kinds(ROOT / model), "check": sh([str(taga_bin()), "check", model, "--sources"])}
     return Part(context={"provenance": prov}, numbers={"provenance": prov})
 
 
-def sections(R: Results, cfg: dict, ref: dict, figs: Figures, model: str) -> list[Part]:
-    """Every section's part, in the order of the report and of numbers.json."""
-    return [steady_section(R, ref, figs),
-            robustness_section(R, ref, cfg, figs),
-            cvode_robustness_section(R, ref, cfg),
-            slopes_gravity_section(R, cfg, figs),
-            response_figures(R, cfg, figs, stick_every(ref)),
-            perturbations_section(R, ref),
-            global_angle_section(R),
-            timestep_section(R, cfg, figs),
-            integrators_section(R, cfg, figs),
-            provenance_section(R, model)]
+def section_table(cfg: dict, ref: dict, model: str) -> list[tuple[str, Callable[[Results, Figures], Part]]]:
+    """Every section by name, with the function that computes its part, in the order of the
+    report and of numbers.json."""
+    return [("steady", lambda R, figs: steady_section(R, ref, figs)),
+            ("robustness", lambda R, figs: robustness_section(R, ref, cfg, figs)),
+            ("cvode_robustness", lambda R, figs: cvode_robustness_section(R, ref, cfg)),
+            ("slopes_gravity", lambda R, figs: slopes_gravity_section(R, cfg, figs)),
+            ("responses", lambda R, figs: response_figures(R, cfg, figs, stick_every(ref))),
+            ("perturbations", lambda R, figs: perturbations_section(R, ref)),
+            ("global_angle", lambda R, figs: global_angle_section(R)),
+            ("timestep", lambda R, figs: timestep_section(R, cfg, figs)),
+            ("integrators", lambda R, figs: integrators_section(R, cfg, figs)),
+            ("provenance", lambda R, figs: provenance_section(R, model))]
+
+
+# The sections whose figures are costly: the pipeline builds each as its own job (--part) as
+# soon as its runs are done, in parallel with the other runs; the last job (--parts) merges them.
+FIGURE_SECTIONS = reportplan.PARTS
+
+
+def sections(R: Results, cfg: dict, ref: dict, figs: Figures, model: str, parts: Path | None = None) -> list[Part]:
+    """Every section's part, in the order of the report and of numbers.json; a figure
+    section built before (`parts`/NAME.json, its figures in `parts`/NAME/figures) is read."""
+    out = []
+    for name, part in section_table(cfg, ref, model):
+        saved = parts / f"{name}.json" if parts is not None and name in FIGURE_SECTIONS else None
+        out.append(load_part(saved, figs) if saved is not None and saved.exists() else part(R, figs))
+    return out
+
+
+def save_part(part: Part, figs: Figures, path: Path) -> None:
+    """A section's part as JSON (its figures already drawn under figs.out)."""
+    atomic.write_text(path, json.dumps({"context": part.context, "numbers": part.numbers, "checks": part.checks,
+                                        "figs": figs.paths}, indent=1) + "\n")
+
+
+def load_part(path: Path, figs: Figures) -> Part:
+    """A part save_part wrote; its figures are copied into figs."""
+    d = json.loads(path.read_text())
+    src = path.with_suffix("")
+    for key, rel in d["figs"].items():
+        shutil.copy2(src / rel, figs.out / rel)
+        figs.paths[key] = rel
+    return Part(context=d["context"], numbers=d["numbers"], checks=d["checks"])
 
 
 def merge(parts: list[Part]) -> tuple[dict, dict]:
@@ -612,7 +643,15 @@ def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap.add_argument("--results", type=Path, default=ROOT / "results", help="the results folder (default results/)")
     ap.add_argument("--model", default="params/models/taga1995.yaml", help="the model the pipeline ran")
     ap.add_argument("--quick", action="store_true", help="the results are of the quick pipeline (QUICK=1)")
-    return ap.parse_args(argv)
+    ap.add_argument("--part", choices=FIGURE_SECTIONS, default=None,
+                    help="build only this section into --out (JSON; its figures in the folder of that name)")
+    ap.add_argument("--out", type=Path, default=None, help="with --part: the part's file")
+    ap.add_argument("--parts", type=Path, default=None,
+                    help="the folder of the parts built before (--part); the sections without one are built here")
+    a = ap.parse_args(argv)
+    if a.part and not a.out:
+        ap.error("--part needs --out")
+    return a
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -628,16 +667,19 @@ def build(argv: list[str] | None = None) -> int:
     """Every section's part (sections()), rendered into index.html, numbers.json and report.pdf."""
     a = parse_args(argv)
     res = a.results if a.results.is_absolute() else ROOT / a.results
+    ref = yaml.safe_load((HERE / "reference.yaml").read_text())
+    cfg = pconfig.load({"quick": "1" if a.quick else "0", "results": str(a.results), "model": a.model})
+    R = Results(res, validate.Checker(cfg))
+    if a.part:
+        return build_part(R, cfg, ref, a.model, a.part, a.out)
     final = res / "report"
     atomic.recover_dir(final)
     out = res / "report.part"  # the previous report stays whole until this one is complete
     shutil.rmtree(out, ignore_errors=True)
     atexit.register(shutil.rmtree, out, True)  # a build that fails leaves no half report behind
     figs = Figures(out)
-    ref = yaml.safe_load((HERE / "reference.yaml").read_text())
-    cfg = pconfig.load({"quick": "1" if a.quick else "0", "results": str(a.results), "model": a.model})
-    R = Results(res, validate.Checker(cfg))
-    context, numbers = merge(sections(R, cfg, ref, figs, a.model))
+    parts = None if a.parts is None else a.parts if a.parts.is_absolute() else ROOT / a.parts
+    context, numbers = merge(sections(R, cfg, ref, figs, a.model, parts))
     context.update({"title": "Taga's walker on ODE: chapter 4 of the thesis, rerun", "date": dt.date.today().isoformat(),
                     "model": a.model, "quick": a.quick, "figs": figs.paths, "num": num, "pct": pct, "reference": ref})
     (out / "index.html").write_text(render(context))
@@ -649,46 +691,15 @@ def build(argv: list[str] | None = None) -> int:
     return 0
 
 
-def source_kinds(model: Path) -> dict[str, int]:
-    """How many values of the model (and the files it extends) come from each kind of source."""
-    counts: dict[str, int] = {}
-    seen = set()
-
-    def walk(node, src, path=""):
-        if isinstance(node, dict):
-            s = node.get("source")
-            here = s if isinstance(s, str) else src
-            for k, v in node.items():
-                if k in ("source", "extends") or (not path and k == "model"):
-                    continue
-                sub = s.get(k) if isinstance(s, dict) and k in s else here
-                if k == "set" and not path and isinstance(v, dict):
-                    for kk in v:
-                        if kk != "source":
-                            add(v.get("source") or sub)
-                    continue
-                walk(v, sub, f"{path}.{k}")
-        elif isinstance(node, list) and any(isinstance(x, dict) for x in node):
-            for x in node:
-                walk(x, src, path)
-        else:
-            add(src)
-
-    def add(src):
-        kind = "none"
-        for k in ("thesis", "Taga 1991", "anthropometric", "choice", "calibrated"):
-            if isinstance(src, str) and src.startswith(k):
-                kind = k
-        counts[kind] = counts.get(kind, 0) + 1
-
-    f = model
-    while f and f not in seen:
-        seen.add(f)
-        t = yaml.safe_load(f.read_text())
-        walk(t, None)
-        ext = t.get("extends")
-        f = (f.parent / ext).resolve() if ext else None
-    return counts
+def build_part(R: Results, cfg: dict, ref: dict, model: str, name: str, path: Path) -> int:
+    """One figure section into `path` (JSON), its figures into the folder beside it of its name."""
+    path = path if path.is_absolute() else ROOT / path
+    d = path.with_suffix("")
+    shutil.rmtree(d, ignore_errors=True)
+    figs = Figures(d)
+    save_part(dict(section_table(cfg, ref, model))[name](R, figs), figs, path)
+    print(f"report: section {name} in {path}")
+    return 0
 
 
 if __name__ == "__main__":

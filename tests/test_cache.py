@@ -218,3 +218,90 @@ def test_atomic_write_replaces_whole_or_not_at_all(tmp_path):
     os.replace(d, atomic.old_of(d))  # a crash between the two renames of a later swap
     atomic.recover_dir(d)
     assert (d / "index.html").read_text() == "new"
+
+
+# ---- the batch runner (pipeline/taga/batch.py): many runs in one job, each its own cached result ----
+def batch_job(cfg: dict, res: Path, name: str, env: dict | None = None) -> tuple[subprocess.CompletedProcess, dict]:
+    """One job of rule `run` exactly as the pipeline runs it (pipeline/rules/runs.smk)."""
+    out = res / "batches" / f"{name}.json"
+    p = subprocess.run([PY, "-m", "pipeline.taga.batch", "--batch", name, "--out", str(out), "--results", str(res),
+                        "--quick", "1", "--model", cfg["model"]], cwd=ROOT, capture_output=True, text=True,
+                       timeout=600, env=env)
+    return p, (json.loads(out.read_text()) if out.exists() else {})
+
+
+def test_every_run_of_the_plan_is_in_exactly_one_batch_and_a_step_shares_the_cores():
+    from pipeline.taga import batch
+    for quick in ("0", "1"):
+        c = pconfig.load({"quick": quick, "results": "R"})
+        owner = batch.static_owners(c)
+        steps = [f"coarse.{k}.{n}" for k, n in batch.sweeps(c)] + list(batch.STATIC)
+        for step in steps:
+            pairs = batch.step_runs(c, step, batch.file_reader("R"))
+            mine = [r for r, b in pairs if b.rpartition(".")[0] == step]
+            jobs = {b for r, b in pairs if r in mine}
+            assert all(owner[r] == b for r, b in pairs)
+            assert sorted(r for j in jobs for r in batch.batch_runs(c, j, batch.file_reader("R"))) == sorted(mine)
+            assert all(len(batch.batch_runs(c, j, None)) <= c["batch_size"] for j in jobs)
+            assert len(jobs) == (min(len(mine), max(-(-len(mine) // c["batch_size"]), c["batch_jobs"])) if mine else 0)
+        for r in batch.static_owners(c):
+            assert pconfig.traced(c, *batch.scenario_and_key(r)) == ("--trace" in batch.run_argv(c, r))
+    full = pconfig.load({"quick": "0", "results": "R"})
+    traced = "runs/slope-progressive-up/value=0.0349066"  # a traced run that is a point of a coarse grid
+    assert batch.static_owners(full)[traced].startswith("coarse.slopes.progressive-up.")
+    # a step known later leaves out the runs an earlier step owns
+    refine = {"refine": [0.0349066, 0.0436332]}
+    pairs = batch.step_runs(full, "fine.slopes.progressive-up", lambda k, n, s: refine)
+    assert dict(pairs)[traced] == batch.static_owners(full)[traced]
+    assert dict(pairs)["runs/slope-progressive-up/value=0.0436332"] == "fine.slopes.progressive-up.0"
+
+
+def test_a_batch_runs_only_what_is_not_cached_and_each_run_keeps_its_own_log(cfg, made, tmp_path):
+    res = Path(shutil.copytree(made, tmp_path / "res"))
+    from pipeline.taga import batch
+    c = {**cfg, "results": str(res)}
+    name = batch.static_owners(c)["runs/robustness-feedback/factor=0.6"]
+    runs = batch.batch_runs(c, name, None)
+    assert "runs/robustness-feedback/factor=0.6" in runs and len(runs) >= 2
+    p, m = batch_job(cfg, res, name)
+    assert p.returncode == 0, p.stderr
+    ran = {r["run"]: r["ran"] for r in m["runs"]}
+    assert list(ran) == runs
+    for r in runs:  # the two made by run_one are cached; the others are run, each with its own run.log
+        assert ran[r] == (r not in [str(pconfig.run(sc, **over)) for sc, over in RUNS])
+        assert (res / r / "summary.json").exists() and (res / r / "run.log").exists() == ran[r]
+    times = {r: (res / r / "summary.json").stat().st_mtime for r in runs}
+    p, m = batch_job(cfg, res, name)  # an unchanged tree reruns nothing
+    assert p.returncode == 0 and not any(r["ran"] for r in m["runs"])
+    assert all((res / r / "summary.json").stat().st_mtime == t for r, t in times.items())
+    # another run's summary in one folder: exactly that run is redone
+    other = next(r for r in runs if r != "runs/robustness-feedback/factor=0.6")
+    shutil.copy(summary(res, *RUNS[0]), res / other / "summary.json")
+    p, m = batch_job(cfg, res, name)
+    assert p.returncode == 0, p.stderr
+    assert [r["run"] for r in m["runs"] if r["ran"]] == [other]
+    assert "is not the rule's" in p.stderr
+    s = validate.read(res / other / "summary.json", validate.Checker(c).expected(res / other / "summary.json"))
+    assert s["outcome"] in validate.SIM_OUTCOMES
+
+
+def test_a_killed_simulator_in_a_batch_is_recorded_for_its_run_alone(cfg, tmp_path):
+    from pipeline.taga import batch
+    c = {**cfg, "results": str(tmp_path)}
+    name = batch.static_owners(c)["runs/robustness-feedback/factor=0.6"]
+    runs = batch.batch_runs(c, name, None)
+    assert len(runs) >= 2, runs
+    p, m = batch_job(cfg, tmp_path, name, env=fake_env(tmp_path, KILLS="2"))  # the first run, twice
+    assert p.returncode == 0, p.stderr
+    first = validate.read(tmp_path / runs[0] / "summary.json")
+    assert first["outcome"] == "killed" and first["attempts"] == 2 and first["signal"] == 9
+    assert "trying once more" in (tmp_path / runs[0] / "run.log").read_text()
+    for r in runs[1:]:
+        assert validate.read(tmp_path / r / "summary.json")["outcome"] in validate.SIM_OUTCOMES
+    assert [r["outcome"] for r in m["runs"]][0] == "killed"
+    # the next job tries the killed run again, and only it
+    (tmp_path / "again").mkdir()
+    p, m = batch_job(cfg, tmp_path, name, env=fake_env(tmp_path / "again"))
+    assert p.returncode == 0, p.stderr
+    assert [r["run"] for r in m["runs"] if r["ran"]] == [runs[0]]
+    assert validate.read(tmp_path / runs[0] / "summary.json")["outcome"] in validate.SIM_OUTCOMES

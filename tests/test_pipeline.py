@@ -84,7 +84,7 @@ def test_every_table_number_comes_from_the_runs(quick):
     for row in n["integrators"]["substeps"]:
         expected.append(f"{row['rms']:.2e}")
     prov = n["provenance"]
-    assert prov["runs"] == len(list(quick.glob("runs/*/*/benchmark.tsv"))) > 0
+    assert prov["runs"] == len(list(quick.glob("runs/*/*/summary.json"))) > 0
     expected.append(prov["commit"][:20])
     missing = [e for e in expected if e not in text]
     assert not missing, missing

@@ -1,18 +1,19 @@
-# The report: figures and tables from the runs, as HTML and PDF (report/build.py).
+# The report: figures and tables from the runs, as HTML and PDF (report/build.py). Each
+# section that draws figures is its own job, run as soon as its runs are done; the last job
+# merges them (pipeline/taga/reportplan.py).
 
-def report_inputs(w=None):
-    runs = pconfig.single_runs(CFG) + pconfig.timestep_runs(CFG) + pconfig.integrator_runs(CFG)
-    runs += pconfig.traced_runs(CFG)
-    sweeps = [f"{RES}/sweeps/robustness/{g}.json" for g in CFG["robustness"]["groups"]]
-    sweeps += [f"{RES}/sweeps/slopes/{s}.json" for s in CFG["slopes"]["sweeps"]]
-    sweeps += [f"{RES}/sweeps/gravity/{s}.json" for s in CFG["gravity"]["sweeps"]]
-    sweeps += [f"{RES}/sweeps/robustness-cvode/{g}.json" for g in CFG["integrators"].get("robustness_groups") or []]
-    sweeps += [f"{RES}/sweeps/robustness-cvode/{g}.dense.json" for g in CFG["integrators"].get("robustness_groups") or []]
-    return sorted(set(f"{RES}/{r}/summary.json" for r in runs)) + sweeps
+rule report_part:
+    input: lambda w: reportplan.part_inputs(CFG, w.part)
+    output: f"{RES}/report-parts/{{part}}.json"
+    params:
+        quick="--quick" if CFG.get("quick") else "",
+    shell: "{PY} report/build.py --results {RES} --model {CFG[model]} {params.quick} --part {wildcards.part} --out {output}"
 
 
 rule report:
-    input: report_inputs
+    input:
+        reportplan.report_inputs(CFG),
+        parts=reportplan.part_files(CFG),
     # update(): Snakemake neither deletes the previous report before the job nor after a
     # failure; build.py writes report.part/ and swaps it in when complete.
     output:
@@ -21,12 +22,13 @@ rule report:
         numbers=update(f"{RES}/report/numbers.json"),
     params:
         quick="--quick" if CFG.get("quick") else "",
-    shell: "{PY} report/build.py --results {RES} --model {CFG[model]} {params.quick}"
+    shell: "{PY} report/build.py --results {RES} --model {CFG[model]} {params.quick} --parts {RES}/report-parts"
 
 
 rule regress:
     input:
-        sweeps=[f"{RES}/sweeps/robustness/{g}.json" for g in CFG["robustness"]["groups"]],
-        steady=f"{RES}/runs/steady/default/summary.json",
+        sweeps=reportplan.sweep_files(CFG, ("robustness",)),
+        steady=batch.manifests_of(CFG, ["runs/steady/default"]),
     output: f"{RES}/regress/measures.json"
-    shell: "{PY} -m pipeline.taga.regress collect --sweeps {input.sweeps} --steady {input.steady} --out {output} {VALIDATE}"
+    params: steady=f"{RES}/runs/steady/default/summary.json"
+    shell: "{PY} -m pipeline.taga.regress collect --sweeps {input.sweeps} --steady {params.steady} --out {output} {VALIDATE}"

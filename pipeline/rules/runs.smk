@@ -1,32 +1,41 @@
-# One rule runs one scenario with the overrides of its key into runs/<scenario>/<key>.
-# It reruns when what feeds it changes: its parameter hash and the program version are
-# params (make runs snakemake with --rerun-triggers params input code, not mtime). The
+# One job runs a batch of runs (pipeline/taga/batch.py): the runs of a step of the plan (a
+# sweep's coarse grid or refinement, the single runs, ...) dealt to a few batches, each run
+# its own taga process into runs/<scenario>/<key> with its own run.log, its failures recorded
+# in its summary.json (pipeline/taga/run_one.py). The job's output is the batch's manifest.
+# It reruns when what feeds one of its runs changes: every run's parameter hash, the program
+# version and its arguments are params (make runs snakemake with --rerun-triggers params input
+# code, not mtime); it then redoes only the runs whose summary is not valid for them. The
 # simulator is $TAGA_BIN (make passes its BUILD's), else build/taga; a run may take
 # run_timeout_s (config) before it is recorded as `timeout`.
 
+def _checkpoint(kind, name, stage):
+    """A sweep's checkpoint file (stage coarse: what to refine; range: its result)."""
+    return getattr(checkpoints, f"{kind.replace('-', '_')}_{stage}").get(name=name).output[0]
+
+
+def _read(kind, name, stage):
+    return json.loads(Path(_checkpoint(kind, name, stage)).read_text())
+
+
 rule run:
     input:
-        scenario="params/scenarios/{scenario}.yaml",
+        scenarios=lambda w: batch.scenario_files(CFG, w.batch, _read),
         model=CFG["model"],
         models=stamps.model_files(),
         taga=TAGA,
-        prefix=lambda w: pconfig.prefix_state(CFG, w.scenario, w.key),
+        prefixes=lambda w: batch.prefix_states(CFG, w.batch, _read),
+        plan=lambda w: [_checkpoint(*c) for c in batch.checkpoints_read(w.batch)],
     output:
-        summary=f"{RES}/runs/{{scenario}}/{{key}}/summary.json",
+        manifest=f"{RES}/batches/{{batch}}.json",
     params:
-        content=lambda w: stamps.content(CFG, w.scenario, w.key),
-        args=lambda w: stamps.args(CFG, w.scenario, w.key),
-        out=lambda w: f"{RES}/runs/{w.scenario}/{w.key}",
-    benchmark:
-        f"{RES}/runs/{{scenario}}/{{key}}/benchmark.tsv"
+        content=lambda w: batch.content(CFG, w.batch, _read),
     log:
-        f"{RES}/runs/{{scenario}}/{{key}}/run.log",
+        f"{RES}/batches/{{batch}}.log",
     resources:
-        mem_mb=200,
-        runtime=30,
+        mem_mb=300,
+        runtime=lambda w: batch.runtime_min(CFG, w.batch, _read),
     shell:
-        "{PY} -m pipeline.taga.run_one --model {input.model} --scenario {input.scenario} "
-        "--out {params.out} --timeout {CFG[run_timeout_s]} {params.args} 2> {log}"
+        "{PY} -m pipeline.taga.batch --batch {wildcards.batch} --out {output.manifest} --results {RES} {VALIDATE} 2> {log}"
 
 
 # The prefix every run of a sweep shares: the scenario simulated once up to its scheduled

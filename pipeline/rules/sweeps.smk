@@ -1,82 +1,87 @@
 # Sweeps: a coarse grid (a checkpoint), then every fine step between coarse neighbours of
-# different stability; the stable intervals of each sweep in sweeps/<kind>/<name>.json.
+# different stability; the stable intervals of each sweep in sweeps/<kind>/<name>.json. Each
+# step waits for the batches that run its runs (pipeline/taga/batch.py) and reads their summaries.
 
-def _summaries(runs):
-    return [f"{RES}/{r}/summary.json" for r in runs]
+def _waits(*steps):
+    return lambda w: batch.manifests(CFG, [s.format(name=w.name) for s in steps], _read)
 
 
-def _refined(kind, name):
-    ck = getattr(checkpoints, f"{kind.replace('-', '_')}_coarse").get(name=name).output[0]
-    return _summaries(pconfig.sweep_runs(CFG, kind, name, json.loads(Path(ck).read_text())["refine"]))
+def _reads(*steps):
+    return lambda w: batch.summaries(CFG, [s.format(name=w.name) for s in steps], _read)
 
 
 checkpoint robustness_coarse:
-    input: lambda w: _summaries(pconfig.robustness_coarse(CFG, w.name))
+    input: _waits("coarse.robustness.{name}")
     output: f"{RES}/sweeps/robustness/{{name}}.coarse.json"
-    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis factor --fine {CFG[robustness][fine]} --out {output} {VALIDATE} {input}"
+    params: summaries=_reads("coarse.robustness.{name}")
+    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis factor --fine {CFG[robustness][fine]} --out {output} {VALIDATE} {params.summaries}"
 
 
 rule robustness_range:
-    input:
-        coarse=lambda w: _summaries(pconfig.robustness_coarse(CFG, w.name)),
-        fine=lambda w: _refined("robustness", w.name),
+    input: _waits("coarse.robustness.{name}", "fine.robustness.{name}")
     output: f"{RES}/sweeps/robustness/{{name}}.json"
-    params: reference=pconfig.sweep_reference(CFG, "robustness")
-    shell: "{PY} -m pipeline.taga.sweep_step final --axis factor --reference {params.reference} --out {output} {VALIDATE} {input}"
+    params:
+        reference=pconfig.sweep_reference(CFG, "robustness"),
+        summaries=_reads("coarse.robustness.{name}", "fine.robustness.{name}"),
+    shell: "{PY} -m pipeline.taga.sweep_step final --axis factor --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
 checkpoint slopes_coarse:
-    input: lambda w: _summaries(pconfig.slope_coarse(CFG, w.name))
+    input: _waits("coarse.slopes.{name}")
     output: f"{RES}/sweeps/slopes/{{name}}.coarse.json"
-    params: fine=lambda w: pconfig.slope_fine(CFG, w.name)
-    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis value --fine {params.fine} --out {output} {VALIDATE} {input}"
+    params:
+        fine=lambda w: pconfig.slope_fine(CFG, w.name),
+        summaries=_reads("coarse.slopes.{name}"),
+    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis value --fine {params.fine} --out {output} {VALIDATE} {params.summaries}"
 
 
 rule slopes_range:
-    input:
-        coarse=lambda w: _summaries(pconfig.slope_coarse(CFG, w.name)),
-        fine=lambda w: _refined("slopes", w.name),
+    input: _waits("coarse.slopes.{name}", "fine.slopes.{name}")
     output: f"{RES}/sweeps/slopes/{{name}}.json"
-    params: reference=pconfig.sweep_reference(CFG, "slopes")
-    shell: "{PY} -m pipeline.taga.sweep_step final --axis value --reference {params.reference} --out {output} {VALIDATE} {input}"
+    params:
+        reference=pconfig.sweep_reference(CFG, "slopes"),
+        summaries=_reads("coarse.slopes.{name}", "fine.slopes.{name}"),
+    shell: "{PY} -m pipeline.taga.sweep_step final --axis value --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
 checkpoint gravity_coarse:
-    input: lambda w: _summaries(pconfig.gravity_coarse(CFG, w.name))
+    input: _waits("coarse.gravity.{name}")
     output: f"{RES}/sweeps/gravity/{{name}}.coarse.json"
-    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis value --fine {CFG[gravity][fine]} --out {output} {VALIDATE} {input}"
+    params: summaries=_reads("coarse.gravity.{name}")
+    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis value --fine {CFG[gravity][fine]} --out {output} {VALIDATE} {params.summaries}"
 
 
 rule gravity_range:
-    input:
-        coarse=lambda w: _summaries(pconfig.gravity_coarse(CFG, w.name)),
-        fine=lambda w: _refined("gravity", w.name),
+    input: _waits("coarse.gravity.{name}", "fine.gravity.{name}")
     output: f"{RES}/sweeps/gravity/{{name}}.json"
-    params: reference=pconfig.sweep_reference(CFG, "gravity")
-    shell: "{PY} -m pipeline.taga.sweep_step final --axis value --reference {params.reference} --out {output} {VALIDATE} {input}"
+    params:
+        reference=pconfig.sweep_reference(CFG, "gravity"),
+        summaries=_reads("coarse.gravity.{name}", "fine.gravity.{name}"),
+    shell: "{PY} -m pipeline.taga.sweep_step final --axis value --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
 # Issue 6: the same robustness sweep with CVODE as the rhythm generator's integrator.
 checkpoint robustness_cvode_coarse:
-    input: lambda w: _summaries(pconfig.robustness_coarse_cvode(CFG, w.name))
+    input: _waits("coarse.robustness-cvode.{name}")
     output: f"{RES}/sweeps/robustness-cvode/{{name}}.coarse.json"
-    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis factor --fine {CFG[robustness][fine]} --out {output} {VALIDATE} {input}"
+    params: summaries=_reads("coarse.robustness-cvode.{name}")
+    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis factor --fine {CFG[robustness][fine]} --out {output} {VALIDATE} {params.summaries}"
 
 
 checkpoint robustness_cvode_range:
-    input:
-        coarse=lambda w: _summaries(pconfig.robustness_coarse_cvode(CFG, w.name)),
-        fine=lambda w: _refined("robustness-cvode", w.name),
+    input: _waits("coarse.robustness-cvode.{name}", "fine.robustness-cvode.{name}")
     output: f"{RES}/sweeps/robustness-cvode/{{name}}.json"
-    params: reference=pconfig.sweep_reference(CFG, "robustness")
-    shell: "{PY} -m pipeline.taga.sweep_step final --axis factor --reference {params.reference} --out {output} {VALIDATE} {input}"
+    params:
+        reference=pconfig.sweep_reference(CFG, "robustness"),
+        summaries=_reads("coarse.robustness-cvode.{name}", "fine.robustness-cvode.{name}"),
+    shell: "{PY} -m pipeline.taga.sweep_step final --axis factor --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
 # The diagonal CVODE sweep's verdicts at its edges, again with the dense solver.
 rule robustness_cvode_dense:
     input:
         final=f"{RES}/sweeps/robustness-cvode/{{name}}.json",
-        dense=lambda w: _summaries(pconfig.robustness_cvode_dense(CFG, w.name, json.loads(
-            Path(checkpoints.robustness_cvode_range.get(name=w.name).output[0]).read_text()))),
+        batches=_waits("dense.robustness-cvode.{name}"),
     output: f"{RES}/sweeps/robustness-cvode/{{name}}.dense.json"
-    shell: "{PY} -m pipeline.taga.sweep_step solvers --axis factor --final {input.final} --out {output} {VALIDATE} {input.dense}"
+    params: summaries=_reads("dense.robustness-cvode.{name}")
+    shell: "{PY} -m pipeline.taga.sweep_step solvers --axis factor --final {input.final} --out {output} {VALIDATE} {params.summaries}"

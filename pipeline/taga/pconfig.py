@@ -100,6 +100,9 @@ def check(c: dict) -> None:
     for k in c["axes"]:
         _need(k.isidentifier(), f"axes: '{k}' is not a name")
     _need(isinstance(c.get("prefixes", True), bool), "prefixes: true or false")
+    for k in ("batch_size", "batch_jobs"):
+        v = c.get(k, 1)
+        _need(isinstance(v, int) and not isinstance(v, bool) and v >= 1, f"{k}: a whole number >= 1 (found {v!r})")
 
 
 # ---- the plan -------------------------------------------------------------------------

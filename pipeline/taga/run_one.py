@@ -9,14 +9,19 @@ params_hash, so that the pipeline's cache check (validate.py) accepts it.
 
     python -m pipeline.taga.run_one --model M --scenario S --key K --axes JSON --out DIR [--trace]
         [--timeout S]
+
+The pipeline's batch runner (pipeline/taga/batch.py) calls main() in its own process for each
+run of a batch, with the run's messages going to that run's run.log.
 """
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import subprocess
 import sys
 from pathlib import Path
+from typing import TextIO
 
 from . import atomic, naming, validate
 from .runner import ROOT, TagaError, TagaTimeout, run, set_args, taga_bin
@@ -24,13 +29,20 @@ from .runner import ROOT, TagaError, TagaTimeout, run, set_args, taga_bin
 
 def resolved_hash(files: list[str], sets: list) -> tuple[str | None, str | None]:
     """(params_hash, version) of the run's parameters, as `taga resolve --hash` prints them."""
-    p = subprocess.run([str(taga_bin()), "resolve", *files, *set_args(sets), "--hash"], capture_output=True,
+    return _resolved_hash(str(taga_bin()), tuple(files), tuple(tuple(x) for x in sets))
+
+
+@functools.lru_cache(maxsize=None)
+def _resolved_hash(binary: str, files: tuple[str, ...], sets: tuple) -> tuple[str | None, str | None]:
+    p = subprocess.run([binary, "resolve", *files, *set_args(list(sets)), "--hash"], capture_output=True,
                        text=True, cwd=ROOT)
     words = p.stdout.split() if p.returncode == 0 else []
     return (words[0] if words else None, words[1] if len(words) > 1 else None)
 
 
-def main(argv: list[str] | None = None) -> int:
+def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
+    """One run (the arguments above); its messages go to `log` (default: standard error)."""
+    log = log or sys.stderr
     ap = argparse.ArgumentParser()
     ap.add_argument("--model", required=True)
     ap.add_argument("--scenario", required=True)
@@ -60,7 +72,7 @@ def main(argv: list[str] | None = None) -> int:
                     raise
                 # the prefix does not fit this run: the whole run instead, the same result
                 print(f"run_one: {a.scenario} {a.key}: prefix {state} refused ({e}); running from t = 0",
-                      file=sys.stderr)
+                      file=log)
                 state = None
                 run(files, sets, out=a.out, trace=a.trace, timeout=a.timeout or None)
             validate.read(a.out / "summary.json")
@@ -69,7 +81,7 @@ def main(argv: list[str] | None = None) -> int:
             record = {"outcome": "timeout", "exit": None, "error": str(e), "timeout_s": e.timeout}
         except TagaError as e:
             if e.signal is not None and attempt == 1:
-                print(f"run_one: {a.scenario} {a.key}: {e}; trying once more", file=sys.stderr)
+                print(f"run_one: {a.scenario} {a.key}: {e}; trying once more", file=log)
                 continue
             record = {"outcome": "killed" if e.signal is not None else "crashed", "exit": e.code, "error": str(e)}
             if e.signal is not None:
@@ -81,7 +93,7 @@ def main(argv: list[str] | None = None) -> int:
     phash, version = resolved_hash(files, sets)
     record.update(stable=False, files=files, sets=[f"{p}={v}" for p, v in sets], params_hash=phash, version=version)
     atomic.write_json(a.out / "summary.json", record, indent=2)
-    print(f"run_one: {a.scenario} {a.key}: {record['outcome']} ({record['exit']}): {record['error']}", file=sys.stderr)
+    print(f"run_one: {a.scenario} {a.key}: {record['outcome']} ({record['exit']}): {record['error']}", file=log)
     return 0
 
 

@@ -9,8 +9,9 @@ through `Checker.summary`, which raises InvalidSummary naming the file.
     python -m pipeline.taga.validate purge --results DIR [--quick 0|1] [--model M]
 
 removes every invalid summary under DIR/runs (and any sweep or measures file that is not a
-JSON object), so that Snakemake recomputes them; `make report` and `make regress` run it
-before Snakemake starts. It also removes the records of runs killed by a signal (tried
+JSON object), and the manifest of every batch (DIR/batches, pipeline/taga/batch.py) one of
+whose runs has no summary left, so that Snakemake recomputes them; `make report` and `make
+regress` run it before Snakemake starts. It also removes the records of runs killed by a signal (tried
 again), and of runs that timed out under a smaller `run_timeout_s` than the config's now.
 """
 from __future__ import annotations
@@ -215,6 +216,17 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
             why = stale_reason(checker.summary(p), timeout_s)
         except InvalidSummary as e:
             why = e.reason
+        if why:
+            log(f"validate: removing {p}: {why}")
+            p.unlink(missing_ok=True)
+            removed.append(p)
+    for p in sorted(results.glob("batches/*.json")):  # a batch whose run is gone runs it again
+        try:
+            runs = [r["run"] for r in json.loads(p.read_text())["runs"]]
+            gone = next((r for r in runs if not (results / r / "summary.json").exists()), None)
+            why = f"its run {gone} has no summary" if gone else None
+        except (OSError, json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError) as e:
+            why = f"not a batch manifest ({e})"
         if why:
             log(f"validate: removing {p}: {why}")
             p.unlink(missing_ok=True)
