@@ -293,7 +293,7 @@ def test_make_calibrate_applies_the_folder_it_searched_and_holds_its_lock(tmp_pa
 
 def test_the_source_texts_that_a_calibration_overrides_say_so():
     """Issue 12 item 3: a text such as "Taga 1991 (p_hf = 15)" must not stand beside a calibrated gain."""
-    from pipeline.taga.calibrate import covering_source, overridden_sources
+    from pipeline.taga.sourcekinds import covering_source, overridden_sources
     tree = {"source": {"impedance": "choice: rows"},
             "muscles": {"source": {"m03": "Taga 1991 (p_hf = 15)"}, "m03": {"terms": [{"gain": 15.0}]}},
             "impedance": [{"k": 1.0}, {"source": "Taga 1991 (b1)", "k": 2.0, "b": 10.0}],

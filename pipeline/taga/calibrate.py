@@ -46,6 +46,7 @@ from typing import Any, Sequence
 import yaml
 
 from . import atomic, gait, gaitobjective, objective, yamltext
+from .sourcekinds import overridden_sources
 from .runner import ROOT, TagaError, run, taga_bin
 from .sweep import grid
 from .trace import survived
@@ -322,37 +323,6 @@ def write_overlay(cfg: Config, x: Sequence[float], gen: int, dest: Path, f: floa
     for sp, text in overridden_sources(resolved_model(cfg.model), list(sets), tag).items():
         lines.append(f"  {sp}: {json.dumps(text)}")
     atomic.write_text(dest, "\n".join(lines) + "\n")
-
-
-def covering_source(tree: Any, path: str) -> tuple[str, str, str] | None:
-    """The source text that covers a value: (the text's path, the text, the value's path below it)."""
-    best = None
-    node, here = tree, []
-    parts = path.split(".")
-    for i, part in enumerate(parts):
-        if isinstance(node, dict):
-            src = node.get("source")
-            if isinstance(src, str):
-                best = (".".join(here + ["source"]), src, ".".join(parts[i:]))
-            elif isinstance(src, dict) and isinstance(src.get(part), str):
-                best = (".".join(here + ["source", part]), src[part], ".".join(parts[i + 1:]) or part)
-            node = node.get(part)
-        elif isinstance(node, list) and part.isdigit() and int(part) < len(node):
-            node = node[int(part)]
-        else:
-            break
-        here.append(part)
-    return best
-
-
-def overridden_sources(tree: Any, paths: Sequence[str], tag: str) -> dict[str, str]:
-    """{source path: its text with the overriding values named}, for the texts covering `paths`."""
-    hits: dict[str, tuple[str, list[str]]] = {}
-    for p in paths:
-        c = covering_source(tree, p)
-        if c:
-            hits.setdefault(c[0], (c[1], []))[1].append(c[2])
-    return {sp: f"{text} [overridden here: {', '.join(rel)} ({tag})]" for sp, (text, rel) in hits.items()}
 
 
 # ---- the saved state: JSON, rebuilt by replay --------------------------------------------

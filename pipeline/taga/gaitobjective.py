@@ -31,7 +31,6 @@ import argparse
 import json
 import math
 import shutil
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -40,8 +39,8 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import yaml
 
-from . import gait, yamltext
-from .runner import taga_bin
+from . import gait
+from .runner import TagaError, run
 from .trace import Trace, read_events, survived
 
 # scales of the open-ended checks (the unit of the value; one scale = one unit of penalty)
@@ -149,16 +148,10 @@ def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration:
 
 
 def run_candidate(files: Sequence[str | Path], sets: Mapping[str, Any], out: Path, duration: float,
-                  timeout: float = 600.0, nice: int = 10, sync: bool = True) -> dict:
-    cmd = ["nice", "-n", str(nice), str(taga_bin()), "run", *map(str, files)]
-    for p, v in sets.items():
-        cmd += ["--set", f"{p}={yamltext.text(v)}"]
-    cmd += ["--set", f"run.duration={duration}", "--set", f"run.trace_every={TRACE_EVERY}",
-            "--set", "outcome.stop_after_fall=0.0", "--out", str(out), "--quiet", *([] if sync else ["--no-sync"])]
-    proc = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
-    if proc.returncode != 0:
-        raise RuntimeError(proc.stderr.strip()[-400:] or f"taga exited with {proc.returncode}")
-    return json.loads((out / "summary.json").read_text())
+                  timeout: float = 600.0, sync: bool = True) -> dict:
+    """One candidate through runner.run, traced every TRACE_EVERY s, a fall ending the run at once."""
+    sets = {**sets, "run.duration": duration, "run.trace_every": TRACE_EVERY, "outcome.stop_after_fall": 0.0}
+    return run(files, sets, out=out, trace=True, timeout=timeout, extra=[] if sync else ["--no-sync"])
 
 
 def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: float, checks: dict,
@@ -171,7 +164,7 @@ def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: flo
     try:
         try:
             s = run_candidate(files, sets, tmp, duration, sync=keep is not None)  # a temporary run needs no fsync
-        except (RuntimeError, subprocess.TimeoutExpired) as e:
+        except TagaError as e:
             return 5000.0, {"error": str(e)[:200]}, None
         card = None
         if s.get("outcome") not in ("fell", "exploded"):

@@ -9,14 +9,15 @@ coefficient that Taga 1991 gave and the calibration overrode is `calibrated`, no
 (issue 12 item 3). Each number counts (a list of six gains is six values). A value's source is
 the nearest `source:` text above it: a string, or in a mapping of `source:` texts the entry of
 its key (README, "Sources"); the kind is the text's first word(s): thesis, Taga 1991,
-anthropometric, choice or calibrated, else `none`.
+anthropometric, choice or calibrated, else `none`. covering_source finds, for one value, the
+text that covers it by the same rule; `make calibrate --apply` marks the texts it overrides.
 """
 from __future__ import annotations
 
 import argparse
 import sys
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 import yaml
 
@@ -81,9 +82,7 @@ def value_sources(model: Path) -> dict[str, Any]:
     """{dotted path: source text} of every value of the resolved model, each from the file that set it last."""
     result: dict[str, Any] = {}
     for _, tree in chain(model):
-        body = {k: v for k, v in tree.items() if k not in ("extends", "set", "model") and k != "source"}
-        if isinstance(tree.get("source"), (str, dict)):
-            body = {"source": tree["source"], **body}
+        body = {k: v for k, v in tree.items() if k not in ("extends", "set", "model")}
         for root in lists_in(body):
             for p in [p for p in result if under(p, root)]:
                 del result[p]
@@ -98,6 +97,37 @@ def value_sources(model: Path) -> dict[str, Any]:
                     del result[q]
                 leaves(v, src, p, result)
     return result
+
+
+def covering_source(tree: Any, path: str) -> tuple[str, str, str] | None:
+    """The source text that covers a value: (the text's path, the text, the value's path below it)."""
+    best = None
+    node, here = tree, []
+    parts = path.split(".")
+    for i, part in enumerate(parts):
+        if isinstance(node, dict):
+            src = node.get("source")
+            if isinstance(src, str):
+                best = (".".join(here + ["source"]), src, ".".join(parts[i:]))
+            elif isinstance(src, dict) and isinstance(src.get(part), str):
+                best = (".".join(here + ["source", part]), src[part], ".".join(parts[i + 1:]) or part)
+            node = node.get(part)
+        elif isinstance(node, list) and part.isdigit() and int(part) < len(node):
+            node = node[int(part)]
+        else:
+            break
+        here.append(part)
+    return best
+
+
+def overridden_sources(tree: Any, paths: Sequence[str], tag: str) -> dict[str, str]:
+    """{source path: its text with the overriding values named}, for the texts covering `paths`."""
+    hits: dict[str, tuple[str, list[str]]] = {}
+    for p in paths:
+        c = covering_source(tree, p)
+        if c:
+            hits.setdefault(c[0], (c[1], []))[1].append(c[2])
+    return {sp: f"{text} [overridden here: {', '.join(rel)} ({tag})]" for sp, (text, rel) in hits.items()}
 
 
 def source_kinds(model: Path) -> dict[str, int]:
