@@ -13,6 +13,9 @@ PY := $(VENV)/bin/python
 APT_PACKAGES := gcc libc6-dev make pkg-config libode-dev libyaml-dev libjansson-dev libsundials-dev libssl-dev \
                 poppler-utils libpango-1.0-0 libpangoft2-1.0-0 fonts-dejavu-core python3-venv util-linux
 PKGS := ode yaml-0.1 jansson libcrypto
+# What only the tests need: headless Chromium, in which tests/test_player.py plays the report's
+# animations (installed by `make test` and `make test-fast`, as `make deps` installs the above).
+TEST_APT := chromium
 SUNDIALS_LIBS := -lsundials_cvode -lsundials_nvecserial -lsundials_sunlinsoldense -lsundials_sunmatrixdense
 
 SRC := $(wildcard c/*.c)
@@ -121,12 +124,14 @@ $(BUILD)/test_units: $(LIB_OBJ) $(TEST_OBJ)
 
 # ---- tests ------------------------------------------------------------------------------
 test: deps build $(BUILD)/test_units
+	$(call apt_install,test,$(TEST_APT))
 	$(BUILD)/test_units
 	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q tests
 
 # The edit-compile-test loop: the C unit tests and pytest without the tests marked slow (the
 # pipeline, the CMA-ES searches, the CVODE snapshot splits, the README's examples run as written).
 test-fast: deps build $(BUILD)/test_units
+	$(call apt_install,test-fast,$(TEST_APT))
 	$(BUILD)/test_units
 	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" tests
 

@@ -99,6 +99,12 @@ static double judged_from(const tg_sim *s, double *from)
     return t0;
 }
 
+double measures_horizon_end(const tg_sim *s)
+{
+    double from, t0 = s->p->stable_rule == STABLE_HORIZON ? judged_from(s, &from) : -1;
+    return t0 < 0 ? -1 : t0 + s->p->horizon;
+}
+
 long measures_converged(const tg_sim *s, double *at)
 {
     double from;
@@ -143,9 +149,10 @@ int measures_states_in_order(const tg_sim *s, double t0, double t1)
 static int stable_horizon(const tg_sim *s, double t0, double from, int *early)
 {
     const tg_params *p = s->p;
-    double end = s->fallen ? s->fall_time : s->t, h = t0 + p->horizon, w;
-    if (s->exploded || (s->fallen && end < h - 1e-9)) return 0;
-    if (end >= h - 1e-9) w = h;
+    /* half a step of slack: a run of duration t0 + horizon ends on the step nearest to it */
+    double end = s->fallen ? s->fall_time : s->t, h = t0 + p->horizon, w, slack = 0.5 * p->dt;
+    if (s->exploded || (s->fallen && end < h - slack)) return 0;
+    if (end >= h - slack) w = h;
     else {
         double at;
         if (measures_converged(s, &at) < 0 || at > end) return -1;

@@ -16,7 +16,7 @@
  * Each right touchdown is also the gait's Poincare section (poincare.h): a stride carries the
  * reduced state at its start and the return-map distance to the state at its end; with
  * outcome.stop_when_converged the run ends at the section where the gait has converged
- * (measures_converged).
+ * (measures_converged), and under the horizon rule once the horizon has passed.
  */
 #include "outcome.h"
 
@@ -231,6 +231,12 @@ int outcome_track(tg_sim *s)
     if (s->p->stop_when_converged && s->nstride > strides && !s->fallen &&
         measures_converged(s, NULL) == (long)s->nstride - 1) {
         sim_event(s, "stop", "converged: distance < %g for %d strides", s->p->lc_tol, s->p->lc_strides);
+        return 1;
+    }
+    /* and, under the horizon rule, once the horizon has passed: the verdict is then decided */
+    double he;
+    if (s->p->stop_when_converged && !s->fallen && (he = measures_horizon_end(s)) >= 0 && s->t >= he - 0.5 * s->p->dt) {
+        sim_event(s, "stop", "horizon: %g s after the last change", s->p->horizon);
         return 1;
     }
     return 0;

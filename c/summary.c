@@ -48,10 +48,18 @@ static void limit_cycle_json(const tg_sim *s, json_t *o)
     json_object_set_new(o, "converged_at", num(at));
     /* it stopped early when it ended at the step whose touchdown made it converge */
     int stopped = p->stop_when_converged && k >= 0 && !s->fallen && !s->exploded && fabs(s->t - at) < p->dt / 2;
-    if (stopped) {
+    /* or at the end of the horizon (the horizon rule), before run.duration */
+    double he = measures_horizon_end(s);
+    int at_horizon = !stopped && p->stop_when_converged && !s->fallen && !s->exploded && he >= 0 &&
+                     s->t >= he - 0.5 * p->dt && s->t < p->duration - 0.5 * p->dt;
+    if (stopped || at_horizon) {
         char why[160];
-        snprintf(why, sizeof why, "converged: return-map distance below %g for %d strides (outcome.stop_when_converged)",
-                 p->lc_tol, p->lc_strides);
+        if (stopped)
+            snprintf(why, sizeof why, "converged: return-map distance below %g for %d strides (outcome.stop_when_converged)",
+                     p->lc_tol, p->lc_strides);
+        else
+            snprintf(why, sizeof why, "horizon: %g s after the last change, the verdict decided (outcome.stop_when_converged)",
+                     p->horizon);
         json_object_set_new(o, "stopped_early", json_pack("{s:f, s:s}", "time", s->t, "reason", why));
     } else json_object_set_new(o, "stopped_early", json_null());
 }

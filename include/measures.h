@@ -34,6 +34,10 @@ int measures_stable_rule(const tg_sim *s, double *since, int *early);
  * stable rule counts them), and *at the time that closing touchdown was confirmed; -1 (and
  * *at NaN) if it never was, or a scheduled change has not come yet. at may be NULL. */
 long measures_converged(const tg_sim *s, double *at);
+/* With stable_rule horizon: when the horizon ends (the last change finished plus
+ * outcome.measure.horizon), the time from which nothing changes the verdict; -1 under the hold
+ * rule or while a scheduled change has not come or not finished. */
+double measures_horizon_end(const tg_sim *s);
 /* Global states over [t0, t1] (the state before t0 counts as where it starts): the changes that
  * do not go to the next state (*violations) and the whole cycles sg1..sg6 (*cycles), as
  * summary.json counts state_order_violations and state_cycles. */

@@ -9,6 +9,11 @@ traced:
   timestep: ["*"]
   push-forward: [default]
 single: [steady, push-forward, added-weight]
+gait: {scenario: steady, duration: 6.0, trace_every: 0.0005}   # the card's section, on a short run
+stable: {rule: horizon, horizon: 3.0, stop_early: true, confirm: 9.0, confirm_steps: 2}   # 3 s: a few strides for the states-in-order check
+pushmap: {scenario: push-phase, phases: 2, step: 250.0, max: 500.0, fine: 125.0, after: 12.0, base_duration: 15.0,
+          verdict: 250.0}
+floquet: {duration: 20.0, eps: [0.5, 1.0], phases: 1, agree: 0.1}
 robustness:
   groups:
     feedback: robustness-feedback
@@ -16,15 +21,17 @@ robustness:
   coarse: {lo: 0.6, hi: 1.4, step: 0.4}
   fine: 0.2
   reference: 1.0
+  limit: {lo: 0.2, hi: 1.8}
 slopes:
   sweeps:
     progressive-up: {scenario: slope-progressive-up, sign: 1}
   coarse: {lo: 0.0, hi: 8.0, step: 4.0}
   fine: 2.0
   reference: 0.0
+  limit: 12.0
 gravity:
   sweeps:
-    increase: {scenario: gravity-increase, coarse: {lo: 9.81, hi: 13.81, step: 2.0}}
+    increase: {scenario: gravity-increase, coarse: {lo: 9.81, hi: 13.81, step: 2.0}, limit: {lo: 9.81, hi: 15.81}}
   fine: 1.0
   reference: 9.81
 timestep:
@@ -39,6 +46,10 @@ integrators:
   robustness_solver: diagonal
   shadow_solver: diagonal
   gait_rtol: 0.01               # Euler's gait "matches" CVODE's: speed and stride within this fraction
+joints:
+  thesis: {planar: hinge_plane2d, fixed: joint}
+  steady: true
+  robustness_groups: [feedback]
 durations:                      # seconds, per scenario, replacing the scenario's own
   steady: 6.0
   push-forward: 7.5

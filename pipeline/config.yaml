@@ -36,10 +36,31 @@ axes:
   rtol: numerics.cvode.rtol
   solver: numerics.cvode.linear_solver
   duration: run.duration
+  trace: run.trace_every
+  planar: numerics.planar
+  fixed: numerics.fixed_joints
+  horizon: outcome.measure.horizon
+  stop: outcome.stop_when_converged
+  fx: schedule.0.force.0
+  at: schedule.0.at.time
 
 # Values every run gets, and per-scenario durations replacing the scenario's own (quick mode).
 extra_sets: {}
 durations: {}
+
+# Issue 13: the one stable rule of every run (README, "Outcome"): no fall and no explosion for
+# `horizon` seconds after the last scheduled change has finished, forward speed >= min_speed,
+# and over the last strides the global states in order and no flight. A run of a scenario with a
+# change stops early (`stop_early`) once its gait has converged (then judged stable early), once
+# the horizon has passed, or after a fall. Each edge of a range is confirmed by `confirm`-second
+# runs on either side, without the early stop; an inside point that fails moves the edge inward
+# by a fine step, at most `confirm_steps` times (pipeline/taga/search.py).
+stable:
+  rule: horizon
+  horizon: 30.0
+  stop_early: true
+  confirm: 60.0
+  confirm_steps: 10
 
 # Per model (the file's name without .yaml), values a scenario needs on it: the 1991 walker
 # has no pelvis, so the added weight goes to its HAT.
@@ -62,6 +83,11 @@ traced:
   gravity-decrease: [default]
 trace_every: 0.01
 
+# The gait card of the report's "Does it walk like a person?" (pipeline/taga/gait.py, rule gait):
+# the steady walk for `duration` s, traced every `trace_every` s (the card's 20 ms force
+# averages need 0.5 ms or finer: a 65 MB trace.csv for 20 s, about 150 MB of memory to read).
+gait: {scenario: steady, duration: 20.0, trace_every: 0.0005}
+
 # Thesis 4.1, 4.4, 4.5: single runs.
 single: [steady, push-forward, push-backward, added-weight, states-without-phi, no-global-angle]
 
@@ -74,8 +100,9 @@ robustness:
     rhythmic: robustness-rhythmic
     time_constants: robustness-time-constants
   coarse: {lo: 0.0, hi: 2.0, step: 0.1}
-  fine: 0.01
+  fine: 0.01                            # edges found by bisection to this step
   reference: 1.0                        # the unchanged factor: the range reported contains it
+  limit: {lo: 0.0, hi: 4.0}             # a range that reaches the scan's end is extended by coarse steps up to here
 
 # Thesis 4.2: the largest slope (degrees) that still walks, progressive and sudden, up and down.
 slopes:
@@ -87,14 +114,40 @@ slopes:
   coarse: {lo: 0.0, hi: 16.0, step: 2.0}
   fine: 0.5
   reference: 0.0                        # flat ground (rad)
+  limit: 30.0                           # degrees: how far a range reaching the scan's end is extended
 
 # Thesis 4.3: the gravity reached by a gradual change (m/s^2), with the ramp of the scenario.
 gravity:
   sweeps:
-    increase: {scenario: gravity-increase, coarse: {lo: 9.81, hi: 21.81, step: 1.0}}
-    decrease: {scenario: gravity-decrease, coarse: {lo: 1.81, hi: 9.81, step: 1.0}}
+    increase: {scenario: gravity-increase, coarse: {lo: 9.81, hi: 21.81, step: 1.0}, limit: {lo: 9.81, hi: 39.81}}
+    decrease: {scenario: gravity-decrease, coarse: {lo: 1.81, hi: 9.81, step: 1.0}, limit: {lo: 0.31, hi: 9.81}}
   fine: 0.25
   reference: 9.81                       # the model's g (world.g); every coarse range contains it
+
+# Issue 13, item 4: the push-phase map. Pushes forward and backward at the HAT for 0.1 s
+# (params/scenarios/push-phase.yaml) of `step` to `max` N, at `phases` phases of the first stride
+# from a right heel strike at or after `after` s once the unpushed walk (steady, `base_duration` s)
+# has converged; the smallest fatal push of each direction bisected to `fine` N; the thesis's
+# 200 N (`verdict`, thesis 4.4.1) read at every phase.
+pushmap:
+  scenario: push-phase
+  phases: 16
+  step: 100.0
+  max: 500.0
+  fine: 5.0
+  after: 12.0
+  base_duration: 15.0
+  verdict: 200.0
+
+# Issue 13, item 2: the Floquet multipliers of the steady gait (`taga floquet`) at each of these
+# perturbations (units of each coordinate's scale); the largest |multiplier| is the stability
+# margin only when the estimates agree within `agree` (relative), else the report says it is not
+# determined.
+floquet:
+  duration: 20.0
+  eps: [0.5, 1.0]
+  phases: 4
+  agree: 0.1
 
 # Thesis 4.6 and 3.6.1 (Figs. 4.20, 3.6): time steps (s) with both gravity modes.
 timestep:
@@ -115,3 +168,13 @@ integrators:
                                 # the report compares the two verdicts
   shadow_solver: diagonal       # Euler's CVODE shadow (the same tolerance; the solver sets the cost)
   gait_rtol: 0.01               # Euler's gait "matches" CVODE's: speed and stride within this fraction       # CVODE's tolerance in those sweeps (1e-8 costs 6x more; bench/)
+
+# The thesis's own joints beside ours (pipeline/taga/joints.py): the run-key axes and values of
+# that realisation (thesis 3.4: ODE hinges, a plane-2d joint, ODE fixed joints in the feet;
+# ours: ball joints with a projection, merged feet), the steady walk again with them, and the
+# robustness groups swept again with them (the same grid and refinement as ours).
+joints:
+  thesis: {planar: hinge_plane2d, fixed: joint}
+  steady: true
+  steady_duration: 35.0     # s, both realisations' steady walks compared: the start-up, the 30 s horizon and 1 s
+  robustness_groups: [weights, feedback, impedance, rhythmic, time_constants]

@@ -15,11 +15,9 @@ from __future__ import annotations
 
 import argparse
 import atexit
-import datetime as dt
 import json
 import math
 import shutil
-import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,11 +33,15 @@ import jinja2.meta  # noqa: E402
 import numpy as np  # noqa: E402
 import yaml  # noqa: E402
 
+import claims as C  # noqa: E402
 import figures as F  # noqa: E402
-from pipeline.taga import atomic, naming, pconfig, reportplan, sourcekinds, validate  # noqa: E402
-from pipeline.taga.runner import taga_bin  # noqa: E402
+import gaitcard as G  # noqa: E402
+import joints as J  # noqa: E402
+from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, sourcekinds, validate  # noqa: E402
 from pipeline.taga.trace import read_events, read_trace, survived  # noqa: E402
-from stick import stick_plot  # noqa: E402
+import player as P  # noqa: E402
+import stability as ST  # noqa: E402
+from stick import stride_plot, strip_plot  # noqa: E402
 
 
 def load(p: Path) -> dict | None:
@@ -62,7 +64,7 @@ def pct(f: float | None) -> str:
 
 
 def num(x, fmt: str = "{:.3f}") -> str:
-    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+    if x is None or isinstance(x, jinja2.Undefined) or (isinstance(x, float) and not math.isfinite(x)):
         return "-"
     if isinstance(x, bool):
         return "yes" if x else "no"
@@ -128,7 +130,9 @@ def describe_change(R: "Results", scenario: str, key: str = "default") -> str:
         return f"+{sch.get('mass', 0):g} kg on the {sch.get('segment')} {when}"
     if act in ("slope", "gravity"):
         ramp = f" over {sch['ramp']:g} s" if sch.get("ramp") else " (sudden)"
-        return f"{act} changed {when}{ramp}"
+        v = sch.get("value")
+        to = "" if v is None else f" to {math.degrees(v):.1f} degrees" if act == "slope" else f" to {v:g} m/s^2"
+        return f"{act} changed{to} {when}{ramp}"
     return scenario
 
 
@@ -152,6 +156,10 @@ def robustness(R: Results, ref: dict, cfg_groups: list[str], kind: str = "robust
             ours = sw.get("containing_reference")
             vals = [p["value"] for p in sw["points"]]
             row["at_scan_end"] = bool(ours and vals and (ours[0] <= min(vals) or ours[1] >= max(vals)))
+            conf = load(R.res / "sweeps" / kind / f"{g}.confirm.json")
+            if conf is not None:  # the range the long runs at its edges confirmed (report/stability.py)
+                row["ours_horizon"] = ours
+                ours = ST.confirmed_range(ours, conf)[0]
             row.update(ours=ours, intervals=sw.get("intervals") or [], thesis=r.get("thesis"), taga=r.get("taga"),
                        crashed=sw.get("crashed") or [])
             points[g] = sw["points"]
@@ -174,6 +182,9 @@ def limits(R: Results, kind: str, names: list[str], transform) -> list[dict]:
             rows.append({"name": n, "interval": None, "limit": None, "points": 0, "all": [], "crashed": []})
             continue
         iv = sw.get("containing_reference")
+        conf = load(R.res / "sweeps" / kind / f"{n}.confirm.json")
+        if conf is not None:  # the range the long runs at its edges confirmed (report/stability.py)
+            iv = ST.confirmed_range(iv, conf)[0]
         up = any(w in n for w in ("up", "increase"))
         lim = transform(iv[1] if up else iv[0]) if iv else None
         rows.append({"name": n, "interval": [transform(v) for v in iv] if iv else None, "limit": lim,
@@ -222,8 +233,8 @@ class Part:
 
 
 STEADY_NUMBERS = ("outcome", "mean_speed", "stride_period", "step_length", "cycles", "phi_amplitude", "phi_mean",
-                  "dphi_mean", "dphi_amplitude", "states_in_order", "state_order_violations", "real_time_factor",
-                  "step_cost_us", "params_hash", "distance", "tilt_mean")
+                  "dphi_mean", "dphi_amplitude", "states_in_order", "state_order_violations",
+                  "params_hash", "distance", "tilt_mean")  # no timing: a run's wall time on a shared machine is no cost
 
 
 def stick_every(ref: dict) -> float:
@@ -239,12 +250,18 @@ def steady_measure(R: Results) -> dict:
 def steady_figures(R: Results, st_tr, figs: Figures, every: float) -> list[float] | None:
     """Figs. 4.1-4.7 from the steady run's trace; the last stride drawn, None when there is none."""
     d = figs.dir
-    figs.add("stick_steady", stick_plot(st_tr, d / "fig4_2_stick_steady.png", every,
-                                        title=f"Steady walking, traced every {every:g} s (Figs. 4.1-4.2)"))
     figs.add("global_steady", F.global_angle(st_tr, d / "fig4_3_global.png",
                                              "Global angle, its velocity and the global states (Fig. 4.3)"))
-    cyc = F.last_cycle(st_tr, touchdowns(R.dir("steady")))
-    if cyc:
+    tds = [t for t in touchdowns(R.dir("steady")) if t <= st_tr.t[-1]]
+    cyc = F.last_cycle(st_tr, tds)
+    if cyc:  # Figs. 4.1-4.2, readable: the last stride large, and its last two strides every `every` s
+        figs.add("stride_steady", stride_plot(st_tr, cyc, d / "fig4_1_stride_steady.png",
+                                              f"Steady walking: the last stride ({cyc[0]:.2f} to {cyc[1]:.2f} s) "
+                                              f"at ten equal fractions from right heel strike (Fig. 4.1)"))
+        s0 = tds[-3] if len(tds) >= 3 else cyc[0]
+        figs.add("stick_steady", strip_plot(st_tr, s0, cyc[1], every, d / "fig4_2_stick_steady.png",
+                                            f"Steady walking, the last {2 if len(tds) >= 3 else 1} strides: a walker "
+                                            f"every {every:g} s, the thesis's spacing (Fig. 4.2)"))
         mus = [(f"Tm_{m}", m) for m in st_tr.prefixed("Tm_")]
         figs.add("torques_rhythmic", F.cycle_panels(st_tr, cyc, mus, d / "fig4_4a_rhythmic.png",
                                                     "Rhythmic force controller, per muscle (Fig. 4.4 left)", "N m", ncols=5))
@@ -305,8 +322,9 @@ def steady_section(R: Results, ref: dict, figs: Figures) -> Part:
     return part
 
 
-def feedback_speed(R: Results, fb_points: list[dict] | None, figs: Figures) -> Part:
-    """Fig. 4.21's claim: the mean speed after the change against F, within the stable range containing 1."""
+def feedback_speed(R: Results, fb_points: list[dict] | None, figs: Figures, ref: dict | None = None) -> Part:
+    """Fig. 4.21's claim: the mean speed after the change against F, within the stable range
+    containing 1, judged by a trend test over every stable point (report/claims.py)."""
     part = Part()
     fb_iv = (R.sweep("robustness", "feedback") or {}).get("containing_reference")
     if not fb_points or not fb_iv:
@@ -322,14 +340,21 @@ def feedback_speed(R: Results, fb_points: list[dict] | None, figs: Figures) -> P
             pts.append({"value": p["value"], "speed": after})
     if not pts:
         return part
-    figs.add("feedback_speed", F.speed_vs(pts, figs.dir / "fig4_21_speed_vs_F.png",
-                                          "Mean speed against the sensory factor F in the stable range containing 1 (4.7.2)", "F"))
     sp = sorted(pts, key=lambda x: x["value"])
+    rule = ((ref or {}).get("claims") or {}).get("speed_rises_with_F") or {"min_rho": 0.7, "min_points": 5}
+    verdict, tr = C.rises([p["value"] for p in sp], [p["speed"] for p in sp], rule["min_rho"], rule["min_points"])
+    figs.add("feedback_speed", F.speed_vs(pts, figs.dir / "fig4_21_speed_vs_F.png",
+                                          "Mean speed after the change against the sensory factor F (4.7.2)", "F",
+                                          note=f"Spearman rho = {num(tr['rho'], '{:+.2f}')} over {tr['n']} stable points"
+                                               + ("" if verdict is not None else f" (fewer than {rule['min_points']}: undecided)")))
     part.numbers["feedback_speed"] = sp
+    part.numbers["feedback_speed_trend"] = tr
     part.checks.append({"claim": "Within the stable range, mean speed increases with F", "section": "4.7.2",
-                        "measure": f"{num(sp[0]['speed'])} m/s at F = {sp[0]['value']:g}, "
-                                   f"{num(sp[-1]['speed'])} m/s at F = {sp[-1]['value']:g}",
-                        "verdict": len(sp) >= 3 and sp[-1]["speed"] > sp[0]["speed"]})
+                        "measure": f"Spearman rank correlation of speed with F over all {tr['n']} stable points from "
+                                   f"F = {sp[0]['value']:g} to {sp[-1]['value']:g}: rho = {num(tr['rho'], '{:+.2f}')}, "
+                                   f"least-squares slope {num(tr['slope'], '{:+.3f}')} m/s per unit F "
+                                   f"(rises: rho >= {rule['min_rho']:g}; at least {rule['min_points']} points)",
+                        "verdict": verdict})
     return part
 
 
@@ -340,11 +365,15 @@ def robustness_section(R: Results, ref: dict, cfg: dict, figs: Figures) -> Part:
         figs.add("robustness", F.stability(points, figs.dir / "fig4_7x_robustness.png",
                                            "Stable gait against the factor of each group (4.7.1-4.7.5)", "factor",
                                            {g: (ref["robustness"][g]["thesis"], ref["robustness"][g]["taga"]) for g in points}))
-    fb = feedback_speed(R, points.get("feedback"), figs)
-    return Part(context={"robustness_rows": rows, "fine_step": cfg["robustness"]["fine"]},
+    fb = feedback_speed(R, points.get("feedback"), figs, ref)
+    # the stable rule, the edges' long confirmations, the push-phase map, the Floquet margin (report/stability.py)
+    st_ctx, st_num, st_checks, st_figs = ST.section(R.res, cfg, figs.dir)
+    for k, path in st_figs.items():
+        figs.add(k, path)
+    return Part(context={"robustness_rows": rows, "fine_step": cfg["robustness"]["fine"], "stability": st_ctx},
                 numbers={"robustness": {r["group"]: {"range": r["ours"], "intervals": r["intervals"]} for r in rows},
-                         **fb.numbers},
-                checks=fb.checks)
+                         **fb.numbers, "stability": st_num},
+                checks=fb.checks + st_checks)
 
 
 def cvode_robustness_section(R: Results, ref: dict, cfg: dict) -> Part:
@@ -386,16 +415,26 @@ def response_title(R: Results, scen: str, key: str) -> str:
     return {"push-forward": f"{describe_change(R, scen, key)} (Fig. 4.16)",
             "push-backward": f"{describe_change(R, scen, key)} (Fig. 4.16)",
             "added-weight": f"{describe_change(R, scen, key)} (Fig. 4.17)",
-            "slope-progressive-up": f"Progressive slope, {key} rad: {describe_change(R, scen, key)} (Figs. 4.8-4.9)",
-            "slope-sudden-up": f"Sudden slope, {key} rad: {describe_change(R, scen, key)} (Figs. 4.11-4.13)",
+            "slope-progressive-up": f"Progressive slope: {describe_change(R, scen, key)} (Figs. 4.8-4.9)",
+            "slope-sudden-up": f"Sudden slope: {describe_change(R, scen, key)} (Figs. 4.11-4.13)",
             "gravity-increase": f"Gradual increase of gravity: {describe_change(R, scen, key)} (Fig. 4.14)",
             "gravity-decrease": f"Gradual decrease of gravity: {describe_change(R, scen, key)} (Fig. 4.15)",
             "states-without-phi": "States without the global angle, eq. 4.4 (Fig. 4.18)",
             "no-global-angle": f"No global angle in states or sensory input from t = {ga_from:g} s (Fig. 4.19)"}.get(scen, scen)
 
 
+def strip_window(s: dict, f: tuple[float, float] | None, end: float) -> tuple[float, float, float]:
+    """The strip of a response: from 0.6 s before the change to 2.4 s after it has finished (the
+    last 3 s of a run without one), a walker every 0.09 s or, over a longer change, at most 24."""
+    t0, t1 = (f[0] - 0.6, f[1] + 2.4) if f else (end - 3.0, end)
+    t0, t1 = max(0.0, t0), min(end, t1)
+    return t0, t1, max(0.09, round((t1 - t0) / 23, 2))
+
+
 def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part:
-    """The response figures of the traced runs (sections 3 to 5): stick figures, Phi and the change."""
+    """The response figures of the traced runs (sections 3 to 5): the change, Phi and dPhi/dt
+    over the run, a strip of walkers around the change, and the run's animation (player.py)."""
+    scenes, strips = {}, {}
     for scen, keys in cfg["traced"].items():
         for key in keys:
             if key == "*":
@@ -404,18 +443,22 @@ def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part
             if not s or tr is None or scen in ("steady",):
                 continue
             f = fired(s)
-            extra, label = None, ""
+            extra, label, scale = None, "", 1.0
             if scen.startswith("slope"):
-                extra, label = "sched_slope", "slope (rad)"
+                extra, label, scale = "sched_slope", "slope (degrees)", 180 / math.pi
             elif scen.startswith("gravity"):
                 extra, label = "sched_gravity", "g (m/s^2)"
-            if scen.startswith(("push", "added")):  # the stick figures from two seconds before the change
-                t0, t1, step = max(0.0, f[0] - 2.0) if f else 0.0, s.get("simulated_time", 10), every
-            else:
-                t0, t1, step = 0.0, s.get("simulated_time", 10), 0.3
-            figs.add(f"resp_{scen}", F.response(tr, figs.dir / f"resp_{scen}.png", f"{response_title(R, scen, key)}: {s.get('outcome')}",
-                                                t0, t1, step, f, extra if tr.has(extra or "") else None, label))
-    return Part()
+            title = f"{response_title(R, scen, key)}: {s.get('outcome')}"
+            end = float(tr.t[-1])
+            figs.add(f"resp_{scen}", F.response(tr, figs.dir / f"resp_{scen}.png", title, 0.0, end, None, f,
+                                                extra if tr.has(extra or "") else None, label, scale))
+            t0, t1, step = strip_window(s, f, end)
+            figs.add(f"strip_{scen}", strip_plot(tr, t0, t1, step, figs.dir / f"strip_{scen}.png",
+                                                 f"{response_title(R, scen, key)}: a walker every {step:g} s "
+                                                 f"(times within the change in red)", mark=f))
+            strips[scen] = {"from": t0, "to": t1, "every": step}
+            scenes[scen] = P.scene(tr, title, f)
+    return Part(context={"scenes": scenes, "strips": strips})
 
 
 PERTURBATIONS = ("push-forward", "push-backward", "added-weight")
@@ -430,12 +473,28 @@ def perturbation_claim(R: Results, ref: dict, r: dict) -> dict:
     d0, d1 = r["dphi_mean"]
     v0, v1 = r["dphi_amp"]
     same = ref["claims"]["weight_dphi_amp_same"]["relative"]
-    ok = None not in (a0, a1, d0, d1, v0, v1) and a1 < a0 and d1 < d0 and abs(v1 - v0) <= same * abs(v0)
+    # undecided (n/a) when a window has no stride to measure
+    ok = None if None in (a0, a1, d0, d1, v0, v1) else a1 < a0 and d1 < d0 and abs(v1 - v0) <= same * abs(v0)
     return {"claim": f"{describe_change(R, r['scenario'])}: Phi amplitude and mean dPhi/dt decrease, "
                      "dPhi/dt amplitude about the same",
             "section": "4.4.2", "measure": f"Phi amp {num(a0)} -> {num(a1)}, mean dPhi {num(d0)} -> {num(d1)}, "
                                           f"dPhi amp {num(v0)} -> {num(v1)} (the same: within {same * 100:g}%)",
             "verdict": ok}
+
+
+def push_release_claim(R: Results, ref: dict, scen: str) -> dict | None:
+    """4.4.1's second claim, read from the push run's trace (Fig. 4.16's Phi): the global
+    angle's amplitude, once the push has let it go, above any of the strides before it."""
+    s, tr = R.run(scen), R.trace(scen)
+    f = fired(s) if s else None
+    if tr is None or not f:
+        return None
+    rule = ref["claims"].get("push_phi_amplitude_rises") or {"strides_before": 3, "strides_after": 2}
+    r = C.amplitude_after_release(tr.t, tr["phi"], touchdowns(R.dir(scen)), f[0], rule["strides_before"], rule["strides_after"])
+    return {"claim": f"{describe_change(R, scen)}: the global angle's amplitude increases when released", "section": "4.4.1",
+            "measure": f"largest Phi amplitude of the {rule['strides_after']} strides from the push {num(r['after'])} rad, of the "
+                       f"{rule['strides_before']} before it {num(r['before'])} rad (strides from right touchdown)",
+            "verdict": r["verdict"]}
 
 
 def perturbations_section(R: Results, ref: dict) -> Part:
@@ -448,27 +507,54 @@ def perturbations_section(R: Results, ref: dict) -> Part:
         ch = (s.get("changes") or [{}])[0]
         b, af = ch.get("before") or {}, ch.get("after") or {}
         rows.append({"scenario": scen, "outcome": s.get("outcome"), "stable": s.get("stable"),
+                     "fired": ch.get("fired"), "finished": ch.get("finished"),
+                     "strides": [b.get("strides"), af.get("strides")],
                      "phi_amp": [b.get("phi_amplitude"), af.get("phi_amplitude")],
                      "dphi_mean": [b.get("dphi_mean"), af.get("dphi_mean")],
                      "dphi_amp": [b.get("dphi_amplitude"), af.get("dphi_amplitude")],
                      "speed": [b.get("mean_speed"), af.get("mean_speed")]})
-    return Part(context={"perturbation_rows": rows, "change_text": {sc: describe_change(R, sc) for sc in PERTURBATIONS}},
-                numbers={"perturbations": rows}, checks=[perturbation_claim(R, ref, r) for r in rows])
+    window = ((resolved(R, rows[0]["scenario"]).get("outcome") or {}).get("measure") or {}) if rows else {}
+    return Part(context={"perturbation_rows": rows, "change_text": {sc: describe_change(R, sc) for sc in PERTURBATIONS},
+                         "window": {k: window.get(k) for k in ("last_cycles", "after_settle")}},
+                numbers={"perturbations": rows},
+                checks=[perturbation_claim(R, ref, r) for r in rows]
+                + [c for c in (push_release_claim(R, ref, r["scenario"]) for r in rows if r["scenario"].startswith("push")) if c])
+
+
+# What two runs' results are compared on when the report says they are the same (every gait
+# measure the summary gives, and the fall).
+SAME_KEYS = ("outcome", "fall", "simulated_time", "steps", "distance", "cycles", "mean_speed", "stride_period",
+             "step_length", "phi_amplitude", "phi_mean", "dphi_mean", "dphi_amplitude", "state_cycles",
+             "state_order_violations", "joint_angle_range", "joint_torque")
+
+
+def same_results(a: dict | None, b: dict | None) -> bool | None:
+    """Whether two runs gave the same results to the bit (SAME_KEYS); None when one is missing."""
+    if not a or not b:
+        return None
+    return all(a.get(k) == b.get(k) for k in SAME_KEYS)
 
 
 def global_angle_section(R: Results) -> Part:
-    """Section 5, the global-angle variants (4.5): each still walks?"""
+    """Section 6, the global-angle variants (4.5): does each reach and keep a stable gait?"""
     rows = []
     for scen in ("steady", "states-without-phi", "no-global-angle"):
         s = R.run(scen)
         if s:
             rows.append({"scenario": scen, "outcome": s.get("outcome"), "speed": s.get("mean_speed"),
-                         "period": s.get("stride_period"), "in_order": s.get("states_in_order")})
-    checks = [{"claim": f"{r['scenario']} still walks", "section": "4.5", "measure": f"outcome {r['outcome']}",
-               "verdict": r["outcome"] == "walking"} for r in rows[1:]]
+                         "period": s.get("stride_period"), "in_order": s.get("states_in_order"), "stable": s.get("stable")})
+    # 4.5: "the system is able to reach and maintain stable gait" without the global angle (Fig. 4.18, a 10 s
+    # run): the stable rule when it can judge the run; a run shorter than its horizon, by what Fig. 4.18 shows:
+    # it walks to the end of the run with its global states in order
+    checks = [{"claim": f"{r['scenario']}: the walker reaches and keeps a stable gait", "section": "4.5",
+               "measure": f"outcome {r['outcome']}, global states in order {num(r['in_order'])}; stable by the rule of "
+                          f"section 3: {num(r['stable']) if r['stable'] is not None else 'not judged (shorter than its horizon)'}",
+               "verdict": r["stable"] if r["stable"] is not None else r["outcome"] == "walking" and r["in_order"] is True}
+              for r in rows if r["scenario"] != "steady"]
     per_state_from = (resolved(R, "no-global-angle").get("global_angle") or {}).get("per_state_from")
-    return Part(context={"global_angle_rows": rows, "per_state_from": per_state_from},
-                numbers={"global_angle_variants": rows}, checks=checks)
+    eq44_same = same_results(R.run("steady"), R.run("states-without-phi"))
+    return Part(context={"global_angle_rows": rows, "per_state_from": per_state_from, "eq44_same": eq44_same},
+                numbers={"global_angle_variants": rows, "eq44_same_as_steady": eq44_same}, checks=checks)
 
 
 def timestep_claim(rows: list[dict], dts: list[float]) -> tuple[dict, dict]:
@@ -483,7 +569,8 @@ def timestep_claim(rows: list[dict], dts: list[float]) -> tuple[dict, dict]:
                                             f"world {num(lw and lw * 1e3, '{:g}')} ms",
              # per-body walking at the largest step swept only bounds its limit from below
              "verdict": True if lp and lw and lp >= 10 * lw
-             else None if lp is not None and lp >= max(dts) else False}
+             # nothing walked in either mode, or per-body walking at the largest step swept: undecided
+             else None if (lp is None and lw is None) or (lp is not None and lp >= max(dts)) else False}
     return {"per_body": lp, "world": lw}, check
 
 
@@ -498,8 +585,14 @@ def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
             if not s:
                 continue
             rows.append({"dt": d, "gravity": g, "outcome": s.get("outcome"), "survived": survived(s),
-                         "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key})
-    part = Part(context={"timestep_rows": rows}, numbers={"timestep": rows})
+                         "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key,
+                         "duration": s.get("duration")})
+    pairs = [same_results(R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "per_body"})),
+                          R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "world"}))) for d in tcfg["dt"]]
+    pairs = [x for x in pairs if x is not None]
+    same = {"compared": len(pairs), "same": sum(pairs)}  # time steps at which both gravity modes gave the same run
+    part = Part(context={"timestep_rows": rows, "gravity_modes_same": same},
+                numbers={"timestep": rows, "gravity_modes_same": same})
     if not rows:
         return part
     figs.add("timestep", F.timestep(rows, figs.dir / "fig4_20_timestep.png", "Time step and gravity mode (Figs. 3.6, 4.20)"))
@@ -510,7 +603,8 @@ def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
             if tr is not None:
                 sticks.append((f"dt = {r['dt'] * 1e3:g} ms", tr))
     if sticks:
-        figs.add("timestep_sticks", F.stick_rows(sticks[:6], figs.dir / "fig4_20_sticks.png", 0.3,
+        pick = sorted({round(k * (len(sticks) - 1) / 5) for k in range(6)}) if len(sticks) > 6 else range(len(sticks))
+        figs.add("timestep_sticks", F.stick_rows([sticks[k] for k in pick], figs.dir / "fig4_20_sticks.png", 0.3,
                                                  "Stick figures at several time steps, per-body gravity (Fig. 4.20)"))
     largest, check = timestep_claim(rows, tcfg["dt"])
     part.numbers["timestep_largest_walking"] = largest
@@ -519,14 +613,13 @@ def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
 
 
 def integrators_section(R: Results, cfg: dict, figs: Figures) -> Part:
-    """Section 7, Euler against CVODE (issue 6): Euler's error by sub-steps and the fewest that match CVODE's gait."""
+    """Section 7, Euler against CVODE: Euler's error by sub-steps and the fewest that match CVODE's gait."""
     rows = []
     for n in cfg["integrators"]["substeps"]:
         s = R.run("steady", naming.encode({"shadow": "cvode", "substeps": n}))
         if s and s.get("cpg_shadow"):
             rows.append({"substeps": n, "rms": s["cpg_shadow"]["rms"], "max": s["cpg_shadow"]["max"],
-                         "speed": s.get("mean_speed"), "period": s.get("stride_period"), "outcome": s.get("outcome"),
-                         "cost_us": s.get("step_cost_us")})
+                         "speed": s.get("mean_speed"), "period": s.get("stride_period"), "outcome": s.get("outcome")})
     cv = R.run("steady", naming.encode({"integrator": "cvode"}))
     gait_rtol = cfg["integrators"]["gait_rtol"]
     enough = None  # the fewest sub-steps whose gait is within gait_rtol of CVODE's (speed and stride)
@@ -540,35 +633,38 @@ def integrators_section(R: Results, cfg: dict, figs: Figures) -> Part:
         figs.add("integrators", F.integrators(rows, figs.dir / "integrators.png", "Euler against CVODE on the same inputs (steady walk)"))
     return Part(context={"integrator_rows": rows, "cvode_run": cv, "fewest_substeps": enough, "gait_rtol": gait_rtol},
                 numbers={"integrators_enough": enough, "integrators": {"substeps": rows, "cvode": None if not cv else {
-                    "outcome": cv.get("outcome"), "speed": cv.get("mean_speed"), "period": cv.get("stride_period"),
-                    "cost_us": cv.get("step_cost_us")}}})
-
-
-def sh(cmd: list[str]) -> str:
-    """A command's standard output, stripped; empty when it cannot be run."""
-    try:
-        return subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT).stdout.strip()
-    except OSError:
-        return ""
+                    "outcome": cv.get("outcome"), "speed": cv.get("mean_speed"), "period": cv.get("stride_period")}}})
 
 
 def provenance_section(R: Results, model: str) -> Part:
-    """Section 9, provenance: commit, program, model and its sources, how many runs."""
+    """Section 9, provenance, from the runs' own records (pipeline/taga/provenance.py, written
+    when each run was made), never from the checkout or the clock of this build: the steady
+    run's record, what differs between the runs' records, the model and its sources."""
     steady = R.run("steady") or {}
-    prov = {"commit": sh(["git", "rev-parse", "HEAD"]) or "unknown",
-            "dirty": bool(sh(["git", "status", "--porcelain", "--untracked-files=no"])),
-            "version": sh([str(taga_bin()), "--version"]), "runs": R.count_runs(),
-            "model": model, "model_hash": steady.get("params_hash"), "dt": steady.get("dt"),
-            "source_kinds": sourcekinds.source_kinds(ROOT / model), "check": sh([str(taga_bin()), "check", model, "--sources"])}
+    dirs = sorted(p.parent for p in R.res.glob("runs/*/*/summary.json"))
+    rec = provenance.read(R.dir("steady")) or {}
+    prov = {"record": rec, "all": provenance.summarise([provenance.read(d) for d in dirs]), "runs": len(dirs),
+            "commit": rec.get("commit") or "not recorded", "dirty": rec.get("dirty"),
+            "version": steady.get("version"), "model": model, "model_hash": steady.get("params_hash"),
+            "dt": steady.get("dt"), "source_kinds": sourcekinds.source_kinds(ROOT / model)}
     return Part(context={"provenance": prov}, numbers={"provenance": prov})
+
+
+def gait_section(R: Results, cfg: dict, figs: Figures) -> Part:
+    """Does it walk like a person? The gait card of the config's gait run (report/gaitcard.py)."""
+    d = G.section(R.res, cfg, figs.dir, figs.out)
+    figs.paths.update(d["figs"])
+    return Part(context=d["context"], numbers=d["numbers"])
 
 
 def section_table(cfg: dict, ref: dict, model: str) -> list[tuple[str, Callable[[Results, Figures], Part]]]:
     """Every section by name, with the function that computes its part, in the order of the
     report and of numbers.json."""
     return [("steady", lambda R, figs: steady_section(R, ref, figs)),
+            ("gait", lambda R, figs: gait_section(R, cfg, figs)),
             ("robustness", lambda R, figs: robustness_section(R, ref, cfg, figs)),
             ("cvode_robustness", lambda R, figs: cvode_robustness_section(R, ref, cfg)),
+            ("joints", lambda R, figs: Part(**J.section(R, cfg, lambda gs, kind: robustness(R, ref, gs, kind)))),
             ("slopes_gravity", lambda R, figs: slopes_gravity_section(R, cfg, figs)),
             ("responses", lambda R, figs: response_figures(R, cfg, figs, stick_every(ref))),
             ("perturbations", lambda R, figs: perturbations_section(R, ref)),
@@ -680,7 +776,8 @@ def build(argv: list[str] | None = None) -> int:
     figs = Figures(out)
     parts = None if a.parts is None else a.parts if a.parts.is_absolute() else ROOT / a.parts
     context, numbers = merge(sections(R, cfg, ref, figs, a.model, parts))
-    context.update({"title": "Taga's walker on ODE: chapter 4 of the thesis, rerun", "date": dt.date.today().isoformat(),
+    dates = (context["provenance"]["all"] or {}).get("dates")  # of the runs, not of this build
+    context.update({"title": "Taga's walker on ODE: chapter 4 of the thesis, rerun", "dates": dates,
                     "model": a.model, "quick": a.quick, "figs": figs.paths, "num": num, "pct": pct, "reference": ref})
     (out / "index.html").write_text(render(context))
     (out / "numbers.json").write_text(json.dumps(numbers, indent=1, default=str))

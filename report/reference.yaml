@@ -18,3 +18,10 @@ claims:
   abdomen_twice: {section: "4.1", ratio: [1.6, 2.4]}          # "twice the frequency": this band
   phi_rises_slowly: {section: "4.1", rising_fraction: 0.6}    # Phi rising more than this share of the time
   weight_dphi_amp_same: {section: "4.4.2", relative: 0.2}     # "about the same": within this fraction
+  # "speed increases with F" (4.7.2, Fig. 4.21): over every stable point of the range containing
+  # 1, Spearman's rank correlation of speed with F at least min_rho (report/claims.py); fewer
+  # than min_points stable points: undecided (n/a)
+  speed_rises_with_F: {section: "4.7.2", min_rho: 0.7, min_points: 5}
+  # "when released, its amplitude increases" (4.4.1): the largest Phi amplitude of the strides
+  # from the push's above the largest of the strides before it (report/claims.py)
+  push_phi_amplitude_rises: {section: "4.4.1", strides_before: 3, strides_after: 2}

@@ -1,6 +1,9 @@
 """Stick figure of a run, like the thesis's figures (segments drawn every N seconds along x).
 
-    .venv/bin/python report/stick.py RUN_DIR [--every 0.09] [--from 0] [--to END] [--out FILE.png]
+    .venv/bin/python report/stick.py RUN_DIR [--every 0.09] [--from 0] [--to END] [--out FILE.png] [--strip]
+
+--strip draws the walkers side by side, each about its hips (readable over a long window);
+without it they are drawn where they were, over each other, as the thesis's figures.
 
 Replaces the thesis's print-to-file-then-MATLAB chain (Annex A): it reads RUN_DIR/trace.csv.
 """
@@ -8,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import textwrap
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
@@ -71,6 +75,144 @@ def stick_plot(tr: Trace, out: str | Path, every: float, t0: float = 0.0, t1: fl
     return out
 
 
+# ---- readable stick figures: each walker in its own place -----------------------------------
+SIDE_COLOR = {"r": "tab:blue", "l": "tab:orange"}
+
+
+def side_of(segment: str) -> str | None:
+    """"r" or "l" for a segment of one leg (named r_... or l_...), None for the trunk."""
+    return segment[0] if segment[:2] in ("r_", "l_") else None
+
+
+def nearest_rows(t: np.ndarray, times: np.ndarray) -> np.ndarray:
+    """The rows of the increasing times t nearest each of `times` (unique, in order)."""
+    times = np.asarray(times, dtype=float)
+    if not len(t) or not len(times):
+        return np.array([], dtype=int)
+    hi = np.clip(np.searchsorted(t, times), 1, len(t) - 1)
+    lo = hi - 1
+    idx = np.where(np.abs(t[lo] - times) <= np.abs(t[hi] - times), lo, hi) if len(t) > 1 else np.zeros(len(times), int)
+    return np.unique(idx)
+
+
+def frame_rows(tr: Trace, times: np.ndarray) -> np.ndarray:
+    """The trace rows nearest each time (unique, in order)."""
+    return nearest_rows(tr.t, times)
+
+
+def hip_x(tr: Trace, i: int) -> float:
+    """The walker's horizontal reference in row i: the mean of the thighs' top ends (the hips)."""
+    tops = [tr[f"{s}_top_x"][i] for s in tr.segments() if s.endswith("thigh")]
+    return float(np.mean(tops)) if tops else float(tr["cog_x"][i])
+
+
+def draw_frame(ax: plt.Axes, tr: Trace, i: int, dx: float, lw: float = 1.6) -> None:
+    """The walker of row i shifted by dx, the right leg blue, the left orange, the trunk black."""
+    for sname in tr.segments():
+        xs = [tr[f"{sname}_top_x"][i] + dx, tr[f"{sname}_bot_x"][i] + dx]
+        ys = [tr[f"{sname}_top_y"][i], tr[f"{sname}_bot_y"][i]]
+        c = SIDE_COLOR.get(side_of(sname) or "", "k")
+        if xs[0] == xs[1] and ys[0] == ys[1]:
+            ax.plot(xs[:1], ys[:1], "o", color=c, ms=4 * lw)
+        else:
+            ax.plot(xs, ys, "-", color=c, lw=lw, solid_capstyle="round")
+
+
+def reach(tr: Trace, rows: np.ndarray) -> tuple[float, float]:
+    """How far behind and ahead of its hips the walker reaches over these rows (m)."""
+    hips = np.array([hip_x(tr, int(i)) for i in rows])
+    xs = np.concatenate([tr[f"{s}_{e}_x"][rows] - hips for s in tr.segments() for e in ("top", "bot")])
+    return float(xs.min()), float(xs.max())
+
+
+def frames_plot(tr: Trace, rows: np.ndarray, out: str | Path, title: str, labels: list[str],
+                per_row: int = 10, inch_per_m: float = 1.6, lw: float = 1.6,
+                marked: list[bool] | None = None, width_in: float = 7.4) -> Path:
+    """Walkers side by side, each in its own cell as wide as the walker's reach (relative to its
+    hips, so none overlaps the next), per_row to a row, each labelled under it; metres to scale."""
+    back, ahead = reach(tr, rows)
+    cell = ahead - back + 0.08
+    nrow = max(1, int(np.ceil(len(rows) / per_row)))
+    top = max(max(tr[f"{s}_top_y"][rows].max(), tr[f"{s}_bot_y"][rows].max()) for s in tr.segments())
+    gap = top + 0.45
+    ncol = min(per_row, len(rows))
+    inch_per_m = min(inch_per_m, width_in / (ncol * cell))  # the page's width: its text stays readable there
+    fig, ax = plt.subplots(figsize=(max(4.0, ncol * cell * inch_per_m + 0.6), nrow * gap * inch_per_m + 0.5))
+    for k, i in enumerate(rows):
+        r, c = divmod(k, per_row)
+        x0, y0 = c * cell - back, -r * gap  # the hips of this cell's walker
+        # each walker at its own place: draw_frame's dx, and its row lowered by y0
+        lines_before = len(ax.lines)
+        draw_frame(ax, tr, int(i), x0 - hip_x(tr, int(i)), lw)
+        for ln in ax.lines[lines_before:]:
+            ln.set_ydata(np.asarray(ln.get_ydata()) + y0)
+        ax.plot([c * cell + 0.02, (c + 1) * cell - 0.02], [y0, y0], color="0.45", lw=0.8)
+        ax.text(x0, y0 - 0.06, labels[k], ha="center", va="top", fontsize=7.5,
+                color="tab:red" if marked and marked[k] else "k", weight="bold" if marked and marked[k] else "normal")
+    ax.set_aspect("equal")
+    ax.set_xlim(0, ncol * cell)
+    ax.set_ylim(-(nrow - 1) * gap - 0.3, top + 0.08)
+    ax.axis("off")
+    head = "\n".join(textwrap.wrap(title, width=int(14 * max(4.0, ncol * cell * inch_per_m))))  # about 14 characters an inch
+    ax.set_title(f"{head}\nright leg blue, left leg orange, trunk black; each walker drawn about its hips, "
+                 f"{cell:.2f} m apart", fontsize=8.5, loc="left")
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=130)
+    plt.close(fig)
+    return out
+
+
+def spaced_rows(tr: Trace, t0: float = 0.0, t1: float | None = None, margin: float = 0.05) -> np.ndarray:
+    """Rows from t0 to t1 at which the walker, drawn where it was, does not overlap the one
+    drawn before: the next row once the hips have moved on by the walker's reach."""
+    t1 = float(tr.t[-1]) if t1 is None else t1
+    sel = np.flatnonzero((tr.t >= t0) & (tr.t <= t1))
+    if not len(sel):
+        return sel
+    back, ahead = reach(tr, sel)
+    width = ahead - back + margin
+    out = [int(sel[0])]
+    for i in sel[1:]:
+        if hip_x(tr, int(i)) - hip_x(tr, out[-1]) >= width:
+            out.append(int(i))
+    return np.array(out)
+
+
+def draw_spaced(ax: plt.Axes, tr: Trace, yshift: float = 0.0, t0: float = 0.0, t1: float | None = None,
+                lw: float = 1.0) -> int:
+    """The walker where it was, as often as it does not overlap itself (spaced_rows), the legs
+    coloured; returns the number drawn."""
+    rows = spaced_rows(tr, t0, t1)
+    for i in rows:
+        before = len(ax.lines)
+        draw_frame(ax, tr, int(i), 0.0, lw)
+        for ln in ax.lines[before:]:
+            ln.set_ydata(np.asarray(ln.get_ydata()) + yshift)
+    return len(rows)
+
+
+def stride_plot(tr: Trace, cycle: tuple[float, float], out: str | Path, title: str, n: int = 10) -> Path:
+    """One stride, large: the walker at n equal fractions of the stride from right heel strike."""
+    t0, t1 = cycle
+    times = t0 + (t1 - t0) * np.arange(n) / n
+    rows = frame_rows(tr, times)
+    labels = [f"{100 * (tr.t[i] - t0) / (t1 - t0):.0f} %\nt = {tr.t[i]:.2f} s" for i in rows]
+    return frames_plot(tr, rows, out, title, labels, per_row=n, inch_per_m=2.2, lw=2.0)
+
+
+def strip_plot(tr: Trace, t0: float, t1: float, every: float, out: str | Path, title: str,
+               per_row: int = 10, mark: tuple[float, float] | None = None) -> Path:
+    """The thesis's sampling (a walker every `every` seconds from t0 to t1), as a strip of
+    walkers side by side instead of drawn over each other; the times within `mark` (a
+    scheduled change) in red."""
+    rows = frame_rows(tr, np.arange(t0, t1 + 1e-9, every))
+    marked = [bool(mark and mark[0] - 1e-9 <= tr.t[i] <= mark[1] + 1e-9) for i in rows]
+    return frames_plot(tr, rows, out, title, [f"{tr.t[i]:.2f} s" for i in rows], per_row=per_row,
+                       inch_per_m=1.25, lw=1.3, marked=marked)
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("run", help="a run folder (with trace.csv)")
@@ -78,12 +220,23 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--from", dest="t0", type=float, default=0.0)
     ap.add_argument("--to", dest="t1", type=float, default=None)
     ap.add_argument("--out", default=None, help="PNG to write (default RUN/stick.png)")
+    ap.add_argument("--strip", action="store_true",
+                    help="the walkers side by side, each about its hips, instead of over each other along x")
     a = ap.parse_args(argv)
     if not (Path(a.run) / "trace.csv").exists():
         print(f"stick: {a.run}/trace.csv not found (run build/taga run ... --out {a.run} first)", file=sys.stderr)
         return 2
     try:
-        out = stick_figure(a.run, a.out or Path(a.run) / "stick.png", a.every, a.t0, a.t1)
+        out = Path(a.out or Path(a.run) / "stick.png")
+        if a.strip:
+            tr = read_trace(a.run)
+            t1 = float(tr.t[-1]) if a.t1 is None else a.t1
+            if not ((tr.t >= a.t0) & (tr.t <= t1)).any():
+                raise ValueError(f"the trace has no row from t = {a.t0:g} to t = {t1:g} s "
+                                 f"(it runs from {tr.t[0]:g} to {tr.t[-1]:g} s)")
+            out = strip_plot(tr, a.t0, t1, a.every, out, f"{Path(a.run).name}: a walker every {a.every:g} s")
+        else:
+            out = stick_figure(a.run, out, a.every, a.t0, a.t1)
     except ValueError as e:
         print(f"stick: {a.run}: {e}", file=sys.stderr)
         return 2

@@ -249,11 +249,19 @@ def test_every_run_of_the_plan_is_in_exactly_one_batch_and_a_step_shares_the_cor
     full = pconfig.load({"quick": "0", "results": "R"})
     traced = "runs/slope-progressive-up/value=0.0349066"  # a traced run that is a point of a coarse grid
     assert batch.static_owners(full)[traced].startswith("coarse.slopes.progressive-up.")
-    # a step known later leaves out the runs an earlier step owns
-    refine = {"refine": [0.0349066, 0.0436332]}
-    pairs = batch.step_runs(full, "fine.slopes.progressive-up", lambda k, n, s: refine)
-    assert dict(pairs)[traced] == batch.static_owners(full)[traced]
-    assert dict(pairs)["runs/slope-progressive-up/value=0.0436332"] == "fine.slopes.progressive-up.0"
+    # a sweep's search names no batch: its jobs run their points one after the other
+    # (pipeline/taga/search.py), and what waits for it waits for their results, one per task
+    coarse = {"tasks": [{"task": "bisect", "a": 0, "b": 4, "stable_a": True}, {"task": "extend", "from": 32, "dir": 1}]}
+    assert batch.step_runs(full, "fine.slopes.progressive-up", lambda k, n, s: coarse) == []
+    assert batch.manifests(full, ["fine.slopes.progressive-up"], lambda k, n, s: coarse) == [
+        "R/sweeps/slopes/progressive-up.search.0.json", "R/sweeps/slopes/progressive-up.search.1.json"]
+    # a step known later (the push map's grid, once its phases are known) deals its own runs,
+    # leaving out those an earlier step owns
+    ph = {"times": [round(12.3 + 0.05 * i, 4) for i in range(16)]}
+    pairs = batch.step_runs(full, "coarse.pushmap.map", lambda k, n, s: ph)
+    assert len(pairs) == 2 * 16 * 5 and all(b.startswith("coarse.pushmap.map.") for _, b in pairs)
+    assert "runs/push-phase/at=12.3+fx=-200" in dict(pairs)
+    assert batch.checkpoints_read("coarse.pushmap.map.0") == [("pushmap", "map", "phases")]
 
 
 def test_a_batch_runs_only_what_is_not_cached_and_each_run_keeps_its_own_log(cfg, made, tmp_path):

@@ -28,9 +28,10 @@ def test_the_1991_walker_converges_onto_its_limit_cycle(run_taga):
     assert s["return_map_distance"] == rm["distances"][-1] and s["return_map_distance"] < 0.5
     assert max(rm["distances"][-5:]) < rm["tol"]
     assert s["stopped_early"] is None and s["simulated_time"] == pytest.approx(20.0)
-    # the stable rule that decided: the first one, by default
-    assert s["stable"] is True and s["stable_rule"] == "hold" and s["stable_horizon"] == 10.0
-    assert s["stable_early"] is False
+    # the stable rule that decided: the horizon rule of the models; 20 s is shorter than the
+    # settle time and the horizon (5 + 30 s), so it is judged early, on its converged gait
+    assert s["stable"] is True and s["stable_rule"] == "horizon" and s["stable_horizon"] == 30.0
+    assert s["stable_early"] is True
 
 
 def test_early_stop_ends_the_run_where_it_converged(run_taga, tmp_path):
@@ -72,8 +73,26 @@ def test_the_horizon_rule_counts_a_converged_run_as_stable_early(run_taga):
     r = run_taga("run", MODEL91, "--duration", "8", "--no-trace", *horizon)
     assert r.code == 0 and r.summary["converged"] is False and r.summary["stable"] is None
     # the same 8 s under the first rule (10 s hold) is too short as well; at 20 s it is stable
-    r = run_taga("run", MODEL91, "--duration", "8", "--no-trace")
+    hold = ["--set", "outcome.measure.stable_rule=hold"]
+    r = run_taga("run", MODEL91, "--duration", "8", "--no-trace", *hold)
     assert r.summary["stable"] is None and r.summary["stable_rule"] == "hold"
+    r = run_taga("run", MODEL91, "--duration", "20", "--no-trace", *hold)
+    assert r.summary["stable"] is True and r.summary["stable_horizon"] == 10.0 and r.summary["stable_early"] is False
+
+
+def test_a_run_judged_by_the_horizon_stops_at_the_horizon(run_taga):
+    """With outcome.stop_when_converged, a run the horizon rule has judged ends there: the same
+    verdict as the run of exactly that length, and the reason in stopped_early."""
+    sets = ["--set", "outcome.measure.horizon=3.0", "--set", "outcome.limit_cycle.strides=100"]  # never converges
+    stop = run_taga("run", MODEL91, "--duration", "20", "--no-trace", *sets, "--set", "outcome.stop_when_converged=true",
+                    out="stop")
+    cut = run_taga("run", MODEL91, "--duration", "8", "--no-trace", *sets, out="cut")
+    assert stop.code == 0 and cut.code == 0, stop.stderr
+    s, c = stop.summary, cut.summary
+    assert s["simulated_time"] == pytest.approx(8.0, abs=2e-4)  # settle_time 5 s + the 3 s horizon
+    assert s["stopped_early"]["reason"].startswith("horizon") and c["stopped_early"] is None
+    assert s["stable"] is True and s["stable"] == c["stable"] and s["stable_early"] is False
+    assert (stop.out / "events.csv").read_text().splitlines()[-1].endswith("stop,horizon: 3 s after the last change")
 
 
 def test_a_split_run_keeps_its_return_map(run_taga, tmp_path):

@@ -20,4 +20,4 @@ def test_every_scenario_gives_the_recorded_results(taga):
                        text=True, timeout=900)
     differing = [line for line in p.stdout.splitlines() if line.startswith("DIFFERS")]
     assert p.returncode == 0 and not differing, "\n".join(differing) or p.stderr
-    assert "42 same, 0 differ" in p.stdout
+    assert "44 same, 0 differ" in p.stdout

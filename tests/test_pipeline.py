@@ -16,6 +16,7 @@ import pytest
 import yaml
 
 from conftest import ROOT, SANITIZED
+from pipeline.taga import naming, pconfig, regress
 from pipeline.taga.runner import taga_bin
 
 pytestmark = [pytest.mark.skipif(SANITIZED, reason="the pipeline runs the plain build; its pieces are tested under the sanitizers"),
@@ -70,7 +71,8 @@ def test_every_table_number_comes_from_the_runs(quick):
             expected.append(f"{st[k]:.3f}")
     for g, r in n["robustness"].items():
         sw = json.loads((quick / "sweeps" / "robustness" / f"{g}.json").read_text())
-        assert r["range"] == sw["containing_reference"]
+        conf = json.loads((quick / "sweeps" / "robustness" / f"{g}.confirm.json").read_text())
+        assert r["range"] == regress.confirmed_range(conf, sw["containing_reference"])  # the confirmed range
         assert r["intervals"] == sw["intervals"]
         if r["range"]:
             expected.append(f"{(r['range'][0] - 1) * 100:+.0f}%")
@@ -90,6 +92,44 @@ def test_every_table_number_comes_from_the_runs(quick):
     assert not missing, missing
     for bad in (r"\bnan\b", r"\bNone\b", r"\binf\b", r"\{\{", r"\}\}"):
         assert not re.search(bad, text), bad
+
+
+def test_the_stability_block_is_read_from_its_runs(quick):
+    """Issue 13 on the quick pipeline: every run is judged by the horizon rule of the config, the
+    sweeps' edges are searched and confirmed by long runs, the push-phase map and the Floquet
+    estimates are in the report as their files give them."""
+    cfg = pconfig.load({"quick": "1", "results": str(quick)})
+    n = json.loads((quick / "report" / "numbers.json").read_text())["stability"]
+    assert n["stable_rule"]["rule"] == "horizon" and n["stable_rule"]["horizon"] == cfg["stable"]["horizon"]
+    for s in quick.glob("runs/*/*/summary.json"):
+        d = json.loads(s.read_text())
+        if "params_hash" in d and "stable_rule" in d:
+            assert d["stable_rule"] == "horizon" and d["stable_horizon"] == float(
+                naming.decode(s.parent.name).get("horizon", cfg["stable"]["horizon"])), s
+    for g in cfg["robustness"]["groups"]:
+        sw = json.loads((quick / "sweeps" / "robustness" / f"{g}.json").read_text())
+        conf = json.loads((quick / "sweeps" / "robustness" / f"{g}.confirm.json").read_text())
+        row = n["confirmed_ranges"][f"robustness.{g}"]
+        assert row["horizon"] == sw["containing_reference"]
+        assert row["confirmed"] == regress.confirmed_range(conf, sw["containing_reference"])
+        assert "refine" in sw or "ends" in sw
+        for e in conf["edges"]:  # the long runs: no early stop, the horizon to their end
+            for r in e["runs"]:
+                d = json.loads((quick / r / "summary.json").read_text())
+                assert d["stopped_early"] is None
+                assert d["outcome"] == "fell" or d["simulated_time"] >= e["duration"] - 1e-3
+                assert d["stable_since"] + d["stable_horizon"] <= e["duration"] + 1e-3
+    pm = json.loads((quick / "sweeps" / "pushmap" / "map.json").read_text())
+    for d in ("forward", "backward"):
+        assert n["pushmap"][d]["smallest_fatal"] == pm["directions"][d]["smallest_fatal"]
+        assert n["pushmap"][d]["verdict_phases"] == cfg["pushmap"]["phases"]
+    assert len(pm["phases"]["times"]) == cfg["pushmap"]["phases"]
+    for e in cfg["floquet"]["eps"]:
+        f = json.loads((quick / "floquet" / f"eps={e:g}" / "floquet.json").read_text())
+        assert n["floquet"]["estimates"][f"{e:g}"] == f["max_abs_multiplier"]
+    assert (n["floquet"]["margin"] is None) == (not n["floquet"]["reliable"])
+    text = " ".join(pdf_text(quick / "report" / "report.pdf").split())
+    assert "means here" in text and "Pushes at every phase" in text and "stability margin" in text
 
 
 def test_crashed_runs_are_recorded(quick, tmp_path):
@@ -253,3 +293,48 @@ def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_
         assert a == b, (scenario, key)
         checked += 1
     assert checked == 2
+
+
+# ---- the report says what it shows, from the runs only ---------------------------------------
+def test_the_same_results_give_the_same_report(quick, tmp_path):
+    """The report is built from the runs and the config only (its dates and provenance from the
+    runs' records): built again from a copy of the same results, index.html is the same byte
+    for byte, and Snakemake has nothing left to do (every rule's stamp is stable)."""
+    res = tmp_path / "res"
+    shutil.copytree(quick, res, ignore=shutil.ignore_patterns("trace.csv", "report", ".snakemake", ".lock"))
+    for t in quick.glob("runs/*/*/trace.csv"):
+        (res / t.relative_to(quick)).symlink_to(t)
+    py = str(ROOT / ".venv" / "bin" / "python")
+    for _ in range(2):
+        p = subprocess.run([py, "report/build.py", "--results", str(res), "--quick", "--parts", str(res / "report-parts")],
+                           cwd=ROOT, capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr[-3000:]
+        assert (res / "report" / "index.html").read_bytes() == (quick / "report" / "index.html").read_bytes()
+    dry = subprocess.run([*SNAKEMAKE, "-n", "--rerun-triggers", "params", "input", "code", "--config", "quick=1",
+                          f"results={quick}"], cwd=ROOT, capture_output=True, text=True, env={**os.environ, "TAGA_BIN": str(taga_bin())})
+    assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-3000:]
+
+
+def test_the_report_shows_no_pipeline_timing_no_issue_numbers_and_its_gait_card(quick):
+    html = (quick / "report" / "index.html").read_text()
+    for bad in (r"real-time factor", r"us/step", r"\bissue \d", r"\bIssue \d", r"wall time of"):
+        assert not re.search(bad, html), bad
+    n = json.loads((quick / "report" / "numbers.json").read_text())
+    assert "real_time_factor" not in n["steady"] and "step_cost_us" not in n["steady"]
+    from pipeline.taga import pconfig
+    run = pconfig.gait_run(pconfig.load({"quick": "1", "results": str(quick)}))
+    card = json.loads((quick / run / "gait.json").read_text())
+    assert n["gait"]["passed"] == card["checks_passed"] and n["gait"]["total"] == card["checks_total"] > 10
+    assert "Does it walk like a person?" in html and "figures/gait_card_steady.png" in html
+    assert f"{card['checks_passed']} of {card['checks_total']} checks pass" in html
+    assert html.index("Steady walking") < html.index("Does it walk like a person?") < html.index("Robustness")
+    rec = json.loads((quick / "runs" / "steady" / "default" / "provenance.json").read_text())
+    assert n["provenance"]["commit"] == (rec["commit"] or "not recorded") and rec["compiler"] in html
+    assert "Built by <code>make report</code>" in html and rec["date"] in html
+
+
+def test_the_report_players_play_offline_in_headless_chromium(quick):
+    from test_player import CHROMIUM, check_players
+    if CHROMIUM is None:
+        pytest.skip("chromium is not installed (make test installs it: apt-get install chromium)")
+    check_players(quick / "report" / "index.html")

@@ -4,6 +4,7 @@ reference, and what counts as stable. No simulator run: each stability is given.
 from __future__ import annotations
 
 import json
+import math
 import random
 
 import pytest
@@ -143,3 +144,128 @@ def test_an_edge_between_fine_points_is_bracketed_within_one_fine_step():
 def test_a_scan_that_is_stable_at_its_end_reports_the_end():
     ivs = scan(lambda x: x >= 0.35, 0.0, 2.0, 0.1, FINE)
     assert close(ivs, [(0.35, 2.0)])  # the upper end is the scan's (the report marks it "scan end")
+
+
+# ---- the search after the coarse grid (pipeline/taga/search.py, issue 13 item 3) -------------
+from pipeline.taga import search  # noqa: E402
+
+LINE = search.Line(anchor=0.0, fine=0.01, step=10, lo=0, hi=400)  # factors 0 to 4 by 0.01, coarse 0.1
+
+
+def run_search(stable_value, line: search.Line = LINE, lo: float = 0.0, hi: float = 2.0):
+    """The sweep as the pipeline now runs it: the coarse grid, then every task (bisections and
+    extensions) with the oracle, counting the runs. Returns (intervals of values, runs, ended)."""
+    calls: list[int] = []
+
+    def oracle(n: int) -> bool:
+        calls.append(n)
+        return stable_value(line.value(n))
+    coarse = [(n, oracle(n)) for n in range(line.index(lo), line.index(hi) + 1, line.step)]
+    pts, ended = list(coarse), {}
+    for t in search.tasks(coarse, line):
+        if t["task"] == "bisect":
+            pts += search.bisect(t["a"], t["b"], t["stable_a"], oracle)
+        else:
+            probes, how = search.extend(t["from"], t["dir"], line, oracle)
+            pts += probes
+            ended[t["dir"]] = how
+    assert len(calls) == len(set(calls)), "no point is run twice"
+    ivs = [(line.value(a), line.value(b)) for a, b in search.intervals(pts)]
+    return ivs, len(calls), ended, pts
+
+
+def test_line_maps_indices_to_the_values_of_the_grid_and_back():
+    assert LINE.value(0) == 0.0 and LINE.value(78) == 0.78 and LINE.value(10) == 0.1
+    assert all(LINE.index(LINE.value(n)) == n for n in range(-50, 450))
+    slope = search.Line(anchor=0.0, fine=0.5, step=4, lo=0, hi=60, sign=-1, degrees=True)
+    assert slope.value(4) == round(-math.radians(2.0), 7)  # the coarse slope grid's value, as the runs' keys
+    assert all(slope.index(slope.value(n)) == n for n in range(0, 61))
+    grav = search.Line(anchor=1.81, fine=0.25, step=4, lo=-6, hi=32)
+    assert grav.value(-6) == 0.31 and grav.value(4) == 2.81 and grav.index(0.31) == -6
+
+
+def test_tasks_bisect_each_disagreeing_neighbour_pair_and_extend_stable_ends():
+    coarse = [(0, False), (10, True), (20, True), (30, False), (40, True)]
+    t = search.tasks(coarse, search.Line(0.0, 0.01, 10, 0, 60))
+    assert [x for x in t if x["task"] == "bisect"] == [
+        {"task": "bisect", "a": 0, "b": 10, "stable_a": False}, {"task": "bisect", "a": 20, "b": 30, "stable_a": True},
+        {"task": "bisect", "a": 30, "b": 40, "stable_a": False}]
+    assert [x for x in t if x["task"] == "extend"] == [{"task": "extend", "from": 40, "dir": 1}]
+    # at the declared limit, or not stable at the end: nothing to extend; neighbours one step apart: nothing to bisect
+    assert search.tasks(coarse, search.Line(0.0, 0.01, 10, 0, 40)) == t[:-1]
+    assert search.tasks([(0, True), (1, False)], LINE) == []
+
+
+def test_bisection_finds_each_edge_to_the_fine_step_in_fewer_runs_than_refinement():
+    def stable(x: float) -> bool:
+        return 0.43 - 1e-9 <= x <= 1.27 + 1e-9
+    ivs, runs, ended, _ = run_search(stable)
+    assert close(ivs, [(0.43, 1.27)])
+    # 21 coarse points and at most ceil(log2(10)) = 4 bisection runs per edge, against 9 per edge
+    # for every-1 % refinement
+    assert 21 + 2 * 3 <= runs <= 21 + 2 * 4
+    refined = len(sweep.refinement([(x, stable(x)) for x in sweep.grid(0.0, 2.0, 0.1)], FINE))
+    assert refined == 18 and runs - 21 < refined
+    assert ended == {}
+
+
+def test_every_stable_interval_among_the_runs_is_still_reported():
+    def stable(x: float) -> bool:
+        return 0.43 - 1e-9 <= x <= 1.27 + 1e-9 or 1.55 - 1e-9 <= x <= 1.72 + 1e-9
+    ivs, _, _, _ = run_search(stable)
+    assert close(ivs, [(0.43, 1.27), (1.55, 1.72)])
+    assert close(sweep.containing(ivs, 1.0), (0.43, 1.27))
+
+
+def test_a_range_that_reaches_the_scan_end_is_extended_until_it_fails():
+    ivs, runs, ended, _ = run_search(lambda x: 0.35 - 1e-9 <= x <= 2.63 + 1e-9)
+    assert close(ivs, [(0.35, 2.63)])  # beyond the coarse scan's 2.0, to the fine step
+    assert ended == {1: "failure"}
+    assert runs == 21 + 4 + 7 + 4  # the low edge's bisection, 2.1..2.7 by coarse steps, the high edge's bisection
+
+
+def test_a_range_stable_up_to_the_declared_limit_is_marked_as_such():
+    ivs, _, ended, _ = run_search(lambda x: x >= 0.35 - 1e-9, line=search.Line(0.0, 0.01, 10, 0, 255))
+    assert close(ivs, [(0.35, 2.55)])  # the limit is run even off the coarse grid
+    assert ended == {1: "limit"}
+    # and at the low end: a scan from 0.6 extended down to its limit 0.2, which fails there
+    ivs, _, ended, _ = run_search(lambda x: 0.27 - 1e-9 <= x <= 1.3 + 1e-9, line=search.Line(0.0, 0.01, 10, 20, 400),
+                                  lo=0.6, hi=2.0)
+    assert close(ivs, [(0.27, 1.3)]) and ended == {-1: "failure"}
+
+
+def test_the_edges_of_the_range_containing_the_reference():
+    pts = [(0, False), (43, True), (42, False), (100, True), (127, True), (128, False), (200, True)]
+    assert search.edge(pts, 100, "lo") == (43, 42)
+    assert search.edge(pts, 100, "hi") == (127, 128)
+    assert search.edge([(0, True), (100, True)], 100, "hi") == (100, None)  # nothing beyond: the scan's end
+    assert search.edge([(100, False)], 100, "lo") is None  # the reference itself is not stable
+
+
+def test_a_confirmation_moves_an_edge_inward_until_the_long_run_survives():
+    long_ok = lambda n: 45 <= n <= 125  # noqa: E731  the long runs fail nearer the edges than the horizon's
+    c = search.confirm(43, 42, 100, 10, long_ok)
+    assert c["confirmed"] == 45 and c["inside"] == [(43, False), (44, False), (45, True)] and c["outside"] == (42, False)
+    c = search.confirm(127, 128, 100, 10, long_ok)
+    assert c["confirmed"] == 125 and [n for n, _ in c["inside"]] == [127, 126, 125]
+    # an edge that holds: one long run inside, one outside
+    c = search.confirm(125, 126, 100, 10, long_ok)
+    assert c["confirmed"] == 125 and c["inside"] == [(125, True)] and c["outside"] == (126, False)
+    # at most `steps` moves, and never past the reference
+    assert search.confirm(43, 42, 100, 1, long_ok)["confirmed"] is None
+    assert search.confirm(102, 103, 100, 10, lambda n: False)["inside"][-1][0] == 100
+
+
+def test_the_ends_of_a_sweep_say_whether_and_how_its_scan_was_passed():
+    from pipeline.taga import sweep_step
+    coarse = [LINE.value(n) for n in range(0, 201, 10)]
+    ext = {"task": {"task": "extend", "from": 200, "dir": 1}, "ended": "failure",
+           "probes": [[2.1, False], [2.05, True], [2.08, False], [2.06, True], [2.07, False]]}
+    e = sweep_step.ends(coarse, [], [0.83, 2.06], [ext], LINE)
+    assert e["hi"] == {"scan_end": 2.0, "reached": True, "limit": 4.0, "extended": "failure", "to": 2.1}
+    assert e["lo"] == {"scan_end": 0.0, "reached": False, "limit": 0.0, "extended": None, "to": None}
+    lim = {"task": {"task": "extend", "from": 200, "dir": 1}, "ended": "limit",
+           "probes": [[LINE.value(n), True] for n in range(210, 401, 10)]}
+    e = sweep_step.ends(coarse, [], [0.83, 4.0], [lim], LINE)
+    assert e["hi"]["reached"] and e["hi"]["extended"] == "limit" and e["hi"]["to"] == 4.0
+    assert sweep_step.ends(coarse, [], None, [], LINE)["hi"]["reached"] is False  # no range: nothing reached

@@ -349,7 +349,7 @@ outcome:
     tol: 1.0
     strides: 5
   measure:
-    source: {stable_rule: "choice: hold, the rule every result before issue 13 was judged by (horizon: issue 13's stricter rule)",
+    source: {stable_rule: "choice: horizon, issue 13's stricter rule (hold: the rule every result before it was judged by)",
              horizon: "choice: issue 13 (30 s after the last change)"}
     settle_time: 4.0
     debounce: 0.02
@@ -357,7 +357,7 @@ outcome:
     min_speed: 0.1
     after_settle: 2.0
     hold_time: 10.0
-    stable_rule: hold
+    stable_rule: horizon
     horizon: 30.0
 
 run:

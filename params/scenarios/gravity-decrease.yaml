@@ -10,6 +10,6 @@ schedule:
     value: 8.81
     ramp: 10.0
 run:
-  source: {duration: "choice: the ramp and 10 s more", trace_every: "choice"}
-  duration: 25.0
+  source: {duration: "choice: the change and outcome.measure.horizon (30 s) after it, the stable rule's window", trace_every: "choice"}
+  duration: 43.0
   trace_every: 0.01

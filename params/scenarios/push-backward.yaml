@@ -11,6 +11,6 @@ schedule:
     force: [-200.0, 0.0]
     duration: 0.1
 run:
-  source: {duration: "choice: the push and outcome.measure.hold_time after it", trace_every: "choice"}
-  duration: 16.0
+  source: {duration: "choice: the change and outcome.measure.horizon (30 s) after it, the stable rule's window", trace_every: "choice"}
+  duration: 35.1
   trace_every: 0.01

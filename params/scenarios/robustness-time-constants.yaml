@@ -10,6 +10,6 @@ schedule:
     group: time_constants
     factor: 1.0
 run:
-  source: {duration: "choice: the change and outcome.measure.hold_time after it", trace_every: "choice"}
-  duration: 17.0
+  source: {duration: "choice: the change and outcome.measure.horizon (30 s) after it, the stable rule's window", trace_every: "choice"}
+  duration: 35.0
   trace_every: 0.01

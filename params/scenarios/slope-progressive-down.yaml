@@ -11,6 +11,6 @@ schedule:
     value: -0.03
     ramp: 5.0
 run:
-  source: {duration: "thesis 4.2.1 (20 s runs)", trace_every: "choice"}
-  duration: 20.0
+  source: {duration: "choice: the change and outcome.measure.horizon (30 s) after it, the stable rule's window", trace_every: "choice"}
+  duration: 38.0
   trace_every: 0.01

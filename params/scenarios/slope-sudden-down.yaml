@@ -9,6 +9,6 @@ schedule:
     action: slope
     value: -0.02
 run:
-  source: {duration: "choice: 14 m and 10 s more at the walker's speed", trace_every: "choice"}
-  duration: 30.0
+  source: {duration: "choice: the change and outcome.measure.horizon (30 s) after it, the stable rule's window (the hip reaches 14 m by about 16 s at 0.9 m/s; the pipeline's runs stop at the horizon)", trace_every: "choice"}
+  duration: 50.0
   trace_every: 0.01

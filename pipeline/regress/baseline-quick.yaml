@@ -4,14 +4,26 @@ measures:
   robustness.feedback.high:
     value: 1.4
     tolerance: 0.015
+  robustness.feedback.horizon_high:
+    value: 1.4
+    tolerance: 0.015
+  robustness.feedback.horizon_low:
+    value: 0.6
+    tolerance: 0.015
   robustness.feedback.low:
     value: 0.6
     tolerance: 0.015
   robustness.rhythmic.high:
+    value: 1.2
+    tolerance: 0.015
+  robustness.rhythmic.horizon_high:
     value: 1.4
     tolerance: 0.015
+  robustness.rhythmic.horizon_low:
+    value: 0.8
+    tolerance: 0.015
   robustness.rhythmic.low:
-    value: 0.6
+    value: 0.8
     tolerance: 0.015
   steady.cycles:
     value: 4

@@ -2,34 +2,64 @@
 source: 'regression baseline: `make regress UPDATE=1`'
 measures:
   robustness.feedback.high:
-    value: 1.71
+    value: 1.75
+    tolerance: 0.015
+  robustness.feedback.horizon_high:
+    value: 1.75
+    tolerance: 0.015
+  robustness.feedback.horizon_low:
+    value: 0.51
     tolerance: 0.015
   robustness.feedback.low:
-    value: 0.5
+    value: 0.51
     tolerance: 0.015
   robustness.impedance.high:
-    value: 2.0
+    value: 1.98
+    tolerance: 0.015
+  robustness.impedance.horizon_high:
+    value: 2.01
+    tolerance: 0.015
+  robustness.impedance.horizon_low:
+    value: 0.83
     tolerance: 0.015
   robustness.impedance.low:
-    value: 0.76
+    value: 0.83
     tolerance: 0.015
   robustness.rhythmic.high:
-    value: 1.57
+    value: 1.11
+    tolerance: 0.015
+  robustness.rhythmic.horizon_high:
+    value: 1.11
+    tolerance: 0.015
+  robustness.rhythmic.horizon_low:
+    value: 0.67
     tolerance: 0.015
   robustness.rhythmic.low:
-    value: 0.66
+    value: 0.67
     tolerance: 0.015
   robustness.time_constants.high:
-    value: 1.31
+    value: 1.14
+    tolerance: 0.015
+  robustness.time_constants.horizon_high:
+    value: 1.15
+    tolerance: 0.015
+  robustness.time_constants.horizon_low:
+    value: 0.57
     tolerance: 0.015
   robustness.time_constants.low:
     value: 0.57
     tolerance: 0.015
   robustness.weights.high:
-    value: 1.6
+    value: 1.46
+    tolerance: 0.015
+  robustness.weights.horizon_high:
+    value: 1.5
+    tolerance: 0.015
+  robustness.weights.horizon_low:
+    value: 0.83
     tolerance: 0.015
   robustness.weights.low:
-    value: 0.78
+    value: 0.83
     tolerance: 0.015
   steady.cycles:
     value: 7

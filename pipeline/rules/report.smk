@@ -2,11 +2,16 @@
 # section that draws figures is its own job, run as soon as its runs are done; the last job
 # merges them (pipeline/taga/reportplan.py).
 
+# Both rules also read the report's code, template, reference values and config
+# (reportplan.report_code), and take their hash as a param: a change to any rebuilds the report.
 rule report_part:
-    input: lambda w: reportplan.part_inputs(CFG, w.part)
+    input:
+        lambda w: reportplan.part_inputs(CFG, w.part),
+        code=reportplan.report_code(CFG),
     output: f"{RES}/report-parts/{{part}}.json"
     params:
         quick="--quick" if CFG.get("quick") else "",
+        code=reportplan.report_stamp(CFG),
     shell: "{PY} report/build.py --results {RES} --model {CFG[model]} {params.quick} --part {wildcards.part} --out {output}"
 
 
@@ -14,6 +19,7 @@ rule report:
     input:
         reportplan.report_inputs(CFG),
         parts=reportplan.part_files(CFG),
+        code=reportplan.report_code(CFG),
     # update(): Snakemake neither deletes the previous report before the job nor after a
     # failure; build.py writes report.part/ and swaps it in when complete.
     output:
@@ -22,13 +28,31 @@ rule report:
         numbers=update(f"{RES}/report/numbers.json"),
     params:
         quick="--quick" if CFG.get("quick") else "",
+        code=reportplan.report_stamp(CFG),
     shell: "{PY} report/build.py --results {RES} --model {CFG[model]} {params.quick} --parts {RES}/report-parts"
 
 
 rule regress:
     input:
         sweeps=reportplan.sweep_files(CFG, ("robustness",)),
+        confirm=reportplan.confirm_files(CFG, ("robustness",)),
         steady=batch.manifests_of(CFG, ["runs/steady/default"]),
     output: f"{RES}/regress/measures.json"
     params: steady=f"{RES}/runs/steady/default/summary.json"
-    shell: "{PY} -m pipeline.taga.regress collect --sweeps {input.sweeps} --steady {params.steady} --out {output} {VALIDATE}"
+    shell: "{PY} -m pipeline.taga.regress collect --sweeps {input.sweeps} --confirm {input.confirm} --steady {params.steady} --out {output} {VALIDATE}"
+
+
+# The gait card of the steady walk (pipeline/taga/gait.py), for the report's "Does it walk
+# like a person?": gait.json and gait.png beside the run's trace.
+if pconfig.gait_run(CFG):
+    rule gait:
+        input:
+            batch.manifests_of(CFG, [pconfig.gait_run(CFG)]),
+            code=reportplan.GAIT_CODE,
+        output: reportplan.gait_files(CFG)
+        params:
+            run=f"{RES}/{pconfig.gait_run(CFG)}",
+            code=reportplan.gait_stamp(),
+        resources:
+            mem_mb=600,
+        shell: "{PY} -m pipeline.taga.gait {params.run} > {params.run}/gait.log"

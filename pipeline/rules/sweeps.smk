@@ -2,6 +2,11 @@
 # different stability; the stable intervals of each sweep in sweeps/<kind>/<name>.json. Each
 # step waits for the batches that run its runs (pipeline/taga/batch.py) and reads their summaries.
 
+# Each sweep step is keyed on its code (pipeline/taga/sweep_step.py and what it imports) by a
+# param: a change to it redoes the steps (not their runs, which are keyed on their parameters).
+SWEEP_CODE = stamps.code_hash(stamps.code_files("pipeline/taga/sweep_step.py"))
+
+
 def _waits(*steps):
     return lambda w: batch.manifests(CFG, [s.format(name=w.name) for s in steps], _read)
 
@@ -13,7 +18,9 @@ def _reads(*steps):
 checkpoint robustness_coarse:
     input: _waits("coarse.robustness.{name}")
     output: f"{RES}/sweeps/robustness/{{name}}.coarse.json"
-    params: summaries=_reads("coarse.robustness.{name}")
+    params:
+        summaries=_reads("coarse.robustness.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step coarse --axis factor --fine {CFG[robustness][fine]} --out {output} {VALIDATE} {params.summaries}"
 
 
@@ -23,6 +30,7 @@ rule robustness_range:
     params:
         reference=pconfig.sweep_reference(CFG, "robustness"),
         summaries=_reads("coarse.robustness.{name}", "fine.robustness.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step final --axis factor --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
@@ -32,6 +40,7 @@ checkpoint slopes_coarse:
     params:
         fine=lambda w: pconfig.slope_fine(CFG, w.name),
         summaries=_reads("coarse.slopes.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step coarse --axis value --fine {params.fine} --out {output} {VALIDATE} {params.summaries}"
 
 
@@ -41,13 +50,16 @@ rule slopes_range:
     params:
         reference=pconfig.sweep_reference(CFG, "slopes"),
         summaries=_reads("coarse.slopes.{name}", "fine.slopes.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step final --axis value --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
 checkpoint gravity_coarse:
     input: _waits("coarse.gravity.{name}")
     output: f"{RES}/sweeps/gravity/{{name}}.coarse.json"
-    params: summaries=_reads("coarse.gravity.{name}")
+    params:
+        summaries=_reads("coarse.gravity.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step coarse --axis value --fine {CFG[gravity][fine]} --out {output} {VALIDATE} {params.summaries}"
 
 
@@ -57,6 +69,7 @@ rule gravity_range:
     params:
         reference=pconfig.sweep_reference(CFG, "gravity"),
         summaries=_reads("coarse.gravity.{name}", "fine.gravity.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step final --axis value --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
@@ -64,7 +77,9 @@ rule gravity_range:
 checkpoint robustness_cvode_coarse:
     input: _waits("coarse.robustness-cvode.{name}")
     output: f"{RES}/sweeps/robustness-cvode/{{name}}.coarse.json"
-    params: summaries=_reads("coarse.robustness-cvode.{name}")
+    params:
+        summaries=_reads("coarse.robustness-cvode.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step coarse --axis factor --fine {CFG[robustness][fine]} --out {output} {VALIDATE} {params.summaries}"
 
 
@@ -74,6 +89,7 @@ checkpoint robustness_cvode_range:
     params:
         reference=pconfig.sweep_reference(CFG, "robustness"),
         summaries=_reads("coarse.robustness-cvode.{name}", "fine.robustness-cvode.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step final --axis factor --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
@@ -83,5 +99,7 @@ rule robustness_cvode_dense:
         final=f"{RES}/sweeps/robustness-cvode/{{name}}.json",
         batches=_waits("dense.robustness-cvode.{name}"),
     output: f"{RES}/sweeps/robustness-cvode/{{name}}.dense.json"
-    params: summaries=_reads("dense.robustness-cvode.{name}")
+    params:
+        summaries=_reads("dense.robustness-cvode.{name}"),
+        code=SWEEP_CODE,
     shell: "{PY} -m pipeline.taga.sweep_step solvers --axis factor --final {input.final} --out {output} {VALIDATE} {params.summaries}"

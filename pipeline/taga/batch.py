@@ -24,7 +24,12 @@ batches too.
     python -m pipeline.taga.batch --batch STEP.J --out MANIFEST [--results DIR] [--quick 0|1] [--model M]
 
 Step names: `coarse.KIND.NAME`, `fine.KIND.NAME`, `dense.robustness-cvode.NAME` (KIND one of
-robustness, slopes, gravity, robustness-cvode), `single`, `traced`, `timestep`, `integrators`.
+robustness, slopes, gravity, robustness-cvode, robustness-joints), `single`, `traced`, `timestep`,
+`integrators`, `joints` (the steady walk with the thesis's joints, pipeline/taga/joints.py),
+`pushbase` (the unpushed walk of the push-phase map), `coarse.pushmap.map` (its grid, known once
+the phases are). `fine.KIND.NAME` names no batch: a sweep's search after its coarse grid runs in
+search jobs (pipeline/taga/search.py, rule sweep_search), one per bisection or extension, whose
+results list the runs they made.
 """
 from __future__ import annotations
 
@@ -36,15 +41,16 @@ import sys
 from pathlib import Path
 from typing import Callable, Iterable
 
-from . import atomic, pconfig, stamps, validate
+from . import atomic, joints, pconfig, pushmap, stamps, validate
 from .runner import ROOT
 
 # (kind, name, stage) -> the JSON of a sweep's checkpoint: stage "coarse" is
-# sweeps/KIND/NAME.coarse.json (what to refine), "range" is sweeps/KIND/NAME.json.
+# sweeps/KIND/NAME.coarse.json (what to search: pipeline/taga/search.py), "range" is
+# sweeps/KIND/NAME.json, "phases" sweeps/pushmap/NAME.phases.json (the push-phase map's times).
 Reader = Callable[[str, str, str], dict]
 
-KINDS = ("robustness", "slopes", "gravity", "robustness-cvode")
-STATIC = ("single", "traced", "timestep", "integrators")
+KINDS = ("robustness", "slopes", "gravity", "robustness-cvode", joints.KIND)
+STATIC = ("single", "traced", "timestep", "integrators", "joints", "pushbase")
 
 
 def file_reader(results: str | Path) -> Reader:
@@ -52,7 +58,7 @@ def file_reader(results: str | Path) -> Reader:
     base = Path(results) if Path(results).is_absolute() else ROOT / results
 
     def read(kind: str, name: str, stage: str) -> dict:
-        f = base / "sweeps" / kind / (f"{name}.coarse.json" if stage == "coarse" else f"{name}.json")
+        f = base / "sweeps" / kind / (f"{name}.{stage}.json" if stage in ("coarse", "phases") else f"{name}.json")
         return json.loads(f.read_text())
     return read
 
@@ -63,16 +69,19 @@ def sweeps(cfg: dict) -> list[tuple[str, str]]:
     out += [("slopes", s) for s in cfg["slopes"]["sweeps"]]
     out += [("gravity", s) for s in cfg["gravity"]["sweeps"]]
     out += [("robustness-cvode", g) for g in cfg["integrators"].get("robustness_groups") or []]
+    out += [(joints.KIND, g) for g in joints.groups(cfg)]  # the thesis's joints (pipeline/taga/joints.py)
     return out
 
 
 def coarse_runs(cfg: dict, kind: str, name: str) -> list[str]:
     return {"robustness": pconfig.robustness_coarse, "slopes": pconfig.slope_coarse, "gravity": pconfig.gravity_coarse,
-            "robustness-cvode": pconfig.robustness_coarse_cvode}[kind](cfg, name)
+            "robustness-cvode": pconfig.robustness_coarse_cvode, joints.KIND: joints.coarse_runs}[kind](cfg, name)
 
 
-def fine_runs(cfg: dict, kind: str, name: str, read: Reader) -> list[str]:
-    return pconfig.sweep_runs(cfg, kind, name, read(kind, name, "coarse")["refine"])
+def search_outputs(cfg: dict, kind: str, name: str, read: Reader) -> list[str]:
+    """The search jobs' results of a sweep (step `fine.KIND.NAME`): one per task of its coarse
+    checkpoint (a bisection or an extension, pipeline/taga/search.py), each listing its runs."""
+    return [f"{cfg['results']}/sweeps/{kind}/{name}.search.{j}.json" for j in range(len(read(kind, name, "coarse")["tasks"]))]
 
 
 def dense_runs(cfg: dict, name: str, read: Reader) -> list[str]:
@@ -82,7 +91,10 @@ def dense_runs(cfg: dict, name: str, read: Reader) -> list[str]:
 def _static_lists(cfg: dict) -> list[tuple[str, list[str]]]:
     lists = [(f"coarse.{k}.{n}", coarse_runs(cfg, k, n)) for k, n in sweeps(cfg)]
     lists += [("single", pconfig.single_runs(cfg)), ("traced", pconfig.traced_runs(cfg)),
-              ("timestep", pconfig.timestep_runs(cfg)), ("integrators", pconfig.integrator_runs(cfg))]
+              ("timestep", pconfig.timestep_runs(cfg)), ("integrators", pconfig.integrator_runs(cfg)),
+              ("joints", joints.steady_runs(cfg))]
+    # the unpushed walk that gives the push-phase map its phases
+    lists.append(("pushbase", [pushmap.base_run(cfg)] if cfg.get("pushmap") else []))
     return lists
 
 
@@ -126,7 +138,9 @@ def step_runs(cfg: dict, step: str, read: Reader) -> list[tuple[str, str]]:
         return [(r, owner[r]) for r in dict.fromkeys(lists[step])]
     owner = dict(owner)
     if kind[0] == "fine" and len(kind) == 3:
-        runs = list(dict.fromkeys(fine_runs(cfg, kind[1], kind[2], read)))
+        return []  # a sweep's search: its jobs run their points one after the other (search_outputs)
+    elif kind[:2] == ["coarse", "pushmap"] and len(kind) == 3:
+        runs = list(dict.fromkeys(pushmap.coarse_runs(cfg, read("pushmap", kind[2], "phases"))))
     elif kind[0] == "dense" and len(kind) == 3 and kind[1] == "robustness-cvode":
         owner.update(step_runs(cfg, f"fine.robustness-cvode.{kind[2]}", read))
         runs = list(dict.fromkeys(dense_runs(cfg, kind[2], read)))
@@ -154,8 +168,16 @@ def manifest(cfg: dict, batch: str) -> str:
 
 
 def manifests(cfg: dict, steps: Iterable[str], read: Reader) -> list[str]:
-    """The manifests of every batch that runs a run of these steps (what a consumer waits for)."""
-    return sorted({manifest(cfg, b) for s in steps for _, b in step_runs(cfg, s, read)})
+    """The manifests of every batch that runs a run of these steps (what a consumer waits for);
+    for a sweep's search (`fine.KIND.NAME`), the results of its search jobs."""
+    out = set()
+    for s in steps:
+        k = s.split(".")
+        if k[0] == "fine" and len(k) == 3:
+            out |= set(search_outputs(cfg, k[1], k[2], read))
+        else:
+            out |= {manifest(cfg, b) for _, b in step_runs(cfg, s, read)}
+    return sorted(out)
 
 
 def manifests_of(cfg: dict, runs: Iterable[str]) -> list[str]:
@@ -191,8 +213,8 @@ def checkpoints_read(batch: str) -> list[tuple[str, str, str]]:
     """The checkpoints (kind, name, stage) a batch's list of runs is read from."""
     step, _ = split_batch(batch)
     kind = step.split(".")
-    if kind[0] == "fine":
-        return [(kind[1], kind[2], "coarse")]
+    if kind[:2] == ["coarse", "pushmap"]:
+        return [("pushmap", kind[2], "phases")]
     if kind[0] == "dense":
         return [(kind[1], kind[2], "coarse"), (kind[1], kind[2], "range")]
     return []

@@ -953,7 +953,7 @@ def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]
     ax.legend(fontsize=8, ncol=2, loc="upper left", framealpha=0.9)
     ax = fig.add_subplot(gs[2, :])
     ax.axis("off")
-    lines = [f"{'check (issue 12 item 2)':44s} {'value':>28s}   {'band':>12s} {'unit':13s} verdict"]
+    lines = [f"{'check':44s} {'value':>28s}   {'band':>12s} {'unit':13s} verdict"]
     for r in rows:
         lines.append(f"{r['label'][:44]:44s} {fmt_value(r['value'], r['band'])[:28]:>28s}   "
                      f"{fmt_band(r['band']):>12s} {r['unit'][:13]:13s} {'pass' if r['pass'] else 'FAIL'}")

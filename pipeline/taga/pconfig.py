@@ -7,12 +7,12 @@ from typing import Any
 
 import yaml
 
-from . import naming
+from . import joints, naming
 from .runner import ROOT
 from .sweep import grid
 
 REQUIRED = ["model", "results", "run_timeout_s", "axes", "extra_sets", "durations", "model_sets", "traced",
-            "trace_every", "single", "robustness", "slopes", "gravity", "timestep", "integrators"]
+            "trace_every", "single", "robustness", "slopes", "gravity", "timestep", "integrators", "stable"]
 
 
 class ConfigError(ValueError):
@@ -99,7 +99,18 @@ def check(c: dict) -> None:
             scenario(sc, f"model_sets.{m}")
     for k in c["axes"]:
         _need(k.isidentifier(), f"axes: '{k}' is not a name")
+    joints.check(c, _need)  # the thesis's joints beside ours (pipeline/taga/joints.py)
     _need(isinstance(c.get("prefixes", True), bool), "prefixes: true or false")
+    from .search import check_config  # noqa: PLC0415  (the stable rule, limits, confirmations, push map)
+
+    check_config(c, _need, scenario)
+    g = c.get("gait")
+    if g is not None:
+        _need(isinstance(g, dict) and {"scenario", "duration", "trace_every"} <= set(g), "gait: {scenario, duration, trace_every}")
+        scenario(g["scenario"], "gait.scenario")
+        _need(all(isinstance(g[k], (int, float)) and g[k] > 0 for k in ("duration", "trace_every")),
+              "gait: duration and trace_every are seconds > 0")
+        _need({"duration", "trace"} <= set(c["axes"]), "gait: needs the axes duration and trace")
     for k in ("batch_size", "batch_jobs"):
         v = c.get(k, 1)
         _need(isinstance(v, int) and not isinstance(v, bool) and v >= 1, f"{k}: a whole number >= 1 (found {v!r})")
@@ -111,18 +122,30 @@ def run(scenario: str, **overrides: Any) -> str:
 
 
 # The sweeps: kind -> the config section, and the runs of a sweep at given values.
-SWEEP_SECTION = {"robustness": "robustness", "robustness-cvode": "robustness", "slopes": "slopes", "gravity": "gravity"}
+SWEEP_SECTION = {"robustness": "robustness", "robustness-cvode": "robustness", "slopes": "slopes", "gravity": "gravity",
+                 joints.KIND: "robustness"}
 
 
-def sweep_runs(c: dict, kind: str, name: str, values: list[float]) -> list[str]:
+def sweep_runs(c: dict, kind: str, name: str, values: list[float], **extra: Any) -> list[str]:
+    """The runs of a sweep at these values; `extra`: more overrides (a confirmation's)."""
+    if extra:
+        return [with_overrides(r, extra) for r in sweep_runs(c, kind, name, values)]
     if kind == "robustness":
         return [run(c["robustness"]["groups"][name], factor=v) for v in values]
+    if kind == joints.KIND:
+        return joints.sweep_runs(c, name, values)
     if kind in ("robustness-cvode", "robustness-cvode-dense"):
         rtol = c["integrators"]["robustness_rtol"]
         solver = "dense" if kind.endswith("dense") else c["integrators"]["robustness_solver"]
         return [run(c["robustness"]["groups"][name], factor=v, integrator="cvode", rtol=rtol, solver=solver)
                 for v in values]
     return [run(c[kind]["sweeps"][name]["scenario"], value=v) for v in values]
+
+
+def with_overrides(r: str, extra: dict) -> str:
+    """A run `runs/SCENARIO/KEY` with more overrides in its key."""
+    _, scenario, key = r.split("/")
+    return run(scenario, **{**naming.decode(key), **extra})
 
 
 def sweep_reference(c: dict, kind: str) -> float:
@@ -186,21 +209,36 @@ def single_runs(c: dict) -> list[str]:
     return [run(s) for s in c["single"]]
 
 
+def gait_run(c: dict) -> str | None:
+    """The run whose gait card the report shows (config `gait`: a scenario, its duration and a
+    trace fine enough for pipeline/taga/gait.py), None when the config has none."""
+    g = c.get("gait")
+    return run(g["scenario"], duration=g["duration"], trace=g["trace_every"]) if g else None
+
+
 def traced_runs(c: dict) -> list[str]:
-    return [f"runs/{s}/{k}" for s, keys in c["traced"].items() for k in keys if k != "*"]
+    out = [f"runs/{s}/{k}" for s, keys in c["traced"].items() for k in keys if k != "*"]
+    return out + ([gait_run(c)] if gait_run(c) and gait_run(c) not in out else [])
 
 
 def traced(c: dict, scenario: str, key: str) -> bool:
     keys = c["traced"].get(scenario) or []
-    return key in keys or "*" in keys
+    return key in keys or "*" in keys or f"runs/{scenario}/{key}" == gait_run(c)
+
+
+def trace_every(c: dict, scenario: str, key: str) -> str:
+    """A traced run's trace interval (s): its key's own (axis `trace`), else the config's."""
+    own = naming.decode(key).get("trace")
+    return own if own is not None else str(c["trace_every"])
 
 
 def prefix_key(c: dict, scenario: str, key: str) -> str | None:
     """The key of the shared prefix a run starts from (`taga run --load-state`): its key without
     the axes that set a scheduled change (schedule.*), which cannot act before that change
-    fires. None when the run sets no such axis, is traced (its trace must start at t = 0), or
-    the config turns prefixes off (`prefixes: false`)."""
-    if not c.get("prefixes", True) or traced(c, scenario, key):
+    fires. None when the run sets no such axis, is traced (its trace must start at t = 0), sets
+    ODE hinges (no state of theirs can be saved: pipeline/taga/joints.py), or the config turns
+    prefixes off (`prefixes: false`)."""
+    if not c.get("prefixes", True) or traced(c, scenario, key) or not joints.snapshots(c, key):
         return None
     over = naming.decode(key)
     kept = {k: v for k, v in over.items() if not c["axes"][k].startswith("schedule.")}
@@ -214,10 +252,41 @@ def prefix_state(c: dict, scenario: str, key: str) -> list[str]:
 
 
 def run_sets(c: dict, scenario: str, key: str) -> list[tuple[str, Any]]:
-    """Every --set of one run: its key, the config's extra sets, its duration."""
-    sets: list[tuple[str, Any]] = list(naming.sets(key, c["axes"]))
-    sets += list(c["extra_sets"].items())
+    """Every --set of one run: its key, the config's extra sets, the stable rule, its duration.
+
+    The stable rule and its horizon (config `stable`) go to every run. A run of a scenario that
+    schedules a change also stops early (`stable.stop_early`: when its gait has converged, once
+    the horizon has passed, or after a fall), and its duration is the scenario's (or
+    `durations`') plus the horizon, a bound it stops before. A key's own axes win."""
+    own = naming.sets(key, c["axes"])
+    sets: list[tuple[str, Any]] = list(own)
+    paths = {p for p, _ in own}
+    sets += [kv for kv in c["extra_sets"].items() if kv[0] not in paths]
     sets += list(((c["model_sets"].get(Path(c["model"]).stem) or {}).get(scenario) or {}).items())
-    if scenario in c["durations"]:
-        sets.append(("run.duration", c["durations"][scenario]))
+    st = c["stable"]
+    info = scenario_info(scenario)
+    judged = {"outcome.measure.stable_rule": st["rule"], "outcome.measure.horizon": st["horizon"]}
+    duration = c["durations"].get(scenario)
+    if info["schedule"] and st["rule"] == "horizon" and st["stop_early"]:
+        judged["outcome.stop_when_converged"] = "true"
+        base = duration if duration is not None else info["duration"]
+        if base is not None:
+            duration = round(float(base) + float(st["horizon"]), 6)
+    sets += [(p, v) for p, v in judged.items() if p not in paths]
+    if duration is not None and "run.duration" not in paths:
+        sets.append(("run.duration", duration))
     return sets
+
+
+_SCEN: dict[str, dict] = {}
+
+
+def scenario_info(scenario: str) -> dict:
+    """Whether a scenario file schedules a change, and its own run.duration (None: the model's)."""
+    if scenario not in _SCEN:
+        try:
+            d = yaml.safe_load((ROOT / "params" / "scenarios" / f"{scenario}.yaml").read_text()) or {}
+        except (OSError, yaml.YAMLError):
+            d = {}
+        _SCEN[scenario] = {"schedule": bool(d.get("schedule")), "duration": (d.get("run") or {}).get("duration")}
+    return _SCEN[scenario]

@@ -28,9 +28,32 @@ DEFAULT_TOL = {"range": 0.015, "mean_speed": 0.02, "stride_period": 0.02, "step_
                "phi_amplitude": 0.01, "dphi_mean": 0.02, "cycles": 1}
 
 
-def collect(sweeps: list[Path], steady: Path, checker: validate.Checker | None = None) -> dict:
-    """The measures from the robustness sweeps (one file per group) and the steady run."""
+def confirmed_range(conf: dict, horizon_range: list | None) -> list | None:
+    """The range the long confirmations leave (pipeline/taga/search.py): each end is the edge's
+    confirmed value, or the horizon range's own end where there was nothing beyond it to confirm."""
+    if not horizon_range:
+        return None
+    out = list(horizon_range)
+    for e in conf.get("edges") or []:
+        if e.get("edge") is None:
+            return None
+        if e["edge"][1] is None:  # nothing beyond it (the scan's start, the declared limit): the end stays
+            continue
+        if e.get("confirmed") is None:  # no long run inside the edge survived
+            return None
+        # the end this edge moves: the low end when the point beyond it is lower (a sweep's sides
+        # are those of its grid's index, which runs downward for a downslope)
+        out[0 if e["edge"][1] < e["edge"][0] else 1] = e["confirmed"]
+    return out
+
+
+def collect(sweeps: list[Path], steady: Path, checker: validate.Checker | None = None,
+            confirms: list[Path] | None = None) -> dict:
+    """The measures from the robustness sweeps (one file per group; with their confirmations,
+    the range reported is the confirmed one and the horizon rule's range is kept beside it) and
+    the steady run."""
     m: dict = {}
+    conf = {f.name.split(".")[0]: f for f in confirms or []}
     for f in sorted(sweeps):
         try:
             sw = json.loads(f.read_text())
@@ -39,6 +62,14 @@ def collect(sweeps: list[Path], steady: Path, checker: validate.Checker | None =
         if not isinstance(sw, dict) or "containing_reference" not in sw:
             raise validate.InvalidSummary(f, "not a sweep (no 'containing_reference')")
         iv = sw.get("containing_reference")
+        if f.stem in conf:
+            try:
+                c = json.loads(conf[f.stem].read_text())
+            except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+                raise validate.InvalidSummary(conf[f.stem], f"not a readable confirmation ({e})") from e
+            m[f"robustness.{f.stem}.horizon_low"] = iv[0] if iv else None
+            m[f"robustness.{f.stem}.horizon_high"] = iv[1] if iv else None
+            iv = confirmed_range(c, iv)
         m[f"robustness.{f.stem}.low"] = iv[0] if iv else None
         m[f"robustness.{f.stem}.high"] = iv[1] if iv else None
     s = checker.summary(steady) if checker else validate.read(steady)
@@ -87,6 +118,7 @@ def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("step", choices=["collect", "compare"])
     ap.add_argument("--sweeps", type=Path, nargs="*", default=[])
+    ap.add_argument("--confirm", type=Path, nargs="*", default=[], help="the sweeps' confirmations (NAME.confirm.json)")
     ap.add_argument("--steady", type=Path)
     ap.add_argument("--out", type=Path)
     ap.add_argument("--measures", type=Path)
@@ -96,7 +128,7 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     if a.step == "collect":
         try:
-            m = collect(a.sweeps, a.steady, validate.checker_from_args(a))
+            m = collect(a.sweeps, a.steady, validate.checker_from_args(a), a.confirm)
         except validate.InvalidSummary as e:
             return validate.fail("regress", e)
         atomic.write_json(a.out, m)

@@ -7,10 +7,11 @@ PDF. The parts are under <results>/report-parts/ (NAME.json, figures in NAME/fig
 """
 from __future__ import annotations
 
-from . import batch, pconfig
+from . import batch, joints, pconfig, stamps
 
 
-def sweep_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gravity", "robustness-cvode")) -> list[str]:
+def sweep_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gravity", "robustness-cvode",
+                                                     joints.KIND)) -> list[str]:
     res = cfg["results"]
     cvode = cfg["integrators"].get("robustness_groups") or []
     out: list[str] = []
@@ -23,18 +24,57 @@ def sweep_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gr
     if "robustness-cvode" in kinds:
         out += [f"{res}/sweeps/robustness-cvode/{g}.json" for g in cvode]
         out += [f"{res}/sweeps/robustness-cvode/{g}.dense.json" for g in cvode]
+    if joints.KIND in kinds:  # each range confirmed at its edges as ours are (pipeline/taga/search.py)
+        out += [f"{res}/sweeps/{joints.KIND}/{g}{x}.json" for g in joints.groups(cfg) for x in ("", ".confirm")]
     return out
 
 
 def report_runs(cfg: dict) -> list[str]:
     """The runs the report reads besides the sweeps' points."""
     return (pconfig.single_runs(cfg) + pconfig.timestep_runs(cfg) + pconfig.integrator_runs(cfg)
-            + pconfig.traced_runs(cfg))
+            + pconfig.traced_runs(cfg) + joints.steady_runs(cfg))
 
 
 def report_inputs(cfg: dict) -> list[str]:
-    """Everything the report reads: the batches of its runs, and the sweeps."""
-    return batch.manifests_of(cfg, report_runs(cfg)) + sweep_files(cfg)
+    """Everything the report reads: the batches of its runs, the sweeps, the gait card."""
+    return batch.manifests_of(cfg, report_runs(cfg)) + sweep_files(cfg) + gait_files(cfg) + stability_files(cfg)
+
+
+def confirm_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gravity")) -> list[str]:
+    """The 60 s confirmations of every range's edges (pipeline/taga/search.py)."""
+    res, out = cfg["results"], []
+    if "robustness" in kinds:
+        out += [f"{res}/sweeps/robustness/{g}.confirm.json" for g in cfg["robustness"]["groups"]]
+    if "slopes" in kinds:
+        out += [f"{res}/sweeps/slopes/{s}.confirm.json" for s in cfg["slopes"]["sweeps"]]
+    if "gravity" in kinds:
+        out += [f"{res}/sweeps/gravity/{s}.confirm.json" for s in cfg["gravity"]["sweeps"]]
+    return out
+
+
+def stability_files(cfg: dict) -> list[str]:
+    """What the report's stability section reads (report/stability.py): the confirmations, the
+    push-phase map and the Floquet estimates."""
+    res = cfg["results"]
+    out = confirm_files(cfg)
+    if cfg.get("pushmap"):
+        out.append(f"{res}/sweeps/pushmap/map.json")
+    out += [f"{res}/floquet/eps={e:g}/floquet.json" for e in (cfg.get("floquet") or {}).get("eps") or []]
+    return out
+
+
+def gait_files(cfg: dict) -> list[str]:
+    """The gait card of the config's gait run (rule gait): gait.json and gait.png in its folder."""
+    run = pconfig.gait_run(cfg)
+    return [f"{cfg['results']}/{run}/gait.json", f"{cfg['results']}/{run}/gait.png"] if run else []
+
+
+GAIT_CODE = ("pipeline/taga/gait.py", "params/sources/gait-checks.yaml")
+
+
+def gait_stamp() -> str:
+    """The gait card's code and checks, hashed: rule gait's param (a change redoes the card)."""
+    return stamps.code_hash(stamps.code_files(GAIT_CODE[0]) + list(GAIT_CODE[1:]))
 
 
 # The sections whose figures take seconds to draw (stick figures, traces over a stride):
@@ -55,3 +95,24 @@ def part_inputs(cfg: dict, part: str) -> list[str]:
 
 def part_files(cfg: dict) -> list[str]:
     return [f"{cfg['results']}/report-parts/{p}.json" for p in PARTS]
+
+
+# What the report's jobs are built from besides the runs: their code (report/build.py and every
+# module it imports), the template, the thesis's values and the gait checks, the model (its
+# sources are counted) and the config; the rules take them as inputs and their hash as a param,
+# so that changing any of them rebuilds the report (make runs Snakemake with --rerun-triggers
+# params, not mtime).
+REPORT_DATA = ("report/templates/*", "report/reference.yaml", "params/sources/gait-checks.yaml")
+
+
+def report_code(cfg: dict) -> list[str]:
+    from .runner import ROOT  # noqa: PLC0415
+
+    data = sorted(str(p.relative_to(ROOT)) for g in REPORT_DATA for p in ROOT.glob(g) if p.is_file())
+    return stamps.code_files("report/build.py") + data + [cfg["model"]]
+
+
+def report_stamp(cfg: dict) -> str:
+    """The hash of the report's code and data and of the config (without the results folder's
+    name: where the results are does not change the report)."""
+    return stamps.code_hash(report_code(cfg), {k: v for k, v in cfg.items() if k != "results"})

@@ -23,7 +23,7 @@ import sys
 from pathlib import Path
 from typing import TextIO
 
-from . import atomic, naming, validate
+from . import atomic, naming, provenance, validate
 from .runner import ROOT, TagaError, TagaTimeout, run, set_args, taga_bin
 
 
@@ -76,6 +76,7 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
                 state = None
                 run(files, sets, out=a.out, trace=a.trace, timeout=a.timeout or None)
             validate.read(a.out / "summary.json")
+            atomic.write_json(a.out / provenance.FILE, provenance.collect(), indent=1)  # where it was made
             return 0
         except TagaTimeout as e:
             record = {"outcome": "timeout", "exit": None, "error": str(e), "timeout_s": e.timeout}
@@ -93,6 +94,7 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
     phash, version = resolved_hash(files, sets)
     record.update(stable=False, files=files, sets=[f"{p}={v}" for p, v in sets], params_hash=phash, version=version)
     atomic.write_json(a.out / "summary.json", record, indent=2)
+    atomic.write_json(a.out / provenance.FILE, provenance.collect(), indent=1)
     print(f"run_one: {a.scenario} {a.key}: {record['outcome']} ({record['exit']}): {record['error']}", file=log)
     return 0
 

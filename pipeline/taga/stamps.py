@@ -32,7 +32,7 @@ def run_hash(cfg: dict, scenario: str, key: str) -> str:
     passes (a traced run's trace_every too), so that it equals the summary's params_hash."""
     sets = [(k, str(v)) for k, v in pconfig.run_sets(cfg, scenario, key)]
     if pconfig.traced(cfg, scenario, key):
-        sets.append(("run.trace_every", str(cfg["trace_every"])))
+        sets.append(("run.trace_every", pconfig.trace_every(cfg, scenario, key)))
     return _hash(cfg["model"], scenario, tuple(sets))
 
 
@@ -54,7 +54,51 @@ def args(cfg: dict, scenario: str, key: str) -> str:
     for e in extra:
         out += ["--extra", e]
     if pconfig.traced(cfg, scenario, key):
-        out += ["--trace", "--trace-every", str(cfg["trace_every"])]
+        out += ["--trace", "--trace-every", pconfig.trace_every(cfg, scenario, key)]
     for state in pconfig.prefix_state(cfg, scenario, key):
         out += ["--load-state", state]
     return " ".join(shlex.quote(x) for x in out)
+
+
+# ---- what a rule's own code is, for its params (rerun when it changes) ------------------------
+def code_files(*entries: str) -> list[str]:
+    """The Python files a script runs (relative to the checkout): each entry and, transitively,
+    every module of the checkout it imports (`from . import x`, `from pipeline.taga.y import z`,
+    or a module beside it, as report/build.py imports figures)."""
+    import ast  # noqa: PLC0415
+
+    seen: dict[str, None] = {}
+    todo = [ROOT / e for e in entries]
+    while todo:
+        f = todo.pop()
+        rel = str(f.relative_to(ROOT))
+        if rel in seen or not f.is_file():
+            continue
+        seen[rel] = None
+        for node in ast.walk(ast.parse(f.read_text(), rel)):
+            names: list[str] = []
+            if isinstance(node, ast.Import):
+                names = [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = (("pipeline.taga." if f.parent.name == "taga" else "") if node.level else "") + (node.module or "")
+                base = base.rstrip(".")
+                names = [f"{base}.{a.name}" if base else a.name for a in node.names] + ([base] if base else [])
+            for n in names:
+                parts = n.split(".")
+                for cand in (ROOT.joinpath(*parts).with_suffix(".py"), f.parent / f"{parts[0]}.py"):
+                    if cand.is_file() and cand != f:
+                        todo.append(cand)
+    return sorted(seen)
+
+
+def code_hash(files: list[str], cfg: dict | None = None) -> str:
+    """SHA-256 of the files' contents (named) and of the loaded config: a rule's params, so that
+    Snakemake (--rerun-triggers params) reruns it when its code, data or config changes."""
+    import hashlib  # noqa: PLC0415
+
+    h = hashlib.sha256()
+    for rel in sorted(set(files)):
+        h.update(rel.encode() + b"\0" + (ROOT / rel).read_bytes() + b"\0")
+    if cfg is not None:
+        h.update(json.dumps(cfg, sort_keys=True, default=str).encode())
+    return h.hexdigest()

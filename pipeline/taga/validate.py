@@ -220,9 +220,13 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
             log(f"validate: removing {p}: {why}")
             p.unlink(missing_ok=True)
             removed.append(p)
-    for p in sorted(results.glob("batches/*.json")):  # a batch whose run is gone runs it again
+    # a batch, a sweep's search job or an edge's confirmation (pipeline/taga/search.py) whose run
+    # is gone runs it again
+    listing = sorted(results.glob("batches/*.json")) + sorted(results.glob("sweeps/*/*.search.*.json")) \
+        + sorted(results.glob("sweeps/*/*.edge.*.json"))
+    for p in listing:
         try:
-            runs = [r["run"] for r in json.loads(p.read_text())["runs"]]
+            runs = [r if isinstance(r, str) else r["run"] for r in json.loads(p.read_text())["runs"]]
             gone = next((r for r in runs if not (results / r / "summary.json").exists()), None)
             why = f"its run {gone} has no summary" if gone else None
         except (OSError, json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError) as e:

@@ -260,6 +260,12 @@ static void stable_horizon_rule(void)
     int early = -1;
     CHECK(measures_stable_rule(s, &since, &early) == 1 && early == 0); /* lasted the horizon (2 + 30) */
     CHECK_NEAR(since, 2.0, 0);
+    CHECK_NEAR(measures_horizon_end(s), 32.0, 1e-12); /* where a run may stop: the verdict is decided */
+    /* a run that ends within half a step of the horizon has lasted it (its last step is the nearest) */
+    double t_end = s->t;
+    s->t = 32.0 - 0.4 * p->dt;
+    CHECK(measures_stable_rule(s, &since, &early) == 1 && early == 0);
+    s->t = t_end;
     /* ended at t = 20 without falling: stable early, since it had converged (at 5) */
     s->t = 20;
     s->nstride = 19;
@@ -290,6 +296,7 @@ static void stable_horizon_rule(void)
     /* the hold rule (the default) is not the horizon rule: 20 s > 2 + 5 is enough for it */
     p->stable_rule = STABLE_HOLD;
     CHECK(measures_stable_rule(s, &since, &early) == 1 && early == 0);
+    CHECK(measures_horizon_end(s) == -1); /* the hold rule has no horizon to stop at */
     done(s);
     free(p);
 }
