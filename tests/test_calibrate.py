@@ -306,3 +306,53 @@ def test_the_source_texts_that_a_calibration_overrides_say_so():
     assert got == {"muscles.source.m03": "Taga 1991 (p_hf = 15) [overridden here: terms.0.gain (calibrated: x, seed 1, generation 3)]",
                    "initial.source.root": "choice: 0.9 m/s [overridden here: velocity.0 (calibrated: x, seed 1, generation 3)]",
                    "impedance.1.source": "Taga 1991 (b1) [overridden here: b, k (calibrated: x, seed 1, generation 3)]"}
+
+
+HUMAN4 = ROOT / "params" / "calibration" / "taga1995-human-4.free.yaml"
+
+
+def _with_condition(tmp_path, stage: int, cond: dict):
+    raw = yaml.safe_load(HUMAN4.read_text())
+    raw["model"] = str(HUMAN4.parent / raw["model"])
+    raw["stages"][stage]["conditions"] = [cond]
+    bad = tmp_path / "c.free.yaml"
+    bad.write_text(yaml.safe_dump(raw))
+    return bad
+
+
+@pytest.mark.parametrize("cond, message", [
+    ({"name": "x", "target": 1.0}, "conditions.0: unknown keys ['target']"),
+    ({"name": "x", "target_speed": 0}, "conditions.0: target_speed 0: a speed in m/s"),
+    ({"name": "x", "target_speed": "fast"}, "conditions.0: target_speed 'fast': a speed in m/s"),
+])
+def test_a_bad_condition_is_refused_naming_it(tmp_path, cond, message):
+    from pipeline.taga import calibrate as cal
+    with pytest.raises(cal.ConfigError, match=re.escape(message)):
+        cal.load_config(_with_condition(tmp_path, 0, cond))
+
+
+def test_target_speed_needs_a_gait_stage(tmp_path):
+    from pipeline.taga import calibrate as cal
+    raw = yaml.safe_load(FREE.read_text())
+    raw["model"] = str(FREE.parent / raw["model"])
+    raw["stages"][0]["conditions"][0]["target_speed"] = 1.2
+    bad = tmp_path / "w.free.yaml"
+    bad.write_text(yaml.safe_dump(raw))
+    with pytest.raises(cal.ConfigError, match="target_speed needs a stage objective of kind gait"):
+        cal.load_config(bad)
+
+
+def test_each_condition_is_scored_against_its_own_target_speed(tmp_path, monkeypatch):
+    """A condition's target_speed replaces the stage's (so that speed can be asked to follow u0)."""
+    from pipeline.taga import calibrate as cal
+    cfg = cal.load_config(HUMAN4)
+    st = next(s for s in cfg.stages if s.name == "robust")
+    seen: dict[str, float] = {}
+
+    def fake(files, sets, duration, checks, weights=None, scales=None, target_speed=None, **kw):
+        seen[str(sets.get("neurons.u0", "nominal"))] = target_speed
+        return 1.0, {}, None
+    monkeypatch.setattr(cal.gaitobjective, "evaluate", fake)
+    cal.evaluate_sets(cfg, st, {"neurons.u0": 4.0}, yaml.safe_load((HUMAN4.parent / "../models/taga1995-uncalibrated.yaml").read_text()), HUMAN4.parent)
+    assert seen[str(4.0 * 0.9)] == 1.05 and seen[str(4.0 * 1.1)] == 1.35
+    assert seen["4.0"] == st.gait.target_speed

@@ -202,6 +202,7 @@ def load_config(path: Path) -> Config:
                                 targets, st, gspec))
         except (KeyError, TypeError, ValueError) as e:
             raise ConfigError(f"{path}: stages.{i}: needs duration, generations, sigma0 ({e})") from e
+        check_conditions(path, i, stages[-1])
     if not stages:
         raise ConfigError(f"{path}: no stages")
     names = {f.name for f in free}
@@ -247,6 +248,27 @@ def candidate_sets(cfg: Config, x: Sequence[float], skip: Sequence[str] = ()) ->
     return sets
 
 
+COND_KEYS = {"name", "set", "scale", "files", "target_speed"}
+
+
+def check_conditions(path: Path, i: int, st: "Stage") -> None:
+    """A condition names its run's changes; `target_speed` (m/s, gait stages only) replaces the
+    stage's target speed for that condition, so that a stage can ask for speed to follow u0."""
+    for j, cond in enumerate(st.conditions):
+        where = f"{path}: stages.{i}.conditions.{j}"
+        if not isinstance(cond, dict):
+            raise ConfigError(f"{where}: a mapping expected")
+        extra = set(cond) - COND_KEYS
+        if extra:
+            raise ConfigError(f"{where}: unknown keys {sorted(extra)} (allowed: {', '.join(sorted(COND_KEYS))})")
+        if "target_speed" in cond:
+            v = cond["target_speed"]
+            if st.gait is None:
+                raise ConfigError(f"{where}: target_speed needs a stage objective of kind gait")
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not 0.0 < float(v) < 10.0:
+                raise ConfigError(f"{where}: target_speed {v!r}: a speed in m/s, 0 < v < 10")
+
+
 def condition_sets(cond: dict, base: dict[str, float], model_tree: dict) -> dict[str, Any]:
     """A condition sets values, or scales them (of the candidate, else of the model)."""
     sets = dict(base)
@@ -279,7 +301,7 @@ def evaluate_sets(cfg: Config, st: Stage, base: dict[str, Any], model_tree: dict
         if st.gait:
             g = st.gait
             f, t, _ = gaitobjective.evaluate(files, sets, st.duration, g.checks, weights=g.weights, scales=g.scales,
-                                             target_speed=g.target_speed)
+                                             target_speed=float(cond.get("target_speed", g.target_speed)))
             total += f
             detail[cond.get("name", "?")] = {"f": f, **t}
             rest = len(st.conditions) - ci - 1
