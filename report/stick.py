@@ -25,6 +25,16 @@ import numpy as np  # noqa: E402
 from pipeline.taga.trace import Trace, read_trace  # noqa: E402
 
 
+
+def save(fig: "matplotlib.figure.Figure", out: "Path | str") -> Path:
+    """Write a figure as a PNG (its folder made if needed) and close it."""
+    fig.tight_layout()
+    out = Path(out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=130)
+    plt.close(fig)
+    return out
+
 def draw(ax: plt.Axes, tr: Trace, every: float, t0: float = 0.0, t1: float | None = None,
          color: str = "k", xshift: float = 0.0, yshift: float = 0.0) -> int:
     """Draw the walker every `every` seconds between t0 and t1; returns the number of figures."""
@@ -67,12 +77,7 @@ def stick_plot(tr: Trace, out: str | Path, every: float, t0: float = 0.0, t1: fl
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_title(f"{title} ({n} figures)" if title else f"every {every:g} s ({n} figures)", fontsize=9)
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=130)
-    plt.close(fig)
-    return out
+    return save(fig, out)
 
 
 # ---- readable stick figures: each walker in its own place -----------------------------------
@@ -156,12 +161,7 @@ def frames_plot(tr: Trace, rows: np.ndarray, out: str | Path, title: str, labels
     head = "\n".join(textwrap.wrap(title, width=int(14 * max(4.0, ncol * cell * inch_per_m))))  # about 14 characters an inch
     ax.set_title(f"{head}\nright leg blue, left leg orange, trunk black; each walker drawn about its hips, "
                  f"{cell:.2f} m apart", fontsize=8.5, loc="left")
-    fig.tight_layout()
-    out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=130)
-    plt.close(fig)
-    return out
+    return save(fig, out)
 
 
 def spaced_rows(tr: Trace, t0: float = 0.0, t1: float | None = None, margin: float = 0.05) -> np.ndarray:

@@ -32,8 +32,10 @@ def run_one(cfg: dict, res: Path, scenario: str, key: str, env: dict | None = No
 
 
 @pytest.fixture(scope="module")
-def cfg() -> dict:
-    return pconfig.load({"quick": "1"})
+def cfg(tmp_path_factory) -> dict:
+    # its own results folder: a shared prefix state left in the project's results/ by a make report
+    # (results/prefix/...) must not reach these runs
+    return pconfig.load({"quick": "1", "results": str(tmp_path_factory.mktemp("results"))})
 
 
 @pytest.fixture(scope="module")

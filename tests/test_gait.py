@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 import yaml
 
-from conftest import MODEL95, ROOT
+from conftest import MODEL95, ROOT, SANITIZED
 from pipeline.taga import gait
 
 # ---- the posed walker ---------------------------------------------------------------------
@@ -374,7 +374,8 @@ def test_cli_too_few_strides(tmp_path):
 # ---- a real run -----------------------------------------------------------------------------
 
 def test_card_of_a_real_run(run_taga):
-    r = run_taga("run", str(MODEL95), "--duration", "8", "--trace-every", "0.002", "--quiet")
+    # 10 s: the shipped walker's stride is 1.29 s, so that at least 3 strides follow the 4 s settle time
+    r = run_taga("run", str(MODEL95), "--duration", "10", "--trace-every", "0.002", "--quiet")
     assert r.code == 0, r.stderr
     p = cli(str(r.out))
     assert p.returncode == 0, p.stderr
@@ -388,3 +389,23 @@ def test_card_of_a_real_run(run_taga):
     assert c["body"]["height"] == pytest.approx(1.70, abs=0.005)
     assert 0.5 < c["spatiotemporal"]["speed"]["mean"] < 2.0
     assert (r.out / "gait.png").stat().st_size > 20000
+
+
+# The one check the shipped walker does not meet yet (params/README.md, "Search 6"): the hip's
+# passive-limit share is 0.26 against 0.10. Named here so that the test fails when any other check
+# fails, and also when this one starts to pass (then this set is to be emptied, not widened).
+NOT_MET_YET = {"passive_limit_share"}
+
+
+@pytest.mark.skipif(SANITIZED, reason="20 s of the 1995 walker with a fine trace is covered by the plain build")
+def test_the_shipped_walker_walks_like_a_person(run_taga):
+    """Issue 12: the shipped model passes its gait card on a 20 s run."""
+    r = run_taga("run", str(MODEL95), "--duration", "20", "--trace-every", "0.0005", "--quiet")
+    assert r.code == 0, r.stderr
+    assert r.summary["outcome"] == "walking"
+    p = cli(str(r.out))
+    assert p.returncode == 0, p.stderr
+    c = json.loads((r.out / "gait.json").read_text())
+    failed = {x["id"]: x["value"] for x in c["checks"] if not x["pass"]}
+    assert set(failed) == NOT_MET_YET, failed
+    assert c["checks_passed"] == c["checks_total"] - len(NOT_MET_YET)

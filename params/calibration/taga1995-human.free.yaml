@@ -5,7 +5,7 @@
 # (pipeline/taga/gaitobjective.py: survival first, then every check of
 # params/sources/gait-checks.yaml as its distance outside the band over a scale, the number of
 # failed checks, |speed - 1.2 m/s|, the mechanical cost of transport and the passive-limit
-# torque share). The search starts at the shipped values (taga1995.yaml), with the shipped
+# torque share). The search starts at the then shipped values (taga1995-first.yaml), with the shipped
 # soft ground (k 10 kN/m, b 1 kN s/m) and a weak swing-ankle row (k 1): from there it walks,
 # and the penetration check pulls the ground stiffer while the gait adapts (a continuation:
 # started at the base file's 100 kN/m every candidate fell within 2-7 s, search 1-2). Parameters use the format of taga1995.free.yaml; the right leg's states are

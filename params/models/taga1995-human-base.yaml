@@ -1,4 +1,4 @@
-# The shipped 1995 walker (taga1995.yaml) with the structural changes that issue 12 item 2
+# The first calibrated 1995 walker (taga1995-first.yaml, shipped until 2026-12-15) with the structural changes that issue 12 item 2
 # allows in the parts of MODEL.md that are our reconstruction, as the starting point of the
 # human-gait search (params/calibration/taga1995-human.free.yaml, make calibrate).
 # Every value this file sets names its reason; the searched values are set by the candidate
@@ -11,8 +11,8 @@
 # 2. Impedance: a swing-ankle row (the dorsiflexors hold the swing foot near neutral, NORMS.md:
 #    ankle ~0 through mid and late swing) where the 1995 structure left the swing foot to its
 #    passive limit, so that the foot can land heel first. The list replaces the shipped one
-#    (a list is replaced whole by `extends:`): rows 0-8 keep taga1995.yaml's values.
-extends: taga1995.yaml
+#    (a list is replaced whole by `extends:`): rows 0-8 keep taga1995-first.yaml's values.
+extends: taga1995-first.yaml
 
 world:
   ground:

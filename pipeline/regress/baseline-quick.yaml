@@ -2,47 +2,47 @@
 source: 'regression baseline: `make regress UPDATE=1`'
 measures:
   robustness.feedback.high:
-    value: 1.4
+    value: 1.8
     tolerance: 0.015
   robustness.feedback.horizon_high:
-    value: 1.4
+    value: 1.8
     tolerance: 0.015
   robustness.feedback.horizon_low:
-    value: 0.6
+    value: 0.2
     tolerance: 0.015
   robustness.feedback.low:
-    value: 0.6
+    value: 0.2
     tolerance: 0.015
   robustness.rhythmic.high:
-    value: 1.2
+    value: null
     tolerance: 0.015
   robustness.rhythmic.horizon_high:
-    value: 1.4
+    value: null
     tolerance: 0.015
   robustness.rhythmic.horizon_low:
-    value: 0.8
+    value: null
     tolerance: 0.015
   robustness.rhythmic.low:
-    value: 0.8
+    value: null
     tolerance: 0.015
   steady.cycles:
-    value: 4
+    value: 2
     tolerance: 1
   steady.dphi_mean:
-    value: 0.9425332388
+    value: 1.202369049
     tolerance: 0.02
   steady.mean_speed:
-    value: 0.9857830203
+    value: 1.19669503
     tolerance: 0.02
   steady.outcome:
     value: walking
     tolerance: 0.0
   steady.phi_amplitude:
-    value: 0.1725908708
+    value: 0.2158866963
     tolerance: 0.01
   steady.step_length:
-    value: 0.2867385582
+    value: 0.681511464
     tolerance: 0.02
   steady.stride_period:
-    value: 0.811655
+    value: 1.28219
     tolerance: 0.02
