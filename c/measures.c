@@ -105,6 +105,12 @@ double measures_horizon_end(const tg_sim *s)
     return t0 < 0 ? -1 : t0 + s->p->horizon;
 }
 
+int measures_horizon_passed(const tg_sim *s)
+{
+    double he = measures_horizon_end(s);
+    return he >= 0 && s->t >= he - 0.5 * s->p->dt;
+}
+
 long measures_converged(const tg_sim *s, double *at)
 {
     double from;

@@ -234,8 +234,7 @@ int outcome_track(tg_sim *s)
         return 1;
     }
     /* and, under the horizon rule, once the horizon has passed: the verdict is then decided */
-    double he;
-    if (s->p->stop_when_converged && !s->fallen && (he = measures_horizon_end(s)) >= 0 && s->t >= he - 0.5 * s->p->dt) {
+    if (s->p->stop_when_converged && !s->fallen && measures_horizon_passed(s)) {
         sim_event(s, "stop", "horizon: %g s after the last change", s->p->horizon);
         return 1;
     }

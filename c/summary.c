@@ -49,9 +49,8 @@ static void limit_cycle_json(const tg_sim *s, json_t *o)
     /* it stopped early when it ended at the step whose touchdown made it converge */
     int stopped = p->stop_when_converged && k >= 0 && !s->fallen && !s->exploded && fabs(s->t - at) < p->dt / 2;
     /* or at the end of the horizon (the horizon rule), before run.duration */
-    double he = measures_horizon_end(s);
-    int at_horizon = !stopped && p->stop_when_converged && !s->fallen && !s->exploded && he >= 0 &&
-                     s->t >= he - 0.5 * p->dt && s->t < p->duration - 0.5 * p->dt;
+    int at_horizon = !stopped && p->stop_when_converged && !s->fallen && !s->exploded && measures_horizon_passed(s) &&
+                     s->t < p->duration - 0.5 * p->dt;
     if (stopped || at_horizon) {
         char why[160];
         if (stopped)

@@ -38,6 +38,9 @@ long measures_converged(const tg_sim *s, double *at);
  * outcome.measure.horizon), the time from which nothing changes the verdict; -1 under the hold
  * rule or while a scheduled change has not come or not finished. */
 double measures_horizon_end(const tg_sim *s);
+/* The horizon has passed (within half a step: a run of that length ends on the step nearest to
+ * it), so that the horizon rule's verdict is decided; 0 under the hold rule or before. */
+int measures_horizon_passed(const tg_sim *s);
 /* Global states over [t0, t1] (the state before t0 counts as where it starts): the changes that
  * do not go to the next state (*violations) and the whole cycles sg1..sg6 (*cycles), as
  * summary.json counts state_order_violations and state_cycles. */

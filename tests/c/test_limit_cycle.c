@@ -263,8 +263,12 @@ static void stable_horizon_rule(void)
     CHECK_NEAR(measures_horizon_end(s), 32.0, 1e-12); /* where a run may stop: the verdict is decided */
     /* a run that ends within half a step of the horizon has lasted it (its last step is the nearest) */
     double t_end = s->t;
+    p->dt = 1.3e-4; /* the fixture's dt is 0, which would make these half-step checks vacuous */
     s->t = 32.0 - 0.4 * p->dt;
     CHECK(measures_stable_rule(s, &since, &early) == 1 && early == 0);
+    CHECK(measures_horizon_passed(s));          /* where outcome_track stops the run */
+    s->t = 32.0 - 0.6 * p->dt;
+    CHECK(!measures_horizon_passed(s));         /* more than half a step before it: not yet */
     s->t = t_end;
     /* ended at t = 20 without falling: stable early, since it had converged (at 5) */
     s->t = 20;
@@ -297,6 +301,7 @@ static void stable_horizon_rule(void)
     p->stable_rule = STABLE_HOLD;
     CHECK(measures_stable_rule(s, &since, &early) == 1 && early == 0);
     CHECK(measures_horizon_end(s) == -1); /* the hold rule has no horizon to stop at */
+    CHECK(!measures_horizon_passed(s));
     done(s);
     free(p);
 }
