@@ -98,11 +98,6 @@ class Results:
     def sweep(self, kind: str, name: str) -> dict | None:
         return load(self.res / "sweeps" / kind / f"{name}.json")
 
-    def count_runs(self) -> int:
-        """How many runs the results hold (their summaries); no timing: what the pipeline
-        measures on a shared machine is no cost (costs are `make bench`'s, bench/RESULTS.md)."""
-        return sum(1 for _ in self.res.glob("runs/*/*/summary.json"))
-
 
 def touchdowns(run_dir: Path) -> list[float]:
     return [float(e["t"]) for e in read_events(run_dir) if e["kind"] == "touchdown" and e["detail"] == "right"]
@@ -144,22 +139,28 @@ def fired(summary: dict) -> tuple[float, float] | None:
 
 
 # ---- helpers of the sections ----------------------------------------------------------------
+def sweep_range(R: "Results", kind: str, name: str) -> tuple[dict | None, list | None, list | None]:
+    """A sweep, the horizon rule's stable range containing the reference, and the range its 60 s
+    confirmations leave (report/stability.py; the horizon rule's while none is recorded)."""
+    sw = R.sweep(kind, name)
+    iv = (sw or {}).get("containing_reference")
+    conf = load(R.res / "sweeps" / kind / f"{name}.confirm.json")
+    return sw, iv, ST.confirmed_range(iv, conf)[0] if conf is not None else iv
+
+
 def robustness(R: Results, ref: dict, cfg_groups: list[str], kind: str = "robustness") -> tuple[list[dict], dict]:
     rows, points = [], {}
     for g in cfg_groups:
-        sw = R.sweep(kind, g)
+        sw, horizon, ours = sweep_range(R, kind, g)
         r = ref["robustness"].get(g, {})
         row = {"group": g, "section": r.get("section", ""), "what": r.get("what", g)}
         if sw is None:
             row.update(ours=None, intervals=[], thesis=r.get("thesis"), taga=r.get("taga"), crashed=[])
         else:
-            ours = sw.get("containing_reference")
             vals = [p["value"] for p in sw["points"]]
-            row["at_scan_end"] = bool(ours and vals and (ours[0] <= min(vals) or ours[1] >= max(vals)))
-            conf = load(R.res / "sweeps" / kind / f"{g}.confirm.json")
-            if conf is not None:  # the range the long runs at its edges confirmed (report/stability.py)
-                row["ours_horizon"] = ours
-                ours = ST.confirmed_range(ours, conf)[0]
+            row["at_scan_end"] = bool(horizon and vals and (horizon[0] <= min(vals) or horizon[1] >= max(vals)))
+            if (R.res / "sweeps" / kind / f"{g}.confirm.json").is_file():  # confirmed at its edges (report/stability.py)
+                row["ours_horizon"] = horizon
             row.update(ours=ours, intervals=sw.get("intervals") or [], thesis=r.get("thesis"), taga=r.get("taga"),
                        crashed=sw.get("crashed") or [])
             points[g] = sw["points"]
@@ -177,14 +178,10 @@ def limits(R: Results, kind: str, names: list[str], transform) -> list[dict]:
     (the upper end for an increase or an upslope, the lower for a decrease or a downslope)."""
     rows = []
     for n in names:
-        sw = R.sweep(kind, n)
+        sw, _, iv = sweep_range(R, kind, n)  # the range the long runs at its edges confirmed
         if sw is None:
             rows.append({"name": n, "interval": None, "limit": None, "points": 0, "all": [], "crashed": []})
             continue
-        iv = sw.get("containing_reference")
-        conf = load(R.res / "sweeps" / kind / f"{n}.confirm.json")
-        if conf is not None:  # the range the long runs at its edges confirmed (report/stability.py)
-            iv = ST.confirmed_range(iv, conf)[0]
         up = any(w in n for w in ("up", "increase"))
         lim = transform(iv[1] if up else iv[0]) if iv else None
         rows.append({"name": n, "interval": [transform(v) for v in iv] if iv else None, "limit": lim,
@@ -310,7 +307,7 @@ def steady_section(R: Results, ref: dict, figs: Figures) -> Part:
     measure = steady_measure(R)
     every = stick_every(ref)
     nums = {k: (steady or {}).get(k) for k in STEADY_NUMBERS}
-    part = Part(context={"steady_summary": steady or {}, "hold_time": measure.get("hold_time"), "stick_every": every},
+    part = Part(context={"steady_summary": steady or {}, "stick_every": every},
                 numbers={"steady": nums})
     if st_tr is not None and steady:
         cyc = steady_figures(R, st_tr, figs, every)
@@ -324,9 +321,10 @@ def steady_section(R: Results, ref: dict, figs: Figures) -> Part:
 
 def feedback_speed(R: Results, fb_points: list[dict] | None, figs: Figures, ref: dict | None = None) -> Part:
     """Fig. 4.21's claim: the mean speed after the change against F, within the stable range
-    containing 1, judged by a trend test over every stable point (report/claims.py)."""
+    containing 1 (the confirmed one, as the robustness table's), judged by a trend test over
+    every stable point (report/claims.py)."""
     part = Part()
-    fb_iv = (R.sweep("robustness", "feedback") or {}).get("containing_reference")
+    fb_iv = sweep_range(R, "robustness", "feedback")[2]
     if not fb_points or not fb_iv:
         return part
     pts = []

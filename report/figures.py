@@ -12,18 +12,15 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 from pipeline.taga.trace import Trace  # noqa: E402
-from stick import draw, draw_spaced  # noqa: E402
+from stick import draw, draw_spaced, save as stick_save  # noqa: E402
 
 plt.rcParams.update({"font.size": 8, "axes.titlesize": 9, "figure.dpi": 110, "savefig.dpi": 130,
                      "axes.grid": True, "grid.alpha": 0.3})
 
 
-def save(fig: plt.Figure, path: Path) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout()
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+def save(fig: plt.Figure, path: Path, rect: tuple[float, float, float, float] | None = None) -> Path:
+    """The report's figures at matplotlib's default resolution (stick.save)."""
+    return stick_save(fig, path, dpi=None, rect=rect)
 
 
 def last_cycle(tr: Trace, touchdowns: Sequence[float]) -> tuple[float, float] | None:
@@ -284,8 +281,4 @@ def gait_curves(card: dict, checks: dict, path: Path, title: str) -> Path:
     fig.legend(*axs[0][0].get_legend_handles_labels(), loc="upper center", ncol=4, fontsize=7.5, frameon=False,
                bbox_to_anchor=(0.5, 0.955))
     fig.suptitle(title, fontsize=9)
-    fig.tight_layout(rect=(0, 0, 1, 0.92))
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return save(fig, path, rect=(0, 0, 1, 0.92))

@@ -19,7 +19,7 @@ sys.path.insert(0, str(ROOT))
 
 import yaml  # noqa: E402
 
-from pipeline.taga import joints, naming  # noqa: E402
+from pipeline.taga import joints  # noqa: E402
 from pipeline.taga.trace import read_events  # noqa: E402
 
 OURS = "ball joints with a projection, merged feet"

@@ -18,6 +18,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+import figures as F  # noqa: E402
+
 
 def _load(p: Path) -> dict | None:
     try:
@@ -106,7 +108,7 @@ def pushmap_figure(pm: dict, path: Path) -> Path:
         ax.plot(fx, [f for _, f in firsts if f is not None], "-", color="C3", lw=0.8, alpha=0.6,
                 label="smallest fatal found")
         v = pm["directions"][d]["verdict_force"]
-        ax.axhline(v, color="0.3", ls="--", lw=0.8, label=f"thesis 4.4.1: {v:g} N")
+        ax.axhline(v, color="0.3", ls="--", lw=0.8, label=f"verdict force {v:g} N (thesis 4.4.1: 200 N)")
         ax.set_xlim(-100.0 / k, 100.0)
         ax.set_ylim(-20, max(m for line in pm["lines"].values() for m, _ in line["points"]) * 1.08)
         ax.set_xlabel("push start (% of the stride from right heel strike)")
@@ -115,11 +117,7 @@ def pushmap_figure(pm: dict, path: Path) -> Path:
     fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=4, fontsize=7, frameon=False)
     fig.suptitle(f"Pushes at {k} phases of a stride from t = {ph['strike']:.2f} s (stride {ph['period']:.3f} s)",
                  fontsize=9)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fig.tight_layout(rect=(0, 0.07, 1, 1))
-    fig.savefig(path)
-    plt.close(fig)
-    return path
+    return F.save(fig, path, rect=(0, 0.07, 1, 1))
 
 
 def pushmap_context(res: Path, cfg: dict, figdir: Path) -> tuple[dict | None, Path | None, list[dict]]:

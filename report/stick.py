@@ -26,12 +26,14 @@ from pipeline.taga.trace import Trace, read_trace  # noqa: E402
 
 
 
-def save(fig: "matplotlib.figure.Figure", out: "Path | str") -> Path:
-    """Write a figure as a PNG (its folder made if needed) and close it."""
-    fig.tight_layout()
+def save(fig: "matplotlib.figure.Figure", out: "Path | str", dpi: float | None = 130,
+         rect: tuple[float, float, float, float] | None = None) -> Path:
+    """Write a figure as a PNG (its folder made if needed) and close it: laid out tight (inside
+    `rect`, a fraction of the figure, when given), at `dpi` (None: matplotlib's default)."""
+    fig.tight_layout(rect=rect)
     out = Path(out)
     out.parent.mkdir(parents=True, exist_ok=True)
-    fig.savefig(out, dpi=130)
+    fig.savefig(out, dpi=dpi)
     plt.close(fig)
     return out
 

@@ -49,7 +49,6 @@ from .runner import ROOT
 # sweeps/KIND/NAME.json, "phases" sweeps/pushmap/NAME.phases.json (the push-phase map's times).
 Reader = Callable[[str, str, str], dict]
 
-KINDS = ("robustness", "slopes", "gravity", "robustness-cvode", joints.KIND)
 STATIC = ("single", "traced", "timestep", "integrators", "joints", "pushbase")
 
 
@@ -142,7 +141,6 @@ def step_runs(cfg: dict, step: str, read: Reader) -> list[tuple[str, str]]:
     elif kind[:2] == ["coarse", "pushmap"] and len(kind) == 3:
         runs = list(dict.fromkeys(pushmap.coarse_runs(cfg, read("pushmap", kind[2], "phases"))))
     elif kind[0] == "dense" and len(kind) == 3 and kind[1] == "robustness-cvode":
-        owner.update(step_runs(cfg, f"fine.robustness-cvode.{kind[2]}", read))
         runs = list(dict.fromkeys(dense_runs(cfg, kind[2], read)))
     else:
         raise ValueError(f"batch: unknown step {step!r}")

@@ -14,13 +14,7 @@ def sweep_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gr
                                                      joints.KIND)) -> list[str]:
     res = cfg["results"]
     cvode = cfg["integrators"].get("robustness_groups") or []
-    out: list[str] = []
-    if "robustness" in kinds:
-        out += [f"{res}/sweeps/robustness/{g}.json" for g in cfg["robustness"]["groups"]]
-    if "slopes" in kinds:
-        out += [f"{res}/sweeps/slopes/{s}.json" for s in cfg["slopes"]["sweeps"]]
-    if "gravity" in kinds:
-        out += [f"{res}/sweeps/gravity/{s}.json" for s in cfg["gravity"]["sweeps"]]
+    out = plain_sweep_files(cfg, kinds, "")
     if "robustness-cvode" in kinds:
         out += [f"{res}/sweeps/robustness-cvode/{g}.json" for g in cvode]
         out += [f"{res}/sweeps/robustness-cvode/{g}.dense.json" for g in cvode]
@@ -42,14 +36,14 @@ def report_inputs(cfg: dict) -> list[str]:
 
 def confirm_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gravity")) -> list[str]:
     """The 60 s confirmations of every range's edges (pipeline/taga/search.py)."""
-    res, out = cfg["results"], []
-    if "robustness" in kinds:
-        out += [f"{res}/sweeps/robustness/{g}.confirm.json" for g in cfg["robustness"]["groups"]]
-    if "slopes" in kinds:
-        out += [f"{res}/sweeps/slopes/{s}.confirm.json" for s in cfg["slopes"]["sweeps"]]
-    if "gravity" in kinds:
-        out += [f"{res}/sweeps/gravity/{s}.confirm.json" for s in cfg["gravity"]["sweeps"]]
-    return out
+    return plain_sweep_files(cfg, kinds, ".confirm")
+
+
+def plain_sweep_files(cfg: dict, kinds: tuple[str, ...], suffix: str) -> list[str]:
+    """<results>/sweeps/<kind>/<name><suffix>.json of the robustness, slope and gravity sweeps
+    among `kinds`, in that order (suffix "": the sweep, ".confirm": its edges' confirmations)."""
+    return [f"{cfg['results']}/sweeps/{k}/{n}{suffix}.json" for k, n in batch.sweeps(cfg)
+            if k in kinds and k in ("robustness", "slopes", "gravity")]
 
 
 def stability_files(cfg: dict) -> list[str]:

@@ -35,7 +35,9 @@ import math
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable, Iterable, Sequence
+from typing import Callable, Sequence
+
+from .sweep import intervals  # maximal stable runs, here of grid indices
 
 Oracle = Callable[[int], bool]
 
@@ -109,20 +111,6 @@ def extend(start: int, direction: int, line: Line, stable: Oracle) -> tuple[list
             return probes + bisect(last, n, True, stable), "failure"
         last = n
     return probes, "limit"
-
-
-def intervals(points: Iterable[tuple[int, bool]]) -> list[tuple[int, int]]:
-    """Maximal runs of stable points among those run, as (lowest, highest) index."""
-    out, cur = [], None
-    for n, s in sorted(points):
-        if s:
-            cur = (n, n) if cur is None else (cur[0], n)
-        elif cur is not None:
-            out.append(cur)
-            cur = None
-    if cur is not None:
-        out.append(cur)
-    return out
 
 
 def edge(points: Sequence[tuple[int, bool]], reference: int, side: str) -> tuple[int, int | None] | None:

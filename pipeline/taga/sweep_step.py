@@ -122,8 +122,7 @@ def main(argv: list[str] | None = None) -> int:
         {"value": x, "stable": st, "outcome": s.get("outcome"), "run": str(Path(f).parent)}
         for (x, st, s), f in sorted(zip(pts, a.summaries), key=lambda t: t[0][0])]}
     kind, name = kind_name(a.out)
-    if kind != "robustness-cvode-dense":
-        line = search.line_of(checker.cfg, kind, name)
+    line = search.line_of(checker.cfg, kind, name)
     if a.step == "coarse":
         if a.fine is not None and abs(a.fine - (line.fine if not line.degrees else abs(line.value(1)))) > 1e-6:
             print(f"sweep_step: --fine {a.fine} is not the config's fine step of {kind}/{name}", file=sys.stderr)
