@@ -27,7 +27,7 @@
 
 static const char *USAGE =
     "usage: taga run FILE... [--set PATH=VALUE]... [--duration S] [--out DIR] [--trace-every S]\n"
-    "                        [--no-trace] [--no-sync] [--quiet | --progress]\n"
+    "                        [--no-trace | --trace-columns LIST] [--no-sync] [--quiet | --progress]\n"
     "                        [--save-state FILE [--save-state-at T|change]] [--load-state FILE]\n"
     "       taga floquet FILE... [--set PATH=VALUE]... [--duration S] [--at T] [--eps E] [--phases K]\n"
     "                            --out DIR [--quiet]\n"
@@ -67,6 +67,9 @@ static const char *HELP =
     "run options:\n"
     "  --out DIR           output folder (default: runs/<name of the last FILE>)\n"
     "  --no-trace          do not write trace.csv (faster for sweeps)\n"
+    "  --trace-columns LIST  write only these columns of trace.csv (comma-separated names of its\n"
+    "                      header, kept in the header's order, values as in the full trace):\n"
+    "                      cheaper for a reader that needs a few (the calibration's gait card)\n"
     "  --no-sync           do not fsync DIR's files and folders: a kill still leaves the old or the\n"
     "                      new run whole, a power loss may not (for throwaway runs: a calibration's\n"
     "                      candidates, which it writes to a temporary folder)\n"
@@ -117,6 +120,7 @@ typedef struct {
     const char *out;
     int trace, quiet, progress, sources, help, hash, numbers, nosync;
     const char *save_state, *load_state;
+    const char *trace_columns; /* --trace-columns LIST, NULL: every column */
     int save_at_change;
     double save_at; /* < 0: at the end */
     double at, eps; /* floquet: < 0 for the defaults */
@@ -140,7 +144,8 @@ static int bad(const char *fmt, const char *arg)
 }
 
 enum { OPT_SET = 256, OPT_DURATION, OPT_TRACE_EVERY, OPT_OUT, OPT_NO_TRACE, OPT_NO_SYNC, OPT_QUIET, OPT_PROGRESS, OPT_SOURCES,
-       OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE, OPT_AT, OPT_EPS, OPT_PHASES };
+       OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE, OPT_AT, OPT_EPS, OPT_PHASES,
+       OPT_TRACE_COLUMNS };
 
 static const struct option LONG_OPTS[] = {
     { "set", required_argument, NULL, OPT_SET },
@@ -148,6 +153,7 @@ static const struct option LONG_OPTS[] = {
     { "trace-every", required_argument, NULL, OPT_TRACE_EVERY },
     { "out", required_argument, NULL, OPT_OUT },
     { "no-trace", no_argument, NULL, OPT_NO_TRACE },
+    { "trace-columns", required_argument, NULL, OPT_TRACE_COLUMNS },
     { "no-sync", no_argument, NULL, OPT_NO_SYNC },
     { "quiet", no_argument, NULL, OPT_QUIET },
     { "progress", no_argument, NULL, OPT_PROGRESS },
@@ -206,6 +212,7 @@ static int parse_args(int argc, char **argv, opts *o)
             break;
         case OPT_OUT: o->out = optarg; break;
         case OPT_NO_TRACE: o->trace = 0; break;
+        case OPT_TRACE_COLUMNS: o->trace_columns = optarg; break;
         case OPT_NO_SYNC: o->nosync = 1; break;
         case OPT_QUIET: o->quiet = 1; break;
         case OPT_PROGRESS: o->progress = 1; break;
@@ -260,6 +267,11 @@ static int parse_args(int argc, char **argv, opts *o)
     if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
     if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
     if (o->nosync && strcmp(o->cmd, "run")) return bad("--no-sync is an option of run, not %s", o->cmd);
+    if (o->trace_columns && strcmp(o->cmd, "run")) return bad("--trace-columns is an option of run, not %s", o->cmd);
+    if (o->trace_columns && !o->trace) return bad("--trace-columns and --no-trace exclude each other%s", "");
+    if (o->trace_columns && (o->save_state || o->load_state))
+        return bad("--trace-columns cannot be combined with --save-state or --load-state (a state holds the whole "
+                   "trace)%s", "");
     if ((o->at >= 0 || o->eps > 0 || o->phases) && strcmp(o->cmd, "floquet"))
         return bad("--at, --eps and --phases are options of floquet, not %s", o->cmd);
     if (!strcmp(o->cmd, "floquet") && !o->help && !o->out) return bad("floquet needs --out DIR%s", "");
@@ -503,6 +515,11 @@ static int cmd_run(const opts *o)
         goto done;
     }
     opened = 1;
+    if (o->trace_columns && output_trace_select(&out, p, o->trace_columns, &err)) {
+        fprintf(stderr, "taga: %s\n", err.msg);
+        rc = 2;
+        goto done;
+    }
     int progress = o->quiet ? 0 : o->progress >= 0 ? o->progress : isatty(2);
     long trace_k = lround(p->trace_every / p->dt);
     if (trace_k < 1) trace_k = 1;

@@ -12,12 +12,14 @@
 
 #include "atomicfile.h"
 #include "body.h"
+#include "fmtg.h"
 #include "grow.h"
 #include "outdir.h"
 #include "schedule.h"
 
 static const char *FILES[] = { "trace.csv", "events.csv", "params.resolved.yaml", "summary.json" };
 #define NFILES 4
+#define ROW_VALUE_MAX 64 /* room for one formatted value of a row */
 
 static void file_path(const tg_output *o, const char *name, char *out, size_t n)
 {
@@ -56,6 +58,13 @@ void output_trace_header(tg_output *o, const tg_params *p)
 {
     FILE *f = o->trace;
     if (!f) return;
+    if (o->keep) {
+        int written = 0;
+        for (int c = 0; c < o->ncol; c++)
+            if (o->keep[c]) fprintf(f, "%s%s", written++ ? "," : "", o->names[c]);
+        fputc('\n', f);
+        return;
+    }
     fprintf(f, "t");
     for (int i = 0; i < p->nseg; i++) {
         const char *n = p->seg[i].name;
@@ -110,48 +119,149 @@ char *output_trace_header_text(const tg_params *p, size_t *len)
     return text;
 }
 
+int output_trace_select(tg_output *o, const tg_params *p, const char *list, yt_error *err)
+{
+    size_t hl = 0;
+    char *h = output_trace_header_text(p, &hl);
+    if (!h) { yt_fail(err, "out of memory"); return -1; }
+    if (hl && h[hl - 1] == '\n') h[--hl] = 0;
+    int n = 1;
+    for (size_t i = 0; i < hl; i++) n += h[i] == ',';
+    o->names = calloc((size_t)n, sizeof *o->names);
+    o->keep = calloc((size_t)n, 1);
+    char *want = strdup(list);
+    if (!o->names || !o->keep || !want) { free(h); free(want); yt_fail(err, "out of memory"); return -1; }
+    o->header = h;
+    o->ncol = 0;
+    for (char *save = NULL, *c = strtok_r(h, ",", &save); c; c = strtok_r(NULL, ",", &save)) o->names[o->ncol++] = c;
+    int rc = 0, nkept = 0;
+    for (char *save = NULL, *w = strtok_r(want, ",", &save); w && !rc; w = strtok_r(NULL, ",", &save)) {
+        int found = 0;
+        for (int c = 0; c < o->ncol; c++)
+            if (!strcmp(o->names[c], w)) { nkept += !o->keep[c]; o->keep[c] = 1; found = 1; }
+        if (!found) {
+            yt_fail(err, "--trace-columns: no trace column '%.200s' in this run (the columns are trace.csv's header)", w);
+            rc = -1;
+        }
+    }
+    if (!rc && !nkept) {
+        yt_fail(err, "--trace-columns: no column named (a comma-separated list of trace.csv's column names)");
+        rc = -1;
+    }
+    free(want);
+    return rc;
+}
+
 int output_trace_raw(tg_output *o, const char *text, size_t len)
 {
     if (!o->trace) return 0;
     return fwrite(text, 1, len, o->trace) == len ? 0 : -1;
 }
 
+/* A trace row in the making: each value is formatted into line (fmtg.c for "%.9g", printf's
+ * text byte for byte) when its column is kept (every column without --trace-columns), a comma
+ * before all but the row's first written value; the row goes out in one fwrite. */
+typedef struct {
+    char *line;
+    size_t len;
+    const unsigned char *keep; /* NULL: every column */
+    int col, written;
+} row_put;
+
+static int put_open(row_put *r)
+{
+    if (!r->keep || r->keep[r->col]) {
+        if (r->written++) r->line[r->len++] = ',';
+        return 1;
+    }
+    r->col++;
+    return 0;
+}
+
+static void put_g9(row_put *r, double v)
+{
+    if (!put_open(r)) return;
+    r->len += (size_t)fmt_g9(r->line + r->len, v);
+    r->col++;
+}
+
+static void put_fmt(row_put *r, const char *fmt, double v)
+{
+    if (!put_open(r)) return;
+    r->len += (size_t)snprintf(r->line + r->len, ROW_VALUE_MAX, fmt, v);
+    r->col++;
+}
+
+static void put_d(row_put *r, int v)
+{
+    if (!put_open(r)) return;
+    r->len += (size_t)snprintf(r->line + r->len, ROW_VALUE_MAX, "%d", v);
+    r->col++;
+}
+
+static size_t trace_ncol(const tg_params *p)
+{
+    return 1 + 7 * (size_t)p->nseg + 11 + 2 * (size_t)p->nneuron + (size_t)p->nmuscle + 5 * (size_t)p->njoint + 4 +
+           2 * (size_t)p->ncontact + (size_t)p->nsched;
+}
+
 void output_trace_row(tg_output *o, const tg_sim *s)
 {
     FILE *f = o->trace;
-    if (!f) return;
+    if (!f || o->trace_oom) return;
     const tg_params *p = s->p;
     const tg_sense *se = &s->s;
-    fprintf(f, "%.6f", s->t);
+    if (!o->line) {
+        o->line = malloc(trace_ncol(p) * (ROW_VALUE_MAX + 1) + 2);
+        if (!o->line) { /* out of memory: output_finish fails the run */
+            o->trace_oom = 1;
+            return;
+        }
+    }
+    row_put r = { o->line, 0, o->keep, 0, 0 };
+    put_fmt(&r, "%.6f", s->t);
     for (int i = 0; i < p->nseg; i++) {
         const dReal *x = dBodyGetPosition(s->body[i]);
         double a[2], b[2];
         body_point(s, i, 0, a);
         body_point(s, i, 1, b);
-        fprintf(f, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g", x[0], x[1], s->th_raw[i], a[0], a[1], b[0], b[1]);
+        double v[7] = { x[0], x[1], s->th_raw[i], a[0], a[1], b[0], b[1] };
+        for (int k = 0; k < 7; k++) put_g9(&r, v[k]);
     }
-    fprintf(f, ",%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%.9g,%d,%d,%d", se->cog[0], se->cog[1], se->cop[0],
-            se->cop[1], se->phi_meas, se->dphi_meas, se->phi, se->dphi, se->state, se->on[0], se->on[1]);
-    for (int i = 0; i < p->nneuron; i++) fprintf(f, ",%.9g", s->y[i]);
-    for (int i = 0; i < p->nneuron; i++) fprintf(f, ",%.9g", s->S[i]);
-    for (int m = 0; m < p->nmuscle; m++) fprintf(f, ",%.9g", s->Tm[m]);
-    for (int j = 0; j < p->njoint; j++)
-        fprintf(f, ",%.9g,%.9g,%.9g,%.9g,%.9g", s->Tj[j], s->Tr[j], s->Ti[j], s->Tp[j], se->jth[j]);
+    double sv[8] = { se->cog[0], se->cog[1], se->cop[0], se->cop[1], se->phi_meas, se->dphi_meas, se->phi, se->dphi };
+    for (int k = 0; k < 8; k++) put_g9(&r, sv[k]);
+    put_d(&r, se->state);
+    put_d(&r, se->on[0]);
+    put_d(&r, se->on[1]);
+    for (int i = 0; i < p->nneuron; i++) put_g9(&r, s->y[i]);
+    for (int i = 0; i < p->nneuron; i++) put_g9(&r, s->S[i]);
+    for (int m = 0; m < p->nmuscle; m++) put_g9(&r, s->Tm[m]);
+    for (int j = 0; j < p->njoint; j++) {
+        double v[5] = { s->Tj[j], s->Tr[j], s->Ti[j], s->Tp[j], se->jth[j] };
+        for (int k = 0; k < 5; k++) put_g9(&r, v[k]);
+    }
     double grf[2][2] = { { 0, 0 }, { 0, 0 } }, cf[TG_MAX_CONTACT][2];
     memset(cf, 0, sizeof cf);
-    for (int r = 0; r < s->nrec; r++) {
-        int c = s->rec[r].contact;
+    for (int q = 0; q < s->nrec; q++) {
+        int c = s->rec[q].contact;
         if (c < 0) continue;
         int k = p->contact[c].foot;
-        grf[k][0] += s->rec[r].f[0];
-        grf[k][1] += s->rec[r].f[1];
-        cf[c][0] += s->rec[r].f[0];
-        cf[c][1] += s->rec[r].f[1];
+        grf[k][0] += s->rec[q].f[0];
+        grf[k][1] += s->rec[q].f[1];
+        cf[c][0] += s->rec[q].f[0];
+        cf[c][1] += s->rec[q].f[1];
     }
-    fprintf(f, ",%.9g,%.9g,%.9g,%.9g", grf[0][0], grf[0][1], grf[1][0], grf[1][1]);
-    for (int c = 0; c < p->ncontact; c++) fprintf(f, ",%.9g,%.9g", cf[c][0], cf[c][1]);
-    for (int i = 0; i < p->nsched; i++) fprintf(f, ",%.12g", schedule_value(s, i));
-    fputc('\n', f);
+    put_g9(&r, grf[0][0]);
+    put_g9(&r, grf[0][1]);
+    put_g9(&r, grf[1][0]);
+    put_g9(&r, grf[1][1]);
+    for (int c = 0; c < p->ncontact; c++) {
+        put_g9(&r, cf[c][0]);
+        put_g9(&r, cf[c][1]);
+    }
+    for (int i = 0; i < p->nsched; i++) put_fmt(&r, "%.12g", schedule_value(s, i));
+    r.line[r.len++] = '\n';
+    fwrite(r.line, 1, r.len, f);
 }
 
 /* One of the run's files, whole (atomicfile.c). */
@@ -164,6 +274,10 @@ static int write_text(const tg_output *o, const char *name, const char *text, si
 
 int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *summary, yt_error *err)
 {
+    if (o->trace && o->trace_oom) {
+        yt_fail(err, "out of memory writing trace.csv");
+        return -1;
+    }
     if (o->trace) {
         o->trace = NULL;
         int rc = atomic_commit(&o->trace_file, err); /* closes it, also on failure */
@@ -210,6 +324,14 @@ int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *
 
 void output_abort(tg_output *o)
 {
+    free(o->line);
+    o->line = NULL;
+    free(o->keep);
+    free(o->names);
+    free(o->header);
+    o->keep = NULL;
+    o->names = NULL;
+    o->header = NULL;
     atomic_abort(&o->trace_file);
     o->trace = NULL;
     free(o->tbuf);

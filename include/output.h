@@ -17,6 +17,11 @@ typedef struct {
     char *tbuf;              /* trace's stdio buffer */
     struct tg_outdir_s *od;  /* the lock and the folder swap (outdir.h) */
     int sync;                /* fsync every file and folder (output_open's sync) */
+    unsigned char *keep;     /* --trace-columns: 1 for each column written; NULL: every column */
+    char **names, *header;   /* the full header's column names (into header), ncol of them */
+    int ncol;
+    char *line;              /* a trace row being formatted (output_trace_row) */
+    int trace_oom;           /* no room for line: output_finish fails */
 } tg_output;
 
 /* Locks dir (exit 1 when another run holds it) and opens the run's files in its temporary
@@ -31,6 +36,10 @@ void output_trace_row(tg_output *o, const tg_sim *s);
 char *output_trace_text(tg_output *o, size_t *len);
 char *output_trace_header_text(const tg_params *p, size_t *len);
 int output_trace_raw(tg_output *o, const char *text, size_t len);
+/* taga run --trace-columns LIST: write only the columns LIST names (comma-separated names of the
+ * full header), in the header's order, each value formatted as in the full trace. -1 with a
+ * message for a name that is not a column. Called after output_open, before the header. */
+int output_trace_select(tg_output *o, const tg_params *p, const char *list, yt_error *err);
 int output_finish(tg_output *o, const tg_sim *s, const ynode *resolved, json_t *summary, yt_error *err);
 void output_abort(tg_output *o);
 

@@ -160,7 +160,11 @@ def torque_joints(params: dict) -> dict[str, dict]:
 
 
 def required_columns(run: Run) -> list[str]:
-    p = run.params
+    return columns_needed(run.params)
+
+
+def columns_needed(p: dict) -> list[str]:
+    """The trace columns the card reads, from a run's resolved parameters."""
     cols = ["t", "cog_x", "cog_y", "grf_r_x", "grf_r_y", "grf_l_x", "grf_l_y"]
     for j, spec in torque_joints(p).items():
         cols += [f"{x}_{j}" for x in ("T", "Tr", "Ti", "Tp", "th")]

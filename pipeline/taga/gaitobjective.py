@@ -28,9 +28,11 @@ Weights: WEIGHTS below, scales: SCALES below; a calibration stage of `kind: gait
 from __future__ import annotations
 
 import argparse
+import functools
 import json
 import math
 import shutil
+import subprocess
 import sys
 import tempfile
 from pathlib import Path
@@ -40,7 +42,7 @@ import numpy as np
 import yaml
 
 from . import gait
-from .runner import TagaError, run
+from .runner import TagaError, run, taga_bin
 from .trace import Trace, read_events, survived
 
 # scales of the open-ended checks (the unit of the value; one scale = one unit of penalty)
@@ -59,6 +61,16 @@ MIN_SPEED = 0.6
 TRACE_EVERY = 0.001
 
 
+# libyaml's parser under PyYAML's safe constructor and resolver: the same values as
+# yaml.safe_load, 10x faster on a params.resolved.yaml (the pure-Python parser took more time
+# than the card); PyYAML built without libyaml falls back to its own parser.
+YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def load_yaml(text: str) -> Any:
+    return yaml.load(text, Loader=YAML_LOADER)  # noqa: S506 (a safe loader)
+
+
 def fast_trace(path: Path) -> Trace:
     import pandas as pd  # noqa: PLC0415  (loadtxt is ~10x slower on these traces)
     df = pd.read_csv(path / "trace.csv")
@@ -66,9 +78,20 @@ def fast_trace(path: Path) -> Trace:
 
 
 def load_run(d: Path) -> gait.Run:
-    params = yaml.safe_load((d / "params.resolved.yaml").read_text())
+    params = load_yaml((d / "params.resolved.yaml").read_text())
     summary = json.loads((d / "summary.json").read_text()) if (d / "summary.json").is_file() else None
     return gait.Run(d, fast_trace(d), read_events(d), params, summary)
+
+
+@functools.lru_cache(maxsize=32)
+def model_columns(files: tuple[str, ...], binary: str) -> tuple[str, ...]:
+    """The card's trace columns for a model and its scenario files (`taga resolve`, once per
+    files): what a candidate's run writes (`taga run --trace-columns`). A candidate's sets change
+    numbers, not which joints and contacts there are; `evaluate` checks the run's own columns."""
+    out = subprocess.run([binary, "resolve", *files], capture_output=True, text=True)
+    if out.returncode:
+        raise TagaError(out.stderr.strip() or f"taga resolve exited with {out.returncode}", out.returncode)
+    return tuple(gait.columns_needed(load_yaml(out.stdout)))
 
 
 def violation(v: Any, band: list, scale: float) -> float:
@@ -148,10 +171,25 @@ def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration:
 
 
 def run_candidate(files: Sequence[str | Path], sets: Mapping[str, Any], out: Path, duration: float,
-                  timeout: float = 600.0, sync: bool = True) -> dict:
-    """One candidate through runner.run, traced every TRACE_EVERY s, a fall ending the run at once."""
+                  timeout: float = 600.0, sync: bool = True, columns: Sequence[str] | None = None) -> dict:
+    """One candidate through runner.run, traced every TRACE_EVERY s, a fall ending the run at once;
+    only the trace `columns` when given (else all)."""
     sets = {**sets, "run.duration": duration, "run.trace_every": TRACE_EVERY, "outcome.stop_after_fall": 0.0}
-    return run(files, sets, out=out, trace=True, timeout=timeout, extra=[] if sync else ["--no-sync"])
+    extra = ([] if sync else ["--no-sync"]) + (["--trace-columns", ",".join(columns)] if columns else [])
+    return run(files, sets, out=out, trace=True, timeout=timeout, extra=extra)
+
+
+def card_columns(files: Sequence[str | Path]) -> tuple[str, ...] | None:
+    """The columns a temporary candidate's trace needs (model_columns); None (the whole trace)
+    when `taga resolve` refuses the files, so that the run itself reports why."""
+    try:
+        return model_columns(tuple(map(str, files)), str(taga_bin()))
+    except TagaError:
+        return None
+
+
+def missing_columns(r: gait.Run) -> list[str]:
+    return [c for c in gait.required_columns(r) if not r.trace.has(c)]
 
 
 def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: float, checks: dict,
@@ -161,15 +199,24 @@ def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: flo
     """Run one candidate and score it; keep the run folder at `keep` (else a temporary one)."""
     tmp = Path(tempfile.mkdtemp(prefix="gaitobj-")) if keep is None else keep
     tmp.mkdir(parents=True, exist_ok=True)
+    # a kept run has the whole trace and its fsyncs; a temporary one (a search's candidate) is
+    # unsynced and traces only the columns the card reads (63 of 187 on the human walkers: a
+    # third of the text to write and to read back), or all, should its own parameters need
+    # more than the model's
+    cols = card_columns(files) if keep is None else None
     try:
         try:
-            s = run_candidate(files, sets, tmp, duration, sync=keep is not None)  # a temporary run needs no fsync
+            s = run_candidate(files, sets, tmp, duration, sync=keep is not None, columns=cols)
         except TagaError as e:
             return 5000.0, {"error": str(e)[:200]}, None
         card = None
         if s.get("outcome") not in ("fell", "exploded"):
             try:
-                card = gait.clean(gait.gait_card(load_run(tmp), last, t_from))
+                r = load_run(tmp)
+                if cols and missing_columns(r):
+                    s = run_candidate(files, sets, tmp, duration, sync=False)
+                    r = load_run(tmp)
+                card = gait.clean(gait.gait_card(r, last, t_from))
             except (gait.GaitInputError, ValueError, IndexError, KeyError, ZeroDivisionError) as e:
                 card = None
                 s = {**s, "card_error": str(e)[:200]}

@@ -24,6 +24,7 @@ void tests_measures(void);
 void tests_limit_cycle(void);
 void tests_grow(void);
 void tests_ynum(void);
+void tests_fmtg(void);
 
 int main(void)
 {
@@ -38,6 +39,7 @@ int main(void)
     tests_measures();
     tests_limit_cycle();
     tests_grow();
+    tests_fmtg();
     tests_ynum();
     dCloseODE();
     printf("%d checks, %d failed\n", check_count, check_failures);
