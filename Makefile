@@ -53,7 +53,7 @@ help:
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader for FUZZ_S seconds (tests/fuzz)"
 	@echo "make deps [PYTHON=python3]   install missing Debian packages and the Python environment (.venv)"
-	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995-human-4.free.yaml,"
+	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995-human-5.free.yaml,"
 	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"
 	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) goes to CAL_APPLY=params/models/taga1995.yaml)"
 	@echo "make stick RUN=DIR [EVERY=0.09]   stick figure of a run (DIR/stick.png)"
@@ -190,7 +190,7 @@ LOCK = mkdir -p "$(1)" && exec 9>"$(1)/.lock" && flock -n 9 || { echo "make $@: 
 PURGE = $(TAGA_ENV) $(PY) -m pipeline.taga.validate purge --results $(RESULTS) --quick $(QUICK) $(if $(MODEL),--model $(MODEL))
 
 # ---- calibration, figures, benchmarks --------------------------------------------------
-CALIBRATION ?= params/calibration/taga1995-human-4.free.yaml
+CALIBRATION ?= params/calibration/taga1995-human-5.free.yaml
 CAL_ARGS ?=
 CAL_APPLY ?= params/models/taga1995.yaml
 # The search, then --apply of the same folder (--out DIR of CAL_ARGS, else the default) to CAL_APPLY.

@@ -391,10 +391,10 @@ def test_card_of_a_real_run(run_taga):
     assert (r.out / "gait.png").stat().st_size > 20000
 
 
-# The one check the shipped walker does not meet yet (params/README.md, "Search 6"): the hip's
-# passive-limit share is 0.26 against 0.10. Named here so that the test fails when any other check
-# fails, and also when this one starts to pass (then this set is to be emptied, not widened).
-NOT_MET_YET = {"passive_limit_share"}
+# The checks the shipped walker does not meet yet: none since search 7 (params/README.md; search
+# 6's walker failed the hips' passive-limit share). Named here so that the test fails when any
+# check fails; a check added here must say why, and the set is to be emptied, not widened.
+NOT_MET_YET: set[str] = set()
 
 
 @pytest.mark.skipif(SANITIZED, reason="20 s of the 1995 walker with a fine trace is covered by the plain build")

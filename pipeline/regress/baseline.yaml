@@ -2,13 +2,13 @@
 source: 'regression baseline: `make regress UPDATE=1`'
 measures:
   robustness.feedback.high:
-    value: 4.0
+    value: 1.63
     tolerance: 0.015
   robustness.feedback.horizon_high:
-    value: 4.0
+    value: 1.63
     tolerance: 0.015
   robustness.feedback.horizon_low:
-    value: 0.11
+    value: 0.12
     tolerance: 0.015
   robustness.feedback.low:
     value: 0.12
@@ -20,28 +20,28 @@ measures:
     value: 4.0
     tolerance: 0.015
   robustness.impedance.horizon_low:
-    value: 0.74
+    value: 0.64
     tolerance: 0.015
   robustness.impedance.low:
-    value: 0.75
+    value: 0.64
     tolerance: 0.015
   robustness.rhythmic.high:
-    value: 3.54
+    value: 1.36
     tolerance: 0.015
   robustness.rhythmic.horizon_high:
-    value: 3.54
+    value: 1.36
     tolerance: 0.015
   robustness.rhythmic.horizon_low:
-    value: 0.44
+    value: 0.49
     tolerance: 0.015
   robustness.rhythmic.low:
-    value: 0.44
+    value: 0.49
     tolerance: 0.015
   robustness.time_constants.high:
-    value: 1.5
+    value: 1.48
     tolerance: 0.015
   robustness.time_constants.horizon_high:
-    value: 1.52
+    value: 1.49
     tolerance: 0.015
   robustness.time_constants.horizon_low:
     value: 0.01
@@ -50,10 +50,10 @@ measures:
     value: 0.01
     tolerance: 0.015
   robustness.weights.high:
-    value: 1.54
+    value: 1.46
     tolerance: 0.015
   robustness.weights.horizon_high:
-    value: 1.54
+    value: 1.47
     tolerance: 0.015
   robustness.weights.horizon_low:
     value: 0.0
@@ -65,20 +65,20 @@ measures:
     value: 3
     tolerance: 1
   steady.dphi_mean:
-    value: 1.195001297
+    value: 1.193910082
     tolerance: 0.02
   steady.mean_speed:
-    value: 1.189463948
+    value: 1.188004505
     tolerance: 0.02
   steady.outcome:
     value: walking
     tolerance: 0.0
   steady.phi_amplitude:
-    value: 0.2142381065
+    value: 0.2208907055
     tolerance: 0.01
   steady.step_length:
-    value: 0.6794945499
+    value: 0.6948466251
     tolerance: 0.02
   steady.stride_period:
-    value: 1.284963333
+    value: 1.31599
     tolerance: 0.02
