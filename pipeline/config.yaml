@@ -163,6 +163,10 @@ integrators:
   substeps: [1, 2, 5, 10, 20]
   robustness_groups: [feedback]
   robustness_rtol: 1.0e-6
+  # The CVODE sweep runs on ours' grid. `robustness_coarse: {lo, hi, step}` would give it its own
+  # (also its extension's step), cheaper but not comparable point for point: measured on the
+  # shipped walker at 0.25, the CVODE sweep read feedback 0.00-1.63 where Euler's on 0.1 reads
+  # 0.12-1.63 (its 0.25 grid never ran the unstable 0.02-0.11).
   robustness_solver: diagonal   # CVODE's diagonal Jacobian (a third of the dense one's cost a step: bench/RESULTS.md); the points on
                                 # either side of each edge are run again with the dense solver, and
                                 # the report compares the two verdicts
@@ -178,3 +182,10 @@ joints:
   steady: true
   steady_duration: 35.0     # s, both realisations' steady walks compared: the start-up, the 30 s horizon and 1 s
   robustness_groups: [weights, feedback, impedance, rhythmic, time_constants]
+  # Their sweeps run on ours' grid, so that the two are compared point for point. `coarse: {lo,
+  # hi, step}` would give them their own (also their extension's step), cheaper (a step with ODE
+  # hinges costs 2.3 times ours and cannot start from a shared prefix) but grid-dependent where
+  # the stable set is fragmented: on the shipped walker the rhythmic range reads 0.39-1.40 on
+  # ours (0.1), 0.39-1.61 on a 0.2 grid and 0.46-1.40 on a 0.25 grid, and feedback 0.12-1.66 on
+  # ours but 0.00-1.66 on 0.2 (never running the unstable 0.02-0.11); each edge was confirmed by
+  # its 60 s runs.

@@ -44,17 +44,8 @@ import stability as ST  # noqa: E402
 from stick import stride_plot, strip_plot  # noqa: E402
 
 
-def load(p: Path) -> dict | None:
-    """A JSON file of the results, None when there is none; a damaged one stops the report, named."""
-    if not p.exists():
-        return None
-    try:
-        d = json.loads(p.read_text())
-    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise validate.InvalidSummary(p, f"not valid JSON ({e})") from e
-    if not isinstance(d, dict):
-        raise validate.InvalidSummary(p, "expected a JSON object")
-    return d
+# A JSON file of the results, None when there is none; a damaged one stops the report, named.
+load = validate.load_json
 
 
 def pct(f: float | None) -> str:
@@ -385,7 +376,9 @@ def cvode_robustness_section(R: Results, ref: dict, cfg: dict) -> Part:
         if d:
             dense.append({"group": g, "what": next((r["what"] for r in rows if r["group"] == g), g),
                           "points": d["points"], "agree": d["agree"], "compared": d["compared"]})
-    return Part(context={"cvode_robustness_rows": rows, "cvode_dense_checks": dense, "cvode_sweep_solver": solver},
+    grids = {"euler": pconfig.robustness_grid(cfg, "robustness"), "cvode": pconfig.robustness_grid(cfg, "robustness-cvode")}
+    return Part(context={"cvode_robustness_rows": rows, "cvode_dense_checks": dense, "cvode_sweep_solver": solver,
+                         "cvode_grids": grids, "cvode_rtol": cfg["integrators"].get("robustness_rtol")},
                 numbers={"robustness_cvode": {r["group"]: {"range": r["ours"], "intervals": r["intervals"]} for r in rows},
                          "robustness_cvode_solvers": {"sweep_solver": solver, "checks": dense}})
 
@@ -614,7 +607,7 @@ def integrators_section(R: Results, cfg: dict, figs: Figures) -> Part:
     """Section 7, Euler against CVODE: Euler's error by sub-steps and the fewest that match CVODE's gait."""
     rows = []
     for n in cfg["integrators"]["substeps"]:
-        s = R.run("steady", naming.encode({"shadow": "cvode", "substeps": n}))
+        s = R.run("steady", pconfig.shadow_key(cfg, n))  # the key the plan ran (its solver in it)
         if s and s.get("cpg_shadow"):
             rows.append({"substeps": n, "rms": s["cpg_shadow"]["rms"], "max": s["cpg_shadow"]["max"],
                          "speed": s.get("mean_speed"), "period": s.get("stride_period"), "outcome": s.get("outcome")})

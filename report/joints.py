@@ -83,6 +83,9 @@ def compare(steady_ours: dict | None, steady_thesis: dict | None, ours_rows: lis
     return {"steady": steady, "groups": groups, "summary": summary(steady, groups)}
 
 
+CLOSE = 0.02  # edges this close (two fine steps of the factor) are said to be "within" rather than listed
+
+
 def summary(steady: dict, groups: list[dict]) -> str:
     """One or two sentences saying what the comparison shows, from its numbers only."""
     out = []
@@ -109,13 +112,18 @@ def summary(steady: dict, groups: list[dict]) -> str:
         neither = [name(g) for g in groups if not g["ours"] and not g["thesis_joints"]]
         parts = []
         if both:
-            text = f"{len(same)} of the {len(both)} robustness groups with a stable range in both have the same range"
-            if len(both) > len(same):
-                worst = max(both, key=lambda g: max(abs(g["shift"][0]), abs(g["shift"][1])))
-                d = max(abs(worst["shift"][0]), abs(worst["shift"][1]))
-                text += (f"; the others' edges move by at most {d * 100:.0f} % of the factor "
-                         f"({name(worst)}: {fmt_range(worst['ours'])} with ours, "
-                         f"{fmt_range(worst['thesis_joints'])} with the thesis's)")
+            text = f"{len(same)} of the {len(both)} robustness groups with a stable range in both " \
+                   f"{'has' if len(same) == 1 else 'have'} the same range"
+            moved = [g for g in both if g not in same]
+            close = [g for g in moved if max(abs(g["shift"][0]), abs(g["shift"][1])) <= CLOSE + 1e-9]
+            far = [g for g in moved if g not in close]
+            if close:
+                text += (f", {len(close)} {'has both its edges' if len(close) == 1 else 'have both edges'} within "
+                         f"{CLOSE * 100:.0f} points of the factor ({', '.join(name(g) for g in close)})")
+            if far:
+                text += "; the edges move, low / high, for " + ", ".join(
+                    f"{name(g)} by {g['shift'][0] * 100:+.0f} / {g['shift'][1] * 100:+.0f} points "
+                    f"({fmt_range(g['ours'])} with ours, {fmt_range(g['thesis_joints'])} with the thesis's)" for g in far)
             parts.append(text)
         if lost:
             which = f"any of the {len(lost)} groups" if len(lost) == len(groups) else f"{len(lost)} groups ({', '.join(lost)})"
@@ -185,6 +193,9 @@ def section(R, cfg: dict, rows_of: Callable[[list[str], str], tuple[list[dict], 
     cmp_ = compare(R.run("steady", ours_key) if thesis else None, thesis, rows_of(groups, "robustness")[0], theirs, breaks, at_one)
     cmp_["steady"]["order_breaks"] = [[a, b, n] for (a, b), n in sorted(breaks.items())]  # JSON: no tuple keys
     cmp_["realisations"] = {"ours": OURS, "thesis_joints": THESIS}
+    # the coarse grids of the two scans (the thesis joints' may be coarser, config joints.coarse)
+    cmp_["grids"] = {"ours": dict(cfg["robustness"]["coarse"]), "thesis_joints": joints.coarse(cfg),
+                     "fine": float(cfg["robustness"]["fine"])}
     cmp_["steady"]["runs"] = {"ours": f"runs/steady/{ours_key}", "thesis_joints": f"runs/steady/{thesis_key}"}
     return {"context": {"joints": cmp_}, "numbers": {"joints": cmp_}}
 

@@ -9,7 +9,6 @@ robustness section adds to its own.
 """
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 
@@ -19,13 +18,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 import figures as F  # noqa: E402
+from pipeline.taga import regress, validate  # noqa: E402
 
 
-def _load(p: Path) -> dict | None:
-    try:
-        return json.loads(p.read_text())
-    except (OSError, json.JSONDecodeError):
-        return None
+# A results file, None when missing; a damaged one stops the report, named (as report/build.py's).
+_load = validate.load_json
 
 
 # ---- the confirmations ---------------------------------------------------------------------
@@ -35,19 +32,11 @@ def confirmed_range(horizon_range: list | None, conf: dict | None) -> tuple[list
     the horizon rule's end."""
     if not horizon_range or conf is None:
         return None, None
-    out, held = list(horizon_range), True
-    for e in conf.get("edges") or []:
-        if e.get("edge") is None:
-            return None, False
-        if e["edge"][1] is None:
-            continue
-        # the end this edge moves: the low end when the point beyond it is lower (a sweep's sides
-        # are those of its grid's index, which runs downward for a downslope)
-        i = 0 if e["edge"][1] < e["edge"][0] else 1
-        if e.get("confirmed") is None:
-            return None, False
-        held &= abs(e["confirmed"] - e["edge"][0]) < 1e-9 and bool(e.get("outside") and e["outside"][1] is False)
-        out[i] = e["confirmed"]
+    out = regress.confirmed_range(conf, horizon_range)  # the one reading of the confirmations
+    if out is None:
+        return None, False
+    held = all(abs(e["confirmed"] - e["edge"][0]) < 1e-9 and bool(e.get("outside") and e["outside"][1] is False)
+               for e in conf.get("edges") or [] if e["edge"][1] is not None)
     return out, held
 
 

@@ -34,7 +34,14 @@ def test_the_plan_runs_the_steady_walk_and_each_group_again_with_the_thesis_join
         assert (joints.KIND, g) in batch.sweeps(c)
         ours = pconfig.robustness_coarse(c, g)
         theirs = batch.coarse_runs(c, joints.KIND, g)
-        assert [r + "+" + THESIS_KEY for r in ours] == theirs  # the same grid, keyed by the realisation
+        keyed = [r + "+" + THESIS_KEY for r in ours]
+        if c["joints"].get("coarse") is None:
+            assert keyed == theirs  # the same grid, keyed by the realisation
+        else:  # a coarser grid from the same start to the same end, on the fine grid, keyed by the realisation
+            own = c["joints"]["coarse"]
+            assert len(theirs) < len(keyed) and theirs[0] == keyed[0] and theirs[-1] == keyed[-1]
+            values = [round(own["lo"] + i * own["step"], 10) for i in range(len(theirs))]
+            assert theirs == [f"runs/{c['robustness']['groups'][g]}/factor={v:g}+{THESIS_KEY}" for v in values]
         assert pconfig.sweep_runs(c, joints.KIND, g, [0.5]) == [f"runs/{c['robustness']['groups'][g]}/factor=0.5+{THESIS_KEY}"]
         assert {f"R/sweeps/{joints.KIND}/{g}.json", f"R/sweeps/{joints.KIND}/{g}.confirm.json"} <= set(reportplan.sweep_files(c))
         scen, key = batch.scenario_and_key(theirs[0])
@@ -110,12 +117,26 @@ def test_the_comparison_gives_speed_change_and_edge_shifts_and_says_so():
     s = d["summary"]
     assert "3.5 % slower (0.901 against 0.934 m/s)" in s and "0.1 % longer" in s
     assert "leave their order 10 times (ours 0): sg4 to sg6 10 times" in s
-    assert "1 of the 2 robustness groups with a stable range in both have the same range" in s
-    assert "at most 5 % of the factor (feedback: 0.50-1.40 with ours, 0.55-1.37 with the thesis's)" in s
+    assert "1 of the 2 robustness groups with a stable range in both has the same range; the edges move, low / high, " \
+           "for feedback by +5 / -3 points (0.50-1.40 with ours, 0.55-1.37 with the thesis's)" in s
     assert "no stable range contains the factor 1 in 2 groups (impedance, rhythmic)" in s
     assert ": at 1 itself it walks on to the end of the run in 1 of them, but with its global states out of order" in s
     assert "; its stable intervals: rhythmic 0.70-0.90 and 1.40-1.40." in s
     assert g["impedance"]["thesis_at_one"]["states_in_order"] is False and g["weights"]["thesis_at_one"] is None
+
+
+def test_the_comparison_names_the_groups_that_move_and_sums_up_those_that_barely_do():
+    ours = [row("weights", [0.0, 1.54]), row("feedback", [0.12, 4.0]), row("impedance", [0.75, 4.0]), row("rhythmic", [0.44, 3.54])]
+    theirs = [row("weights", [0.0, 1.55]), row("feedback", [0.12, 4.0]), row("impedance", [0.74, 4.0]), row("rhythmic", [0.0, 3.23])]
+    s = J.compare(steady(1.188, 1.285), steady(1.197, 1.274), ours, theirs)["summary"]
+    assert "1 of the 4 robustness groups with a stable range in both has the same range, 2 have both edges within " \
+           "2 points of the factor (weights, impedance); the edges move, low / high, for rhythmic by -44 / -31 points " \
+           "(0.44-3.54 with ours, 0.00-3.23 with the thesis's)." in s
+    one = J.compare(None, None, ours[:2], [row("weights", [0.0, 1.55]), row("feedback", [0.0, 4.0])])["summary"]
+    assert "0 of the 2 robustness groups with a stable range in both have the same range, 1 has both its edges within " \
+           "2 points of the factor (weights); the edges move, low / high, for feedback by -12 / +0 points" in one
+    two = J.compare(None, None, ours[:2], [row("weights", [0.0, 1.54]), row("feedback", [0.12, 4.0])])["summary"]
+    assert "2 of the 2 robustness groups with a stable range in both have the same range." in two
 
 
 def test_the_comparison_without_runs_says_what_is_missing():

@@ -83,6 +83,9 @@ def test_every_table_number_comes_from_the_runs(quick):
         s = json.loads((quick / "runs" / "timestep" / row["key"] / "summary.json").read_text())
         assert row["outcome"] == s["outcome"] and row["distance"] == (s["distance"] or 0.0)
         expected.append(f"{row['distance']:.2f}")
+    qcfg = pconfig.load({"quick": "1"})
+    # a row for every sub-step count run (the shadow runs' keys carry their solver)
+    assert [row["substeps"] for row in n["integrators"]["substeps"]] == qcfg["integrators"]["substeps"]
     for row in n["integrators"]["substeps"]:
         expected.append(f"{row['rms']:.2e}")
     prov = n["provenance"]

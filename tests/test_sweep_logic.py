@@ -234,6 +234,43 @@ def test_a_range_stable_up_to_the_declared_limit_is_marked_as_such():
     assert close(ivs, [(0.27, 1.3)]) and ended == {-1: "failure"}
 
 
+def test_the_cvode_and_thesis_joints_sweeps_extend_by_their_own_coarser_step():
+    import yaml  # noqa: PLC0415
+    cfg = yaml.safe_load(open("pipeline/config.yaml"))
+    rb, fine = cfg["robustness"], cfg["robustness"]["fine"]
+    line = search.line_of(cfg, "robustness", "feedback")
+    assert line.step == round(rb["coarse"]["step"] / fine) and line.value(line.hi) == rb["limit"]["hi"]
+    line = search.line_of(cfg, "robustness-cvode", "feedback")  # the shipped config: ours' grid
+    assert line.step == round(rb["coarse"]["step"] / fine) and line.value(line.hi) == rb["limit"]["hi"]
+    cfg["joints"]["coarse"] = {"lo": 0.0, "hi": 2.0, "step": 0.2}
+    line = search.line_of(cfg, "robustness-joints", "feedback")
+    assert line.step == 20 and (line.lo, line.hi) == (0, 400)
+    # stable to the limit 4.0 from a scan ending at 2.0: 10 runs by 0.2 (20 by ours, 0.1)
+    probes, how = search.extend(200, 1, line, lambda n: True)
+    assert how == "limit" and [n for n, _ in probes] == list(range(220, 401, 20))
+    # failing at 3.3: the failing step (3.4) then its edge bisected back to 3.23
+    probes, how = search.extend(200, 1, line, lambda n: n <= 323)
+    assert how == "failure" and [n for n, _ in probes][:7] == [220, 240, 260, 280, 300, 320, 340]
+    assert max(n for n, s in probes if s) == 323 and min(n for n, s in probes if not s) == 324
+    # without joints.coarse the thesis joints' sweeps use ours; the CVODE sweep likewise
+    del cfg["joints"]["coarse"]
+    assert search.line_of(cfg, "robustness-joints", "feedback").step == round(rb["coarse"]["step"] / fine)
+    cfg["integrators"]["robustness_coarse"] = {"lo": 0.0, "hi": 2.0, "step": 0.25}
+    assert search.line_of(cfg, "robustness-cvode", "feedback").step == 25
+    del cfg["integrators"]["robustness_coarse"]
+    assert search.line_of(cfg, "robustness-cvode", "feedback").step == round(rb["coarse"]["step"] / fine)
+
+
+@pytest.mark.parametrize("g, ok", [
+    ({"lo": 0.0, "hi": 2.0, "step": 0.2}, True), ({"lo": 0.0, "hi": 2.0, "step": 0.25}, True),
+    ({"lo": 0.0, "hi": 2.0, "step": 0.0}, False), ({"lo": 0.0, "hi": 2.0, "step": 0.205}, False),
+    ({"lo": 0.005, "hi": 2.0, "step": 0.2}, False), ({"lo": 1.2, "hi": 2.0, "step": 0.2}, False),
+    ({"lo": 0.0, "hi": 2.0}, False), ({"lo": 0.0, "hi": True, "step": 0.2}, False), ("0-2", False)])
+def test_a_sweeps_own_grid_must_contain_the_reference_on_the_fine_grid(g, ok):
+    ok_, msg = sweep.grid_problem(g, {"reference": 1.0, "fine": 0.01}, "joints.coarse")
+    assert ok_ is ok and msg.startswith("joints.coarse: ")
+
+
 def test_the_edges_of_the_range_containing_the_reference():
     pts = [(0, False), (43, True), (42, False), (100, True), (127, True), (128, False), (200, True)]
     assert search.edge(pts, 100, "lo") == (43, 42)
@@ -269,3 +306,16 @@ def test_the_ends_of_a_sweep_say_whether_and_how_its_scan_was_passed():
     e = sweep_step.ends(coarse, [], [0.83, 4.0], [lim], LINE)
     assert e["hi"]["reached"] and e["hi"]["extended"] == "limit" and e["hi"]["to"] == 4.0
     assert sweep_step.ends(coarse, [], None, [], LINE)["hi"]["reached"] is False  # no range: nothing reached
+
+
+@pytest.mark.parametrize("g, msg", [
+    ({"lo": 0.0, "hi": 2.0, "step": 0.205}, "integrators.robustness_coarse: lo and step on the fine grid"),
+    ({"lo": 1.5, "hi": 2.0, "step": 0.2}, "integrators.robustness_coarse: {lo, hi, step}, step > 0, containing"),
+])
+def test_a_bad_cvode_grid_stops_the_pipeline_before_any_run(g, msg):
+    from pipeline.taga import pconfig  # noqa: PLC0415
+    cfg = pconfig.load({"quick": "0"})
+    pconfig.check(cfg)  # the shipped config passes
+    cfg["integrators"]["robustness_coarse"] = g
+    with pytest.raises(pconfig.ConfigError, match=msg.replace("(", r"\(").replace("{", r"\{").replace("}", r"\}")):
+        pconfig.check(cfg)

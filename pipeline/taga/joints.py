@@ -19,7 +19,7 @@ from __future__ import annotations
 from typing import Callable
 
 from . import naming
-from .sweep import grid
+from .sweep import grid, grid_problem
 
 KIND = "robustness-joints"
 
@@ -65,7 +65,8 @@ def sweep_runs(c: dict, group: str, values: list[float]) -> list[str]:
 
 def coarse(c: dict) -> dict:
     """The coarse grid of the thesis-joint sweeps: `joints.coarse` ({lo, hi, step}, on the
-    robustness sweeps' fine grid) if given, else ours (`robustness.coarse`)."""
+    robustness sweeps' fine grid) if given, else ours (`robustness.coarse`); also the step of
+    their extension past its ends."""
     return dict(section(c).get("coarse") or c["robustness"]["coarse"])
 
 
@@ -103,11 +104,5 @@ def check(c: dict, need: Callable[[bool, str], None]) -> None:
     for g in gs:
         need(g in c["robustness"]["groups"], f"joints.robustness_groups: '{g}' is not one of robustness.groups")
     if j.get("coarse") is not None:
-        g, rb = j["coarse"], c["robustness"]
-        nums = isinstance(g, dict) and set(g) == {"lo", "hi", "step"} and all(
-            isinstance(g[k], (int, float)) and not isinstance(g[k], bool) for k in g)
-        need(nums and g["step"] > 0 and g["lo"] <= rb["reference"] <= g["hi"],
-             "joints.coarse: {lo, hi, step}, step > 0, containing robustness.reference")
-        on_fine = all(abs(x / rb["fine"] - round(x / rb["fine"])) < 1e-6 for x in (g["lo"], g["step"]))
-        need(on_fine, "joints.coarse: lo and step on the fine grid (multiples of robustness.fine)")
+        need(*grid_problem(j["coarse"], c["robustness"], "joints.coarse"))
 

@@ -9,6 +9,7 @@ import yaml
 
 from . import joints, naming
 from .runner import ROOT
+from . import sweep
 from .sweep import grid
 
 REQUIRED = ["model", "results", "run_timeout_s", "axes", "extra_sets", "durations", "model_sets", "traced",
@@ -89,6 +90,8 @@ def check(c: dict) -> None:
         _need(g in rb["groups"], f"integrators.robustness_groups: '{g}' is not one of robustness.groups")
     for k in ("robustness_solver", "shadow_solver"):
         _need(c["integrators"].get(k) in ("dense", "diagonal"), f"integrators.{k}: dense or diagonal")
+    if c["integrators"].get("robustness_coarse") is not None:
+        _need(*sweep.grid_problem(c["integrators"]["robustness_coarse"], rb, "integrators.robustness_coarse"))
     r = c["integrators"].get("robustness_rtol")
     _need(isinstance(r, (int, float)) and 0 < r < 1, "integrators.robustness_rtol: a tolerance between 0 and 1")
     for k, v in c["extra_sets"].items():
@@ -157,8 +160,18 @@ def slope_fine(c: dict, sweep: str) -> float:
     return round(abs(slope_values(c, sweep, [c["slopes"]["fine"]])[0]), 7)
 
 
+def robustness_grid(c: dict, kind: str) -> dict:
+    """The coarse grid ({lo, hi, step}) of a robustness sweep kind, also the step of its
+    extension past the grid's ends: ours (`robustness.coarse`); the CVODE sweep's
+    (`integrators.robustness_coarse`) and the thesis joints' (`joints.coarse`) when given, else ours."""
+    if kind == joints.KIND:
+        return joints.coarse(c)
+    own = (c.get("integrators") or {}).get("robustness_coarse") if kind == "robustness-cvode" else None
+    return dict(own or c["robustness"]["coarse"])
+
+
 def robustness_coarse(c: dict, group: str) -> list[str]:
-    return sweep_runs(c, "robustness", group, grid(**c["robustness"]["coarse"]))
+    return sweep_runs(c, "robustness", group, grid(**robustness_grid(c, "robustness")))
 
 
 def slope_values(c: dict, sweep: str, degrees: list[float]) -> list[float]:
@@ -179,10 +192,14 @@ def timestep_runs(c: dict) -> list[str]:
     return [run(t["scenario"], dt=d, gravity=g) for d in t["dt"] for g in t["gravity"]]
 
 
+def shadow_key(c: dict, substeps: int) -> str:
+    """The run key of the steady walk with Euler at `substeps` beside its CVODE shadow."""
+    return naming.encode({"shadow": "cvode", "substeps": substeps, "solver": c["integrators"]["shadow_solver"]})
+
+
 def integrator_runs(c: dict) -> list[str]:
     out = [run("steady", integrator=i) for i in c["integrators"]["steady"] if i != "euler"]
-    out += [run("steady", shadow="cvode", substeps=n, solver=c["integrators"]["shadow_solver"])
-            for n in c["integrators"]["substeps"]]
+    out += [f"runs/steady/{shadow_key(c, n)}" for n in c["integrators"]["substeps"]]
     return out
 
 
@@ -202,7 +219,7 @@ def robustness_cvode_dense(c: dict, group: str, final: dict) -> list[str]:
 
 
 def robustness_coarse_cvode(c: dict, group: str) -> list[str]:
-    return sweep_runs(c, "robustness-cvode", group, grid(**c["robustness"]["coarse"]))
+    return sweep_runs(c, "robustness-cvode", group, grid(**robustness_grid(c, "robustness-cvode")))
 
 
 def single_runs(c: dict) -> list[str]:

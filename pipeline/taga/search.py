@@ -11,7 +11,7 @@ the sign and whether the grid is in degrees of a value in radians). After the co
   reported (an interval that lies wholly between two coarse points of the same verdict is
   missed, as by the refinement before).
 - **extend**: when the last coarse point of a side is stable and the declared limit lies beyond
-  it, the scan goes on by coarse steps on that side until a point is not stable (and that edge
+  it, the scan goes on by its coarse steps on that side until a point is not stable (and that edge
   is then bisected) or the limit is reached (then marked: the range reaches the limit).
 
 Each edge of the range that contains the reference is then **confirmed**: the last stable point
@@ -191,9 +191,14 @@ def line_of(c: dict, kind: str, name: str) -> Line:
     def steps(x: float, fine: float) -> int:
         return int(round(x / fine))
     if kind.startswith("robustness"):
+        # every robustness kind on the same fine grid and limits; each extended by its own
+        # coarse step (the CVODE sweep's and the thesis joints' may be coarser than ours)
+        from . import pconfig  # noqa: PLC0415
+
         rb = c["robustness"]
         lo, f = rb["coarse"]["lo"], rb["fine"]
-        return Line(lo, f, steps(rb["coarse"]["step"], f), steps(rb["limit"]["lo"] - lo, f), steps(rb["limit"]["hi"] - lo, f))
+        step = pconfig.robustness_grid(c, kind)["step"]
+        return Line(lo, f, steps(step, f), steps(rb["limit"]["lo"] - lo, f), steps(rb["limit"]["hi"] - lo, f))
     if kind == "slopes":
         sl = c["slopes"]
         lo, f = sl["coarse"]["lo"], sl["fine"]

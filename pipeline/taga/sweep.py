@@ -16,6 +16,17 @@ def grid(lo: float, hi: float, step: float) -> list[float]:
     return [round(lo + i * step, 10) for i in range(n + 1)]
 
 
+def grid_problem(g: object, rb: dict, where: str) -> tuple[bool, str]:
+    """(ok, message) for a robustness sweep's own coarse grid `where` ({lo, hi, step}): numbers,
+    step > 0, containing the reference, lo and step on the fine grid (rb: config `robustness`)."""
+    nums = isinstance(g, dict) and set(g) == {"lo", "hi", "step"} and all(
+        isinstance(g[k], (int, float)) and not isinstance(g[k], bool) for k in g)
+    if not (nums and g["step"] > 0 and g["lo"] <= rb["reference"] <= g["hi"]):
+        return False, f"{where}: {{lo, hi, step}}, step > 0, containing robustness.reference (found {g!r})"
+    on_fine = all(abs(x / rb["fine"] - round(x / rb["fine"])) < 1e-6 for x in (g["lo"], g["step"]))
+    return on_fine, f"{where}: lo and step on the fine grid (multiples of robustness.fine, {rb['fine']:g})"
+
+
 def stable_of(summary: dict) -> bool:
     return summary.get("stable") is True
 

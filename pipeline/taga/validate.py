@@ -129,6 +129,20 @@ def read(path: str | Path, expected: tuple[str, str] | None = None) -> dict:
     return check(s, path, expected)
 
 
+def load_json(p: Path) -> dict | None:
+    """A JSON object of the results (a sweep's, the push map's, a summary read as data): None
+    when the file does not exist; a damaged one raises InvalidSummary naming it."""
+    if not p.exists():
+        return None
+    try:
+        d = json.loads(p.read_text())
+    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+        raise InvalidSummary(p, f"not valid JSON ({e})") from e
+    if not isinstance(d, dict):
+        raise InvalidSummary(p, "expected a JSON object")
+    return d
+
+
 # ---- the rule's hash for a run folder ---------------------------------------------------
 class Checker:
     """Validates summaries against the plan of a pipeline config (pconfig.load)."""
