@@ -315,3 +315,35 @@ def test_a_killed_simulator_in_a_batch_is_recorded_for_its_run_alone(cfg, tmp_pa
     assert p.returncode == 0, p.stderr
     assert [r["run"] for r in m["runs"] if r["ran"]] == [runs[0]]
     assert validate.read(tmp_path / runs[0] / "summary.json")["outcome"] in validate.SIM_OUTCOMES
+
+
+def test_two_jobs_that_need_the_same_run_make_it_once(tmp_path, monkeypatch):
+    """The long confirmations of both edges of a one-point range need the same run: each job
+    checks it again under the run's lock, so the second waits and uses the first's result
+    instead of starting a second simulator into a folder that is locked (it had read that
+    simulator's failure as the run's verdict)."""
+    import threading  # noqa: PLC0415
+
+    from pipeline.taga import batch, run_one  # noqa: PLC0415
+    cfg = {"results": str(tmp_path)}
+    run = "runs/robustness-rhythmic/duration=10+factor=1"
+    made, calls = tmp_path / "made", []
+
+    def fake_main(argv, log=None):  # the simulator: slow, leaves the run made
+        calls.append(argv)
+        time.sleep(0.3)
+        made.write_text("x")
+        return 0
+    monkeypatch.setattr(batch, "why_rerun", lambda c, ch, r: None if made.exists() else "no summary")
+    monkeypatch.setattr(run_one, "main", fake_main)
+    said, results = [], []
+    jobs = [threading.Thread(target=lambda: results.append(batch.ensure(cfg, None, run, ["--x"], said.append)))
+            for _ in range(2)]
+    for j in jobs:
+        j.start()
+    for j in jobs:
+        j.join()
+    assert len(calls) == 1 and sorted(results, key=str) == [None, "no summary"]
+    assert said == [f"{run}: running (no summary)"]
+    assert (tmp_path / "runs" / "robustness-rhythmic" / ".duration=10+factor=1.job.lock").exists()
+    assert batch.ensure(cfg, None, run, ["--x"], said.append) is None and len(calls) == 1  # made: nothing to do

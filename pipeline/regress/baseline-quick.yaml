@@ -14,7 +14,7 @@ measures:
     value: 0.2
     tolerance: 0.015
   robustness.rhythmic.high:
-    value: null
+    value: 1.0
     tolerance: 0.015
   robustness.rhythmic.horizon_high:
     value: 1.0
@@ -23,7 +23,7 @@ measures:
     value: 1.0
     tolerance: 0.015
   robustness.rhythmic.low:
-    value: null
+    value: 1.0
     tolerance: 0.015
   steady.cycles:
     value: 2

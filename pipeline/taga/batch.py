@@ -34,12 +34,14 @@ results list the runs they made.
 from __future__ import annotations
 
 import argparse
+import contextlib
+import fcntl
 import json
 import math
 import signal
 import sys
 from pathlib import Path
-from typing import Callable, Iterable
+from typing import Callable, Iterable, Iterator
 
 from . import atomic, joints, pconfig, pushmap, stamps, validate
 from .runner import ROOT
@@ -242,7 +244,7 @@ def run_argv(cfg: dict, run: str) -> list[str]:
 
 def why_rerun(cfg: dict, checker: validate.Checker, run: str) -> str | None:
     """Why a run must be (re)done, None when its summary is the valid one for its parameters."""
-    d = (Path(cfg["results"]) if Path(cfg["results"]).is_absolute() else ROOT / cfg["results"]) / run
+    d = results_dir(cfg) / run
     p = d / "summary.json"
     if not p.exists():
         return "no summary"
@@ -258,20 +260,52 @@ def why_rerun(cfg: dict, checker: validate.Checker, run: str) -> str | None:
     return None
 
 
-def run_batch(cfg: dict, batch: str, read: Reader, out: Path, log=sys.stderr) -> int:
-    """Run the runs of a batch that need it, one after the other, then write its manifest."""
+def results_dir(cfg: dict) -> Path:
+    """The config's results folder, absolute."""
+    return Path(cfg["results"]) if Path(cfg["results"]).is_absolute() else ROOT / cfg["results"]
+
+
+@contextlib.contextmanager
+def run_lock(d: Path) -> Iterator[None]:
+    """The pipeline's lock of a run folder (flock on its sibling .NAME.job.lock, held while the
+    run is made): two jobs that need the same run, e.g. the long confirmations of both edges of
+    a one-point range, make it once, the second waiting for the first."""
+    d.parent.mkdir(parents=True, exist_ok=True)
+    with open(d.parent / f".{d.name}.job.lock", "a") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        try:
+            yield
+        finally:
+            fcntl.flock(f, fcntl.LOCK_UN)
+
+
+def ensure(cfg: dict, checker: validate.Checker, run: str, argv: list[str], say: Callable[[str], None]) -> str | None:
+    """Make a run unless its valid summary is there (run_one with `argv`, its messages in the
+    run's run.log, as the per-run rule's `2> run.log`): why it was made, None when it was not.
+    The check is made again under the run's lock, so a run another job made meanwhile is used."""
     from . import run_one  # noqa: PLC0415
 
+    if not why_rerun(cfg, checker, run):
+        return None
+    d = results_dir(cfg) / run
+    with run_lock(d):
+        why = why_rerun(cfg, checker, run)
+        if not why:
+            return None
+        say(f"{run}: running ({why})")
+        d.mkdir(parents=True, exist_ok=True)
+        with open(d / "run.log", "w") as runlog:
+            run_one.main(argv, log=runlog)
+    return why
+
+
+def run_batch(cfg: dict, batch: str, read: Reader, out: Path, log=sys.stderr) -> int:
+    """Run the runs of a batch that need it, one after the other, then write its manifest."""
     checker = validate.Checker(cfg)
     rows = []
-    base = Path(cfg["results"]) if Path(cfg["results"]).is_absolute() else ROOT / cfg["results"]
+    base = results_dir(cfg)
     for run in batch_runs(cfg, batch, read):
-        why = why_rerun(cfg, checker, run)
-        if why:
-            print(f"batch {batch}: {run}: running ({why})", file=log, flush=True)
-            (base / run).mkdir(parents=True, exist_ok=True)
-            with open(base / run / "run.log", "w") as runlog:  # as the per-run rule's `2> run.log`
-                run_one.main(run_argv(cfg, run), log=runlog)
+        why = ensure(cfg, checker, run, run_argv(cfg, run), lambda m: print(f"batch {batch}: {m}", file=log, flush=True))
         s = validate.read(base / run / "summary.json")
         rows.append({"run": run, "outcome": s["outcome"], "params_hash": s["params_hash"], "ran": bool(why)})
     atomic.write_json(out, {"batch": batch, "runs": rows})

@@ -276,23 +276,16 @@ class Runner:
     ran: list[str] = field(default_factory=list)
 
     def __call__(self, n: int) -> bool:
-        from . import batch, run_one, validate  # noqa: PLC0415
+        from . import batch, validate  # noqa: PLC0415
 
         run = self.run_of(n)
-        base = Path(self.cfg["results"])
-        base = base if base.is_absolute() else batch.ROOT / base
         checker = validate.Checker(self.cfg)
-        why = batch.why_rerun(self.cfg, checker, run)
-        if why:
-            print(f"search: {run}: running ({why})", file=sys.stderr, flush=True)
-            argv = batch.run_argv(self.cfg, run)
-            if not self.use_prefix and "--load-state" in argv:
-                i = argv.index("--load-state")
-                del argv[i:i + 2]
-            (base / run).mkdir(parents=True, exist_ok=True)
-            with open(base / run / "run.log", "w") as log:
-                run_one.main(argv, log=log)
-        s = checker.summary(base / run / "summary.json")
+        argv = batch.run_argv(self.cfg, run)
+        if not self.use_prefix and "--load-state" in argv:
+            i = argv.index("--load-state")
+            del argv[i:i + 2]
+        batch.ensure(self.cfg, checker, run, argv, lambda m: print(f"search: {m}", file=sys.stderr, flush=True))
+        s = checker.summary(batch.results_dir(self.cfg) / run / "summary.json")
         self.ran.append(run)
         return s.get("stable") is True
 
