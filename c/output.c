@@ -199,10 +199,15 @@ static void put_d(row_put *r, int v)
     r->col++;
 }
 
+/* The number of trace columns, from the header that names them (0 when out of memory). */
 static size_t trace_ncol(const tg_params *p)
 {
-    return 1 + 7 * (size_t)p->nseg + 11 + 2 * (size_t)p->nneuron + (size_t)p->nmuscle + 5 * (size_t)p->njoint + 4 +
-           2 * (size_t)p->ncontact + (size_t)p->nsched;
+    size_t hl = 0, n = 1;
+    char *h = output_trace_header_text(p, &hl);
+    if (!h) return 0;
+    for (size_t i = 0; i < hl; i++) n += h[i] == ',';
+    free(h);
+    return n;
 }
 
 void output_trace_row(tg_output *o, const tg_sim *s)
@@ -212,7 +217,8 @@ void output_trace_row(tg_output *o, const tg_sim *s)
     const tg_params *p = s->p;
     const tg_sense *se = &s->s;
     if (!o->line) {
-        o->line = malloc(trace_ncol(p) * (ROW_VALUE_MAX + 1) + 2);
+        size_t ncol = trace_ncol(p);
+        o->line = ncol ? malloc(ncol * (ROW_VALUE_MAX + 1) + 2) : NULL;
         if (!o->line) { /* out of memory: output_finish fails the run */
             o->trace_oom = 1;
             return;

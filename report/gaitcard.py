@@ -63,6 +63,7 @@ def section(res: Path, cfg: dict, fig_dir: Path, fig_root: Path) -> dict[str, An
     st = {k: mean(card, "spatiotemporal", k) for k in ("speed", "cadence", "stride_length", "stride_time",
                                                        "stride_length_per_height", "double_support_pct")}
     g = {"run": run, "duration": (cfg.get("gait") or {}).get("duration"), "trace_every": a.get("trace_every"),
+         "force_window": a.get("force_average_window"),
          "strides": len((a.get("strides") or {}).get("right") or []), "from": a.get("from"), "outcome": card.get("outcome"),
          "passed": card.get("checks_passed"), "total": card.get("checks_total"), "rows": rows(card),
          "spatiotemporal": st, "body": card.get("body"), "warnings": card.get("warnings") or [],

@@ -74,7 +74,17 @@ def confirmation_rows(res: Path, kind: str, names: list[str], transform=lambda v
 
 
 # ---- the push-phase map --------------------------------------------------------------------
-def pushmap_figure(pm: dict, path: Path) -> Path:
+def push_duration(res: Path, cfg: dict) -> float | None:
+    """How long the map's pushes lasted, from a push run's summary (its change's fired to
+    finished, rounded to the ms), None when no push run has one."""
+    for f in sorted((res / "runs" / cfg["pushmap"]["scenario"]).glob("*/summary.json")):
+        ch = ((_load(f) or {}).get("changes") or [{}])[0]
+        if isinstance(ch.get("fired"), (int, float)) and isinstance(ch.get("finished"), (int, float)):
+            return round(ch["finished"] - ch["fired"], 3)
+    return None
+
+
+def pushmap_figure(pm: dict, path: Path, duration: float | None) -> Path:
     """Survived (filled) or not (cross) against the phase of the stride and the magnitude, one
     panel per direction, with the first fatal magnitude at each phase and the thesis's 200 N."""
     ph = pm["phases"]
@@ -101,7 +111,7 @@ def pushmap_figure(pm: dict, path: Path) -> Path:
         ax.set_xlim(-100.0 / k, 100.0)
         ax.set_ylim(-20, max(m for line in pm["lines"].values() for m, _ in line["points"]) * 1.08)
         ax.set_xlabel("push start (% of the stride from right heel strike)")
-        ax.set_title(f"{d} push, 0.1 s at the HAT")
+        ax.set_title(f"{d} push{f', {duration:g} s' if duration else ''} at the HAT")
     axes[0].set_ylabel("force (N)")
     fig.legend(*axes[0].get_legend_handles_labels(), loc="lower center", ncol=4, fontsize=7, frameon=False)
     fig.suptitle(f"Pushes at {k} phases of a stride from t = {ph['strike']:.2f} s (stride {ph['period']:.3f} s)",
@@ -113,16 +123,17 @@ def pushmap_context(res: Path, cfg: dict, figdir: Path) -> tuple[dict | None, Pa
     pm = _load(res / "sweeps" / "pushmap" / "map.json")
     if not pm or not (pm.get("phases") or {}).get("times"):
         return ({"why": (pm or {}).get("phases", {}).get("why", "not run")} if pm else None), None, []
-    fig = pushmap_figure(pm, figdir / "pushmap.png")
+    dur = push_duration(res, cfg)
+    fig = pushmap_figure(pm, figdir / "pushmap.png", dur)
     dirs = pm["directions"]
     checks = []
     v = cfg["pushmap"]["verdict"]
     meas = "; ".join(f"{d}: survived at {dirs[d]['verdict_survived']} of {dirs[d]['verdict_phases']} phases" for d in dirs)
-    checks.append({"claim": f"A {v:g} N push for 0.1 s at the HAT, forward and backward, is survived, at every phase "
-                            "of the stride", "section": "4.4.1", "measure": meas,
+    checks.append({"claim": f"A {v:g} N push{f' for {dur:g} s' if dur else ''} at the HAT, forward and backward, is "
+                            "survived, at every phase of the stride", "section": "4.4.1", "measure": meas,
                    "verdict": all(dirs[d]["verdict_survived"] == dirs[d]["verdict_phases"] for d in dirs)})
     return {"directions": dirs, "phases": pm["phases"], "fine": cfg["pushmap"]["fine"], "step": cfg["pushmap"]["step"],
-            "max": cfg["pushmap"]["max"]}, fig, checks
+            "max": cfg["pushmap"]["max"], "duration": dur}, fig, checks
 
 
 # ---- the Floquet multipliers ----------------------------------------------------------------

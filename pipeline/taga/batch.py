@@ -325,13 +325,11 @@ def main(argv: list[str] | None = None) -> int:
     validate.add_config_args(ap)
     a = ap.parse_args(argv)
     signal.signal(signal.SIGTERM, _terminate)
-    over = {"quick": a.quick, **({"model": a.model} if a.model else {}), **({"results": a.results} if a.results else {})}
-    try:
-        cfg = pconfig.load(over)
+
+    def step() -> int:
+        cfg = validate.config_from_args(a)
         return run_batch(cfg, a.batch, file_reader(cfg["results"]), a.out)
-    except (pconfig.ConfigError, ValueError, OSError) as e:
-        print(f"batch {a.batch}: cannot go on: {e}", file=sys.stderr)
-        return 2
+    return validate.guarded(f"batch {a.batch}", step)
 
 
 if __name__ == "__main__":

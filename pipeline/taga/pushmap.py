@@ -125,8 +125,34 @@ def _lines_from(c: dict, ph: dict, summaries: dict[str, dict]) -> dict[str, list
     return lines
 
 
+def _step(a: argparse.Namespace) -> int:
+    """The step `a.step` of main() (its errors reported by validate.guarded)."""
+    from . import atomic, validate  # noqa: PLC0415
+
+    checker = validate.checker_from_args(a)
+    c = checker.cfg
+    if a.step == "phases":
+        atomic.write_json(a.out, phases(checker.summary(a.base), c))
+        return 0
+    ph = json.loads(a.phases.read_text())
+    if a.step == "coarse":
+        sums = dict(zip(("/".join(Path(f).parts[-4:-1]) for f in a.files), checker.summaries(a.files)))
+        lines = _lines_from(c, ph, sums)
+        atomic.write_json(a.out, {"phases": ph, "lines": {n: [[m, s] for m, s in sorted(p)] for n, p in lines.items()},
+                                  "tasks": tasks(lines, c["pushmap"]["fine"])})
+        return 0
+    coarse = json.loads(a.coarse.read_text())
+    lines = {n: [tuple(p) for p in pts] for n, pts in coarse["lines"].items()}
+    for f in a.files:
+        res = json.loads(Path(f).read_text())
+        if res.get("task"):
+            lines[res["task"]["line"]] += [(abs(v), s) for v, s in res["probes"]]
+    atomic.write_json(a.out, summarise(c, ph, lines))
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
-    from . import atomic, pconfig, validate  # noqa: PLC0415
+    from . import validate  # noqa: PLC0415
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("step", choices=["phases", "coarse", "final"])
@@ -137,32 +163,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("files", nargs="*")
     validate.add_config_args(ap)
     a = ap.parse_intermixed_args(argv)
-    try:
-        checker = validate.checker_from_args(a)
-        c = checker.cfg
-        if a.step == "phases":
-            atomic.write_json(a.out, phases(checker.summary(a.base), c))
-            return 0
-        ph = json.loads(a.phases.read_text())
-        if a.step == "coarse":
-            sums = dict(zip(("/".join(Path(f).parts[-4:-1]) for f in a.files), checker.summaries(a.files)))
-            lines = _lines_from(c, ph, sums)
-            atomic.write_json(a.out, {"phases": ph, "lines": {n: [[m, s] for m, s in sorted(p)] for n, p in lines.items()},
-                                      "tasks": tasks(lines, c["pushmap"]["fine"])})
-            return 0
-        coarse = json.loads(a.coarse.read_text())
-        lines = {n: [tuple(p) for p in pts] for n, pts in coarse["lines"].items()}
-        for f in a.files:
-            res = json.loads(Path(f).read_text())
-            if res.get("task"):
-                lines[res["task"]["line"]] += [(abs(v), s) for v, s in res["probes"]]
-        atomic.write_json(a.out, summarise(c, ph, lines))
-        return 0
-    except validate.InvalidSummary as e:
-        return validate.fail("pushmap", e)
-    except (pconfig.ConfigError, ValueError, OSError, KeyError) as e:
-        print(f"pushmap: cannot go on: {e}", file=sys.stderr)
-        return 2
+    return validate.guarded("pushmap", lambda: _step(a))
 
 
 if __name__ == "__main__":

@@ -272,7 +272,6 @@ class Runner:
     whether each is stable; `ran` lists every run folder it used."""
     cfg: dict
     run_of: Callable[[int], str]
-    use_prefix: bool = True
     ran: list[str] = field(default_factory=list)
 
     def __call__(self, n: int) -> bool:
@@ -280,25 +279,67 @@ class Runner:
 
         run = self.run_of(n)
         checker = validate.Checker(self.cfg)
-        argv = batch.run_argv(self.cfg, run)
-        if not self.use_prefix and "--load-state" in argv:
-            i = argv.index("--load-state")
-            del argv[i:i + 2]
-        batch.ensure(self.cfg, checker, run, argv, lambda m: print(f"search: {m}", file=sys.stderr, flush=True))
+        batch.ensure(self.cfg, checker, run, batch.run_argv(self.cfg, run), lambda m: print(f"search: {m}", file=sys.stderr, flush=True))
         s = checker.summary(batch.results_dir(self.cfg) / run / "summary.json")
         self.ran.append(run)
         return s.get("stable") is True
 
 
-def _load(a: argparse.Namespace) -> dict:
-    from . import pconfig  # noqa: PLC0415
+def _step(a: argparse.Namespace) -> int:
+    """The step `a.step` of main() (its errors reported by validate.guarded)."""
+    from . import atomic, batch, pconfig, validate  # noqa: PLC0415
 
-    over = {"quick": a.quick, **({"model": a.model} if a.model else {}), **({"results": a.results} if a.results else {})}
-    return pconfig.load(over)
+    cfg = validate.config_from_args(a)
+    read = batch.file_reader(cfg["results"])
+    if a.step == "task":
+        coarse = read(a.kind, a.name, "coarse")
+        tasks_ = coarse["tasks"]
+        if a.task >= len(tasks_):
+            atomic.write_json(a.out, {"task": None, "probes": [], "runs": []})
+            return 0
+        t = tasks_[a.task]
+        if a.kind == "pushmap":  # one line of the map: a direction at a phase
+            from . import pushmap  # noqa: PLC0415
+
+            line = line_of(cfg, a.kind, t["line"])
+            oracle = Runner(cfg, lambda n: pushmap.push_runs(cfg, coarse["phases"], t["line"], [line.value(n)])[0])
+        else:
+            line = line_of(cfg, a.kind, a.name)
+            oracle = Runner(cfg, lambda n: pconfig.sweep_runs(cfg, a.kind, a.name, [line.value(n)])[0])
+        if t["task"] == "bisect":
+            probes, ended = bisect(t["a"], t["b"], t["stable_a"], oracle), None
+        else:
+            probes, ended = extend(t["from"], t["dir"], line, oracle)
+        atomic.write_json(a.out, {"task": t, "probes": [[line.value(n), s] for n, s in probes],
+                                  "ended": ended, "runs": oracle.ran})
+        return 0
+    # confirm: one edge of the range containing the reference, from the sweep's result
+    line = line_of(cfg, a.kind, a.name)
+    final = read(a.kind, a.name, "range")
+    pts = [(line.index(p["value"]), bool(p["stable"])) for p in final["points"]]
+    ref = line.index(final["reference"])
+    e = edge(pts, ref, a.side)
+    res: dict = {"side": a.side, "runs": []}
+    if e is None:
+        res.update(edge=None, why="the reference is not stable")
+    elif e[1] is None:
+        res.update(edge=[line.value(e[0]), None], why="no point beyond it: the end of the scan or the declared limit",
+                   confirmed=line.value(e[0]) if e[0] == ref else None, inside=[], outside=None)
+    else:
+        since = _since(cfg, a.kind, a.name, line.value(e[0]))
+        long = Runner(cfg, lambda n: confirm_run(cfg, a.kind, a.name, line.value(n), since))  # from t = 0 (pconfig.prefix_key)
+        c = confirm(e[0], e[1], ref, int(cfg["stable"]["confirm_steps"]), long)
+        res.update(edge=[line.value(e[0]), line.value(e[1])],
+                   inside=[[line.value(n), s] for n, s in c["inside"]],
+                   outside=[line.value(c["outside"][0]), c["outside"][1]] if c["outside"] else None,
+                   confirmed=line.value(c["confirmed"]) if c["confirmed"] is not None else None,
+                   duration=float(naming_duration(long.ran)), runs=long.ran)
+    atomic.write_json(a.out, res)
+    return 0
 
 
 def main(argv: list[str] | None = None) -> int:
-    from . import atomic, batch, pconfig, validate  # noqa: PLC0415
+    from . import atomic, validate  # noqa: PLC0415
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("step", choices=["task", "confirm", "merge"])
@@ -315,59 +356,7 @@ def main(argv: list[str] | None = None) -> int:
         edges = [json.loads(f.read_text()) for f in a.files]
         atomic.write_json(a.out, {"edges": edges, "runs": [r for e in edges for r in e.get("runs", [])]})
         return 0
-    try:
-        cfg = _load(a)
-        read = batch.file_reader(cfg["results"])
-        if a.step == "task":
-            coarse = read(a.kind, a.name, "coarse")
-            tasks_ = coarse["tasks"]
-            if a.task >= len(tasks_):
-                atomic.write_json(a.out, {"task": None, "probes": [], "runs": []})
-                return 0
-            t = tasks_[a.task]
-            if a.kind == "pushmap":  # one line of the map: a direction at a phase
-                from . import pushmap  # noqa: PLC0415
-
-                line = line_of(cfg, a.kind, t["line"])
-                oracle = Runner(cfg, lambda n: pushmap.push_runs(cfg, coarse["phases"], t["line"], [line.value(n)])[0])
-            else:
-                line = line_of(cfg, a.kind, a.name)
-                oracle = Runner(cfg, lambda n: pconfig.sweep_runs(cfg, a.kind, a.name, [line.value(n)])[0])
-            if t["task"] == "bisect":
-                probes, ended = bisect(t["a"], t["b"], t["stable_a"], oracle), None
-            else:
-                probes, ended = extend(t["from"], t["dir"], line, oracle)
-            atomic.write_json(a.out, {"task": t, "probes": [[line.value(n), s] for n, s in probes],
-                                      "ended": ended, "runs": oracle.ran})
-            return 0
-        # confirm: one edge of the range containing the reference, from the sweep's result
-        line = line_of(cfg, a.kind, a.name)
-        final = read(a.kind, a.name, "range")
-        pts = [(line.index(p["value"]), bool(p["stable"])) for p in final["points"]]
-        ref = line.index(final["reference"])
-        e = edge(pts, ref, a.side)
-        res: dict = {"side": a.side, "runs": []}
-        if e is None:
-            res.update(edge=None, why="the reference is not stable")
-        elif e[1] is None:
-            res.update(edge=[line.value(e[0]), None], why="no point beyond it: the end of the scan or the declared limit",
-                       confirmed=line.value(e[0]) if e[0] == ref else None, inside=[], outside=None)
-        else:
-            since = _since(cfg, a.kind, a.name, line.value(e[0]))
-            long = Runner(cfg, lambda n: confirm_run(cfg, a.kind, a.name, line.value(n), since), use_prefix=False)
-            c = confirm(e[0], e[1], ref, int(cfg["stable"]["confirm_steps"]), long)
-            res.update(edge=[line.value(e[0]), line.value(e[1])],
-                       inside=[[line.value(n), s] for n, s in c["inside"]],
-                       outside=[line.value(c["outside"][0]), c["outside"][1]] if c["outside"] else None,
-                       confirmed=line.value(c["confirmed"]) if c["confirmed"] is not None else None,
-                       duration=float(naming_duration(long.ran)), runs=long.ran)
-        atomic.write_json(a.out, res)
-        return 0
-    except validate.InvalidSummary as e:
-        return validate.fail("search", e)
-    except (pconfig.ConfigError, ValueError, OSError, KeyError) as e:
-        print(f"search: cannot go on: {e}", file=sys.stderr)
-        return 2
+    return validate.guarded("search", lambda: _step(a))
 
 
 def naming_duration(runs: list[str]) -> float:
@@ -380,12 +369,10 @@ def naming_duration(runs: list[str]) -> float:
 def _since(cfg: dict, kind: str, name: str, value: float) -> float:
     """When the change of a sweep's run at `value` had finished (its summary's stable_since):
     the long run's horizon reaches from there to its end."""
-    from . import pconfig, validate  # noqa: PLC0415
+    from . import batch, pconfig, validate  # noqa: PLC0415
 
     run = pconfig.sweep_runs(cfg, kind, name, [value])[0]
-    base = Path(cfg["results"])
-    base = base if base.is_absolute() else pconfig.ROOT / base
-    s = validate.read(base / run / "summary.json")
+    s = validate.read(batch.results_dir(cfg) / run / "summary.json")
     t = s.get("stable_since")
     return float(t) if isinstance(t, (int, float)) and t >= 0 else 0.0
 

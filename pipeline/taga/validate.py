@@ -188,18 +188,39 @@ def add_config_args(ap: argparse.ArgumentParser) -> None:
     ap.add_argument("--model", default=None, help="the model every run is on (config `model`)")
 
 
-def checker_from_args(a: argparse.Namespace) -> Checker:
+def config_from_args(a: argparse.Namespace) -> dict:
+    """The pipeline config of add_config_args's options (and a command's --results, if it has one)."""
     from . import pconfig  # noqa: PLC0415
 
     over: dict[str, Any] = {"quick": a.quick}
     if a.model:
         over["model"] = a.model
-    return Checker(pconfig.load(over))
+    if getattr(a, "results", None):
+        over["results"] = a.results
+    return pconfig.load(over)
+
+
+def checker_from_args(a: argparse.Namespace) -> Checker:
+    return Checker(config_from_args(a))
 
 
 def config_args(cfg: dict) -> str:
     """The same options on a command line (for the Snakefile's rules)."""
     return f"--quick {1 if cfg.get('quick') else 0} --model {cfg['model']}"
+
+
+def guarded(prog: str, step: Callable[[], int]) -> int:
+    """A pipeline command's step with its errors as messages and exit 2: an invalid summary
+    (named, with how to recompute it), a bad config, value, file or missing key."""
+    from . import pconfig  # noqa: PLC0415
+
+    try:
+        return step()
+    except InvalidSummary as e:
+        return fail(prog, e)
+    except (pconfig.ConfigError, ValueError, OSError, KeyError) as e:
+        print(f"{prog}: cannot go on: {e}", file=sys.stderr)
+        return 2
 
 
 def fail(prog: str, e: InvalidSummary) -> int:
