@@ -286,7 +286,11 @@ static int make_dir(const char *dir, yt_error *err)
 int floquet_command(const tg_params *p, tg_registry *reg, const snapshot_info *info, const floquet_opts *o,
                     json_t *out, yt_error *err)
 {
-    if (!snapshot_supported(p, err)) return 2;
+    if (p->planar != PLANAR_BALL_PROJECTION) { /* refused before any step is simulated */
+        yt_fail(err, "floquet needs numerics.planar: ball_projection (a perturbed state is placed as "
+                "planar rotations of the bodies, poincare_write)");
+        return 2;
+    }
     if (make_dir(o->dir, err)) return 1;
     double t_start = now_s();
     char state[4096], next[4096];

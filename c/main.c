@@ -421,11 +421,6 @@ static int cmd_floquet(const opts *o)
     int rc = 0;
     char hash[65], *compat = NULL, *text = NULL;
     json_t *out = NULL;
-    if (!snapshot_supported(l.p, &err)) {
-        fprintf(stderr, "taga: floquet: %s\n", err.msg);
-        rc = 2;
-        goto done;
-    }
     if (tree_hash(l.root, hash) || !(compat = snapshot_compat_text(l.root)) || !(out = json_object())) {
         fprintf(stderr, "taga: out of memory\n");
         rc = 1;
@@ -489,11 +484,6 @@ static int cmd_run(const opts *o)
         goto done;
     }
     if (o->save_state || o->load_state) {
-        if (!snapshot_supported(p, &err)) { /* refused before any step is simulated */
-            fprintf(stderr, "taga: %s\n", err.msg);
-            rc = 2;
-            goto done;
-        }
         if (!(compat = snapshot_compat_text(l.root))) {
             fprintf(stderr, "taga: out of memory\n");
             rc = 1;

@@ -133,27 +133,35 @@ static void body_get(dBodyID b, body_state *st)
     dBodyGetMass(b, &st->mass);
 }
 
-int snapshot_supported(const tg_params *p, yt_error *err)
+/* ODE renormalises a quaternion it is given (dBodySetQuaternion, dBodySetRotation), and not
+ * every quaternion a step leaves is a fixed point of that normalisation: measured, a third to
+ * two thirds of them are. With the projection (ball_projection) the run itself last set each
+ * rotation from its planar angle, and setting it again the same way gives it back. With ODE
+ * hinges the rotation is the step's own: it is set through ODE (which moves the body's geoms
+ * and recomputes what depends on it) and then its saved bits are written back into the body's
+ * quaternion and rotation matrix, which dBodyGetQuaternion and dBodyGetRotation point at.
+ * Either way body_put compares the body with the saved one bit for bit and fails if ODE did not
+ * keep it. */
+static void put_rotation(const tg_sim *s, int seg, const body_state *st)
 {
-    if (p->planar == PLANAR_BALL_PROJECTION) return 1;
-    /* ODE renormalises a quaternion it is given, and not every quaternion a step leaves is the
-     * result of a normalisation (about a third to two thirds are, measured): only the
-     * projection's planar rotations, set again the way the run set them, come back exactly */
-    yt_fail(err, "--save-state/--load-state need numerics.planar: ball_projection (with hinge_plane2d, "
-            "ODE cannot be given back a body's rotation bit for bit)");
-    return 0;
+    dBodyID b = s->body[seg];
+    if (s->p->planar == PLANAR_BALL_PROJECTION) {
+        body_set_planar_rotation(b, s->proj_cs[seg]);
+        return;
+    }
+    dBodySetQuaternion(b, st->q);
+    memcpy((dReal *)dBodyGetQuaternion(b), st->q, sizeof st->q);
+    memcpy((dReal *)dBodyGetRotation(b), st->R, sizeof st->R);
 }
 
-/* Put a body back. Its rotation is set the way the run set it last (the projection's planar
- * rotation), and the result is compared with the saved one bit for bit: -1 if ODE did not
- * reproduce it. */
+/* Put a body back: -1 if ODE did not reproduce it bit for bit. */
 static int body_put(const tg_sim *s, int seg, const body_state *st)
 {
     dBodyID b = s->body[seg];
     int same = !memcmp(dBodyGetQuaternion(b), st->q, sizeof st->q) && !memcmp(dBodyGetRotation(b), st->R, sizeof st->R);
     if (same) {
         /* as built (a state saved before the first step): setting it would turn 0 into -0 */
-    } else body_set_planar_rotation(b, s->proj_cs[seg]);
+    } else put_rotation(s, seg, st);
     dBodySetPosition(b, st->pos[0], st->pos[1], st->pos[2]);
     dBodySetLinearVel(b, st->lvel[0], st->lvel[1], st->lvel[2]);
     dBodySetAngularVel(b, st->avel[0], st->avel[1], st->avel[2]);
@@ -294,7 +302,6 @@ static int write_all(const char *path, const unsigned char *buf, size_t n, yt_er
 
 int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_error *err)
 {
-    if (!snapshot_supported(s->model, err)) return -1;
     const tg_params *p = s->p;
     snap_io io = { 0 };
     snap_bytes(&io, MAGIC, strlen(MAGIC));
@@ -427,7 +434,6 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
                   yt_error *err)
 {
     memset(out, 0, sizeof *out);
-    if (!snapshot_supported(s->model, err)) return -1;
     size_t len = 0;
     unsigned char *buf = read_file(path, &len, err);
     if (!buf) return -1;

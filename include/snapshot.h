@@ -10,7 +10,8 @@
  * records and spring anchors of the last step, the neurons, the filter and global-angle state,
  * the outcome tracking (touchdowns, strides, states, events), the schedule's position, ODE's
  * random seed, each CVODE solver's history as the inputs that built it (replayed on load), and
- * the trace rows written so far. ODE joints are rebuilt from the parameters, as at the start;
+ * the trace rows written so far. Both realisations of the joints (numerics.planar) can be
+ * saved: a body's rotation comes back bit for bit (snapshot.c, put_rotation). ODE joints are rebuilt from the parameters, as at the start;
  * contact joints live for one step only, so none is open between steps.
  *
  * A state continues a run whose parameters are the same except `run.*` and the numbers of
@@ -37,10 +38,6 @@ typedef struct {
     size_t trace_len;
     int over;             /* the run had ended (fall, explosion) when it was saved */
 } snapshot_info;
-
-/* 1 when a run of these parameters can be saved and continued bit for bit (planar =
- * ball_projection), else 0 with err. */
-int snapshot_supported(const tg_params *p, yt_error *err);
 
 /* Write the state of s to path (atomically: path.part, fsync, rename). 0, or -1 with err. */
 int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_error *err);

@@ -47,9 +47,10 @@ def test_the_plan_runs_the_steady_walk_and_each_group_again_with_the_thesis_join
         scen, key = batch.scenario_and_key(theirs[0])
         sets = dict(pconfig.run_sets(c, scen, key))
         assert sets["numerics.planar"] == "hinge_plane2d" and sets["numerics.fixed_joints"] == "joint"
-        # no shared prefix: a state with ODE hinges cannot be saved
-        assert pconfig.prefix_key(c, scen, key) is None and "--load-state" not in stamps.args(c, scen, key)
-        assert pconfig.prefix_key(c, scen, key.split("+")[0]) == "default"  # ours keep theirs
+        # their own shared prefix, keyed by the realisation: ours keep theirs
+        assert pconfig.prefix_key(c, scen, key) == THESIS_KEY
+        assert f"--load-state R/prefix/{scen}/{THESIS_KEY}.state" in stamps.args(c, scen, key)
+        assert pconfig.prefix_key(c, scen, key.split("+")[0]) == "default"
     for r in joints.steady_runs(c):
         assert r in reportplan.report_runs(c) and batch.static_owners(c)[r].startswith("joints.")
 

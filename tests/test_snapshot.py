@@ -41,6 +41,37 @@ def test_split_runs_are_the_unsplit_run(run_taga, tmp_path, model, duration, spl
         same_run(full.out, cont.out)
 
 
+THESIS_JOINTS = ["--set", "numerics.planar=hinge_plane2d", "--set", "numerics.fixed_joints=joint"]
+
+
+def test_the_thesis_joints_split_and_share_a_prefix(run_taga, tmp_path):
+    """With ODE hinges, a plane-2d joint and fixed joints the body rotations are the steps' own
+    (not the projection's): split mid-stride, and saved before the change and continued into
+    other factors, the runs are the runs never split."""
+    scen = ROOT / "params/scenarios/robustness-rhythmic.yaml"
+    args = [scen, "--duration", "6", "--trace-every", "0.005", *THESIS_JOINTS]
+    full = run_taga("run", *args, out="full")
+    assert full.code == 0, full.stderr
+    state = tmp_path / "mid.state"
+    assert run_taga("run", *args, "--save-state", state, "--save-state-at", "2.6", out="a").code == 0
+    cont = run_taga("run", *args, "--load-state", state, out="b")
+    assert cont.code == 0, cont.stderr
+    same_run(full.out, cont.out)
+    pre = tmp_path / "prefix.state"
+    assert run_taga("run", scen, "--duration", "6", "--no-trace", *THESIS_JOINTS, "--save-state", pre,
+                    "--save-state-at", "change", out="pre").code == 0
+    outcomes = []
+    for factor in ("0.5", "2.6"):
+        one = ["--duration", "8", "--no-trace", *THESIS_JOINTS, "--set", f"schedule.0.factor={factor}"]
+        alone = run_taga("run", scen, *one, out=f"alone{factor}")
+        again = run_taga("run", scen, *one, "--load-state", pre, out=f"cont{factor}")
+        assert again.code == 0, again.stderr
+        assert physics(again.summary) == physics(alone.summary)
+        assert (again.out / "events.csv").read_bytes() == (alone.out / "events.csv").read_bytes()
+        outcomes.append(alone.summary["outcome"])
+    assert outcomes == ["walking", "fell"]  # both ways a continued run can end
+
+
 @pytest.mark.slow  # 3 s of CVODE three times: 10 s of CPU, left out of `make test-fast`
 def test_chained_splits_and_cvode(run_taga, tmp_path):
     args = [MODEL95, "--duration", "3", "--set", "numerics.cpg_integrator=cvode"]
@@ -112,8 +143,5 @@ def test_states_that_cannot_continue_are_refused(run_taga, tmp_path):
     other.write_bytes(b"not a state\n" * 10)
     r = run_taga("run", scen, "--no-trace", "--load-state", other, out="z")
     assert r.code == 2 and "not a taga state" in r.stderr
-    r = run_taga("run", MODEL95, "--set", "numerics.planar=hinge_plane2d", "--save-state", tmp_path / "h.state",
-                 out="h")
-    assert r.code == 2 and "ball_projection" in r.stderr
     r = run_taga("run", MODEL95, "--save-state-at", "1", out="n")
     assert r.code == 2 and "--save-state FILE" in r.stderr

@@ -11,8 +11,8 @@ and theirs over S seconds, `runs/steady/duration=S[+...]`), and each robustness 
 `robustness_groups` is swept again with them, coarse grid and refinement as for ours (or on the
 coarser grid `coarse: {lo, hi, step}`, which costs fewer runs but may miss a stable interval
 between two of its points), as sweep kind `robustness-joints` (`sweeps/robustness-joints/GROUP.json`). They are ordinary run keys,
-so their runs are cached by content like every other. Their sweeps start from t = 0: a state
-with ODE hinges cannot be saved (README, "State snapshots"), so they have no shared prefix.
+so their runs are cached by content like every other, and each sweep starts from its own shared
+prefix (the realisation's axes are part of the prefix's key, pipeline/taga/pconfig.py).
 """
 from __future__ import annotations
 
@@ -72,12 +72,6 @@ def coarse(c: dict) -> dict:
 
 def coarse_runs(c: dict, group: str) -> list[str]:
     return sweep_runs(c, group, grid(**coarse(c)))
-
-
-def snapshots(c: dict, key: str) -> bool:
-    """Whether a run of this key can save its state (a shared prefix): not with ODE hinges."""
-    over = naming.decode(key)
-    return all(not (c["axes"].get(k) == "numerics.planar" and v != "ball_projection") for k, v in over.items())
 
 
 def check(c: dict, need: Callable[[bool, str], None]) -> None:
