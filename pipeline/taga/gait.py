@@ -979,7 +979,8 @@ def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]
             f"trace every {card['analysis']['trace_every'] * 1000:.2f} ms"]
     ax.text(0.78, 1.0, "\n".join(info), family="monospace", fontsize=8.6, va="top", ha="left", transform=ax.transAxes)
     a = card["analysis"]
-    fig.suptitle(f"Gait card: {card['model']} ({card['run']}), last {len(a['strides']['right'])} strides "
+    shown = "/".join(Path(card["run"]).parts[-2:])  # scenario/key, not the folder it sits in
+    fig.suptitle(f"Gait card: {card['model']} ({shown}), last {len(a['strides']['right'])} strides "
                  f"from t = {a['from']:g} s", fontsize=13)
     part = out.with_name(out.name + ".part")
     fig.savefig(part, dpi=90, format="png", bbox_inches="tight")
