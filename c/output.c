@@ -119,16 +119,23 @@ char *output_trace_header_text(const tg_params *p, size_t *len)
     return text;
 }
 
+/* The number of columns a header line of hl bytes names (one more than its commas). */
+static size_t header_ncol(const char *h, size_t hl)
+{
+    size_t n = 1;
+    for (size_t i = 0; i < hl; i++) n += h[i] == ',';
+    return n;
+}
+
 int output_trace_select(tg_output *o, const tg_params *p, const char *list, yt_error *err)
 {
     size_t hl = 0;
     char *h = output_trace_header_text(p, &hl);
     if (!h) { yt_fail(err, "out of memory"); return -1; }
     if (hl && h[hl - 1] == '\n') h[--hl] = 0;
-    int n = 1;
-    for (size_t i = 0; i < hl; i++) n += h[i] == ',';
-    o->names = calloc((size_t)n, sizeof *o->names);
-    o->keep = calloc((size_t)n, 1);
+    size_t n = header_ncol(h, hl);
+    o->names = calloc(n, sizeof *o->names);
+    o->keep = calloc(n, 1);
     char *want = strdup(list);
     if (!o->names || !o->keep || !want) { free(h); free(want); yt_fail(err, "out of memory"); return -1; }
     o->header = h;
@@ -202,10 +209,10 @@ static void put_d(row_put *r, int v)
 /* The number of trace columns, from the header that names them (0 when out of memory). */
 static size_t trace_ncol(const tg_params *p)
 {
-    size_t hl = 0, n = 1;
+    size_t hl = 0;
     char *h = output_trace_header_text(p, &hl);
     if (!h) return 0;
-    for (size_t i = 0; i < hl; i++) n += h[i] == ',';
+    size_t n = header_ncol(h, hl);
     free(h);
     return n;
 }

@@ -11,8 +11,9 @@
  * the outcome tracking (touchdowns, strides, states, events), the schedule's position, ODE's
  * random seed, each CVODE solver's history as the inputs that built it (replayed on load), and
  * the trace rows written so far. Both realisations of the joints (numerics.planar) can be
- * saved: a body's rotation comes back bit for bit (snapshot.c, put_rotation). ODE joints are rebuilt from the parameters, as at the start;
- * contact joints live for one step only, so none is open between steps.
+ * saved: a body's rotation comes back bit for bit (snapshot.c, put_rotation). ODE joints are
+ * rebuilt from the parameters, as at the start; contact joints live for one step only, so none
+ * is open between steps.
  *
  * A state continues a run whose parameters are the same except `run.*` and the numbers of
  * scheduled changes that had not fired yet (their time or place, value, factor, ramp, force,

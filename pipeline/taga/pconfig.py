@@ -252,9 +252,9 @@ def trace_every(c: dict, scenario: str, key: str) -> str:
 def prefix_key(c: dict, scenario: str, key: str) -> str | None:
     """The key of the shared prefix a run starts from (`taga run --load-state`): its key without
     the axes that set a scheduled change (schedule.*), which cannot act before that change
-    fires. None when the run sets no such axis, is traced (its trace must start at t = 0), is a long
-    confirmation of an edge (its key sets the early stop, axis `stop`: it runs from t = 0,
-    pipeline/taga/search.py), or the config turns prefixes off (`prefixes: false`)."""
+    fires. None when the run sets no such axis, is traced (its trace must start at t = 0), is
+    a long confirmation of an edge (its key sets the early stop, axis `stop`: it runs from
+    t = 0, pipeline/taga/search.py), or the config turns prefixes off (`prefixes: false`)."""
     if not c.get("prefixes", True) or traced(c, scenario, key):
         return None
     over = naming.decode(key)
