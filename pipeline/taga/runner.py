@@ -15,6 +15,20 @@ from . import yamltext
 ROOT = Path(__file__).resolve().parents[2]
 
 
+def keep_interrupts() -> None:
+    """Make Ctrl-C (SIGINT) raise KeyboardInterrupt wherever the process is, as Python's own
+    handler does, but with a handler that is not Python's own. asyncio.run (Snakemake 9 builds
+    its DAG in it) replaces only Python's own handler, with one that cancels its task instead,
+    and a cancellation that Snakemake's code catches is lost: measured, a SIGINT that came while
+    the DAG's input functions ran `taga resolve` (or while the ILP scheduler's CBC ran) let the
+    pipeline finish with exit status 0. The Snakefile calls this."""
+
+    def interrupt(signum: int, frame: Any) -> None:
+        raise KeyboardInterrupt
+
+    signal.signal(signal.SIGINT, interrupt)
+
+
 def taga_bin() -> Path:
     """The simulator: $TAGA_BIN, else build/taga of this checkout."""
     return Path(os.environ.get("TAGA_BIN", ROOT / "build" / "taga"))
