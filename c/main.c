@@ -81,8 +81,11 @@ static const char *HELP =
     "                      first scheduled change fires (the prefix a sweep's runs share)\n"
     "  --load-state FILE   continue a saved run bit for bit: its trace.csv, events.csv and\n"
     "                      summary.json are those of the run never split (timing aside). The\n"
-    "                      parameters must be the saved run's, except run.* and the numbers of\n"
-    "                      scheduled changes that had not fired (at, value, factor, ramp, ...)\n"
+    "                      parameters must be the saved run's, except run.*, the numbers of\n"
+    "                      scheduled changes that had not fired (at, value, factor, ramp, ...),\n"
+    "                      outcome.measure.horizon and outcome.stop_when_converged: a run that\n"
+    "                      the early stop ended goes on from its end when this run's rule would\n"
+    "                      not have stopped it there (a sweep's run continued into a longer one)\n"
     "\n"
     "floquet options:\n"
     "  --at T              look for the section after t = T s (default outcome.measure.settle_time);\n"
@@ -381,7 +384,7 @@ static int load_state(const opts *o, tg_sim *s, const snapshot_info *info, snaps
 }
 
 /* The summary of a run: the measures, then what main knows (files, timing, hash). */
-static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, double wall, int saved)
+static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, double wall, int saved, double loaded_at)
 {
     const tg_params *p = s->model;
     json_t *sum = summary_json(s);
@@ -402,6 +405,8 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     json_t *sets = json_array();
     for (int i = 0; i < o->nsets; i++) json_array_append_new(sets, json_string(o->sets[i]));
     json_object_set_new(sum, "sets", sets);
+    if (o->load_state)
+        json_object_set_new(sum, "state_loaded", json_pack("{s:s, s:f}", "file", o->load_state, "time", loaded_at));
     if (saved) json_object_set_new(sum, "state_saved", json_pack("{s:s, s:f}", "file", o->save_state, "time", s->t));
     return sum;
 }
@@ -526,7 +531,7 @@ static int cmd_run(const opts *o)
     while (!over && s->step < nsteps) {
         if (o->save_state && (s->step == save_k || (o->save_at_change && schedule_would_fire(s)))) break;
         int done = odeguard_step(s); /* an ODE failure: exploded, with ODE's message */
-        if (s->step % trace_k == 0 || done) output_trace_row(&out, s);
+        if (s->step % trace_k == 0) output_trace_row(&out, s);
         if (progress && s->step % progress_k == 0) {
             double el = now() - t0;
             fprintf(stderr, "\rtaga: t = %6.1f / %.1f s  x = %6.2f m  %5.1fx real time ", s->t, p->duration,
@@ -543,7 +548,7 @@ static int cmd_run(const opts *o)
     }
     if (o->save_state) {
         /* before outcome_finish, which closes the open stride */
-        info.over = over;
+        info.over = !over ? 0 : s->stop_reason != STOP_NONE ? SNAPSHOT_STOPPED : 1;
         info.trace = o->trace ? output_trace_text(&out, &info.trace_len) : NULL;
         if (o->trace && !info.trace) {
             fprintf(stderr, "taga: --save-state %s: cannot read back trace.csv\n", o->save_state);
@@ -555,8 +560,16 @@ static int cmd_run(const opts *o)
         free((char *)info.trace);
         if (rc) goto done; /* the state could not be written: neither are the run's files */
     }
+    /* the last step's row when the run ended off the trace's grid: after the state, which a
+     * run that goes on from it continues on the grid */
+    if (over && s->step % trace_k != 0) output_trace_row(&out, s);
     outcome_finish(s);
-    if (!(sum = run_summary(o, s, hash, wall, saved))) {
+    if (s->failure) {
+        fprintf(stderr, "taga: the run stopped at t = %.4f s: %s\n", s->t, s->failure);
+        rc = 1;
+        goto done;
+    }
+    if (!(sum = run_summary(o, s, hash, wall, saved, ld.t))) {
         fprintf(stderr, "taga: out of memory\n");
         rc = 1;
     } else if (output_finish(&out, s, l.root, sum, &err)) {

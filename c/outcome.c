@@ -226,24 +226,30 @@ int outcome_track(tg_sim *s)
         s->have_settle = 1;
         s->x_settle = s->s.cog[0];
     }
+    s->stride_closed = s->nstride > strides;
     if (s->fallen && s->t - s->fall_time >= s->p->stop_after_fall) return 1;
-    /* outcome.stop_when_converged: the run ends at the section where the gait has converged */
-    if (s->p->stop_when_converged && s->nstride > strides && !s->fallen &&
-        measures_converged(s, NULL) == (long)s->nstride - 1) {
-        sim_event(s, "stop", "converged: distance < %g for %d strides", s->p->lc_tol, s->p->lc_strides);
-        return 1;
-    }
+    s->stop_reason = outcome_stop_rule(s);
+    return s->stop_reason != STOP_NONE;
+}
+
+int outcome_stop_rule(const tg_sim *s)
+{
+    const tg_params *p = s->p;
+    if (!p->stop_when_converged || s->fallen || s->exploded) return STOP_NONE;
+    /* the run ends at the section where the gait has converged */
+    if (s->stride_closed && measures_converged(s, NULL) == (long)s->nstride - 1) return STOP_CONVERGED;
     /* and, under the horizon rule, once the horizon has passed: the verdict is then decided */
-    if (s->p->stop_when_converged && !s->fallen && measures_horizon_passed(s)) {
-        sim_event(s, "stop", "horizon: %g s after the last change", s->p->horizon);
-        return 1;
-    }
-    return 0;
+    if (measures_horizon_passed(s)) return STOP_HORIZON;
+    return STOP_NONE;
 }
 
 void outcome_finish(tg_sim *s)
 {
     /* an open stride is incomplete: it is not a stride */
     s->cur_open = 0;
+    if (s->stop_reason == STOP_CONVERGED)
+        sim_event(s, "stop", "converged: distance < %g for %d strides", s->p->lc_tol, s->p->lc_strides);
+    else if (s->stop_reason == STOP_HORIZON)
+        sim_event(s, "stop", "horizon: %g s after the last change", s->p->horizon);
 }
 

@@ -1,10 +1,11 @@
 /* snapshot.c: a run's whole state in a file (see include/snapshot.h for what it holds).
  *
- * The file: a text line "taga-state 1", then length-prefixed blocks: the program version, the
+ * The file: a text line "taga-state 2", then length-prefixed blocks: the program version, the
  * compatibility text, the parameters as the run began and as they are now, the simulation's
  * fields (one list, sim_io, for both directions), the ODE bodies, the schedule, the CVODE
- * histories and the trace so far; last the SHA-256 of everything before it, so that a
- * truncated or altered file is refused instead of half loaded.
+ * histories and the trace so far, all packed as runs of zeros and literals (snapio.h: nine
+ * tenths of the bytes are the parameter tables' unused zeros); last the SHA-256 of everything
+ * before it, so that a truncated or altered file is refused instead of half loaded.
  */
 #include "snapshot.h"
 
@@ -22,10 +23,11 @@
 #include "body.h"
 #include "cpg.h"
 #include "cpg_cvode.h"
+#include "outcome.h"
 #include "schedule.h"
 #include "snapio.h"
 
-#define MAGIC "taga-state 1\n"
+#define MAGIC "taga-state 2\n"
 #define MAX_STATE_BYTES (1ul << 30)
 
 /* A block of variable length (text, a parameter struct): its length, then its bytes. */
@@ -114,6 +116,7 @@ static void sim_io(snap_io *io, tg_sim *s)
     SNAP(io, s->x_settle);
     SNAP(io, s->flight_time);
     SNAP(io, s->have_settle);
+    SNAP(io, s->stride_closed);
 }
 
 /* One ODE body as ODE holds it. */
@@ -278,6 +281,10 @@ char *snapshot_compat_text(const ynode *root)
     if (!c) return NULL;
     yt_remove(c, "run");
     yt_remove(c, "schedule");
+    /* what only judges the run or decides where it ends: no step depends on them */
+    ynode *outcome = yt_find_path(c, "outcome"), *measure = yt_find_path(c, "outcome.measure");
+    if (outcome) yt_remove(outcome, "stop_when_converged");
+    if (measure) yt_remove(measure, "horizon");
     size_t len;
     char *text = yt_emit_string(c, 0, &len);
     yt_free(c);
@@ -332,16 +339,22 @@ int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_err
     int has_trace = info->trace != NULL;
     SNAP(&io, has_trace);
     if (has_trace) save_text(&io, info->trace, info->trace_len);
-    unsigned char md[32];
-    if (io.failed || digest(io.buf, io.len, md)) {
-        free(io.buf);
-        yt_fail(err, "--save-state %s: out of memory", path);
-        return -1;
-    }
-    snap_bytes(&io, md, sizeof md);
-    int rc = io.failed ? -1 : write_all(path, io.buf, io.len, err);
-    if (io.failed) yt_fail(err, "--save-state %s: out of memory", path);
+    /* the file: the magic line, the rest as runs of zeros and literals, the SHA-256 */
+    size_t mlen = strlen(MAGIC), plen = 0;
+    unsigned char *packed = NULL, md[32];
+    snap_io file = { 0 };
+    if (!io.failed && !zeros_pack(io.buf + mlen, io.len - mlen, &packed, &plen)) {
+        snap_bytes(&file, MAGIC, mlen);
+        snap_bytes(&file, packed, plen);
+        if (!file.failed && !digest(file.buf, file.len, md)) snap_bytes(&file, md, sizeof md);
+        else file.failed = 1;
+    } else file.failed = 1;
+    free(packed);
     free(io.buf);
+    int rc = -1;
+    if (file.failed) yt_fail(err, "--save-state %s: out of memory", path);
+    else rc = write_all(path, file.buf, file.len, err);
+    free(file.buf);
     return rc;
 }
 
@@ -435,22 +448,27 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
 {
     memset(out, 0, sizeof *out);
     size_t len = 0;
-    unsigned char *buf = read_file(path, &len, err);
-    if (!buf) return -1;
-    snap_io io = { .loading = 1, .buf = buf, .len = len };
+    unsigned char *file = read_file(path, &len, err), *buf = NULL;
+    if (!file) return -1;
+    snap_io io = { .loading = 1 };
     unsigned char md[32];
     size_t mlen = strlen(MAGIC);
-    if (len < mlen + 32 || memcmp(buf, MAGIC, mlen)) {
-        yt_fail(err, "--load-state %s: not a taga state file (it must start with '%.*s')", path,
-                (int)mlen - 1, MAGIC);
+    if (len < mlen + 32 || memcmp(file, MAGIC, mlen)) {
+        yt_fail(err, "--load-state %s: not a taga state file of this layout (it must start with '%.*s')",
+                path, (int)mlen - 1, MAGIC);
         goto fail;
     }
-    if (digest(buf, len - 32, md) || memcmp(md, buf + len - 32, 32)) {
+    if (digest(file, len - 32, md) || memcmp(md, file + len - 32, 32)) {
         yt_fail(err, "--load-state %s: damaged (its SHA-256 does not match: truncated or altered)", path);
         goto fail;
     }
-    io.len = len - 32;
-    io.pos = mlen;
+    if (zeros_unpack(file + mlen, len - 32 - mlen, MAX_STATE_BYTES, &buf, &io.len)) {
+        yt_fail(err, "--load-state %s: damaged or out of memory (its runs of bytes do not unpack)", path);
+        goto fail;
+    }
+    free(file);
+    file = NULL;
+    io.buf = buf;
     size_t n;
     char *version = snap_read_blob(&io, &n);
     if (version && strcmp(version, info->version)) {
@@ -483,8 +501,10 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
     SNAP(&io, over);
     const tg_params *p = s->p;
     /* the saved run's values (what the schedule made of them) in this run's parameters,
-     * except this run's own duration, trace interval and schedule */
-    double duration = p->duration, trace_every = p->trace_every;
+     * except this run's own duration, trace interval, schedule, horizon and stop rule (none of
+     * them a number the schedule may change) */
+    double duration = p->duration, trace_every = p->trace_every, horizon = p->horizon;
+    int stop_when_converged = p->stop_when_converged;
     int nsched = p->nsched;
     tg_sched sched[TG_MAX_SCHED];
     memcpy(sched, p->sched, sizeof sched);
@@ -492,6 +512,8 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
         s->cur = *now;
         s->cur.duration = duration;
         s->cur.trace_every = trace_every;
+        s->cur.horizon = horizon;
+        s->cur.stop_when_converged = stop_when_converged;
         s->cur.nsched = nsched;
         memcpy(s->cur.sched, sched, sizeof sched);
         cpg_build(p, &s->cpg);
@@ -546,6 +568,11 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
                 io.failed ? "too early" : "with unread bytes");
         goto fail;
     }
+    /* a run the stop rule ended goes on when this run's rule would not have ended it there */
+    if (over == SNAPSHOT_STOPPED) {
+        s->stop_reason = outcome_stop_rule(s);
+        over = s->stop_reason != STOP_NONE;
+    }
     out->over = over;
     out->t = s->t;
     free(buf);
@@ -555,6 +582,7 @@ fail_msg:
 fail:
     free(out->trace);
     out->trace = NULL;
+    free(file);
     free(buf);
     return -1;
 }

@@ -166,6 +166,10 @@ typedef struct tg_sim {
     double x_start, x_settle;                  /* centre of gravity x at t = 0 and at settle_time */
     double flight_time;                        /* s after the start-up with neither foot down */
     int have_settle;
+    int stride_closed;                         /* a stride closed on the last step */
+    int stop_reason;                           /* STOP_*: why outcome.stop_when_converged ended the run */
 } tg_sim;
+
+enum { STOP_NONE, STOP_CONVERGED, STOP_HORIZON };
 
 #endif

@@ -20,4 +20,13 @@ void snap_bytes(snap_io *io, void *ptr, size_t n);
 /* A growable array (pointer, count, capacity): its count, then its elements. */
 void snap_array(snap_io *io, void **ptr, size_t *n, size_t *cap, size_t size);
 
+/* A state's bytes are mostly zeros (fixed-size parameter tables): the file holds them as
+ * runs. zeros_pack: n bytes as records (zeros, literals: two 32-bit counts, then the literal
+ * bytes), after the whole length (64 bits); a run of fewer than 8 zeros stays literal. A new
+ * buffer (*out, *out_n; caller frees), or -1 when out of memory. zeros_unpack: the bytes back,
+ * at most `max` of them; -1 when the input is not such records (cut short, counts past its end
+ * or past max, or lengths that do not add up) or memory runs out. */
+int zeros_pack(const unsigned char *in, size_t n, unsigned char **out, size_t *out_n);
+int zeros_unpack(const unsigned char *in, size_t n, size_t max, unsigned char **out, size_t *out_n);
+
 #endif

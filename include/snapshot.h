@@ -15,10 +15,12 @@
  * rebuilt from the parameters, as at the start; contact joints live for one step only, so none
  * is open between steps.
  *
- * A state continues a run whose parameters are the same except `run.*` and the numbers of
+ * A state continues a run whose parameters are the same except `run.*`, the numbers of
  * scheduled changes that had not fired yet (their time or place, value, factor, ramp, force,
- * duration): this is how every run of a sweep starts from one shared prefix. Anything else
- * that differs is refused with the first differing line.
+ * duration), and what only judges a run or decides where it ends (outcome.measure.horizon,
+ * outcome.stop_when_converged): this is how every run of a sweep starts from one shared
+ * prefix, and how a long confirmation of a sweep's verdict goes on from where the sweep's run
+ * stopped early. Anything else that differs is refused with the first differing line.
  */
 #ifndef TAGA_SNAPSHOT_H
 #define TAGA_SNAPSHOT_H
@@ -37,8 +39,13 @@ typedef struct {
     const char *compat;   /* snapshot_compat_text of the run's parameters */
     const char *trace;    /* trace.csv written so far (NULL: the run wrote none) */
     size_t trace_len;
-    int over;             /* the run had ended (fall, explosion) when it was saved */
+    int over;             /* the run had ended when it was saved: 1 by the walker's doing (a
+                           * fall, an explosion), SNAPSHOT_STOPPED by the stop rule */
 } snapshot_info;
+
+/* snapshot_info.over of a run that outcome.stop_when_converged ended (outcome_stop_rule): a
+ * continuing run whose own rule would not end it there goes on from the state. */
+#define SNAPSHOT_STOPPED 2
 
 /* Write the state of s to path (atomically: path.part, fsync, rename). 0, or -1 with err. */
 int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_error *err);

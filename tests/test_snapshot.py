@@ -12,7 +12,7 @@ TIMING = ("wall_time", "real_time_factor", "step_cost_us")
 
 
 def physics(summary: dict) -> dict:
-    return {k: v for k, v in summary.items() if k not in TIMING and k != "state_saved"}
+    return {k: v for k, v in summary.items() if k not in TIMING and k not in ("state_saved", "state_loaded")}
 
 
 def same_run(a: Path, b: Path) -> None:
@@ -117,6 +117,48 @@ def test_a_sweep_shares_its_prefix(run_taga, tmp_path):
         assert cont.code == 0, cont.stderr
         assert physics(cont.summary) == physics(alone.summary)
         assert (cont.out / "events.csv").read_bytes() == (alone.out / "events.csv").read_bytes()
+
+
+def test_a_run_the_early_stop_ended_goes_on_into_a_longer_run(run_taga, tmp_path):
+    """A sweep's run that stopped early (the horizon passed, or the gait converged), saved where
+    it ended, continues into the long run that confirms it (no early stop, a later horizon, a
+    longer duration): that run from t = 0, bit for bit, its trace too (the stopped run's last
+    row lay off the trace's grid). Loaded by a run with the stopped run's own rule, it stops at
+    once and is the stopped run again."""
+    scen = ROOT / "params/scenarios/robustness-weights.yaml"
+    rule = ["--set", "outcome.measure.stable_rule=horizon", "--set", "schedule.0.factor=1.3"]
+    cases = {  # the early stop's settings, the long run's; the stop's reason
+        "horizon": (["--set", "outcome.measure.horizon=1.5", "--duration", "9", "--trace-every", "0.005"],
+                    ["--set", "outcome.measure.horizon=4", "--duration", "10", "--trace-every", "0.005"], "horizon"),
+        "converged": (["--set", "outcome.measure.horizon=30", "--duration", "65", "--no-trace"],
+                      ["--set", "outcome.measure.horizon=14", "--duration", "20", "--no-trace"], "converged"),
+    }
+    for name, (short, long, reason) in cases.items():
+        state = tmp_path / f"{name}.state"
+        stop = run_taga("run", scen, *rule, *short, "--set", "outcome.stop_when_converged=true",
+                        "--save-state", state, out=f"stop-{name}")
+        assert stop.code == 0, stop.stderr
+        assert reason in stop.summary["stopped_early"]["reason"]
+        assert (stop.out / "events.csv").read_text().rstrip().splitlines()[-1].split(",")[1] == "stop"
+        full = run_taga("run", scen, *rule, *long, "--set", "outcome.stop_when_converged=false", out=f"full-{name}")
+        cont = run_taga("run", scen, *rule, *long, "--set", "outcome.stop_when_converged=false",
+                        "--load-state", state, out=f"cont-{name}")
+        assert cont.code == 0, cont.stderr
+        assert full.summary["simulated_time"] > stop.summary["simulated_time"] + 1
+        assert full.summary["stopped_early"] is None
+        again = run_taga("run", scen, *rule, *short, "--set", "outcome.stop_when_converged=true",
+                         "--load-state", state, out=f"again-{name}")
+        assert again.code == 0, again.stderr
+        if name == "horizon":
+            rows = [float(r.split(",")[0]) for r in (stop.out / "trace.csv").read_text().splitlines()[-3:]]
+            assert rows[-1] - rows[-2] < rows[-2] - rows[-3] - 1e-6  # the stopped run's last row: off the grid
+            same_run(full.out, cont.out)
+            same_run(stop.out, again.out)
+        else:
+            assert physics(cont.summary) == physics(full.summary)
+            assert physics(again.summary) == physics(stop.summary)
+            for a, b in ((cont, full), (again, stop)):
+                assert (a.out / "events.csv").read_bytes() == (b.out / "events.csv").read_bytes()
 
 
 def test_states_that_cannot_continue_are_refused(run_taga, tmp_path):

@@ -25,6 +25,7 @@ void tests_limit_cycle(void);
 void tests_grow(void);
 void tests_ynum(void);
 void tests_fmtg(void);
+void tests_snapio(void);
 
 int main(void)
 {
@@ -41,6 +42,7 @@ int main(void)
     tests_grow();
     tests_fmtg();
     tests_ynum();
+    tests_snapio();
     dCloseODE();
     printf("%d checks, %d failed\n", check_count, check_failures);
     return check_failures ? 1 : 0;
