@@ -290,12 +290,29 @@ def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_
         p = subprocess.run([str(taga_bin()), "run", cfg["model"], f"params/scenarios/{scenario}.yaml", *sets,
                             "--no-trace", "--quiet", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
         assert p.returncode == 0, p.stderr
-        timing = {"wall_time", "real_time_factor", "step_cost_us"}
+        timing = {"wall_time", "real_time_factor", "step_cost_us", "state_loaded", "state_saved"}  # and where it began and ended
         a = {k: v for k, v in json.loads(summary.read_text()).items() if k not in timing}
         b = {k: v for k, v in json.loads((out / "summary.json").read_text()).items() if k not in timing}
         assert a == b, (scenario, key)
         checked += 1
     assert checked == 2
+    # the long confirmations went on from where their sweep's run stopped, and are the runs from t = 0
+    ends = [s for s in sorted(quick.glob("runs/*/*stop=false*/summary.json"))
+            if (json.loads(s.read_text()).get("state_loaded") or {}).get("file", "").startswith(f"{quick}/ends/")]
+    assert len(ends) >= 2
+    for i, summary in enumerate(ends[:2]):
+        scenario, key = summary.parent.parent.name, summary.parent.name
+        loaded = json.loads(summary.read_text())["state_loaded"]
+        assert loaded["time"] > 3.0  # past the prefix (a change at t <= 3 s)
+        sets = [x for p, v in pconfig.run_sets(cfg, scenario, key) for x in ("--set", f"{p}={v}")]
+        out = tmp_path / f"long-{i}"
+        p = subprocess.run([str(taga_bin()), "run", cfg["model"], f"params/scenarios/{scenario}.yaml", *sets,
+                            "--no-trace", "--quiet", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
+        assert p.returncode == 0, p.stderr
+        a = {k: v for k, v in json.loads(summary.read_text()).items() if k not in timing}
+        b = {k: v for k, v in json.loads((out / "summary.json").read_text()).items() if k not in timing}
+        assert a == b, (scenario, key)
+        assert (summary.parent / "events.csv").read_bytes() == (out / "events.csv").read_bytes()
 
 
 # ---- the report says what it shows, from the runs only ---------------------------------------

@@ -28,6 +28,38 @@ def test_prefix_key_drops_only_the_scheduled_change():
     assert pconfig.prefix_key(cfg(prefixes=False), "robustness-feedback", "factor=0.8") is None
 
 
+def test_a_confirmation_goes_on_from_its_sweep_runs_end():
+    """A point of a confirmed sweep saves its end; the long run that confirms it tries that
+    state first, then the sweep's prefix (taga continues across the horizon and the early stop)."""
+    c = cfg()
+    from pipeline.taga import search, stamps  # noqa: PLC0415
+
+    long = search.confirm_run(c, "robustness", "weights", 1.46, 5.0)
+    scen, key = long.split("/")[1:]
+    assert key == "duration=60+factor=1.46+horizon=55+stop=false"
+    assert pconfig.end_state(c, scen, "factor=1.46") == [f"R/ends/{scen}/factor=1.46.state"]
+    assert pconfig.confirm_states(c, scen, key) == [f"R/ends/{scen}/factor=1.46.state", f"R/prefix/{scen}/default.state"]
+    args = stamps.args(c, scen, key)
+    assert args.index("--load-state R/ends/") < args.index("--load-state R/prefix/") and "--save-state" not in args
+    assert f"--save-state R/ends/{scen}/factor=1.46.state" in stamps.args(c, scen, "factor=1.46")
+    # the thesis's joints, a slope and a gravity sweep too; the shared prefix of the joints
+    thesis = "factor=0.61+fixed=joint+planar=hinge_plane2d"
+    assert pconfig.end_state(c, "robustness-impedance", thesis) == [f"R/ends/robustness-impedance/{thesis}.state"]
+    assert pconfig.prefix_key(c, "robustness-impedance", f"duration=60+{thesis}+horizon=55+stop=false") == \
+        "fixed=joint+planar=hinge_plane2d"
+    assert pconfig.end_state(c, "gravity-increase", "value=12.56")
+    assert pconfig.end_state(c, "slope-sudden-down", "value=-0.0523599")
+    # not: CVODE (its state holds the solver's whole history), a push (never confirmed), a run
+    # that is not a sweep's point, a long run itself, or with prefixes off
+    assert pconfig.end_state(c, scen, "factor=1.46+integrator=cvode+rtol=1e-06+solver=diagonal") == []
+    assert pconfig.end_state(c, "push-phase", "at=13.14+fx=220") == []
+    assert pconfig.end_state(c, "steady", "duration=15") == []
+    assert pconfig.end_state(c, scen, key) == []
+    assert pconfig.end_state(cfg(prefixes=False), scen, "factor=1.46") == []
+    assert pconfig.confirm_states(cfg(prefixes=False), scen, key) == []
+    assert pconfig.confirm_states(c, scen, "factor=1.46") == [f"R/prefix/{scen}/default.state"]
+
+
 def test_edge_values_are_both_sides_of_every_change_of_verdict():
     pts = [{"value": v, "stable": s} for v, s in
            [(0.4, False), (0.5, True), (1.0, True), (1.6, True), (1.7, False), (1.8, True), (1.9, False)]]

@@ -249,25 +249,63 @@ def trace_every(c: dict, scenario: str, key: str) -> str:
     return own if own is not None else str(c["trace_every"])
 
 
+# What only judges a run or decides where it ends (a state continues across them, taga's
+# --load-state): a long confirmation of an edge differs from its sweep's run only in these.
+JUDGED = ("run.duration", "outcome.measure.horizon", "outcome.stop_when_converged")
+
+
 def prefix_key(c: dict, scenario: str, key: str) -> str | None:
     """The key of the shared prefix a run starts from (`taga run --load-state`): its key without
     the axes that set a scheduled change (schedule.*), which cannot act before that change
-    fires. None when the run sets no such axis, is traced (its trace must start at t = 0), is
-    a long confirmation of an edge (its key sets the early stop, axis `stop`: it runs from
-    t = 0, pipeline/taga/search.py), or the config turns prefixes off (`prefixes: false`)."""
+    fires, and without those of JUDGED (a long confirmation of an edge shares its sweep's
+    prefix). None when the run sets no such scheduled axis, is traced (its trace must start at
+    t = 0), or the config turns prefixes off (`prefixes: false`)."""
     if not c.get("prefixes", True) or traced(c, scenario, key):
         return None
     over = naming.decode(key)
-    if "stop" in over:
+    if not any(c["axes"][k].startswith("schedule.") for k in over):
         return None
-    kept = {k: v for k, v in over.items() if not c["axes"][k].startswith("schedule.")}
-    return naming.encode(kept) if len(kept) < len(over) else None
+    return naming.encode({k: v for k, v in over.items() if not c["axes"][k].startswith("schedule.")
+                          and c["axes"][k] not in JUDGED})
 
 
 def prefix_state(c: dict, scenario: str, key: str) -> list[str]:
     """The state file of a run's prefix under the results folder, or [] (see prefix_key)."""
     pk = prefix_key(c, scenario, key)
     return [f"{c['results']}/prefix/{scenario}/{pk}.state"] if pk else []
+
+
+def confirmed_scenarios(c: dict) -> set[str]:
+    """The scenarios of the sweeps whose edges are confirmed by long runs (pipeline/taga/search.py):
+    the robustness groups (also with the thesis's joints), the slopes and the gravity sweeps."""
+    return ({c["robustness"]["groups"][g] for g in c["robustness"]["groups"]}
+            | {sw["scenario"] for k in ("slopes", "gravity") for sw in c[k]["sweeps"].values()})
+
+
+def end_state(c: dict, scenario: str, key: str) -> list[str]:
+    """Where a sweep's run saves its state when it ends (`taga run --save-state`), for the long
+    run that may confirm its verdict to go on from there (confirm_states), or []: for a point of
+    a confirmed sweep (a scheduled axis, no JUDGED one) that integrates its rhythm by Euler (a
+    CVODE state holds the solver's whole history), with prefixes on. The file is an accelerator,
+    never an input: without it the long run starts from the prefix, or from t = 0, the same run."""
+    if not c.get("prefixes", True) or scenario not in confirmed_scenarios(c):
+        return []
+    over = naming.decode(key)
+    paths = {c["axes"][k]: v for k, v in over.items()}
+    if not any(p.startswith("schedule.") for p in paths) or any(p in JUDGED for p in paths):
+        return []
+    if paths.get("numerics.cpg_integrator", "euler") != "euler":
+        return []
+    return [f"{c['results']}/ends/{scenario}/{key}.state"]
+
+
+def confirm_states(c: dict, scenario: str, key: str) -> list[str]:
+    """The states a run may start from, the furthest first: for a long confirmation, the end
+    state of its sweep's run (its key without the JUDGED axes), then the shared prefix."""
+    over = naming.decode(key)
+    judged = {k for k in over if c["axes"][k] in JUDGED}
+    ends = end_state(c, scenario, naming.encode({k: v for k, v in over.items() if k not in judged})) if judged else []
+    return ends + prefix_state(c, scenario, key)
 
 
 def run_sets(c: dict, scenario: str, key: str) -> list[tuple[str, Any]]:

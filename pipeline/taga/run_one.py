@@ -8,7 +8,7 @@ than --timeout seconds, the config's `run_timeout_s`). The record carries the ru
 params_hash, so that the pipeline's cache check (validate.py) accepts it.
 
     python -m pipeline.taga.run_one --model M --scenario S --key K --axes JSON --out DIR [--trace]
-        [--timeout S]
+        [--timeout S] [--load-state FILE]... [--save-state FILE]
 
 The pipeline's batch runner (pipeline/taga/batch.py) calls main() in its own process for each
 run of a batch, with the run's messages going to that run's run.log.
@@ -53,28 +53,35 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
     ap.add_argument("--trace-every", default=None)
     ap.add_argument("--extra", action="append", default=[], help="PATH=VALUE applied to every run (config)")
     ap.add_argument("--timeout", type=float, default=0.0, help="seconds a run may take (0: no limit)")
-    ap.add_argument("--load-state", type=Path, default=None,
-                    help="start from this saved prefix (the sweep's shared state; an empty file: none)")
+    ap.add_argument("--load-state", type=Path, action="append", default=[],
+                    help="start from this saved state (a sweep's run's end, the sweep's shared prefix); "
+                         "given more than once, the first that exists and fits the run (an empty file: none)")
+    ap.add_argument("--save-state", type=Path, default=None,
+                    help="save the run's state where it ends (for a longer run to go on from it)")
     a = ap.parse_args(argv)
     sets = naming.sets(a.key, json.loads(a.axes)) + [tuple(e.split("=", 1)) for e in a.extra]
     if a.trace and a.trace_every:
         sets.append(("run.trace_every", a.trace_every))
     files = [a.model, a.scenario]
     record: dict = {}
-    state = a.load_state if a.load_state and a.load_state.is_file() and a.load_state.stat().st_size else None
+    states = [s for s in a.load_state if s.is_file() and s.stat().st_size]
+    save = []
+    if a.save_state:
+        a.save_state.parent.mkdir(parents=True, exist_ok=True)
+        save = ["--save-state", str(a.save_state)]
     for attempt in (1, 2):
         try:
-            try:
-                run(files, sets, out=a.out, trace=a.trace, timeout=a.timeout or None,
-                    extra=["--load-state", str(state)] if state else [])
-            except TagaError as e:
-                if not state or e.code != 2:
-                    raise
-                # the prefix does not fit this run: the whole run instead, the same result
-                print(f"run_one: {a.scenario} {a.key}: prefix {state} refused ({e}); running from t = 0",
-                      file=log)
-                state = None
-                run(files, sets, out=a.out, trace=a.trace, timeout=a.timeout or None)
+            for state in [*states, None]:
+                try:
+                    run(files, sets, out=a.out, trace=a.trace, timeout=a.timeout or None,
+                        extra=(["--load-state", str(state)] if state else []) + save)
+                    break
+                except TagaError as e:
+                    if not state or e.code != 2:
+                        raise
+                    # the state does not fit this run: the next one, or the whole run, the same result
+                    print(f"run_one: {a.scenario} {a.key}: state {state} refused ({e}); "
+                          f"{'trying the next' if state != states[-1] else 'running from t = 0'}", file=log)
             validate.read(a.out / "summary.json")
             atomic.write_json(a.out / provenance.FILE, provenance.collect(), indent=1)  # where it was made
             return 0

@@ -327,7 +327,8 @@ def _step(a: argparse.Namespace) -> int:
                    confirmed=line.value(e[0]) if e[0] == ref else None, inside=[], outside=None)
     else:
         since = _since(cfg, a.kind, a.name, line.value(e[0]))
-        long = Runner(cfg, lambda n: confirm_run(cfg, a.kind, a.name, line.value(n), since))  # from t = 0 (pconfig.prefix_key)
+        # each long run goes on from where its sweep run ended, else from the prefix (pconfig.confirm_states)
+        long = Runner(cfg, lambda n: confirm_run(cfg, a.kind, a.name, line.value(n), since))
         c = confirm(e[0], e[1], ref, int(cfg["stable"]["confirm_steps"]), long)
         res.update(edge=[line.value(e[0]), line.value(e[1])],
                    inside=[[line.value(n), s] for n, s in c["inside"]],

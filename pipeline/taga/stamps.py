@@ -55,8 +55,10 @@ def args(cfg: dict, scenario: str, key: str) -> str:
         out += ["--extra", e]
     if pconfig.traced(cfg, scenario, key):
         out += ["--trace", "--trace-every", pconfig.trace_every(cfg, scenario, key)]
-    for state in pconfig.prefix_state(cfg, scenario, key):
+    for state in pconfig.confirm_states(cfg, scenario, key):  # the furthest first
         out += ["--load-state", state]
+    for state in pconfig.end_state(cfg, scenario, key):
+        out += ["--save-state", state]
     return " ".join(shlex.quote(x) for x in out)
 
 
