@@ -1,4 +1,5 @@
 /* main.c: the taga command line. */
+#include <errno.h>
 #include <getopt.h>
 #include <jansson.h>
 #include <math.h>
@@ -32,7 +33,7 @@ static const char *USAGE =
     "       taga floquet FILE... [--set PATH=VALUE]... [--duration S] [--at T] [--eps E] [--phases K]\n"
     "                            --out DIR [--quiet]\n"
     "       taga check FILE... [--set PATH=VALUE]... [--sources]\n"
-    "       taga resolve FILE... [--set PATH=VALUE]... [--hash | --numbers]\n"
+    "       taga resolve FILE... [--set PATH=VALUE]... [--hash | --numbers | --hash-each LINES]\n"
     "       taga --help | --version\n";
 
 static const char *HELP =
@@ -53,7 +54,10 @@ static const char *HELP =
     "  check    validate the parameters and build the model without running it\n"
     "  resolve  print the fully resolved parameters (YAML) on standard output; with --hash,\n"
     "           only their hash (as summary.json params_hash) and the program version; with\n"
-    "           --numbers, every value read as a number or a boolean, as JSON (path: value)\n"
+    "           --numbers, every value read as a number or a boolean, as JSON (path: value);\n"
+    "           with --hash-each LINES (a file, or - for standard input), the files read once and\n"
+    "           for each line, a JSON list of more PATH=VALUE texts, its hash and the version\n"
+    "           as --hash prints them, or `error: MESSAGE` (the pipeline's cache check)\n"
     "\n"
     "parameters, applied in this order:\n"
     "  FILE...             a model file (params/models/*.yaml), then scenario files\n"
@@ -123,6 +127,7 @@ typedef struct {
     const char *out;
     int trace, quiet, progress, sources, help, hash, numbers, nosync;
     const char *save_state, *load_state;
+    const char *hash_each;     /* resolve --hash-each FILE: one hash per line of extra sets */
     const char *trace_columns; /* --trace-columns LIST, NULL: every column */
     int save_at_change;
     double save_at; /* < 0: at the end */
@@ -148,7 +153,7 @@ static int bad(const char *fmt, const char *arg)
 
 enum { OPT_SET = 256, OPT_DURATION, OPT_TRACE_EVERY, OPT_OUT, OPT_NO_TRACE, OPT_NO_SYNC, OPT_QUIET, OPT_PROGRESS, OPT_SOURCES,
        OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE, OPT_AT, OPT_EPS, OPT_PHASES,
-       OPT_TRACE_COLUMNS };
+       OPT_TRACE_COLUMNS, OPT_HASH_EACH };
 
 static const struct option LONG_OPTS[] = {
     { "set", required_argument, NULL, OPT_SET },
@@ -162,6 +167,7 @@ static const struct option LONG_OPTS[] = {
     { "progress", no_argument, NULL, OPT_PROGRESS },
     { "sources", no_argument, NULL, OPT_SOURCES },
     { "hash", no_argument, NULL, OPT_HASH },
+    { "hash-each", required_argument, NULL, OPT_HASH_EACH },
     { "numbers", no_argument, NULL, OPT_NUMBERS },
     { "save-state", required_argument, NULL, OPT_SAVE_STATE },
     { "save-state-at", required_argument, NULL, OPT_SAVE_STATE_AT },
@@ -221,6 +227,7 @@ static int parse_args(int argc, char **argv, opts *o)
         case OPT_PROGRESS: o->progress = 1; break;
         case OPT_SOURCES: o->sources = 1; break;
         case OPT_HASH: o->hash = 1; break;
+        case OPT_HASH_EACH: o->hash_each = optarg; break;
         case OPT_NUMBERS: o->numbers = 1; break;
         case OPT_SAVE_STATE: o->save_state = optarg; break;
         case OPT_LOAD_STATE: o->load_state = optarg; break;
@@ -270,6 +277,8 @@ static int parse_args(int argc, char **argv, opts *o)
     if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
     if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
     if (o->nosync && strcmp(o->cmd, "run")) return bad("--no-sync is an option of run, not %s", o->cmd);
+    if (o->hash_each && (strcmp(o->cmd, "resolve") || o->numbers))
+        return bad("--hash-each is an option of resolve (with or without --hash), not of %s or with --numbers", o->cmd);
     if (o->trace_columns && strcmp(o->cmd, "run")) return bad("--trace-columns is an option of run, not %s", o->cmd);
     if (o->trace_columns && !o->trace) return bad("--trace-columns and --no-trace exclude each other%s", "");
     if (o->trace_columns && (o->save_state || o->load_state))
@@ -344,8 +353,73 @@ static int cmd_check(const opts *o)
     return rc;
 }
 
+/* One line of --hash-each: its JSON list of PATH=VALUE texts applied to a copy of the files'
+ * tree, bound (checked) and hashed; the hash, or NULL with msg. */
+static const char *hash_line(const ynode *base, const char *line, size_t n, char hash[65], char *msg, size_t cap)
+{
+    json_error_t je;
+    json_t *sets = json_loadb(line, n, 0, &je);
+    ynode *root = NULL;
+    tg_params *p = NULL;
+    tg_registry *reg = NULL;
+    yt_error err = { { 0 } };
+    msg[0] = 0;
+    if (!json_is_array(sets)) snprintf(msg, cap, "not a JSON list of PATH=VALUE texts");
+    else if (!(root = yt_clone(base)) || !(p = calloc(1, sizeof *p)) || !(reg = calloc(1, sizeof *reg)))
+        snprintf(msg, cap, "out of memory");
+    for (size_t i = 0; !msg[0] && i < json_array_size(sets); i++) {
+        const char *set = json_string_value(json_array_get(sets, i));
+        if (!set) snprintf(msg, cap, "item %zu is not a text PATH=VALUE", i + 1);
+        else if (load_apply_set(root, set, &err)) snprintf(msg, cap, "%s", err.msg);
+    }
+    if (!msg[0] && params_bind(root, p, reg, &err)) snprintf(msg, cap, "%s", err.msg);
+    if (!msg[0] && tree_hash(root, hash)) snprintf(msg, cap, "out of memory");
+    for (char *c = msg; *c; c++)
+        if (*c == '\n') *c = ' ';
+    json_decref(sets);
+    yt_free(root);
+    free(p);
+    free(reg);
+    return msg[0] ? NULL : hash;
+}
+
+/* resolve --hash-each FILE: the files (and --set) read once, then for each line of FILE (`-`:
+ * standard input) "HASH VERSION", or "error: MESSAGE" for a line whose parameters are refused:
+ * what --hash prints for each run, without a process per run (the pipeline's cache check). */
+static int resolve_each(const opts *o)
+{
+    yt_error err = { { 0 } };
+    ynode *base = load_layers(o->nfiles, o->files, o->nsets, o->sets, &err);
+    if (!base) {
+        fprintf(stderr, "taga: %s\n", err.msg);
+        return 2;
+    }
+    FILE *in = strcmp(o->hash_each, "-") ? fopen(o->hash_each, "r") : stdin;
+    if (!in) {
+        fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
+        yt_free(base);
+        return 2;
+    }
+    char *line = NULL, hash[65], msg[YT_ERR_LEN + 64];
+    size_t cap = 0;
+    ssize_t n;
+    long lineno = 0;
+    while ((n = getline(&line, &cap, in)) >= 0) {
+        lineno++;
+        if (hash_line(base, line, (size_t)n, hash, msg, sizeof msg)) printf("%s %s\n", hash, TAGA_VERSION);
+        else printf("error: --hash-each %s:%ld: %s\n", o->hash_each, lineno, msg);
+    }
+    int rc = ferror(in) ? 1 : 0;
+    if (rc) fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
+    free(line);
+    if (in != stdin) fclose(in);
+    yt_free(base);
+    return fflush(stdout) ? 1 : rc;
+}
+
 static int cmd_resolve(const opts *o)
 {
+    if (o->hash_each) return resolve_each(o);
     loaded l;
     if (load(o, &l)) return 2;
     int rc;

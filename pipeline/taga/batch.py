@@ -222,8 +222,9 @@ def checkpoints_read(batch: str) -> list[tuple[str, str, str]]:
 
 def content(cfg: dict, batch: str, read: Reader) -> list[str]:
     """The rule's params: what feeds each run (its parameter hash, version, trace, arguments)."""
-    return [f"{r} {stamps.content(cfg, *scenario_and_key(r))} {stamps.args(cfg, *scenario_and_key(r))}"
-            for r in batch_runs(cfg, batch, read)]
+    runs = batch_runs(cfg, batch, read)
+    stamps.prime(cfg, [scenario_and_key(r) for r in runs])
+    return [f"{r} {stamps.content(cfg, *scenario_and_key(r))} {stamps.args(cfg, *scenario_and_key(r))}" for r in runs]
 
 
 def runtime_min(cfg: dict, batch: str, read: Reader) -> int:
@@ -304,7 +305,9 @@ def run_batch(cfg: dict, batch: str, read: Reader, out: Path, log=sys.stderr) ->
     checker = validate.Checker(cfg)
     rows = []
     base = results_dir(cfg)
-    for run in batch_runs(cfg, batch, read):
+    runs = batch_runs(cfg, batch, read)
+    stamps.prime(cfg, [scenario_and_key(r) for r in runs])
+    for run in runs:
         why = ensure(cfg, checker, run, run_argv(cfg, run), lambda m: print(f"batch {batch}: {m}", file=log, flush=True))
         s = validate.read(base / run / "summary.json")
         rows.append({"run": run, "outcome": s["outcome"], "params_hash": s["params_hash"], "ran": bool(why)})

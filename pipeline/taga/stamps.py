@@ -2,11 +2,11 @@
 program version (`taga resolve --hash`), and the arguments of the run."""
 from __future__ import annotations
 
-import functools
 import json
 import shlex
 import subprocess
 from pathlib import Path
+from typing import Iterable
 
 from . import pconfig
 from .runner import ROOT, set_args, taga_bin
@@ -16,24 +16,71 @@ def model_files() -> list[str]:
     return sorted(str(p.relative_to(ROOT)) for p in (ROOT / "params" / "models").glob("*.yaml"))
 
 
-@functools.lru_cache(maxsize=None)
-def _hash(model: str, scenario: str, sets: tuple) -> str:
+# (binary, model, scenario, sets) -> "HASH VERSION", or the error of a run taga refused
+_HASHES: dict[tuple, str | pconfig.ConfigError] = {}
+
+
+def _resolve(model: str, scenario: str, many: list[tuple]) -> None:
+    """Hash every run of `many` (their --set pairs) not hashed yet, all with one `taga resolve
+    --hash-each` (the files read once, then a line per run)."""
+    binary = str(taga_bin())
+    todo = [s for s in dict.fromkeys(many) if (binary, model, scenario, s) not in _HASHES]
+    if not todo:
+        return
     if not taga_bin().exists():
-        return "unbuilt"
-    cmd = [str(taga_bin()), "resolve", model, f"params/scenarios/{scenario}.yaml", *set_args(list(sets)), "--hash"]
-    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-    if p.returncode:
-        raise pconfig.ConfigError(f"run {scenario} {sets}: {p.stderr.strip()}")
-    return p.stdout.strip()
+        _HASHES.update({(binary, model, scenario, s): "unbuilt" for s in todo})
+        return
+    lines = "".join(json.dumps(set_args(list(s))[1::2]) + "\n" for s in todo)  # the PATH=VALUE texts of --set
+    p = subprocess.run([binary, "resolve", model, f"params/scenarios/{scenario}.yaml", "--hash-each", "-"],
+                       input=lines, capture_output=True, text=True, cwd=ROOT)
+    out = p.stdout.splitlines()
+    if p.returncode or len(out) != len(todo):
+        why = p.stderr.strip() or f"taga resolve --hash-each answered {len(out)} of {len(todo)} runs"
+        _HASHES.update({(binary, model, scenario, s): pconfig.ConfigError(f"run {scenario} {s}: {why}") for s in todo})
+        return
+    for s, line in zip(todo, out):
+        bad = line.startswith("error: ")
+        _HASHES[(binary, model, scenario, s)] = pconfig.ConfigError(f"run {scenario} {s}: {line[7:]}") if bad else line.strip()
+
+
+def _hash(model: str, scenario: str, sets: tuple) -> str:
+    key = (str(taga_bin()), model, scenario, sets)
+    if key not in _HASHES:
+        _resolve(model, scenario, [sets])
+    h = _HASHES[key]
+    if isinstance(h, pconfig.ConfigError):
+        raise h
+    return h
+
+
+def _sets(cfg: dict, scenario: str, key: str) -> tuple:
+    """Exactly the --set values run_one passes (a traced run's trace_every too)."""
+    sets = [(k, str(v)) for k, v in pconfig.run_sets(cfg, scenario, key)]
+    if pconfig.traced(cfg, scenario, key):
+        sets.append(("run.trace_every", pconfig.trace_every(cfg, scenario, key)))
+    return tuple(sets)
 
 
 def run_hash(cfg: dict, scenario: str, key: str) -> str:
     """`HASH VERSION` of a run: the resolved parameters with exactly the --set values run_one
-    passes (a traced run's trace_every too), so that it equals the summary's params_hash."""
-    sets = [(k, str(v)) for k, v in pconfig.run_sets(cfg, scenario, key)]
-    if pconfig.traced(cfg, scenario, key):
-        sets.append(("run.trace_every", pconfig.trace_every(cfg, scenario, key)))
-    return _hash(cfg["model"], scenario, tuple(sets))
+    passes, so that it equals the summary's params_hash."""
+    return _hash(cfg["model"], scenario, _sets(cfg, scenario, key))
+
+
+def prime(cfg: dict, runs: Iterable[tuple[str, str]]) -> None:
+    """Hash these runs (scenario, key) at once, one taga process per scenario instead of one
+    per run (run_hash then reads them); a run that cannot be hashed is left to run_hash, which
+    raises its error."""
+    groups: dict[str, list[tuple]] = {}
+    for scenario, key in runs:
+        if not (ROOT / "params" / "scenarios" / f"{scenario}.yaml").exists():
+            continue
+        try:
+            groups.setdefault(scenario, []).append(_sets(cfg, scenario, key))
+        except (ValueError, KeyError, pconfig.ConfigError):
+            continue
+    for scenario, many in groups.items():
+        _resolve(cfg["model"], scenario, many)
 
 
 def content(cfg: dict, scenario: str, key: str) -> str:

@@ -21,7 +21,6 @@ import json
 import math
 import re
 import sys
-from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Callable
 
@@ -174,12 +173,17 @@ class Checker:
     def summary(self, path: str | Path) -> dict:
         return read(path, self.expected(path))
 
-    def summaries(self, paths: list[str | Path], jobs: int = 4) -> list[dict]:
+    def summaries(self, paths: list[str | Path]) -> list[dict]:
         """Every summary, in order; the first invalid one raises (after the hashes are computed
-        in parallel, `taga resolve --hash` taking a few milliseconds each)."""
-        with ThreadPoolExecutor(jobs) as pool:
-            list(pool.map(self.expected, paths))
+        together, a taga process per scenario: stamps.prime)."""
+        self.prime(paths)
         return [self.summary(p) for p in paths]
+
+    def prime(self, paths: list[str | Path]) -> None:
+        """Compute the hashes of these summaries' runs at once (stamps.prime)."""
+        from . import stamps  # noqa: PLC0415
+
+        stamps.prime(self.cfg, [(Path(p).parent.parent.name, Path(p).parent.name) for p in paths])
 
 
 def add_config_args(ap: argparse.ArgumentParser) -> None:
@@ -243,8 +247,7 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
     """Remove the invalid summaries (and sweep/measure files) under `results`; return them."""
     removed: list[Path] = []
     paths = sorted(results.glob("runs/*/*/summary.json"))
-    with ThreadPoolExecutor(4) as pool:
-        list(pool.map(checker.expected, paths))
+    checker.prime(paths)
     timeout_s = checker.cfg.get("run_timeout_s")
     for p in paths:
         try:
