@@ -11,8 +11,9 @@ results: results                        # where runs, figures and the report go
 run_timeout_s: 600
 
 # Every run of a sweep starts from its sweep's shared prefix: the scenario simulated once up to
-# its scheduled change and saved (README, "State snapshots"); the results are the same bit for
-# bit as runs from t = 0, which `prefixes: false` gives.
+# its scheduled change and saved (README, "State snapshots"), and each long confirmation of an
+# edge goes on from where its sweep's run stopped (results/ends/); the results are the same bit
+# for bit as runs from t = 0, which `prefixes: false` gives.
 prefixes: true
 
 # Runs per pipeline job (pipeline/taga/batch.py): each step of the plan (a sweep's coarse grid or
