@@ -458,7 +458,8 @@ static int load_state(const opts *o, tg_sim *s, const snapshot_info *info, snaps
 }
 
 /* The summary of a run: the measures, then what main knows (files, timing, hash). */
-static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, double wall, int saved, double loaded_at)
+static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, double wall, int saved,
+                           const snapshot_loaded *ld)
 {
     const tg_params *p = s->model;
     json_t *sum = summary_json(s);
@@ -466,9 +467,12 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     json_object_set_new(sum, "model", json_string(p->model_name));
     json_object_set_new(sum, "duration", json_real(p->duration));
     json_object_set_new(sum, "dt", json_real(p->dt));
+    /* over what this process simulated: a run continued from a state did not make its steps */
+    double since = o->load_state ? ld->t : 0;
+    long steps = s->step - (o->load_state ? ld->step : 0);
     json_object_set_new(sum, "wall_time", json_real(wall));
-    json_object_set_new(sum, "real_time_factor", json_real(wall > 0 ? s->t / wall : 0));
-    json_object_set_new(sum, "step_cost_us", json_real(s->step > 0 ? 1e6 * wall / s->step : 0));
+    json_object_set_new(sum, "real_time_factor", json_real(wall > 0 ? (s->t - since) / wall : 0));
+    json_object_set_new(sum, "step_cost_us", json_real(steps > 0 ? 1e6 * wall / steps : 0));
     json_object_set_new(sum, "params_hash", json_string(hash));
     json_object_set_new(sum, "cpg_steps", json_integer(s->cvode ? cvode_steps(s->cvode)
                                                                  : s->step * (long)p->cpg_substeps));
@@ -480,7 +484,7 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     for (int i = 0; i < o->nsets; i++) json_array_append_new(sets, json_string(o->sets[i]));
     json_object_set_new(sum, "sets", sets);
     if (o->load_state)
-        json_object_set_new(sum, "state_loaded", json_pack("{s:s, s:f}", "file", o->load_state, "time", loaded_at));
+        json_object_set_new(sum, "state_loaded", json_pack("{s:s, s:f}", "file", o->load_state, "time", ld->t));
     if (saved) json_object_set_new(sum, "state_saved", json_pack("{s:s, s:f}", "file", o->save_state, "time", s->t));
     return sum;
 }
@@ -643,7 +647,7 @@ static int cmd_run(const opts *o)
         rc = 1;
         goto done;
     }
-    if (!(sum = run_summary(o, s, hash, wall, saved, ld.t))) {
+    if (!(sum = run_summary(o, s, hash, wall, saved, &ld))) {
         fprintf(stderr, "taga: out of memory\n");
         rc = 1;
     } else if (output_finish(&out, s, l.root, sum, &err)) {

@@ -575,6 +575,7 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
     }
     out->over = over;
     out->t = s->t;
+    out->step = s->step;
     free(buf);
     return 0;
 fail_msg:

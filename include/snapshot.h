@@ -55,7 +55,8 @@ typedef struct {
     char *trace;
     size_t trace_len;
     int has_trace, over;
-    double t;
+    double t;  /* the state's time (s) and step */
+    long step;
 } snapshot_loaded;
 
 /* Restore the state in path into s, a simulation just created from the continuing run's

@@ -117,6 +117,11 @@ def test_a_sweep_shares_its_prefix(run_taga, tmp_path):
         assert cont.code == 0, cont.stderr
         assert physics(cont.summary) == physics(alone.summary)
         assert (cont.out / "events.csv").read_bytes() == (alone.out / "events.csv").read_bytes()
+        # its timing is that of what it simulated itself, from the state's time on
+        s, t0 = cont.summary, cont.summary["state_loaded"]["time"]
+        assert t0 == pytest.approx(3.0, abs=1e-3)
+        assert s["step_cost_us"] == pytest.approx(1e6 * s["wall_time"] / (s["steps"] - round(t0 / s["dt"])), rel=1e-9)
+        assert s["real_time_factor"] == pytest.approx((s["simulated_time"] - t0) / s["wall_time"], rel=1e-9)
 
 
 def test_a_run_the_early_stop_ended_goes_on_into_a_longer_run(run_taga, tmp_path):
