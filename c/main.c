@@ -467,11 +467,11 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     json_object_set_new(sum, "model", json_string(p->model_name));
     json_object_set_new(sum, "duration", json_real(p->duration));
     json_object_set_new(sum, "dt", json_real(p->dt));
-    /* over what this process simulated: a run continued from a state did not make its steps */
-    double since = o->load_state ? ld->t : 0;
-    long steps = s->step - (o->load_state ? ld->step : 0);
+    /* over what this process simulated: a run continued from a state did not make its steps
+     * (ld is all zeros when no state was loaded) */
+    long steps = s->step - ld->step;
     json_object_set_new(sum, "wall_time", json_real(wall));
-    json_object_set_new(sum, "real_time_factor", json_real(wall > 0 ? (s->t - since) / wall : 0));
+    json_object_set_new(sum, "real_time_factor", json_real(wall > 0 ? (s->t - ld->t) / wall : 0));
     json_object_set_new(sum, "step_cost_us", json_real(steps > 0 ? 1e6 * wall / steps : 0));
     json_object_set_new(sum, "params_hash", json_string(hash));
     json_object_set_new(sum, "cpg_steps", json_integer(s->cvode ? cvode_steps(s->cvode)
@@ -619,12 +619,7 @@ static int cmd_run(const opts *o)
     }
     double wall = now() - t0;
     if (progress) fprintf(stderr, "\n");
-    if (s->failure) { /* not the walker's doing: the run could not go on (out of memory) */
-        fprintf(stderr, "taga: the run stopped at t = %.4f s: %s\n", s->t, s->failure);
-        rc = 1;
-        goto done;
-    }
-    if (o->save_state) {
+    if (o->save_state && !s->failure) {
         /* before outcome_finish, which closes the open stride */
         info.over = !over ? 0 : s->stop_reason != STOP_NONE ? SNAPSHOT_STOPPED : 1;
         info.trace = o->trace ? output_trace_text(&out, &info.trace_len) : NULL;
@@ -642,7 +637,7 @@ static int cmd_run(const opts *o)
      * run that goes on from it continues on the grid */
     if (over && s->step % trace_k != 0) output_trace_row(&out, s);
     outcome_finish(s);
-    if (s->failure) {
+    if (s->failure) { /* not the walker's doing: the run could not go on or end (out of memory) */
         fprintf(stderr, "taga: the run stopped at t = %.4f s: %s\n", s->t, s->failure);
         rc = 1;
         goto done;

@@ -311,7 +311,6 @@ int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_err
 {
     const tg_params *p = s->p;
     snap_io io = { 0 };
-    snap_bytes(&io, MAGIC, strlen(MAGIC));
     save_text(&io, info->version, strlen(info->version));
     save_text(&io, info->compat, strlen(info->compat));
     snap_blob(&io, (void *)s->model, sizeof *s->model);
@@ -343,7 +342,7 @@ int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_err
     size_t mlen = strlen(MAGIC), plen = 0;
     unsigned char *packed = NULL, md[32];
     snap_io file = { 0 };
-    if (!io.failed && !zeros_pack(io.buf + mlen, io.len - mlen, &packed, &plen)) {
+    if (!io.failed && !zeros_pack(io.buf, io.len, &packed, &plen)) {
         snap_bytes(&file, MAGIC, mlen);
         snap_bytes(&file, packed, plen);
         if (!file.failed && !digest(file.buf, file.len, md)) snap_bytes(&file, md, sizeof md);

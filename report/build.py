@@ -757,10 +757,9 @@ def build(argv: list[str] | None = None) -> int:
     ref = yaml.safe_load((HERE / "reference.yaml").read_text())
     cfg = pconfig.load({"quick": "1" if a.quick else "0", "results": str(a.results), "model": a.model})
     R = Results(res, validate.Checker(cfg))
-    if not a.part:  # the whole report reads nearly every run: their hashes at once (stamps.prime)
-        R.check.prime(sorted(res.glob("runs/*/*/summary.json")))
     if a.part:
         return build_part(R, cfg, ref, a.model, a.part, a.out)
+    R.check.prime(sorted(res.glob("runs/*/*/summary.json")))  # it reads nearly every run: their hashes at once
     final = res / "report"
     atomic.recover_dir(final)
     out = res / "report.part"  # the previous report stays whole until this one is complete

@@ -16,28 +16,25 @@ run of a batch, with the run's messages going to that run's run.log.
 from __future__ import annotations
 
 import argparse
-import functools
 import json
-import subprocess
 import sys
 from pathlib import Path
 from typing import TextIO
 
-from . import atomic, naming, provenance, validate
-from .runner import ROOT, TagaError, TagaTimeout, run, set_args, taga_bin
+from . import atomic, naming, pconfig, provenance, stamps, validate
+from .runner import TagaError, TagaTimeout, run
 
 
 def resolved_hash(files: list[str], sets: list) -> tuple[str | None, str | None]:
-    """(params_hash, version) of the run's parameters, as `taga resolve --hash` prints them."""
-    return _resolved_hash(str(taga_bin()), tuple(files), tuple(tuple(x) for x in sets))
-
-
-@functools.lru_cache(maxsize=None)
-def _resolved_hash(binary: str, files: tuple[str, ...], sets: tuple) -> tuple[str | None, str | None]:
-    p = subprocess.run([binary, "resolve", *files, *set_args(list(sets)), "--hash"], capture_output=True,
-                       text=True, cwd=ROOT)
-    words = p.stdout.split() if p.returncode == 0 else []
-    return (words[0] if words else None, words[1] if len(words) > 1 else None)
+    """(params_hash, version) of the run's parameters, as `taga resolve --hash` prints them;
+    (None, None) when taga refuses them."""
+    try:
+        words = stamps.file_hash(files[0], files[1], tuple((str(k), str(v)) for k, v in sets)).split()
+    except pconfig.ConfigError:
+        return None, None
+    if not words or words[0] == "unbuilt":
+        return None, None
+    return words[0], (words[1] if len(words) > 1 else None)
 
 
 def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:

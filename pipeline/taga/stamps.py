@@ -21,8 +21,8 @@ _HASHES: dict[tuple, str | pconfig.ConfigError] = {}
 
 
 def _resolve(model: str, scenario: str, many: list[tuple]) -> None:
-    """Hash every run of `many` (their --set pairs) not hashed yet, all with one `taga resolve
-    --hash-each` (the files read once, then a line per run)."""
+    """Hash every run of `many` (their --set pairs) on the model and the scenario file not hashed
+    yet, all with one `taga resolve --hash-each` (the files read once, then a line per run)."""
     binary = str(taga_bin())
     todo = [s for s in dict.fromkeys(many) if (binary, model, scenario, s) not in _HASHES]
     if not todo:
@@ -31,7 +31,7 @@ def _resolve(model: str, scenario: str, many: list[tuple]) -> None:
         _HASHES.update({(binary, model, scenario, s): "unbuilt" for s in todo})
         return
     lines = "".join(json.dumps(set_args(list(s))[1::2]) + "\n" for s in todo)  # the PATH=VALUE texts of --set
-    p = subprocess.run([binary, "resolve", model, f"params/scenarios/{scenario}.yaml", "--hash-each", "-"],
+    p = subprocess.run([binary, "resolve", model, scenario, "--hash-each", "-"],
                        input=lines, capture_output=True, text=True, cwd=ROOT)
     out = p.stdout.splitlines()
     if p.returncode or len(out) != len(todo):
@@ -43,7 +43,9 @@ def _resolve(model: str, scenario: str, many: list[tuple]) -> None:
         _HASHES[(binary, model, scenario, s)] = pconfig.ConfigError(f"run {scenario} {s}: {line[7:]}") if bad else line.strip()
 
 
-def _hash(model: str, scenario: str, sets: tuple) -> str:
+def file_hash(model: str, scenario: str, sets: tuple) -> str:
+    """`HASH VERSION` of a run on the model and the scenario file with these --set pairs (as
+    `taga resolve --hash` prints it); ConfigError when taga refuses them."""
     key = (str(taga_bin()), model, scenario, sets)
     if key not in _HASHES:
         _resolve(model, scenario, [sets])
@@ -51,6 +53,10 @@ def _hash(model: str, scenario: str, sets: tuple) -> str:
     if isinstance(h, pconfig.ConfigError):
         raise h
     return h
+
+
+def _file(scenario: str) -> str:
+    return f"params/scenarios/{scenario}.yaml"
 
 
 def _sets(cfg: dict, scenario: str, key: str) -> tuple:
@@ -64,7 +70,7 @@ def _sets(cfg: dict, scenario: str, key: str) -> tuple:
 def run_hash(cfg: dict, scenario: str, key: str) -> str:
     """`HASH VERSION` of a run: the resolved parameters with exactly the --set values run_one
     passes, so that it equals the summary's params_hash."""
-    return _hash(cfg["model"], scenario, _sets(cfg, scenario, key))
+    return file_hash(cfg["model"], _file(scenario), _sets(cfg, scenario, key))
 
 
 def prime(cfg: dict, runs: Iterable[tuple[str, str]]) -> None:
@@ -73,14 +79,14 @@ def prime(cfg: dict, runs: Iterable[tuple[str, str]]) -> None:
     raises its error."""
     groups: dict[str, list[tuple]] = {}
     for scenario, key in runs:
-        if not (ROOT / "params" / "scenarios" / f"{scenario}.yaml").exists():
+        if not (ROOT / _file(scenario)).exists():
             continue
         try:
             groups.setdefault(scenario, []).append(_sets(cfg, scenario, key))
         except (ValueError, KeyError, pconfig.ConfigError):
             continue
     for scenario, many in groups.items():
-        _resolve(cfg["model"], scenario, many)
+        _resolve(cfg["model"], _file(scenario), many)
 
 
 def content(cfg: dict, scenario: str, key: str) -> str:
