@@ -22,22 +22,29 @@ static void axis_of(double th, double a[2])
     a[1] = -sin(th);
 }
 
-/* Offset of a point of a segment (fraction along its axis) in its ODE body's frame. */
-static void local_point(const tg_sim *s, int seg, double frac, double out[2])
+/* Offset of a point of a segment (a fraction along its axis, then along m further along it and
+ * across m across it: along the axis turned a quarter turn counter-clockwise) in its ODE
+ * body's frame. */
+static void local_point(const tg_sim *s, int seg, double frac, double along, double across, double out[2])
 {
     const tg_segment *sg = &s->p->seg[seg];
-    double off = (frac - sg->com) * sg->length;
+    double off = (frac - sg->com) * sg->length + along;
     out[0] = s->com_off[seg][0] + off * s->axis0[seg][0];
     out[1] = s->com_off[seg][1] + off * s->axis0[seg][1];
+    if (across != 0) {
+        out[0] -= across * s->axis0[seg][1];
+        out[1] += across * s->axis0[seg][0];
+    }
 }
 
 typedef void (*rel_point_fn)(dBodyID, dReal, dReal, dReal, dVector3);
 
-static void world_of(const tg_sim *s, int seg, double frac, rel_point_fn fn, double out[2])
+static void world_of(const tg_sim *s, int seg, double frac, double along, double across, rel_point_fn fn,
+                     double out[2])
 {
     double l[2];
     dVector3 w;
-    local_point(s, seg, frac, l);
+    local_point(s, seg, frac, along, across, l);
     fn(s->body[seg], l[0], l[1], 0, w);
     out[0] = w[0];
     out[1] = w[1];
@@ -45,12 +52,22 @@ static void world_of(const tg_sim *s, int seg, double frac, rel_point_fn fn, dou
 
 void body_point(const tg_sim *s, int seg, double frac, double out[2])
 {
-    world_of(s, seg, frac, dBodyGetRelPointPos, out);
+    world_of(s, seg, frac, 0, 0, dBodyGetRelPointPos, out);
 }
 
 void body_point_vel(const tg_sim *s, int seg, double frac, double out[2])
 {
-    world_of(s, seg, frac, dBodyGetRelPointVel, out);
+    world_of(s, seg, frac, 0, 0, dBodyGetRelPointVel, out);
+}
+
+void body_point_at(const tg_sim *s, const tg_point *pt, double out[2])
+{
+    world_of(s, pt->seg, pt->frac, pt->along, pt->across, dBodyGetRelPointPos, out);
+}
+
+void body_point_at_vel(const tg_sim *s, const tg_point *pt, double out[2])
+{
+    world_of(s, pt->seg, pt->frac, pt->along, pt->across, dBodyGetRelPointVel, out);
 }
 
 /* Place every segment from the root through the joints (breadth first). */
@@ -183,7 +200,7 @@ int body_build(tg_sim *s, yt_error *err)
         dGeomID g = len > 0 ? dCreateCapsule(s->space, sg->radius, len) : dCreateSphere(s->space, sg->radius);
         dGeomSetBody(g, s->body[i]);
         double c[2];
-        local_point(s, i, 0.5, c);
+        local_point(s, i, 0.5, 0, 0, c);
         dGeomSetOffsetPosition(g, c[0], c[1], 0);
         if (len > 0) {
             dMatrix3 R;
@@ -198,7 +215,7 @@ int body_build(tg_sim *s, yt_error *err)
         dGeomID g = dCreateSphere(s->space, ct->radius);
         dGeomSetBody(g, s->body[ct->at.seg]);
         double l[2];
-        local_point(s, ct->at.seg, ct->at.frac, l);
+        local_point(s, ct->at.seg, ct->at.frac, ct->at.along, ct->at.across, l);
         dGeomSetOffsetPosition(g, l[0], l[1], 0);
         dGeomSetData(g, (void *)(intptr_t)c);
         s->contact_geom[c] = g;

@@ -70,6 +70,13 @@ void cpg_rhs(const tg_cpg *c, const double *u, const double *v, const double *S,
     }
 }
 
+void cpg_coupling(const tg_cpg *c, const double *y, const double *sg, double *Q)
+{
+    for (int i = 0; i < c->n; i++) Q[i] = 0;
+    for (int k = 0; k < TG_NSTATE; k++)
+        if (sg[k] != 0 && c->start[k + 1][c->n] > 0) add_rows(c, k + 1, sg[k], y, Q);
+}
+
 void cpg_euler_step(const tg_cpg *c, double *u, double *v, const double *S, const double *sg, double h)
 {
     double du[TG_MAX_NEURON], dv[TG_MAX_NEURON];

@@ -13,7 +13,7 @@ double gate_value(const tg_gate *g, const tg_sense *s)
     return 0;
 }
 
-static double feature_value(const tg_feature *f, const tg_sense *s)
+static double feature_raw(const tg_feature *f, const tg_sense *s)
 {
     switch (f->kind) {
     case FEAT_ANGLE: return s->th[f->seg] - f->ref;
@@ -25,6 +25,15 @@ static double feature_value(const tg_feature *f, const tg_sense *s)
     case FEAT_CONST: return 1;
     }
     return 0;
+}
+
+/* the feature, rectified when the row says so: above f(x - ref), below f(ref - x) */
+static double feature_value(const tg_feature *f, const tg_sense *s)
+{
+    double x = feature_raw(f, s);
+    if (f->rect == RECT_ABOVE) return x > 0 ? x : 0;
+    if (f->rect == RECT_BELOW) return x < 0 ? -x : 0;
+    return x;
 }
 
 void feedback_compute(const tg_params *p, const tg_sense *s, double *S)

@@ -8,7 +8,10 @@
  * does. A segment marked fall_contact that touches the ground is reported to the outcome.
  *
  * spring: Taga's ground, a spring and damper anchored at the touchdown point and applied as
- * forces: Fx = -k (x - x0) - b vx, Fy = -k (y - y0) + b max(0, -vy) (Taga 1991).
+ * forces: Fx = -k (x - x0) - b vx, Fy = -k (y - y0) + b max(0, -vy) (Taga 1991). With
+ * world.ground.vertical = ground the vertical spring acts from y = 0 instead of y0, and with
+ * ramp = d both forces are scaled by the penetration over d while it is below d (Taga 1995
+ * eq. 11: G(d) = 100 d over the first 1 cm).
  */
 #include <math.h>
 #include <stdint.h>
@@ -99,16 +102,23 @@ static void spring_forces(tg_sim *s)
     for (int c = 0; c < p->ncontact; c++) {
         const tg_contact *ct = &p->contact[c];
         double x[2], v[2];
-        body_point(s, ct->at.seg, ct->at.frac, x);
+        body_point_at(s, &ct->at, x);
         if (x[1] >= 0) { s->spring_active[c] = 0; continue; }
-        body_point_vel(s, ct->at.seg, ct->at.frac, v);
+        body_point_at_vel(s, &ct->at, v);
         if (!s->spring_active[c]) {
             s->spring_active[c] = 1;
             s->spring_anchor[c][0] = x[0];
             s->spring_anchor[c][1] = x[1];
         }
+        double y0 = p->ground_vertical_zero ? 0 : s->spring_anchor[c][1];
         double fx = -p->ground_k * (x[0] - s->spring_anchor[c][0]) - p->ground_b * v[0];
-        double fy = -p->ground_k * (x[1] - s->spring_anchor[c][1]) + p->ground_b * (v[1] < 0 ? -v[1] : 0);
+        double fy = -p->ground_k * (x[1] - y0) + p->ground_b * (v[1] < 0 ? -v[1] : 0);
+        if (p->ground_ramp > 0 && -x[1] < p->ground_ramp) {
+            /* Taga 1995 eq. 11: the force ramps in over the first ground_ramp of penetration */
+            double gate = -x[1] / p->ground_ramp;
+            fx *= gate;
+            fy *= gate;
+        }
         dBodyAddForceAtPos(s->body[ct->at.seg], fx, fy, 0, x[0], x[1], 0);
         if (s->nrec >= TG_MAX_GROUND_REC) s->failure = "more ground contacts than TG_MAX_GROUND_REC";
         else {

@@ -16,6 +16,7 @@
 #include "odeguard.h"
 #include "measures.h"
 #include "outcome.h"
+#include "dump.h"
 #include "output.h"
 #include "params.h"
 #include "schedule.h"
@@ -30,6 +31,7 @@ static const char *USAGE =
     "usage: taga run FILE... [--set PATH=VALUE]... [--duration S] [--out DIR] [--trace-every S]\n"
     "                        [--no-trace | --trace-columns LIST] [--no-sync] [--quiet | --progress]\n"
     "                        [--save-state FILE [--save-state-at T|change]] [--load-state FILE]\n"
+    "                        [--dump FILE]\n"
     "       taga floquet FILE... [--set PATH=VALUE]... [--duration S] [--at T] [--eps E] [--phases K]\n"
     "                            --out DIR [--quiet]\n"
     "       taga check FILE... [--set PATH=VALUE]... [--sources]\n"
@@ -74,6 +76,11 @@ static const char *HELP =
     "  --trace-columns LIST  write only these columns of trace.csv (comma-separated names of its\n"
     "                      header, kept in the header's order, values as in the full trace):\n"
     "                      cheaper for a reader that needs a few (the calibration's gait card)\n"
+    "  --dump FILE         also write the blocks of Taga's diagram as computed, a CSV row before the\n"
+    "                      first step, after each of the first 3 steps and at every trace row:\n"
+    "                      sensed angles and rates, contacts, states, phi, u v f(u) S Q per neuron,\n"
+    "                      rhythmic torque per muscle, rhythmic/impedance/passive/total per joint\n"
+    "                      (for checking the equations from outside; not with the state options)\n"
     "  --no-sync           do not fsync DIR's files and folders: a kill still leaves the old or the\n"
     "                      new run whole, a power loss may not (for throwaway runs: a calibration's\n"
     "                      candidates, which it writes to a temporary folder)\n"
@@ -129,6 +136,7 @@ typedef struct {
     const char *save_state, *load_state;
     const char *hash_each;     /* resolve --hash-each FILE: one hash per line of extra sets */
     const char *trace_columns; /* --trace-columns LIST, NULL: every column */
+    const char *dump;          /* --dump FILE: the blocks of every step as a CSV (dump.h) */
     int save_at_change;
     double save_at; /* < 0: at the end */
     double at, eps; /* floquet: < 0 for the defaults */
@@ -153,7 +161,7 @@ static int bad(const char *fmt, const char *arg)
 
 enum { OPT_SET = 256, OPT_DURATION, OPT_TRACE_EVERY, OPT_OUT, OPT_NO_TRACE, OPT_NO_SYNC, OPT_QUIET, OPT_PROGRESS, OPT_SOURCES,
        OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE, OPT_AT, OPT_EPS, OPT_PHASES,
-       OPT_TRACE_COLUMNS, OPT_HASH_EACH };
+       OPT_TRACE_COLUMNS, OPT_HASH_EACH, OPT_DUMP };
 
 static const struct option LONG_OPTS[] = {
     { "set", required_argument, NULL, OPT_SET },
@@ -162,6 +170,7 @@ static const struct option LONG_OPTS[] = {
     { "out", required_argument, NULL, OPT_OUT },
     { "no-trace", no_argument, NULL, OPT_NO_TRACE },
     { "trace-columns", required_argument, NULL, OPT_TRACE_COLUMNS },
+    { "dump", required_argument, NULL, OPT_DUMP },
     { "no-sync", no_argument, NULL, OPT_NO_SYNC },
     { "quiet", no_argument, NULL, OPT_QUIET },
     { "progress", no_argument, NULL, OPT_PROGRESS },
@@ -222,6 +231,7 @@ static int parse_args(int argc, char **argv, opts *o)
         case OPT_OUT: o->out = optarg; break;
         case OPT_NO_TRACE: o->trace = 0; break;
         case OPT_TRACE_COLUMNS: o->trace_columns = optarg; break;
+        case OPT_DUMP: o->dump = optarg; break;
         case OPT_NO_SYNC: o->nosync = 1; break;
         case OPT_QUIET: o->quiet = 1; break;
         case OPT_PROGRESS: o->progress = 1; break;
@@ -280,6 +290,9 @@ static int parse_args(int argc, char **argv, opts *o)
     if (o->hash_each && (strcmp(o->cmd, "resolve") || o->numbers))
         return bad("--hash-each is an option of resolve (with or without --hash), not of %s or with --numbers", o->cmd);
     if (o->trace_columns && strcmp(o->cmd, "run")) return bad("--trace-columns is an option of run, not %s", o->cmd);
+    if (o->dump && strcmp(o->cmd, "run")) return bad("--dump is an option of run, not %s", o->cmd);
+    if (o->dump && (o->save_state || o->load_state))
+        return bad("--dump cannot be combined with --save-state or --load-state (it checks a run from its start)%s", "");
     if (o->trace_columns && !o->trace) return bad("--trace-columns and --no-trace exclude each other%s", "");
     if (o->trace_columns && (o->save_state || o->load_state))
         return bad("--trace-columns cannot be combined with --save-state or --load-state (a state holds the whole "
@@ -559,6 +572,7 @@ static int cmd_run(const opts *o)
     char *compat = NULL;
     json_t *sum = NULL;
     snapshot_loaded ld = { 0 };
+    tg_dump dump = { 0 };
     tg_output out;
     char hash[65];
     if (tree_hash(l.root, hash)) {
@@ -605,11 +619,21 @@ static int cmd_run(const opts *o)
         output_trace_row(&out, s);
     }
     int over = ld.over;
+    if (o->dump) {
+        if (dump_open(&dump, o->dump, p, &err)) {
+            fprintf(stderr, "taga: %s\n", err.msg);
+            rc = 1;
+            goto done;
+        }
+        sim_evaluate(s);
+        dump_row(&dump, s);
+    }
     double t0 = now();
     while (!over && s->step < nsteps) {
         if (o->save_state && (s->step == save_k || (o->save_at_change && schedule_would_fire(s)))) break;
         int done = odeguard_step(s); /* an ODE failure: exploded, with ODE's message */
         if (s->step % trace_k == 0) output_trace_row(&out, s);
+        if (o->dump && (s->step <= DUMP_FIRST_STEPS || s->step % trace_k == 0)) dump_row(&dump, s);
         if (progress && s->step % progress_k == 0) {
             double el = now() - t0;
             fprintf(stderr, "\rtaga: t = %6.1f / %.1f s  x = %6.2f m  %5.1fx real time ", s->t, p->duration,
@@ -645,6 +669,9 @@ static int cmd_run(const opts *o)
     if (!(sum = run_summary(o, s, hash, wall, saved, &ld))) {
         fprintf(stderr, "taga: out of memory\n");
         rc = 1;
+    } else if (dump_close(&dump, 1, &err)) {
+        fprintf(stderr, "taga: %s\n", err.msg);
+        rc = 1;
     } else if (output_finish(&out, s, l.root, sum, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         rc = 1;
@@ -657,6 +684,7 @@ static int cmd_run(const opts *o)
         fprintf(stderr, "; %.1fx real time; results in %s\n", wall > 0 ? s->t / wall : 0, outdir);
     }
 done:
+    dump_close(&dump, 0, &err);
     if (opened) output_abort(&out);
     json_decref(sum);
     free(ld.trace);

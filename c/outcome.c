@@ -76,8 +76,8 @@ static void touchdown(tg_sim *s, int foot, double t)
 {
     const tg_params *p = s->p;
     double a[2], b[2];
-    body_point(s, p->foot_ref[foot].seg, p->foot_ref[foot].frac, a);
-    body_point(s, p->foot_ref[1 - foot].seg, p->foot_ref[1 - foot].frac, b);
+    body_point_at(s, &p->foot_ref[foot], a);
+    body_point_at(s, &p->foot_ref[1 - foot], b);
     tg_touchdown *grown = tg_grow(s->td, &s->captd, s->ntd, sizeof *s->td);
     if (!grown) { s->failure = "out of memory (touchdowns)"; return; }
     s->td = grown;

@@ -85,6 +85,56 @@ HOOK(joint_bodies)
     }
 }
 
+/* An optional number: read when the key is there (registered under it), else left as it is. */
+static int opt_num(pb_ctx *b, const ynode *m, const char *key, int range, double *dst)
+{
+    if (!yt_get(m, key)) return 0;
+    pb_num(b, m, key, range, dst, 0);
+    return !b->failed;
+}
+
+/* An optional choice: the index among choices, or dflt when the key is absent. */
+static int opt_enum(pb_ctx *b, const ynode *m, const char *key, const char *choices, int dflt)
+{
+    return yt_get(m, key) ? pb_enum(b, m, key, choices) : dflt;
+}
+
+/* along, across: how far past the `at` point along the segment's axis and off it the point
+ * sits (m), 0 when absent (a foot's heel and toe, Taga 1995's triangle) */
+HOOK(point_offset)
+{
+    tg_point *pt = (tg_point *)(base + f->off);
+    if (opt_num(b, m, "along", R_ANY, &pt->along)) pb_bound(b, m, "along", pt->along, -TG_MAX_SIZE, TG_MAX_SIZE, "m");
+    if (opt_num(b, m, "across", R_ANY, &pt->across)) pb_bound(b, m, "across", pt->across, -TG_MAX_SIZE, TG_MAX_SIZE, "m");
+}
+
+/* k_upper, b_upper: the upper limit's own spring and damper (else k and b act on both sides) */
+HOOK(limit_upper)
+{
+    tg_limit *l = &((tg_joint *)base)->limit;
+    l->has_k_upper = opt_num(b, m, "k_upper", R_NONNEG, &l->k_upper);
+    l->has_b_upper = opt_num(b, m, "b_upper", R_NONNEG, &l->b_upper);
+}
+
+HOOK(joint_viscosity) { opt_num(b, m, "viscosity", R_NONNEG, &((tg_joint *)base)->viscosity); }
+
+/* spring ground: the ramp depth and the vertical reference (Taga 1995 eq. 11), both optional */
+HOOK(ground_taga)
+{
+    tg_params *p = b->p;
+    if (opt_num(b, m, "ramp", R_NONNEG, &p->ground_ramp)) pb_bound(b, m, "ramp", p->ground_ramp, 0, TG_MAX_SIZE, "m");
+    p->ground_vertical_zero = opt_enum(b, m, "vertical", "touchdown|ground", 0);
+    if (!b->failed && p->ground != GROUND_SPRING && (p->ground_ramp != 0 || p->ground_vertical_zero))
+        pb_fail(b, m, p->ground_ramp != 0 ? "ramp" : "vertical", "only the spring ground takes a ramp or "
+                "vertical: ground (allowed here: ramp 0, vertical touchdown)");
+}
+
+HOOK(imp_one_sided)
+{
+    static const int side[] = { 0, 1, -1 };
+    ((tg_impedance *)base)->one_sided = side[opt_enum(b, m, "one_sided", "no|positive|negative", 0)];
+}
+
 /* lower and upper: each a number or null (no limit on that side) */
 HOOK(limit_range)
 {
@@ -139,6 +189,9 @@ HOOK(feature)
     if (ft->kind == FEAT_ANGLE || ft->kind == FEAT_JOINT_ANGLE || ft->kind == FEAT_PHI)
         pb_num(b, m, "ref", R_ANY, &ft->ref, 0);
     else if (yt_get(m, "ref")) pb_fail(b, m, "ref", "this feature takes no reference (only angle, joint_angle and phi do)");
+    ft->rect = (tg_rectify)opt_enum(b, m, "rectify", "no|above|below", RECT_NONE);
+    if (!b->failed && ft->kind == FEAT_CONST && ft->rect != RECT_NONE)
+        pb_fail(b, m, "rectify", "a constant feature is not rectified");
 }
 
 /* joints: {joint name: sign} */
@@ -377,13 +430,14 @@ static const pb_field GROUND[] = {
     { "model", K_ENUM, P(ground), .opts = "ode_contact|spring" },
     { "k", K_NUM, P(ground_k), .range = R_POS },
     { "b", K_NUM, P(ground_b), .range = R_NONNEG },
-    { "mu", K_NUM, P(ground_mu), .range = R_NONNEG }, { 0 } };
+    { "mu", K_NUM, P(ground_mu), .range = R_NONNEG },
+    { "ramp", K_HOOK, .hook = ground_taga }, { 0 } };
 static const pb_field WORLD[] = {
     { "g", K_NUM, P(g), .range = R_NONNEG, .lo = 0, .hi = TG_MAX_G, .unit = "m/s^2" },
     { "slope", K_NUM, P(slope) },
     { "slope", K_HOOK, .hook = world_slope },
     { "gravity", K_ENUM, P(grav_mode), .opts = "world|per_body" },
-    { "ground", K_MAP, .opts = "model k b mu", .sub = GROUND }, { 0 } };
+    { "ground", K_MAP, .opts = "model k b mu ramp vertical", .sub = GROUND }, { 0 } };
 static const pb_field CVODE[] = {
     { "rtol", K_NUM, P(cvode_rtol), .range = R_POS },
     { "atol", K_NUM, P(cvode_atol), .range = R_POS },
@@ -416,22 +470,27 @@ static const pb_field LIMIT[] = {
     { "k", K_NUM, AT(tg_joint, limit.k), .range = R_NONNEG },
     { "b", K_NUM, AT(tg_joint, limit.b), .range = R_NONNEG },
     { "damping", K_ENUM, AT(tg_joint, limit.damping_proportional), .opts = "constant|proportional" },
-    { "spring", K_ENUM, AT(tg_joint, limit.spring_step), .opts = "linear|step" }, { 0 } };
+    { "spring", K_ENUM, AT(tg_joint, limit.spring_step), .opts = "linear|step" },
+    { "k_upper", K_HOOK, .hook = limit_upper }, { 0 } };
 static const pb_field JOINT[] = {
     { "type", K_ENUM, AT(tg_joint, type), .opts = "hinge|fixed|torque" },
     { "body1", K_HOOK, .hook = joint_bodies },
     { "reaction", K_BOOL, AT(tg_joint, reaction) },
-    { "limit", K_MAP, AT(tg_joint, limit.enabled), .flags = F_OPT, .opts = "lower upper k b damping spring",
+    { "viscosity", K_HOOK, .hook = joint_viscosity },
+    { "limit", K_MAP, AT(tg_joint, limit.enabled), .flags = F_OPT, .opts = "lower upper k b k_upper b_upper damping spring",
       .sub = LIMIT }, { 0 } };
 static const pb_field CONTACT[] = {
     { "segment", K_POINT, PT(tg_contact, at) },
+    { "along", K_HOOK, AT(tg_contact, at), .hook = point_offset },
     { "radius", K_NUM, AT(tg_contact, radius), .range = R_POS, .lo = TG_MIN_SIZE, .hi = TG_MAX_SIZE, .unit = "m" },
     { "foot", K_ENUM, AT(tg_contact, foot), .opts = "right|left" }, { 0 } };
-static const pb_field FOOT_R[] = { { "segment", K_POINT, PT(tg_params, foot_ref[0]) }, { 0 } };
-static const pb_field FOOT_L[] = { { "segment", K_POINT, PT(tg_params, foot_ref[1]) }, { 0 } };
+static const pb_field FOOT_R[] = { { "segment", K_POINT, PT(tg_params, foot_ref[0]) },
+                                   { "along", K_HOOK, P(foot_ref[0]), .hook = point_offset }, { 0 } };
+static const pb_field FOOT_L[] = { { "segment", K_POINT, PT(tg_params, foot_ref[1]) },
+                                   { "along", K_HOOK, P(foot_ref[1]), .hook = point_offset }, { 0 } };
 static const pb_field FEET[] = {
-    { "right", K_MAP, .opts = "segment at", .sub = FOOT_R }, { "right", K_HOOK, .hook = foot_contact },
-    { "left", K_MAP, .opts = "segment at", .sub = FOOT_L }, { "left", K_HOOK, .hook = foot_contact }, { 0 } };
+    { "right", K_MAP, .opts = "segment at along across", .sub = FOOT_R }, { "right", K_HOOK, .hook = foot_contact },
+    { "left", K_MAP, .opts = "segment at along across", .sub = FOOT_L }, { "left", K_HOOK, .hook = foot_contact }, { 0 } };
 static const pb_field NEURON_INITIAL[] = { { "u", K_LIST, P(u_init) }, { "v", K_LIST, P(v_init) }, { 0 } };
 static const pb_field WK[] = {
     { "sg1", K_MATRIX, P(wk[0]), .flags = F_OPT }, { "sg2", K_MATRIX, P(wk[1]), .flags = F_OPT },
@@ -468,6 +527,7 @@ static const pb_field IMPEDANCE[] = {
     { "angle", K_ENUM, AT(tg_impedance, angle), .opts = "joint|segment" },
     { "segment", K_HOOK, .hook = imp_segment },
     { "damping", K_ENUM, AT(tg_impedance, damping_abs_dev), .opts = "constant|abs_deviation" },
+    { "one_sided", K_HOOK, .hook = imp_one_sided },
     { "gate", K_GATE, AT(tg_impedance, gate) }, { 0 } };
 static const pb_field PER_STATE[] = { { "phi", K_HOOK, .hook = per_state }, { 0 } };
 static const pb_field GLOBAL_ANGLE[] = {
@@ -547,17 +607,17 @@ static const pb_field ROOT[] = {
     { "segments", K_NAMED, ARR(tg_params, seg, nseg, TG_MAX_SEG, "segments"), .flags = F_COUNT | F_NOGROUND,
       .msg = "not a usable segment name", .opts = "mass length radius com inertia fall_contact", .sub = SEGMENT },
     { "joints", K_NAMED, ARR(tg_params, joint, njoint, TG_MAX_JOINT, "joints"), .msg = "name too long",
-      .opts = "type body1 at1 body2 at2 reaction limit", .sub = JOINT },
+      .opts = "type body1 at1 body2 at2 reaction viscosity limit", .sub = JOINT },
     { "contacts", K_NAMED, ARR(tg_params, contact, ncontact, TG_MAX_CONTACT, "contact points"),
-      .opts = "segment at radius foot", .sub = CONTACT },
+      .opts = "segment at along across radius foot", .sub = CONTACT },
     { "feet", K_MAP, .opts = "right left", .sub = FEET },
     { "neurons", K_MAP, .opts = "names tau tau_prime beta u0 w0 wk initial feedback_scale", .sub = NEURONS },
     { "feedback", K_ROWS, ARR(tg_params, feed, nfeed, TG_MAX_FEED, "feedback rows"),
-      .msg = "a feedback row is a mapping", .opts = "neuron gain feature segment joint ref gate", .sub = FEED },
+      .msg = "a feedback row is a mapping", .opts = "neuron gain feature segment joint ref rectify gate", .sub = FEED },
     { "muscles", K_NAMED, ARR(tg_params, muscle, nmuscle, TG_MAX_MUSCLE, "muscles"), .opts = "joints terms",
       .sub = MUSCLE },
     { "impedance", K_ROWS, ARR(tg_params, imp, nimp, TG_MAX_IMP, "impedance rows"),
-      .msg = "an impedance row is a mapping", .opts = "joint k b set angle segment damping gate", .sub = IMPEDANCE },
+      .msg = "an impedance row is a mapping", .opts = "joint k b set angle segment damping one_sided gate", .sub = IMPEDANCE },
     { "global_angle", K_MAP, .opts = "rate rate_filter_tau sensed per_state_from per_state", .sub = GLOBAL_ANGLE },
     { "global_states", K_MAP, .opts = "definition phi_threshold", .sub = GLOBAL_STATES },
     { "corrections", K_MAP, .opts = "forces stance_hold", .sub = CORRECTIONS },

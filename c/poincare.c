@@ -137,7 +137,7 @@ void poincare_read(const tg_sim *s, const sec_layout *L, double *x)
         case SEC_ANCHOR_Y:
             if (s->spring_active[c->i]) {
                 double X[2];
-                body_point(s, p->contact[c->i].at.seg, p->contact[c->i].at.frac, X);
+                body_point_at(s, &p->contact[c->i].at, X);
                 int a = c->kind == SEC_ANCHOR_Y;
                 v = s->spring_anchor[c->i][a] - X[a];
             }
@@ -249,7 +249,7 @@ int poincare_write(tg_sim *s, const sec_layout *L, const double *x)
         case SEC_ANCHOR_Y:
             if (s->spring_active[c->i]) {
                 double X[2];
-                body_point(s, p->contact[c->i].at.seg, p->contact[c->i].at.frac, X);
+                body_point_at(s, &p->contact[c->i].at, X);
                 int a = c->kind == SEC_ANCHOR_Y;
                 s->spring_anchor[c->i][a] = X[a] + x[k];
             }
@@ -286,7 +286,7 @@ double poincare_height(const tg_sim *s, int *contact)
     for (int c = 0; c < p->ncontact; c++) {
         if (p->contact[c].foot != 0) continue;
         double X[2];
-        body_point(s, p->contact[c].at.seg, p->contact[c].at.frac, X);
+        body_point_at(s, &p->contact[c].at, X);
         double hc = X[1] - (p->ground == GROUND_SPRING ? 0 : p->contact[c].radius);
         if (hc < h) { h = hc; best = c; }
     }
@@ -320,7 +320,7 @@ void poincare_track(tg_sim *s)
     k->prev_ok = 0;
     if (h > 0) {
         double V[2];
-        body_point_vel(s, p->contact[c].at.seg, p->contact[c].at.frac, V);
+        body_point_at_vel(s, &p->contact[c].at, V);
         if (V[1] < 0 && h <= -4 * p->dt * V[1]) {
             sec_layout L;
             poincare_layout(p, &L);

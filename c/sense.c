@@ -64,8 +64,8 @@ void sense_read(tg_sim *s)
     }
     s->phi_prev = se->phi_meas;
     double xr[2], xl[2];
-    body_point(s, p->foot_ref[0].seg, p->foot_ref[0].frac, xr);
-    body_point(s, p->foot_ref[1].seg, p->foot_ref[1].frac, xl);
+    body_point_at(s, &p->foot_ref[0], xr);
+    body_point_at(s, &p->foot_ref[1], xl);
     se->right_front = xr[0] > xl[0];
     se->state = global_states(p, se->on, se->right_front, se->phi_meas, se->sg);
     se->phi = se->phi_meas;

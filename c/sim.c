@@ -93,7 +93,7 @@ static void corrections(tg_sim *s)
         int foot = s->s.on[0] ? 0 : 1;
         const tg_contact *c = &p->contact[p->hold_contact[foot]];
         double P[2];
-        body_point(s, c->at.seg, c->at.frac, P);
+        body_point_at(s, &c->at, P);
         dBodyAddForceAtPos(s->body[c->at.seg], p->hold_force[0], p->hold_force[1], 0, P[0], P[1], 0);
     }
 }
@@ -110,6 +110,17 @@ static void filter_bodies(tg_sim *s)
             if (s->body[k] == s->body[i]) s->w_filt[k] = wz;
         dBodySetAngularVel(s->body[i], w[0], w[1], -wz);
     }
+}
+
+void sim_evaluate(tg_sim *s)
+{
+    const tg_params *p = s->p;
+    if (s->step != 0) return;
+    sense_read(s);
+    feedback_compute(p, &s->s, s->S);
+    for (int i = 0; i < p->nneuron; i++) s->y[i] = tg_f(s->u[i]);
+    muscles_compute(p, s->y, &s->s, s->Tm);
+    joint_torques(p, s->Tm, &s->s, s->Tr, s->Ti, s->Tp, s->Tj);
 }
 
 int sim_step(tg_sim *s)

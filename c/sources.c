@@ -12,7 +12,7 @@
 
 #include "ytree.h"
 
-const char *const TG_SOURCE_KINDS[] = { "thesis", "Taga 1991", "anthropometric", "choice", "calibrated", NULL };
+const char *const TG_SOURCE_KINDS[] = { "thesis", "Taga 1995", "Taga 1991", "anthropometric", "choice", "calibrated", NULL };
 
 static int known_kind(const char *s)
 {
@@ -53,11 +53,11 @@ static int walk(const ynode *n, const char *path, const char *inherited, FILE *r
                 if (c->items[j]->kind == YT_MAP) bad += walk(c->items[j], row, s, rep);
             }
         } else if (!s) {
-            fprintf(rep, "%s:%d: %s: no source (tag it thesis <section>, Taga 1991, anthropometric <table>, "
+            fprintf(rep, "%s:%d: %s: no source (tag it thesis <section>, Taga 1995 App. J|K <symbol>, Taga 1991, anthropometric <table>, "
                     "choice or calibrated <file, seed, generation>)\n", c->file, n->key_lines[i], sub);
             bad++;
         } else if (!known_kind(s)) {
-            fprintf(rep, "%s:%d: %s: source '%s' is not of a known kind (thesis, Taga 1991, "
+            fprintf(rep, "%s:%d: %s: source '%s' is not of a known kind (thesis, Taga 1995, Taga 1991, "
                     "anthropometric, choice, calibrated)\n", c->file, n->key_lines[i], sub, s);
             bad++;
         }

@@ -4,8 +4,10 @@
  * (or x f(u_j) f(u_k)), the gain fixed or chosen by the global state, each term gated.
  * Muscles add into the joints they cross, each with a sign. Impedance controller: per joint
  * and gate, -k (angle - set) - b d(angle)/dt, on the joint angle or on the absolute angle of
- * a segment (then signed so that it turns that segment's side of the joint back). Passive limits (Fig. 2.4): a spring and damper
- * past each limit angle. Joint torque = rhythmic + impedance + passive.
+ * a segment (then signed so that it turns that segment's side of the joint back), or one-sided
+ * (each part only where it has the row's sign: Taga 1995's knee). Passive torques (Fig. 2.4): a
+ * spring and damper past each limit angle (the upper limit may have its own), plus an always-on
+ * viscosity where a joint has one (Taga 1995 b1, b2). Joint torque = rhythmic + impedance + passive.
  */
 #include <math.h>
 
@@ -44,7 +46,9 @@ static double limit_torque(const tg_limit *l, double th, double w)
     else return 0;
     double spring = l->spring_step ? (pen > 0 ? 1 : -1) : pen;
     double damp = l->damping_proportional ? fabs(pen) : 1;
-    return -l->k * spring - l->b * damp * w;
+    double k = pen > 0 && l->has_k_upper ? l->k_upper : l->k;
+    double b = pen > 0 && l->has_b_upper ? l->b_upper : l->b;
+    return -k * spring - b * damp * w;
 }
 
 void joint_torques(const tg_params *p, const double *Tm, const tg_sense *s, double *Tr,
@@ -64,10 +68,19 @@ void joint_torques(const tg_params *p, const double *Tm, const tg_sense *s, doub
         double dev = th - im->set;
         double bscale = im->damping_abs_dev ? fabs(dev) : 1;
         /* on a segment's own angle, the torque turns that segment's side of the joint back */
-        Ti[im->joint] += g * im->side * (-im->k * dev - im->b * bscale * w);
+        if (!im->one_sided) {
+            Ti[im->joint] += g * im->side * (-im->k * dev - im->b * bscale * w);
+            continue;
+        }
+        /* one-sided: the stiffness and the damping part each only where it has that sign */
+        double tk = im->side * -im->k * dev, tb = im->side * -im->b * bscale * w;
+        if (tk * im->one_sided < 0) tk = 0;
+        if (tb * im->one_sided < 0) tb = 0;
+        Ti[im->joint] += g * (tk + tb);
     }
     for (int j = 0; j < p->njoint; j++) {
         Tp[j] = limit_torque(&p->joint[j].limit, s->jth[j], s->jw[j]);
+        if (p->joint[j].viscosity != 0) Tp[j] -= p->joint[j].viscosity * s->jw[j];
         Tj[j] = Tr[j] + Ti[j] + Tp[j];
     }
 }

@@ -28,6 +28,8 @@ void cpg_build(const tg_params *p, tg_cpg *c);
 /* du/dt and dv/dt, with S (the sensory input, [n]) and sg (the global states, [6]) held. */
 void cpg_rhs(const tg_cpg *c, const double *u, const double *v, const double *S, const double *sg,
              double *du, double *dv);
+/* Q_i = sum_k s_gk sum_j wk_ij y_j, the state-dependent coupling of eq. 2.2, alone. */
+void cpg_coupling(const tg_cpg *c, const double *y, const double *sg, double *Q);
 /* One explicit Euler step of length h (eq. 3.1); u, v updated in place. */
 void cpg_euler_step(const tg_cpg *c, double *u, double *v, const double *S, const double *sg, double h);
 

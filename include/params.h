@@ -56,7 +56,10 @@ typedef struct {
 
 typedef struct {
     int seg;
-    double frac; /* 0 top, 1 bottom */
+    double frac;   /* 0 top, 1 bottom */
+    double along;  /* contacts and feet: m further along the axis (towards the bottom), and */
+    double across; /* m off the axis, along the axis turned a quarter turn counter-clockwise (a
+                    * vertical segment's forward side); both 0 elsewhere */
 } tg_point;
 
 typedef enum { TG_HINGE, TG_FIXED, TG_TORQUE } tg_jtype;
@@ -66,6 +69,8 @@ typedef struct {
     int has_lower, has_upper;
     double lower, upper; /* joint angle limits (rad) */
     double k, b;         /* spring (N m/rad) and damper (N m s/rad) past the limit */
+    int has_k_upper, has_b_upper; /* the upper limit has its own spring / damper (Taga 1995 knee) */
+    double k_upper, b_upper;
     int damping_proportional; /* damper scaled by the penetration (Taga 1991 knee) */
     int spring_step;          /* spring torque k*h(penetration) instead of k*penetration */
 } tg_limit;
@@ -76,6 +81,7 @@ typedef struct {
     int body1, body2;  /* segments; TG_GROUND for a torque acting against the ground */
     tg_point p1, p2;   /* where the joint sits on each body */
     int reaction;      /* torques also act (opposite) on body2 */
+    double viscosity;  /* always-on passive damping -viscosity * d(angle)/dt (N m s/rad; Taga 1995 b1, b2) */
     tg_limit limit;
 } tg_joint;
 
@@ -96,10 +102,12 @@ typedef struct {
 typedef enum {
     FEAT_ANGLE, FEAT_ANGVEL, FEAT_JOINT_ANGLE, FEAT_JOINT_VEL, FEAT_PHI, FEAT_DPHI, FEAT_CONST
 } tg_feat_kind;
+typedef enum { RECT_NONE, RECT_ABOVE, RECT_BELOW } tg_rectify;
 typedef struct {
     tg_feat_kind kind;
     int seg, joint;
     double ref;
+    tg_rectify rect; /* above: f(x - ref), below: f(ref - x) with f = max(0, .) (Taga 1995 f(pi/2 - phi)) */
 } tg_feature;
 
 typedef struct {
@@ -134,6 +142,8 @@ typedef struct {
     int seg;
     double side;         /* +1: the torque restores body1's side of the joint, -1: body2's */
     int damping_abs_dev; /* damper scaled by |angle - set| (Taga 1991 hip) */
+    int one_sided;       /* +1 / -1: the stiffness and the damping part each act only where it has
+                          * that sign (Taga 1995 knee: pi5 f(.) + pi6 f(.)); 0 both signs */
 } tg_impedance;
 
 typedef struct {
@@ -185,6 +195,9 @@ typedef struct {
     tg_grav_mode grav_mode;
     tg_ground_model ground;
     double ground_k, ground_b, ground_mu;
+    double ground_ramp;       /* spring: the force ramps in over this penetration (m; Taga 1995's 1 cm), 0 none */
+    int ground_vertical_zero; /* spring: the vertical spring acts from the ground (y = 0, Taga 1995) rather
+                               * than from the touchdown point */
 
     /* numerics */
     double dt;

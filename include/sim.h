@@ -21,5 +21,9 @@ tg_sim *sim_create(const tg_params *model, tg_registry *reg, yt_error *err);
 void sim_destroy(tg_sim *s);
 /* One physics step. Returns 0 to go on, 1 when the run is over (fell long enough, exploded). */
 int sim_step(tg_sim *s);
+/* Before the first step: the blocks of step 1 to 3 (sense, S, f(u), muscles, joint torques)
+ * evaluated at the initial state without stepping, for `run --dump`. sim_step recomputes the
+ * same, so the run is unchanged. */
+void sim_evaluate(tg_sim *s);
 
 #endif

@@ -17,6 +17,7 @@ void tests_cpg(void);
 void tests_ground(void);
 void tests_global(void);
 void tests_tables(void);
+void tests_published(void);
 void tests_parser(void);
 void tests_cvode(void);
 void tests_hardening(void);
@@ -34,6 +35,7 @@ int main(void)
     tests_ground();
     tests_global();
     tests_tables();
+    tests_published();
     tests_parser();
     tests_cvode();
     tests_hardening();
