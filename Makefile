@@ -40,7 +40,7 @@ LIB_OBJ := $(LIB_SRC:c/%.c=$(BUILD)/obj/%.o)
 TEST_OBJ := $(TEST_SRC:tests/c/%.c=$(BUILD)/obj/tests/%.o)
 DEPS_STAMP := $(BUILD)/.deps-system
 
-.PHONY: lint all build deps deps-system deps-python test test-fast test-c test-py asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
+.PHONY: functions lint all build deps deps-system deps-python test test-fast test-c test-py asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
 
 all: build
 
@@ -58,6 +58,8 @@ help:
 	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) goes to CAL_APPLY=params/models/taga1995.yaml)"
 	@echo "make stick RUN=DIR [EVERY=0.09]   stick figure of a run (DIR/stick.png)"
 	@echo "make gait RUN=DIR [LAST=N] [FROM=T]   gait card of a run against human walking (DIR/gait.json, DIR/gait.png)"
+	@echo "make functions MODEL=FILE [AT=10] [AFTER=30]   function checks: knockouts from steady walking and the"
+	@echo "                controllers' shares of stance extensor torque and positive work (runs/functions/)"
 	@echo "make bench [REF=OLD_TAGA]   speed of each model (bench/RESULTS.md); REF: side by side with another build"
 	@echo "make bench-report [CORES=N] [KEEP=DIR]   wall time of make report from empty (bench/RESULTS.md)"
 	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR] [MODEL=FILE]   the pipeline and the report (DIR/report/);"
@@ -211,6 +213,10 @@ stick: deps
 gait: deps
 	@[ -n "$(RUN)" ] || { echo "usage: make gait RUN=DIR [LAST=N] [FROM=T]" >&2; exit 2; }
 	$(PY) -m pipeline.taga.gait $(RUN) $(if $(LAST),--last $(LAST)) $(if $(FROM),--from $(FROM))
+
+functions: deps build
+	@[ -n "$(MODEL)" ] || { echo "usage: make functions MODEL=params/models/X.yaml [AT=10] [AFTER=30]" >&2; exit 2; }
+	$(PY) -m pipeline.taga.functions $(MODEL) $(if $(AT),--at $(AT)) $(if $(AFTER),--after $(AFTER))
 
 bench: deps build
 	$(PY) bench/bench.py $(if $(REF),--ref $(REF))

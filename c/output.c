@@ -81,6 +81,9 @@ void output_trace_header(tg_output *o, const tg_params *p)
     fprintf(f, ",grf_r_x,grf_r_y,grf_l_x,grf_l_y");
     for (int c = 0; c < p->ncontact; c++) fprintf(f, ",F_%s_x,F_%s_y", p->contact[c].name, p->contact[c].name);
     for (int i = 0; i < p->nsched; i++) fprintf(f, ",sched_%s", p->sched[i].name);
+    /* the always-on viscosity's share of Tp, for the joints that have one (Taga 1995 b1, b2) */
+    for (int j = 0; j < p->njoint; j++)
+        if (p->joint[j].viscosity != 0) fprintf(f, ",Tv_%s", p->joint[j].name);
     fputc('\n', f);
 }
 
@@ -273,6 +276,8 @@ void output_trace_row(tg_output *o, const tg_sim *s)
         put_g9(&r, cf[c][1]);
     }
     for (int i = 0; i < p->nsched; i++) put_fmt(&r, "%.12g", schedule_value(s, i));
+    for (int j = 0; j < p->njoint; j++)
+        if (p->joint[j].viscosity != 0) put_g9(&r, -p->joint[j].viscosity * se->jw[j]);
     r.line[r.len++] = '\n';
     fwrite(r.line, 1, r.len, f);
 }

@@ -69,8 +69,9 @@ Other definitions
   its rhythmic Tr, impedance Ti and passive-limit Tp terms over the analysed strides; each
   term's share = its RMS / RMS of T (terms can cancel, so these need not add to 1; `share_of_terms`
   divides by the sum of the three RMS instead and adds to 1); time in
-  a limit = share of samples with Tp != 0; in the knee's extension stop = Tp != 0 with the knee
-  past the middle of its limit range. Peak |T| per kg of body mass.
+  a limit = share of samples with a passive-limit torque (Tp less the always-on viscosity Tv of
+  a joint that has one) != 0; in the knee's extension stop = the same with the knee past the
+  middle of its limit range. Peak |T| per kg of body mass.
 - Positive joint work per stride: sum over joints of the integral of max(0, P), P = T x d th/dt
   (T turns body1 by +T and body2 by -T; with `reaction: false` P = T x d angle(body1)/dt).
   Mechanical cost of transport = positive work / (m g stride length).
@@ -168,6 +169,8 @@ def columns_needed(p: dict) -> list[str]:
     cols = ["t", "cog_x", "cog_y", "grf_r_x", "grf_r_y", "grf_l_x", "grf_l_y"]
     for j, spec in torque_joints(p).items():
         cols += [f"{x}_{j}" for x in ("T", "Tr", "Ti", "Tp", "th")]
+        if spec.get("viscosity"):
+            cols.append(f"Tv_{j}")
         if not spec.get("reaction", True) and spec.get("body1") in p["segments"]:
             cols.append(f"{spec['body1']}_th")
     for c, spec in entries(p["contacts"]).items():
@@ -195,6 +198,13 @@ def point_fraction(at: Any, seg: dict) -> float:
     if at == "com":
         return float(seg.get("com", 0.5))
     return float(at)
+
+
+def off_axis(c: dict, u: Any) -> Any:
+    """A point's offset past its `at` point: `along` m along the axis u, `across` m along u
+    turned a quarter turn counter-clockwise (Taga 1995's heel and toe, off the foot's axis)."""
+    along, across = float(c.get("along", 0.0)), float(c.get("across", 0.0))
+    return (along * u[0] - across * u[1], along * u[1] + across * u[0])
 
 
 def direction(theta: float) -> np.ndarray:
@@ -258,7 +268,9 @@ def foot_pose(params: dict, side: str) -> dict[str, np.ndarray] | None:
         s = contacts[name]["segment"]
         if s not in top:
             return None
-        out[part] = top[s] + point_fraction(contacts[name]["at"], segs[s]) * segs[s]["length"] * direction(angles[s])
+        u = direction(angles[s])
+        out[part] = (top[s] + point_fraction(contacts[name]["at"], segs[s]) * segs[s]["length"] * u
+                     + np.array(off_axis(contacts[name], u)))
     return out
 
 
@@ -474,7 +486,13 @@ def knee_stop_mask(run: Run, side: str) -> np.ndarray:
     if hi is None:
         return np.zeros(len(tr.t), dtype=bool)
     mid = hi - 0.5 if lo is None else 0.5 * (lo + hi)
-    return (tr[f"Tp_{s}_knee"] != 0) & (tr[f"th_{s}_knee"] > mid)
+    return (limit_torque(tr, f"{s}_knee") != 0) & (tr[f"th_{s}_knee"] > mid)
+
+
+def limit_torque(tr: Trace, j: str) -> np.ndarray:
+    """The passive-limit part of Tp: without the always-on viscosity (Tv, Taga 1995 b1, b2),
+    which acts at every angle."""
+    return tr[f"Tp_{j}"] - tr[f"Tv_{j}"] if tr.has(f"Tv_{j}") else tr[f"Tp_{j}"]
 
 
 def kinematics(run: Run, side: str, strides: list[tuple[float, float]],
@@ -589,8 +607,13 @@ def contact_positions(run: Run) -> dict[str, tuple[np.ndarray, np.ndarray, float
     for name, c in entries(run.params["contacts"]).items():
         s = c["segment"]
         f = point_fraction(c["at"], segs[s])
-        x = tr[f"{s}_top_x"] + f * (tr[f"{s}_bot_x"] - tr[f"{s}_top_x"])
-        y = tr[f"{s}_top_y"] + f * (tr[f"{s}_bot_y"] - tr[f"{s}_top_y"])
+        dx, dy = tr[f"{s}_bot_x"] - tr[f"{s}_top_x"], tr[f"{s}_bot_y"] - tr[f"{s}_top_y"]
+        x = tr[f"{s}_top_x"] + f * dx
+        y = tr[f"{s}_top_y"] + f * dy
+        if c.get("along") or c.get("across"):
+            length = float(segs[s]["length"])
+            ox, oy = off_axis(c, (dx / length, dy / length))
+            x, y = x + ox, y + oy
         out[name] = (x, y, float(c.get("radius", 0.0)))
     return out
 
@@ -638,14 +661,16 @@ def torques(run: Run, window: np.ndarray) -> tuple[dict[str, Any], dict[str, Any
         T = tr[f"T_{j}"][window]
         if not np.any(T) and not np.any(tr[f"th_{j}"][window] - tr[f"th_{j}"][window][0]):
             continue       # a joint that never moves nor acts (e.g. a glued one)
-        r = {k: rms(tr[f"{k}_{j}"][window]) for k in ("T", "Tr", "Ti", "Tp")}
+        r = {k: rms(tr[f"{k}_{j}"][window]) for k in ("T", "Tr", "Ti")}
+        r["Tp"] = rms(limit_torque(tr, j)[window])
         share = (lambda v: v / r["T"] if r["T"] > 0 else None)
         out[j] = {"rms": r["T"], "rhythmic_rms": r["Tr"], "impedance_rms": r["Ti"], "passive_rms": r["Tp"],
                   "rhythmic_share": share(r["Tr"]), "impedance_share": share(r["Ti"]),
                   "passive_share": share(r["Tp"]),
                   "share_of_terms": {k: (r[k] / (r["Tr"] + r["Ti"] + r["Tp"]) if r["Tr"] + r["Ti"] + r["Tp"] > 0 else None)
                                      for k in ("Tr", "Ti", "Tp")},
-                  "time_in_limit_pct": 100.0 * float(np.mean(tr[f"Tp_{j}"][window] != 0)),
+                  "viscosity_rms": rms(tr[f"Tv_{j}"][window]) if tr.has(f"Tv_{j}") else 0.0,
+                  "time_in_limit_pct": 100.0 * float(np.mean(limit_torque(tr, j)[window] != 0)),
                   "peak": float(np.abs(T).max()), "peak_per_kg": float(np.abs(T).max()) / m}
     worst = max(out, key=lambda k: out[k]["peak"]) if out else None
     return out, {"peak_per_kg": out[worst]["peak_per_kg"] if worst else None, "peak_joint": worst,

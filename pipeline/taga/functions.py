@@ -1,0 +1,273 @@
+"""Function checks: is a walker Taga's model in what it does? (issue 21 item 5)
+
+    .venv/bin/python -m pipeline.taga.functions MODEL.yaml [--at 10] [--after 30] [--out DIR] [--jobs 2]
+
+From steady walking at --at seconds, each knockout alone, then --after seconds more:
+all neural connection weights x0 (w0 and every w^k), all sensory inputs x0, tau and tau' x0.01,
+tau and tau' x2, the rhythmic coefficients x0. A walker whose gait is Taga's (a gait that emerges
+from neural oscillators entrained with the body) loses its gait without its weights, its sensory
+inputs or its neural dynamics, and its cadence follows tau (x2: slower, if it survives). Each
+knockout's verdict: `falls` (with the time after the change) or `walks` (with cadence and speed
+over its last strides against the baseline's). The walker is `Taga-like` when weights x0,
+sensory x0 and tau x0.01 each make it fall and tau x2 does not keep (or raise) the cadence.
+
+Contributions (Taga 1995 Fig. 12: the rhythmic torques bear the weight with hip and knee
+extensors in early stance and propel with the ankle extensors in late stance; the impedance
+torques keep the trunk and hips upright): from the baseline run's trace, per joint, the share of
+its stance extensor torque (early and late halves of its own foot's stance) and of its positive
+joint work that the rhythmic (Tr), impedance (Ti) and passive (Tp) terms give. Shares are sums of
+each term over the samples where the total is extensor (or the power positive), divided by the
+total's sum there: they add to 1, and a term working against the total has a negative share.
+Extension is +T at hips, knees and ankles and -T at the trunk (the project's joints turn body1,
+the thigh, the thigh, the foot and the HAT, clockwise by +T: README "Conventions").
+
+Writes DIR/functions.json and prints a table; the runs go to DIR/<name>/.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from .trace import Trace, read_trace
+
+ROOT = Path(__file__).resolve().parents[2]
+KNOCKOUTS: dict[str, tuple[str, float]] = {
+    "weights_x0": ("weights", 0.0),
+    "sensory_x0": ("feedback", 0.0),
+    "tau_x0.01": ("time_constants", 0.01),
+    "tau_x2": ("time_constants", 2.0),
+    "rhythmic_x0": ("rhythmic", 0.0),
+}
+MUST_FALL = ("weights_x0", "sensory_x0", "tau_x0.01")
+
+
+class FunctionsError(Exception):
+    """A run could not be made or read: the CLI prints it and exits 2."""
+
+
+def scenario_text(group: str, factor: float, at: float) -> str:
+    return (f'source: "choice: a function check (pipeline/taga/functions.py)"\n'
+            f"schedule:\n  - {{name: knockout, at: {{time: {at!r}}}, action: scale, group: {group}, "
+            f"factor: {factor!r}}}\n")
+
+
+def run_taga(taga: Path, model: Path, out: Path, duration: float, scenario: Path | None, trace: bool) -> dict:
+    cmd = [str(taga), "run", str(model)] + ([str(scenario)] if scenario else []) + [
+        "--duration", repr(duration), "--out", str(out), "--quiet", "--no-sync"]
+    if not trace:
+        cmd.append("--no-trace")
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=3600)
+    if p.returncode != 0:
+        raise FunctionsError(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
+    return json.loads((out / "summary.json").read_text())
+
+
+def fall_time(summary: dict) -> float | None:
+    f = summary.get("fall")
+    if isinstance(f, dict):
+        t = f.get("time", f.get("t"))
+        return float(t) if t is not None else None
+    return None
+
+
+def cadence(summary: dict) -> float | None:
+    per = summary.get("stride_period")
+    return 120.0 / per if per else None
+
+
+def verdict(base: dict, ko: dict, at: float) -> dict[str, Any]:
+    """One knockout's verdict against the baseline's summary."""
+    walks = ko.get("outcome") == "walking"
+    out: dict[str, Any] = {"walks": walks, "outcome": ko.get("outcome")}
+    if not walks:
+        t = fall_time(ko)
+        out["falls_after_s"] = None if t is None else round(t - at, 3)
+        return out
+    cb, ck = cadence(base), cadence(ko)
+    sb, sk = base.get("mean_speed"), ko.get("mean_speed")
+    out.update(cadence=ck, speed=sk,
+               cadence_ratio=(ck / cb) if ck and cb else None,
+               speed_ratio=(sk / sb) if sk and sb else None)
+    return out
+
+
+def taga_like(base: dict, verdicts: dict[str, dict]) -> dict[str, Any]:
+    """Whether the gait needs its weights, sensory inputs and neural dynamics, and follows tau."""
+    reasons = [f"{k} does not make it fall" for k in MUST_FALL if verdicts[k]["walks"]]
+    slow = verdicts["tau_x2"]
+    if slow["walks"] and slow.get("cadence_ratio") is not None and slow["cadence_ratio"] >= 1.0:
+        reasons.append("tau x2 does not lower the cadence")
+    walking = base.get("outcome") == "walking"
+    if not walking:
+        reasons.insert(0, "the baseline does not walk")
+    return {"taga_like": walking and not reasons, "reasons": reasons}
+
+
+def extension_sign(joint: str) -> float:
+    return -1.0 if joint == "abdomen" else 1.0
+
+
+def leg_of(joint: str) -> str | None:
+    return "r" if joint.startswith("r_") else "l" if joint.startswith("l_") else None
+
+
+def shares(tr: Trace, joint: str, mask: np.ndarray, weight: np.ndarray) -> dict[str, float | None]:
+    """Each term's share of sum(weight * s T) over mask, weight * s T > 0 there."""
+    s = extension_sign(joint)
+    total = s * tr[f"T_{joint}"] * weight
+    sel = mask & (total > 0)
+    den = float(total[sel].sum())
+    if not sel.any() or den <= 0:
+        return {"rhythmic": None, "impedance": None, "passive": None}
+    return {name: float((s * tr[f"{k}_{joint}"] * weight)[sel].sum()) / den
+            for name, k in (("rhythmic", "Tr"), ("impedance", "Ti"), ("passive", "Tp"))}
+
+
+def stance_halves(tr: Trace, leg: str, window: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Samples of the leg's stance (its foot on) in window, split in each stance's first and second half."""
+    on = tr[f"{leg}_on"] > 0
+    early = np.zeros_like(on)
+    late = np.zeros_like(on)
+    i, n = 0, len(on)
+    while i < n:
+        if not on[i]:
+            i += 1
+            continue
+        j = i
+        while j < n and on[j]:
+            j += 1
+        mid = (i + j) // 2
+        early[i:mid] = True
+        late[mid:j] = True
+        i = j
+    return early & window, late & window
+
+
+def contributions(tr: Trace, joints: list[str], t_from: float) -> dict[str, Any]:
+    window = tr.t >= t_from
+    out: dict[str, Any] = {}
+    t = tr.t
+    for j in joints:
+        if not tr.has(f"T_{j}"):
+            continue
+        omega = np.gradient(tr[f"th_{j}"], t)
+        ones = np.ones_like(t)
+        leg = leg_of(j)
+        if leg:
+            early, late = stance_halves(tr, leg, window)
+            stance = early | late
+        else:
+            early = late = stance = window
+        # positive work: P = T x d(angle)/dt > 0, each term's T_c x omega over those samples
+        work = shares_work(tr, j, window, omega)
+        out[j] = {"stance_extensor": shares(tr, j, stance, ones),
+                  "early_stance_extensor": shares(tr, j, early, ones) if leg else None,
+                  "late_stance_extensor": shares(tr, j, late, ones) if leg else None,
+                  "positive_work": work}
+    return out
+
+
+def shares_work(tr: Trace, joint: str, window: np.ndarray, omega: np.ndarray) -> dict[str, float | None]:
+    P = tr[f"T_{joint}"] * omega
+    sel = window & (P > 0)
+    den = float(P[sel].sum())
+    if not sel.any() or den <= 0:
+        return {"rhythmic": None, "impedance": None, "passive": None}
+    return {name: float((tr[f"{k}_{joint}"] * omega)[sel].sum()) / den
+            for name, k in (("rhythmic", "Tr"), ("impedance", "Ti"), ("passive", "Tp"))}
+
+
+def torque_joints(tr: Trace) -> list[str]:
+    return [c[2:] for c in tr.columns if c.startswith("T_") and tr.has(f"Tr_{c[2:]}")]
+
+
+def check(taga: Path, model: Path, out: Path, at: float, after: float, jobs: int) -> dict[str, Any]:
+    out.mkdir(parents=True, exist_ok=True)
+    duration = at + after
+    with tempfile.TemporaryDirectory() as tmp:
+        scen = {}
+        for name, (group, factor) in KNOCKOUTS.items():
+            f = Path(tmp) / f"{name}.yaml"
+            f.write_text(scenario_text(group, factor, at))
+            scen[name] = f
+        with ThreadPoolExecutor(max_workers=max(1, jobs)) as ex:
+            base_f = ex.submit(run_taga, taga, model, out / "baseline", duration, None, True)
+            ko_f = {k: ex.submit(run_taga, taga, model, out / k, duration, f, False) for k, f in scen.items()}
+            base = base_f.result()
+            kos = {k: f.result() for k, f in ko_f.items()}
+    verdicts = {k: verdict(base, s, at) for k, s in kos.items()}
+    tr = read_trace(out / "baseline")
+    result = {"model": str(model), "at": at, "after": after,
+              "baseline": {"outcome": base.get("outcome"), "cadence": cadence(base), "speed": base.get("mean_speed")},
+              "knockouts": verdicts, **taga_like(base, verdicts),
+              "contributions": contributions(tr, torque_joints(tr), at)}
+    (out / "functions.json").write_text(json.dumps(result, indent=1) + "\n")
+    return result
+
+
+def fmt_share(d: dict | None) -> str:
+    if not d:
+        return " " * 17 + "-"
+    if d.get("rhythmic") is None:
+        return " " * 14 + "none"  # no extensor torque (no positive work) there
+    return " ".join(f"{d[k]:+.2f}" for k in ("rhythmic", "impedance", "passive"))
+
+
+def report(r: dict) -> str:
+    b = r["baseline"]
+    lines = [f"{r['model']}: baseline {b['outcome']}, cadence {b['cadence'] or float('nan'):.1f}/min, "
+             f"speed {b['speed'] or float('nan'):.3f} m/s; knockouts at {r['at']} s, judged {r['after']} s later"]
+    for k, v in r["knockouts"].items():
+        if v["walks"]:
+            lines.append(f"  {k:12s} walks: cadence x{v['cadence_ratio'] or float('nan'):.2f}, "
+                         f"speed x{v['speed_ratio'] or float('nan'):.2f}")
+        else:
+            fa = v.get("falls_after_s")
+            lines.append(f"  {k:12s} {v['outcome']}" + (f" {fa:.2f} s after the change" if fa is not None else ""))
+    lines.append(f"  Taga-like: {'yes' if r['taga_like'] else 'no: ' + '; '.join(r['reasons'])}")
+    lines.append("  shares (rhythmic impedance passive) of the extensor torque in early / late / all own stance "
+                 "(none: no extensor torque there) and of positive work:")
+    for j, c in r["contributions"].items():
+        lines.append(f"  {j:9s} early {fmt_share(c['early_stance_extensor'])}   late {fmt_share(c['late_stance_extensor'])}"
+                     f"   stance {fmt_share(c['stance_extensor'])}   work {fmt_share(c['positive_work'])}")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
+                                 formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
+    ap.add_argument("model", type=Path)
+    ap.add_argument("--at", type=float, default=10.0, help="time of the knockout (s, default 10: steady walking)")
+    ap.add_argument("--after", type=float, default=30.0, help="seconds after it to judge (default 30)")
+    ap.add_argument("--out", type=Path, default=None, help="folder for the runs and functions.json "
+                    "(default runs/functions/<model name>)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--taga", type=Path, default=ROOT / "build" / "taga")
+    a = ap.parse_args(argv)
+    if not a.model.is_file():
+        print(f"functions: {a.model}: no such file", file=sys.stderr)
+        return 2
+    if not (a.at > 0 and a.after > 0 and a.jobs >= 1):
+        print("functions: --at and --after are > 0 s, --jobs >= 1", file=sys.stderr)
+        return 2
+    out = a.out or Path("runs") / "functions" / a.model.stem
+    try:
+        r = check(a.taga, a.model, out, a.at, a.after, a.jobs)
+    except FunctionsError as e:
+        print(f"functions: {e}", file=sys.stderr)
+        return 2
+    print(report(r))
+    print(f"wrote {out / 'functions.json'}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
