@@ -59,3 +59,5 @@ durations:                      # seconds, per scenario, replacing the scenario'
   slope-progressive-up: 10.5
   gravity-increase: 15.5
   timestep: 3.0
+walkers: {published-corrected: params/models/taga1995-published-corrected.yaml}
+functions: {at: 4.0, after: 3.0}   # short: the pipeline's wiring, not the verdicts

@@ -2,7 +2,17 @@
 # `make report QUICK=1` layers config-quick.yaml on top. Every number here is an experiment
 # setting of the thesis's chapter 4, named with its section.
 
-model: params/models/taga1995.yaml      # the walker every experiment runs on
+model: params/models/taga1995-thesis-corrected.yaml   # the walker every experiment runs on (issue 21)
+# The walkers the project ships (issue 21): the report's first page gives each one's origin, its
+# values by source, its function checks (knockouts from steady walking: pipeline/taga/functions.py,
+# knocked out at functions.at s and judged functions.after s later) and its gait card.
+walkers:
+  published: params/models/taga1995-published.yaml
+  published-corrected: params/models/taga1995-published-corrected.yaml
+  thesis: params/models/taga1995-thesis.yaml
+  thesis-corrected: params/models/taga1995-thesis-corrected.yaml
+  human-card: params/models/taga1995.yaml
+functions: {at: 10.0, after: 30.0}
 results: results                        # where runs, figures and the report go
 # Seconds one run may take (wall time); a run still going then is killed and recorded as
 # outcome `timeout`. The costliest setting measured, CVODE at rtol 1e-8, takes 2.5 s of wall time

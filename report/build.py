@@ -146,16 +146,17 @@ def robustness(R: Results, ref: dict, cfg_groups: list[str], kind: str = "robust
         r = ref["robustness"].get(g, {})
         row = {"group": g, "section": r.get("section", ""), "what": r.get("what", g)}
         if sw is None:
-            row.update(ours=None, intervals=[], thesis=r.get("thesis"), taga=r.get("taga"), crashed=[])
+            row.update(ours=None, intervals=[], thesis=r.get("thesis"), taga=r.get("taga"), taga1=r.get("taga1"),
+                       crashed=[])
         else:
             vals = [p["value"] for p in sw["points"]]
             row["at_scan_end"] = bool(horizon and vals and (horizon[0] <= min(vals) or horizon[1] >= max(vals)))
             if (R.res / "sweeps" / kind / f"{g}.confirm.json").is_file():  # confirmed at its edges (report/stability.py)
                 row["ours_horizon"] = horizon
             row.update(ours=ours, intervals=sw.get("intervals") or [], thesis=r.get("thesis"), taga=r.get("taga"),
-                       crashed=sw.get("crashed") or [])
+                       taga1=r.get("taga1"), crashed=sw.get("crashed") or [])
             points[g] = sw["points"]
-        for who in ("thesis", "taga"):
+        for who in ("thesis", "taga", "taga1"):
             if row["ours"] and row[who]:
                 row[f"d_{who}"] = [round((row["ours"][0] - row[who][0]) * 100), round((row["ours"][1] - row[who][1]) * 100)]
             else:
@@ -298,7 +299,9 @@ def steady_section(R: Results, ref: dict, figs: Figures) -> Part:
     measure = steady_measure(R)
     every = stick_every(ref)
     nums = {k: (steady or {}).get(k) for k in STEADY_NUMBERS}
-    part = Part(context={"steady_summary": steady or {}, "stick_every": every},
+    corr = resolved(R, "steady").get("corrections") or {}
+    startup = {"forces": len(corr.get("forces") or []), "hold": bool((corr.get("stance_hold") or {}).get("enabled"))}
+    part = Part(context={"steady_summary": steady or {}, "stick_every": every, "steady_startup": startup},
                 numbers={"steady": nums})
     if st_tr is not None and steady:
         cyc = steady_figures(R, st_tr, figs, every)
@@ -641,6 +644,33 @@ def provenance_section(R: Results, model: str) -> Part:
     return Part(context={"provenance": prov}, numbers={"provenance": prov})
 
 
+def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
+    """The first page: each shipped walker (config `walkers`), its origin, its values by source,
+    its function checks and its gait card, from <results>/walkers/<name>/ (rule walker_functions)."""
+    rows = []
+    for name, model in pconfig.walkers(cfg).items():
+        d = R.res / "walkers" / name
+        fn = validate.load_json(d / "functions.json") if (d / "functions.json").is_file() else None
+        params = {}
+        if (d / "baseline" / "params.resolved.yaml").is_file():
+            params = yaml.safe_load((d / "baseline" / "params.resolved.yaml").read_text()) or {}
+        kinds = sourcekinds.source_kinds(ROOT / model)
+        card = (fn or {}).get("gait_card") or {}
+        png = d / "baseline" / "gait.png"
+        if card.get("made") and png.is_file():
+            dst = figs.dir / f"walker_{name}_gait.png"
+            shutil.copy2(png, dst)
+            figs.add(f"walker_{name}_gait", dst)
+        rows.append({"name": name, "model": model, "description": (params.get("model") or {}).get("description"),
+                     "kinds": kinds, "calibrated": kinds.get("calibrated", 0), "values": sum(kinds.values()),
+                     "functions": fn, "card": card, "figure": f"walker_{name}_gait"})
+    return Part(context={"walker_rows": rows}, numbers={"walkers": [
+        {k: r[k] for k in ("name", "model", "kinds", "calibrated")} | {
+            "baseline": (r["functions"] or {}).get("baseline"), "taga_like": (r["functions"] or {}).get("taga_like"),
+            "reasons": (r["functions"] or {}).get("reasons"), "knockouts": (r["functions"] or {}).get("knockouts"),
+            "gait_card": r["card"] or None} for r in rows]})
+
+
 def gait_section(R: Results, cfg: dict, figs: Figures) -> Part:
     """Does it walk like a person? The gait card of the config's gait run (report/gaitcard.py)."""
     d = G.section(R.res, cfg, figs.dir, figs.out)
@@ -651,7 +681,8 @@ def gait_section(R: Results, cfg: dict, figs: Figures) -> Part:
 def section_table(cfg: dict, ref: dict, model: str) -> list[tuple[str, Callable[[Results, Figures], Part]]]:
     """Every section by name, with the function that computes its part, in the order of the
     report and of numbers.json."""
-    return [("steady", lambda R, figs: steady_section(R, ref, figs)),
+    return [("walkers", lambda R, figs: walkers_section(R, cfg, figs)),
+            ("steady", lambda R, figs: steady_section(R, ref, figs)),
             ("gait", lambda R, figs: gait_section(R, cfg, figs)),
             ("robustness", lambda R, figs: robustness_section(R, ref, cfg, figs)),
             ("cvode_robustness", lambda R, figs: cvode_robustness_section(R, ref, cfg)),

@@ -1,14 +1,15 @@
 # Published results the report compares with, copied from params/sources/REFERENCE_RESULTS.md
 # (the thesis, J. Morago Guijarro 2008, chapter 4, which quotes G. Taga, Biol. Cybern. 73
-# (1995) 113-121, for the Taga column). Ranges are the multiplicative change of a parameter
-# group within which gait stays stable: [low, high] as factors (-11 % -> 0.89).
-source: "thesis chapter 4 and Taga 1995 Part II as quoted by it (params/sources/REFERENCE_RESULTS.md)"
+# (1995) 113-121, for the Taga column), and Taga's own Part I ranges (Taga 1995 I p. 104,
+# params/sources/PUBLISHED.md 1.9, the taga1 column). Ranges are the multiplicative change of a
+# parameter group within which gait stays stable: [low, high] as factors (-11 % -> 0.89).
+source: "thesis chapter 4 and Taga 1995 Part II as quoted by it (params/sources/REFERENCE_RESULTS.md); taga1: Taga 1995 Part I p. 104 (params/sources/PUBLISHED.md)"
 robustness:
-  weights:        {section: "4.7.1", what: "neural connections (all w_ij)", thesis: [0.89, 1.11], taga: [0.75, 2.00]}
-  feedback:       {section: "4.7.2", what: "sensory inputs (S_i x F from t = 3 s)", thesis: [0.80, 1.50], taga: [0.85, 1.35]}
-  impedance:      {section: "4.7.3", what: "impedance parameters", thesis: [0.60, 1.20], taga: [0.80, 1.50]}
-  rhythmic:       {section: "4.7.4", what: "rhythmic force controller (p_1..p_18)", thesis: [0.50, 1.15], taga: [0.90, 1.10]}
-  time_constants: {section: "4.7.5", what: "neuron time constants (tau, tau')", thesis: [0.95, 1.10], taga: [0.90, 1.10]}
+  weights:        {section: "4.7.1", what: "neural connections (all w_ij)", thesis: [0.89, 1.11], taga: [0.75, 2.00], taga1: [0.50, 2.00]}
+  feedback:       {section: "4.7.2", what: "sensory inputs (S_i x F from t = 3 s)", thesis: [0.80, 1.50], taga: [0.85, 1.35], taga1: [0.85, 1.35]}
+  impedance:      {section: "4.7.3", what: "impedance parameters", thesis: [0.60, 1.20], taga: [0.80, 1.50], taga1: [0.80, 1.50]}
+  rhythmic:       {section: "4.7.4", what: "rhythmic force controller (p_1..p_18)", thesis: [0.50, 1.15], taga: [0.90, 1.10], taga1: [0.90, 1.10]}
+  time_constants: {section: "4.7.5", what: "neuron time constants (tau, tau')", thesis: [0.95, 1.10], taga: [0.90, 1.10], taga1: [0.90, 1.10]}
 steady:
   time_step_ms: {section: "4.1", thesis: 0.13}
   stick_every_s: {section: "4.1", thesis: 0.09}   # the spacing of the thesis's stick figures

@@ -21,7 +21,9 @@ total's sum there: they add to 1, and a term working against the total has a neg
 Extension is +T at hips, knees and ankles and -T at the trunk (the project's joints turn body1,
 the thigh, the thigh, the foot and the HAT, clockwise by +T: README "Conventions").
 
-Writes DIR/functions.json and prints a table; the runs go to DIR/<name>/.
+Writes DIR/functions.json and prints a table; the runs go to DIR/<name>/. With --gait, the gait
+card of the baseline's strides after the knockout time (pipeline/taga/gait.py, DIR/baseline/
+gait.json and gait.png) when the baseline walks; its counts go into functions.json.
 """
 from __future__ import annotations
 
@@ -36,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from . import gait as G
 from .trace import Trace, read_trace
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -101,7 +104,7 @@ def verdict(base: dict, ko: dict, at: float) -> dict[str, Any]:
 
 def taga_like(base: dict, verdicts: dict[str, dict]) -> dict[str, Any]:
     """Whether the gait needs its weights, sensory inputs and neural dynamics, and follows tau."""
-    reasons = [f"{k} does not make it fall" for k in MUST_FALL if verdicts[k]["walks"]]
+    reasons = [f"{k} does not make it fall" for k in MUST_FALL if verdicts[k]["walks"] is True]
     slow = verdicts["tau_x2"]
     if slow["walks"] and slow.get("cadence_ratio") is not None and slow["cadence_ratio"] >= 1.0:
         reasons.append("tau x2 does not lower the cadence")
@@ -186,10 +189,22 @@ def shares_work(tr: Trace, joint: str, window: np.ndarray, omega: np.ndarray) ->
 
 
 def torque_joints(tr: Trace) -> list[str]:
-    return [c[2:] for c in tr.columns if c.startswith("T_") and tr.has(f"Tr_{c[2:]}")]
+    """The joints with torque columns that ever carry a torque (not a fixed joint's zeros)."""
+    return [c[2:] for c in tr.columns if c.startswith("T_") and tr.has(f"Tr_{c[2:]}") and np.any(tr[c] != 0)]
 
 
-def check(taga: Path, model: Path, out: Path, at: float, after: float, jobs: int) -> dict[str, Any]:
+def gait_card(run: Path, t_from: float) -> dict[str, Any]:
+    """The gait card of a run's strides from t_from: its counts and failed checks."""
+    try:
+        card = G.write_card(run, None, t_from, G.CHECKS_FILE, png=True)
+    except G.GaitInputError as e:
+        return {"made": False, "why": str(e)}
+    return {"made": True, "passed": card["checks_passed"], "total": card["checks_total"],
+            "failed": [c["label"] for c in card["checks"] if not c["pass"]]}
+
+
+def check(taga: Path, model: Path, out: Path, at: float, after: float, jobs: int,
+          gait: bool = False) -> dict[str, Any]:
     out.mkdir(parents=True, exist_ok=True)
     duration = at + after
     with tempfile.TemporaryDirectory() as tmp:
@@ -198,17 +213,22 @@ def check(taga: Path, model: Path, out: Path, at: float, after: float, jobs: int
             f = Path(tmp) / f"{name}.yaml"
             f.write_text(scenario_text(group, factor, at))
             scen[name] = f
-        with ThreadPoolExecutor(max_workers=max(1, jobs)) as ex:
-            base_f = ex.submit(run_taga, taga, model, out / "baseline", duration, None, True)
-            ko_f = {k: ex.submit(run_taga, taga, model, out / k, duration, f, False) for k, f in scen.items()}
-            base = base_f.result()
-            kos = {k: f.result() for k, f in ko_f.items()}
-    verdicts = {k: verdict(base, s, at) for k, s in kos.items()}
+        base = run_taga(taga, model, out / "baseline", duration, None, True)
+        t_fall = fall_time(base)
+        if t_fall is not None and t_fall <= at:  # nothing to knock out
+            verdicts = {k: {"walks": None, "outcome": f"not run: the baseline fell at {t_fall:g} s"} for k in scen}
+        else:
+            with ThreadPoolExecutor(max_workers=max(1, jobs)) as ex:
+                ko_f = {k: ex.submit(run_taga, taga, model, out / k, duration, f, False) for k, f in scen.items()}
+                verdicts = {k: verdict(base, f.result(), at) for k, f in ko_f.items()}
     tr = read_trace(out / "baseline")
     result = {"model": str(model), "at": at, "after": after,
               "baseline": {"outcome": base.get("outcome"), "cadence": cadence(base), "speed": base.get("mean_speed")},
               "knockouts": verdicts, **taga_like(base, verdicts),
               "contributions": contributions(tr, torque_joints(tr), at)}
+    if gait:
+        result["gait_card"] = (gait_card(out / "baseline", at) if base.get("outcome") == "walking"
+                               else {"made": False, "why": f"the baseline did not walk ({base.get('outcome')})"})
     (out / "functions.json").write_text(json.dumps(result, indent=1) + "\n")
     return result
 
@@ -226,13 +246,18 @@ def report(r: dict) -> str:
     lines = [f"{r['model']}: baseline {b['outcome']}, cadence {b['cadence'] or float('nan'):.1f}/min, "
              f"speed {b['speed'] or float('nan'):.3f} m/s; knockouts at {r['at']} s, judged {r['after']} s later"]
     for k, v in r["knockouts"].items():
-        if v["walks"]:
+        if v["walks"] is None:
+            lines.append(f"  {k:12s} {v['outcome']}")
+        elif v["walks"]:
             lines.append(f"  {k:12s} walks: cadence x{v['cadence_ratio'] or float('nan'):.2f}, "
                          f"speed x{v['speed_ratio'] or float('nan'):.2f}")
         else:
             fa = v.get("falls_after_s")
             lines.append(f"  {k:12s} {v['outcome']}" + (f" {fa:.2f} s after the change" if fa is not None else ""))
     lines.append(f"  Taga-like: {'yes' if r['taga_like'] else 'no: ' + '; '.join(r['reasons'])}")
+    g = r.get("gait_card")
+    if g:
+        lines.append(f"  gait card: {g['passed']} of {g['total']} checks pass" if g["made"] else f"  gait card: none ({g['why']})")
     lines.append("  shares (rhythmic impedance passive) of the extensor torque in early / late / all own stance "
                  "(none: no extensor torque there) and of positive work:")
     for j, c in r["contributions"].items():
@@ -250,6 +275,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=None, help="folder for the runs and functions.json "
                     "(default runs/functions/<model name>)")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--gait", action="store_true", help="also the baseline's gait card (strides after --at)")
     ap.add_argument("--taga", type=Path, default=ROOT / "build" / "taga")
     a = ap.parse_args(argv)
     if not a.model.is_file():
@@ -260,7 +286,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     out = a.out or Path("runs") / "functions" / a.model.stem
     try:
-        r = check(a.taga, a.model, out, a.at, a.after, a.jobs)
+        r = check(a.taga, a.model, out, a.at, a.after, a.jobs, a.gait)
     except FunctionsError as e:
         print(f"functions: {e}", file=sys.stderr)
         return 2

@@ -58,6 +58,15 @@ def check(c: dict) -> None:
         _need(name in scen, f"{where}: unknown scenario '{name}' (known: {', '.join(sorted(scen))})")
     for s in c["single"]:
         scenario(s, "single")
+    w = c.get("walkers") or {}
+    _need(isinstance(w, dict) and all(isinstance(k, str) and k.replace("-", "").replace("_", "").isalnum() for k in w),
+          "walkers: a mapping of names (letters, digits, - and _) to model files")
+    for k, f in w.items():
+        _need(isinstance(f, str) and (ROOT / f).is_file(), f"walkers.{k}: {f!r} is not a model file")
+    fn = c.get("functions") or {}
+    if w:
+        _need(isinstance(fn, dict) and all(isinstance(fn.get(k), (int, float)) and fn.get(k) > 0 for k in ("at", "after")),
+              "functions: {at: seconds > 0 (the knockout time), after: seconds > 0 (judged this long after)}")
     for s in c["traced"]:
         scenario(s, "traced")
     for s in c["durations"]:
@@ -224,6 +233,24 @@ def robustness_coarse_cvode(c: dict, group: str) -> list[str]:
 
 def single_runs(c: dict) -> list[str]:
     return [run(s) for s in c["single"]]
+
+
+def walkers(c: dict) -> dict[str, str]:
+    """The shipped walkers whose function checks and gait cards the report's first page gives
+    (config `walkers`: name -> model file), {} when the config has none."""
+    return dict(c.get("walkers") or {})
+
+
+def extends_chain(model: str) -> list[str]:
+    """A model file and every file it extends (relative to the checkout): what a run of it reads."""
+    out, f = [], ROOT / model
+    while f.is_file() and str(f) not in out and len(out) < 16:
+        out.append(str(f))
+        ext = (yaml.safe_load(f.read_text()) or {}).get("extends")
+        if not isinstance(ext, str):
+            break
+        f = (f.parent / ext).resolve()
+    return [str(Path(p).relative_to(ROOT)) for p in out]
 
 
 def gait_run(c: dict) -> str | None:

@@ -30,8 +30,22 @@ def report_runs(cfg: dict) -> list[str]:
 
 
 def report_inputs(cfg: dict) -> list[str]:
-    """Everything the report reads: the batches of its runs, the sweeps, the gait card."""
-    return batch.manifests_of(cfg, report_runs(cfg)) + sweep_files(cfg) + gait_files(cfg) + stability_files(cfg)
+    """Everything the report reads: the batches of its runs, the sweeps, the gait card, the walkers."""
+    return (batch.manifests_of(cfg, report_runs(cfg)) + sweep_files(cfg) + gait_files(cfg) + stability_files(cfg)
+            + walker_files(cfg))
+
+
+def walker_files(cfg: dict) -> list[str]:
+    """The function checks of the shipped walkers (rule walker_functions)."""
+    return [f"{cfg['results']}/walkers/{n}/functions.json" for n in pconfig.walkers(cfg)]
+
+
+FUNCTIONS_CODE = ("pipeline/taga/functions.py", "pipeline/taga/gait.py", "params/sources/gait-checks.yaml")
+
+
+def functions_stamp(cfg: dict) -> str:
+    """The function checks' code and timing, hashed: rule walker_functions' param."""
+    return stamps.code_hash(stamps.code_files(*FUNCTIONS_CODE[:2]) + list(FUNCTIONS_CODE[2:]), cfg.get("functions"))
 
 
 def confirm_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gravity")) -> list[str]:
