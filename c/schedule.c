@@ -14,6 +14,7 @@
  */
 #include "schedule.h"
 
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -256,6 +257,23 @@ int schedule_x_max(const tg_sim *s, double *x)
     return 1;
 }
 
+int schedule_copy_numbers(const tg_sim *s, tg_params *to, const tg_params *from)
+{
+    if (!s->schedule) return 0;
+    int finite = 1;
+    for (int i = 0; i < s->p->nsched; i++) {
+        const sched_state *st = &s->schedule->st[i];
+        for (size_t k = 0; k < st->ntg; k++) {
+            size_t off = (size_t)((const char *)st->tg[k].ptr - (const char *)&s->cur);
+            double v;
+            memcpy(&v, (const char *)from + off, sizeof v);
+            finite &= isfinite(v) != 0;
+            memcpy((char *)to + off, &v, sizeof v);
+        }
+    }
+    return finite ? 0 : -1;
+}
+
 /* The schedule's position: per change whether and when it fired, whether it is done, and the
  * values it started from. A change that had not fired when the state was saved takes its
  * numbers from the continuing run. */
@@ -279,8 +297,15 @@ int schedule_io(tg_sim *s, snap_io *io, int nsched_saved)
         size_t n = st->ntg;
         SNAP(io, n);
         if (io->loading && n != st->ntg) return -1;
-        for (size_t k = 0; k < n; k++) SNAP(io, st->tg[k].base);
+        for (size_t k = 0; k < n; k++) {
+            SNAP(io, st->tg[k].base);
+            if (io->loading && !isfinite(st->tg[k].base)) return -1;
+        }
         if (io->loading) {
+            /* untrusted input: the flags as flags, the times and the mass as a run leaves them */
+            if ((tmp.fired != 0 && tmp.fired != 1) || (tmp.done != 0 && tmp.done != 1) || (tmp.done && !tmp.fired) ||
+                !isfinite(tmp.t_fired) || !isfinite(tmp.mass_base) || tmp.mass_base < 0)
+                return -1;
             st->fired = tmp.fired;
             st->done = tmp.done;
             st->t_fired = tmp.t_fired;

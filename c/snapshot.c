@@ -11,7 +11,9 @@
 
 #include <errno.h>
 #include <fcntl.h>
+#include <math.h>
 #include <openssl/evp.h>
+#include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -275,6 +277,176 @@ static int load_history(snap_io *io, tg_sim *s, tg_cpg_cvode **c, double *u, dou
     return 0;
 }
 
+/* ---- a loaded state is untrusted input ----------------------------------------------------
+ * A state file's SHA-256 only says that it is whole: anyone who can write the file can also
+ * seal it again. So nothing in it is used as a count, an index, a size or a flag before it is
+ * checked against this run. The parameter blocks are not checked field by field (fields are
+ * added to tg_params over time): the continuing run's own parameters, bound from its files,
+ * are the reference. The state's compatibility text equals this run's (checked first), so the
+ * saved blocks must equal this run's model byte for byte, apart from the fields the
+ * compatibility text leaves out (run.*, the schedule, outcome.measure.horizon,
+ * outcome.stop_when_converged: FREE below), and, in the block as the schedule made it, the
+ * numbers the schedule changes (schedule_copy_numbers), which must be finite. */
+static const struct {
+    size_t off, len;
+} FREE[] = {
+    { offsetof(tg_params, duration), sizeof(double) },
+    { offsetof(tg_params, trace_every), sizeof(double) },
+    { offsetof(tg_params, horizon), sizeof(double) },
+    { offsetof(tg_params, stop_when_converged), sizeof(int) },
+    { offsetof(tg_params, nsched), sizeof(int) },
+    { offsetof(tg_params, sched), sizeof(((tg_params *)0)->sched) },
+};
+
+/* Where a saved parameter block differs from what this run expects of it: -1 where it does
+ * not, else the byte offset; *nonfinite when a changed number is not finite. `want` is this
+ * run's model with the saved block's free fields (and changed numbers) put in. */
+static long params_mismatch(const tg_sim *s, const tg_params *saved, int numbers, int *nonfinite)
+{
+    tg_params *want = malloc(sizeof *want);
+    if (!want) return 0;
+    memcpy(want, s->model, sizeof *want);
+    for (size_t i = 0; i < sizeof FREE / sizeof FREE[0]; i++)
+        memcpy((char *)want + FREE[i].off, (const char *)saved + FREE[i].off, FREE[i].len);
+    *nonfinite = numbers && schedule_copy_numbers(s, want, saved) != 0;
+    const unsigned char *a = (const unsigned char *)want, *b = (const unsigned char *)saved;
+    long at = -1;
+    for (size_t i = 0; i < sizeof *want; i++)
+        if (a[i] != b[i]) {
+            at = (long)i;
+            break;
+        }
+    free(want);
+    return at;
+}
+
+/* The parameter path of byte `off` of tg_params, for the message (the registry's numbers). */
+static void describe_offset(const tg_sim *s, long off, char *out, size_t n)
+{
+    for (size_t k = 0; s->reg && k < s->reg->n; k++) {
+        const tg_reg_entry *e = &s->reg->e[k];
+        size_t end = e->off + ((size_t)(e->rows - 1) * (size_t)e->stride + (size_t)e->cols) * sizeof(double);
+        if ((size_t)off >= e->off && (size_t)off < end) {
+            snprintf(out, n, "byte %ld (in %s)", off, e->path);
+            return;
+        }
+    }
+    snprintf(out, n, "byte %ld", off);
+}
+
+static int check_params_block(const tg_sim *s, const tg_params *saved, int numbers, const char *which,
+                              const char *path, yt_error *err)
+{
+    int nonfinite = 0;
+    long at = params_mismatch(s, saved, numbers, &nonfinite);
+    if (at < 0 && !nonfinite) return 0;
+    char where[160];
+    if (at >= 0) describe_offset(s, at, where, sizeof where);
+    yt_fail(err, "--load-state %s: damaged or altered: the state's parameters %s %s", path, which,
+            at >= 0 ? "differ from this run's at " : "hold a number that is not finite");
+    if (at >= 0) {
+        size_t len = strlen(err->msg);
+        snprintf(err->msg + len, sizeof err->msg - len, "%s", where);
+    }
+    return -1;
+}
+
+/* The text fields of saved schedule entries end inside their arrays (they are compared with
+ * this run's as text). */
+static int sched_texts_ok(const tg_params *saved, int nsched)
+{
+    for (int i = 0; i < nsched; i++)
+        if (!memchr(saved->sched[i].name, 0, sizeof saved->sched[i].name) ||
+            !memchr(saved->sched[i].path, 0, sizeof saved->sched[i].path))
+            return 0;
+    return 1;
+}
+
+static int all_finite(const double *x, size_t n)
+{
+    for (size_t i = 0; i < n; i++)
+        if (!isfinite(x[i])) return 0;
+    return 1;
+}
+
+#define FINITE(a) all_finite((const double *)(a), sizeof(a) / sizeof(double))
+#define IN(v, lo, hi) ((v) >= (lo) && (v) <= (hi))
+#define FLAG(v) ((v) == 0 || (v) == 1)
+
+/* The simulation's fields as sim_io loaded them: each count within its array, each index
+ * within what it indexes, each flag a flag, each text ended, the time on this run's step grid,
+ * and (for a run that goes on) the numbers the next step starts from finite. NULL, or what is
+ * wrong. */
+static const char *sim_fields_bad(const tg_sim *s, int goes_on)
+{
+    const tg_params *p = s->p;
+    if (s->step < 0 || s->t != s->step * p->dt) return "its step and time disagree";
+    if (!IN(s->nrec, 0, TG_MAX_GROUND_REC)) return "a count of ground contacts out of range";
+    for (int r = 0; r < s->nrec; r++)
+        if (!IN(s->rec[r].contact, -p->nseg, p->ncontact - 1)) return "a ground contact of no contact point";
+    for (int c = 0; c < TG_MAX_CONTACT; c++)
+        if (!FLAG(s->spring_active[c])) return "a flag that is not 0 or 1";
+    for (int i = 0; i < TG_MAX_SEG; i++)
+        if (!FLAG(s->segment_touch[i])) return "a flag that is not 0 or 1";
+    if (!IN(s->cvode_state, 0, TG_NSTATE) || !IN(s->s.state, 0, TG_NSTATE) || !IN(s->deb_state, -1, TG_NSTATE) ||
+        !IN(s->raw_state, -1, TG_NSTATE))
+        return "a global state out of 0..6";
+    if (!FLAG(s->cpg_changed) || !FLAG(s->sh_failed) || !FLAG(s->fallen) || !FLAG(s->exploded) ||
+        !FLAG(s->have_settle) || !FLAG(s->stride_closed) || !FLAG(s->cur_open) || !FLAG(s->s.on[0]) ||
+        !FLAG(s->s.on[1]) || !FLAG(s->s.right_front) || !FLAG(s->s.have_cop) || !FLAG(s->deb_on[0]) ||
+        !FLAG(s->deb_on[1]) || !FLAG(s->raw_on_prev[0]) || !FLAG(s->raw_on_prev[1]))
+        return "a flag that is not 0 or 1";
+    if (s->sh_n < 0 || s->sh_n > s->step) return "a count of steps out of range";
+    if (!memchr(s->fall_rule, 0, sizeof s->fall_rule)) return "a text that does not end";
+    if (goes_on && (!FINITE(s->proj_cs) || !FINITE(s->spring_anchor) || !FINITE(s->u) || !FINITE(s->v) || !FINITE(s->y) ||
+        !FINITE(s->S) || !FINITE(s->u_sh) || !FINITE(s->v_sh) || !FINITE(s->w_filt) || !isfinite(s->phi_prev) ||
+        !isfinite(s->dphi_filt) || !isfinite(s->start_height) || !isfinite(s->x_start)))
+        return "a number that is not finite";
+    for (int i = 0; goes_on && i < p->nseg; i++) {
+        double c2 = s->proj_cs[i][0] * s->proj_cs[i][0] + s->proj_cs[i][1] * s->proj_cs[i][1];
+        if (p->planar == PLANAR_BALL_PROJECTION && s->primary[i] && !(fabs(c2 - 1) < 1e-6))
+            return "a rotation that is not one";
+    }
+    for (size_t i = 0; i < s->ntd; i++)
+        if (!FLAG(s->td[i].foot)) return "a touchdown of no foot";
+    for (size_t i = 0; i < s->nseq; i++)
+        if (!IN(s->seq[i].state, 0, TG_NSTATE)) return "a global state out of 0..6";
+    for (size_t i = 0; i < s->nstride; i++)
+        if (!FLAG(s->stride[i].sec_ok) || s->stride[i].n < 0) return "a stride out of range";
+    if (!FLAG(s->cur_stride.sec_ok) || s->cur_stride.n < 0 || !FLAG(s->cur_stride.track.have_h) ||
+        !FLAG(s->cur_stride.track.prev_ok) || !FLAG(s->cur_stride.track.cand_ok))
+        return "a stride out of range";
+    for (size_t i = 0; i < s->nev; i++)
+        if (!memchr(s->ev[i].kind, 0, sizeof s->ev[i].kind) || !memchr(s->ev[i].detail, 0, sizeof s->ev[i].detail))
+            return "a text that does not end";
+    return NULL;
+}
+
+/* A saved body of segment seg: as this run built it but for what a run changes, and within
+ * what a run that goes on can hold: finite, a unit quaternion (ODE keeps it one), no faster
+ * than the explosion rule lets a run go on, its inertia and centre of mass as built and its
+ * mass too, unless a scheduled add_mass changes it (then positive, as ODE requires). */
+static int body_state_ok(const tg_sim *s, int seg, const body_state *st, int goes_on)
+{
+    const tg_params *p = s->p;
+    dMass built;
+    dBodyGetMass(s->body[seg], &built);
+    if (memcmp(st->mass.c, built.c, sizeof built.c) || memcmp(st->mass.I, built.I, sizeof built.I)) return 0;
+    int adds = 0;
+    for (int k = 0; k < p->nsched; k++) adds |= p->sched[k].action == SCH_ADD_MASS && p->sched[k].point.seg == seg;
+    if (adds ? !(isfinite(st->mass.mass) && st->mass.mass > 0) : memcmp(&st->mass.mass, &built.mass, sizeof built.mass))
+        return 0;
+    if (!goes_on) return 1;
+    if (!FINITE(st->pos) || !FINITE(st->q) || !FINITE(st->R) || !FINITE(st->lvel) || !FINITE(st->avel)) return 0;
+    double q2 = st->q[0] * st->q[0] + st->q[1] * st->q[1] + st->q[2] * st->q[2] + st->q[3] * st->q[3];
+    if (!(fabs(q2 - 1) < 1e-6)) return 0;
+    double vmax = fmax(p->explode_v, TG_MAX_VELOCITY), wmax = fmax(p->explode_w, TG_MAX_ANGVEL);
+    double xmax = TG_MAX_POSITION + vmax * (s->t + 1);
+    for (int k = 0; k < 3; k++)
+        if (fabs(st->lvel[k]) > vmax || fabs(st->avel[k]) > wmax || fabs(st->pos[k]) > xmax) return 0;
+    return 1;
+}
+
 char *snapshot_compat_text(const ynode *root)
 {
     ynode *c = yt_clone(root);
@@ -447,8 +619,19 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
 {
     memset(out, 0, sizeof *out);
     size_t len = 0;
-    unsigned char *file = read_file(path, &len, err), *buf = NULL;
+    unsigned char *file = read_file(path, &len, err);
     if (!file) return -1;
+    int rc = snapshot_load_bytes(path, file, len, s, info, out, err);
+    free(file);
+    return rc;
+}
+
+int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len, tg_sim *s,
+                        const snapshot_info *info, snapshot_loaded *out, yt_error *err)
+{
+    memset(out, 0, sizeof *out);
+    unsigned char *buf = NULL;
+    tg_params *saved0 = NULL, *now = NULL;
     snap_io io = { .loading = 1 };
     unsigned char md[32];
     size_t mlen = strlen(MAGIC);
@@ -465,13 +648,11 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
         yt_fail(err, "--load-state %s: damaged or out of memory (its runs of bytes do not unpack)", path);
         goto fail;
     }
-    free(file);
-    file = NULL;
     io.buf = buf;
     size_t n;
     char *version = snap_read_blob(&io, &n);
     if (version && strcmp(version, info->version)) {
-        yt_fail(err, "--load-state %s: saved by taga %s; this is taga %s (a state continues only on the "
+        yt_fail(err, "--load-state %s: saved by taga %.200s; this is taga %s (a state continues only on the "
                 "build that saved it)", path, version, info->version);
         free(version);
         goto fail;
@@ -487,10 +668,9 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
         goto fail;
     }
     free(compat);
-    tg_params *saved0 = calloc(1, sizeof *saved0), *now = calloc(1, sizeof *now);
+    saved0 = calloc(1, sizeof *saved0);
+    now = calloc(1, sizeof *now);
     if (!saved0 || !now) {
-        free(saved0);
-        free(now);
         yt_fail(err, "--load-state %s: out of memory", path);
         goto fail;
     }
@@ -499,32 +679,51 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
     int over = 0;
     SNAP(&io, over);
     const tg_params *p = s->p;
-    /* the saved run's values (what the schedule made of them) in this run's parameters,
-     * except this run's own duration, trace interval, schedule, horizon and stop rule (none of
-     * them a number the schedule may change) */
-    double duration = p->duration, trace_every = p->trace_every, horizon = p->horizon;
-    int stop_when_converged = p->stop_when_converged;
-    int nsched = p->nsched;
-    tg_sched sched[TG_MAX_SCHED];
-    memcpy(sched, p->sched, sizeof sched);
-    if (!io.failed) {
-        s->cur = *now;
-        s->cur.duration = duration;
-        s->cur.trace_every = trace_every;
-        s->cur.horizon = horizon;
-        s->cur.stop_when_converged = stop_when_converged;
-        s->cur.nsched = nsched;
-        memcpy(s->cur.sched, sched, sizeof sched);
-        cpg_build(p, &s->cpg);
+    if (io.failed) goto fail_msg;
+    /* untrusted input (see FREE): the blocks are this run's model but for what may differ */
+    if (check_params_block(s, saved0, 0, "as its run began", path, err) ||
+        check_params_block(s, now, 1, "as its schedule made them", path, err))
+        goto fail;
+    /* the schedule never writes its own entries: they are those the run began with */
+    if (!sched_texts_ok(saved0, p->nsched) || now->nsched != saved0->nsched ||
+        memcmp(now->sched, saved0->sched, sizeof now->sched) || (over != 0 && over != 1 && over != SNAPSHOT_STOPPED)) {
+        yt_fail(err, "--load-state %s: damaged or altered (its schedule or end out of range)", path);
+        goto fail;
     }
+    /* the saved run's values (what the schedule made of them) in this run's parameters: the
+     * numbers the schedule changes; everything else is this run's own (equal but for its
+     * duration, trace interval, schedule, horizon and stop rule) */
+    schedule_copy_numbers(s, &s->cur, now);
+    cpg_build(p, &s->cpg);
     free(now);
+    now = NULL;
     sim_io(&io, s);
+    if (io.failed) goto fail_msg;
+    /* a run that had ended (a fall, an explosion) only ends again: its numbers may be NaN */
+    int goes_on = over != 1;
+    const char *bad = sim_fields_bad(s, goes_on);
+    if (bad) {
+        yt_fail(err, "--load-state %s: damaged or altered (%s)", path, bad);
+        goto fail;
+    }
+    long nsteps = lround(p->duration / p->dt);
+    if (s->step > nsteps) {
+        yt_fail(err, "--load-state %s: the state was saved at t = %g s, past this run's end (run.duration %g s)",
+                path, s->t, p->duration);
+        goto fail;
+    }
     int bad_body = -1;
     for (int i = 0; i < p->nseg && !io.failed; i++) {
         if (!s->primary[i]) continue;
         body_state st;
         SNAP(&io, st);
-        if (!io.failed && body_put(s, i, &st) && bad_body < 0) bad_body = i;
+        if (io.failed) break;
+        if (!body_state_ok(s, i, &st, goes_on)) {
+            yt_fail(err, "--load-state %s: damaged or altered (body '%s' is not a body ODE can take)", path,
+                    p->seg[i].name);
+            goto fail;
+        }
+        if (body_put(s, i, &st) && bad_body < 0) bad_body = i;
     }
     int tags[MAX_GEOMS], ngeom = 0;
     SNAP(&io, ngeom);
@@ -534,23 +733,20 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
         goto fail;
     }
     s->ngeom_order = 0; /* ground.c reads the rebuilt order again */
-    int nsaved = 0;
+    int nsaved = 0, nsched = p->nsched;
     SNAP(&io, nsaved);
     int fired[TG_MAX_SCHED] = { 0 };
     if (!io.failed && (nsaved != nsched || schedule_io(s, &io, nsaved))) {
-        yt_fail(err, "--load-state %s: the state's schedule (%d changes) does not fit this run's (%d)", path,
-                nsaved, nsched);
-        free(saved0);
+        yt_fail(err, "--load-state %s: the state's schedule (%d changes) does not fit this run's (%d), or is "
+                "damaged", path, nsaved, nsched);
         goto fail;
     }
     for (int i = 0; i < nsched; i++) fired[i] = schedule_fired_flag(s, i);
     double x_max = 0;
     int have_x = schedule_x_max(s, &x_max);
-    if (!io.failed && check_schedule(s, saved0, fired, x_max, have_x, path, err)) {
-        free(saved0);
-        goto fail;
-    }
+    if (!io.failed && check_schedule(s, saved0, fired, x_max, have_x, path, err)) goto fail;
     free(saved0);
+    saved0 = NULL;
     unsigned long seed = 0;
     SNAP(&io, seed);
     if (!io.failed) dRandSetSeed(seed);
@@ -562,7 +758,7 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
     if (!io.failed && load_history(&io, s, &s->shadow, s->u_sh, s->v_sh, err, "shadow")) goto fail_msg;
     SNAP(&io, out->has_trace);
     if (!io.failed && out->has_trace) out->trace = snap_read_blob(&io, &out->trace_len);
-    if (io.failed || io.pos != io.len) {
+    if (io.failed || io.pos != io.len || !FLAG(out->has_trace)) {
         yt_fail(err, "--load-state %s: damaged or of another layout (it ends %s)", path,
                 io.failed ? "too early" : "with unread bytes");
         goto fail;
@@ -582,7 +778,8 @@ fail_msg:
 fail:
     free(out->trace);
     out->trace = NULL;
-    free(file);
+    free(saved0);
+    free(now);
     free(buf);
     return -1;
 }

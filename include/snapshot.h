@@ -60,8 +60,16 @@ typedef struct {
 } snapshot_loaded;
 
 /* Restore the state in path into s, a simulation just created from the continuing run's
- * parameters (info->compat their text). 0, or -1 with err. */
+ * parameters (info->compat their text). 0, or -1 with err. The file is untrusted input: its
+ * SHA-256 only shows it whole, so every count, index, flag and parameter in it is checked
+ * against this run before it is used, and a state saved past this run's run.duration is
+ * refused. */
 int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapshot_loaded *out,
                   yt_error *err);
+
+/* The same from the file's bytes (file, len), read elsewhere; path names it in messages (the
+ * state fuzzer, tests/fuzz/fuzz_state.c). */
+int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len, tg_sim *s,
+                        const snapshot_info *info, snapshot_loaded *out, yt_error *err);
 
 #endif

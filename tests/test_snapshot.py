@@ -192,3 +192,17 @@ def test_states_that_cannot_continue_are_refused(run_taga, tmp_path):
     assert r.code == 2 and "not a taga state" in r.stderr
     r = run_taga("run", MODEL95, "--save-state-at", "1", out="n")
     assert r.code == 2 and "--save-state FILE" in r.stderr
+
+
+def test_a_state_past_the_runs_end_is_refused(run_taga, tmp_path):
+    """A state saved at 0.5 s continues a 0.5 s run (zero steps) but not a 0.3 s one, which would
+    run to 0.5 s under the params_hash of a genuine 0.3 s run."""
+    state = tmp_path / "half.state"
+    assert run_taga("run", MODEL91, "--duration", "1", "--no-trace", "--save-state", state,
+                    "--save-state-at", "0.5", out="pre").code == 0
+    r = run_taga("run", MODEL91, "--duration", "0.3", "--no-trace", "--load-state", state, out="short")
+    assert r.code == 2, r.stderr
+    assert "past this run's end" in r.stderr
+    assert not (tmp_path / "short" / "summary.json").exists()
+    r = run_taga("run", MODEL91, "--duration", "0.5", "--no-trace", "--load-state", state, out="same")
+    assert r.code == 0, r.stderr

@@ -26,6 +26,7 @@ void tests_grow(void);
 void tests_ynum(void);
 void tests_fmtg(void);
 void tests_snapio(void);
+void tests_state(void);
 
 int main(void)
 {
@@ -43,6 +44,7 @@ int main(void)
     tests_fmtg();
     tests_ynum();
     tests_snapio();
+    tests_state();
     dCloseODE();
     printf("%d checks, %d failed\n", check_count, check_failures);
     return check_failures ? 1 : 0;
