@@ -51,7 +51,8 @@ help:
 	@echo "make test-fast  the C unit tests and pytest -m 'not slow' (about 35 s of CPU: the edit-compile-test loop)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors) and no call cycle between its modules"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
-	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader for FUZZ_S seconds (tests/fuzz)"
+	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader, then on state files, for FUZZ_S"
+	@echo "                seconds each (tests/fuzz)"
 	@echo "make deps [PYTHON=python3]   install missing Debian packages and the Python environment (.venv)"
 	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995-human-5.free.yaml,"
 	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"
@@ -152,11 +153,14 @@ asan: deps
 	  $(PY) -m pytest -q tests
 
 # ---- fuzzing ------------------------------------------------------------------------------
-# libFuzzer (Debian's clang) under ASan and UBSan on the YAML tree builder, --set parsing and the
-# parameter binding, then the model built in ODE (tests/fuzz/fuzz_params.c), seeded with every
-# file in params/. The library objects are built with clang into build/fuzz. The inputs in
-# tests/fuzz/regress/ (crashes found and fixed) are replayed first; a new crash stops the run
-# and is left as build/fuzz/crash-* (once fixed, copy it to tests/fuzz/regress/).
+# libFuzzer (Debian's clang) under ASan and UBSan on two targets, each for FUZZ_S seconds:
+# fuzz_params, the YAML tree builder, --set parsing and the parameter binding, then the model
+# built in ODE (tests/fuzz/fuzz_params.c), seeded with every file in params/; and fuzz_state,
+# the loading of a state file, re-sealed after each change as anyone who can write one can
+# (tests/fuzz/fuzz_state.c), seeded with states the target writes of its own run. The library
+# objects are built with clang into build/fuzz. The inputs in tests/fuzz/regress/ and
+# tests/fuzz/regress-state/ (crashes found and fixed) are replayed first; a new crash stops the
+# run and is left as build/fuzz/crash-* (once fixed, copy it to the target's regress folder).
 FUZZ_S ?= 60
 # The fuzzer's random seed: fixed, so that CI's run on a clean clone (an empty corpus) is a
 # prefix of the same sequence as a longer run here; FUZZ_SEED=0 draws one.
@@ -166,17 +170,25 @@ FUZZ_BUILD := build/fuzz
 FUZZ_SAN := -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer
 FUZZ_ENV := ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
             LSAN_OPTIONS=suppressions=$(abspath tests/fuzz/lsan.supp)
+FUZZ_OPTS = -max_total_time=$(FUZZ_S) -seed=$(FUZZ_SEED) -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
+            -artifact_prefix=$(FUZZ_BUILD)/
 fuzz: deps
 	$(call apt_install,fuzz,$(FUZZ_APT))
-	$(MAKE) BUILD=$(FUZZ_BUILD) CC=clang OPT="-O1 -g" SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" $(FUZZ_BUILD)/fuzz_params
-	@rm -rf $(FUZZ_BUILD)/seeds && mkdir -p $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/corpus
+	$(MAKE) BUILD=$(FUZZ_BUILD) CC=clang OPT="-O1 -g" SAN="$(FUZZ_SAN) -fsanitize=fuzzer-no-link" \
+	  $(FUZZ_BUILD)/fuzz_params $(FUZZ_BUILD)/fuzz_state
+	@rm -rf $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/state-seeds && mkdir -p $(FUZZ_BUILD)/seeds $(FUZZ_BUILD)/corpus \
+	  $(FUZZ_BUILD)/state-seeds $(FUZZ_BUILD)/state-corpus
 	@find params -type f | while read -r f; do cp "$$f" "$(FUZZ_BUILD)/seeds/$$(echo "$$f" | tr / _)"; done
 	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_params tests/fuzz/regress/*
-	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_params -max_total_time=$(FUZZ_S) -seed=$(FUZZ_SEED) -max_len=65536 -timeout=20 -rss_limit_mb=2048 \
-	  -print_final_stats=1 -artifact_prefix=$(FUZZ_BUILD)/ $(FUZZ_BUILD)/corpus $(FUZZ_BUILD)/seeds
+	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_params $(FUZZ_OPTS) -max_len=65536 $(FUZZ_BUILD)/corpus $(FUZZ_BUILD)/seeds
+	$(FUZZ_ENV) TAGA_FUZZ_STATE_SEEDS=$(FUZZ_BUILD)/state-seeds $(FUZZ_BUILD)/fuzz_state tests/fuzz/regress-state/*
+	$(FUZZ_ENV) $(FUZZ_BUILD)/fuzz_state $(FUZZ_OPTS) -max_len=262144 $(FUZZ_BUILD)/state-corpus $(FUZZ_BUILD)/state-seeds
 
 $(BUILD)/fuzz_params: $(LIB_OBJ) tests/fuzz/fuzz_params.c | $(DEPS_STAMP)
 	$(CC) $(CFLAGS_ALL) -fsanitize=fuzzer $(LIB_OBJ) tests/fuzz/fuzz_params.c -o $@ $(PKG_LIBS)
+
+$(BUILD)/fuzz_state: $(LIB_OBJ) tests/fuzz/fuzz_state.c | $(DEPS_STAMP)
+	$(CC) $(CFLAGS_ALL) -fsanitize=fuzzer $(LIB_OBJ) tests/fuzz/fuzz_state.c -o $@ $(PKG_LIBS)
 
 # The simulator of this BUILD, for the pipeline and the calibration (pipeline/taga/runner.py).
 TAGA_ENV = TAGA_BIN=$(abspath $(BUILD)/taga)
