@@ -590,9 +590,11 @@ static int check_schedule(const tg_sim *s, const tg_params *saved0, const int *f
 
 static unsigned char *read_file(const char *path, size_t *n, yt_error *err)
 {
-    FILE *f = fopen(path, "rb");
+    FILE *f = yt_open_regular(path, err); /* a FIFO would wait for a writer */
     if (!f) {
-        yt_fail(err, "--load-state %s: cannot read: %s", path, strerror(errno));
+        char inner[YT_ERR_LEN];
+        snprintf(inner, sizeof inner, "%s", err->msg);
+        yt_fail(err, "--load-state %s", inner);
         return NULL;
     }
     struct stat st;

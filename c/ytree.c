@@ -2,11 +2,13 @@
 #include "ytree.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 #include <yaml.h>
 
 #include "grow.h"
@@ -77,6 +79,67 @@ int yt_seq_push(ynode *seq, ynode *value)
 {
     if (!value || grow(seq)) { yt_free(value); return -1; }
     seq->items[seq->n++] = value;
+    return 0;
+}
+
+/* A mapping's keys in a hash table (open addressing), so that building a mapping of n keys,
+ * refusing a key that appears twice, and merging one mapping into another take time linear in
+ * their keys instead of quadratic (issue 22: 118,614 keys in a 1 MiB file took 444 s). The
+ * table holds pointers to the keys' texts, which the mapping owns, and their indices. */
+typedef struct {
+    const char *key;
+    size_t idx;
+} key_slot;
+
+typedef struct {
+    key_slot *slot; /* cap slots; a NULL key is empty */
+    size_t cap, n;
+} key_table;
+
+static size_t key_hash(const char *k)
+{
+    uint64_t h = 1469598103934665603ull; /* FNV-1a */
+    for (; *k; k++) h = (h ^ (unsigned char)*k) * 1099511628211ull;
+    return (size_t)(h ^ (h >> 32));
+}
+
+static void key_table_free(key_table *t)
+{
+    free(t->slot);
+    t->slot = NULL;
+    t->cap = t->n = 0;
+}
+
+/* The index of key in t (1 and *idx), or 0 after adding it with index `idx` (*idx unchanged);
+ * -1 when memory runs out. */
+static int key_table_add(key_table *t, const char *key, size_t *idx)
+{
+    if ((t->n + 1) * 2 > t->cap) {
+        size_t cap = t->cap ? 2 * t->cap : 16;
+        if (cap > SIZE_MAX / sizeof *t->slot / 2) return -1;
+        key_slot *ns = calloc(cap, sizeof *ns);
+        if (!ns) return -1;
+        for (size_t i = 0; i < t->cap; i++) {
+            if (!t->slot[i].key) continue;
+            size_t h = key_hash(t->slot[i].key) & (cap - 1);
+            while (ns[h].key) h = (h + 1) & (cap - 1);
+            ns[h] = t->slot[i];
+        }
+        free(t->slot);
+        t->slot = ns;
+        t->cap = cap;
+    }
+    size_t h = key_hash(key) & (t->cap - 1);
+    while (t->slot[h].key) {
+        if (!strcmp(t->slot[h].key, key)) {
+            *idx = t->slot[h].idx;
+            return 1;
+        }
+        h = (h + 1) & (t->cap - 1);
+    }
+    t->slot[h].key = key;
+    t->slot[h].idx = *idx;
+    t->n++;
     return 0;
 }
 
@@ -243,15 +306,17 @@ static int check_key(pstate *ps, const yaml_event_t *ev, int line)
 
 static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int depth)
 {
+    key_table keys = { 0 }; /* a mapping's keys so far */
     for (;;) {
         yaml_event_t ev;
-        if (next_event(ps, &ev)) { yt_free(n); return NULL; }
-        if (ev.type == end) { yaml_event_delete(&ev); return n; }
+        if (next_event(ps, &ev)) { key_table_free(&keys); yt_free(n); return NULL; }
+        if (ev.type == end) { yaml_event_delete(&ev); key_table_free(&keys); return n; }
         if (n->kind == YT_MAP) {
             if (ev.type != YAML_SCALAR_EVENT) {
                 yt_fail(ps->err, "%s:%d: a mapping key must be a plain word", ps->origin,
                         (int)ev.start_mark.line + 1 + ps->line_offset);
                 yaml_event_delete(&ev);
+                key_table_free(&keys);
                 yt_free(n);
                 return NULL;
             }
@@ -260,28 +325,34 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
                 if (ev.data.scalar.tag)
                     yt_fail(ps->err, "%s:%d: a mapping key must be a plain word (no YAML tag)", ps->origin, kline);
                 yaml_event_delete(&ev);
+                key_table_free(&keys);
                 yt_free(n);
                 return NULL;
             }
             char *key = dup_text((const char *)ev.data.scalar.value);
             yaml_event_delete(&ev);
-            if (!key) { yt_free(n); return out_of_memory(ps->err); }
-            if (yt_index(n, key) >= 0) {
-                yt_fail(ps->err, "%s:%d: key '%s' appears twice in the same mapping", ps->origin,
-                        kline, key);
+            if (!key) { key_table_free(&keys); yt_free(n); return out_of_memory(ps->err); }
+            size_t at = n->n;
+            int seen = key_table_add(&keys, key, &at);
+            if (seen) {
+                if (seen > 0)
+                    yt_fail(ps->err, "%s:%d: key '%s' appears twice in the same mapping", ps->origin,
+                            kline, key);
+                else out_of_memory(ps->err);
                 free(key);
+                key_table_free(&keys);
                 yt_free(n);
                 return NULL;
             }
             yaml_event_t vev;
-            if (next_event(ps, &vev)) { free(key); yt_free(n); return NULL; }
-            ynode *v = parse_node(ps, &vev, depth + 1);
-            if (!v) { free(key); yt_free(n); return NULL; }
-            if (grow(n)) {
+            ynode *v = next_event(ps, &vev) ? NULL : parse_node(ps, &vev, depth + 1);
+            if (!v || grow(n)) {
+                if (v) out_of_memory(ps->err);
                 free(key);
                 yt_free(v);
+                key_table_free(&keys);
                 yt_free(n);
-                return out_of_memory(ps->err);
+                return NULL;
             }
             n->keys[n->n] = key;
             n->key_lines[n->n] = kline;
@@ -376,21 +447,43 @@ static ynode *parse_stream(pstate *ps)
     return root;
 }
 
-ynode *yt_parse_file(const char *path, yt_error *err)
+FILE *yt_open_regular(const char *path, yt_error *err)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f) {
+    struct stat st;
+    /* stat first, so that a FIFO or a device is not even opened (opening a FIFO to read waits
+     * for a writer); then open without waiting and look again at what was opened (the path
+     * may have changed in between) */
+    if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) goto not_regular;
+    int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
         yt_fail(err, "%s: cannot read: %s", path, strerror(errno));
         return NULL;
     }
+    if (fstat(fd, &st) || !S_ISREG(st.st_mode)) {
+        close(fd);
+        goto not_regular;
+    }
+    int fl = fcntl(fd, F_GETFL);
+    FILE *f = fl < 0 || fcntl(fd, F_SETFL, fl & ~O_NONBLOCK) < 0 ? NULL : fdopen(fd, "rb");
+    if (!f) {
+        yt_fail(err, "%s: cannot read: %s", path, strerror(errno));
+        close(fd);
+    }
+    return f;
+not_regular:
+    yt_fail(err, "%s: cannot read: %s", path,
+            S_ISDIR(st.st_mode) ? "it is a folder"
+                                : "not a regular file (a FIFO, a device or a socket: refused before it is read)");
+    return NULL;
+}
+
+ynode *yt_parse_file(const char *path, yt_error *err)
+{
+    FILE *f = yt_open_regular(path, err);
+    if (!f) return NULL;
     pstate ps = { .origin = path, .line_offset = 0, .err = err, .in = f };
     struct stat st;
-    if (fstat(fileno(f), &st) == 0 && S_ISDIR(st.st_mode)) {
-        yt_fail(err, "%s: cannot read: it is a folder", path);
-        fclose(f);
-        return NULL;
-    }
-    if (fstat(fileno(f), &st) == 0 && S_ISREG(st.st_mode) && st.st_size > YT_MAX_BYTES) {
+    if (fstat(fileno(f), &st) == 0 && st.st_size > YT_MAX_BYTES) {
         yt_fail(err, "%s: %lld bytes, larger than a parameter file may be (at most %d bytes)", path,
                 (long long)st.st_size, YT_MAX_BYTES);
         fclose(f);
@@ -427,13 +520,38 @@ int yt_merge(ynode *dst, ynode *src)
 {
     if (dst->kind != YT_MAP || src->kind != YT_MAP) return 0;
     int rc = 0;
+    key_table keys = { 0 }; /* dst's keys, so that each of src's is found in constant time */
+    for (size_t i = 0; i < dst->n && !rc; i++) {
+        size_t at = i;
+        rc = key_table_add(&keys, dst->keys[i], &at) < 0 ? -1 : 0;
+    }
     for (size_t i = 0; i < src->n && !rc; i++) {
         ynode *sv = src->items[i];
         src->items[i] = NULL;
-        ynode *dv = yt_get(dst, src->keys[i]);
-        if (dv && dv->kind == YT_MAP && sv->kind == YT_MAP) rc = yt_merge(dv, sv); /* consumes sv */
-        else rc = yt_map_put(dst, src->keys[i], sv);
+        size_t at = dst->n;
+        int found = key_table_add(&keys, src->keys[i], &at);
+        if (found < 0) {
+            yt_free(sv);
+            rc = -1;
+        } else if (found) {
+            ynode *dv = dst->items[at];
+            if (dv->kind == YT_MAP && sv->kind == YT_MAP) rc = yt_merge(dv, sv); /* consumes sv */
+            else {
+                yt_free(dv);
+                dst->items[at] = sv;
+            }
+        } else if (grow(dst)) { /* a new key, at the end, as yt_map_put adds it */
+            yt_free(sv);
+            rc = -1;
+        } else {
+            /* the table points at src's text of the key: dst takes it over */
+            dst->keys[dst->n] = src->keys[i];
+            src->keys[i] = NULL;
+            dst->key_lines[dst->n] = sv->line;
+            dst->items[dst->n++] = sv;
+        }
     }
+    key_table_free(&keys);
     yt_free(src); /* with what a failure left unmerged */
     return rc;
 }

@@ -33,6 +33,10 @@ typedef struct {
     char msg[YT_ERR_LEN];
 } yt_error;
 
+/* path opened to read if it is a regular file; a folder, a FIFO, a device or a socket is
+ * refused without reading it (a FIFO without even opening it). NULL with err otherwise. */
+FILE *yt_open_regular(const char *path, yt_error *err);
+
 void yt_fail(yt_error *err, const char *fmt, ...) __attribute__((format(printf, 2, 3)));
 
 /* Running out of memory is an error like any other: no function here exits or aborts. What

@@ -270,3 +270,61 @@ def test_fuzz_regressions(run_taga, tmp_path, case):
     assert r.code == 2 and "taga: " in r.stderr  # every one of them is bad input
     r = run_taga("resolve", MODEL91, layer, *sets)
     assert r.code in (0, 2), (r.code, r.stderr)
+
+
+# ---- issue 22: linear-time keys, files that are not regular ------------------------------------
+
+def _keys_file(path: Path, extends: Path | None, dup: bool) -> int:
+    """One mapping with as many keys as fit in the 1 MiB limit (about 88,000), the first key
+    repeated at the end when dup. Returns the line of the last key."""
+    lines = [f"extends: {extends}\n"] if extends else []
+    lines.append("world:\n")
+    size, i = sum(map(len, lines)), 0
+    while size < (1 << 20) - 64:
+        line = f"  k{i}: 1\n"
+        lines.append(line)
+        size += len(line)
+        i += 1
+    if dup:
+        lines.append("  k0: 2\n")
+    path.write_text("".join(lines))
+    assert path.stat().st_size <= 1 << 20
+    return len(lines)
+
+
+def test_duplicate_keys_found_in_linear_time(taga, tmp_path):
+    """At the 1 MiB limit (about 88,000 keys in one mapping) the quadratic check took 444 s; the
+    generous timeout only guards against a hang, the reading is well under a second here."""
+    dup = tmp_path / "dup.yaml"
+    last = _keys_file(dup, None, True)
+    r = subprocess.run([str(taga), "check", str(dup)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert f"{dup}:{last}: key 'k0' appears twice in the same mapping" in r.stderr
+    # merged over the model by extends (every key new to the model's mapping): also linear
+    many = tmp_path / "many.yaml"
+    _keys_file(many, MODEL91, False)
+    r = subprocess.run([str(taga), "check", str(many)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert "world.k0: unknown key" in r.stderr
+
+
+@pytest.mark.parametrize("where", ["file", "extends", "state"])
+def test_a_fifo_or_device_is_refused_before_it_is_read(taga, tmp_path, where):
+    """Opening a FIFO to read waits for a writer: before issue 22 `taga check FIFO` hung forever."""
+    fifo = tmp_path / "params.fifo"
+    os.mkfifo(fifo)
+    if where == "file":
+        cmd = ["check", str(fifo)]
+    elif where == "extends":
+        top = tmp_path / "top.yaml"
+        top.write_text(f"extends: {fifo}\n")
+        cmd = ["check", str(top)]
+    else:
+        cmd = ["run", str(MODEL91), "--no-trace", "--load-state", str(fifo), "--out", str(tmp_path / "o")]
+    r = subprocess.run([str(taga), *cmd], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2, r.stderr
+    assert f"{fifo}: cannot read: not a regular file" in r.stderr
+    if where == "extends":
+        assert "extended by" in r.stderr
+    r = subprocess.run([str(taga), "check", str(MODEL91), "/dev/zero"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and "/dev/zero: cannot read: not a regular file" in r.stderr
