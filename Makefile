@@ -200,6 +200,11 @@ TAGA_ENV = TAGA_BIN=$(abspath $(BUILD)/taga)
 LOCK = mkdir -p "$(1)" && exec 9>"$(1)/.lock" && flock -n 9 || { echo "make $@: $(1) is in use by another make report, regress or calibrate (it holds $(1)/.lock); wait for it to end, or use another folder" >&2; exit 1; }
 # Before Snakemake: remove the summaries that fail their check (pipeline/taga/validate.py), so they are rerun.
 PURGE = $(TAGA_ENV) $(PY) -m pipeline.taga.validate purge --results $(RESULTS) --quick $(QUICK) $(if $(MODEL),--model $(MODEL))
+# What the purge removed (and earlier purges, until made again: $(RESULTS)/.purged) is forced, so
+# that Snakemake makes it and what depends on it again: alone it does not remake a missing file
+# that no job it must run needs ("Nothing to be done"). After Snakemake, what exists is dropped.
+FORCE = $$(test -s "$(RESULTS)/.purged" && echo --forcerun $$(cat "$(RESULTS)/.purged"))
+SETTLED = $(PY) -m pipeline.taga.validate settled --results $(RESULTS) --quick $(QUICK)
 
 # ---- calibration, figures, benchmarks --------------------------------------------------
 CALIBRATION ?= params/calibration/taga1995-human-5.free.yaml
@@ -245,13 +250,13 @@ SNAKE_OPTS = --cores $(CORES) --rerun-incomplete --rerun-triggers params input c
 
 report: deps build
 	@$(call LOCK,$(RESULTS)); \
-	$(PURGE) && echo "$(SNAKEMAKE) $(SNAKE_OPTS)" && $(TAGA_ENV) $(SNAKEMAKE) $(SNAKE_OPTS) && \
-	echo "make report: $(RESULTS)/report/index.html and $(RESULTS)/report/report.pdf"
+	$(PURGE) && echo "$(SNAKEMAKE) $(SNAKE_OPTS) $(FORCE)" && $(TAGA_ENV) $(SNAKEMAKE) $(SNAKE_OPTS) $(FORCE) && \
+	$(SETTLED) && echo "make report: $(RESULTS)/report/index.html and $(RESULTS)/report/report.pdf"
 
 regress: deps build
 	@$(call LOCK,$(RESULTS)); \
-	$(PURGE) && echo "$(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS)" && \
-	$(TAGA_ENV) $(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) && \
+	$(PURGE) && echo "$(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) $(FORCE)" && \
+	$(TAGA_ENV) $(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) $(FORCE) && $(SETTLED) && \
 	$(PY) -m pipeline.taga.regress compare --measures $(RESULTS)/regress/measures.json \
 	  --baseline pipeline/regress/baseline$(if $(filter 1,$(QUICK)),-quick).yaml $(if $(filter 1,$(UPDATE)),--update)
 

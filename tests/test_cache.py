@@ -347,3 +347,65 @@ def test_two_jobs_that_need_the_same_run_make_it_once(tmp_path, monkeypatch):
     assert said == [f"{run}: running (no summary)"]
     assert (tmp_path / "runs" / "robustness-rhythmic" / ".duration=10+factor=1.job.lock").exists()
     assert batch.ensure(cfg, None, run, ["--x"], said.append) is None and len(calls) == 1  # made: nothing to do
+
+
+# ---- issue 22: what the purge removes is remade; a transient failure is no verdict ------------
+
+def test_a_run_whose_output_cannot_be_written_is_an_infrastructure_failure_and_retried(cfg, tmp_path):
+    """taga's exit 1 (here: the run's lock held by another process, as a second run into the same
+    folder finds it) is not the model's doing: recorded as `infrastructure`, never `crashed`, and
+    removed by the next purge so that it is run again."""
+    import fcntl
+    sc, over = RUNS[1]
+    key = pconfig.naming.encode(over)
+    out = tmp_path / "runs" / sc / key
+    out.parent.mkdir(parents=True)
+    with open(out.parent / f".{key}.lock", "w") as lock:  # the lock file taga takes (README, "The output folder")
+        fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        p = run_one(cfg, tmp_path, sc, key)
+    assert p.returncode == 0, p.stderr
+    s = validate.read(summary(tmp_path, sc, over), validate.Checker(cfg).expected(summary(tmp_path, sc, over)))
+    assert s["outcome"] == "infrastructure" and s["exit"] == 1 and s["stable"] is False, s
+    assert "in use" in s["error"] or "lock" in s["error"], s["error"]
+    assert validate.stale_reason(s, cfg["run_timeout_s"])
+    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(tmp_path), "--quick", "1"],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert "could not write its output" in p.stderr and not summary(tmp_path, sc, over).exists()
+
+
+def test_purge_survives_a_summary_that_is_not_utf8_or_is_a_folder_and_lists_what_to_force(cfg, res):
+    """Before issue 22 a summary that was not UTF-8 (UnicodeDecodeError) or a folder
+    (IsADirectoryError) crashed the purge, and every later make report with it. What it removes of
+    the rules' outputs is listed in .purged for Snakemake's --forcerun until it exists again."""
+    bin_, folder, good = summary(res, *RUNS[0]), summary(res, *RUNS[1]), summary(res, *RUNS[2])
+    bin_.write_bytes(b'{"outcome": "\xff\xfe"}')
+    folder.unlink()
+    folder.mkdir()
+    (folder / "x").write_text("1")
+    (res / "batches").mkdir()
+    manifest = res / "batches" / "coarse.robustness.feedback.0.json"
+    manifest.write_text(json.dumps({"runs": [str(bin_.parent.relative_to(res)), str(good.parent.relative_to(res))]}))
+    kept = res / "batches" / "single.0.json"
+    kept.write_text(json.dumps({"runs": [str(good.parent.relative_to(res))]}))
+    before = good.read_bytes()
+    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert f"validate: removing {bin_}: not valid JSON" in p.stderr
+    assert f"validate: removing {folder}: cannot be read" in p.stderr
+    assert not bin_.exists() and not folder.exists() and good.read_bytes() == before
+    assert not manifest.exists() and kept.exists()
+    assert (res / ".purged").read_text().splitlines() == [str(manifest), str(res / "report" / "index.html")]
+    # a purge that finds nothing keeps what is still missing; `settled` drops what exists again
+    time.sleep(0.01)
+    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert p.returncode == 0 and (res / ".purged").read_text().splitlines()[0] == str(manifest)
+    manifest.write_text("{}")
+    (res / "report").mkdir()
+    (res / "report" / "index.html").write_text("made again")
+    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "settled", "--results", str(res), "--quick", "1"], cwd=ROOT,
+                       capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert not (res / ".purged").exists()

@@ -358,3 +358,49 @@ def test_the_report_players_play_offline_in_headless_chromium(quick):
     if CHROMIUM is None:
         pytest.skip("chromium is not installed (make test installs it: apt-get install chromium)")
     check_players(quick / "report" / "index.html")
+
+
+TIMING = ("wall_time", "real_time_factor", "step_cost_us")
+
+
+def _physics(p: Path) -> dict:
+    return {k: v for k, v in json.loads(p.read_text()).items() if k not in TIMING}
+
+
+def test_what_the_purge_removes_is_recomputed_and_used(quick):
+    """Issue 22: the purge removed invalid summaries, then Snakemake said "Nothing to be done" (it
+    does not remake a missing file that no job it must run needs), and the report and the
+    regression kept what they had. A damaged summary, one deleted by hand, and a transient failure
+    (`infrastructure`, taga's exit 1) are now run again, and the sweeps, the report and the
+    regression's measures are made again from them. (Last in the module: it rebuilds `quick`.)"""
+    runs = {"damaged": quick / "runs/robustness-rhythmic/factor=1.4/summary.json",
+            "deleted": quick / "runs/robustness-feedback/factor=1.4/summary.json",
+            "transient": quick / "runs/robustness-feedback/factor=0.6/summary.json"}
+    before = {k: _physics(p) for k, p in runs.items()}
+    made = {p: p.stat().st_mtime_ns for p in (quick / "report/index.html", quick / "sweeps/robustness/rhythmic.json",
+                                              quick / "sweeps/robustness/feedback.json")}
+    runs["damaged"].write_text("{}")
+    runs["deleted"].unlink()
+    s = json.loads(runs["transient"].read_text())
+    runs["transient"].write_text(json.dumps({"outcome": "infrastructure", "exit": 1, "error": "taga: --out ...: in use",
+                                             "attempts": 1, "stable": False, "files": s["files"], "sets": s["sets"],
+                                             "params_hash": s["params_hash"], "version": s["version"]}))
+    p = make("report", "QUICK=1", f"RESULTS={quick}")
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    assert "Nothing to be done" not in p.stdout + p.stderr
+    assert "--forcerun" in p.stdout
+    for k, path in runs.items():
+        assert path.exists(), k
+        assert _physics(path) == before[k], k  # the same run again, bit for bit
+    for path, t in made.items():
+        assert path.stat().st_mtime_ns > t, f"{path} was not made again"
+    assert not (quick / ".purged").exists()
+    # make regress: a summary deleted by hand is run again and the measures are made again from it
+    measures = quick / "regress" / "measures.json"
+    t = measures.stat().st_mtime_ns
+    runs["deleted"].unlink()
+    p = make("regress", "QUICK=1", f"RESULTS={quick}")
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    assert "no drift" in p.stdout
+    assert runs["deleted"].exists() and _physics(runs["deleted"]) == before["deleted"]
+    assert measures.stat().st_mtime_ns > t

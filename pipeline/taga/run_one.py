@@ -2,8 +2,11 @@
 
 A run whose simulator fails still writes summary.json, so that the tables show it instead of
 dropping it: outcome `crashed` (the simulator exited with an error: a model failure, or a
-summary that is not valid), `killed` (it was killed by a signal twice: the run is tried
-once more at once, since an out-of-memory kill looks the same), `timeout` (it ran longer
+summary that is not valid), `infrastructure` (it exited 1: its output could not be written,
+a full disk, a folder not writable, the run's lock held by another process), `killed` (it was
+killed by a signal twice: the run is tried once more at once, since an out-of-memory kill looks
+the same); neither of the last two is the model's doing, and the next pipeline retries them
+(validate.RETRIED_OUTCOMES); `timeout` (it ran longer
 than --timeout seconds, the config's `run_timeout_s`). The record carries the run's
 params_hash, so that the pipeline's cache check (validate.py) accepts it.
 
@@ -88,7 +91,10 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
             if e.signal is not None and attempt == 1:
                 print(f"run_one: {a.scenario} {a.key}: {e}; trying once more", file=log)
                 continue
-            record = {"outcome": "killed" if e.signal is not None else "crashed", "exit": e.code, "error": str(e)}
+            # exit 1: taga could not write its output (a full disk, a folder not writable, the run's
+            # lock held): not the model's doing, so recorded apart and retried by the next pipeline
+            outcome = "killed" if e.signal is not None else "infrastructure" if e.code == 1 else "crashed"
+            record = {"outcome": outcome, "exit": e.code, "error": str(e)}
             if e.signal is not None:
                 record["signal"] = e.signal
         except (ValueError, OSError) as e:  # InvalidSummary, or runner's own read of it

@@ -135,7 +135,9 @@ def main(argv: list[str] | None = None) -> int:
         res["reference"] = a.reference
         hit = sweep.containing(ivs, a.reference) if a.reference is not None else None
         res["containing_reference"] = list(hit) if hit else None
-        res["crashed"] = [p["run"] for p in res["points"] if p["outcome"] in ("crashed", "exploded", "killed", "timeout")]
+        res["crashed"] = [p["run"] for p in res["points"] if p["outcome"] in ("crashed", "exploded", "timeout")]
+        # not the model's doing (validate.RETRIED_OUTCOMES): apart, and retried by the next pipeline
+        res["infrastructure"] = [p["run"] for p in res["points"] if p["outcome"] in ("killed", "infrastructure")]
         coarse_vals = [x for x, _, _ in pts[:n_coarse]]
         res["ends"] = ends(coarse_vals, flags, res["containing_reference"], results, line)
         res["searched"] = {"tasks": [r.get("task") for r in results], "runs": sum(len(r.get("runs") or []) for r in results),

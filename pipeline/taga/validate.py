@@ -11,8 +11,13 @@ through `Checker.summary`, which raises InvalidSummary naming the file.
 removes every invalid summary under DIR/runs (and any sweep or measures file that is not a
 JSON object), and the manifest of every batch (DIR/batches, pipeline/taga/batch.py) one of
 whose runs has no summary left, so that Snakemake recomputes them; `make report` and `make
-regress` run it before Snakemake starts. It also removes the records of runs killed by a signal (tried
-again), and of runs that timed out under a smaller `run_timeout_s` than the config's now.
+regress` run it before Snakemake starts. It also removes the records of runs killed by a signal or
+that could not write their output (taga's exit 1; both tried again, never a run's verdict), and of
+runs that timed out under a smaller `run_timeout_s` than the config's now. A summary that is not
+UTF-8 or is a folder is removed like any invalid one. The rule outputs it removed are listed in
+DIR/.purged, which make passes to Snakemake's --forcerun, so that they and what depends on them
+are made again (Snakemake alone does not remake a missing file no job it must run needs);
+`validate settled` afterwards drops what exists again.
 """
 from __future__ import annotations
 
@@ -20,12 +25,21 @@ import argparse
 import json
 import math
 import re
+import shutil
 import sys
 from pathlib import Path
 from typing import Any, Callable
 
 SIM_OUTCOMES = ("walking", "stalled", "fell", "exploded")
-FAIL_OUTCOMES = ("crashed", "killed", "timeout")  # written by run_one, never by the simulator
+FAIL_OUTCOMES = ("crashed", "killed", "timeout", "infrastructure")  # written by run_one, never by the simulator
+# Not the model's doing, so never a run's cached verdict: a kill (an out-of-memory kill looks the
+# same) and taga's exit 1 (its output could not be written: a full disk, a folder not writable,
+# the run's lock held by another process). The purge and the batches retry them.
+RETRIED_OUTCOMES = ("killed", "infrastructure")
+# The rule outputs the purge removed, until a Snakemake run has made them again: make passes them
+# to Snakemake's --forcerun (Snakemake does not remake a missing file that no job it must run
+# needs, so the batch of a removed summary and what depends on it would stay as they are).
+FORCED = ".purged"
 
 
 class InvalidSummary(ValueError):
@@ -118,11 +132,11 @@ def check(summary: Any, path: str | Path, expected: tuple[str, str] | None = Non
 def read(path: str | Path, expected: tuple[str, str] | None = None) -> dict:
     path = Path(path)
     try:
-        text = path.read_text()
-    except OSError as e:
+        data = path.read_bytes()
+    except OSError as e:  # a folder, no permission, gone
         raise InvalidSummary(path, f"cannot be read: {e.strerror or e}") from e
     try:
-        s = json.loads(text)
+        s = json.loads(data.decode("utf-8"))
     except (json.JSONDecodeError, UnicodeDecodeError) as e:
         raise InvalidSummary(path, f"not valid JSON ({e})") from e
     return check(s, path, expected)
@@ -238,9 +252,55 @@ def stale_reason(s: dict, timeout_s: float | None) -> str | None:
     """Why a valid record is nevertheless not kept: a kill is not a result of the model."""
     if s.get("outcome") == "killed":
         return "the simulator was killed by a signal: tried again"
+    if s.get("outcome") == "infrastructure":
+        return "the simulator could not write its output (exit 1: not the model's doing): tried again"
     if s.get("outcome") == "timeout" and timeout_s and float(s.get("timeout_s") or 0) < timeout_s:
         return f"timed out under {s.get('timeout_s')} s, the limit is now {timeout_s} s"
     return None
+
+
+def _remove(p: Path) -> None:
+    """A file, or a folder where a file of the results should be (it would stop every run into it)."""
+    if p.is_dir() and not p.is_symlink():
+        shutil.rmtree(p)
+    else:
+        p.unlink(missing_ok=True)
+
+
+def _readers(res: Path, removed: list[Path]) -> list[Path]:
+    """The results that read a removed run (a sweep's, the regression's measures) and the report:
+    Snakemake would not always make them again after a checkpoint it reran (it re-evaluates its
+    DAG there, and the same parameters and inputs are no reason to it), so they are forced too."""
+    rels = {str(p.parent.relative_to(res)) for p in removed if p.name == "summary.json"}
+    gone = [f'"{r}"' for r in rels] + [f'/{r}"' for r in rels]  # a sweep names its runs under {results}/
+    if not removed:
+        return []
+    out = []
+    for p in sorted(res.glob("sweeps/*/*.json")) + sorted(res.glob("regress/*.json")):
+        try:
+            text = p.read_bytes().decode("utf-8", errors="replace")
+        except OSError:
+            continue
+        if p.parent.name == "regress" or any(g in text for g in gone):
+            out.append(p)
+    return out + [res / "report" / "index.html"]
+
+
+def forced_targets(results: str, removed: list[Path]) -> list[str]:
+    """What Snakemake is to make again, named as it names its outputs ({results}/...): the rule
+    outputs the purge removed, what reads a removed run (_readers), and what earlier purges listed
+    (FORCED) that has not been made since (missing, or not newer than that list)."""
+    res = Path(results)
+    f = res / FORCED
+    old, since = [], None
+    if f.is_file():
+        since = f.stat().st_mtime_ns
+        old = [line for line in f.read_text(errors="replace").splitlines() if line.strip()]
+    name = lambda p: f"{results.rstrip('/') or '/'}/{p.relative_to(res)}"  # noqa: E731
+    new = [name(p) for p in removed if p.name != "summary.json"] + [name(p) for p in _readers(res, removed)]
+    def pending(t: str) -> bool:
+        return not Path(t).exists() or (since is not None and Path(t).stat().st_mtime_ns <= since)
+    return list(dict.fromkeys([t for t in old if pending(t)] + new))
 
 
 def purge(results: Path, checker: Checker, log=print) -> list[Path]:
@@ -256,7 +316,7 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
             why = e.reason
         if why:
             log(f"validate: removing {p}: {why}")
-            p.unlink(missing_ok=True)
+            _remove(p)
             removed.append(p)
     # a batch, a sweep's search job or an edge's confirmation (pipeline/taga/search.py) whose run
     # is gone runs it again
@@ -264,35 +324,40 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
         + sorted(results.glob("sweeps/*/*.edge.*.json"))
     for p in listing:
         try:
-            runs = [r if isinstance(r, str) else r["run"] for r in json.loads(p.read_text())["runs"]]
-            gone = next((r for r in runs if not (results / r / "summary.json").exists()), None)
+            runs = [r if isinstance(r, str) else r["run"] for r in json.loads(p.read_bytes().decode("utf-8"))["runs"]]
+            missing = [r for r in runs if not (results / r / "summary.json").exists()]
+            gone = missing[0] if missing else None
             why = f"its run {gone} has no summary" if gone else None
+            # a summary deleted by hand: what reads it is made again too (_readers)
+            removed += [results / r / "summary.json" for r in missing
+                        if results / r / "summary.json" not in removed]
         except (OSError, json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError) as e:
             why = f"not a batch manifest ({e})"
         if why:
             log(f"validate: removing {p}: {why}")
-            p.unlink(missing_ok=True)
+            _remove(p)
             removed.append(p)
     for p in sorted(results.glob("sweeps/*/*.json")) + sorted(results.glob("regress/*.json")):
         try:
-            ok = isinstance(json.loads(p.read_text()), dict)
+            ok = isinstance(json.loads(p.read_bytes().decode("utf-8")), dict)
         except (OSError, json.JSONDecodeError, UnicodeDecodeError):
             ok = False
         if not ok:
             log(f"validate: removing {p}: not a JSON object")
-            p.unlink(missing_ok=True)
+            _remove(p)
             removed.append(p)
     return removed
 
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("step", choices=["purge", "check"])
-    ap.add_argument("--results", type=Path, default=Path("results"))
+    ap.add_argument("step", choices=["purge", "check", "settled"])
+    ap.add_argument("--results", default="results")
     add_config_args(ap)
     ap.add_argument("summaries", nargs="*", type=Path, help="check: these summaries")
     a = ap.parse_args(argv)
-    from . import pconfig  # noqa: PLC0415
+    a.results_text, a.results = a.results, Path(a.results)  # as Snakemake names its outputs, and as a path
+    from . import atomic, pconfig  # noqa: PLC0415
 
     try:
         ch = checker_from_args(a)
@@ -305,10 +370,24 @@ def main(argv: list[str] | None = None) -> int:
         except InvalidSummary as e:
             return fail("validate", e)
         return 0
+    if a.step == "settled":  # after Snakemake: what it has made again is no longer forced
+        f = a.results / FORCED
+        if f.is_file():
+            left = forced_targets(a.results_text, [])  # what it has not made (not in its DAG: make regress)
+            if left:
+                atomic.write_text(f, "".join(t + "\n" for t in left))
+            else:
+                f.unlink()
+        return 0
     if a.results.exists():
-        n = len(purge(a.results, ch, log=lambda m: print(m, file=sys.stderr)))
-        if n:
-            print(f"validate: {n} invalid or stale result(s) removed from {a.results}; they are recomputed",
+        removed = purge(a.results, ch, log=lambda m: print(m, file=sys.stderr))
+        forced = forced_targets(a.results_text, removed)
+        if forced:
+            atomic.write_text(a.results / FORCED, "".join(t + "\n" for t in forced))
+        elif (a.results / FORCED).exists():
+            (a.results / FORCED).unlink()
+        if removed:
+            print(f"validate: {len(removed)} invalid or stale result(s) removed from {a.results}; they are recomputed",
                   file=sys.stderr)
     return 0
 
