@@ -234,6 +234,8 @@ static void save_history(snap_io *io, const tg_cpg_cvode *c, int n)
     snap_bytes(io, (void *)h.log, h.nlog * (1 + (size_t)n + TG_NSTATE) * sizeof *h.log);
 }
 
+static int all_finite(const double *x, size_t n);
+
 /* Load a history and replay it into a new solver *c; u, v must come out as saved. */
 static int load_history(snap_io *io, tg_sim *s, tg_cpg_cvode **c, double *u, double *v, yt_error *err,
                         const char *what)
@@ -261,6 +263,23 @@ static int load_history(snap_io *io, tg_sim *s, tg_cpg_cvode **c, double *u, dou
     if (!log) { free(x); return -1; }
     snap_bytes(io, log, h.nlog * row * sizeof *log);
     h.log = log;
+    /* untrusted input: a replay from far times, or to them, would run for ever. The history is
+     * of this run: it starts at or before the state's time, and each row is one physics step
+     * (dt) on from the last, with finite inputs. */
+    int ok = (h.started == 1) && h.steps_before >= 0 && isfinite(h.t_init) && h.t_init >= 0 &&
+             h.t_init <= s->t + p->dt && h.nlog <= (size_t)s->step + 1 && all_finite(x, 2 * (size_t)n);
+    double t0 = h.t_init;
+    for (size_t k = 0; ok && k < h.nlog; k++) {
+        const double *r = log + k * row;
+        ok = isfinite(r[0]) && r[0] > t0 && r[0] - t0 <= 2 * p->dt && r[0] <= s->t + p->dt && all_finite(r + 1, row - 1);
+        t0 = r[0];
+    }
+    if (!ok) {
+        free(x);
+        free(log);
+        yt_fail(err, "the %s's CVODE history is not one of this run (damaged or altered)", what);
+        return -1;
+    }
     if (!*c) *c = cvode_create(n, p->cvode_rtol, p->cvode_atol, p->cvode_diagonal);
     double uu[TG_MAX_NEURON], vv[TG_MAX_NEURON];
     int rc = *c ? cvode_replay(*c, &s->cpg, &h, uu, vv) : -1;
