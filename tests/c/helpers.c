@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "check.h"
 #include "load.h"
 
 int load_params(const char *const *files, const char *const *sets, tg_params *p, tg_registry *reg,
@@ -17,6 +18,19 @@ int load_params(const char *const *files, const char *const *sets, tg_params *p,
     int rc = params_bind(root, p, reg, err);
     yt_free(root);
     return rc;
+}
+
+tg_params *load_model(const char *file, const char *const *sets)
+{
+    tg_params *p = calloc(1, sizeof *p);
+    tg_registry *reg = calloc(1, sizeof *reg);
+    yt_error err;
+    const char *files[] = { file, NULL };
+    int rc = p && reg ? load_params(files, sets, p, reg, &err) : -1;
+    if (rc && p && reg) fprintf(stderr, "%s\n", err.msg);
+    CHECK(rc == 0);
+    free(reg);
+    return p;
 }
 
 const char *temp_yaml(const char *name, const char *text)

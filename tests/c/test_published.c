@@ -10,18 +10,7 @@
 #include "cpg.h"
 #include "helpers.h"
 
-static tg_params *published(void)
-{
-    tg_params *p = calloc(1, sizeof *p);
-    tg_registry *reg = calloc(1, sizeof *reg);
-    yt_error err;
-    const char *files[] = { "params/models/taga1995-published.yaml", NULL };
-    int rc = load_params(files, NULL, p, reg, &err);
-    if (rc) fprintf(stderr, "%s\n", err.msg);
-    CHECK(rc == 0);
-    free(reg);
-    return p;
-}
+static tg_params *published(void) { return load_model("params/models/taga1995-published.yaml", NULL); }
 
 static tg_sense upright(const tg_params *p)
 {

@@ -6,18 +6,7 @@
 #include "check.h"
 #include "helpers.h"
 
-static tg_params *taga1991(const char *const *sets)
-{
-    tg_params *p = calloc(1, sizeof *p);
-    tg_registry *reg = calloc(1, sizeof *reg);
-    yt_error err;
-    const char *files[] = { "params/models/taga1991.yaml", NULL };
-    int rc = load_params(files, sets, p, reg, &err);
-    if (rc) fprintf(stderr, "%s\n", err.msg);
-    CHECK(rc == 0);
-    free(reg);
-    return p;
-}
+static tg_params *taga1991(const char *const *sets) { return load_model("params/models/taga1991.yaml", sets); }
 
 static tg_sense posed(const tg_params *p)
 {
