@@ -34,11 +34,11 @@ numerics:
   angular_velocity_filter: {mode: sensed, alpha: 0.9}
 
 contacts:
-  source: "thesis 2.2, 3.4.2 (heel and toe, the bottom ends of the foot's two parts); radius: calibrated, the same search (issue 21 correction (a))"
-  r_heel: {radius: 0.003891}
-  r_toe: {radius: 0.003891}
-  l_heel: {radius: 0.003891}
-  l_toe: {radius: 0.003891}
+  source: "thesis 2.2, 3.4.2 (heel and toe, the bottom ends of the foot's two parts)"
+  r_heel: {radius: 0.003891, source: {radius: "calibrated: the same search (issue 21 correction (a): the thesis gives no radius)"}}
+  r_toe: {radius: 0.003891, source: {radius: "calibrated: the same search (issue 21 correction (a): the thesis gives no radius)"}}
+  l_heel: {radius: 0.003891, source: {radius: "calibrated: the same search (issue 21 correction (a): the thesis gives no radius)"}}
+  l_toe: {radius: 0.003891, source: {radius: "calibrated: the same search (issue 21 correction (a): the thesis gives no radius)"}}
 
 corrections:
   source: "thesis 3.7 left out (issue 21 correction (a): their size, direction and point are not given, and none tried walks)"
