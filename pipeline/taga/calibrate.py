@@ -93,13 +93,18 @@ class GaitSpec:
         if extra:
             raise ValueError(f"objective (kind gait): unknown keys {sorted(extra)} (allowed: kind, weights, scales, target_speed)")
         w, sc = dict(cfg.get("weights") or {}), dict(cfg.get("scales") or {})
+        checks = gait.load_checks()
+        held = sorted(set(w) & gait.held_out_ids(checks)) + sorted(set(sc) & gait.held_out_ids(checks))
+        if held:
+            raise ValueError(f"objective (kind gait) names held-out checks {held}: a calibration may not score them "
+                             f"(objective: held_out in {gait.CHECKS_FILE.relative_to(ROOT)}, issue 23)")
         bad = sorted(set(w) - set(gaitobjective.WEIGHTS)) or sorted(set(sc) - set(gaitobjective.SCALES))
         if bad:
             raise ValueError(f"objective (kind gait): unknown terms or checks {bad} (weights: {sorted(gaitobjective.WEIGHTS)}; "
                              f"scales: {sorted(gaitobjective.SCALES)})")
         return cls({**gaitobjective.WEIGHTS, **{k: float(v) for k, v in w.items()}},
                    {**gaitobjective.SCALES, **{k: float(v) for k, v in sc.items()}},
-                   float(cfg.get("target_speed", gaitobjective.TARGET_SPEED)), gait.load_checks())
+                   float(cfg.get("target_speed", gaitobjective.TARGET_SPEED)), checks)
 
 
 @dataclass

@@ -46,7 +46,12 @@ In the 1995 model (params/models/taga1995-uncalibrated.yaml):
 Other definitions
 -----------------
 - Strides and stance: touchdowns and lift-offs of events.csv (debounced by the simulator,
-  `measure.debounce`). Cadence = 2 steps per stride, 120 / stride time (steps/min). Speed and
+  `measure.debounce`). A stride runs from a heel strike to the next of the same foot, and a
+  heel strike is a touchdown of a foot that lands ahead of the other foot (it has swung past
+  it since it was last down); a touchdown behind the other foot (a trailing foot that came down
+  again after its toe off, before swinging) is a re-contact, not a step, listed per foot and
+  counted per stride (`steps`, issue 23 item 2). Stance is every contact, re-contacts
+  included; toe off is the first lift-off. Cadence = 2 steps per stride, 120 / stride time (steps/min). Speed and
   stride length: the centre of gravity's forward travel over the stride. Double support: the
   share of the stride with both feet down (both periods together); flight: seconds with none.
 - Body: mass = sum of the segment masses (a scheduled `add_mass` is not counted); BW = m g;
@@ -58,6 +63,15 @@ Other definitions
   sample: the larger force); foot flat = first sample with heel and toe loaded, heel off = last
   sample with the heel loaded before lift-off, toe off = the lift-off, all in % of that foot's
   cycle. Heel loaded = share of stance with the heel point loaded.
+- Timing of a joint's peaks (`max_timing`, `min_timing`): % of the cycle of each stride's
+  maximum and minimum, averaged round the cycle (a circular mean: 99 % and 1 % give 0 %).
+- Thigh in space (`thigh_space`): hip flexion read with the pelvis upright, 90 deg - angle(thigh),
+  its peaks, and the share of the cycle in which angle(thigh) - pi/2, read as a hip joint angle,
+  is outside the hip's passive limit range: a pelvis tilted so that the hip joint stays inside
+  its limit does not hide a thigh swung behind it (issue 23 item 1).
+- Swing-foot clearance: the least height above the ground of the foot's lowest contact point
+  (its sphere's bottom with ODE contacts) over the middle half of each swing (25-75 % of the time
+  from toe off to the next heel strike).
 - Penetration: the contact points' positions from their segment's end points in the trace and
   the contact's `at`; penetration as the ground model measures it: with `ode_contact`
   radius - y (the contact sphere's overlap with y = 0, the depth ODE's contact joint acts on),
@@ -65,6 +79,14 @@ Other definitions
   The check uses the first (gait-checks.yaml names the path).
 - Ground force per foot (grf_<r|l>_x, _y) in BW: raw peaks and the peaks of a centred moving
   average over AVG_WINDOW_S (rounded to whole trace samples, the window used is in gait.json).
+  Its shape over each stance (`stance_shape`, % of stance from heel strike to toe off, the
+  averaged force): the first hump (the highest of the first half of stance), the second (of the
+  second half), the trough (the lowest between them), the braking (most negative fore-aft) and
+  propulsive (most positive) peaks, with when each falls. A single hump puts both humps and the
+  trough at mid stance; an impact spike puts the first hump at the start of stance.
+- Checks (params/sources/gait-checks.yaml): every band has both ends; a speed-dependent band is
+  interpolated at the card's speed. Each check is `allowed` (a calibration may score it) or
+  `held_out` (none may); the verdict line counts the two apart.
 - Torques per joint with a T_<joint> column (fixed joints excluded): RMS of the total T and of
   its rhythmic Tr, impedance Ti and passive-limit Tp terms over the analysed strides; each
   term's share = its RMS / RMS of T (terms can cancel, so these need not add to 1; `share_of_terms`
@@ -101,6 +123,7 @@ LOAD_BW = 0.01             # a contact point is loaded above 1 % of body weight
 AVG_WINDOW_S = 0.020       # moving average of the ground forces
 FINE_TRACE_S = 0.001       # a trace coarser than this gets a warning (force peaks, averages)
 SIDES = {"right": "r", "left": "l"}
+OBJECTIVE = ("allowed", "held_out")   # a check a calibration may score, or one it may not (issue 23 item 3)
 
 
 class GaitInputError(Exception):
@@ -173,6 +196,10 @@ def columns_needed(p: dict) -> list[str]:
             cols.append(f"Tv_{j}")
         if not spec.get("reaction", True) and spec.get("body1") in p["segments"]:
             cols.append(f"{spec['body1']}_th")
+    for side in SIDES:
+        thigh = hip_thigh(p, side)
+        if thigh:
+            cols.append(f"{thigh}_th")
     for c, spec in entries(p["contacts"]).items():
         seg = spec["segment"]
         cols += [f"F_{c}_y", f"{seg}_top_x", f"{seg}_top_y", f"{seg}_bot_x", f"{seg}_bot_y"]
@@ -180,6 +207,12 @@ def columns_needed(p: dict) -> list[str]:
     if trunk:
         cols.append(f"{trunk}_th")
     return list(dict.fromkeys(cols))
+
+
+def hip_thigh(params: dict, side: str) -> str | None:
+    """The thigh of a side's hinge hip (its body1), None without one."""
+    j = entries(params["joints"]).get(f"{SIDES[side]}_hip") or {}
+    return j.get("body1") if j.get("type") == "hinge" and j.get("body1") in entries(params["segments"]) else None
 
 
 def trunk_segment(params: dict) -> str | None:
@@ -361,7 +394,34 @@ def contact_intervals(events: list[dict], side: str, t_end: float, t_start: floa
 
 
 def heel_strikes(events: list[dict], side: str) -> np.ndarray:
+    """Every touchdown of a foot (steps and re-contacts alike): see steps()."""
     return np.array([float(e["t"]) for e in events if e["kind"] == "touchdown" and e["detail"] == side])
+
+
+def foot_x(run: Run, pos: dict[str, tuple[np.ndarray, np.ndarray, float]], side: str) -> np.ndarray | None:
+    """The forward position of a foot: the mean x of its contact points, per trace sample."""
+    xs = [pos[n][0] for n, c in entries(run.params["contacts"]).items() if c.get("foot") == side and n in pos]
+    return np.mean(xs, axis=0) if xs else None
+
+
+def steps(run: Run, pos: dict[str, tuple[np.ndarray, np.ndarray, float]]) -> dict[str, dict[str, np.ndarray]]:
+    """Each foot's touchdowns split into steps and re-contacts (issue 23 item 2). A touchdown is a
+    step (a heel strike, the start of a stride) when the foot lands ahead of the other foot, that
+    is, it has swung past it since it was last on the ground; a touchdown behind the other foot
+    (a trailing foot that lifted off and came down again before swinging) is a re-contact.
+    Without contact points for both feet every touchdown is a step."""
+    t = run.trace.t
+    x = {side: foot_x(run, pos, side) for side in SIDES}
+    out = {}
+    for side in SIDES:
+        other = "left" if side == "right" else "right"
+        td = heel_strikes(run.events, side)
+        if x[side] is None or x[other] is None or td.size == 0:
+            out[side] = {"steps": td, "recontacts": np.array([])}
+            continue
+        ahead = np.interp(td, t, x[side]) > np.interp(td, t, x[other])
+        out[side] = {"steps": td[ahead], "recontacts": td[~ahead]}
+    return out
 
 
 def end_time(run: Run) -> float:
@@ -428,6 +488,19 @@ def stat(values: list[float | None]) -> dict[str, Any]:
         return {"mean": None, "sd": None, "min": None, "max": None, "per_stride": list(values)}
     return {"mean": float(v.mean()), "sd": float(v.std(ddof=1)) if v.size > 1 else 0.0,
             "min": float(v.min()), "max": float(v.max()), "per_stride": list(values)}
+
+
+def timing_stat(values: list[float | None]) -> dict[str, Any]:
+    """stat() of times within the cycle (%), as a circular mean: 99 % and 1 % average to 0 %,
+    not to 50 % (the mean in [0, 100), the SD of the differences from it wrapped to +-50 %)."""
+    v = np.array([x for x in values if x is not None and math.isfinite(x)], dtype=float)
+    if v.size == 0:
+        return stat(values)
+    a = 2 * np.pi * v / 100.0
+    mu = float(np.mod(100.0 * math.atan2(np.sin(a).mean(), np.cos(a).mean()) / (2 * np.pi), 100.0))
+    d = np.mod(v - mu + 50.0, 100.0) - 50.0
+    return {"mean": mu, "sd": float(d.std(ddof=1)) if v.size > 1 else 0.0,
+            "min": float(v.min()), "max": float(v.max()), "per_stride": list(values), "circular": True}
 
 
 def normalise(t: np.ndarray, y: np.ndarray, t0: float, t1: float, n: int = NPCT) -> np.ndarray:
@@ -510,22 +583,29 @@ def kinematics(run: Run, side: str, strides: list[tuple[float, float]],
             "min": stat([float(c.min()) for c in curves]),
             "min_at_pct": stat([float(np.argmin(c)) for c in curves]),
             "range": stat([float(c.max() - c.min()) for c in curves]),
+            # when the peaks fall, 0-100 % read round the cycle (the 100 % sample is the next 0 %)
+            "max_timing": timing_stat([float(np.argmax(c[:-1])) for c in curves]),
+            "min_timing": timing_stat([float(np.argmin(c[:-1])) for c in curves]),
             "curve": curve_stat(curves),
         }
         if joint == "knee":
-            stance_pk, swing_pk, in_stop = [], [], []
+            stance_pk, swing_pk, swing_at, in_stop = [], [], [], []
             for (a, b), c in zip(strides, curves):
                 off = pct(liftoff_in(contacts, a, b), a, b)
                 if off is None:
                     stance_pk.append(None)
                     swing_pk.append(None)
+                    swing_at.append(None)
                 else:
                     stance_pk.append(float(c[: int(off / 2) + 1].max()))   # first half of stance
-                    swing_pk.append(float(c[int(math.ceil(off)):].max()))
+                    i0 = int(math.ceil(off))
+                    swing_pk.append(float(c[i0:].max()))
+                    swing_at.append(float(i0 + np.argmax(c[i0:])))
                 m = in_stride(t, a, b)
                 in_stop.append(100.0 * float(stop[m].mean()) if m.any() else None)
             block["stance_peak"] = stat(stance_pk)
             block["swing_peak"] = stat(swing_pk)
+            block["swing_peak_at_pct"] = stat(swing_at)
             block["in_extension_stop_pct"] = stat(in_stop)
         out[joint] = block
     return out
@@ -637,7 +717,47 @@ def penetration(run: Run, window: np.ndarray, strides: list[tuple[float, float]]
                           + " (m), the deepest sample of the analysed strides; max_below_ground: -y"}
 
 
-def ground_forces(run: Run, side: str, strides: list[tuple[float, float]], n_avg: int) -> dict[str, Any]:
+def stance_shape(t: np.ndarray, fy: np.ndarray, fx: np.ndarray, strides: list[tuple[float, float]],
+                 contacts: list[tuple[float, float]]) -> dict[str, Any]:
+    """The force's shape over each stance (heel strike to the first lift-off, 0-100 % of stance),
+    from the averaged forces (BW): the first hump (the highest of the first half of stance), the
+    second (of the second half), the trough (the lowest between the two humps), the braking
+    (most negative fore-aft) and propulsive (most positive) peaks, each with its % of stance. A
+    single hump puts both humps and the trough at once at mid stance; an impact spike, the first
+    hump at the start of stance."""
+    keys = ("first_peak", "second_peak", "trough", "braking_peak", "propulsive_peak")
+    vals: dict[str, list[float | None]] = {k: [] for k in keys}
+    at: dict[str, list[float | None]] = {k: [] for k in keys}
+    for a, b in strides:
+        lo = liftoff_in(contacts, a, b)
+        if lo is None or lo <= a:
+            for k in keys:
+                vals[k].append(None)
+                at[k].append(None)
+            continue
+        ts = np.linspace(a, lo, NPCT)
+        cy, cx = np.interp(ts, t, fy), np.interp(ts, t, fx)
+        h = NPCT // 2
+        i1 = int(np.argmax(cy[: h + 1]))
+        i2 = h + int(np.argmax(cy[h:]))
+        i3 = i1 + int(np.argmin(cy[i1: i2 + 1]))
+        i4, i5 = int(np.argmin(cx)), int(np.argmax(cx))
+        for k, i, c in (("first_peak", i1, cy), ("second_peak", i2, cy), ("trough", i3, cy),
+                        ("braking_peak", i4, cx), ("propulsive_peak", i5, cx)):
+            vals[k].append(float(c[i]))
+            at[k].append(float(i) * 100.0 / (NPCT - 1))
+    out: dict[str, Any] = {}
+    for k in keys:
+        out[k] = stat(vals[k])
+        out[f"{k}_at_pct"] = stat(at[k])
+    out["definition"] = ("% of stance (heel strike to lift-off), the averaged forces in BW; humps: highest of each "
+                         "half of stance, trough: lowest between them; braking: most negative, propulsive: most "
+                         "positive fore-aft force")
+    return out
+
+
+def ground_forces(run: Run, side: str, strides: list[tuple[float, float]], n_avg: int,
+                  contacts: list[tuple[float, float]] | None = None) -> dict[str, Any]:
     t = run.trace.t
     bw = body_mass(run.params) * gravity(run.params)
     s = SIDES[side]
@@ -650,7 +770,76 @@ def ground_forces(run: Run, side: str, strides: list[tuple[float, float]], n_avg
         out[key] = stat([float(fn(series[in_stride(t, a, b)])) for a, b in strides])
     out["vertical_curve_avg"] = curve_stat([normalise(t, ay, a, b) for a, b in strides])
     out["horizontal_curve_avg"] = curve_stat([normalise(t, ax, a, b) for a, b in strides])
+    if contacts is not None:
+        out["stance_shape"] = stance_shape(t, ay, ax, strides, contacts)
     return out
+
+
+def thigh_space(run: Run, side: str, strides: list[tuple[float, float]]) -> dict[str, Any] | None:
+    """The thigh's angle in space (issue 23 item 1): hip flexion (+) read with the pelvis upright,
+    -(angle(thigh) - 90 deg), so that a pelvis tilted to put the hip inside its limit does not
+    hide a thigh swung far behind the vertical; and the share of the cycle in which that angle,
+    as a joint angle (angle(thigh) - pi/2), lies outside the hip's passive limit range."""
+    thigh = hip_thigh(run.params, side)
+    if not thigh:
+        return None
+    t = run.trace.t
+    x = np.mod(run.trace[f"{thigh}_th"] - math.pi / 2 + math.pi, 2 * math.pi) - math.pi   # rad, + = behind
+    lim = entries(run.params["joints"])[f"{SIDES[side]}_hip"].get("limit") or {}
+    lo, hi = lim.get("lower"), lim.get("upper")
+    beyond = np.zeros(len(t), dtype=bool)
+    margin = np.full(len(t), np.inf)
+    if hi is not None:
+        beyond |= x > hi
+        margin = np.minimum(margin, hi - x)
+    if lo is not None:
+        beyond |= x < lo
+        margin = np.minimum(margin, x - lo)
+    flex = -np.degrees(x)
+    curves = [normalise(t, flex, a, b) for a, b in strides]
+    share, least = [], []
+    for a, b in strides:
+        m = in_stride(t, a, b)
+        share.append(100.0 * float(beyond[m].mean()) if m.any() else None)
+        least.append(float(np.degrees(margin[m].min())) if m.any() and (lo is not None or hi is not None) else None)
+    return {"segment": thigh, "peak_flexion": stat([float(c.max()) for c in curves]),
+            "peak_extension": stat([float(c.min()) for c in curves]),
+            "range": stat([float(c.max() - c.min()) for c in curves]),
+            "beyond_limit_pct": stat(share), "limit_margin_deg": stat(least),
+            "hip_limit_deg": {"extension": None if hi is None else -math.degrees(hi),
+                              "flexion": None if lo is None else -math.degrees(lo)},
+            "curve": curve_stat(curves),
+            "definition": "flexion + = 90 deg - angle(thigh) (deg): the hip angle with the pelvis upright"}
+
+
+def clearance(run: Run, side: str, strides: list[tuple[float, float]], contacts: list[tuple[float, float]],
+              pos: dict[str, tuple[np.ndarray, np.ndarray, float]]) -> dict[str, Any]:
+    """Swing-foot clearance: the height of the foot's lowest contact point above the ground (less
+    its radius with ODE contacts, the sphere's lowest point) over the middle half of each swing
+    (from 25 % to 75 % of the time from lift-off to the next heel strike), its least value."""
+    t = run.trace.t
+    model = ((run.params.get("world") or {}).get("ground") or {}).get("model", "ode_contact")
+    ys = [pos[n][1] - (pos[n][2] if model == "ode_contact" else 0.0)
+          for n, c in entries(run.params["contacts"]).items() if c.get("foot") == side and n in pos]
+    if not ys:
+        return {"mid_swing_min": stat([None] * len(strides))}
+    low = np.min(ys, axis=0)
+    out = []
+    for a, b in strides:
+        lo = liftoff_in(contacts, a, b)
+        if lo is None:
+            out.append(None)
+            continue
+        m = (t >= lo + 0.25 * (b - lo)) & (t <= lo + 0.75 * (b - lo))
+        out.append(float(low[m].min()) if m.any() else None)
+    return {"mid_swing_min": stat(out),
+            "definition": "m above the ground of the foot's lowest contact point (sphere bottom), 25-75 % of swing"}
+
+
+def steps_block(found: dict[str, np.ndarray], strides: list[tuple[float, float]]) -> dict[str, Any]:
+    rc = found["recontacts"]
+    return {"steps": int(found["steps"].size), "recontacts": [float(x) for x in rc],
+            "recontacts_per_stride": stat([float(np.sum((rc > a) & (rc < b))) for a, b in strides])}
 
 
 def torques(run: Run, window: np.ndarray) -> tuple[dict[str, Any], dict[str, Any]]:
@@ -738,7 +927,9 @@ def gait_card(run: Run, last: int | None = None, t_from: float | None = None) ->
     t = run.trace.t
     t_end = end_time(run)
     contacts = {side: contact_intervals(run.events, side, t_end, float(t[0])) for side in SIDES}
-    strides = {side: select_strides(heel_strikes(run.events, side), t_from, t_end, last) for side in SIDES}
+    pos = contact_positions(run)
+    found = steps(run, pos)
+    strides = {side: select_strides(found[side]["steps"], t_from, t_end, last) for side in SIDES}
     for side in SIDES:
         if len(strides[side]) < 1:
             raise GaitInputError(f"{run.path}: no complete {side} stride (heel strike to heel strike) "
@@ -764,8 +955,10 @@ def gait_card(run: Run, last: int | None = None, t_from: float | None = None) ->
             "ankle": "dorsiflexion + = neutral - th_ankle (deg), neutral: the sole (heel-toe line) perpendicular to the shank",
             "ankle_neutral_sole": {s: (v or {}).get("sole") for s, v in neutral.items()},
             "ankle_neutral_toe_line": {s: (v or {}).get("toe_line") for s, v in neutral.items()},
-            "cycle": "0-100 % from each foot's heel strike (touchdown in events.csv)"},
+            "cycle": "0-100 % from each foot's heel strike (a touchdown of events.csv ahead of the other foot; "
+                     "one behind it is a re-contact, not a step)"},
     }
+    card["steps"] = {side: steps_block(found[side], strides[side]) for side in SIDES}
     card["spatiotemporal"] = spatiotemporal(run, right, contacts["right"], contacts["left"], height)
     card["stance"] = {side: stance_block(strides[side], contacts[side]) for side in SIDES}
     card["kinematics"] = {side: kinematics(run, side, strides[side], contacts[side]) for side in SIDES}
@@ -779,7 +972,9 @@ def gait_card(run: Run, last: int | None = None, t_from: float | None = None) ->
     roll["touchdowns"] = len(firsts)
     card["rollover"] = roll
     card["penetration"] = penetration(run, window, right)
-    card["grf"] = {side: ground_forces(run, side, strides[side], n_avg) for side in SIDES}
+    card["grf"] = {side: ground_forces(run, side, strides[side], n_avg, contacts[side]) for side in SIDES}
+    card["thigh_space"] = {side: thigh_space(run, side, strides[side]) for side in SIDES}
+    card["clearance"] = {side: clearance(run, side, strides[side], contacts[side], pos) for side in SIDES}
     card["torques"], card["torques_summary"] = torques(run, window)
     card["energetics"] = energetics(run, right)
     card.update(trunk_and_com(run, right))
@@ -809,13 +1004,64 @@ def load_checks(path: Path = CHECKS_FILE) -> dict[str, Any]:
         raise GaitInputError(f"{path}: {e}") from e
     if not isinstance(doc, dict) or not isinstance(doc.get("checks"), list):
         raise GaitInputError(f"{path}: needs a list 'checks'")
+    seen = set()
     for i, c in enumerate(doc["checks"]):
-        for k in ("id", "label", "value", "band", "unit", "source"):
+        for k in ("id", "label", "value", "unit", "source", "objective"):
             if k not in c:
                 raise GaitInputError(f"{path}: checks.{i} needs '{k}'")
-        if not (isinstance(c["band"], list) and len(c["band"]) == 2):
-            raise GaitInputError(f"{path}: checks.{i}.band must be [lo, hi] (null for an open end)")
+        if c["id"] in seen:
+            raise GaitInputError(f"{path}: checks.{i}: id {c['id']!r} twice")
+        seen.add(c["id"])
+        if c["objective"] not in OBJECTIVE:
+            raise GaitInputError(f"{path}: checks.{i} ({c['id']}): objective {c['objective']!r} (allowed: {', '.join(OBJECTIVE)})")
+        if ("band" in c) == ("band_by_speed" in c):
+            raise GaitInputError(f"{path}: checks.{i} ({c['id']}): needs one of band, band_by_speed")
+        bands = [c["band"]] if "band" in c else (c["band_by_speed"] or {}).get("bands")
+        speeds = None if "band" in c else (c["band_by_speed"] or {}).get("speeds")
+        if "band_by_speed" in c and not (isinstance(speeds, list) and len(speeds) == 2 and speeds[0] < speeds[1]
+                                         and isinstance(bands, list) and len(bands) == 2):
+            raise GaitInputError(f"{path}: checks.{i} ({c['id']}): band_by_speed needs speeds: [slow, free] "
+                                 "and bands: [[lo, hi], [lo, hi]]")
+        for b in bands:
+            if not (isinstance(b, list) and len(b) == 2 and all(isinstance(x, (int, float)) for x in b) and b[0] <= b[1]):
+                raise GaitInputError(f"{path}: checks.{i} ({c['id']}): a band must be [lo, hi], both ends given, lo <= hi")
     return doc
+
+
+def band_at(check: dict[str, Any], speed: float | None) -> list[float]:
+    """A check's band; a speed-dependent one (band_by_speed) at the measured speed: each end
+    interpolated between the slow and the free-speed band, held at the nearer outside them (the
+    slow one when the speed is unknown)."""
+    if "band" in check:
+        return [float(x) for x in check["band"]]
+    (v0, v1), (b0, b1) = check["band_by_speed"]["speeds"], check["band_by_speed"]["bands"]
+    w = 0.0 if speed is None or not math.isfinite(speed) else min(1.0, max(0.0, (speed - v0) / (v1 - v0)))
+    return [float(b0[k] + w * (b1[k] - b0[k])) for k in (0, 1)]
+
+
+def card_speed(card: dict[str, Any]) -> float | None:
+    v = ((card.get("spatiotemporal") or {}).get("speed") or {}).get("mean")
+    return float(v) if isinstance(v, (int, float)) and math.isfinite(v) else None
+
+
+def allowed_checks(checks: dict[str, Any]) -> list[dict[str, Any]]:
+    """The checks a calibration may score (objective: allowed)."""
+    return [c for c in checks["checks"] if c["objective"] == "allowed"]
+
+
+def held_out_ids(checks: dict[str, Any]) -> set[str]:
+    return {c["id"] for c in checks["checks"] if c["objective"] == "held_out"}
+
+
+def verdict_counts(rows: list[dict[str, Any]]) -> dict[str, dict[str, int]]:
+    return {k: {"passed": sum(r["pass"] for r in rows if r["objective"] == k),
+                "total": sum(r["objective"] == k for r in rows)} for k in OBJECTIVE}
+
+
+def verdict_line(rows: list[dict[str, Any]]) -> str:
+    n = verdict_counts(rows)
+    return (f"{n['allowed']['passed']} of {n['allowed']['total']} allowed checks pass, "
+            f"{n['held_out']['passed']} of {n['held_out']['total']} held-out checks pass")
 
 
 def lookup(obj: Any, path: str) -> dict[str, Any]:
@@ -846,10 +1092,13 @@ def in_band(v: Any, band: list) -> bool:
 
 def evaluate_checks(card: dict[str, Any], checks: dict[str, Any]) -> list[dict[str, Any]]:
     rows = []
+    speed = card_speed(card)
     for c in checks["checks"]:
         vals = lookup(card, c["value"])
-        ok = bool(vals) and all(in_band(v, c["band"]) for v in vals.values())
-        rows.append({"id": c["id"], "label": c["label"], "unit": c["unit"], "band": c["band"],
+        band = band_at(c, speed)
+        ok = bool(vals) and all(in_band(v, band) for v in vals.values())
+        rows.append({"id": c["id"], "label": c["label"], "unit": c["unit"], "band": band,
+                     "band_by_speed": c.get("band_by_speed"), "objective": c["objective"],
                      "source": c["source"], "path": c["value"],
                      "value": vals.get("") if list(vals) == [""] else (vals or None),
                      "pass": ok})
@@ -889,15 +1138,23 @@ def fmt_value(v: Any, band: list | None = None) -> str:
         bad = next(k for k in v if k not in nums)
         return f"{short_key(bad)} n/a"
     lo, hi = band
-    worst = max(nums, key=lambda k: nums[k]) if hi is not None else min(nums, key=lambda k: nums[k])
+
+    def off(x: float) -> float:   # how far outside the band (negative: how far inside the nearer end)
+        d = []
+        if lo is not None:
+            d.append(lo - x)
+        if hi is not None:
+            d.append(x - hi)
+        return max(d) if d else 0.0
+    worst = max(nums, key=lambda k: off(nums[k]))
     return f"worst {short_key(worst)} {fmt_number(nums[worst])} (of {len(v)})"
 
 
 def fmt_band(b: list) -> str:
     lo, hi = b
     if lo is not None and hi is not None:
-        return f"{lo:g}" if lo == hi else f"{lo:g} - {hi:g}"
-    return f">= {lo:g}" if lo is not None else f"<= {hi:g}"
+        return f"{lo:.4g}" if lo == hi else f"{lo:.4g} - {hi:.4g}"
+    return f">= {lo:.4g}" if lo is not None else f"<= {hi:.4g}"
 
 
 def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]], out: Path) -> None:
@@ -1023,6 +1280,8 @@ def write_card(run_dir: str | Path, last: int | None = None, t_from: float | Non
     card["checks"] = rows
     card["checks_passed"] = sum(r["pass"] for r in rows)
     card["checks_total"] = len(rows)
+    card["verdict"] = verdict_counts(rows)
+    card["verdict_line"] = verdict_line(rows)
     card["checks_file"] = str(checks_file)
     if png:
         plot(clean(card), checks, rows, run.path / "gait.png")
@@ -1049,12 +1308,16 @@ def main(argv: list[str] | None = None) -> int:
         print(f"gait: {e}", file=sys.stderr)
         return 2
     rows = card["checks"]
-    for r in rows:
-        print(f"{'pass' if r['pass'] else 'FAIL'}  {r['label']:44s} {fmt_value(clean(r['value']), r['band']):>28s}  "
-              f"band {fmt_band(r['band'])} {r['unit']}")
+    for kind in OBJECTIVE:
+        print(f"-- {kind.replace('_', '-')} checks" + (" (a calibration may score them)" if kind == "allowed"
+                                                       else " (no calibration scores them)"))
+        for r in rows:
+            if r["objective"] == kind:
+                print(f"{'pass' if r['pass'] else 'FAIL'}  {r['label']:48s} {fmt_value(clean(r['value']), r['band']):>28s}  "
+                      f"band {fmt_band(r['band'])} {r['unit']}")
     for w in card["warnings"]:
         print(f"warning: {w}", file=sys.stderr)
-    print(f"{card['checks_passed']} of {card['checks_total']} checks pass; wrote {Path(a.run) / 'gait.json'}"
+    print(f"{card['verdict_line']}; wrote {Path(a.run) / 'gait.json'}"
           + ("" if a.no_png else f" and {Path(a.run) / 'gait.png'}"))
     return 0
 

@@ -12,10 +12,12 @@ Terms (all >= 0, lower is better):
   nocard    survived but not walking forward (no complete stride to judge, or a card speed below
             MIN_SPEED): 300 + 300 x (1 - distance / (MIN_SPEED x duration)), clipped to [300, 600];
             the checks are not counted, so that a backward or standing shuffle never pays
-  checks    for every check of the card, the distance of its value outside the band divided by
-            a scale (the band's width when both ends are given, else SCALES[id]); a check that
-            matches several values (each foot, each joint) counts their mean violation
-  failed    the number of checks that fail (a small step on top of the smooth distances)
+  checks    for every check of the card marked `objective: allowed` in gait-checks.yaml (the
+            held-out ones are never scored: issue 23 item 3), the distance of its value outside
+            the band (at the card's speed for a speed-dependent band) divided by a scale (the
+            band's width when it has one, else SCALES[id]); a check that matches several values
+            (each foot, each joint) counts their mean violation
+  failed    the number of allowed checks that fail (a small step on top of the smooth distances)
   speed     |speed - target| / 0.3 (target speed 1.2 m/s)
   cot       mechanical cost of transport / 0.25
   passive   mean over joints of the passive-limit torque share (RMS Tp / RMS T)
@@ -109,14 +111,17 @@ def violation(v: Any, band: list, scale: float) -> float:
 
 
 def check_terms(card: dict, checks: dict, scales: Mapping[str, float] = SCALES) -> tuple[float, int, dict[str, float]]:
+    """The allowed checks' violations (the held-out ones are not read)."""
     total, failed, per = 0.0, 0, {}
-    for c in checks["checks"]:
+    speed = gait.card_speed(card)
+    for c in gait.allowed_checks(checks):
         vals = gait.lookup(card, c["value"])
+        band = gait.band_at(c, speed)
         if not vals:
             x = 3.0
         else:
-            x = float(np.mean([violation(v, c["band"], scales.get(c["id"], 1.0)) for v in vals.values()]))
-        ok = bool(vals) and all(gait.in_band(v, c["band"]) for v in vals.values())
+            x = float(np.mean([violation(v, band, scales.get(c["id"], 1.0)) for v in vals.values()]))
+        ok = bool(vals) and all(gait.in_band(v, band) for v in vals.values())
         failed += not ok
         per[c["id"]] = round(x, 4)
         total += x
@@ -165,7 +170,7 @@ def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration:
         sh = [x for x in sh if isinstance(x, (int, float)) and math.isfinite(x)]
         t["passive"] = float(np.mean(sh)) if sh else 1.0
         t["track"] = track_term(card, checks) if weights.get("track", 0.0) else 0.0
-        t["passed"] = len(checks["checks"]) - t["failed"]
+        t["passed"] = len(gait.allowed_checks(checks)) - t["failed"]
     f = sum(weights.get(k, 0.0) * float(t[k]) for k in WEIGHTS)
     return f, t
 
