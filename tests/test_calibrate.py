@@ -112,6 +112,21 @@ def test_a_gait_objective_with_an_unknown_term_is_refused(tmp_path):
     assert "unknown terms or checks ['knees']" in r.stderr
 
 
+def test_a_gait_objective_naming_a_held_out_check_is_refused(tmp_path):
+    """Issue 23 item 3: the checks marked held_out in gait-checks.yaml are a test, never the
+    objective; a free file whose gait objective scales one is refused, naming it."""
+    bad = tmp_path / "bad.free.yaml"
+    raw = yaml.safe_load(HUMAN.read_text())
+    raw["model"] = str(HUMAN.parent / raw["model"])
+    raw["objective"]["scales"]["vertical_trough"] = 0.1
+    bad.write_text(yaml.safe_dump(raw))
+    r = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(bad), "--out", str(tmp_path / "o")],
+                       cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2
+    assert "names held-out checks ['vertical_trough']" in r.stderr
+    assert not (tmp_path / "o").exists() or not list((tmp_path / "o").iterdir())
+
+
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_until_ends_the_search_at_a_global_generation_then_finishes(tmp_path):
     out = tmp_path / "cal"

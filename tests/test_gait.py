@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -52,8 +53,8 @@ HEIGHT = 0.70 + 0.10 + 0.42 + 0.42 + ANKLE_HEIGHT
 # impact spike and a dip (the issue's one-hump force).
 PELVIS_TILT = 15.0                      # deg, forward
 RECONTACT = (0.03, 0.10)                # the right foot down again from 3 to 10 % of the cycle after toe off
-HUMAN_HIP = (52.5, -10.0, 87.5, 30.0)   # (% at peak extension, deg, % at peak flexion, deg)
-HUMAN_ANKLE = (62.5, -17.5, 47.5, 10.0)  # (% at peak plantarflexion, deg, % at peak dorsiflexion, deg)
+HUMAN_HIP = (52.0, -10.0, 88.0, 30.0)   # (% at peak extension, deg, % at peak flexion, deg)
+HUMAN_ANKLE = (62.0, -17.5, 48.0, 10.0)  # (% at peak plantarflexion, deg, % at peak dorsiflexion, deg)
 HUMPS = (1.18, 0.40)                    # vertical force A sin(pi s) + B sin(3 pi s) over stance s: trough A - B
 LIFT = 0.02                             # swing foot lift (m), a half sine over swing
 SPIKE_HUMP = (1.11, 1.2, 0.015, 0.012)  # one hump of 1.11 BW; impact of 1.2 BW at 15 ms, 12 ms wide
@@ -210,7 +211,7 @@ def write_posed_run(d: Path, human: bool = False, tilt: float = 0.0, recontact: 
             tr, ti, tp = torque_terms(t, s, j)
             cols |= {f"T_{s}_{j}": tr + ti + tp, f"Tr_{s}_{j}": tr, f"Ti_{s}_{j}": ti, f"Tp_{s}_{j}": tp,
                      f"th_{s}_{j}": joint_angle(t, s, j, human)}
-        f = stance_forces(t, s, "humps" if human else "spike" if spike else "sine")
+        f = stance_forces(t, s, "spike" if spike else "humps" if human else "sine")
         cols |= {f"grf_{s}_x": f["x"], f"grf_{s}_y": f["y"], f"F_{s}_heel_y": f["heel"], f"F_{s}_toe_y": f["toe"]}
     names = list(cols)
     np.savetxt(d / "trace.csv", np.column_stack([cols[n] for n in names]), delimiter=",",
@@ -412,6 +413,222 @@ def test_check_table(posed):
                                        f"{v['held_out']['passed']} of {v['held_out']['total']} held-out checks pass")
     assert (d / "gait.png").stat().st_size > 20000
     assert not list(d.glob("*.part"))
+
+
+# ---- issue 23: the new checks on a human-like posed walker, and the loopholes ---------------
+
+@pytest.fixture(scope="module")
+def human(tmp_path_factory) -> tuple[Path, dict]:
+    d = write_posed_run(tmp_path_factory.mktemp("human") / "run", human=True)
+    return d, gait.write_card(d, png=False)
+
+
+def rows_of(card: dict) -> dict[str, dict]:
+    return {r["id"]: r for r in card["checks"]}
+
+
+def fine_max(f, lo: float, hi: float) -> tuple[float, float]:
+    """(value, where) of a function's maximum on [lo, hi], on a fine grid."""
+    s = np.linspace(lo, hi, 200001)
+    y = f(s)
+    return float(y.max()), float(s[np.argmax(y)])
+
+
+def test_every_band_has_both_ends_a_source_and_an_objective():
+    checks = gait.load_checks()
+    for c in checks["checks"]:
+        bands = [c["band"]] if "band" in c else c["band_by_speed"]["bands"]
+        assert all(lo is not None and hi is not None and lo <= hi for lo, hi in bands), c["id"]
+        assert c["source"] and c["objective"] in ("allowed", "held_out")
+        if "NORMS" not in c["source"]:
+            assert "issue" in c["source"] or "choice" in c["source"], c["id"]
+    held = gait.held_out_ids(checks)
+    assert {"vertical_trough", "trunk_pitch_range", "thigh_peak_extension_in_space", "recontacts",
+            "heel_off", "swing_clearance", "braking_peak", "hip_peak_flexion_timing"} <= held
+    assert len(gait.allowed_checks(checks)) == 19 and not held & {c["id"] for c in gait.allowed_checks(checks)}
+
+
+def test_a_speed_dependent_band_follows_the_speed():
+    c = {"band_by_speed": {"speeds": [1.0, 1.35], "bands": [[90.0, 105.0], [100.0, 120.0]]}}
+    assert gait.band_at(c, 1.0) == [90.0, 105.0] and gait.band_at(c, 1.35) == [100.0, 120.0]
+    assert gait.band_at(c, 1.175) == pytest.approx([95.0, 112.5])
+    assert gait.band_at(c, 0.7) == [90.0, 105.0] and gait.band_at(c, 2.0) == [100.0, 120.0]
+    assert gait.band_at(c, None) == [90.0, 105.0]
+    assert gait.band_at({"band": [1, 2]}, 1.2) == [1.0, 2.0]
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"band": [None, 1.0]}, "both ends given"),
+    ({"objective": "maybe"}, "objective 'maybe'"),
+    ({"band_by_speed": {"speeds": [1.0, 1.35], "bands": [[1, 2], [1, 2]]}}, "one of band, band_by_speed"),
+])
+def test_a_bad_check_is_refused(tmp_path, change, message):
+    doc = yaml.safe_load(gait.CHECKS_FILE.read_text())
+    doc["checks"][0].update(change)
+    f = tmp_path / "checks.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    with pytest.raises(gait.GaitInputError, match=re.escape(message)):
+        gait.load_checks(f)
+    doc["checks"][0].pop("objective")
+    f.write_text(yaml.safe_dump(doc))
+    with pytest.raises(gait.GaitInputError, match="needs 'objective'"):
+        gait.load_checks(f)
+
+
+def test_peak_timing_is_read_round_the_cycle():
+    s = gait.timing_stat([99.0, 1.0, 99.0, 1.0])
+    assert s["mean"] == pytest.approx(0.0, abs=1e-9) or s["mean"] == pytest.approx(100.0, abs=1e-9)
+    assert s["sd"] == pytest.approx(math.sqrt(4 / 3))
+    assert gait.timing_stat([40.0, 50.0])["mean"] == pytest.approx(45.0)
+
+
+def test_the_human_like_walker_meets_every_held_out_check(human):
+    _, c = human
+    rows = rows_of(c)
+    failed = {k: r["value"] for k, r in rows.items() if r["objective"] == "held_out" and not r["pass"]}
+    assert failed == {}
+    assert c["verdict"]["held_out"] == {"passed": 26, "total": 26}
+
+
+def test_joint_peaks_and_their_timing(human, posed):
+    _, c = human
+    for side in ("right", "left"):
+        k = c["kinematics"][side]
+        assert k["hip"]["max"]["mean"] == pytest.approx(HUMAN_HIP[3], abs=0.01)
+        assert k["hip"]["max_timing"]["mean"] == pytest.approx(HUMAN_HIP[2], abs=1e-6)
+        assert k["hip"]["min"]["mean"] == pytest.approx(HUMAN_HIP[1], abs=0.01)
+        assert k["hip"]["min_timing"]["mean"] == pytest.approx(HUMAN_HIP[0], abs=1e-6)
+        assert k["hip"]["at_heel_strike"]["mean"] == pytest.approx(float(hip_flex(np.array(0.0), True)), abs=0.01)
+        assert k["ankle"]["max"]["mean"] == pytest.approx(HUMAN_ANKLE[3], abs=0.01)
+        assert k["ankle"]["max_timing"]["mean"] == pytest.approx(HUMAN_ANKLE[2], abs=1e-6)
+        assert k["ankle"]["min"]["mean"] == pytest.approx(HUMAN_ANKLE[1], abs=0.01)
+        assert k["ankle"]["min_timing"]["mean"] == pytest.approx(HUMAN_ANKLE[0], abs=1e-6)
+        assert k["knee"]["swing_peak_at_pct"]["mean"] == pytest.approx(KNEE_PEAK_PCT, abs=1e-6)
+    # the default walker's hip peaks at heel strike: 0 % read round the cycle (its strides give 0),
+    # outside NORMS's 80-95 %; its ankle's dorsiflexion peaks at 25 %, plantarflexion at 75 %
+    _, p = posed
+    assert p["kinematics"]["right"]["hip"]["max_timing"]["mean"] == pytest.approx(0.0, abs=1e-6)
+    assert p["kinematics"]["right"]["ankle"]["max_timing"]["mean"] == pytest.approx(25.0, abs=1e-6)
+    assert p["kinematics"]["right"]["ankle"]["min_timing"]["mean"] == pytest.approx(75.0, abs=1e-6)
+    r = rows_of(p)
+    assert not r["hip_peak_flexion_timing"]["pass"] and not r["ankle_peak_dorsiflexion_timing"]["pass"]
+    assert r["hip_peak_extension_timing"]["pass"] and r["knee_swing_peak_timing"]["pass"]
+
+
+def test_vertical_force_humps_trough_and_fore_aft_force(human):
+    _, c = human
+    f = lambda s: vertical_shape(s, "humps")                        # noqa: E731
+    first, at1 = fine_max(f, 0.0, 0.5)
+    second, at2 = fine_max(f, 0.5, 1.0)
+    trough = HUMPS[0] - HUMPS[1]                                      # at mid stance, by symmetry
+    for side in ("right", "left"):
+        s = c["grf"][side]["stance_shape"]
+        assert s["first_peak"]["mean"] == pytest.approx(first, abs=0.005)
+        assert s["first_peak_at_pct"]["mean"] == pytest.approx(100 * at1, abs=1.5)
+        assert s["second_peak"]["mean"] == pytest.approx(second, abs=0.005)
+        assert s["second_peak_at_pct"]["mean"] == pytest.approx(100 * at2, abs=1.5)
+        assert s["trough"]["mean"] == pytest.approx(trough, abs=0.005)
+        assert s["trough_at_pct"]["mean"] == pytest.approx(50.0, abs=1.0)
+        # fore-aft -0.2 sin(2 pi s): braking -0.2 at 25 % of stance, then propulsion 0.2 at 75 %
+        assert s["braking_peak"]["mean"] == pytest.approx(-0.2, abs=0.002)
+        assert s["braking_peak_at_pct"]["mean"] == pytest.approx(25.0, abs=1.0)
+        assert s["propulsive_peak"]["mean"] == pytest.approx(0.2, abs=0.002)
+        assert s["propulsive_peak_at_pct"]["mean"] == pytest.approx(75.0, abs=1.0)
+
+
+def test_trunk_heel_off_clearance_and_the_thigh_in_space(human, posed):
+    _, c = human
+    r = rows_of(c)
+    assert r["trunk_pitch_range"]["value"] == pytest.approx(2 * TRUNK_AMP, abs=0.01) and r["trunk_pitch_range"]["pass"]
+    assert r["heel_off"]["value"]["right"] == pytest.approx(HEEL_OFF * 100, abs=0.15)
+    # the swing foot: lifted LIFT sin(pi u) over swing u, its spheres' bottoms at 0 in stance:
+    # the least over the middle half of swing is at u = 1/4 and 3/4
+    for side in ("right", "left"):
+        assert c["clearance"][side]["mid_swing_min"]["mean"] == pytest.approx(LIFT * math.sin(math.pi / 4), abs=1e-4)
+        th = c["thigh_space"][side]
+        assert th["peak_extension"]["mean"] == pytest.approx(HUMAN_HIP[1], abs=0.01)   # pelvis upright
+        assert th["beyond_limit_pct"]["mean"] == 0.0
+        assert th["hip_limit_deg"]["extension"] == pytest.approx(-math.degrees(0.35))
+    assert c["com"]["vertical_excursion"]["mean"] == pytest.approx(2 * COM_AMP, abs=1e-4) and r["com_excursion"]["pass"]
+    # the default walker's left foot lies on the ground through its swing: no clearance
+    _, p = posed
+    assert p["clearance"]["left"]["mid_swing_min"]["mean"] == pytest.approx(0.0, abs=1e-9)
+    assert not rows_of(p)["swing_clearance"]["pass"]
+
+
+def test_loophole_a_tilted_pelvis_hides_the_thigh_behind_its_limit(tmp_path):
+    """Issue 23: the hip's joint angle and its passive-limit share pass with a pelvis tilted
+    forward, while the thigh in space swings past the limit; the thigh checks catch it."""
+    c = gait.write_card(write_posed_run(tmp_path / "run", human=True, tilt=PELVIS_TILT), png=False)
+    r = rows_of(c)
+    assert r["hip_peak_extension"]["pass"] and r["hip_peak_extension"]["value"]["right"] == pytest.approx(-10.0, abs=0.01)
+    # the hips' passive-limit shares are 0 (the knees' pulse fails that check, as on the default walker)
+    assert r["passive_limit_share"]["value"]["r_hip"] == 0.0 and r["passive_limit_share"]["value"]["l_hip"] == 0.0
+    for side in ("right", "left"):
+        th = c["thigh_space"][side]
+        assert th["peak_extension"]["mean"] == pytest.approx(HUMAN_HIP[1] - PELVIS_TILT, abs=0.01)
+        ph = np.linspace(0, 1, 1_000_001)[:-1]
+        beyond = 100 * float(np.mean(np.radians(PELVIS_TILT - hip_flex(ph, True)) > 0.35))
+        assert th["beyond_limit_pct"]["mean"] == pytest.approx(beyond, abs=0.2)
+        assert beyond > 5
+    assert not r["thigh_peak_extension_in_space"]["pass"] and not r["thigh_beyond_hip_limit"]["pass"]
+
+
+def test_loophole_a_re_contact_is_not_a_step(tmp_path):
+    """Issue 23: a trailing foot that comes down again behind the other after its toe off was
+    counted as a step (a stride's start); it is now a re-contact, and the check fails on it."""
+    d = write_posed_run(tmp_path / "run", human=True, recontact=True)
+    run = gait.load_run(d)
+    touchdowns = gait.heel_strikes(run.events, "right")
+    old = gait.select_strides(touchdowns, 1.0, 7.2, 4)            # every touchdown a stride's start
+    assert np.mean([120 / (b - a) for a, b in old]) > 200
+    c = gait.write_card(d, png=False)
+    assert c["spatiotemporal"]["cadence"]["mean"] == pytest.approx(120.0, rel=1e-6)
+    assert c["analysis"]["strides"]["right"] == [[3.0, 4.0], [4.0, 5.0], [5.0, 6.0], [6.0, 7.0]]
+    st = c["steps"]
+    assert st["right"]["recontacts_per_stride"]["mean"] == 1.0 and st["left"]["recontacts_per_stride"]["mean"] == 0.0
+    assert st["right"]["recontacts"][:2] == pytest.approx([STANCE + RECONTACT[0], 1 + STANCE + RECONTACT[0]])
+    assert st["right"]["steps"] + len(st["right"]["recontacts"]) == touchdowns.size
+    # the foot is down again for 7 % of the cycle: stance counts it, toe off is the first lift-off
+    assert c["stance"]["right"]["stance_pct"]["mean"] == pytest.approx(100 * (STANCE + RECONTACT[1] - RECONTACT[0]), abs=1e-6)
+    assert c["stance"]["right"]["toe_off_pct"]["mean"] == pytest.approx(100 * STANCE, abs=1e-6)
+    r = rows_of(c)
+    assert not r["recontacts"]["pass"] and r["recontacts"]["value"] == {"right": 1.0, "left": 0.0}
+
+
+def test_loophole_a_one_hump_force_with_an_impact_spike(tmp_path, posed):
+    """Issue 23: a vertical force of an impact spike, a dip and a single mid-stance hump met the
+    card's ceiling; its shape checks catch it (and the plain half-sine's single hump)."""
+    c = gait.write_card(write_posed_run(tmp_path / "run", human=True, spike=True), png=False)
+    r = rows_of(c)
+    for side in ("right", "left"):
+        s = c["grf"][side]["stance_shape"]
+        assert c["grf"][side]["vertical_peak_avg"]["max"] < 1.6                 # the old card's ceiling
+        assert s["first_peak_at_pct"]["mean"] < 10                               # the impact, not a hump
+        assert s["trough"]["mean"] < 0.5 and s["trough_at_pct"]["mean"] < 15      # the dip after it
+        assert s["second_peak"]["mean"] == pytest.approx(SPIKE_HUMP[0], abs=0.01)
+        assert s["second_peak_at_pct"]["mean"] == pytest.approx(50.0, abs=1.0)  # mid stance
+    for k in ("vertical_first_hump_timing", "vertical_trough", "vertical_trough_timing", "vertical_second_hump_timing"):
+        assert not r[k]["pass"], k
+    # the default walker's half sine: one hump of BW_PEAK at mid stance, both humps and the
+    # trough there at once
+    _, p = posed
+    s = p["grf"]["right"]["stance_shape"]
+    for k in ("first_peak", "second_peak", "trough"):
+        assert s[k]["mean"] == pytest.approx(BW_PEAK, abs=0.002) and s[f"{k}_at_pct"]["mean"] == pytest.approx(50.0)
+    pr = rows_of(p)
+    assert not pr["vertical_first_hump_timing"]["pass"] and not pr["vertical_trough"]["pass"]
+
+
+def test_the_objective_scores_the_allowed_checks_only(posed):
+    from pipeline.taga import gaitobjective
+    _, c = posed
+    checks = gait.load_checks()
+    total, failed, per = gaitobjective.check_terms(c, checks)
+    allowed = [x["id"] for x in gait.allowed_checks(checks)]
+    assert list(per) == allowed
+    assert failed == sum(not r["pass"] for r in c["checks"] if r["objective"] == "allowed")
+    assert failed < sum(not r["pass"] for r in c["checks"])     # the held-out failures are not counted
 
 
 # ---- the command line -----------------------------------------------------------------------
