@@ -1157,6 +1157,24 @@ def fmt_band(b: list) -> str:
     return f">= {lo:.4g}" if lo is not None else f"<= {hi:.4g}"
 
 
+KEYPOINT_SD_DEG = 5.0      # NORMS.md's joint-angle key points are means, "SD about 5 deg"
+
+
+def corridor(points: list[dict[str, Any]], unit: str, widen: float = 0.0, wrap: bool = True,
+             anchors: list[tuple[float, float]] = ()) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """NORMS.md's band over the whole cycle from its key points: at each point's centre (% of the
+    cycle) its range widened by `widen` each side, joined linearly between points (round the cycle
+    when `wrap`), plus `anchors` (pct, value) where the band is one value (a foot's force in
+    swing). The joining is a drawing choice: NORMS.md gives the points only."""
+    pts = sorted([(0.5 * (k["pct"][0] + k["pct"][1]), k[unit][0] - widen, k[unit][1] + widen) for k in points]
+                 + [(a, v, v) for a, v in anchors])
+    if wrap and pts:
+        pts = [(p - 100.0, lo, hi) for p, lo, hi in pts[-1:]] + pts + [(p + 100.0, lo, hi) for p, lo, hi in pts[:1]]
+    x = np.linspace(0, 100, NPCT)
+    px, lo, hi = (np.array(v, dtype=float) for v in zip(*pts))
+    return x, np.interp(x, px, lo), np.interp(x, px, hi)
+
+
 def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]], out: Path) -> None:
     import matplotlib
     matplotlib.use("Agg")
@@ -1164,8 +1182,8 @@ def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]
     from matplotlib.patches import Rectangle
 
     x = np.linspace(0, 100, NPCT)
-    fig = plt.figure(figsize=(17, 12.5))
-    gs = fig.add_gridspec(3, 3, height_ratios=[1, 1, 1.25], hspace=0.42, wspace=0.22)
+    fig = plt.figure(figsize=(17, 21))
+    gs = fig.add_gridspec(4, 3, height_ratios=[1, 1, 1, 2.6], hspace=0.42, wspace=0.22)
     colors = {"right": "tab:blue", "left": "tab:orange"}
     styles = {"right": "-", "left": "--"}
     titles = {"hip": "hip flexion (+) / extension (-)", "knee": "knee flexion",
@@ -1173,6 +1191,9 @@ def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]
     kp = checks.get("keypoints", {})
     for i, joint in enumerate(("hip", "knee", "ankle")):
         ax = fig.add_subplot(gs[0, i])
+        if kp.get(joint):
+            cx, clo, chi = corridor(kp[joint], "deg", KEYPOINT_SD_DEG)
+            ax.fill_between(cx, clo, chi, color="0.8", alpha=0.6, lw=0, zorder=0)
         for k in kp.get(joint, []):
             (p0, p1), (d0, d1) = k["pct"], k["deg"]
             if p1 - p0 < 2:
@@ -1197,12 +1218,17 @@ def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]
         ax.grid(alpha=0.3)
         if i == 0:
             ax.add_patch(Rectangle((0, 0), 0, 0, color="0.55", alpha=0.45, label="human key points, mean (NORMS.md)"))
+            ax.add_patch(Rectangle((0, 0), 0, 0, color="0.8", alpha=0.6,
+                                   label="human band over the cycle (key points +- SD, joined)"))
             ax.plot([], [], "k:", lw=1, label="toe off (mean)")
             fig.legend(*ax.get_legend_handles_labels(), loc="upper center", ncol=4, fontsize=9,
                        bbox_to_anchor=(0.5, 0.955), frameon=False)
     gk = checks.get("grf_keypoints", {})
     for i, (key, name) in enumerate((("vertical", "vertical ground force"), ("horizontal", "horizontal ground force"))):
         ax = fig.add_subplot(gs[1, i])
+        if gk.get(key):
+            cx, clo, chi = corridor(gk[key], "bw", 0.0, wrap=False, anchors=[(0.0, 0.0), (60.0, 0.0), (100.0, 0.0)])
+            ax.fill_between(cx, clo, chi, color="0.8", alpha=0.6, lw=0, zorder=0, label="human band (NORMS.md, joined)")
         for k in gk.get(key, []):
             (p0, p1), (b0, b1) = k["pct"], k["bw"]
             ax.add_patch(Rectangle((p0, b0), p1 - p0, b1 - b0, color="0.55", alpha=0.45, lw=0, zorder=1))
@@ -1237,14 +1263,62 @@ def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]
     ax.grid(alpha=0.3, axis="y")
     ax.set_ylim(0, ax.get_ylim()[1] * 1.3)
     ax.legend(fontsize=8, ncol=2, loc="upper left", framealpha=0.9)
-    ax = fig.add_subplot(gs[2, :])
+    ax = fig.add_subplot(gs[2, 0])
+    hip = kp.get("hip")
+    if hip:
+        cx, clo, chi = corridor(hip, "deg", KEYPOINT_SD_DEG)
+        ax.fill_between(cx, clo, chi, color="0.8", alpha=0.6, lw=0, zorder=0, label="human hip band (NORMS.md)")
+    for side in SIDES:
+        th = (card.get("thigh_space") or {}).get(side)
+        if not th:
+            continue
+        mu = np.array(th["curve"]["mean"])
+        ax.plot(x, mu, color=colors[side], ls=styles[side], lw=1.6, label=f"{side} thigh in space")
+        blk = card["kinematics"][side].get("hip")
+        if blk:
+            ax.plot(x, blk["curve"]["mean"], color=colors[side], ls=":", lw=1.0, label=f"{side} hip joint angle")
+        ext = (th.get("hip_limit_deg") or {}).get("extension")
+        if ext is not None and side == "right":
+            ax.axhline(ext, color="tab:red", lw=1, ls="-.", label="hip's passive extension limit")
+    ax.axhline(0, color="k", lw=0.5)
+    ax.set_xlim(0, 100)
+    ax.set_title("thigh in space (pelvis upright), hip's limit", fontsize=11)
+    ax.set_xlabel("gait cycle (% from heel strike)")
+    ax.set_ylabel("flexion (+) (deg)")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7.5, loc="best")
+    ax = fig.add_subplot(gs[2, 1])
+    for side in SIDES:
+        sh = (card["grf"][side].get("stance_shape") or {})
+        if not sh:
+            continue
+        for k, mk in (("first_peak", "^"), ("trough", "v"), ("second_peak", "^")):
+            if sh[k]["mean"] is not None:
+                ax.plot(sh[f"{k}_at_pct"]["mean"], sh[k]["mean"], mk, color=colors[side], ms=8)
+    band = {r["id"]: r["band"] for r in rows}
+    for cid, pid, lab in (("vertical_first_hump", "vertical_first_hump_timing", "first hump"),
+                          ("vertical_trough", "vertical_trough_timing", "trough"),
+                          ("vertical_second_hump", "vertical_second_hump_timing", "second hump")):
+        if cid in band and pid in band:
+            (p0, p1), (b0, b1) = band[pid], band[cid]
+            ax.add_patch(Rectangle((p0, b0), p1 - p0, b1 - b0, color="0.55", alpha=0.45, lw=0))
+            ax.text(0.5 * (p0 + p1), b1 + 0.02, lab, ha="center", fontsize=8)
+    ax.set_xlim(0, 100)
+    ax.set_title("vertical force: humps, trough vs check bands", fontsize=11)
+    ax.set_xlabel("% of stance (heel strike to toe off)")
+    ax.set_ylabel("force (body weights)")
+    ax.grid(alpha=0.3)
+    ax = fig.add_subplot(gs[3, :])
     ax.axis("off")
-    lines = [f"{'check':44s} {'value':>28s}   {'band':>12s} {'unit':13s} verdict"]
-    for r in rows:
-        lines.append(f"{r['label'][:44]:44s} {fmt_value(r['value'], r['band'])[:28]:>28s}   "
-                     f"{fmt_band(r['band']):>12s} {r['unit'][:13]:13s} {'pass' if r['pass'] else 'FAIL'}")
-    passed = sum(r["pass"] for r in rows)
-    lines.append(f"{passed} of {len(rows)} checks pass")
+    lines = [f"{'check':50s} {'value':>28s}   {'band':>17s} {'unit':13s} verdict"]
+    for kind in OBJECTIVE:
+        lines.append(f"-- {kind.replace('_', '-')} checks" + (" (a calibration may score them)" if kind == "allowed"
+                                                             else " (no calibration scores them)"))
+        for r in rows:
+            if r["objective"] == kind:
+                lines.append(f"{r['label'][:50]:50s} {fmt_value(r['value'], r['band'])[:28]:>28s}   "
+                             f"{fmt_band(r['band']):>17s} {r['unit'][:13]:13s} {'pass' if r['pass'] else 'FAIL'}")
+    lines.append(verdict_line(rows))
     ax.text(0.0, 1.0, "\n".join(lines), family="monospace", fontsize=8.6, va="top", ha="left",
             transform=ax.transAxes)
     st, tr = card["spatiotemporal"], card.get("trunk", {})
@@ -1259,7 +1333,9 @@ def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]
             "filter torque RMS: " + ("n/a (no Tf_ column)" if card["filter_torque"]["rms"] is None else
                                      ", ".join(f"{k} {v:.1f}" for k, v in card["filter_torque"]["rms"].items())[:40]),
             f"trace every {card['analysis']['trace_every'] * 1000:.2f} ms"]
-    ax.text(0.78, 1.0, "\n".join(info), family="monospace", fontsize=8.6, va="top", ha="left", transform=ax.transAxes)
+    ax = fig.add_subplot(gs[2, 2])
+    ax.axis("off")
+    ax.text(0.0, 1.0, "\n".join(info), family="monospace", fontsize=8.6, va="top", ha="left", transform=ax.transAxes)
     a = card["analysis"]
     shown = "/".join(Path(card["run"]).parts[-2:])  # scenario/key, not the folder it sits in
     fig.suptitle(f"Gait card: {card['model']} ({shown}), last {len(a['strides']['right'])} strides "
