@@ -664,7 +664,7 @@ def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
         rows.append({"name": name, "model": model, "description": (params.get("model") or {}).get("description"),
                      "kinds": kinds, "calibrated": kinds.get("calibrated", 0), "values": sum(kinds.values()),
                      "functions": fn, "card": card, "figure": f"walker_{name}_gait"})
-    return Part(context={"walker_rows": rows}, numbers={"walkers": [
+    return Part(context={"walker_rows": rows, "walker_cards": G.walkers_side_by_side(rows)}, numbers={"walkers": [
         {k: r[k] for k in ("name", "model", "kinds", "calibrated")} | {
             "baseline": (r["functions"] or {}).get("baseline"), "taga_like": (r["functions"] or {}).get("taga_like"),
             "reasons": (r["functions"] or {}).get("reasons"), "knockouts": (r["functions"] or {}).get("knockouts"),

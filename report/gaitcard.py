@@ -28,8 +28,29 @@ def human(source: str) -> str:
 def rows(card: dict[str, Any]) -> list[dict[str, Any]]:
     """The checks as the report prints them."""
     return [{"label": c["label"], "value": fmt_value(c["value"], c["band"]), "band": fmt_band(c["band"]),
-             "unit": c["unit"], "pass": bool(c["pass"]), "human": human(c.get("source", ""))}
+             "unit": c["unit"], "pass": bool(c["pass"]), "human": human(c.get("source", "")),
+             "objective": c.get("objective", "allowed")}
             for c in card.get("checks") or []]
+
+
+def walkers_side_by_side(walker_rows: list[dict[str, Any]]) -> dict[str, list[dict[str, Any]]]:
+    """Each check (in the first card's order) with every shipped walker's value and verdict
+    (None where a walker has no card), allowed and held-out checks apart (issue 23 item 5);
+    from the walkers' cards as pipeline/taga/functions.py keeps them."""
+    order: list[str] = []
+    meta: dict[str, dict[str, Any]] = {}
+    cells: dict[str, dict[str, dict[str, Any]]] = {}
+    for w in walker_rows:
+        for c in ((w.get("card") or {}).get("checks") or []):
+            if c["id"] not in meta:
+                order.append(c["id"])
+                meta[c["id"]] = {k: c.get(k) for k in ("label", "objective", "unit")}
+            cells.setdefault(c["id"], {})[w["name"]] = {"value": c["value"], "band": c["band"], "pass": c["pass"]}
+    out: dict[str, list[dict[str, Any]]] = {"allowed": [], "held_out": []}
+    for cid in order:
+        row = {"id": cid, **meta[cid], "cells": [cells[cid].get(w["name"]) for w in walker_rows]}
+        out["held_out" if meta[cid]["objective"] == "held_out" else "allowed"].append(row)
+    return out
 
 
 def mean(card: dict[str, Any], *path: str) -> float | None:
@@ -67,7 +88,8 @@ def section(res: Path, cfg: dict, fig_dir: Path, fig_root: Path) -> dict[str, An
          "strides": len((a.get("strides") or {}).get("right") or []), "from": a.get("from"), "outcome": card.get("outcome"),
          "passed": card.get("checks_passed"), "total": card.get("checks_total"), "rows": rows(card),
          "spatiotemporal": st, "body": card.get("body"), "warnings": card.get("warnings") or [],
-         "failed": [r["label"] for r in rows(card) if not r["pass"]]}
+         "failed": [r["label"] for r in rows(card) if not r["pass"]],
+         "verdict": card.get("verdict"), "verdict_line": card.get("verdict_line")}
     numbers = {"gait": {"passed": g["passed"], "total": g["total"], "spatiotemporal": st,
                         "checks": [{k: c.get(k) for k in ("id", "value", "band", "pass")} for c in card.get("checks") or []]}}
     return {"context": {"gait": g}, "numbers": numbers, "figs": figs}

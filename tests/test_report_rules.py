@@ -104,6 +104,18 @@ def test_the_gait_section_reads_the_card_and_leaves_out_the_project_bookkeeping(
     assert gaitcard.section(tmp_path, {}, figs, tmp_path / "report")["context"] == {"gait": None}
 
 
+def test_the_walkers_cards_side_by_side_keep_the_held_out_checks_apart():
+    """Issue 23 item 5: each check with every walker's value and verdict, held-out checks apart."""
+    card = lambda v, ok: {"made": True, "checks": [                         # noqa: E731
+        {"id": "speed", "label": "speed", "objective": "allowed", "pass": True, "value": "1.2", "band": "1 - 1.5", "unit": "m/s"},
+        {"id": "trough", "label": "trough", "objective": "held_out", "pass": ok, "value": v, "band": "0.7 - 0.85", "unit": "BW"}]}
+    rows = [{"name": "a", "card": card("0.80", True)}, {"name": "b", "card": card("0.57", False)}, {"name": "c", "card": {"made": False}}]
+    t = gaitcard.walkers_side_by_side(rows)
+    assert [r["id"] for r in t["allowed"]] == ["speed"] and [r["id"] for r in t["held_out"]] == ["trough"]
+    assert t["held_out"][0]["cells"] == [{"value": "0.80", "band": "0.7 - 0.85", "pass": True},
+                                         {"value": "0.57", "band": "0.7 - 0.85", "pass": False}, None]
+
+
 def test_a_gait_run_traces_at_its_own_interval():
     cfg = pconfig.load({"quick": "0"})
     run = pconfig.gait_run(cfg)

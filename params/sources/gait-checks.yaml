@@ -30,7 +30,7 @@ checks:
     band: [1.0, 1.5]
     unit: m/s
     objective: allowed
-    source: "NORMS.md Spatio-temporal (slow ~1.0, free speed ~1.3-1.4 m/s); 1.5: issue 12 item 2"
+    source: "NORMS.md Spatio-temporal (slow ~1.0, free speed ~1.3-1.4 m/s); issue 12 item 2 (the upper end, 1.5)"
   - id: cadence
     label: cadence
     value: spatiotemporal.cadence.mean
@@ -129,7 +129,7 @@ checks:
     band: [0.0, 5.0]
     unit: "% cycle"
     objective: held_out
-    source: "issue 23 item 1 (the thigh in space against its hip's passive limit); < 5 % of the cycle as for the knee's stop (issue 12 item 2)"
+    source: "issue 23 item 1 (the thigh in space against its hip's passive limit); issue 12 item 2 (< 5 % of the cycle, as for the knee's stop)"
   - id: knee_swing_peak
     label: knee swing peak flexion
     value: kinematics.*.knee.swing_peak.mean
@@ -207,7 +207,7 @@ checks:
     band: [95.0, 100.0]
     unit: "% touchdowns"
     objective: allowed
-    source: "NORMS.md Foot roll-over (heel strike at 0 %); 95: issue 12 item 2"
+    source: "NORMS.md Foot roll-over (heel strike at 0 %); issue 12 item 2 (the lower end, 95)"
   - id: heel_loaded
     label: heel loaded, share of stance
     value: rollover.*.heel_loaded_pct_of_stance.mean
@@ -335,7 +335,7 @@ checks:
     band: [0.5, 3.0]
     unit: N m/kg
     objective: allowed
-    source: "NORMS.md Joint moments (peaks 0.5-1.6 N m/kg: 0.5 the smallest); 3.0: issue 12 item 2"
+    source: "NORMS.md Joint moments (peaks 0.5-1.6 N m/kg: 0.5 the smallest); issue 12 item 2 (the upper end, 3.0)"
   - id: cost_of_transport
     label: mechanical cost of transport
     value: energetics.cost_of_transport.mean

@@ -200,7 +200,12 @@ def gait_card(run: Path, t_from: float) -> dict[str, Any]:
     except G.GaitInputError as e:
         return {"made": False, "why": str(e)}
     return {"made": True, "passed": card["checks_passed"], "total": card["checks_total"],
-            "failed": [c["label"] for c in card["checks"] if not c["pass"]]}
+            "failed": [c["label"] for c in card["checks"] if not c["pass"]],
+            "verdict": card.get("verdict"), "verdict_line": card.get("verdict_line"),
+            # each check's value and verdict, for the report's side-by-side card of the walkers
+            "checks": [{"id": c["id"], "label": c["label"], "objective": c.get("objective"), "pass": c["pass"],
+                        "value": G.fmt_value(c["value"], c["band"]), "band": G.fmt_band(c["band"]), "unit": c["unit"]}
+                       for c in card["checks"]]}
 
 
 def check(taga: Path, model: Path, out: Path, at: float, after: float, jobs: int,
