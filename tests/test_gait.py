@@ -5,6 +5,7 @@ from __future__ import annotations
 import csv
 import json
 import math
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -44,13 +45,46 @@ ANKLE_HEIGHT = 0.1 * math.sin(REAR_ANGLE)
 HEIGHT = 0.70 + 0.10 + 0.42 + 0.42 + ANKLE_HEIGHT
 
 
+# The variants of the posed walker (issue 23): `human` moves the hip and ankle peaks to NORMS.md's
+# points of the cycle, gives the vertical force two humps, lifts the swing foot and keeps the
+# feet out of the ground; `tilt` tilts the pelvis forward by that many degrees (the hip's joint
+# angle unchanged, the thigh in space further back); `recontact` puts each right foot down again,
+# behind the left, soon after its toe off; `spike` gives the vertical force a single hump after an
+# impact spike and a dip (the issue's one-hump force).
+PELVIS_TILT = 15.0                      # deg, forward
+RECONTACT = (0.03, 0.10)                # the right foot down again from 3 to 10 % of the cycle after toe off
+HUMAN_HIP = (52.0, -10.0, 88.0, 30.0)   # (% at peak extension, deg, % at peak flexion, deg)
+HUMAN_ANKLE = (62.0, -17.5, 48.0, 10.0)  # (% at peak plantarflexion, deg, % at peak dorsiflexion, deg)
+HUMPS = (1.18, 0.40)                    # vertical force A sin(pi s) + B sin(3 pi s) over stance s: trough A - B
+LIFT = 0.02                             # swing foot lift (m), a half sine over swing
+SPIKE_HUMP = (1.11, 1.2, 0.015, 0.012)  # one hump of 1.11 BW; impact of 1.2 BW at 15 ms, 12 ms wide
+FOOT_AHEAD = 0.3                        # where a foot lands, ahead of the centre of gravity (m)
+
+
 def phase(t: np.ndarray, side: str) -> np.ndarray:
     return np.mod(t / T - (0.5 if side == "l" else 0.0), 1.0)
 
 
-def hip_flex(ph): return HIP_MEAN + HIP_AMP * np.cos(2 * np.pi * ph)
+def peaks(ph, p_min, v_min, p_max, v_max):
+    """A periodic curve with one minimum v_min at p_min % and one maximum v_max at p_max %, half
+    cosines between them."""
+    a, b = p_min / 100, p_max / 100
+    up = np.mod(ph - a, 1.0)                 # from the minimum on
+    span = np.mod(b - a, 1.0)
+    rise = 0.5 - 0.5 * np.cos(np.pi * np.clip(up / span, 0, 1))
+    fall = 0.5 + 0.5 * np.cos(np.pi * np.clip((up - span) / (1 - span), 0, 1))
+    return v_min + (v_max - v_min) * np.where(up <= span, rise, fall)
+
+
+def hip_flex(ph, human=False):
+    return peaks(ph, *HUMAN_HIP) if human else HIP_MEAN + HIP_AMP * np.cos(2 * np.pi * ph)
+
+
 def knee_flex(ph): return 30.0 + 30.0 * np.cos(2 * np.pi * (ph - KNEE_PEAK_PCT / 100))
-def ankle_dorsi(ph): return ANKLE_AMP * np.sin(2 * np.pi * ph)
+
+
+def ankle_dorsi(ph, human=False):
+    return peaks(ph, *HUMAN_ANKLE) if human else ANKLE_AMP * np.sin(2 * np.pi * ph)
 
 
 def torque_terms(t: np.ndarray, side: str, joint: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -62,10 +96,10 @@ def torque_terms(t: np.ndarray, side: str, joint: str) -> tuple[np.ndarray, np.n
     return 40 * np.cos(2 * np.pi * ph), 15 * np.sin(2 * np.pi * ph), 0 * t
 
 
-def joint_angle(t: np.ndarray, side: str, joint: str) -> np.ndarray:
+def joint_angle(t: np.ndarray, side: str, joint: str, human: bool = False) -> np.ndarray:
     ph = phase(t, side)
-    return {"hip": -np.radians(hip_flex(ph)), "knee": -np.radians(knee_flex(ph)),
-            "ankle": NEUTRAL - np.radians(ankle_dorsi(ph))}[joint]
+    return {"hip": -np.radians(hip_flex(ph, human)), "knee": -np.radians(knee_flex(ph)),
+            "ankle": NEUTRAL - np.radians(ankle_dorsi(ph, human))}[joint]
 
 
 def joint_rate(t: np.ndarray, side: str, joint: str) -> np.ndarray:
@@ -76,11 +110,22 @@ def joint_rate(t: np.ndarray, side: str, joint: str) -> np.ndarray:
             "ankle": -np.radians(ANKLE_AMP) * w * np.cos(2 * np.pi * ph)}[joint]
 
 
-def stance_forces(t: np.ndarray, side: str) -> dict[str, np.ndarray]:
+def vertical_shape(s: np.ndarray, shape: str = "sine") -> np.ndarray:
+    """The vertical force (BW) over stance s in [0, 1) (before the default walker's 4 ms spike)."""
+    sc = np.clip(s, 0, 1)
+    if shape == "humps":
+        return HUMPS[0] * np.sin(np.pi * sc) + HUMPS[1] * np.sin(3 * np.pi * sc)
+    if shape == "spike":
+        hump, imp, at, width = SPIKE_HUMP
+        return hump * np.sin(np.pi * sc) ** 2 + imp * np.exp(-(((sc * STANCE * T) - at) / width) ** 2)
+    return BW_PEAK * np.sin(np.pi * sc)
+
+
+def stance_forces(t: np.ndarray, side: str, shape: str = "sine") -> dict[str, np.ndarray]:
     ph = phase(t, side)
     s = ph / STANCE
     on = s < 1
-    fy = np.where(on, BW_PEAK * np.sin(np.pi * np.clip(s, 0, 1)), 0.0)
+    fy = np.where(on, vertical_shape(s, shape), 0.0)
     fy = fy + np.where((ph >= 0.02) & (ph < 0.024), SPIKE, 0.0)
     fx = np.where(on, -0.2 * np.sin(2 * np.pi * np.clip(s, 0, 1)), 0.0)
     heel = np.where(ph < FOOT_FLAT, 1.0, np.where(ph < HEEL_OFF, 0.5, 0.0))
@@ -90,7 +135,24 @@ def stance_forces(t: np.ndarray, side: str) -> dict[str, np.ndarray]:
     return {"y": fy * BW, "x": fx * BW, "heel": fy * heel * BW, "toe": fy * (1 - heel) * BW}
 
 
-def contact_y(t: np.ndarray, name: str) -> np.ndarray:
+def foot_x(t: np.ndarray, side: str) -> np.ndarray:
+    """A foot's forward position: still in stance where it landed, FOOT_AHEAD ahead of the centre of
+    gravity at its heel strike, then carried one stride forward over the swing (smoothly)."""
+    ph = phase(t, side)
+    landed = V * (t - ph * T) + FOOT_AHEAD
+    u = np.clip((ph - STANCE) / (1 - STANCE), 0, 1)
+    return landed + V * T * (0.5 - 0.5 * np.cos(np.pi * u))
+
+
+def swing_lift(t: np.ndarray, side: str) -> np.ndarray:
+    ph = phase(t, side)
+    u = (ph - STANCE) / (1 - STANCE)
+    return np.where(u > 0, LIFT * np.sin(np.pi * np.clip(u, 0, 1)), 0.0)
+
+
+def contact_y(t: np.ndarray, name: str, human: bool = False) -> np.ndarray:
+    if human:
+        return 0.01 + swing_lift(t, name[0])
     if name == "r_heel":
         return 0.03 + 0.035 * np.sin(2 * np.pi * t)          # lowest -0.005: 1.5 cm of sphere overlap
     if name == "r_toe":
@@ -124,16 +186,21 @@ def params() -> dict:
             "outcome": {"fall": {"tilt_segment": "hat"}, "measure": {"settle_time": 1.0, "last_cycles": 4}}}
 
 
-def write_posed_run(d: Path) -> Path:
+def write_posed_run(d: Path, human: bool = False, tilt: float = 0.0, recontact: bool = False,
+                    spike: bool = False) -> Path:
+    """The posed walker's run folder; the options are its variants (above)."""
     d.mkdir(parents=True, exist_ok=True)
     t = np.round(np.arange(0, DURATION + DT / 2, DT), 9)
     cols: dict[str, np.ndarray] = {"t": t}
     ph = phase(t, "r")
     cols["hat_th"] = np.pi / 2 + np.radians(TRUNK_AMP) * np.sin(4 * np.pi * ph)
+    cols["pelvis_th"] = np.pi / 2 + np.radians(tilt) + 0 * t      # forward tilt: the pelvis's top ahead
+    for s in "rl":   # thigh = pelvis + hip joint angle (th_hip = angle(thigh) - angle(pelvis))
+        cols[f"{s}_thigh_th"] = cols["pelvis_th"] + joint_angle(t, s, "hip", human)
     for seg in ("r_foot_rear", "r_foot_front", "l_foot_rear", "l_foot_front"):
         name = seg[0] + ("_heel" if "rear" in seg else "_toe")
-        x = V * t + (0.1 if "front" in seg else -0.05)
-        y = contact_y(t, name)
+        x = foot_x(t, seg[0]) + (0.1 if "front" in seg else -0.05)
+        y = contact_y(t, name, human)
         cols |= {f"{seg}_top_x": x - 0.05, f"{seg}_top_y": y + 0.07, f"{seg}_bot_x": x, f"{seg}_bot_y": y}
     cols["cog_x"] = V * t
     cols["cog_y"] = 0.9 + COM_AMP * np.cos(4 * np.pi * ph)
@@ -143,8 +210,8 @@ def write_posed_run(d: Path) -> Path:
         for j in ("hip", "knee", "ankle"):
             tr, ti, tp = torque_terms(t, s, j)
             cols |= {f"T_{s}_{j}": tr + ti + tp, f"Tr_{s}_{j}": tr, f"Ti_{s}_{j}": ti, f"Tp_{s}_{j}": tp,
-                     f"th_{s}_{j}": joint_angle(t, s, j)}
-        f = stance_forces(t, s)
+                     f"th_{s}_{j}": joint_angle(t, s, j, human)}
+        f = stance_forces(t, s, "spike" if spike else "humps" if human else "sine")
         cols |= {f"grf_{s}_x": f["x"], f"grf_{s}_y": f["y"], f"F_{s}_heel_y": f["heel"], f"F_{s}_toe_y": f["toe"]}
     names = list(cols)
     np.savetxt(d / "trace.csv", np.column_stack([cols[n] for n in names]), delimiter=",",
@@ -156,6 +223,9 @@ def write_posed_run(d: Path) -> Path:
                 ev.append((t0, "touchdown", side))
             if t0 + STANCE * T <= DURATION:
                 ev.append((t0 + STANCE * T, "liftoff", side))
+            if recontact and side == "right" and t0 + (STANCE + RECONTACT[1]) * T <= DURATION:
+                ev += [(t0 + (STANCE + RECONTACT[0]) * T, "touchdown", side),
+                       (t0 + (STANCE + RECONTACT[1]) * T, "liftoff", side)]
     ev.append(((STANCE - 0.5) * T, "liftoff", "left"))   # the left foot was down at t = 0
     with (d / "events.csv").open("w", newline="") as fh:
         w = csv.writer(fh)
@@ -319,21 +389,246 @@ def test_check_table(posed):
     spec = yaml.safe_load((ROOT / "params" / "sources" / "gait-checks.yaml").read_text())
     assert list(rows) == [x["id"] for x in spec["checks"]]
     assert all(r["source"] and r["unit"] for r in rows.values())
-    expect = {"speed": True, "cadence": True, "stance": True, "double_support": True, "flight": True,
+    # cadence and vertical_force: since issue 23 their bands follow the speed (NORMS.md), and
+    # 120 steps/min and a 1.2 BW peak are above them at 1.2 m/s (95.7-113.6, 1.06-1.16)
+    expect = {"speed": True, "cadence": False, "stance": True, "double_support": True, "flight": True,
               "hip_flexion_heel_strike": True, "hip_range": True, "knee_swing_peak": True,
               "knee_stance_peak": True,           # 24.4 deg, at heel strike
               "knee_extension_stop": True,        # 4 % <= 5 %
               "ankle_range": True, "heel_strike_first": False, "heel_loaded": True,
-              "vertical_force": True, "penetration": False}
+              "vertical_force": False, "penetration": False}
     for k, v in expect.items():
         assert rows[k]["pass"] is v, (k, rows[k])
     assert rows["stance"]["value"] == {"right": pytest.approx(62.0), "left": pytest.approx(62.0)}
     assert set(rows["passive_limit_share"]["value"]) == {"r_hip", "l_hip", "r_knee", "l_knee", "r_ankle", "l_ankle"}
     assert rows["passive_limit_share"]["pass"] is False    # the knees' 150 N m pulse
+    assert rows["cadence"]["band"] == pytest.approx([90 + 10 * 0.2 / 0.35, 105 + 15 * 0.2 / 0.35])
+    assert rows["vertical_force"]["band"] == pytest.approx([1.0 + 0.1 * 0.2 / 0.35, 1.1 + 0.1 * 0.2 / 0.35])
     on_disk = json.loads((d / "gait.json").read_text())
     assert on_disk["checks_total"] == len(rows) and on_disk["checks_passed"] == sum(r["pass"] for r in rows.values())
+    v = on_disk["verdict"]
+    assert v["allowed"]["total"] + v["held_out"]["total"] == len(rows)
+    assert v["allowed"]["passed"] == sum(r["pass"] for r in rows.values() if r["objective"] == "allowed")
+    assert on_disk["verdict_line"] == (f"{v['allowed']['passed']} of {v['allowed']['total']} allowed checks pass, "
+                                       f"{v['held_out']['passed']} of {v['held_out']['total']} held-out checks pass")
     assert (d / "gait.png").stat().st_size > 20000
     assert not list(d.glob("*.part"))
+
+
+# ---- issue 23: the new checks on a human-like posed walker, and the loopholes ---------------
+
+@pytest.fixture(scope="module")
+def human(tmp_path_factory) -> tuple[Path, dict]:
+    d = write_posed_run(tmp_path_factory.mktemp("human") / "run", human=True)
+    return d, gait.write_card(d, png=False)
+
+
+def rows_of(card: dict) -> dict[str, dict]:
+    return {r["id"]: r for r in card["checks"]}
+
+
+def fine_max(f, lo: float, hi: float) -> tuple[float, float]:
+    """(value, where) of a function's maximum on [lo, hi], on a fine grid."""
+    s = np.linspace(lo, hi, 200001)
+    y = f(s)
+    return float(y.max()), float(s[np.argmax(y)])
+
+
+def test_every_band_has_both_ends_a_source_and_an_objective():
+    checks = gait.load_checks()
+    for c in checks["checks"]:
+        bands = [c["band"]] if "band" in c else c["band_by_speed"]["bands"]
+        assert all(lo is not None and hi is not None and lo <= hi for lo, hi in bands), c["id"]
+        assert c["source"] and c["objective"] in ("allowed", "held_out")
+        if "NORMS" not in c["source"]:
+            assert "issue" in c["source"] or "choice" in c["source"], c["id"]
+    held = gait.held_out_ids(checks)
+    assert {"vertical_trough", "trunk_pitch_range", "thigh_peak_extension_in_space", "recontacts",
+            "heel_off", "swing_clearance", "braking_peak", "hip_peak_flexion_timing"} <= held
+    assert len(gait.allowed_checks(checks)) == 19 and not held & {c["id"] for c in gait.allowed_checks(checks)}
+
+
+def test_a_speed_dependent_band_follows_the_speed():
+    c = {"band_by_speed": {"speeds": [1.0, 1.35], "bands": [[90.0, 105.0], [100.0, 120.0]]}}
+    assert gait.band_at(c, 1.0) == [90.0, 105.0] and gait.band_at(c, 1.35) == [100.0, 120.0]
+    assert gait.band_at(c, 1.175) == pytest.approx([95.0, 112.5])
+    assert gait.band_at(c, 0.7) == [90.0, 105.0] and gait.band_at(c, 2.0) == [100.0, 120.0]
+    assert gait.band_at(c, None) == [90.0, 105.0]
+    assert gait.band_at({"band": [1, 2]}, 1.2) == [1.0, 2.0]
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"band": [None, 1.0]}, "both ends given"),
+    ({"objective": "maybe"}, "objective 'maybe'"),
+    ({"band_by_speed": {"speeds": [1.0, 1.35], "bands": [[1, 2], [1, 2]]}}, "one of band, band_by_speed"),
+])
+def test_a_bad_check_is_refused(tmp_path, change, message):
+    doc = yaml.safe_load(gait.CHECKS_FILE.read_text())
+    doc["checks"][0].update(change)
+    f = tmp_path / "checks.yaml"
+    f.write_text(yaml.safe_dump(doc))
+    with pytest.raises(gait.GaitInputError, match=re.escape(message)):
+        gait.load_checks(f)
+    doc["checks"][0].pop("objective")
+    f.write_text(yaml.safe_dump(doc))
+    with pytest.raises(gait.GaitInputError, match="needs 'objective'"):
+        gait.load_checks(f)
+
+
+def test_peak_timing_is_read_round_the_cycle():
+    s = gait.timing_stat([99.0, 1.0, 99.0, 1.0])
+    assert s["mean"] == pytest.approx(0.0, abs=1e-9) or s["mean"] == pytest.approx(100.0, abs=1e-9)
+    assert s["sd"] == pytest.approx(math.sqrt(4 / 3))
+    assert gait.timing_stat([40.0, 50.0])["mean"] == pytest.approx(45.0)
+
+
+def test_the_human_like_walker_meets_every_held_out_check(human):
+    _, c = human
+    rows = rows_of(c)
+    failed = {k: r["value"] for k, r in rows.items() if r["objective"] == "held_out" and not r["pass"]}
+    assert failed == {}
+    assert c["verdict"]["held_out"] == {"passed": 26, "total": 26}
+
+
+def test_joint_peaks_and_their_timing(human, posed):
+    _, c = human
+    for side in ("right", "left"):
+        k = c["kinematics"][side]
+        assert k["hip"]["max"]["mean"] == pytest.approx(HUMAN_HIP[3], abs=0.01)
+        assert k["hip"]["max_timing"]["mean"] == pytest.approx(HUMAN_HIP[2], abs=1e-6)
+        assert k["hip"]["min"]["mean"] == pytest.approx(HUMAN_HIP[1], abs=0.01)
+        assert k["hip"]["min_timing"]["mean"] == pytest.approx(HUMAN_HIP[0], abs=1e-6)
+        assert k["hip"]["at_heel_strike"]["mean"] == pytest.approx(float(hip_flex(np.array(0.0), True)), abs=0.01)
+        assert k["ankle"]["max"]["mean"] == pytest.approx(HUMAN_ANKLE[3], abs=0.01)
+        assert k["ankle"]["max_timing"]["mean"] == pytest.approx(HUMAN_ANKLE[2], abs=1e-6)
+        assert k["ankle"]["min"]["mean"] == pytest.approx(HUMAN_ANKLE[1], abs=0.01)
+        assert k["ankle"]["min_timing"]["mean"] == pytest.approx(HUMAN_ANKLE[0], abs=1e-6)
+        assert k["knee"]["swing_peak_at_pct"]["mean"] == pytest.approx(KNEE_PEAK_PCT, abs=1e-6)
+    # the default walker's hip peaks at heel strike: 0 % read round the cycle (its strides give 0),
+    # outside NORMS's 80-95 %; its ankle's dorsiflexion peaks at 25 %, plantarflexion at 75 %
+    _, p = posed
+    assert p["kinematics"]["right"]["hip"]["max_timing"]["mean"] == pytest.approx(0.0, abs=1e-6)
+    assert p["kinematics"]["right"]["ankle"]["max_timing"]["mean"] == pytest.approx(25.0, abs=1e-6)
+    assert p["kinematics"]["right"]["ankle"]["min_timing"]["mean"] == pytest.approx(75.0, abs=1e-6)
+    r = rows_of(p)
+    assert not r["hip_peak_flexion_timing"]["pass"] and not r["ankle_peak_dorsiflexion_timing"]["pass"]
+    assert r["hip_peak_extension_timing"]["pass"] and r["knee_swing_peak_timing"]["pass"]
+
+
+def test_vertical_force_humps_trough_and_fore_aft_force(human):
+    _, c = human
+    f = lambda s: vertical_shape(s, "humps")                        # noqa: E731
+    first, at1 = fine_max(f, 0.0, 0.5)
+    second, at2 = fine_max(f, 0.5, 1.0)
+    trough = HUMPS[0] - HUMPS[1]                                      # at mid stance, by symmetry
+    for side in ("right", "left"):
+        s = c["grf"][side]["stance_shape"]
+        assert s["first_peak"]["mean"] == pytest.approx(first, abs=0.005)
+        assert s["first_peak_at_pct"]["mean"] == pytest.approx(100 * at1, abs=1.5)
+        assert s["second_peak"]["mean"] == pytest.approx(second, abs=0.005)
+        assert s["second_peak_at_pct"]["mean"] == pytest.approx(100 * at2, abs=1.5)
+        assert s["trough"]["mean"] == pytest.approx(trough, abs=0.005)
+        assert s["trough_at_pct"]["mean"] == pytest.approx(50.0, abs=1.0)
+        # fore-aft -0.2 sin(2 pi s): braking -0.2 at 25 % of stance, then propulsion 0.2 at 75 %
+        assert s["braking_peak"]["mean"] == pytest.approx(-0.2, abs=0.002)
+        assert s["braking_peak_at_pct"]["mean"] == pytest.approx(25.0, abs=1.0)
+        assert s["propulsive_peak"]["mean"] == pytest.approx(0.2, abs=0.002)
+        assert s["propulsive_peak_at_pct"]["mean"] == pytest.approx(75.0, abs=1.0)
+
+
+def test_trunk_heel_off_clearance_and_the_thigh_in_space(human, posed):
+    _, c = human
+    r = rows_of(c)
+    assert r["trunk_pitch_range"]["value"] == pytest.approx(2 * TRUNK_AMP, abs=0.01) and r["trunk_pitch_range"]["pass"]
+    assert r["heel_off"]["value"]["right"] == pytest.approx(HEEL_OFF * 100, abs=0.15)
+    # the swing foot: lifted LIFT sin(pi u) over swing u, its spheres' bottoms at 0 in stance:
+    # the least over the middle half of swing is at u = 1/4 and 3/4
+    for side in ("right", "left"):
+        assert c["clearance"][side]["mid_swing_min"]["mean"] == pytest.approx(LIFT * math.sin(math.pi / 4), abs=1e-4)
+        th = c["thigh_space"][side]
+        assert th["peak_extension"]["mean"] == pytest.approx(HUMAN_HIP[1], abs=0.01)   # pelvis upright
+        assert th["beyond_limit_pct"]["mean"] == 0.0
+        assert th["hip_limit_deg"]["extension"] == pytest.approx(-math.degrees(0.35))
+    assert c["com"]["vertical_excursion"]["mean"] == pytest.approx(2 * COM_AMP, abs=1e-4) and r["com_excursion"]["pass"]
+    # the default walker's left foot lies on the ground through its swing: no clearance
+    _, p = posed
+    assert p["clearance"]["left"]["mid_swing_min"]["mean"] == pytest.approx(0.0, abs=1e-9)
+    assert not rows_of(p)["swing_clearance"]["pass"]
+
+
+def test_loophole_a_tilted_pelvis_hides_the_thigh_behind_its_limit(tmp_path):
+    """Issue 23: the hip's joint angle and its passive-limit share pass with a pelvis tilted
+    forward, while the thigh in space swings past the limit; the thigh checks catch it."""
+    c = gait.write_card(write_posed_run(tmp_path / "run", human=True, tilt=PELVIS_TILT), png=False)
+    r = rows_of(c)
+    assert r["hip_peak_extension"]["pass"] and r["hip_peak_extension"]["value"]["right"] == pytest.approx(-10.0, abs=0.01)
+    # the hips' passive-limit shares are 0 (the knees' pulse fails that check, as on the default walker)
+    assert r["passive_limit_share"]["value"]["r_hip"] == 0.0 and r["passive_limit_share"]["value"]["l_hip"] == 0.0
+    for side in ("right", "left"):
+        th = c["thigh_space"][side]
+        assert th["peak_extension"]["mean"] == pytest.approx(HUMAN_HIP[1] - PELVIS_TILT, abs=0.01)
+        ph = np.linspace(0, 1, 1_000_001)[:-1]
+        beyond = 100 * float(np.mean(np.radians(PELVIS_TILT - hip_flex(ph, True)) > 0.35))
+        assert th["beyond_limit_pct"]["mean"] == pytest.approx(beyond, abs=0.2)
+        assert beyond > 5
+    assert not r["thigh_peak_extension_in_space"]["pass"] and not r["thigh_beyond_hip_limit"]["pass"]
+
+
+def test_loophole_a_re_contact_is_not_a_step(tmp_path):
+    """Issue 23: a trailing foot that comes down again behind the other after its toe off was
+    counted as a step (a stride's start); it is now a re-contact, and the check fails on it."""
+    d = write_posed_run(tmp_path / "run", human=True, recontact=True)
+    run = gait.load_run(d)
+    touchdowns = gait.heel_strikes(run.events, "right")
+    old = gait.select_strides(touchdowns, 1.0, 7.2, 4)            # every touchdown a stride's start
+    assert np.mean([120 / (b - a) for a, b in old]) > 200
+    c = gait.write_card(d, png=False)
+    assert c["spatiotemporal"]["cadence"]["mean"] == pytest.approx(120.0, rel=1e-6)
+    assert c["analysis"]["strides"]["right"] == [[3.0, 4.0], [4.0, 5.0], [5.0, 6.0], [6.0, 7.0]]
+    st = c["steps"]
+    assert st["right"]["recontacts_per_stride"]["mean"] == 1.0 and st["left"]["recontacts_per_stride"]["mean"] == 0.0
+    assert st["right"]["recontacts"][:2] == pytest.approx([STANCE + RECONTACT[0], 1 + STANCE + RECONTACT[0]])
+    assert st["right"]["steps"] + len(st["right"]["recontacts"]) == touchdowns.size
+    # the foot is down again for 7 % of the cycle: stance counts it, toe off is the first lift-off
+    assert c["stance"]["right"]["stance_pct"]["mean"] == pytest.approx(100 * (STANCE + RECONTACT[1] - RECONTACT[0]), abs=1e-6)
+    assert c["stance"]["right"]["toe_off_pct"]["mean"] == pytest.approx(100 * STANCE, abs=1e-6)
+    r = rows_of(c)
+    assert not r["recontacts"]["pass"] and r["recontacts"]["value"] == {"right": 1.0, "left": 0.0}
+
+
+def test_loophole_a_one_hump_force_with_an_impact_spike(tmp_path, posed):
+    """Issue 23: a vertical force of an impact spike, a dip and a single mid-stance hump met the
+    card's ceiling; its shape checks catch it (and the plain half-sine's single hump)."""
+    c = gait.write_card(write_posed_run(tmp_path / "run", human=True, spike=True), png=False)
+    r = rows_of(c)
+    for side in ("right", "left"):
+        s = c["grf"][side]["stance_shape"]
+        assert c["grf"][side]["vertical_peak_avg"]["max"] < 1.6                 # the old card's ceiling
+        assert s["first_peak_at_pct"]["mean"] < 10                               # the impact, not a hump
+        assert s["trough"]["mean"] < 0.5 and s["trough_at_pct"]["mean"] < 15      # the dip after it
+        assert s["second_peak"]["mean"] == pytest.approx(SPIKE_HUMP[0], abs=0.01)
+        assert s["second_peak_at_pct"]["mean"] == pytest.approx(50.0, abs=1.0)  # mid stance
+    for k in ("vertical_first_hump_timing", "vertical_trough", "vertical_trough_timing", "vertical_second_hump_timing"):
+        assert not r[k]["pass"], k
+    # the default walker's half sine: one hump of BW_PEAK at mid stance, both humps and the
+    # trough there at once
+    _, p = posed
+    s = p["grf"]["right"]["stance_shape"]
+    for k in ("first_peak", "second_peak", "trough"):
+        assert s[k]["mean"] == pytest.approx(BW_PEAK, abs=0.002) and s[f"{k}_at_pct"]["mean"] == pytest.approx(50.0)
+    pr = rows_of(p)
+    assert not pr["vertical_first_hump_timing"]["pass"] and not pr["vertical_trough"]["pass"]
+
+
+def test_the_objective_scores_the_allowed_checks_only(posed):
+    from pipeline.taga import gaitobjective
+    _, c = posed
+    checks = gait.load_checks()
+    total, failed, per = gaitobjective.check_terms(c, checks)
+    allowed = [x["id"] for x in gait.allowed_checks(checks)]
+    assert list(per) == allowed
+    assert failed == sum(not r["pass"] for r in c["checks"] if r["objective"] == "allowed")
+    assert failed < sum(not r["pass"] for r in c["checks"])     # the held-out failures are not counted
 
 
 # ---- the command line -----------------------------------------------------------------------
@@ -391,10 +686,23 @@ def test_card_of_a_real_run(run_taga):
     assert (r.out / "gait.png").stat().st_size > 20000
 
 
-# The checks the shipped walker does not meet yet: none since search 7 (params/README.md; search
-# 6's walker failed the hips' passive-limit share). Named here so that the test fails when any
-# check fails; a check added here must say why, and the set is to be emptied, not widened.
-NOT_MET_YET: set[str] = set()
+# The checks the shipped walker does not meet yet. None of issue 12's card since search 7
+# (params/README.md); issue 23 gave every band both ends from NORMS.md, made the speed-dependent
+# ones follow the speed and added the held-out checks, and the walker calibrated on the old card
+# fails these (measured on this 20 s run, 1.19 m/s): its cadence (91/min), stride (0.92 x height),
+# stance and double support (58 %, 16 %), hip range (62 deg) and peak flexion (42 deg), heel
+# loading (36 % of stance, heel off at 21 %), its one-hump vertical force (a 1.26 BW impact
+# peak, a 0.57 trough at 16 % of stance, the second hump at 54 %), propulsion (0.34 BW), cost of
+# transport (0.19), the thigh 27.6 deg behind the vertical (14 % of the cycle past the hip's
+# limit), its trunk (0.33 deg of pitch), the CoM's 2.9 cm, and its ankle's peak dorsiflexion at
+# 81 %. (Its braking peak, 0.152 BW, passes at the band's edge.) Named here so that the test
+# fails when any other check fails or one of these passes; the set is to be emptied, not widened.
+NOT_MET_YET: set[str] = {
+    "cadence", "stride_length", "stance", "double_support", "hip_range", "heel_loaded", "vertical_force",
+    "cost_of_transport", "hip_peak_flexion", "thigh_peak_extension_in_space", "thigh_beyond_hip_limit",
+    "ankle_peak_dorsiflexion_timing", "trunk_pitch_range", "heel_off", "vertical_first_hump",
+    "vertical_first_hump_timing", "vertical_trough", "vertical_trough_timing", "vertical_second_hump_timing",
+    "propulsive_peak", "com_excursion"}
 
 
 @pytest.mark.skipif(SANITIZED, reason="20 s of the 1995 walker with a fine trace is covered by the plain build")
