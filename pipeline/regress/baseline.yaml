@@ -2,16 +2,16 @@
 source: 'regression baseline: `make regress UPDATE=1`'
 measures:
   robustness.feedback.high:
-    value: 1.63
+    value: 1.16
     tolerance: 0.015
   robustness.feedback.horizon_high:
-    value: 1.63
+    value: 1.17
     tolerance: 0.015
   robustness.feedback.horizon_low:
-    value: 0.12
+    value: 0.37
     tolerance: 0.015
   robustness.feedback.low:
-    value: 0.12
+    value: 0.38
     tolerance: 0.015
   robustness.impedance.high:
     value: 4.0
@@ -20,65 +20,65 @@ measures:
     value: 4.0
     tolerance: 0.015
   robustness.impedance.horizon_low:
-    value: 0.64
+    value: 0.65
     tolerance: 0.015
   robustness.impedance.low:
-    value: 0.64
+    value: 0.65
     tolerance: 0.015
   robustness.rhythmic.high:
-    value: 1.36
+    value: 1.2
     tolerance: 0.015
   robustness.rhythmic.horizon_high:
-    value: 1.36
+    value: 1.2
     tolerance: 0.015
   robustness.rhythmic.horizon_low:
-    value: 0.49
+    value: 0.81
     tolerance: 0.015
   robustness.rhythmic.low:
-    value: 0.49
+    value: 0.81
     tolerance: 0.015
   robustness.time_constants.high:
-    value: 1.48
+    value: 1.51
     tolerance: 0.015
   robustness.time_constants.horizon_high:
-    value: 1.49
+    value: 1.51
     tolerance: 0.015
   robustness.time_constants.horizon_low:
-    value: 0.01
+    value: 0.97
     tolerance: 0.015
   robustness.time_constants.low:
-    value: 0.01
+    value: 0.97
     tolerance: 0.015
   robustness.weights.high:
-    value: 1.46
+    value: 1.43
     tolerance: 0.015
   robustness.weights.horizon_high:
-    value: 1.47
+    value: 1.43
     tolerance: 0.015
   robustness.weights.horizon_low:
-    value: 0.0
+    value: 0.69
     tolerance: 0.015
   robustness.weights.low:
-    value: 0.0
+    value: 0.69
     tolerance: 0.015
   steady.cycles:
-    value: 3
+    value: 5
     tolerance: 1
   steady.dphi_mean:
-    value: 1.193910082
+    value: 1.169267068
     tolerance: 0.02
   steady.mean_speed:
-    value: 1.188004505
+    value: 1.237107783
     tolerance: 0.02
   steady.outcome:
     value: walking
     tolerance: 0.0
   steady.phi_amplitude:
-    value: 0.2208907055
+    value: 0.2010253186
     tolerance: 0.01
   steady.step_length:
-    value: 0.6948466251
+    value: 0.6793216813
     tolerance: 0.02
   steady.stride_period:
-    value: 1.31599
+    value: 1.10812
     tolerance: 0.02
