@@ -33,6 +33,8 @@ SUNDIALS_VERSION = $(shell sed -n 's/^#define SUNDIALS_VERSION "\(.*\)"/\1/p' /u
 WARN := -Wall -Wextra -Werror
 OPT ?= -O2
 SAN :=
+# more pytest options for `make test` and `make test-fast` (e.g. PYTEST_ARGS=--durations=10)
+PYTEST_ARGS ?=
 CFLAGS_ALL = -std=c11 $(OPT) $(WARN) $(SAN) -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Iinclude $(PKG_CFLAGS) -MMD -MP
 
 OBJ := $(SRC:c/%.c=$(BUILD)/obj/%.o)
@@ -47,8 +49,8 @@ all: build
 help:
 	@echo "make            build build/taga"
 	@echo "make [BUILD=DIR] [CC=gcc] [OPT=-O2]   build DIR/taga (default build/); every target takes BUILD"
-	@echo "make test       install what is missing, build, run the C unit tests and pytest"
-	@echo "make test-fast  the C unit tests and pytest -m 'not slow' (about 35 s of CPU: the edit-compile-test loop)"
+	@echo "make test [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and pytest"
+	@echo "make test-fast [PYTEST_ARGS=...]   the C unit tests and pytest -m 'not slow' (the edit-compile-test loop)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors) and no call cycle between its modules"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader for FUZZ_S seconds (tests/fuzz)"
@@ -58,7 +60,8 @@ help:
 	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) goes to CAL_APPLY=params/models/taga1995.yaml)"
 	@echo "make stick RUN=DIR [EVERY=0.09]   stick figure of a run (DIR/stick.png)"
 	@echo "make gait RUN=DIR [LAST=N] [FROM=T]   gait card of a run against human walking (DIR/gait.json, DIR/gait.png)"
-	@echo "make bench [REF=OLD_TAGA]   speed of each model (bench/RESULTS.md); REF: side by side with another build"
+	@echo "make bench [REF=OLD_TAGA] [BENCH='simulator costs tests']   speed of each model, what the tests once"
+	@echo "                asserted about cost, the test suite's time (bench/RESULTS.md); REF: side by side with another build"
 	@echo "make bench-report [CORES=N] [KEEP=DIR]   wall time of make report from empty (bench/RESULTS.md)"
 	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR] [MODEL=FILE]   the pipeline and the report (DIR/report/);"
 	@echo "                MODEL: the walker every experiment runs on (default: model: of pipeline/config.yaml)"
@@ -126,14 +129,14 @@ $(BUILD)/test_units: $(LIB_OBJ) $(TEST_OBJ)
 test: deps build $(BUILD)/test_units
 	$(call apt_install,test,$(TEST_APT))
 	$(BUILD)/test_units
-	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q tests
+	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q $(PYTEST_ARGS) tests
 
 # The edit-compile-test loop: the C unit tests and pytest without the tests marked slow (the
 # pipeline, the CMA-ES searches, the CVODE snapshot splits, the README's examples run as written).
 test-fast: deps build $(BUILD)/test_units
 	$(call apt_install,test-fast,$(TEST_APT))
 	$(BUILD)/test_units
-	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" tests
+	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" $(PYTEST_ARGS) tests
 
 test-c: $(BUILD)/test_units
 	$(BUILD)/test_units
@@ -212,8 +215,13 @@ gait: deps
 	@[ -n "$(RUN)" ] || { echo "usage: make gait RUN=DIR [LAST=N] [FROM=T]" >&2; exit 2; }
 	$(PY) -m pipeline.taga.gait $(RUN) $(if $(LAST),--last $(LAST)) $(if $(FROM),--from $(FROM))
 
+# BENCH: which sections of bench/RESULTS.md to measure (the simulator's speed, what the tests once
+# asserted about cost, the test suite's own time); `make bench BENCH=tests` for one.
+BENCH ?= simulator costs tests
 bench: deps build
-	$(PY) bench/bench.py $(if $(REF),--ref $(REF))
+	$(if $(filter simulator,$(BENCH)),$(PY) bench/bench.py $(if $(REF),--ref $(REF)))
+	$(if $(filter costs,$(BENCH)),$(PY) bench/bench.py --costs)
+	$(if $(filter tests,$(BENCH)),$(PY) bench/bench.py --tests)
 
 bench-report: deps build
 	$(PY) bench/bench.py --report --quick --cores $(CORES) $(if $(KEEP),--results $(KEEP))

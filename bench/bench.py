@@ -1,12 +1,19 @@
 """Speed of the simulator: steps per second and real-time factor of a 10 s run per model and
-setting (`make bench`), and the wall time of the whole pipeline from empty (`make bench-report`).
-Each writes its own section of bench/RESULTS.md (and prints it), leaving the other section as it was.
+setting (`make bench`), the wall time of the whole pipeline from empty (`make bench-report`), what
+the tests once asserted about cost (--costs) and the test suite's own time (--tests).
+Each writes its own section of bench/RESULTS.md (and prints it), leaving the others as they were.
 With --ref, every case runs alternately on the reference build and on this one (the machine's
 speed drifts: only figures measured side by side compare), and the table gives both medians and
 their ratio; `make bench REF=PATH` passes it.
 
     .venv/bin/python bench/bench.py [--repeats 3] [--duration 10] [--ref OLD_TAGA] [--cases WORD]
     .venv/bin/python bench/bench.py --report [--cores 2] [--quick]
+    .venv/bin/python bench/bench.py --costs
+    .venv/bin/python bench/bench.py --tests [--suites fast,all]
+
+The tests assert behaviour only: a wall time depends on the machine's load, so what a test used
+to assert about cost (the quick report under 180 s, a refusal "at once") is measured here, with
+the limit the test had, and the machine's load average beside it.
 """
 from __future__ import annotations
 
@@ -16,6 +23,8 @@ import platform
 import statistics
 import os
 import re
+import resource
+import shlex
 import shutil
 import subprocess
 import sys
@@ -46,7 +55,7 @@ CASES = [
 ]
 
 
-def cpu() -> str:
+def cpu_name() -> str:
     try:
         for line in Path("/proc/cpuinfo").read_text().splitlines():
             if line.startswith("model name"):
@@ -97,6 +106,129 @@ def report_timing(cores: int, quick: bool, keep: Path | None = None) -> str:
             shutil.rmtree(tmp, ignore_errors=True)
 
 
+def timed(cmd: list[str], **kw) -> tuple[subprocess.CompletedProcess, float, float]:
+    """Run cmd; its wall time and the CPU time (user + system) of every process it started."""
+    r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    t0 = time.monotonic()
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, **kw)
+    wall = time.monotonic() - t0
+    r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return p, wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
+
+
+def load() -> str:
+    return " ".join(f"{x:.1f}" for x in os.getloadavg())
+
+
+def cost_section() -> str:
+    """What the tests asserted about cost before they asserted behaviour only (issue 24): each
+    case as its test runs it, its wall time against the limit the test had."""
+    py, taga = sys.executable, str(taga_bin())
+    build = os.path.relpath(taga_bin().parent, ROOT)
+    rows = []
+
+    def row(what: str, test: str, limit: float, wall: float, cpu: float, ok: bool) -> None:
+        rows.append(f"| {what} | `{test}` | {limit:g} | {wall:.2f} | {cpu:.2f} | {'yes' if ok else 'NO'} | {load()} |")
+        print(f"bench: {what}: {wall:.2f} s wall, {cpu:.2f} s CPU", file=sys.stderr)
+
+    with tempfile.TemporaryDirectory(prefix="taga-bench-costs-") as tmp:
+        t = Path(tmp)
+        res = t / "quick"
+        p, wall, cpu = timed(["make", f"BUILD={build}", "report", "QUICK=1", f"RESULTS={res}"])
+        row("`make report QUICK=1` from an empty folder", "test_pipeline.py::quick", 180, wall, cpu,
+            p.returncode == 0)
+        big = t / "big.yaml"
+        with big.open("w") as f:
+            f.write("neurons:\n  u0: 5.5\n")
+            f.write(("# " + "x" * 1021 + "\n") * 20 * 1024)
+        p, wall, cpu = timed([taga, "run", M91, str(big), "--out", str(t / "big")])
+        row("a 20 MB parameter file refused", "test_hardening.py::test_size_limit", 5, wall, cpu, p.returncode == 2)
+        first = subprocess.Popen([taga, "run", M91, "--duration", "60", "--out", str(t / "busy"), "--quiet"], cwd=ROOT)
+        try:
+            while not (t / ".busy.taga-tmp").exists():
+                time.sleep(0.02)
+            p, wall, cpu = timed([taga, "run", M91, "--duration", "0.2", "--out", str(t / "busy")])
+        finally:
+            first.kill()
+            first.wait()
+        row("a second run into a folder in use refused", "test_hardening.py::test_second_run_into_same_out_fails_at_once",
+            10, wall, cpu, p.returncode == 1)
+        from pipeline.taga import pconfig, stamps  # noqa: PLC0415 (after the path is set)
+        cfg = pconfig.load({"quick": "1", "results": str(t / "cache")})
+        key = pconfig.naming.encode({"factor": 1.0})
+        fake = t / "sleeping-taga"
+        fake.write_text(f'#!/bin/bash\n[ "$1" = run ] && exec sleep 60\nexec {shlex.quote(taga)} "$@"\n')
+        fake.chmod(0o755)
+        p, wall, cpu = timed([py, "-m", "pipeline.taga.run_one", "--model", cfg["model"], "--scenario",
+                              "params/scenarios/robustness-feedback.yaml", "--out", str(t / "cache" / "run"),
+                              *shlex.split(stamps.args(cfg, "robustness-feedback", key)), "--timeout", "1.5"],
+                             env={**os.environ, "TAGA_BIN": str(fake)})
+        row("a run past its 1.5 s timeout recorded", "test_cache.py::test_a_run_past_its_timeout_is_recorded_as_timeout",
+            30, wall, cpu, p.returncode == 0)
+        import fcntl  # noqa: PLC0415
+        for target, folder, extra in (("report", t / "locked", ["QUICK=1", f"RESULTS={t / 'locked'}"]),
+                                      ("calibrate", t / "cal", [f"CAL_ARGS=--out {t / 'cal'}",
+                                                                f"CAL_APPLY={t / 'other.yaml'}"])):
+            folder.mkdir()
+            with open(folder / ".lock", "w") as f:
+                fcntl.flock(f, fcntl.LOCK_EX)
+                p, wall, cpu = timed(["make", f"BUILD={build}", target, *extra])
+            test = ("test_pipeline.py::test_a_second_make_on_the_same_results_is_refused_at_once" if target == "report"
+                    else "test_calibrate.py::test_make_calibrate_applies_the_folder_it_searched_and_holds_its_lock")
+            row(f"a second `make {target}` on a folder in use refused", test, 60, wall, cpu, p.returncode != 0)
+    return "\n".join([
+        "## What the tests no longer assert about cost",
+        "",
+        f"`bench/bench.py --costs`, {dt.date.today().isoformat()}: each case as its test runs it (the test now",
+        "asserts its behaviour only, with a generous subprocess timeout as a hang guard); the limit is",
+        f"the wall time the test once asserted. Machine: {cpu_name()}, {os.cpu_count()} cores; the load",
+        "average (1, 5, 15 min) as each case ended.",
+        "",
+        "| case | test | former limit (s) | wall (s) | CPU (s) | as expected | load |",
+        "|---|---|---|---|---|---|---|",
+        *rows,
+    ])
+
+
+SUITES = {"fast": ("make test-fast", ["test-fast"]), "all": ("make test", ["test"])}
+
+
+def durations(out: str, n: int) -> list[str]:
+    """The n slowest entries of pytest's --durations report."""
+    m = re.search(r"slowest \d+ durations =+\n(.*?)\n(?:\(|=|\d+ passed)", out, re.S)
+    return [ln for ln in (m.group(1).splitlines() if m else []) if ln.strip()][:n]
+
+
+def test_section(suites: list[str]) -> str:
+    """The test suite's own time: `make test-fast`, `make test` (wall, and the CPU of every
+    process make started), with their slowest tests."""
+    build = os.path.relpath(taga_bin().parent, ROOT)
+    rows, slow = [], []
+    for name in suites:
+        label, target = SUITES[name]
+        before = load()
+        p, wall, cpu = timed(["make", f"BUILD={build}", *target, "PYTEST_ARGS=--durations=12"])
+        summary = next((ln.strip("= ") for ln in reversed(p.stdout.splitlines()) if " passed" in ln or " failed" in ln), "?")
+        rows.append(f"| `{label}` | {wall:.0f} | {cpu:.0f} | {summary} | {before} | {load()} |")
+        print(f"bench: {label}: {wall:.0f} s wall, {cpu:.0f} s CPU ({summary})", file=sys.stderr)
+        slow += [f"- `{label}`:", "", "```", *durations(p.stdout, 12), "```", ""]
+    return "\n".join([
+        "## The test suite",
+        "",
+        f"`bench/bench.py --tests`, {dt.date.today().isoformat()}: each target from a built tree (the C unit",
+        f"tests and pytest), wall time and the CPU time of every process it started; the load average",
+        f"(1, 5, 15 min) before and after. Machine: {cpu_name()}, {os.cpu_count()} cores.",
+        "",
+        "| target | wall (s) | CPU (s) | pytest | load before | load after |",
+        "|---|---|---|---|---|---|",
+        *rows,
+        "",
+        "The slowest tests of each (pytest --durations):",
+        "",
+        *slow,
+    ])
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--repeats", type=int, default=3)
@@ -109,7 +241,15 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--quick", action="store_true", help="with --report: QUICK=1 as well as the full report")
     ap.add_argument("--results", type=Path, default=None,
                     help="with --report: run the full report into this (empty) folder and keep it")
+    ap.add_argument("--costs", action="store_true", help="time what the tests once asserted about cost instead")
+    ap.add_argument("--tests", action="store_true", help="time the test suite instead (make test-fast, make test)")
+    ap.add_argument("--suites", default="fast,all", help="with --tests: which of fast, all (default both)")
     a = ap.parse_args(argv)
+    if a.costs or a.tests:
+        name, text = ("costs", cost_section()) if a.costs else ("tests", test_section([x for x in a.suites.split(",") if x]))
+        write_section(a.out, name, text)
+        print(text)
+        return 0
     if a.report:
         rows = [report_timing(a.cores, True)] if a.quick else []
         rows.append(report_timing(a.cores, False, a.results))
@@ -117,7 +257,7 @@ def main(argv: list[str] | None = None) -> int:
             "## The pipeline",
             "",
             f"`make bench-report` (bench/bench.py --report): `make report` from an empty results folder on",
-            f"{a.cores} cores, wall time and the CPU time of every process it started. Machine: {cpu()}.",
+            f"{a.cores} cores, wall time and the CPU time of every process it started. Machine: {cpu_name()}.",
             "",
             "| command | cores | runs | wall (min) | CPU (min) | date |",
             "|---|---|---|---|---|---|",
@@ -151,7 +291,7 @@ def main(argv: list[str] | None = None) -> int:
         "## The simulator",
         "",
         f"`make bench` (bench/bench.py), {dt.date.today().isoformat()}: {a.duration:g} s simulated per run, without",
-        f"trace.csv, the median of {a.repeats} runs. Machine: {cpu()}, {platform.machine()}; `{version}`.",
+        f"trace.csv, the median of {a.repeats} runs. Machine: {cpu_name()}, {platform.machine()}; `{version}`.",
         "The step cost is the wall time of the stepping loop divided by the steps (summary.json",
         "`step_cost_us`); a run that falls stops half a second after the fall.",
     ]

@@ -118,7 +118,7 @@ def test_interrupted_run_leaves_nothing_that_looks_complete(taga, tmp_path):
     p = subprocess.Popen([str(taga), "run", str(MODEL91), "--duration", "600", "--out", str(out), "--quiet"],
                          cwd=ROOT)
     part = tmp_path / ".killed.taga-tmp" / "trace.csv.part"  # a run writes beside --out (README)
-    deadline = time.time() + 30
+    deadline = time.time() + 300  # a hang guard
     while time.time() < deadline and not part.exists():
         time.sleep(0.05)
     time.sleep(0.3)

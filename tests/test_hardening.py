@@ -45,10 +45,10 @@ def test_size_limit(run_taga, tmp_path):
     with big.open("w") as f:
         f.write("neurons:\n  u0: 5.5\n")
         f.write(("# " + "x" * 1021 + "\n") * 20 * 1024)  # 20 MB
-    t0 = time.monotonic()
-    r = run_taga("run", MODEL91, big)
+    # how fast the refusal is (the file's size is checked before it is read) is bench/bench.py's
+    # --costs, not an assertion here: a loaded machine would fail it
+    r = run_taga("run", MODEL91, big, timeout=120)
     refused(r, f"{big}: {big.stat().st_size} bytes", "at most 1048576 bytes")
-    assert time.monotonic() - t0 < 5
     assert not r.out.exists()
 
 
@@ -196,10 +196,12 @@ def start(taga, out: Path, duration: str) -> subprocess.Popen:
                             cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
-def wait_for(cond, timeout=30.0):
-    t0 = time.monotonic()
+def wait_for(cond, timeout=300.0):
+    """Poll until cond() holds; the timeout is a hang guard, far above what it takes."""
+    deadline = time.monotonic() + timeout
     while not cond():
-        assert time.monotonic() - t0 < timeout
+        if time.monotonic() > deadline:
+            pytest.fail(f"hang guard: still waiting after {timeout:g} s")
         time.sleep(0.02)
 
 
@@ -208,11 +210,10 @@ def test_second_run_into_same_out_fails_at_once(taga, run_taga, tmp_path):
     a = start(taga, out, "60")
     try:
         wait_for(lambda: (tmp_path / ".run.taga-tmp").exists())
-        t0 = time.monotonic()
-        b = run_taga("run", MODEL91, "--duration", "0.2", out="run")
+        # at once: refused while the first run (60 s) still runs, not after it; a hang guard only
+        b = run_taga("run", MODEL91, "--duration", "0.2", out="run", timeout=120)
         assert b.code == 1 and "another taga run" in b.stderr and "is writing into this folder" in b.stderr, b.stderr
         assert f"pid {a.pid}" in b.stderr
-        assert time.monotonic() - t0 < 10
         assert a.poll() is None
     finally:
         a.kill()
