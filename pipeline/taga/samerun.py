@@ -16,25 +16,56 @@ moving; the results themselves (trace, events, every other field) are compared w
 Exit 0 when every run is the same, 1 with a table of the ones that differ. Use it around any
 change that must not change a result (a refactor, a faster step), on the same machine. With
 --record the fingerprints of one build are written to FILE (JSON, with the duration and sets
-they were made with); --against compares a build with them (tests/test_nothing_moves.py does,
-with tests/reference/fingerprints.json: a change of any result fails it until the file is
-recorded again, deliberately).
+they were made with, and the toolchain that built it: the compiler, libode and SUNDIALS
+versions); --against compares a build with them (tests/test_nothing_moves.py does, with
+tests/reference/fingerprints.json: a change of any result fails it until the file is recorded
+again, deliberately). A build of another toolchain may round differently, so --against compares
+only on the toolchain of the record: otherwise it says which part differs and exits 3.
 """
 from __future__ import annotations
 
 import argparse
 import hashlib
 import json
+import re
 import subprocess
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from .provenance import elf_comment
+
 ROOT = Path(__file__).resolve().parents[2]
 NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "state_saved", "state_loaded", "files"}
 # What names the parameters, not a result: with --against, checked against `taga resolve --hash`.
 PARAMS_ID = "params_hash"
+
+
+# The models samerun runs by default (every scenario on each): the fingerprints' runs.
+MODELS = [ROOT / "params/models/taga1995.yaml", ROOT / "params/models/taga1991.yaml"]
+SKIPPED = 3  # exit status of --against on another toolchain than the record's
+
+
+def toolchain(taga: Path) -> dict:
+    """What built taga and what it links: the compiler (the binary's ELF .comment), the ODE and
+    SUNDIALS versions (`taga --version`). None for a part that cannot be read."""
+    p = subprocess.run([str(taga), "--version"], capture_output=True, text=True, cwd=ROOT)
+    ode = re.search(r"\bODE ([^\s,)]+)", p.stdout)
+    sundials = re.search(r"\bSUNDIALS ([^\s,)]+)", p.stdout)
+    return {"compiler": elf_comment(taga), "ode": ode and ode.group(1), "sundials": sundials and sundials.group(1)}
+
+
+def other_toolchain(recorded: dict, taga: Path) -> str | None:
+    """Why the record cannot be compared with taga (None when it can): each part of the toolchain
+    that is not the record's, or a record without one."""
+    rec = recorded.get("toolchain")
+    if not rec:
+        return "the fingerprints do not record the toolchain they were made with (record them again)"
+    now = toolchain(taga)
+    diff = [f"{k} {rec.get(k)!r} recorded, {now.get(k)!r} here" for k in ("compiler", "ode", "sundials")
+            if rec.get(k) != now.get(k)]
+    return "another toolchain: " + "; ".join(diff) if diff else None
 
 
 def cases(models: list[Path]) -> list[tuple[str, list[Path]]]:
@@ -88,14 +119,17 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--new", required=True, type=Path, help="the build under test")
     ap.add_argument("--duration", type=float, default=8.0, help="seconds per run (default 8)")
     ap.add_argument("--set", action="append", default=[], help="PATH=VALUE for every run")
-    ap.add_argument("--models", nargs="+", type=Path,
-                    default=[ROOT / "params/models/taga1995.yaml", ROOT / "params/models/taga1991.yaml"])
+    ap.add_argument("--models", nargs="+", type=Path, default=MODELS)
     ap.add_argument("--jobs", type=int, default=2)
     a = ap.parse_args(argv)
     if sum(x is not None for x in (a.ref, a.record, a.against)) != 1:
         ap.error("give one of --ref, --record, --against")
     recorded = json.loads(a.against.read_text()) if a.against else None
     if recorded:
+        why = other_toolchain(recorded, a.new)
+        if why:
+            print(f"samerun: not compared with {a.against}: {why}")
+            return SKIPPED
         a.duration, a.set = recorded["duration"], recorded["sets"]
     sets = [f"run.duration={a.duration}", *a.set]
     todo = cases(a.models)
@@ -126,8 +160,8 @@ def main(argv: list[str] | None = None) -> int:
     if a.record:
         for n in prints.values():
             n.pop("resolved_hash", None)
-        a.record.write_text(json.dumps({"duration": a.duration, "sets": a.set, "runs": prints}, indent=1,
-                                       sort_keys=True) + "\n")
+        a.record.write_text(json.dumps({"duration": a.duration, "sets": a.set, "toolchain": toolchain(a.new),
+                                        "runs": prints}, indent=1, sort_keys=True) + "\n")
         print(f"samerun: {len(prints)} fingerprints written to {a.record}")
         return 0
     print(f"{len(todo) - bad} same, {bad} differ ({len(todo)} runs of {a.duration:g} s per build)")
