@@ -2,6 +2,8 @@
 program version (`taga resolve --hash`), and the arguments of the run."""
 from __future__ import annotations
 
+import ast
+import hashlib
 import json
 import shlex
 import subprocess
@@ -116,12 +118,43 @@ def args(cfg: dict, scenario: str, key: str) -> str:
 
 
 # ---- what a rule's own code is, for its params (rerun when it changes) ------------------------
+# A file's imported names by (path, SHA-256 of its text): a Snakefile's evaluation asks for the
+# code of several rules, whose files overlap, and a changed file is parsed again.
+_IMPORTS: dict[tuple[str, str], list[str]] = {}
+
+
+def _statements(body: list) -> Iterable[ast.stmt]:
+    """Every statement of body and of the blocks within it (functions, classes, if, try, with,
+    loops, match): an import is a statement, so expressions need not be walked."""
+    for node in body:
+        if isinstance(node, ast.stmt):
+            yield node
+        for _, value in ast.iter_fields(node):
+            if isinstance(value, list) and value and isinstance(value[0], (ast.stmt, ast.excepthandler, ast.match_case)):
+                yield from _statements(value)
+
+
+def _imports(f: Path, rel: str) -> list[str]:
+    """The dotted names f imports (`import a.b`, `from . import x` as pipeline.taga.x beside it)."""
+    text = f.read_bytes()
+    key = (str(f), hashlib.sha256(text).hexdigest())
+    if key not in _IMPORTS:
+        names: list[str] = []
+        for node in _statements(ast.parse(text, rel).body):
+            if isinstance(node, ast.Import):
+                names += [a.name for a in node.names]
+            elif isinstance(node, ast.ImportFrom):
+                base = (("pipeline.taga." if f.parent.name == "taga" else "") if node.level else "") + (node.module or "")
+                base = base.rstrip(".")
+                names += [f"{base}.{a.name}" if base else a.name for a in node.names] + ([base] if base else [])
+        _IMPORTS[key] = names
+    return _IMPORTS[key]
+
+
 def code_files(*entries: str) -> list[str]:
     """The Python files a script runs (relative to the checkout): each entry and, transitively,
     every module of the checkout it imports (`from . import x`, `from pipeline.taga.y import z`,
     or a module beside it, as report/build.py imports figures)."""
-    import ast  # noqa: PLC0415
-
     seen: dict[str, None] = {}
     todo = [ROOT / e for e in entries]
     while todo:
@@ -130,27 +163,17 @@ def code_files(*entries: str) -> list[str]:
         if rel in seen or not f.is_file():
             continue
         seen[rel] = None
-        for node in ast.walk(ast.parse(f.read_text(), rel)):
-            names: list[str] = []
-            if isinstance(node, ast.Import):
-                names = [a.name for a in node.names]
-            elif isinstance(node, ast.ImportFrom):
-                base = (("pipeline.taga." if f.parent.name == "taga" else "") if node.level else "") + (node.module or "")
-                base = base.rstrip(".")
-                names = [f"{base}.{a.name}" if base else a.name for a in node.names] + ([base] if base else [])
-            for n in names:
-                parts = n.split(".")
-                for cand in (ROOT.joinpath(*parts).with_suffix(".py"), f.parent / f"{parts[0]}.py"):
-                    if cand.is_file() and cand != f:
-                        todo.append(cand)
+        for n in _imports(f, rel):
+            parts = n.split(".")
+            for cand in (ROOT.joinpath(*parts).with_suffix(".py"), f.parent / f"{parts[0]}.py"):
+                if cand.is_file() and cand != f:
+                    todo.append(cand)
     return sorted(seen)
 
 
 def code_hash(files: list[str], cfg: dict | None = None) -> str:
     """SHA-256 of the files' contents (named) and of the loaded config: a rule's params, so that
     Snakemake (--rerun-triggers params) reruns it when its code, data or config changes."""
-    import hashlib  # noqa: PLC0415
-
     h = hashlib.sha256()
     for rel in sorted(set(files)):
         h.update(rel.encode() + b"\0" + (ROOT / rel).read_bytes() + b"\0")
