@@ -46,14 +46,27 @@ class Result:
         return json.loads((self.out / "summary.json").read_text())
 
 
-@pytest.fixture
-def run_taga(taga: Path, tmp_path: Path):
+def _runner(taga: Path, where: Path):
     def _run(*args: str, out: str | Path | None = "run", timeout: float = 600) -> Result:
         cmd = [str(taga), *map(str, args)]
         outdir = None
         if out is not None and args and args[0] == "run":
-            outdir = tmp_path / out
+            outdir = where / out
             cmd += ["--out", str(outdir)]
         proc = subprocess.run(cmd, capture_output=True, text=True, errors="backslashreplace", timeout=timeout, cwd=ROOT)
         return Result(proc, outdir)
     return _run
+
+
+@pytest.fixture
+def run_taga(taga: Path, tmp_path: Path):
+    return _runner(taga, tmp_path)
+
+
+@pytest.fixture(scope="session")
+def shipped_walk(taga: Path, tmp_path_factory) -> Result:
+    """The shipped 1995 walker's 20 s run with a fine trace (every 0.5 ms), simulated once for
+    the tests that read it (test_calibrate.py its speed and stride, test_gait.py its gait card):
+    the trace is output only, the summary is the untraced run's."""
+    return _runner(taga, tmp_path_factory.mktemp("shipped"))(
+        "run", str(MODEL95), "--duration", "20", "--trace-every", "0.0005", "--quiet")

@@ -154,10 +154,11 @@ def test_calibration_refuses_a_bad_file(tmp_path):
     assert p.returncode == 2 and "calibrate:" in p.stderr
 
 
+@pytest.mark.slow  # a 20 s walk, simulated once for this and test_gait.py; left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="20 s of the 1995 walker is covered by the plain build")
-def test_shipped_1995_walker_walks_20_s(run_taga):
-    r = run_taga("run", MODEL95, "--duration", "20", "--no-trace")
-    assert r.code == 0
+def test_shipped_1995_walker_walks_20_s(shipped_walk):
+    r = shipped_walk  # 20 s (conftest.py), shared with test_gait.py
+    assert r.code == 0, r.stderr
     s = r.summary
     assert s["outcome"] == "walking", s["fall"]
     # The band the calibration must reach (params/calibration/taga1995.free.yaml `targets`:

@@ -373,6 +373,7 @@ def test_cli_too_few_strides(tmp_path):
 
 # ---- a real run -----------------------------------------------------------------------------
 
+@pytest.mark.slow  # a 10 s traced walk and its card: 3 s; left out of `make test-fast`
 def test_card_of_a_real_run(run_taga):
     # 10 s: the shipped walker's stride is 1.29 s, so that at least 3 strides follow the 4 s settle time
     r = run_taga("run", str(MODEL95), "--duration", "10", "--trace-every", "0.002", "--quiet")
@@ -397,10 +398,12 @@ def test_card_of_a_real_run(run_taga):
 NOT_MET_YET: set[str] = set()
 
 
+@pytest.mark.slow  # the 20 s walk with a fine trace (shared) and its card: 6 s; left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="20 s of the 1995 walker with a fine trace is covered by the plain build")
-def test_the_shipped_walker_walks_like_a_person(run_taga):
-    """Issue 12: the shipped model passes its gait card on a 20 s run."""
-    r = run_taga("run", str(MODEL95), "--duration", "20", "--trace-every", "0.0005", "--quiet")
+def test_the_shipped_walker_walks_like_a_person(shipped_walk):
+    """Issue 12: the shipped model passes its gait card on a 20 s run (conftest.py: its trace
+    every 0.5 ms, simulated once for this and test_calibrate.py)."""
+    r = shipped_walk
     assert r.code == 0, r.stderr
     assert r.summary["outcome"] == "walking"
     p = cli(str(r.out))
