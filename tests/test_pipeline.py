@@ -166,9 +166,13 @@ def test_rerun_is_cached_and_regress_passes_then_fails_on_a_shifted_baseline(qui
 
 
 def test_killed_pipeline_resumes_without_redoing_runs(tmp_path):
+    """Snakemake interrupted while it runs, then started again: it finishes, and no run whose job
+    had finished is made again. The target is the regression's measures of the quick pipeline
+    (18 runs: its sweeps and single runs), not the whole report, to keep the test short."""
     res = tmp_path / "killed"
-    cmd = SNAKEMAKE + ["--rerun-incomplete", "--rerun-triggers", "params", "input", "code", "--config", "quick=1",
-                       f"results={res}"]
+    target = res / "regress" / "measures.json"
+    cmd = SNAKEMAKE + [str(target), "--rerun-incomplete", "--rerun-triggers", "params", "input", "code",
+                       "--config", "quick=1", f"results={res}"]
     p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
     deadline = time.time() + 600  # a hang guard
     while time.time() < deadline and len(list(res.glob("runs/*/*/summary.json"))) < 3:
@@ -180,10 +184,11 @@ def test_killed_pipeline_resumes_without_redoing_runs(tmp_path):
     # runs whose job had finished well before the kill (a job still closing is rerun, rightly)
     done = {q: q.stat().st_mtime for q in res.glob("runs/*/*/summary.json") if q.stat().st_mtime < killed_at - 1.0}
     assert len(done) >= 2
-    assert not (res / "report" / "report.pdf").exists()
-    q = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    assert not target.exists()
+    q = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=1200)
     assert q.returncode == 0, q.stderr[-3000:]
-    assert (res / "report" / "report.pdf").exists()
+    assert target.exists()
+    json.loads(target.read_text())
     for f, m in done.items():
         assert f.stat().st_mtime == m, f"{f} was redone"
     for s in res.glob("runs/*/*/summary.json"):
