@@ -14,7 +14,7 @@ APT_PACKAGES := gcc libc6-dev make pkg-config libode-dev libyaml-dev libjansson-
                 poppler-utils libpango-1.0-0 libpangoft2-1.0-0 fonts-dejavu-core python3-venv util-linux
 PKGS := ode yaml-0.1 jansson libcrypto
 # What only the tests need: headless Chromium, in which tests/test_player.py plays the report's
-# animations (installed by `make test` and `make test-fast`, as `make deps` installs the above).
+# animations (installed by `make test`, as `make deps` installs the above).
 TEST_APT := chromium
 SUNDIALS_LIBS := -lsundials_cvode -lsundials_nvecserial -lsundials_sunlinsoldense -lsundials_sunmatrixdense
 
@@ -131,10 +131,11 @@ test: deps build $(BUILD)/test_units
 	$(BUILD)/test_units
 	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q $(PYTEST_ARGS) tests
 
-# The edit-compile-test loop: the C unit tests and pytest without the tests marked slow (the
-# pipeline, the CMA-ES searches, the CVODE snapshot splits, the README's examples run as written).
+# The edit-compile-test loop: the C unit tests, the parser and hardening tests, the pipeline's
+# logic and short runs of each walker; pytest without the tests marked slow (the pipeline, the
+# CMA-ES searches, the snapshot splits, the long walks, the figures and the players in chromium,
+# the README's examples run as written), so it needs no chromium.
 test-fast: deps build $(BUILD)/test_units
-	$(call apt_install,test-fast,$(TEST_APT))
 	$(BUILD)/test_units
 	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" $(PYTEST_ARGS) tests
 

@@ -87,6 +87,7 @@ def evaluate(keep: Path | None) -> tuple[float, dict]:
     return f, t
 
 
+@pytest.mark.slow  # two 10 s walks with a 1 ms trace: 4 s; left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="two 10 s walks with a 1 ms trace; covered by the plain build")
 def test_a_temporary_candidate_scores_as_its_whole_trace(tmp_path, monkeypatch):
     """The candidate's run with only the card's columns (and libyaml) gives the objective and

@@ -13,6 +13,7 @@ from conftest import MODEL91, MODEL95, SANITIZED
 TIMING = {"wall_time", "real_time_factor", "step_cost_us", "version", "files"}
 
 
+@pytest.mark.slow  # runs to convergence; left out of `make test-fast`
 def test_the_1991_walker_converges_onto_its_limit_cycle(run_taga):
     r = run_taga("run", MODEL91, "--duration", "20", "--no-trace")
     assert r.code == 0, r.stderr
@@ -34,6 +35,7 @@ def test_the_1991_walker_converges_onto_its_limit_cycle(run_taga):
     assert s["stable_early"] is True
 
 
+@pytest.mark.slow  # runs to convergence; left out of `make test-fast`
 def test_early_stop_ends_the_run_where_it_converged(run_taga, tmp_path):
     full = run_taga("run", MODEL91, "--duration", "20", out="full")
     stop = run_taga("run", MODEL91, "--duration", "20", "--set", "outcome.stop_when_converged=true", out="stop")
@@ -62,6 +64,7 @@ def test_early_stop_ends_the_run_where_it_converged(run_taga, tmp_path):
     assert st[:-1] == ft[:len(st) - 1]
 
 
+@pytest.mark.slow  # runs to convergence; left out of `make test-fast`
 def test_the_horizon_rule_counts_a_converged_run_as_stable_early(run_taga):
     horizon = ["--set", "outcome.measure.stable_rule=horizon"]
     r = run_taga("run", MODEL91, "--duration", "20", "--no-trace", *horizon, "--set", "outcome.stop_when_converged=true")
@@ -80,6 +83,7 @@ def test_the_horizon_rule_counts_a_converged_run_as_stable_early(run_taga):
     assert r.summary["stable"] is True and r.summary["stable_horizon"] == 10.0 and r.summary["stable_early"] is False
 
 
+@pytest.mark.slow  # runs to the horizon; left out of `make test-fast`
 def test_a_run_judged_by_the_horizon_stops_at_the_horizon(run_taga):
     """With outcome.stop_when_converged, a run the horizon rule has judged ends there: the same
     verdict as the run of exactly that length, and the reason in stopped_early."""
@@ -95,6 +99,7 @@ def test_a_run_judged_by_the_horizon_stops_at_the_horizon(run_taga):
     assert (stop.out / "events.csv").read_text().splitlines()[-1].endswith("stop,horizon: 3 s after the last change")
 
 
+@pytest.mark.slow  # a run split and whole; left out of `make test-fast`
 def test_a_split_run_keeps_its_return_map(run_taga, tmp_path):
     """The section's bookkeeping lives in the saved stride state: a run split between a heel
     strike's crossing and its confirmed touchdown is the run never split."""

@@ -9,6 +9,7 @@ from conftest import MODEL91, SANITIZED
 from reference.taga1991_lagrange import simulate
 
 
+@pytest.mark.slow  # the equations integrated in Python: 8-10 s each; left out of `make test-fast`
 @pytest.mark.parametrize("planar", ["ball_projection", "hinge_plane2d"])
 def test_ode_engine_matches_the_1991_equations(run_taga, planar):
     T = 0.3 if SANITIZED else 0.6
@@ -27,6 +28,7 @@ def test_ode_engine_matches_the_1991_equations(run_taga, planar):
     assert worst < 2e-3, worst
 
 
+@pytest.mark.slow  # a 20 s walk (`make test-fast` runs the 1991 walker short); left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="20 s of walking is covered by the plain build")
 def test_1991_walker_walks_20_s(run_taga):
     r = run_taga("run", MODEL91, "--duration", "20", "--no-trace")

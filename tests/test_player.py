@@ -95,6 +95,7 @@ def test_scene_holds_the_walker_in_millimetres():
     assert s["frames"][25][:4] == [1000, 1600, 1000, 900]  # hat at t = 1 s: top (1.0, 1.6) m, bottom (1.0, 0.9) m
 
 
+@pytest.mark.slow  # headless chromium: 4 s; left out of `make test-fast`
 @needs_chromium
 def test_player_plays_offline_in_headless_chromium(tmp_path):
     tr = walker_trace()
@@ -103,6 +104,7 @@ def test_player_plays_offline_in_headless_chromium(tmp_path):
     check_players(html, expected=2)
 
 
+@pytest.mark.slow  # headless chromium: 1.5 s; left out of `make test-fast`
 @needs_chromium
 def test_a_broken_scene_is_reported_not_silent(tmp_path):
     """The check itself sees an error: a scene whose JSON is damaged."""

@@ -242,6 +242,7 @@ def test_a_push_is_judged_by_the_amplitude_once_released():
     assert C.amplitude_after_release(t, flat, strikes, 0.5, 3, 2)["verdict"] is None  # no stride before the push
 
 
+@pytest.mark.slow  # the whole report's code and matplotlib: 3 s; left out of `make test-fast`
 def test_the_report_builds_on_results_without_runs(tmp_path):
     """Every section copes with what is missing (no run, no sweep, no card): the report still
     builds, saying so, with no number invented."""

@@ -79,6 +79,7 @@ def test_step_ramp_and_distance_trigger_fire_at_the_right_step(run_taga, tmp_pat
     assert {c["name"] for c in r.summary["changes"]} == {"step", "ramp", "reach"}
 
 
+@pytest.mark.slow  # two runs per group: 1 s each; left out of `make test-fast`
 @pytest.mark.parametrize("group", ["weights", "feedback", "impedance", "rhythmic", "time-constants"])
 def test_scale_of_one_reproduces_the_unscaled_run(run_taga, group):
     dur = "1.5" if SANITIZED else "6"
@@ -93,6 +94,7 @@ def test_scale_of_one_reproduces_the_unscaled_run(run_taga, group):
     assert a.summary["distance"] == b.summary["distance"]
 
 
+@pytest.mark.slow  # two runs: 1 s; left out of `make test-fast`
 def test_a_scale_changes_the_run(run_taga):
     scen = ROOT / "params" / "scenarios" / "robustness-rhythmic.yaml"
     a = run_taga("run", MODEL91, "--duration", "6", "--no-trace", out="plain")

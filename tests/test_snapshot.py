@@ -25,6 +25,7 @@ def same_run(a: Path, b: Path) -> None:
     (MODEL95, 5.0, [0.0, 0.37, 1.3, 2.6]),   # at the start, inside the 65 ms force, at the hold's end, mid-stride
     (MODEL91, 5.0, [0.5, 3.3]),
 ])
+@pytest.mark.slow  # 5 s runs split and whole: seconds each; left out of `make test-fast`
 def test_split_runs_are_the_unsplit_run(run_taga, tmp_path, model, duration, splits):
     full = run_taga("run", model, "--duration", str(duration), "--trace-every", "0.005", out="full")
     assert full.code == 0, full.stderr
@@ -44,6 +45,7 @@ def test_split_runs_are_the_unsplit_run(run_taga, tmp_path, model, duration, spl
 THESIS_JOINTS = ["--set", "numerics.planar=hinge_plane2d", "--set", "numerics.fixed_joints=joint"]
 
 
+@pytest.mark.slow  # the thesis's joints split and whole: 6 s; left out of `make test-fast`
 def test_the_thesis_joints_split_and_share_a_prefix(run_taga, tmp_path):
     """With ODE hinges, a plane-2d joint and fixed joints the body rotations are the steps' own
     (not the projection's): split mid-stride, and saved before the change and continued into
@@ -101,6 +103,7 @@ def test_shadow_and_scheduled_ramp(run_taga, tmp_path):
     assert cont.summary["cpg_shadow"] == full.summary["cpg_shadow"]
 
 
+@pytest.mark.slow  # a prefix and its sweep's runs: 1.5 s; left out of `make test-fast`
 def test_a_sweep_shares_its_prefix(run_taga, tmp_path):
     """Saved just before the change fires, the prefix continues into any factor of the sweep."""
     scen = ROOT / "params/scenarios/robustness-feedback.yaml"
@@ -124,6 +127,7 @@ def test_a_sweep_shares_its_prefix(run_taga, tmp_path):
         assert s["real_time_factor"] == pytest.approx((s["simulated_time"] - t0) / s["wall_time"], rel=1e-9)
 
 
+@pytest.mark.slow  # runs to convergence: 5 s; left out of `make test-fast`
 def test_a_run_the_early_stop_ended_goes_on_into_a_longer_run(run_taga, tmp_path):
     """A sweep's run that stopped early (the horizon passed, or the gait converged), saved where
     it ended, continues into the long run that confirms it (no early stop, a later horizon, a

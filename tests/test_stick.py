@@ -4,9 +4,12 @@ from __future__ import annotations
 import subprocess
 import sys
 
+import pytest
+
 from conftest import MODEL91, ROOT
 
 
+@pytest.mark.slow  # a traced walk and matplotlib: 2 s; left out of `make test-fast`
 def test_stick_figure_and_a_window_past_the_run(run_taga):
     r = run_taga("run", MODEL91, "--duration", "1.5", out="st")
     assert r.code == 0, r.stderr
@@ -20,6 +23,7 @@ def test_stick_figure_and_a_window_past_the_run(run_taga):
     assert "no row from t = 10" in past.stderr and "Traceback" not in past.stderr
 
 
+@pytest.mark.slow  # traced walks and matplotlib: 1.2 s; left out of `make test-fast`
 def test_a_strip_draws_the_walkers_side_by_side(run_taga, tmp_path):
     r = run_taga("run", MODEL91, "--duration", "1.5", out="strip")
     assert r.code == 0, r.stderr
