@@ -7,6 +7,7 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -189,11 +190,26 @@ def rows(path):
     return list(csv.DictReader(path.open()))
 
 
+@pytest.fixture(scope="module")
+def first_generation(tmp_path_factory):
+    """The tiny search's first generation (TINY, --until 1), searched once: the tests that go on
+    from it, damage it or resume it with other settings each take a copy (the folder names no
+    path)."""
+    out = tmp_path_factory.mktemp("first") / "cal"
+    p = calibrate("--out", str(out), *TINY, "--until", "1")
+    assert p.returncode == 0, p.stderr[-2000:]
+    return out
+
+
+def copy_of(folder, where):
+    return shutil.copytree(folder, where)
+
+
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
-def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path):
-    whole, parts = tmp_path / "whole", tmp_path / "parts"
+def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path, first_generation):
+    whole = tmp_path / "whole"
     assert calibrate("--out", str(whole), *TINY, "--until", "3").returncode == 0
-    assert calibrate("--out", str(parts), *TINY, "--until", "1").returncode == 0
+    parts = copy_of(first_generation, tmp_path / "parts")  # TINY --until 1
     r = calibrate("--out", str(parts), *TINY, "--until", "3")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "resuming" in r.stderr
@@ -206,9 +222,8 @@ def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path):
 
 
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
-def test_resume_refuses_other_settings_naming_them(tmp_path):
-    out = tmp_path / "cal"
-    assert calibrate("--out", str(out), *TINY, "--until", "1").returncode == 0
+def test_resume_refuses_other_settings_naming_them(tmp_path, first_generation):
+    out = copy_of(first_generation, tmp_path / "cal")  # TINY --until 1
     before = (out / "state.json").read_bytes()
     r = calibrate("--out", str(out), "--generations", "2", "--population", "6", "--duration", "0.4", "--jobs", "2",
                   "--until", "2")
@@ -240,11 +255,10 @@ def test_a_generation_logged_but_not_saved_is_logged_once(tmp_path):
 
 
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
-def test_a_damaged_or_pickled_state_is_refused_naming_the_file(tmp_path):
+def test_a_damaged_or_pickled_state_is_refused_naming_the_file(tmp_path, first_generation):
     import pickle
 
-    out = tmp_path / "cal"
-    assert calibrate("--out", str(out), *TINY, "--until", "1").returncode == 0
+    out = copy_of(first_generation, tmp_path / "cal")  # TINY --until 1
     st = out / "state.json"
     st.write_text(st.read_text()[:150])
     for args in ([*TINY, "--until", "2"], ["--apply", str(tmp_path / "m.yaml")]):
