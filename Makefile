@@ -49,7 +49,8 @@ all: build
 help:
 	@echo "make            build build/taga"
 	@echo "make [BUILD=DIR] [CC=gcc] [OPT=-O2]   build DIR/taga (default build/); every target takes BUILD"
-	@echo "make test [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and pytest"
+	@echo "make test [TEST_JOBS=2] [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and"
+	@echo "                pytest (on TEST_JOBS workers)"
 	@echo "make test-fast [PYTEST_ARGS=...]   the C unit tests and pytest -m 'not slow' (the edit-compile-test loop)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors) and no call cycle between its modules"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -96,11 +97,13 @@ $(DEPS_STAMP): Makefile
 
 deps-python: $(VENV)/.installed
 
-$(VENV)/.installed: requirements.txt | $(DEPS_STAMP)
+# The runtime's packages, the tests' and the Slurm executor's, each file pinned.
+REQUIREMENTS := requirements.txt requirements-test.txt requirements-cluster.txt
+$(VENV)/.installed: $(REQUIREMENTS) | $(DEPS_STAMP)
 	@[ -x $(PY) ] || { echo "make deps: creating $(VENV) ($(PYTHON) -m venv)"; $(PYTHON) -m venv $(VENV); }
-	@echo "make deps: installing Python packages into $(VENV) (requirements.txt):" \
-	  $$(sed -e 's/#.*//' requirements.txt | tr -s ' \n' ' ')
-	@$(PY) -m pip install --disable-pip-version-check -r requirements.txt
+	@echo "make deps: installing Python packages into $(VENV) ($(REQUIREMENTS)):" \
+	  $$(sed -e 's/#.*//' $(REQUIREMENTS) | tr -s ' \n' ' ')
+	@$(PY) -m pip install --disable-pip-version-check $(addprefix -r ,$(REQUIREMENTS))
 	@touch $@
 
 # ---- build ------------------------------------------------------------------------------
@@ -126,10 +129,14 @@ $(BUILD)/test_units: $(LIB_OBJ) $(TEST_OBJ)
 -include $(OBJ:.o=.d) $(TEST_OBJ:.o=.d)
 
 # ---- tests ------------------------------------------------------------------------------
+# pytest on TEST_JOBS workers (pytest-xdist), a test file per worker at a time: a file's module
+# fixtures are made once (tests/conftest.py); TEST_JOBS=0 runs it in this process.
+TEST_JOBS ?= 2
 test: deps build $(BUILD)/test_units
 	$(call apt_install,test,$(TEST_APT))
 	$(BUILD)/test_units
-	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q $(PYTEST_ARGS) tests
+	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder \
+	  $(PYTEST_ARGS) tests
 
 # The edit-compile-test loop: the C unit tests, the parser and hardening tests, the pipeline's
 # logic and short runs of each walker; pytest without the tests marked slow (the pipeline, the

@@ -1,6 +1,7 @@
 """Shared fixtures: the simulator binary and a runner for it."""
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import subprocess
@@ -24,6 +25,21 @@ def pytest_configure(config):
     # `make test-fast` runs -m "not slow": the edit-compile-test loop; `make test` runs everything
     config.addinivalue_line("markers", "slow: a long test (the pipeline, a calibration, a long walk), "
                                        "left out of `make test-fast`")
+
+
+# `make test` runs pytest on two workers (pytest-xdist, --dist loadfile): each test file is run
+# by one worker, so that its module fixtures (the quick pipeline, the calibration's first
+# generation, the cache's runs) are made once. A worker lists the longest files first, so that
+# they start first and both workers end together; run alone (no worker), pytest keeps the
+# files' order.
+LONGEST_FIRST = ("test_pipeline.py", "test_calibrate.py", "test_manual.py", "test_limit_cycle.py",
+                 "test_snapshot.py", "test_nothing_moves.py")
+
+
+def pytest_collection_modifyitems(config, items):
+    if hasattr(config, "workerinput"):
+        rank = {name: i for i, name in enumerate(LONGEST_FIRST)}
+        items.sort(key=lambda it: rank.get(it.path.name, len(rank)))  # stable: the files' order otherwise
 
 
 @pytest.fixture(scope="session")
@@ -64,9 +80,21 @@ def run_taga(taga: Path, tmp_path: Path):
 
 
 @pytest.fixture(scope="session")
-def shipped_walk(taga: Path, tmp_path_factory) -> Result:
+def shipped_walk(taga: Path, tmp_path_factory, request) -> Result:
     """The shipped 1995 walker's 20 s run with a fine trace (every 0.5 ms), simulated once for
     the tests that read it (test_calibrate.py its speed and stride, test_gait.py its gait card):
-    the trace is output only, the summary is the untraced run's."""
-    return _runner(taga, tmp_path_factory.mktemp("shipped"))(
-        "run", str(MODEL95), "--duration", "20", "--trace-every", "0.0005", "--quiet")
+    the trace is output only, the summary is the untraced run's. Under pytest-xdist the workers
+    share it: the first makes it under a lock, the others read it (their temporary folders
+    are beside each other)."""
+    shared = tmp_path_factory.getbasetemp()
+    if hasattr(request.config, "workerinput"):
+        shared = shared.parent
+    record = shared / "shipped-walk.json"
+    with open(shared / "shipped-walk.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not record.exists():
+            r = _runner(taga, shared)("run", str(MODEL95), "--duration", "20", "--trace-every", "0.0005",
+                                      "--quiet", out="shipped-walk")
+            record.write_text(json.dumps({"code": r.code, "stdout": r.stdout, "stderr": r.stderr, "out": str(r.out)}))
+        rec = json.loads(record.read_text())
+    return Result(subprocess.CompletedProcess([], rec["code"], rec["stdout"], rec["stderr"]), Path(rec["out"]))

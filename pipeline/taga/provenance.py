@@ -6,7 +6,7 @@ at the time the report is built (the same results give the same report).
 
 The record: the UTC date of the run, the simulator (`taga --version`: version, ODE, SUNDIALS)
 and the compiler that built it (the binary's ELF `.comment` section), Python and the versions
-of the pinned packages (requirements.txt), the host (name, system, machine), and the checkout
+of the runtime's pinned packages (requirements.txt), the host (name, system, machine), and the checkout
 (git commit and whether tracked files had uncommitted changes). It is computed once per
 process (a pipeline batch runs many runs in one process).
 """

@@ -1,6 +1,6 @@
 # Snakemake executor profile for a Slurm cluster:
 #   snakemake -s pipeline/Snakefile --profile pipeline/profiles/slurm
-# (needs snakemake-executor-plugin-slurm, pinned in requirements.txt). Each run is a job.
+# (needs snakemake-executor-plugin-slurm, pinned in requirements-cluster.txt). Each run is a job.
 executor: slurm
 jobs: 100
 latency-wait: 60
