@@ -1,5 +1,6 @@
-"""The manual stays true (issue 11, item 5): every example in README.md and `taga --help` runs as
-written, and every option of the command line and every make variable is documented.
+"""The manual stays true (issue 11, item 5): every example in the manual (README.md and the
+READMEs of c/, pipeline/, report/ and tests/, where its sections moved: MANUAL) and `taga --help`
+runs as written, and every option of the command line and every make variable is documented.
 
 What counts as an example (the rule): a line of a README code block (indented by four spaces)
 whose first word is a program of the project, `build/taga`, `taga`, `.venv/bin/python` or
@@ -31,8 +32,10 @@ import yaml
 from conftest import MODEL91, MODEL95, ROOT, SANITIZED
 
 README = ROOT / "README.md"
+# The manual: the top README and the READMEs of the folders it points to for the rest.
+MANUAL = [README, *(ROOT / d / "README.md" for d in ("c", "pipeline", "report", "tests"))]
 PROGRAMS = ("build/taga", "taga", ".venv/bin/python", "make")
-# Examples that are not run, with the reason; each must still be in the README (a test checks it).
+# Examples that are not run, with the reason; each must still be in the manual (a test checks it).
 SKIP = {
     "make test": "the whole test suite, of which this test is a part",
     "make report": "the whole pipeline (hours on two cores)",
@@ -66,6 +69,15 @@ def code_blocks(text: str) -> list[list[tuple[int, str]]]:
     return blocks
 
 
+def manual_text() -> str:
+    return "\n".join(f.read_text() for f in MANUAL)
+
+
+def manual_blocks() -> list[tuple[str, list[tuple[int, str]]]]:
+    """Every code block of the manual with the README it is in (relative to the checkout)."""
+    return [(str(f.relative_to(ROOT)), b) for f in MANUAL for b in code_blocks(f.read_text())]
+
+
 def split_comment(line: str) -> tuple[str, str]:
     """A shell line and its trailing comment (` # ...`)."""
     m = re.search(r"\s#\s", line)
@@ -80,11 +92,11 @@ def is_synopsis(cmd: str) -> bool:
     return "[" in cmd or "..." in cmd or " | " in cmd
 
 
-def examples() -> list[list[tuple[int, str, str]]]:
-    """Per code block, its examples: (line number, command, comment)."""
+def examples() -> list[list[tuple[str, str, str]]]:
+    """Per code block, its examples: (where: "FILE line N", command, comment)."""
     out = []
-    for block in code_blocks(README.read_text()):
-        ex = [(no, *split_comment(line)) for no, line in block]
+    for name, block in manual_blocks():
+        ex = [(f"{name} line {no}", *split_comment(line)) for no, line in block]
         ex = [e for e in ex if is_example(e[1])]
         if ex:
             out.append(ex)
@@ -181,18 +193,18 @@ def test_every_parameter_path_in_the_help_is_one_of_a_model(taga, trees, run_tag
 def test_every_command_line_option_is_in_the_help_and_the_readme(taga):
     opts = c_options()
     assert {"--set", "--out", "--duration", "--hash"} <= opts, f"options not found in c/main.c: {sorted(opts)}"
-    helptext, readme = help_text(taga), README.read_text()
+    helptext, readme = help_text(taga), manual_text()
     word = lambda o, t: re.search(rf"(?<![\w-]){re.escape(o)}(?![\w-])", t)  # noqa: E731
     missing = sorted(o for o in opts if not word(o, helptext))
     assert not missing, f"options missing from taga --help: {missing}"
     missing = sorted(o for o in opts if not word(o, readme))
-    assert not missing, f"options missing from README.md: {missing}"
+    assert not missing, f"options missing from the manual (README.md and its folders'): {missing}"
 
 
 def test_every_option_of_the_synopses_is_accepted(taga):
     opts = c_options()
     # the README's synopses of taga and their continuation lines (indented further)
-    lines = [ln for b in code_blocks(README.read_text()) for _, ln in b
+    lines = [ln for _, b in manual_blocks() for _, ln in b
              if is_synopsis(ln) and (ln.split()[0] in ("taga", "build/taga") or ln.startswith(" "))]
     lines += help_text(taga).split("\n\n", 1)[0].splitlines()  # the help's usage: up to its first blank line
     used = {o for ln in lines for o in re.findall(r"(?<![\w-])(--[a-z][a-z-]*)", ln)}
@@ -202,27 +214,27 @@ def test_every_option_of_the_synopses_is_accepted(taga):
 # ---- README.md ------------------------------------------------------------------------------
 def test_every_parameter_path_in_the_readme_exists(trees):
     blocks = set().union(*(t.keys() for t in trees.values())) - {"source"}
-    spans = " ".join(re.findall(r"`([^`]*)`", README.read_text()))
+    spans = " ".join(re.findall(r"`([^`]*)`", manual_text()))
     paths = dotted_paths(spans, blocks)
     assert len(paths) > 10, paths
     bad = [p for p in paths if all(lookup(t, p) is MISSING for t in trees.values())]
-    assert not bad, f"README.md names parameter paths that no model or scenario has: {bad}"
+    assert not bad, f"the manual names parameter paths that no model or scenario has: {bad}"
 
 
 def test_every_make_variable_is_in_the_readme_and_make_help():
     variables = make_variables()
     assert {"CORES", "QUICK", "RESULTS", "MODEL", "RUN", "BUILD"} <= variables, sorted(variables)
-    readme = README.read_text()
+    readme = manual_text()
     helptext = subprocess.run(["make", "-s", "help"], cwd=ROOT, capture_output=True, text=True, timeout=60).stdout
     missing = [v for v in sorted(variables) if f"{v}=" not in readme]
-    assert not missing, f"make variables missing from README.md: {missing}"
+    assert not missing, f"make variables missing from the manual: {missing}"
     missing = [v for v in sorted(variables) if f"{v}=" not in helptext]
     assert not missing, f"make variables missing from `make help`: {missing}"
 
 
 def test_the_examples_are_found_and_every_skip_is_still_an_example():
     found = {cmd for b in examples() for _, cmd, _ in b}
-    assert not set(SKIP) - found, f"SKIP lists examples the README no longer has: {sorted(set(SKIP) - found)}"
+    assert not set(SKIP) - found, f"SKIP lists examples the manual no longer has: {sorted(set(SKIP) - found)}"
     runnable = [cmd for b in runnable_blocks() for _, cmd, _ in b]
     assert any(c.startswith("build/taga run") for c in runnable) and any(c.startswith(".venv/bin/python") for c in runnable)
 
@@ -253,15 +265,15 @@ def run_folder(cmd: str) -> str | None:
 
 @pytest.mark.slow
 @pytest.mark.skipif(SANITIZED, reason="the examples' full-length walks are run by the plain build")
-@pytest.mark.parametrize("block", runnable_blocks(), ids=lambda b: f"README line {b[0][0]}")
+@pytest.mark.parametrize("block", runnable_blocks(), ids=lambda b: b[0][0])
 def test_readme_example_runs_as_written(block, taga, tmp_path):
     home = scratch_checkout(tmp_path / "checkout", taga)
     env = {**os.environ, "PATH": f"{home / 'bin'}:{os.environ['PATH']}", "TAGA_BIN": str(taga)}
     for no, cmd, comment in block:
         p = subprocess.run(["bash", "-c", cmd], cwd=home, env=env, capture_output=True, text=True, timeout=600)
-        assert p.returncode == 0, f"README.md line {no}: `{cmd}` exits {p.returncode}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}"
+        assert p.returncode == 0, f"{no}: `{cmd}` exits {p.returncode}:\n{p.stdout[-2000:]}\n{p.stderr[-2000:]}"
         out = run_folder(cmd)
         if out:
-            assert (home / out / "summary.json").exists(), f"README.md line {no}: `{cmd}` wrote no {out}/summary.json"
+            assert (home / out / "summary.json").exists(), f"{no}: `{cmd}` wrote no {out}/summary.json"
         for path in re.findall(r"\bruns/[\w./-]*\w", comment):
-            assert (home / path).exists(), f"README.md line {no}: `{cmd}` did not write {path}, as its comment says"
+            assert (home / path).exists(), f"{no}: `{cmd}` did not write {path}, as its comment says"
