@@ -52,7 +52,7 @@ help:
 	@echo "make test [TEST_JOBS=2] [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and"
 	@echo "                pytest (on TEST_JOBS workers)"
 	@echo "make test-fast [PYTEST_ARGS=...]   the C unit tests and pytest -m 'not slow' (the edit-compile-test loop)"
-	@echo "make lint       gcc -fanalyzer on c/ (findings are errors) and no call cycle between its modules"
+	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader for FUZZ_S seconds (tests/fuzz)"
 	@echo "make deps [PYTHON=python3]   install missing Debian packages and the Python environment (.venv)"
@@ -149,11 +149,14 @@ test-fast: deps build $(BUILD)/test_units
 test-c: $(BUILD)/test_units
 	$(BUILD)/test_units
 
-# The simulator's sources under gcc's static analyzer (-fanalyzer, every finding an error), and
-# the module graph without cycles (tests/lint/cycles.py, from the symbols of the objects).
+# The simulator's sources under gcc's static analyzer (-fanalyzer, every finding an error), the
+# module graph without cycles (tests/lint/cycles.py, from the symbols of the objects), and ruff
+# on the Python (ruff.toml).
+PY_SOURCES := pipeline report tests bench
 lint: deps
 	$(MAKE) BUILD=build/lint OPT="-O1 -fanalyzer" build/lint/taga
 	$(PY) tests/lint/cycles.py build/lint/obj
+	$(VENV)/bin/ruff check $(PY_SOURCES)
 
 asan: deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g" SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \

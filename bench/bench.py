@@ -216,7 +216,7 @@ def test_section(suites: list[str]) -> str:
         "## The test suite",
         "",
         f"`bench/bench.py --tests`, {dt.date.today().isoformat()}: each target from a built tree (the C unit",
-        f"tests and pytest), wall time and the CPU time of every process it started; the load average",
+        "tests and pytest), wall time and the CPU time of every process it started; the load average",
         f"(1, 5, 15 min) before and after. Machine: {cpu_name()}, {os.cpu_count()} cores.",
         "",
         "| target | wall (s) | CPU (s) | pytest | load before | load after |",
@@ -256,7 +256,7 @@ def main(argv: list[str] | None = None) -> int:
         text = "\n".join([
             "## The pipeline",
             "",
-            f"`make bench-report` (bench/bench.py --report): `make report` from an empty results folder on",
+            "`make bench-report` (bench/bench.py --report): `make report` from an empty results folder on",
             f"{a.cores} cores, wall time and the CPU time of every process it started. Machine: {cpu_name()}.",
             "",
             "| command | cores | runs | wall (min) | CPU (min) | date |",

@@ -15,7 +15,7 @@ import time
 import pytest
 import yaml
 
-from conftest import MODEL95, ROOT, SANITIZED
+from conftest import ROOT, SANITIZED
 from pipeline.taga.runner import taga_bin
 
 FREE = ROOT / "params" / "calibration" / "taga1995.free.yaml"

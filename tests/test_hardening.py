@@ -3,7 +3,6 @@ one number syntax with PyYAML, and a locked --out replaced whole."""
 from __future__ import annotations
 
 import json
-import math
 import os
 import signal
 import subprocess

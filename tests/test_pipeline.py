@@ -277,7 +277,7 @@ def test_make_deps_installs_the_compiler_and_shows_what_it_installs(tmp_path):
 def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_path):
     """Every run of a sweep continued its sweep's shared prefix (README, "State snapshots"), and
     gave what the same run from t = 0 gives (timing aside)."""
-    from pipeline.taga import naming, pconfig
+    from pipeline.taga import pconfig
     cfg = pconfig.load({"quick": "1", "results": str(quick)})
     states = sorted(quick.glob("prefix/*/*.state"))
     assert states and all(s.stat().st_size > 0 for s in states)

@@ -86,7 +86,7 @@ import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any
 
 import numpy as np
 import yaml
@@ -528,11 +528,11 @@ def spatiotemporal(run: Run, strides: list[tuple[float, float]], right: list[tup
     ds = [100.0 * overlap(both, a, b) / (b - a) for a, b in strides]
     flight = [(b - a) - overlap(right, a, b) - overlap(left, a, b) + overlap(both, a, b) for a, b in strides]
     return {
-        "speed": stat([l / d for l, d in zip(L, T)]),
+        "speed": stat([length / d for length, d in zip(L, T)]),
         "cadence": stat([120.0 / d for d in T]),
         "stride_time": stat(T),
         "stride_length": stat(L),
-        "stride_length_per_height": stat([l / height for l in L] if height else [None] * len(L)),
+        "stride_length_per_height": stat([length / height for length in L] if height else [None] * len(L)),
         "double_support_pct": stat(ds),
         "flight_time": stat([max(0.0, f) for f in flight]),
     }
@@ -639,7 +639,8 @@ def torques(run: Run, window: np.ndarray) -> tuple[dict[str, Any], dict[str, Any
         if not np.any(T) and not np.any(tr[f"th_{j}"][window] - tr[f"th_{j}"][window][0]):
             continue       # a joint that never moves nor acts (e.g. a glued one)
         r = {k: rms(tr[f"{k}_{j}"][window]) for k in ("T", "Tr", "Ti", "Tp")}
-        share = (lambda v: v / r["T"] if r["T"] > 0 else None)
+        def share(v, r=r):
+            return v / r["T"] if r["T"] > 0 else None
         out[j] = {"rms": r["T"], "rhythmic_rms": r["Tr"], "impedance_rms": r["Ti"], "passive_rms": r["Tp"],
                   "rhythmic_share": share(r["Tr"]), "impedance_share": share(r["Ti"]),
                   "passive_share": share(r["Tp"]),
