@@ -209,6 +209,8 @@ def test_section(suites: list[str]) -> str:
         before = load()
         p, wall, cpu = timed(["make", f"BUILD={build}", *target, "PYTEST_ARGS=--durations=12"])
         summary = next((ln.strip("= ") for ln in reversed(p.stdout.splitlines()) if " passed" in ln or " failed" in ln), "?")
+        if p.returncode:  # the figures are still written; what failed is shown
+            sys.stderr.write(p.stdout[-6000:] + p.stderr[-3000:])
         rows.append(f"| `{label}` | {wall:.0f} | {cpu:.0f} | {summary} | {before} | {load()} |")
         print(f"bench: {label}: {wall:.0f} s wall, {cpu:.0f} s CPU ({summary})", file=sys.stderr)
         slow += [f"- `{label}`:", "", "```", *durations(p.stdout, 12), "```", ""]
