@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import argparse
 import datetime as dt
+import fcntl
 import platform
 import statistics
 import os
@@ -34,6 +35,7 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
+from pipeline.taga import pconfig, stamps  # noqa: E402
 from pipeline.taga.runner import run, taga_bin  # noqa: E402
 
 M91 = "params/models/taga1991.yaml"
@@ -153,7 +155,6 @@ def cost_section() -> str:
             first.wait()
         row("a second run into a folder in use refused", "test_hardening.py::test_second_run_into_same_out_fails_at_once",
             10, wall, cpu, p.returncode == 1)
-        from pipeline.taga import pconfig, stamps  # noqa: PLC0415 (after the path is set)
         cfg = pconfig.load({"quick": "1", "results": str(t / "cache")})
         key = pconfig.naming.encode({"factor": 1.0})
         fake = t / "sleeping-taga"
@@ -165,7 +166,6 @@ def cost_section() -> str:
                              env={**os.environ, "TAGA_BIN": str(fake)})
         row("a run past its 1.5 s timeout recorded", "test_cache.py::test_a_run_past_its_timeout_is_recorded_as_timeout",
             30, wall, cpu, p.returncode == 0)
-        import fcntl  # noqa: PLC0415
         for target, folder, extra in (("report", t / "locked", ["QUICK=1", f"RESULTS={t / 'locked'}"]),
                                       ("calibrate", t / "cal", [f"CAL_ARGS=--out {t / 'cal'}",
                                                                 f"CAL_APPLY={t / 'other.yaml'}"])):
