@@ -14,7 +14,7 @@ APT_PACKAGES := gcc libc6-dev make pkg-config libode-dev libyaml-dev libjansson-
                 poppler-utils libpango-1.0-0 libpangoft2-1.0-0 fonts-dejavu-core python3-venv util-linux
 PKGS := ode yaml-0.1 jansson libcrypto
 # What only the tests need: headless Chromium, in which tests/test_player.py plays the report's
-# animations (installed by `make test` and `make test-fast`, as `make deps` installs the above).
+# animations (installed by `make test`, as `make deps` installs the above).
 TEST_APT := chromium
 SUNDIALS_LIBS := -lsundials_cvode -lsundials_nvecserial -lsundials_sunlinsoldense -lsundials_sunmatrixdense
 
@@ -33,6 +33,8 @@ SUNDIALS_VERSION = $(shell sed -n 's/^#define SUNDIALS_VERSION "\(.*\)"/\1/p' /u
 WARN := -Wall -Wextra -Werror
 OPT ?= -O2
 SAN :=
+# more pytest options for `make test` and `make test-fast` (e.g. PYTEST_ARGS=--durations=10)
+PYTEST_ARGS ?=
 CFLAGS_ALL = -std=c11 $(OPT) $(WARN) $(SAN) -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Iinclude $(PKG_CFLAGS) -MMD -MP
 
 OBJ := $(SRC:c/%.c=$(BUILD)/obj/%.o)
@@ -47,9 +49,10 @@ all: build
 help:
 	@echo "make            build build/taga"
 	@echo "make [BUILD=DIR] [CC=gcc] [OPT=-O2]   build DIR/taga (default build/); every target takes BUILD"
-	@echo "make test       install what is missing, build, run the C unit tests and pytest"
-	@echo "make test-fast  the C unit tests and pytest -m 'not slow' (about 35 s of CPU: the edit-compile-test loop)"
-	@echo "make lint       gcc -fanalyzer on c/ (findings are errors) and no call cycle between its modules"
+	@echo "make test [TEST_JOBS=2] [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and"
+	@echo "                pytest (on TEST_JOBS workers)"
+	@echo "make test-fast [PYTEST_ARGS=...]   the C unit tests and pytest -m 'not slow' (the edit-compile-test loop)"
+	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader, then on state files, for FUZZ_S"
 	@echo "                seconds each (tests/fuzz)"
@@ -61,7 +64,8 @@ help:
 	@echo "make gait RUN=DIR [LAST=N] [FROM=T]   gait card of a run against human walking (DIR/gait.json, DIR/gait.png)"
 	@echo "make functions MODEL=FILE [AT=10] [AFTER=30]   function checks: knockouts from steady walking and the"
 	@echo "                controllers' shares of stance extensor torque and positive work (runs/functions/)"
-	@echo "make bench [REF=OLD_TAGA]   speed of each model (bench/RESULTS.md); REF: side by side with another build"
+	@echo "make bench [REF=OLD_TAGA] [BENCH='simulator costs tests']   speed of each model, what the tests once"
+	@echo "                asserted about cost, the test suite's time (bench/RESULTS.md); REF: side by side with another build"
 	@echo "make bench-report [CORES=N] [KEEP=DIR]   wall time of make report from empty (bench/RESULTS.md)"
 	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR] [MODEL=FILE]   the pipeline and the report (DIR/report/);"
 	@echo "                MODEL: the walker every experiment runs on (default: model: of pipeline/config.yaml)"
@@ -96,11 +100,13 @@ $(DEPS_STAMP): Makefile
 
 deps-python: $(VENV)/.installed
 
-$(VENV)/.installed: requirements.txt | $(DEPS_STAMP)
+# The runtime's packages, the tests' and the Slurm executor's, each file pinned.
+REQUIREMENTS := requirements.txt requirements-test.txt requirements-cluster.txt
+$(VENV)/.installed: $(REQUIREMENTS) | $(DEPS_STAMP)
 	@[ -x $(PY) ] || { echo "make deps: creating $(VENV) ($(PYTHON) -m venv)"; $(PYTHON) -m venv $(VENV); }
-	@echo "make deps: installing Python packages into $(VENV) (requirements.txt):" \
-	  $$(sed -e 's/#.*//' requirements.txt | tr -s ' \n' ' ')
-	@$(PY) -m pip install --disable-pip-version-check -r requirements.txt
+	@echo "make deps: installing Python packages into $(VENV) ($(REQUIREMENTS)):" \
+	  $$(sed -e 's/#.*//' $(REQUIREMENTS) | tr -s ' \n' ' ')
+	@$(PY) -m pip install --disable-pip-version-check $(addprefix -r ,$(REQUIREMENTS))
 	@touch $@
 
 # ---- build ------------------------------------------------------------------------------
@@ -126,26 +132,34 @@ $(BUILD)/test_units: $(LIB_OBJ) $(TEST_OBJ)
 -include $(OBJ:.o=.d) $(TEST_OBJ:.o=.d)
 
 # ---- tests ------------------------------------------------------------------------------
+# pytest on TEST_JOBS workers (pytest-xdist), a test file per worker at a time: a file's module
+# fixtures are made once (tests/conftest.py); TEST_JOBS=0 runs it in this process.
+TEST_JOBS ?= 2
 test: deps build $(BUILD)/test_units
 	$(call apt_install,test,$(TEST_APT))
 	$(BUILD)/test_units
-	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q tests
+	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder \
+	  $(PYTEST_ARGS) tests
 
-# The edit-compile-test loop: the C unit tests and pytest without the tests marked slow (the
-# pipeline, the CMA-ES searches, the CVODE snapshot splits, the README's examples run as written).
+# The edit-compile-test loop: the C unit tests, the parser and hardening tests, the pipeline's
+# logic and short runs of each walker; pytest without the tests marked slow (the pipeline, the
+# CMA-ES searches, the snapshot splits, the long walks, the figures and the players in chromium,
+# the README's examples run as written), so it needs no chromium.
 test-fast: deps build $(BUILD)/test_units
-	$(call apt_install,test-fast,$(TEST_APT))
 	$(BUILD)/test_units
-	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" tests
+	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" $(PYTEST_ARGS) tests
 
 test-c: $(BUILD)/test_units
 	$(BUILD)/test_units
 
-# The simulator's sources under gcc's static analyzer (-fanalyzer, every finding an error), and
-# the module graph without cycles (tests/lint/cycles.py, from the symbols of the objects).
+# The simulator's sources under gcc's static analyzer (-fanalyzer, every finding an error), the
+# module graph without cycles (tests/lint/cycles.py, from the symbols of the objects), and ruff
+# on the Python (ruff.toml).
+PY_SOURCES := pipeline report tests bench
 lint: deps
 	$(MAKE) BUILD=build/lint OPT="-O1 -fanalyzer" build/lint/taga
 	$(PY) tests/lint/cycles.py build/lint/obj
+	$(VENV)/bin/ruff check $(PY_SOURCES)
 
 asan: deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g" SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
@@ -235,8 +249,13 @@ functions: deps build
 	@[ -n "$(MODEL)" ] || { echo "usage: make functions MODEL=params/models/X.yaml [AT=10] [AFTER=30]" >&2; exit 2; }
 	$(PY) -m pipeline.taga.functions $(MODEL) $(if $(AT),--at $(AT)) $(if $(AFTER),--after $(AFTER))
 
+# BENCH: which sections of bench/RESULTS.md to measure (the simulator's speed, what the tests once
+# asserted about cost, the test suite's own time); `make bench BENCH=tests` for one.
+BENCH ?= simulator costs tests
 bench: deps build
-	$(PY) bench/bench.py $(if $(REF),--ref $(REF))
+	$(if $(filter simulator,$(BENCH)),$(PY) bench/bench.py $(if $(REF),--ref $(REF)))
+	$(if $(filter costs,$(BENCH)),$(PY) bench/bench.py --costs)
+	$(if $(filter tests,$(BENCH)),$(PY) bench/bench.py --tests)
 
 bench-report: deps build
 	$(PY) bench/bench.py --report --quick --cores $(CORES) $(if $(KEEP),--results $(KEEP))
