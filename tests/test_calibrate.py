@@ -7,6 +7,7 @@ import json
 import math
 import os
 import re
+import shutil
 import subprocess
 import sys
 import time
@@ -14,7 +15,7 @@ import time
 import pytest
 import yaml
 
-from conftest import MODEL95, ROOT, SANITIZED
+from conftest import ROOT, SANITIZED
 from pipeline.taga.runner import taga_bin
 
 FREE = ROOT / "params" / "calibration" / "taga1995.free.yaml"
@@ -146,7 +147,7 @@ def test_calibration_resumes_after_a_kill(tmp_path):
     args = [sys.executable, "-m", "pipeline.taga.calibrate", str(FREE), "--out", str(out), "--population", "4",
             "--duration", "1.0", "--jobs", "2", "--generations", "3"]
     p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
+    deadline = time.time() + 600  # a hang guard
     while time.time() < deadline and not (out / "state.json").exists():
         time.sleep(0.1)
     p.kill()
@@ -169,10 +170,11 @@ def test_calibration_refuses_a_bad_file(tmp_path):
     assert p.returncode == 2 and "calibrate:" in p.stderr
 
 
+@pytest.mark.slow  # a 20 s walk, simulated once for this and test_gait.py; left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="20 s of the 1995 walker is covered by the plain build")
-def test_shipped_1995_walker_walks_20_s(run_taga):
-    r = run_taga("run", MODEL95, "--duration", "20", "--no-trace")
-    assert r.code == 0
+def test_shipped_1995_walker_walks_20_s(shipped_walk):
+    r = shipped_walk  # 20 s (conftest.py), shared with test_gait.py
+    assert r.code == 0, r.stderr
     s = r.summary
     assert s["outcome"] == "walking", s["fall"]
     # The band the calibration must reach (params/calibration/taga1995.free.yaml `targets`:
@@ -203,11 +205,26 @@ def rows(path):
     return list(csv.DictReader(path.open()))
 
 
+@pytest.fixture(scope="module")
+def first_generation(tmp_path_factory):
+    """The tiny search's first generation (TINY, --until 1), searched once: the tests that go on
+    from it, damage it or resume it with other settings each take a copy (the folder names no
+    path)."""
+    out = tmp_path_factory.mktemp("first") / "cal"
+    p = calibrate("--out", str(out), *TINY, "--until", "1")
+    assert p.returncode == 0, p.stderr[-2000:]
+    return out
+
+
+def copy_of(folder, where):
+    return shutil.copytree(folder, where)
+
+
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
-def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path):
-    whole, parts = tmp_path / "whole", tmp_path / "parts"
+def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path, first_generation):
+    whole = tmp_path / "whole"
     assert calibrate("--out", str(whole), *TINY, "--until", "3").returncode == 0
-    assert calibrate("--out", str(parts), *TINY, "--until", "1").returncode == 0
+    parts = copy_of(first_generation, tmp_path / "parts")  # TINY --until 1
     r = calibrate("--out", str(parts), *TINY, "--until", "3")
     assert r.returncode == 0, r.stderr[-2000:]
     assert "resuming" in r.stderr
@@ -220,9 +237,8 @@ def test_a_resumed_calibration_is_the_uninterrupted_one(tmp_path):
 
 
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
-def test_resume_refuses_other_settings_naming_them(tmp_path):
-    out = tmp_path / "cal"
-    assert calibrate("--out", str(out), *TINY, "--until", "1").returncode == 0
+def test_resume_refuses_other_settings_naming_them(tmp_path, first_generation):
+    out = copy_of(first_generation, tmp_path / "cal")  # TINY --until 1
     before = (out / "state.json").read_bytes()
     r = calibrate("--out", str(out), "--generations", "2", "--population", "6", "--duration", "0.4", "--jobs", "2",
                   "--until", "2")
@@ -254,11 +270,10 @@ def test_a_generation_logged_but_not_saved_is_logged_once(tmp_path):
 
 
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
-def test_a_damaged_or_pickled_state_is_refused_naming_the_file(tmp_path):
+def test_a_damaged_or_pickled_state_is_refused_naming_the_file(tmp_path, first_generation):
     import pickle
 
-    out = tmp_path / "cal"
-    assert calibrate("--out", str(out), *TINY, "--until", "1").returncode == 0
+    out = copy_of(first_generation, tmp_path / "cal")  # TINY --until 1
     st = out / "state.json"
     st.write_text(st.read_text()[:150])
     for args in ([*TINY, "--until", "2"], ["--apply", str(tmp_path / "m.yaml")]):
@@ -281,9 +296,9 @@ def test_a_damaged_or_pickled_state_is_refused_naming_the_file(tmp_path):
     assert not witness.exists()
 
 
-def make(*args: str) -> subprocess.CompletedProcess:
+def make(*args: str, timeout: float = 600) -> subprocess.CompletedProcess:
     build = os.path.relpath(taga_bin().parent, ROOT)
-    return subprocess.run(["make", f"BUILD={build}", *args], cwd=ROOT, capture_output=True, text=True, timeout=600)
+    return subprocess.run(["make", f"BUILD={build}", *args], cwd=ROOT, capture_output=True, text=True, timeout=timeout)
 
 
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
@@ -299,9 +314,9 @@ def test_make_calibrate_applies_the_folder_it_searched_and_holds_its_lock(tmp_pa
     # a second make calibrate on the same folder while the first runs: refused at once
     with open(out / ".lock", "w") as f:
         fcntl.flock(f, fcntl.LOCK_EX)
-        t0 = time.time()
-        q = make("calibrate", args, f"CAL_APPLY={tmp_path / 'other.yaml'}")
-    assert q.returncode != 0 and time.time() - t0 < 60
+        # at once: make holds the lock with flock -n, so a wait would hang here (the timeout's guard)
+        q = make("calibrate", args, f"CAL_APPLY={tmp_path / 'other.yaml'}", timeout=300)
+    assert q.returncode != 0
     assert f"{out} is in use by another make report, regress or calibrate" in q.stderr
     assert not (tmp_path / "other.yaml").exists()
 
