@@ -246,6 +246,19 @@ CORES ?= 2
 QUICK ?= 0
 RESULTS ?= results
 SNAKEMAKE = $(VENV)/bin/snakemake -s pipeline/Snakefile
+# RESULTS and CORES checked as make reads this file, before anything runs (the build, the lock's
+# mkdir, Snakemake): RESULTS=/ wrote the pipeline's folders into the root, CORES=0 hung Snakemake
+# past SIGTERM. pipeline/checkargs.sh says what is wrong and what is allowed.
+argq = '$(subst ','\'',$(1))'
+ifneq ($(filter report regress unlock,$(MAKECMDGOALS)),)
+RESULTS_ERROR := $(shell sh pipeline/checkargs.sh results $(call argq,$(RESULTS)))
+$(if $(RESULTS_ERROR),$(error $(RESULTS_ERROR)))
+endif
+ifneq ($(filter report regress bench-report,$(MAKECMDGOALS)),)
+CORES_ERROR := $(shell sh pipeline/checkargs.sh cores $(call argq,$(CORES)))
+$(if $(CORES_ERROR),$(error $(CORES_ERROR)))
+endif
+
 # --max-jobs-per-timespan: Snakemake (9.27) re-examines its waiting jobs once per timespan for
 # every job that has finished while others waited, so with its default (100/1s) its own CPU
 # grows with jobs x minutes (about 45 CPU-s of a full report, bench/RESULTS.md); 5 s makes that

@@ -122,7 +122,7 @@ def make_variables() -> set[str]:
     defaults = set(re.findall(r"^([A-Z][A-Z0-9_]*)\s*\?=", text, re.M))
     assigned = set(re.findall(r"^([A-Z][A-Z0-9_]*)\s*(?::=|\?=|\+=|=)", text, re.M))
     used = set(re.findall(r"\$\(([A-Z][A-Z0-9_]*)\)", text))
-    return defaults | (used - assigned - {"MAKE"})
+    return defaults | (used - assigned - {"MAKE", "MAKECMDGOALS"})  # make's own
 
 
 # ---- the parameter trees the paths are checked against -------------------------------------

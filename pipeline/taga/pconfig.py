@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import math
+import os
 from pathlib import Path
 from typing import Any
 
@@ -46,9 +47,32 @@ def _range(r: Any, where: str) -> None:
     _need(r["step"] > 0 and r["hi"] > r["lo"], f"{where}: need step > 0 and hi > lo (found {r})")
 
 
+def results_problem(results: Any) -> str | None:
+    """What is wrong with a results folder (pipeline/checkargs.sh says the same to make before
+    anything runs), or None: relative to the checkout, it may not be empty, the filesystem root,
+    the checkout or a folder that holds it, nor an existing file that is not a folder."""
+    allowed = ("a folder of its own, not the filesystem root, the checkout or a folder that holds it, "
+               "nor an existing file that is not a folder")
+    if isinstance(results, os.PathLike):
+        results = os.fspath(results)
+    if not isinstance(results, str) or not results:
+        return f"results: {results!r}: expected {allowed}"
+    p = ROOT / results
+    r, root = Path(os.path.realpath(p)), ROOT.resolve()
+    if r == Path(r.anchor):
+        return f"results: {results} is the filesystem root: expected {allowed}"
+    if p.exists() and not p.is_dir():
+        return f"results: {results} exists and is not a folder: expected {allowed}"
+    if r == root or r in root.parents:
+        return f"results: {results} ({r}) is or holds the checkout ({root}): expected {allowed}"
+    return None
+
+
 def check(c: dict) -> None:
     for k in REQUIRED:
         _need(k in c, f"missing key '{k}'")
+    why = results_problem(c["results"])
+    _need(why is None, str(why))
     _need((ROOT / c["model"]).exists(), f"model: {c['model']} does not exist")
     t = c["run_timeout_s"]
     _need(isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t) and t > 0,
