@@ -26,7 +26,11 @@ TEST_SRC := $(wildcard tests/c/*.c)
 # Evaluated when a recipe runs, after `deps` has installed the packages.
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS = $(shell pkg-config --libs $(PKGS)) $(SUNDIALS_LIBS) -lm
-VERSION = $(shell cat VERSION)+$(shell cat $(SRC) $(HDR) | sha256sum | cut -c1-12)
+# The version: VERSION, the hash of the sources and that of the build's identity (BUILD_ID: the
+# compiler and its version, the flags, ODE's and SUNDIALS' versions), so that a state or a cached
+# summary of one build (an OPT="-O2 -ffast-math" one: its traces differ from 1e-9 on) is not taken
+# for another's. `taga --version` shows the identity itself, summary.json has it as "build".
+VERSION = $(shell cat VERSION)+$(shell cat $(SRC) $(HDR) | sha256sum | cut -c1-12).$(shell sha256sum < $(BUILD_ID) | cut -c1-8)
 ODE_VERSION = $(shell pkg-config --modversion ode)
 SUNDIALS_VERSION = $(shell sed -n 's/^#define SUNDIALS_VERSION "\(.*\)"/\1/p' /usr/include/sundials/sundials_config.h)
 
@@ -34,6 +38,12 @@ WARN := -Wall -Wextra -Werror
 OPT ?= -O2
 SAN :=
 CFLAGS_ALL = -std=c11 $(OPT) $(WARN) $(SAN) -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Iinclude $(PKG_CFLAGS) -MMD -MP
+# $(call argq,TEXT): TEXT quoted for the shell; $(call cq,TEXT): as a C string literal, quoted.
+argq = '$(subst ','\'',$(1))'
+cq = $(call argq,"$(subst ",\",$(subst \,\\,$(1)))")
+BUILD_ID := $(BUILD)/build-id
+BUILD_TEXT = $(shell $(CC) --version 2>/dev/null | head -n 1); $(filter-out -MMD -MP,$(CFLAGS_ALL)); \
+             ODE $(ODE_VERSION); SUNDIALS $(SUNDIALS_VERSION)
 
 OBJ := $(SRC:c/%.c=$(BUILD)/obj/%.o)
 LIB_OBJ := $(LIB_SRC:c/%.c=$(BUILD)/obj/%.o)
@@ -104,16 +114,25 @@ $(VENV)/.installed: requirements.txt | $(DEPS_STAMP)
 	@touch $@
 
 # ---- build ------------------------------------------------------------------------------
-$(BUILD)/obj/%.o: c/%.c | $(DEPS_STAMP)
+# The build's identity, rewritten only when it changes (CC, OPT, SAN, a library's version): every
+# object depends on it, so that another OPT in the same BUILD rebuilds all, not a mix of both.
+$(BUILD_ID): build-id-check | $(DEPS_STAMP)
+	@mkdir -p $(dir $@)
+	@printf '%s\n' $(call argq,$(BUILD_TEXT)) | cmp -s - $@ 2>/dev/null || printf '%s\n' $(call argq,$(BUILD_TEXT)) > $@
+
+.PHONY: build-id-check
+build-id-check:
+
+$(BUILD)/obj/%.o: c/%.c $(BUILD_ID) | $(DEPS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -c $< -o $@
 
-$(BUILD)/obj/main.o: c/main.c $(SRC) $(HDR) VERSION | $(DEPS_STAMP)
+$(BUILD)/obj/main.o: c/main.c $(SRC) $(HDR) VERSION $(BUILD_ID) | $(DEPS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -DTAGA_VERSION='"$(VERSION)"' -DTAGA_ODE_VERSION='"$(ODE_VERSION)"' \
-	  -DTAGA_SUNDIALS_VERSION='"$(SUNDIALS_VERSION)"' -c $< -o $@
+	  -DTAGA_SUNDIALS_VERSION='"$(SUNDIALS_VERSION)"' -DTAGA_BUILD=$(call cq,$(shell cat $(BUILD_ID))) -c $< -o $@
 
-$(BUILD)/obj/tests/%.o: tests/c/%.c | $(DEPS_STAMP)
+$(BUILD)/obj/tests/%.o: tests/c/%.c $(BUILD_ID) | $(DEPS_STAMP)
 	@mkdir -p $(dir $@)
 	$(CC) $(CFLAGS_ALL) -Itests/c -c $< -o $@
 
@@ -249,7 +268,6 @@ SNAKEMAKE = $(VENV)/bin/snakemake -s pipeline/Snakefile
 # RESULTS and CORES checked as make reads this file, before anything runs (the build, the lock's
 # mkdir, Snakemake): RESULTS=/ wrote the pipeline's folders into the root, CORES=0 hung Snakemake
 # past SIGTERM. pipeline/checkargs.sh says what is wrong and what is allowed.
-argq = '$(subst ','\'',$(1))'
 ifneq ($(filter report regress unlock,$(MAKECMDGOALS)),)
 RESULTS_ERROR := $(shell sh pipeline/checkargs.sh results $(call argq,$(RESULTS)))
 $(if $(RESULTS_ERROR),$(error $(RESULTS_ERROR)))

@@ -490,6 +490,7 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     json_object_set_new(sum, "cpg_steps", json_integer(s->cvode ? cvode_steps(s->cvode)
                                                                  : s->step * (long)p->cpg_substeps));
     json_object_set_new(sum, "version", json_string(TAGA_VERSION));
+    json_object_set_new(sum, "build", json_string(TAGA_BUILD));
     json_t *files = json_array();
     for (int i = 0; i < o->nfiles; i++) json_array_append_new(files, json_string(o->files[i]));
     json_object_set_new(sum, "files", files);
@@ -702,9 +703,9 @@ int main(int argc, char **argv)
         return 0;
     }
     if (!strcmp(argv[1], "--version")) {
-        printf("taga %s (ODE %s %s, SUNDIALS %s)\n", TAGA_VERSION, TAGA_ODE_VERSION,
+        printf("taga %s (ODE %s %s, SUNDIALS %s; build: %s)\n", TAGA_VERSION, TAGA_ODE_VERSION,
                dCheckConfiguration("ODE_double_precision") ? "double precision" : "single precision",
-               TAGA_SUNDIALS_VERSION);
+               TAGA_SUNDIALS_VERSION, TAGA_BUILD);
         return 0;
     }
     if (strcmp(argv[1], "run") && strcmp(argv[1], "check") && strcmp(argv[1], "resolve") && strcmp(argv[1], "floquet"))

@@ -32,7 +32,8 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
-NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "state_saved", "state_loaded", "files"}
+NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "build", "state_saved", "state_loaded",
+               "files"}
 # What names the parameters, not a result: with --against, checked against `taga resolve --hash`.
 PARAMS_ID = "params_hash"
 
