@@ -367,6 +367,27 @@ def _physics(p: Path) -> dict:
     return {k: v for k, v in json.loads(p.read_text()).items() if k not in TIMING}
 
 
+def test_an_unrelated_model_edit_reruns_nothing(quick):
+    """Issue 22: changing u0 in taga1991.yaml, which no rule of this pipeline reads, reran the
+    Floquet, prefix and gait jobs and 19 batches; a new model file reran 46 jobs. Each rule now
+    reads its model and the files it extends (tests/test_rule_inputs.py on the DAG)."""
+    m91, extra = ROOT / "params/models/taga1991.yaml", ROOT / "params/models/zz-issue22-unrelated.yaml"
+    text = m91.read_text()
+    assert "\n  u0: 5.5\n" in text
+    made = {f: f.stat().st_mtime_ns for f in quick.rglob("*")
+            if f.is_file() and f.suffix in (".json", ".state", ".csv", ".html", ".pdf", ".png")}
+    try:
+        m91.write_text(text.replace("\n  u0: 5.5\n", "\n  u0: 5.6\n", 1))
+        extra.write_text("extends: taga1991.yaml\n")
+        p = make("report", "QUICK=1", f"RESULTS={quick}")
+    finally:
+        m91.write_text(text)
+        extra.unlink(missing_ok=True)
+    assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
+    assert "Nothing to be done" in p.stdout + p.stderr, p.stdout[-3000:]
+    assert [str(f) for f, t in made.items() if f.stat().st_mtime_ns != t] == []
+
+
 def test_what_the_purge_removes_is_recomputed_and_used(quick):
     """Issue 22: the purge removed invalid summaries, then Snakemake said "Nothing to be done" (it
     does not remake a missing file that no job it must run needs), and the report and the

@@ -21,7 +21,7 @@ rule run:
     input:
         scenarios=lambda w: batch.scenario_files(CFG, w.batch, _read),
         model=CFG["model"],
-        models=stamps.model_files(),
+        models=MODEL_CHAIN,
         taga=TAGA,
         prefixes=lambda w: batch.prefix_states(CFG, w.batch, _read),
         plan=lambda w: [_checkpoint(*c) for c in batch.checkpoints_read(w.batch)],
@@ -46,7 +46,7 @@ rule prefix:
     input:
         scenario="params/scenarios/{scenario}.yaml",
         model=CFG["model"],
-        models=stamps.model_files(),
+        models=MODEL_CHAIN,
         taga=TAGA,
     output:
         state=f"{RES}/prefix/{{scenario}}/{{key}}.state",

@@ -15,7 +15,7 @@ rule sweep_search:
         coarse=lambda w: _checkpoint(w.kind, w.name, "coarse"),
         prefixes=lambda w: search.prefix_inputs(CFG, w.kind, w.name, _read),
         model=CFG["model"],
-        models=stamps.model_files(),
+        models=MODEL_CHAIN,
         taga=TAGA,
     output: f"{RES}/sweeps/{{kind}}/{{name}}.search.{{task}}.json"
     wildcard_constraints:
@@ -38,7 +38,7 @@ rule sweep_confirm:
     input:
         final=f"{RES}/sweeps/{{kind}}/{{name}}.json",
         model=CFG["model"],
-        models=stamps.model_files(),
+        models=MODEL_CHAIN,
         taga=TAGA,
     output: f"{RES}/sweeps/{{kind}}/{{name}}.edge.{{side}}.json"
     wildcard_constraints:
@@ -104,7 +104,7 @@ rule pushmap_range:
 rule floquet:
     input:
         model=CFG["model"],
-        models=stamps.model_files(),
+        models=MODEL_CHAIN,
         taga=TAGA,
     output: f"{RES}/floquet/eps={{eps}}/floquet.json"
     wildcard_constraints:

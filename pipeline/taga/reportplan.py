@@ -106,10 +106,10 @@ def part_files(cfg: dict) -> list[str]:
 
 
 # What the report's jobs are built from besides the runs: their code (report/build.py and every
-# module it imports), the template, the thesis's values and the gait checks, the model (its
-# sources are counted) and the config; the rules take them as inputs and their hash as a param,
-# so that changing any of them rebuilds the report (make runs Snakemake with --rerun-triggers
-# params, not mtime).
+# module it imports), the template, the thesis's values and the gait checks, the model and the
+# files it extends (the resolved model's sources are counted) and the config; the rules take them
+# as inputs and their hash as a param, so that changing any of them rebuilds the report (make
+# runs Snakemake with --rerun-triggers params, not mtime).
 REPORT_DATA = ("report/templates/*", "report/reference.yaml", "params/sources/gait-checks.yaml")
 
 
@@ -117,7 +117,8 @@ def report_code(cfg: dict) -> list[str]:
     from .runner import ROOT  # noqa: PLC0415
 
     data = sorted(str(p.relative_to(ROOT)) for g in REPORT_DATA for p in ROOT.glob(g) if p.is_file())
-    return stamps.code_files("report/build.py") + data + [cfg["model"]]
+    # the model and what it extends: the report counts the resolved model's sources
+    return stamps.code_files("report/build.py") + data + pconfig.extends_chain(cfg["model"])
 
 
 def report_stamp(cfg: dict) -> str:

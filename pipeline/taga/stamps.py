@@ -12,10 +12,6 @@ from . import pconfig
 from .runner import ROOT, set_args, taga_bin
 
 
-def model_files() -> list[str]:
-    return sorted(str(p.relative_to(ROOT)) for p in (ROOT / "params" / "models").glob("*.yaml"))
-
-
 # (binary, model, scenario, sets) -> "HASH VERSION", or the error of a run taga refused
 _HASHES: dict[tuple, str | pconfig.ConfigError] = {}
 
