@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -88,8 +89,9 @@ static const char *HELP =
     "  --quiet             no progress and no closing line\n"
     "  --save-state FILE   write the run's whole state to FILE when it ends (bodies, neurons,\n"
     "                      filter, CVODE, outcome tracking, schedule position, events, trace)\n"
-    "  --save-state-at T   end the run at t = T s and save it there; `change`: just before its\n"
-    "                      first scheduled change fires (the prefix a sweep's runs share)\n"
+    "  --save-state-at T   end the run at t = T s (at most run.duration) and save it there;\n"
+    "                      `change`: just before its first scheduled change fires (the prefix a\n"
+    "                      sweep's runs share)\n"
     "  --load-state FILE   continue a saved run bit for bit: its trace.csv, events.csv and\n"
     "                      summary.json are those of the run never split (timing aside). The\n"
     "                      parameters must be the saved run's, except run.*, the numbers of\n"
@@ -358,6 +360,7 @@ static int cmd_check(const opts *o)
     int rc = s ? 0 : 2;
     for (int i = 0; s && o->sources && i < o->nfiles; i++)
         if (sources_check_file(o->files[i], stderr)) rc = 2;
+    if (s && o->sources && sources_check_sets(l.root, stderr)) rc = 2;
     if (rc == 0)
         printf("ok: %s: %d segments, %d joints, %d neurons, %d muscles, %d feedback rows\n", l.p->model_name,
                l.p->nseg, l.p->njoint, l.p->nneuron, l.p->nmuscle, l.p->nfeed);
@@ -408,7 +411,13 @@ static int resolve_each(const opts *o)
         return 2;
     }
     FILE *in = strcmp(o->hash_each, "-") ? fopen(o->hash_each, "r") : stdin;
-    if (!in) {
+    struct stat st;
+    if (in && in != stdin && !fstat(fileno(in), &st) && S_ISDIR(st.st_mode)) { /* opens, then reads EISDIR */
+        fclose(in);
+        in = NULL;
+        errno = EISDIR;
+    }
+    if (!in) { /* a missing file, a folder: the input is wrong (exit 2), as for a parameter file */
         fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
         yt_free(base);
         return 2;
@@ -491,6 +500,9 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
                                                                  : s->step * (long)p->cpg_substeps));
     json_object_set_new(sum, "version", json_string(TAGA_VERSION));
     json_object_set_new(sum, "build", json_string(TAGA_BUILD));
+    /* saved before its first step (--save-state-at 0, or a change at t = 0): nothing was
+     * simulated, so nothing is judged; the state is the run's start */
+    if (saved && s->step == 0) json_object_set_new(sum, "outcome", json_string("not_started"));
     json_t *files = json_array();
     for (int i = 0; i < o->nfiles; i++) json_array_append_new(files, json_string(o->files[i]));
     json_object_set_new(sum, "files", files);
@@ -590,6 +602,15 @@ static int cmd_run(const opts *o)
     }
     snapshot_info info = { TAGA_VERSION, compat, NULL, 0, 0 };
     if (o->load_state && (rc = load_state(o, s, &info, &ld))) goto done;
+    /* a time the run never reaches would save where it ends, as if no time were given */
+    long last_k = lround(p->duration / p->dt), at_k = o->save_at >= 0 ? lround(o->save_at / p->dt) : -1;
+    if (at_k > last_k || (at_k >= 0 && at_k < ld.step)) {
+        fprintf(stderr, "taga: --save-state-at %g: %s (allowed: from %g to run.duration = %g s; without "
+                "--save-state-at the state is saved where the run ends)\n", o->save_at,
+                at_k > last_k ? "past the run's end" : "before the loaded state's time", ld.t, p->duration);
+        rc = 2;
+        goto done;
+    }
     char outdir[4096];
     if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);
     else { /* runs/<name of the last file, without folder and extension> */

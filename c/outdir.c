@@ -84,6 +84,14 @@ static int check_final(const tg_outdir *d, yt_error *err)
         yt_fail(err, "--out %s: exists and is not a folder", d->final);
         return -1;
     }
+    /* the earlier run's folder is replaced whole and its files removed, which a folder that is
+     * not writable forbids: the exchange alone would succeed and leave it behind as the
+     * temporary folder, blocking every later run */
+    if (access(d->final, W_OK | X_OK)) {
+        yt_fail(err, "--out %s: the folder of an earlier run is not writable (%s); a run replaces its folder whole: "
+                "make it writable (chmod u+w) or choose another --out", d->final, strerror(errno));
+        return -1;
+    }
     DIR *dh = opendir(d->final);
     if (!dh) {
         yt_fail(err, "--out %s: cannot read the folder: %s", d->final, strerror(errno));
@@ -188,7 +196,11 @@ int outdir_begin(tg_outdir *d, const char *dir, const char *const *names, int nn
             mkdir(d->final, 0777);
             carry_others(d, d->tmp, d->final);
         }
-        if (!S_ISDIR(st.st_mode) || remove_run_folder(d, d->tmp)) {
+        /* one that is not writable (an earlier version left a read-only run's folder there) */
+        int gone = S_ISDIR(st.st_mode) && (!remove_run_folder(d, d->tmp) ||
+                                           (!chmod(d->tmp, (st.st_mode & 07777) | S_IRWXU) &&
+                                            !remove_run_folder(d, d->tmp)));
+        if (!gone) {
             yt_fail(err, "--out %s: cannot clear the temporary folder %s left by an earlier run; remove it", dir, d->tmp);
             outdir_end(d);
             return -1;

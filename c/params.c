@@ -375,6 +375,12 @@ HOOK(change)
         pb_num(b, m, "duration", R_POS, &c->duration, 0);
     }
     if (c->action == SCH_ADD_MASS) pb_num(b, m, "mass", R_ANY, &c->value, 0);
+    const ynode *w = pp ? pp : gp ? gp : yt_get(m, "segment") ? yt_get(m, "segment") : m;
+    int i = (int)(c - p->sched);
+    if (b->reg && i >= 0 && i < TG_MAX_SCHED) {
+        if (w->line > 0) snprintf(b->reg->sched_at[i], sizeof b->reg->sched_at[i], "%.120s:%d", w->file, w->line);
+        else snprintf(b->reg->sched_at[i], sizeof b->reg->sched_at[i], "%.120s", w->file ? w->file : "");
+    }
 }
 
 HOOK(schedule)

@@ -83,6 +83,15 @@ static int add_targets(tg_sim *s, sched_state *st, const tg_reg_entry *e, yt_err
     return 0;
 }
 
+/* "file:line" of scheduled change i (where the files name its target), or "". */
+static const char *where(const tg_sim *s, int i)
+{
+    const char *at = s->reg && i >= 0 && i < TG_MAX_SCHED ? s->reg->sched_at[i] : "";
+    return memchr(at, 0, sizeof s->reg->sched_at[0]) ? at : "";
+}
+#define AT_FMT "%s%s"
+#define AT_ARGS(s, i) where(s, i), where(s, i)[0] ? ": " : ""
+
 int schedule_init(tg_sim *s, yt_error *err)
 {
     const tg_params *p = s->p;
@@ -96,16 +105,16 @@ int schedule_init(tg_sim *s, yt_error *err)
             int seg = c->point.seg, alone = 1;
             for (int k = 0; k < p->nseg; k++) alone &= k == seg || s->body[k] != s->body[seg];
             if (!alone) {
-                yt_fail(err, "schedule.%d (%s): add_mass needs a segment that is a body of its own ('%s' is "
-                        "merged with another by a fixed joint)", i, c->name, p->seg[seg].name);
+                yt_fail(err, AT_FMT "schedule.%d (%s): add_mass needs a segment that is a body of its own ('%s' is "
+                        "merged with another by a fixed joint)", AT_ARGS(s, i), i, c->name, p->seg[seg].name);
                 return -1;
             }
         }
         if (c->action != SCH_SET && c->action != SCH_SCALE) continue;
         if (c->path[0] && forbidden(c->path)) {
-            yt_fail(err, "schedule.%d (%s): %s cannot change during a run (only world, neurons, feedback, "
+            yt_fail(err, AT_FMT "schedule.%d (%s): %s cannot change during a run (only world, neurons, feedback, "
                     "muscles, impedance, joints, global_angle, global_states and corrections can; a mass: "
-                    "add_mass)", i, c->name, c->path);
+                    "add_mass)", AT_ARGS(s, i), i, c->name, c->path);
             return -1;
         }
         for (size_t k = 0; k < s->reg->n; k++) {
@@ -116,7 +125,7 @@ int schedule_init(tg_sim *s, yt_error *err)
             }
         }
         if (st->ntg == 0) {
-            yt_fail(err, "schedule.%d (%s): %s names no number of the parameters", i, c->name,
+            yt_fail(err, AT_FMT "schedule.%d (%s): %s names no number of the parameters", AT_ARGS(s, i), i, c->name,
                     c->group ? "the group" : c->path);
             return -1;
         }

@@ -28,6 +28,44 @@ static int has_maps(const ynode *n)
     return 0;
 }
 
+/* A `source` node itself, used or not: a text of a known kind, or a mapping of keys to such
+ * texts (a number, a list or a nested mapping is no source). The count of problems reported. */
+static void at(FILE *rep, const char *file, int line)
+{
+    if (line > 0) fprintf(rep, "%s:%d: ", file, line);
+    else fprintf(rep, "%s: ", file);
+}
+
+static int check_source(const ynode *src, const char *path, FILE *rep)
+{
+    int bad = 0;
+    const char *where = *path ? "." : "";
+    if (src->kind == YT_SCALAR) {
+        if (!known_kind(src->text)) {
+            at(rep, src->file, src->line);
+            fprintf(rep, "%s%ssource: '%s' is not a source of a known kind (a text: thesis, Taga 1995, "
+                    "Taga 1991, anthropometric, choice, calibrated)\n", path, where, src->text);
+            bad++;
+        }
+    } else if (src->kind == YT_MAP) {
+        for (size_t i = 0; i < src->n; i++) {
+            const ynode *c = src->items[i];
+            if (c->kind == YT_SCALAR && known_kind(c->text)) continue;
+            at(rep, c->file, src->key_lines[i]);
+            fprintf(rep, "%s%ssource.%s: %s%s%s is not a source of a known kind (a text: thesis, Taga 1995, "
+                    "Taga 1991, anthropometric, choice, calibrated)\n", path, where,
+                    src->keys[i], c->kind == YT_SCALAR ? "'" : "", c->kind == YT_SCALAR ? c->text
+                    : c->kind == YT_MAP ? "a mapping" : "a list", c->kind == YT_SCALAR ? "'" : "");
+            bad++;
+        }
+    } else {
+        at(rep, src->file, src->line);
+        fprintf(rep, "%s%ssource: a list is not a source (a text, or a mapping of keys to texts)\n", path, where);
+        bad++;
+    }
+    return bad;
+}
+
 static int walk(const ynode *n, const char *path, const char *inherited, FILE *rep)
 {
     int bad = 0;
@@ -35,6 +73,8 @@ static int walk(const ynode *n, const char *path, const char *inherited, FILE *r
     const ynode *src = yt_get(n, "source");
     const char *here = inherited;
     if (src && src->kind == YT_SCALAR) here = src->text;
+    /* a source that is wrong is reported once, where it is written, not at each value under it */
+    if (src && check_source(src, path, rep)) return bad + 1;
     for (size_t i = 0; i < n->n; i++) {
         const char *k = n->keys[i];
         if (!strcmp(k, "source") || !strcmp(k, "extends")) continue;
@@ -76,4 +116,29 @@ int sources_check_file(const char *path, FILE *report)
     int bad = walk(t, "", NULL, report);
     yt_free(t);
     return bad;
+}
+
+/* The `source` nodes that --set values wrote into the resolved tree (their file is "--set ..."):
+ * each checked as in a file. */
+static int walk_sets(const ynode *n, const char *path, FILE *rep)
+{
+    int bad = 0;
+    for (size_t i = 0; i < n->n; i++) {
+        char sub[512];
+        const ynode *c = n->items[i];
+        if (n->kind == YT_MAP) {
+            if (!strcmp(n->keys[i], "source") && c->file && !strncmp(c->file, "--set ", 6)) {
+                bad += check_source(c, path, rep);
+                continue;
+            }
+            snprintf(sub, sizeof sub, "%s%s%s", path, *path ? "." : "", n->keys[i]);
+        } else snprintf(sub, sizeof sub, "%s.%zu", path, i);
+        if (c->kind != YT_SCALAR) bad += walk_sets(c, sub, rep);
+    }
+    return bad;
+}
+
+int sources_check_sets(const ynode *root, FILE *report)
+{
+    return root ? walk_sets(root, "", report) : 0;
 }

@@ -304,6 +304,16 @@ static int check_key(pstate *ps, const yaml_event_t *ev, int line)
     return -1;
 }
 
+/* Anchors are refused like aliases (README, "Parameter files"), even without an alias: a
+ * file that names a node for reuse says it relies on a feature the files do not have. */
+static int anchor_ok(pstate *ps, const yaml_char_t *anchor, int line)
+{
+    if (!anchor) return 0;
+    yt_fail(ps->err, "%s:%d: YAML anchors and aliases are not supported in parameter files (found the anchor &%.64s)",
+            ps->origin, line, (const char *)anchor);
+    return -1;
+}
+
 static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int depth)
 {
     key_table keys = { 0 }; /* a mapping's keys so far */
@@ -321,7 +331,7 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
                 return NULL;
             }
             int kline = (int)ev.start_mark.line + 1 + ps->line_offset;
-            if (ev.data.scalar.tag || check_key(ps, &ev, kline)) {
+            if (ev.data.scalar.tag || anchor_ok(ps, ev.data.scalar.anchor, kline) || check_key(ps, &ev, kline)) {
                 if (ev.data.scalar.tag)
                     yt_fail(ps->err, "%s:%d: a mapping key must be a plain word (no YAML tag)", ps->origin, kline);
                 yaml_event_delete(&ev);
@@ -390,18 +400,30 @@ static ynode *parse_node(pstate *ps, yaml_event_t *ev, int depth)
     }
     switch (ev->type) {
     case YAML_SCALAR_EVENT:
-        if (tag_ok(ps, ev->data.scalar.tag, "tag:yaml.org,2002:str", line)) { yaml_event_delete(ev); return NULL; }
+        if (tag_ok(ps, ev->data.scalar.tag, "tag:yaml.org,2002:str", line) ||
+            anchor_ok(ps, ev->data.scalar.anchor, line)) {
+            yaml_event_delete(ev);
+            return NULL;
+        }
         n = yt_new_scalar((const char *)ev->data.scalar.value, ps->origin, line);
         if (n) n->quoted = ev->data.scalar.style != YAML_PLAIN_SCALAR_STYLE || ev->data.scalar.tag != NULL;
         yaml_event_delete(ev);
         return n ? n : out_of_memory(ps->err);
     case YAML_SEQUENCE_START_EVENT:
-        if (tag_ok(ps, ev->data.sequence_start.tag, "tag:yaml.org,2002:seq", line)) { yaml_event_delete(ev); return NULL; }
+        if (tag_ok(ps, ev->data.sequence_start.tag, "tag:yaml.org,2002:seq", line) ||
+            anchor_ok(ps, ev->data.sequence_start.anchor, line)) {
+            yaml_event_delete(ev);
+            return NULL;
+        }
         yaml_event_delete(ev);
         if (!(n = yt_new_seq(ps->origin, line))) return out_of_memory(ps->err);
         return parse_children(ps, n, YAML_SEQUENCE_END_EVENT, depth);
     case YAML_MAPPING_START_EVENT:
-        if (tag_ok(ps, ev->data.mapping_start.tag, "tag:yaml.org,2002:map", line)) { yaml_event_delete(ev); return NULL; }
+        if (tag_ok(ps, ev->data.mapping_start.tag, "tag:yaml.org,2002:map", line) ||
+            anchor_ok(ps, ev->data.mapping_start.anchor, line)) {
+            yaml_event_delete(ev);
+            return NULL;
+        }
         yaml_event_delete(ev);
         if (!(n = yt_new_map(ps->origin, line))) return out_of_memory(ps->err);
         return parse_children(ps, n, YAML_MAPPING_END_EVENT, depth);
@@ -556,13 +578,13 @@ int yt_merge(ynode *dst, ynode *src)
     return rc;
 }
 
+/* A list index in a path: decimal digits only, as written (no sign, space or leading zero,
+ * which strtol would let through: "neurons.tau. 1" is not neurons.tau.1). */
 static int is_index(const char *s, long *out)
 {
-    if (!*s) return 0;
-    char *end;
-    long v = strtol(s, &end, 10);
-    if (*end || v < 0) return 0;
-    *out = v;
+    size_t n = strspn(s, "0123456789");
+    if (n == 0 || s[n] || n > 9 || (s[0] == '0' && n > 1)) return 0;
+    *out = strtol(s, NULL, 10);
     return 1;
 }
 
@@ -637,9 +659,14 @@ int yt_set_path(ynode *root, const char *path, ynode *value, yt_error *err)
                 return 0;
             }
             cur = cur->items[idx];
+        } else if (cur->kind == YT_SEQ) {
+            yt_fail(err, "--set %s: '%s' is not an index of the list at %s:%d (an index is written 0, 1, 2, ...)",
+                    path, part, cur->file, cur->line);
+            yt_free(value);
+            return -1;
         } else {
             yt_fail(err, "--set %s: '%s' cannot be entered: %s:%d holds %s there", path, part,
-                    cur->file, cur->line, cur->kind == YT_SEQ ? "a list" : "a single value");
+                    cur->file, cur->line, "a single value");
             yt_free(value);
             return -1;
         }

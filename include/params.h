@@ -309,6 +309,10 @@ typedef struct {
 typedef struct {
     size_t n;
     tg_reg_entry e[TG_MAX_REG];
+    /* where each scheduled change names its target (its path, group or segment; else the
+     * change itself) in the files: "file:line", for the checks the schedule makes when the
+     * model is built (schedule_init); empty when unknown */
+    char sched_at[TG_MAX_SCHED][160];
 } tg_registry;
 
 /* Bind the resolved tree. Returns 0, or -1 with err (file:line: path: problem). */
