@@ -147,7 +147,7 @@ pushmap:
   max: 500.0
   fine: 5.0
   after: 12.0
-  base_duration: 15.0
+  base_duration: 20.0   # the corrected thesis walker converges at 14.4 s: the map needs a whole stride after
   verdict: 200.0
 
 # Issue 13, item 2: the Floquet multipliers of the steady gait (`taga floquet`) at each of these

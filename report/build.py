@@ -759,7 +759,7 @@ def render(context: dict, template: str = "report.html.j2") -> str:
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", type=Path, default=ROOT / "results", help="the results folder (default results/)")
-    ap.add_argument("--model", default="params/models/taga1995.yaml", help="the model the pipeline ran")
+    ap.add_argument("--model", default=None, help="the model the pipeline ran (default: model: of pipeline/config.yaml)")
     ap.add_argument("--quick", action="store_true", help="the results are of the quick pipeline (QUICK=1)")
     ap.add_argument("--part", choices=FIGURE_SECTIONS, default=None,
                     help="build only this section into --out (JSON; its figures in the folder of that name)")
@@ -786,7 +786,9 @@ def build(argv: list[str] | None = None) -> int:
     a = parse_args(argv)
     res = a.results if a.results.is_absolute() else ROOT / a.results
     ref = yaml.safe_load((HERE / "reference.yaml").read_text())
-    cfg = pconfig.load({"quick": "1" if a.quick else "0", "results": str(a.results), "model": a.model})
+    over = {"quick": "1" if a.quick else "0", "results": str(a.results)}
+    cfg = pconfig.load(over | ({"model": a.model} if a.model else {}))
+    a.model = cfg["model"]
     R = Results(res, validate.Checker(cfg))
     if a.part:
         return build_part(R, cfg, ref, a.model, a.part, a.out)

@@ -15,9 +15,12 @@ from pipeline.taga import pconfig
 
 
 def make(tmp_path: Path, *args: str) -> subprocess.CompletedProcess:
-    # a hang guard, not a timing: the refusal takes well under a second
+    # a hang guard, not a timing: the refusal takes well under a second. Run as a top-level make
+    # (under `make test` the parent's MAKELEVEL and MAKEFLAGS would make it print "Entering
+    # directory" and inherit the parent's variables).
+    env = {k: v for k, v in os.environ.items() if k not in ("MAKELEVEL", "MAKEFLAGS", "MFLAGS", "MAKEOVERRIDES")}
     return subprocess.run(["make", f"BUILD={tmp_path / 'build'}", *args], cwd=ROOT, capture_output=True, text=True,
-                          timeout=120)
+                          timeout=120, env=env)
 
 
 def refused(p: subprocess.CompletedProcess, tmp_path: Path, *words: str) -> None:

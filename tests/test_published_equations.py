@@ -288,11 +288,11 @@ def rhythmic_muscles(d: Columns, g: Gates, P: Published) -> dict[int, np.ndarray
                 on * p[18] * y[ae])                   # gastrocnemius: ankle extensor neuron, stance
 
     r = leg(g.ron, g.roff, g.lst, 3, 4, 7, 8, 11, 12)
-    l = leg(g.lon, g.loff, g.rst, 5, 6, 9, 10, 13, 14)
+    lf = leg(g.lon, g.loff, g.rst, 5, 6, 9, 10, 13, 14)
     return {1: p[1] * y[1], 2: p[2] * y[2],
-            3: r[0], 4: r[1], 5: l[0], 6: l[1], 7: r[2], 8: r[3], 9: l[2], 10: l[3],
-            11: r[4], 12: r[5], 13: l[4], 14: l[5], 15: r[6], 16: r[7], 17: l[6], 18: l[7],
-            19: r[8], 20: l[8]}
+            3: r[0], 4: r[1], 5: lf[0], 6: lf[1], 7: r[2], 8: r[3], 9: lf[2], 10: lf[3],
+            11: r[4], 12: r[5], 13: lf[4], 14: lf[5], 15: r[6], 16: r[7], 17: lf[6], 18: lf[7],
+            19: r[8], 20: lf[8]}
 
 
 def joint_rhythmic(m: dict[int, np.ndarray], P: Published) -> dict[str, np.ndarray]:
