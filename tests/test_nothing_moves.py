@@ -32,3 +32,11 @@ def test_every_scenario_gives_the_recorded_results(taga):
     # every scenario present, on each model, and each model alone: counted from the files
     n = len(samerun.cases(samerun.MODELS))
     assert f"{n} same, 0 differ" in p.stdout
+
+
+def test_the_toolchain_is_read_as_plain_versions(taga):
+    """The record's toolchain and this build's are compared as plain version words: a parse that
+    kept punctuation ('6.4.1;') made every build look like another toolchain and skipped the test above."""
+    t = samerun.toolchain(taga)
+    for k in ("ode", "sundials"):
+        assert t[k] and all(ch.isdigit() or ch == "." for ch in t[k]), (k, t[k])

@@ -52,8 +52,8 @@ def toolchain(taga: Path) -> dict:
     """What built taga and what it links: the compiler (the binary's ELF .comment), the ODE and
     SUNDIALS versions (`taga --version`). None for a part that cannot be read."""
     p = subprocess.run([str(taga), "--version"], capture_output=True, text=True, cwd=ROOT)
-    ode = re.search(r"\bODE ([^\s,)]+)", p.stdout)
-    sundials = re.search(r"\bSUNDIALS ([^\s,)]+)", p.stdout)
+    ode = re.search(r"\bODE ([^\s,;)]+)", p.stdout)
+    sundials = re.search(r"\bSUNDIALS ([^\s,;)]+)", p.stdout)
     return {"compiler": elf_comment(taga), "ode": ode and ode.group(1), "sundials": sundials and sundials.group(1)}
 
 
