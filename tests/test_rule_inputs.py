@@ -30,6 +30,7 @@ def dry_run_jobs(results: str, quick: str) -> list[tuple[str, list[str]]]:
     return [(rule, inputs.split(", ") if inputs else []) for rule, inputs in jobs]
 
 
+@pytest.mark.slow  # two Snakemake DAGs (quick and full), about 15 s: left out of make test-fast
 @pytest.mark.parametrize("quick", ["1", "0"])
 def test_each_rule_reads_its_model_and_what_it_extends_not_every_model(tmp_path, quick):
     res = tmp_path / "empty"
