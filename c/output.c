@@ -16,6 +16,7 @@
 #include "grow.h"
 #include "outdir.h"
 #include "schedule.h"
+#include "torque.h"
 
 static const char *FILES[] = { "trace.csv", "events.csv", "params.resolved.yaml", "summary.json" };
 #define NFILES 4
@@ -277,7 +278,7 @@ void output_trace_row(tg_output *o, const tg_sim *s)
     }
     for (int i = 0; i < p->nsched; i++) put_fmt(&r, "%.12g", schedule_value(s, i));
     for (int j = 0; j < p->njoint; j++)
-        if (p->joint[j].viscosity != 0) put_g9(&r, -p->joint[j].viscosity * se->jw[j]);
+        if (p->joint[j].viscosity != 0) put_g9(&r, joint_viscosity_torque(&p->joint[j], se->jw[j]));
     r.line[r.len++] = '\n';
     fwrite(r.line, 1, r.len, f);
 }

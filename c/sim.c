@@ -112,15 +112,21 @@ static void filter_bodies(tg_sim *s)
     }
 }
 
-void sim_evaluate(tg_sim *s)
+/* The neurons' outputs, the muscles and the joint torques from the present u and sense. */
+static void torques_from_neurons(tg_sim *s)
 {
     const tg_params *p = s->p;
-    if (s->step != 0) return;
-    sense_read(s);
-    feedback_compute(p, &s->s, s->S);
     for (int i = 0; i < p->nneuron; i++) s->y[i] = tg_f(s->u[i]);
     muscles_compute(p, s->y, &s->s, s->Tm);
     joint_torques(p, s->Tm, &s->s, s->Tr, s->Ti, s->Tp, s->Tj);
+}
+
+void sim_evaluate(tg_sim *s)
+{
+    if (s->step != 0) return;
+    sense_read(s);
+    feedback_compute(s->p, &s->s, s->S);
+    torques_from_neurons(s);
 }
 
 int sim_step(tg_sim *s)
@@ -135,9 +141,7 @@ int sim_step(tg_sim *s)
         else sim_event(s, "exploded", "cpg integrator failed");
         return 1;
     }
-    for (int i = 0; i < p->nneuron; i++) s->y[i] = tg_f(s->u[i]);
-    muscles_compute(p, s->y, &s->s, s->Tm);
-    joint_torques(p, s->Tm, &s->s, s->Tr, s->Ti, s->Tp, s->Tj);
+    torques_from_neurons(s);
     body_apply_joint_torques(s);
     body_gravity(s);
     corrections(s);

@@ -80,7 +80,7 @@ void joint_torques(const tg_params *p, const double *Tm, const tg_sense *s, doub
     }
     for (int j = 0; j < p->njoint; j++) {
         Tp[j] = limit_torque(&p->joint[j].limit, s->jth[j], s->jw[j]);
-        if (p->joint[j].viscosity != 0) Tp[j] -= p->joint[j].viscosity * s->jw[j];
+        if (p->joint[j].viscosity != 0) Tp[j] += joint_viscosity_torque(&p->joint[j], s->jw[j]);
         Tj[j] = Tr[j] + Ti[j] + Tp[j];
     }
 }
