@@ -122,16 +122,18 @@ def leg_of(joint: str) -> str | None:
     return "r" if joint.startswith("r_") else "l" if joint.startswith("l_") else None
 
 
-def shares(tr: Trace, joint: str, mask: np.ndarray, weight: np.ndarray) -> dict[str, float | None]:
-    """Each term's share of sum(weight * s T) over mask, weight * s T > 0 there."""
-    s = extension_sign(joint)
-    total = s * tr[f"T_{joint}"] * weight
+TERMS = (("rhythmic", "Tr"), ("impedance", "Ti"), ("passive", "Tp"))
+
+
+def shares(tr: Trace, joint: str, mask: np.ndarray, factor: np.ndarray | float) -> dict[str, float | None]:
+    """Each term's share of sum(factor x T) over the samples of mask where factor x T > 0:
+    factor = the extension sign (extensor torque) or the joint rate (positive power)."""
+    total = factor * tr[f"T_{joint}"]
     sel = mask & (total > 0)
     den = float(total[sel].sum())
     if not sel.any() or den <= 0:
-        return {"rhythmic": None, "impedance": None, "passive": None}
-    return {name: float((s * tr[f"{k}_{joint}"] * weight)[sel].sum()) / den
-            for name, k in (("rhythmic", "Tr"), ("impedance", "Ti"), ("passive", "Tp"))}
+        return {name: None for name, _ in TERMS}
+    return {name: float((factor * tr[f"{k}_{joint}"])[sel].sum()) / den for name, k in TERMS}
 
 
 def stance_halves(tr: Trace, leg: str, window: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -157,35 +159,17 @@ def stance_halves(tr: Trace, leg: str, window: np.ndarray) -> tuple[np.ndarray, 
 def contributions(tr: Trace, joints: list[str], t_from: float) -> dict[str, Any]:
     window = tr.t >= t_from
     out: dict[str, Any] = {}
-    t = tr.t
     for j in joints:
         if not tr.has(f"T_{j}"):
             continue
-        omega = np.gradient(tr[f"th_{j}"], t)
-        ones = np.ones_like(t)
-        leg = leg_of(j)
-        if leg:
-            early, late = stance_halves(tr, leg, window)
-            stance = early | late
-        else:
-            early = late = stance = window
-        # positive work: P = T x d(angle)/dt > 0, each term's T_c x omega over those samples
-        work = shares_work(tr, j, window, omega)
-        out[j] = {"stance_extensor": shares(tr, j, stance, ones),
-                  "early_stance_extensor": shares(tr, j, early, ones) if leg else None,
-                  "late_stance_extensor": shares(tr, j, late, ones) if leg else None,
-                  "positive_work": work}
+        sign, leg = extension_sign(j), leg_of(j)
+        early, late = stance_halves(tr, leg, window) if leg else (window, window)
+        out[j] = {"stance_extensor": shares(tr, j, early | late, sign),
+                  "early_stance_extensor": shares(tr, j, early, sign) if leg else None,
+                  "late_stance_extensor": shares(tr, j, late, sign) if leg else None,
+                  # positive work: P = T x d(angle)/dt > 0, each term's T_c x omega there
+                  "positive_work": shares(tr, j, window, np.gradient(tr[f"th_{j}"], tr.t))}
     return out
-
-
-def shares_work(tr: Trace, joint: str, window: np.ndarray, omega: np.ndarray) -> dict[str, float | None]:
-    P = tr[f"T_{joint}"] * omega
-    sel = window & (P > 0)
-    den = float(P[sel].sum())
-    if not sel.any() or den <= 0:
-        return {"rhythmic": None, "impedance": None, "passive": None}
-    return {name: float((tr[f"{k}_{joint}"] * omega)[sel].sum()) / den
-            for name, k in (("rhythmic", "Tr"), ("impedance", "Ti"), ("passive", "Tp"))}
 
 
 def torque_joints(tr: Trace) -> list[str]:
