@@ -662,6 +662,7 @@ def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
             shutil.copy2(png, dst)
             figs.add(f"walker_{name}_gait", dst)
         rows.append({"name": name, "model": model, "description": (params.get("model") or {}).get("description"),
+                     "trace_every": (params.get("run") or {}).get("trace_every"),
                      "kinds": kinds, "calibrated": kinds.get("calibrated", 0), "nvalues": sum(kinds.values()),
                      "functions": fn, "card": card, "figure": f"walker_{name}_gait"})
     return Part(context={"walker_rows": rows, "walker_cards": G.walkers_side_by_side(rows)}, numbers={"walkers": [
