@@ -52,7 +52,7 @@ LIB_OBJ := $(LIB_SRC:c/%.c=$(BUILD)/obj/%.o)
 TEST_OBJ := $(TEST_SRC:tests/c/%.c=$(BUILD)/obj/tests/%.o)
 DEPS_STAMP := $(BUILD)/.deps-system
 
-.PHONY: functions lint all build deps deps-system deps-python test test-fast test-c test-py asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
+.PHONY: lock functions lint all build deps deps-system deps-python test test-fast test-c test-py asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
 
 all: build
 
@@ -67,6 +67,7 @@ help:
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader, then on state files, for FUZZ_S"
 	@echo "                seconds each (tests/fuzz)"
 	@echo "make deps [PYTHON=python3]   install missing Debian packages and the Python environment (.venv)"
+	@echo "make lock      remake requirements.lock (the runtime set, pinned) from requirements.txt"
 	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995-human-5.free.yaml,"
 	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"
 	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) goes to CAL_APPLY=params/models/taga1995.yaml)"
@@ -110,14 +111,27 @@ $(DEPS_STAMP): Makefile
 
 deps-python: $(VENV)/.installed
 
-# The runtime's packages, the tests' and the Slurm executor's, each file pinned.
+# The runtime's packages, the tests' and the Slurm executor's, each file pinned, the runtime's
+# whole set locked (requirements.lock, as constraints); then this checkout as the package
+# taga-walker (pyproject.toml), editable, so that `import pipeline.taga` and `import report`
+# need no sys.path edit anywhere.
 REQUIREMENTS := requirements.txt requirements-test.txt requirements-cluster.txt
-$(VENV)/.installed: $(REQUIREMENTS) | $(DEPS_STAMP)
+$(VENV)/.installed: $(REQUIREMENTS) requirements.lock pyproject.toml | $(DEPS_STAMP)
 	@[ -x $(PY) ] || { echo "make deps: creating $(VENV) ($(PYTHON) -m venv)"; $(PYTHON) -m venv $(VENV); }
-	@echo "make deps: installing Python packages into $(VENV) ($(REQUIREMENTS)):" \
+	@echo "make deps: installing Python packages into $(VENV) ($(REQUIREMENTS), constrained by requirements.lock):" \
 	  $$(sed -e 's/#.*//' $(REQUIREMENTS) | tr -s ' \n' ' ')
-	@$(PY) -m pip install --disable-pip-version-check $(addprefix -r ,$(REQUIREMENTS))
+	@$(PY) -m pip install --disable-pip-version-check -c requirements.lock $(addprefix -r ,$(REQUIREMENTS))
+	@echo "make deps: installing this checkout into $(VENV) (pip install -e ., pyproject.toml)"
+	@$(PY) -m pip install --disable-pip-version-check --quiet --no-deps -e .
 	@touch $@
+
+# requirements.lock remade: requirements.txt installed into a fresh venv, and what it holds then.
+lock:
+	@rm -rf $(BUILD)/lock-venv && $(PYTHON) -m venv $(BUILD)/lock-venv
+	$(BUILD)/lock-venv/bin/pip install --disable-pip-version-check --quiet -r requirements.txt
+	@{ sed -n '1,/^# `make lock`/p' requirements.lock; \
+	   $(BUILD)/lock-venv/bin/pip freeze --all | grep -v -E '^(pip|setuptools)=='; } > requirements.lock.part && \
+	  mv requirements.lock.part requirements.lock && rm -rf $(BUILD)/lock-venv && echo "make lock: requirements.lock"
 
 # ---- build ------------------------------------------------------------------------------
 # The build's identity, rewritten only when it changes (CC, OPT, SAN, a library's version): every
@@ -258,7 +272,7 @@ calibrate: deps build
 EVERY ?= 0.09
 stick: deps
 	@[ -n "$(RUN)" ] || { echo "usage: make stick RUN=DIR [EVERY=0.09]" >&2; exit 2; }
-	$(PY) report/stick.py $(RUN) --every $(EVERY)
+	$(PY) -m report.stick $(RUN) --every $(EVERY)
 
 gait: deps
 	@[ -n "$(RUN)" ] || { echo "usage: make gait RUN=DIR [LAST=N] [FROM=T]" >&2; exit 2; }

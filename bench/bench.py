@@ -20,23 +20,21 @@ from __future__ import annotations
 import argparse
 import datetime as dt
 import fcntl
-import platform
-import statistics
 import os
+import platform
 import re
 import resource
 import shlex
 import shutil
+import statistics
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-from pipeline.taga import pconfig, stamps  # noqa: E402
-from pipeline.taga.runner import run, taga_bin  # noqa: E402
+from pipeline.taga import pconfig, stamps
+from pipeline.taga.runner import ROOT, run, taga_bin
 
 M91 = "params/models/taga1991.yaml"
 M95 = "params/models/taga1995.yaml"

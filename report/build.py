@@ -1,6 +1,6 @@
 """Build the report (HTML and PDF from the same content) from the pipeline's results.
 
-    .venv/bin/python report/build.py --results results [--model params/models/taga1995.yaml] [--quick]
+    .venv/bin/python -m report.build --results results [--model params/models/taga1995.yaml] [--quick]
         [--parts DIR | --part NAME --out DIR/NAME.json]
 
 The pipeline builds each section whose figures are costly as its own job (--part, as soon as
@@ -23,25 +23,19 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
+import jinja2
+import jinja2.meta
+import numpy as np
+import weasyprint
+import yaml
+
+from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, sourcekinds, validate
+from pipeline.taga.runner import ROOT
+from pipeline.taga.trace import read_events, read_trace, survived
+from report import claims as C, figures as F, gaitcard as G, joints as J, player as P, stability as ST
+from report.stick import stride_plot, strip_plot
+
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parent
-sys.path.insert(0, str(ROOT))
-sys.path.insert(0, str(HERE))
-
-import jinja2  # noqa: E402
-import jinja2.meta  # noqa: E402
-import numpy as np  # noqa: E402
-import yaml  # noqa: E402
-
-import claims as C  # noqa: E402
-import figures as F  # noqa: E402
-import gaitcard as G  # noqa: E402
-import joints as J  # noqa: E402
-from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, sourcekinds, validate  # noqa: E402
-from pipeline.taga.trace import read_events, read_trace, survived  # noqa: E402
-import player as P  # noqa: E402
-import stability as ST  # noqa: E402
-from stick import stride_plot, strip_plot  # noqa: E402
 
 
 # A JSON file of the results, None when there is none; a damaged one stops the report, named.
@@ -807,7 +801,6 @@ def build(argv: list[str] | None = None) -> int:
                     "model": a.model, "quick": a.quick, "figs": figs.paths, "num": num, "pct": pct, "reference": ref})
     (out / "index.html").write_text(render(context))
     (out / "numbers.json").write_text(json.dumps(numbers, indent=1, default=str))
-    import weasyprint  # noqa: PLC0415
     weasyprint.HTML(filename=str(out / "index.html"), base_url=str(out)).write_pdf(str(out / "report.pdf"))
     atomic.replace_dir(out, final)  # fsyncs every file, then swaps the folders
     print(f"report: {final / 'index.html'} and {final / 'report.pdf'}")

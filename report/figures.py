@@ -5,14 +5,14 @@ import math
 from pathlib import Path
 from typing import Sequence
 
-import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
+from matplotlib.patches import Rectangle
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from pipeline.taga.trace import Trace
+from report.stick import draw, draw_spaced, save as stick_save
 
-from pipeline.taga.trace import Trace  # noqa: E402
-from stick import draw, draw_spaced, save as stick_save  # noqa: E402
+plt.switch_backend("Agg")  # files only, whatever display the machine has
 
 plt.rcParams.update({"font.size": 8, "axes.titlesize": 9, "figure.dpi": 110, "savefig.dpi": 130,
                      "axes.grid": True, "grid.alpha": 0.3})
@@ -246,8 +246,6 @@ def gait_curves(card: dict, checks: dict, path: Path, title: str) -> Path:
     """The gait card's joint angles and vertical ground force over the gait cycle (each foot from
     its own heel strike, mean and SD of the strides) over the human key points of NORMS.md (grey
     boxes, from gait-checks.yaml), at the size of the page."""
-    from matplotlib.patches import Rectangle  # noqa: PLC0415
-
     fig, axs = plt.subplots(2, 2, figsize=(7.6, 5.4))
     colors, styles = {"right": "tab:blue", "left": "tab:orange"}, {"right": "-", "left": "--"}
     panels = (("hip", "hip flexion (+) (deg)", checks.get("keypoints", {}).get("hip", []), "deg"),

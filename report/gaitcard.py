@@ -7,14 +7,12 @@ from __future__ import annotations
 
 import json
 import shutil
-import sys
 from pathlib import Path
 from typing import Any
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
-from pipeline.taga import pconfig  # noqa: E402
-from pipeline.taga.gait import fmt_band, fmt_value, load_checks  # noqa: E402
+from pipeline.taga import pconfig
+from pipeline.taga.gait import fmt_band, fmt_value, load_checks
+from report import figures as F
 
 
 def human(source: str) -> str:
@@ -76,7 +74,6 @@ def section(res: Path, cfg: dict, fig_dir: Path, fig_root: Path) -> dict[str, An
         figs["gait_card"] = str(dest.relative_to(fig_root))
     a = card.get("analysis") or {}
     if card.get("kinematics") and card.get("grf"):  # its curves, at the page's size
-        import figures as F  # noqa: PLC0415
         n = len((a.get("strides") or {}).get("right") or [])
         out = F.gait_curves(card, load_checks(), fig_dir / "gait_curves_steady.png",
                             f"The steady walk against human walking: mean and SD of {n} strides per foot")

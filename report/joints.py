@@ -10,17 +10,14 @@ numbers.json entry.
 from __future__ import annotations
 
 import math
-import sys
 from pathlib import Path
 from typing import Callable
 
-ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
+import yaml
 
-import yaml  # noqa: E402
-
-from pipeline.taga import joints  # noqa: E402
-from pipeline.taga.trace import read_events  # noqa: E402
+from pipeline.taga import joints
+from pipeline.taga.runner import ROOT
+from pipeline.taga.trace import read_events
 
 OURS = "ball joints with a projection, merged feet"
 THESIS = "ODE hinges, a plane-2d joint, ODE fixed joints"

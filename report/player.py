@@ -10,7 +10,7 @@ from __future__ import annotations
 import numpy as np
 
 from pipeline.taga.trace import Trace
-from stick import nearest_rows
+from report.stick import nearest_rows
 
 FPS = 25  # frames per simulated second
 

@@ -12,13 +12,12 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
-import matplotlib
+import matplotlib.pyplot as plt
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from pipeline.taga import naming, pushmap, regress, validate
+from report import figures as F
 
-import figures as F  # noqa: E402
-from pipeline.taga import regress, validate  # noqa: E402
+plt.switch_backend("Agg")  # files only, whatever display the machine has
 
 
 # A results file, None when missing; a damaged one stops the report, named (as report/build.py's).
@@ -190,8 +189,6 @@ def push_decay(res: Path, cfg: dict) -> dict | None:
     pm = cfg.get("pushmap")
     if not pm:
         return None
-    from pipeline.taga import naming, pushmap  # noqa: PLC0415
-
     base = _load(res / pushmap.base_run(cfg) / "summary.json")
     if not base or not base.get("converged_at"):
         return None

@@ -1,6 +1,6 @@
 """Stick figure of a run, like the thesis's figures (segments drawn every N seconds along x).
 
-    .venv/bin/python report/stick.py RUN_DIR [--every 0.09] [--from 0] [--to END] [--out FILE.png] [--strip]
+    .venv/bin/python -m report.stick RUN_DIR [--every 0.09] [--from 0] [--to END] [--out FILE.png] [--strip]
 
 --strip draws the walkers side by side, each about its hips (readable over a long window);
 without it they are drawn where they were, over each other, as the thesis's figures.
@@ -14,15 +14,13 @@ import sys
 import textwrap
 from pathlib import Path
 
-sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
-
 import matplotlib
+import matplotlib.pyplot as plt
+import numpy as np
 
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
-import numpy as np  # noqa: E402
+from pipeline.taga.trace import Trace, read_trace
 
-from pipeline.taga.trace import Trace, read_trace  # noqa: E402
+plt.switch_backend("Agg")  # files only, whatever display the machine has
 
 
 

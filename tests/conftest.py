@@ -5,14 +5,13 @@ import fcntl
 import json
 import os
 import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
+from pipeline.taga.runner import taga_bin
+
 ROOT = Path(__file__).resolve().parents[1]
-sys.path.insert(0, str(ROOT))
-from pipeline.taga.runner import taga_bin  # noqa: E402
 
 MODEL91 = ROOT / "params" / "models" / "taga1991.yaml"
 MODEL95 = ROOT / "params" / "models" / "taga1995.yaml"

@@ -14,8 +14,8 @@ import sys
 from pathlib import Path
 
 import pytest
-
 from conftest import MODEL91, ROOT, SANITIZED
+
 from pipeline.taga import pconfig, stamps
 from pipeline.taga.runner import taga_bin
 

@@ -4,19 +4,21 @@ it; `validate purge` removes what fails; a simulator killed by a signal is tried
 then recorded as `killed`; a run past its timeout is recorded as `timeout`; writes are atomic."""
 from __future__ import annotations
 
+import fcntl
 import json
 import os
 import shlex
 import shutil
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
 import pytest
-
 from conftest import ROOT
-from pipeline.taga import atomic, pconfig, stamps, validate
+
+from pipeline.taga import atomic, batch, pconfig, run_one as run_one_mod, stamps, validate
 from pipeline.taga.runner import taga_bin
 
 PY = sys.executable
@@ -232,7 +234,6 @@ def batch_job(cfg: dict, res: Path, name: str, env: dict | None = None) -> tuple
 
 
 def test_every_run_of_the_plan_is_in_exactly_one_batch_and_a_step_shares_the_cores():
-    from pipeline.taga import batch
     for quick in ("0", "1"):
         c = pconfig.load({"quick": quick, "results": "R"})
         owner = batch.static_owners(c)
@@ -267,7 +268,6 @@ def test_every_run_of_the_plan_is_in_exactly_one_batch_and_a_step_shares_the_cor
 
 def test_a_batch_runs_only_what_is_not_cached_and_each_run_keeps_its_own_log(cfg, made, tmp_path):
     res = Path(shutil.copytree(made, tmp_path / "res"))
-    from pipeline.taga import batch
     c = {**cfg, "results": str(res)}
     name = batch.static_owners(c)["runs/robustness-feedback/factor=0.6"]
     runs = batch.batch_runs(c, name, None)
@@ -295,7 +295,6 @@ def test_a_batch_runs_only_what_is_not_cached_and_each_run_keeps_its_own_log(cfg
 
 
 def test_a_killed_simulator_in_a_batch_is_recorded_for_its_run_alone(cfg, tmp_path):
-    from pipeline.taga import batch
     c = {**cfg, "results": str(tmp_path)}
     name = batch.static_owners(c)["runs/robustness-feedback/factor=0.6"]
     runs = batch.batch_runs(c, name, None)
@@ -321,9 +320,7 @@ def test_two_jobs_that_need_the_same_run_make_it_once(tmp_path, monkeypatch):
     checks it again under the run's lock, so the second waits and uses the first's result
     instead of starting a second simulator into a folder that is locked (it had read that
     simulator's failure as the run's verdict)."""
-    import threading  # noqa: PLC0415
 
-    from pipeline.taga import batch, run_one  # noqa: PLC0415
     cfg = {"results": str(tmp_path)}
     run = "runs/robustness-rhythmic/duration=10+factor=1"
     made, calls = tmp_path / "made", []
@@ -334,7 +331,7 @@ def test_two_jobs_that_need_the_same_run_make_it_once(tmp_path, monkeypatch):
         made.write_text("x")
         return 0
     monkeypatch.setattr(batch, "why_rerun", lambda c, ch, r: None if made.exists() else "no summary")
-    monkeypatch.setattr(run_one, "main", fake_main)
+    monkeypatch.setattr(run_one_mod, "main", fake_main)
     said, results = [], []
     jobs = [threading.Thread(target=lambda: results.append(batch.ensure(cfg, None, run, ["--x"], said.append)))
             for _ in range(2)]
@@ -354,7 +351,6 @@ def test_a_run_whose_output_cannot_be_written_is_an_infrastructure_failure_and_r
     """taga's exit 1 (here: the run's lock held by another process, as a second run into the same
     folder finds it) is not the model's doing: recorded as `infrastructure`, never `crashed`, and
     removed by the next purge so that it is run again."""
-    import fcntl
     sc, over = RUNS[1]
     key = pconfig.naming.encode(over)
     out = tmp_path / "runs" / sc / key

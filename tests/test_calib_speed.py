@@ -9,8 +9,8 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from conftest import MODEL95, ROOT, SANITIZED
+
 from pipeline.taga import gait, gaitobjective
 
 MODEL_H4 = ROOT / "params" / "models" / "taga1995-human-4-base.yaml"

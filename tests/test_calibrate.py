@@ -6,6 +6,7 @@ import fcntl
 import json
 import math
 import os
+import pickle
 import re
 import shutil
 import subprocess
@@ -14,9 +15,12 @@ import time
 
 import pytest
 import yaml
-
 from conftest import ROOT, SANITIZED
+
+from pipeline.taga import calibrate as cal
+from pipeline.taga.calibrate import load_config
 from pipeline.taga.runner import taga_bin
+from pipeline.taga.sourcekinds import covering_source, overridden_sources
 
 FREE = ROOT / "params" / "calibration" / "taga1995.free.yaml"
 
@@ -185,7 +189,6 @@ def test_shipped_1995_walker_walks_20_s(shipped_walk):
 
 
 def test_a_stage_in_progress_may_change_its_budget_but_not_its_set_up():
-    from pipeline.taga.calibrate import load_config
 
     cfg = load_config(FREE)
     before = [cfg.digest(k) for k in range(len(cfg.stages))]
@@ -270,7 +273,6 @@ def test_a_generation_logged_but_not_saved_is_logged_once(tmp_path):
 
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_a_damaged_or_pickled_state_is_refused_naming_the_file(tmp_path, first_generation):
-    import pickle
 
     out = copy_of(first_generation, tmp_path / "cal")  # TINY --until 1
     st = out / "state.json"
@@ -322,7 +324,6 @@ def test_make_calibrate_applies_the_folder_it_searched_and_holds_its_lock(tmp_pa
 
 def test_the_source_texts_that_a_calibration_overrides_say_so():
     """Issue 12 item 3: a text such as "Taga 1991 (p_hf = 15)" must not stand beside a calibrated gain."""
-    from pipeline.taga.sourcekinds import covering_source, overridden_sources
     tree = {"source": {"impedance": "choice: rows"},
             "muscles": {"source": {"m03": "Taga 1991 (p_hf = 15)"}, "m03": {"terms": [{"gain": 15.0}]}},
             "impedance": [{"k": 1.0}, {"source": "Taga 1991 (b1)", "k": 2.0, "b": 10.0}],
@@ -355,13 +356,11 @@ def _with_condition(tmp_path, stage: int, cond: dict):
     ({"name": "x", "target_speed": "fast"}, "conditions.0: target_speed 'fast': a speed in m/s"),
 ])
 def test_a_bad_condition_is_refused_naming_it(tmp_path, cond, message):
-    from pipeline.taga import calibrate as cal
     with pytest.raises(cal.ConfigError, match=re.escape(message)):
         cal.load_config(_with_condition(tmp_path, 0, cond))
 
 
 def test_target_speed_needs_a_gait_stage(tmp_path):
-    from pipeline.taga import calibrate as cal
     raw = yaml.safe_load(FREE.read_text())
     raw["model"] = str(FREE.parent / raw["model"])
     raw["stages"][0]["conditions"][0]["target_speed"] = 1.2
@@ -373,7 +372,6 @@ def test_target_speed_needs_a_gait_stage(tmp_path):
 
 def test_each_condition_is_scored_against_its_own_target_speed(tmp_path, monkeypatch):
     """A condition's target_speed replaces the stage's (so that speed can be asked to follow u0)."""
-    from pipeline.taga import calibrate as cal
     cfg = cal.load_config(HUMAN4)
     st = next(s for s in cfg.stages if s.name == "robust")
     seen: dict[str, float] = {}

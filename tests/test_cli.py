@@ -2,12 +2,15 @@
 from __future__ import annotations
 
 import csv
+import hashlib
 import os
+import shutil
 import signal
 import subprocess
 import time
 
 from conftest import MODEL91, MODEL95, MODEL95U, ROOT
+
 from pipeline.taga.runner import taga_bin
 
 
@@ -71,8 +74,6 @@ def test_run_writes_every_file(run_taga):
 
 def test_no_sync_writes_the_same_run_without_fsync(run_taga, tmp_path):
     """--no-sync (a calibration's throwaway candidates) writes the same files, whole, and syncs nothing."""
-    import hashlib
-    import shutil
     a = run_taga("run", MODEL95, "--duration", "1", "--trace-every", "0.01", out="synced")
     b = run_taga("run", MODEL95, "--duration", "1", "--trace-every", "0.01", "--no-sync", out="unsynced")
     assert a.code == 0 and b.code == 0, a.stderr + b.stderr

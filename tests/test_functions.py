@@ -8,8 +8,8 @@ import sys
 
 import numpy as np
 import pytest
-
 from conftest import ROOT
+
 from pipeline.taga import functions as F
 from pipeline.taga.trace import Trace
 

@@ -13,9 +13,9 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-
 from conftest import MODEL95, ROOT, SANITIZED
-from pipeline.taga import gait
+
+from pipeline.taga import gait, gaitobjective
 
 # ---- the posed walker ---------------------------------------------------------------------
 T = 1.0                    # stride time (s)
@@ -621,7 +621,6 @@ def test_loophole_a_one_hump_force_with_an_impact_spike(tmp_path, posed):
 
 
 def test_the_objective_scores_the_allowed_checks_only(posed):
-    from pipeline.taga import gaitobjective
     _, c = posed
     checks = gait.load_checks()
     total, failed, per = gaitobjective.check_terms(c, checks)

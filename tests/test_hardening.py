@@ -11,8 +11,10 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from conftest import MODEL91, MODEL95, ROOT
+
+from pipeline.taga import yamltext
+from pipeline.taga.runner import set_args
 
 DEEP = 30000
 
@@ -178,8 +180,6 @@ def test_hints(run_taga):
 
 def test_python_writes_what_c_reads(run_taga):
     """The pipeline's --set values and calibrated files use pipeline.taga.yamltext."""
-    from pipeline.taga import yamltext
-    from pipeline.taga.runner import set_args
     for v in (1e-05, 2.5e-7, -1.25e-12, 0.1, -3.0, 7, 123456.789):
         args = set_args({"feedback.0.gain": v})
         c = c_numbers(run_taga, MODEL91, *args)

@@ -6,8 +6,8 @@ import json
 import subprocess
 
 import pytest
-
 from conftest import ROOT
+
 from pipeline.taga import pconfig, stamps
 
 MODEL = "params/models/taga1995.yaml"

@@ -2,16 +2,14 @@
 report's comparison (report/joints.py), on the configs and on synthetic summaries."""
 from __future__ import annotations
 
-import sys
+import json
 
 import jinja2
 import pytest
-
 from conftest import ROOT
-from pipeline.taga import batch, joints, pconfig, reportplan, stamps
 
-sys.path.insert(0, str(ROOT / "report"))
-import joints as J  # noqa: E402  (report/joints.py)
+from pipeline.taga import batch, joints, pconfig, reportplan, stamps
+from report import build, joints as J
 
 THESIS_KEY = "fixed=joint+planar=hinge_plane2d"
 
@@ -154,7 +152,6 @@ def test_the_verdict_at_the_factor_1_is_read_from_the_sweep_s_run(tmp_path):
     class R:  # the report's Results, as far as at_reference uses it
         @staticmethod
         def summary(path):
-            import json  # noqa: PLC0415
             return json.loads(path.read_text()) if path.exists() else None
     (tmp_path / "r1").mkdir()
     (tmp_path / "r1" / "summary.json").write_text('{"outcome": "walking", "stable": false, "states_in_order": false}')
@@ -174,7 +171,6 @@ def test_order_breaks_counts_the_changes_that_skip_a_state_after_the_start_up():
 
 
 def test_the_table_shows_both_realisations_side_by_side():
-    import build  # noqa: PLC0415  (report/build.py: num)
     d = J.compare(steady(0.934, 0.815), steady(0.901, 0.816), [row("weights", [0.78, 1.3])], [row("weights", [0.8, 1.25])])
     d["realisations"] = {"ours": J.OURS, "thesis_joints": J.THESIS}
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(ROOT / "report" / "templates"), autoescape=True)

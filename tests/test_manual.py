@@ -28,7 +28,6 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from conftest import MODEL91, MODEL95, ROOT, SANITIZED
 
 README = ROOT / "README.md"

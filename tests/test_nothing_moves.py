@@ -12,8 +12,8 @@ import subprocess
 import sys
 
 import pytest
-
 from conftest import ROOT, SANITIZED
+
 from pipeline.taga import samerun
 
 FINGERPRINTS = ROOT / "tests" / "reference" / "fingerprints.json"

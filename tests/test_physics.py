@@ -4,7 +4,6 @@ from __future__ import annotations
 import csv
 
 import pytest
-
 from conftest import MODEL91, SANITIZED
 from reference.taga1991_lagrange import simulate
 

@@ -14,8 +14,9 @@ from pathlib import Path
 
 import pytest
 import yaml
-
 from conftest import ROOT, SANITIZED
+from test_player import CHROMIUM, check_players
+
 from pipeline.taga import naming, pconfig, regress
 from pipeline.taga.runner import taga_bin
 
@@ -221,7 +222,7 @@ def test_a_damaged_summary_stops_the_report_naming_it_and_the_previous_report_st
     bad = res / "runs" / "steady" / "default" / "summary.json"
     bad.write_text(bad.read_text()[:300])
     py = str(ROOT / ".venv" / "bin" / "python")
-    p = subprocess.run([py, "report/build.py", "--results", str(res), "--quick"], cwd=ROOT, capture_output=True, text=True)
+    p = subprocess.run([py, "-m", "report.build", "--results", str(res), "--quick"], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 2
     assert f"report: cannot go on: {bad}: not valid JSON" in p.stderr and "Traceback" not in p.stderr
     after = {f: f.read_bytes() for f in (res / "report").rglob("*") if f.is_file()}
@@ -277,7 +278,6 @@ def test_make_deps_installs_the_compiler_and_shows_what_it_installs(tmp_path):
 def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_path):
     """Every run of a sweep continued its sweep's shared prefix (README, "State snapshots"), and
     gave what the same run from t = 0 gives (timing aside)."""
-    from pipeline.taga import pconfig
     cfg = pconfig.load({"quick": "1", "results": str(quick)})
     states = sorted(quick.glob("prefix/*/*.state"))
     assert states and all(s.stat().st_size > 0 for s in states)
@@ -330,7 +330,7 @@ def test_the_same_results_give_the_same_report(quick, tmp_path):
         (res / t.relative_to(quick)).symlink_to(t)
     py = str(ROOT / ".venv" / "bin" / "python")
     for _ in range(2):
-        p = subprocess.run([py, "report/build.py", "--results", str(res), "--quick", "--parts", str(res / "report-parts")],
+        p = subprocess.run([py, "-m", "report.build", "--results", str(res), "--quick", "--parts", str(res / "report-parts")],
                            cwd=ROOT, capture_output=True, text=True)
         assert p.returncode == 0, p.stderr[-3000:]
         assert (res / "report" / "index.html").read_bytes() == (quick / "report" / "index.html").read_bytes()
@@ -345,7 +345,6 @@ def test_the_report_shows_no_pipeline_timing_no_issue_numbers_and_its_gait_card(
         assert not re.search(bad, html), bad
     n = json.loads((quick / "report" / "numbers.json").read_text())
     assert "real_time_factor" not in n["steady"] and "step_cost_us" not in n["steady"]
-    from pipeline.taga import pconfig
     run = pconfig.gait_run(pconfig.load({"quick": "1", "results": str(quick)}))
     card = json.loads((quick / run / "gait.json").read_text())
     assert n["gait"]["passed"] == card["checks_passed"] and n["gait"]["total"] == card["checks_total"] > 10
@@ -358,7 +357,6 @@ def test_the_report_shows_no_pipeline_timing_no_issue_numbers_and_its_gait_card(
 
 
 def test_the_report_players_play_offline_in_headless_chromium(quick):
-    from test_player import CHROMIUM, check_players
     if CHROMIUM is None:
         pytest.skip("chromium is not installed (make test installs it: apt-get install chromium)")
     check_players(quick / "report" / "index.html")

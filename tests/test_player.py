@@ -7,19 +7,15 @@ from __future__ import annotations
 import re
 import shutil
 import subprocess
-import sys
 from pathlib import Path
 
+import jinja2
 import numpy as np
 import pytest
-
 from conftest import ROOT
 
-sys.path.insert(0, str(ROOT / "report"))
-import jinja2  # noqa: E402
-
-import player as P  # noqa: E402
-from pipeline.taga.trace import Trace  # noqa: E402
+from pipeline.taga.trace import Trace
+from report import player as P
 
 CHROMIUM = shutil.which("chromium")
 needs_chromium = pytest.mark.skipif(CHROMIUM is None, reason="chromium is not installed (make test installs it: "

@@ -3,13 +3,11 @@ ranges the regression and the report take (pipeline/taga/regress.py, report/stab
 synthetic summaries: no simulator run."""
 from __future__ import annotations
 
-import sys
+import cmath
 from pathlib import Path
 
 from pipeline.taga import pushmap, regress
-
-sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "report"))
-import stability  # noqa: E402
+from report import stability
 
 CFG = {"pushmap": {"scenario": "push-phase", "phases": 4, "step": 100.0, "max": 500.0, "fine": 5.0, "after": 12.0,
                    "base_duration": 15.0, "verdict": 200.0}}
@@ -98,7 +96,6 @@ def test_the_decay_rate_of_a_geometric_return_recovers_its_factor():
     d = [1.0, 4.0] + [8.0 * 0.7 ** k for k in range(20)] + [0.3, 0.25, 0.35]
     assert abs(stability.decay_rate(d, floor) - 0.7) < 1e-9
     # a complex pair modulates the decay; its magnitude is still found within a few per cent
-    import cmath
     lam = 0.8 * cmath.exp(1j * 2.0)
     d = [abs(6.0 * lam ** k + 6.0 * lam.conjugate() ** k * 0.3) for k in range(40)]
     assert abs(stability.decay_rate(d, 0.05) - 0.8) < 0.05

@@ -5,19 +5,19 @@ Snakemake rules are keyed on (pipeline/taga/stamps.py, reportplan.py)."""
 from __future__ import annotations
 
 import json
+import re
 import shutil
 import subprocess
 import sys
 
+import numpy as np
 import pytest
-
+import yaml
 from conftest import MODEL91, ROOT
 
-sys.path.insert(0, str(ROOT / "report"))
-import claims as C  # noqa: E402
-import gaitcard  # noqa: E402
-
-from pipeline.taga import pconfig, provenance, reportplan, runner, stamps  # noqa: E402
+from pipeline.taga import pconfig, provenance, reportplan, runner, stamps
+from pipeline.taga.trace import Trace
+from report import build, claims as C, gaitcard
 
 
 # ---- the trend test -----------------------------------------------------------------------
@@ -162,20 +162,15 @@ def test_a_change_to_a_file_changes_the_stamp_and_touching_it_does_not(tmp_path,
 
 # ---- every claim's rule, on data with a known answer -----------------------------------------
 def claims_ref() -> dict:
-    import yaml
     return yaml.safe_load((ROOT / "report" / "reference.yaml").read_text())
 
 
 def synthetic(cols: dict) -> "object":
-    import numpy as np
-    from pipeline.taga.trace import Trace
     names = list(cols)
     return Trace(names, np.stack([np.asarray(cols[n], dtype=float) for n in names], axis=1))
 
 
 def test_the_steady_claims_read_the_neurons_and_the_global_angle():
-    import numpy as np
-    import build
     t = np.arange(0.0, 12.0, 0.005)
     saw = (t * 1.25) % 1.0  # Phi rises 80 % of each stride, drops in the last 20 %
     phi = 1.4 + 0.4 * np.where(saw < 0.8, saw / 0.8, (1.0 - saw) / 0.2)
@@ -190,7 +185,6 @@ def test_the_steady_claims_read_the_neurons_and_the_global_angle():
 
 
 def test_the_weight_and_push_claims_compare_before_with_after(tmp_path):
-    import build
     R = build.Results(tmp_path)
     row = {"scenario": "added-weight", "stable": True, "outcome": "walking", "phi_amp": [0.20, 0.18],
            "dphi_mean": [1.0, 0.9], "dphi_amp": [0.18, 0.19], "speed": [1.0, 1.0]}
@@ -204,7 +198,6 @@ def test_the_weight_and_push_claims_compare_before_with_after(tmp_path):
 
 
 def test_the_time_step_claim_needs_ten_times_the_step():
-    import build
     rows = [{"dt": d, "gravity": g, "outcome": "walking" if d <= lim else "exploded"}
             for d in (1e-4, 2e-4, 1e-3, 2e-3) for g, lim in (("per_body", 2e-3), ("world", 2e-4))]
     largest, check = build.timestep_claim(rows, [1e-4, 2e-4, 1e-3, 2e-3])
@@ -218,7 +211,6 @@ def test_the_time_step_claim_needs_ten_times_the_step():
 def test_the_speed_claim_uses_every_stable_point_of_the_range(tmp_path):
     """feedback_speed reads the speed after the change of each stable point inside the range
     containing 1 (not the points outside it) and judges the trend over them."""
-    import build
     res = tmp_path / "res"
     pts = []
     speeds = {0.7: 2.0, 0.8: 0.95, 0.9: 0.93, 1.0: 0.92, 1.1: 0.90, 1.2: 0.89, 1.3: 0.97, 1.4: 3.0}
@@ -242,7 +234,6 @@ def test_the_speed_claim_uses_every_stable_point_of_the_range(tmp_path):
 
 
 def test_a_push_is_judged_by_the_amplitude_once_released():
-    import numpy as np
     t = np.arange(0.0, 10.0, 0.01)
     strikes = list(np.arange(0.0, 10.01, 1.0))
     amp = np.where((t >= 5.0) & (t < 7.0), 0.3, 0.2)
@@ -258,10 +249,9 @@ def test_a_push_is_judged_by_the_amplitude_once_released():
 def test_the_report_builds_on_results_without_runs(tmp_path):
     """Every section copes with what is missing (no run, no sweep, no card): the report still
     builds, saying so, with no number invented."""
-    p = subprocess.run([sys.executable, "report/build.py", "--results", str(tmp_path), "--quick"], cwd=ROOT,
+    p = subprocess.run([sys.executable, "-m", "report.build", "--results", str(tmp_path), "--quick"], cwd=ROOT,
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stderr[-3000:]
     html = (tmp_path / "report" / "index.html").read_text()
     assert "The results hold no steady run." in html and "No gait card" in html and "(dates not recorded)" in html
-    import re
     assert not re.search(r"\bNone\b|\bnan\b|\{\{", html)

@@ -10,8 +10,8 @@ import re
 import subprocess
 
 import pytest
-
 from conftest import ROOT, SANITIZED
+
 from pipeline.taga import pconfig
 from pipeline.taga.runner import taga_bin
 

@@ -5,7 +5,6 @@ import csv
 
 import pytest
 import yaml
-
 from conftest import MODEL91, ROOT, SANITIZED
 
 SCENARIOS = sorted((ROOT / "params" / "scenarios").glob("*.yaml"))

@@ -4,6 +4,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from conftest import ROOT
+
 from pipeline.taga.sourcekinds import source_kinds, value_sources
 
 

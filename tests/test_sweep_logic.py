@@ -8,8 +8,9 @@ import math
 import random
 
 import pytest
+import yaml
 
-from pipeline.taga import sweep
+from pipeline.taga import pconfig, search, sweep, sweep_step
 
 FINE = 0.01
 
@@ -147,8 +148,6 @@ def test_a_scan_that_is_stable_at_its_end_reports_the_end():
 
 
 # ---- the search after the coarse grid (pipeline/taga/search.py, issue 13 item 3) -------------
-from pipeline.taga import search  # noqa: E402
-
 LINE = search.Line(anchor=0.0, fine=0.01, step=10, lo=0, hi=400)  # factors 0 to 4 by 0.01, coarse 0.1
 
 
@@ -235,7 +234,6 @@ def test_a_range_stable_up_to_the_declared_limit_is_marked_as_such():
 
 
 def test_the_cvode_and_thesis_joints_sweeps_extend_by_their_own_coarser_step():
-    import yaml  # noqa: PLC0415
     cfg = yaml.safe_load(open("pipeline/config.yaml"))
     rb, fine = cfg["robustness"], cfg["robustness"]["fine"]
     line = search.line_of(cfg, "robustness", "feedback")
@@ -294,7 +292,6 @@ def test_a_confirmation_moves_an_edge_inward_until_the_long_run_survives():
 
 
 def test_the_ends_of_a_sweep_say_whether_and_how_its_scan_was_passed():
-    from pipeline.taga import sweep_step
     coarse = [LINE.value(n) for n in range(0, 201, 10)]
     ext = {"task": {"task": "extend", "from": 200, "dir": 1}, "ended": "failure",
            "probes": [[2.1, False], [2.05, True], [2.08, False], [2.06, True], [2.07, False]]}
@@ -313,7 +310,6 @@ def test_the_ends_of_a_sweep_say_whether_and_how_its_scan_was_passed():
     ({"lo": 1.5, "hi": 2.0, "step": 0.2}, "integrators.robustness_coarse: {lo, hi, step}, step > 0, containing"),
 ])
 def test_a_bad_cvode_grid_stops_the_pipeline_before_any_run(g, msg):
-    from pipeline.taga import pconfig  # noqa: PLC0415
     cfg = pconfig.load({"quick": "0"})
     pconfig.check(cfg)  # the shipped config passes
     cfg["integrators"]["robustness_coarse"] = g

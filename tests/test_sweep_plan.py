@@ -6,7 +6,8 @@ import subprocess
 import sys
 
 from conftest import ROOT
-from pipeline.taga import pconfig
+
+from pipeline.taga import pconfig, search, stamps
 
 
 def cfg(**over):
@@ -32,7 +33,6 @@ def test_a_confirmation_goes_on_from_its_sweep_runs_end():
     """A point of a confirmed sweep saves its end; the long run that confirms it tries that
     state first, then the sweep's prefix (taga continues across the horizon and the early stop)."""
     c = cfg()
-    from pipeline.taga import search, stamps  # noqa: PLC0415
 
     long = search.confirm_run(c, "robustness", "weights", 1.46, 5.0)
     scen, key = long.split("/")[1:]

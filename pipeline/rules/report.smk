@@ -12,7 +12,7 @@ rule report_part:
     params:
         quick="--quick" if CFG.get("quick") else "",
         code=reportplan.report_stamp(CFG),
-    shell: "{PY} report/build.py --results {RES} --model {CFG[model]} {params.quick} --part {wildcards.part} --out {output}"
+    shell: "{PY} -m report.build --results {RES} --model {CFG[model]} {params.quick} --part {wildcards.part} --out {output}"
 
 
 rule report:
@@ -29,7 +29,7 @@ rule report:
     params:
         quick="--quick" if CFG.get("quick") else "",
         code=reportplan.report_stamp(CFG),
-    shell: "{PY} report/build.py --results {RES} --model {CFG[model]} {params.quick} --parts {RES}/report-parts"
+    shell: "{PY} -m report.build --results {RES} --model {CFG[model]} {params.quick} --parts {RES}/report-parts"
 
 
 rule regress:

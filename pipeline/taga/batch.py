@@ -38,12 +38,13 @@ import contextlib
 import fcntl
 import json
 import math
+import shlex
 import signal
 import sys
 from pathlib import Path
 from typing import Callable, Iterable, Iterator
 
-from . import atomic, joints, pconfig, pushmap, stamps, validate
+from . import atomic, joints, pconfig, pushmap, run_one, stamps, validate
 from .runner import ROOT
 
 # (kind, name, stage) -> the JSON of a sweep's checkpoint: stage "coarse" is
@@ -235,7 +236,6 @@ def runtime_min(cfg: dict, batch: str, read: Reader) -> int:
 # ---- the batch job --------------------------------------------------------------------------
 def run_argv(cfg: dict, run: str) -> list[str]:
     """run_one's arguments for a run, exactly those the per-run rule gave it."""
-    import shlex  # noqa: PLC0415
 
     scenario, key = scenario_and_key(run)
     return ["--model", cfg["model"], "--scenario", f"params/scenarios/{scenario}.yaml",
@@ -284,7 +284,6 @@ def ensure(cfg: dict, checker: validate.Checker, run: str, argv: list[str], say:
     """Make a run unless its valid summary is there (run_one with `argv`, its messages in the
     run's run.log, as the per-run rule's `2> run.log`): why it was made, None when it was not.
     The check is made again under the run's lock, so a run another job made meanwhile is used."""
-    from . import run_one  # noqa: PLC0415
 
     if not why_rerun(cfg, checker, run):
         return None

@@ -32,10 +32,12 @@ from __future__ import annotations
 import argparse
 import csv
 import hashlib
+import io
 import json
 import math
 import os
 import statistics
+import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -43,14 +45,15 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Sequence
 
+import cma
+import numpy as np
 import yaml
 
 from . import atomic, gait, gaitobjective, objective, yamltext
-from .sourcekinds import overridden_sources
 from .runner import ROOT, TagaError, run, taga_bin
+from .sourcekinds import overridden_sources
 from .sweep import grid
 from .trace import survived
-import subprocess
 
 
 @dataclass
@@ -387,7 +390,6 @@ def changed_settings(saved: dict, now: dict, stage: int) -> list[str]:
 
 
 def xs_digest(xs: Sequence[Sequence[float]]) -> str:
-    import numpy as np  # noqa: PLC0415
 
     return hashlib.sha256(np.asarray(xs, dtype=float).tobytes()).hexdigest()
 
@@ -454,7 +456,6 @@ def trim_log(path: Path, header: list[str], last_gen: int) -> None:
                         rows.append(row)
                 except (IndexError, ValueError):
                     continue
-    import io  # noqa: PLC0415
 
     buf = io.StringIO()
     w = csv.writer(buf)
@@ -510,7 +511,6 @@ def main(argv: list[str] | None = None) -> int:
         print(f"calibrate: wrote {a.apply} (generation {saved['best_gen']}, objective {saved['best_f']:.4f})")
         return 0
 
-    import cma  # noqa: PLC0415 (only the optimiser needs it)
 
     try:
         tree = resolved_model(cfg.model)

@@ -111,8 +111,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+import matplotlib.pyplot as plt
 import numpy as np
 import yaml
+from matplotlib.patches import Rectangle
 
 from pipeline.taga.trace import Trace, read_events, read_trace
 
@@ -1178,10 +1180,7 @@ def corridor(points: list[dict[str, Any]], unit: str, widen: float = 0.0, wrap: 
 
 
 def plot(card: dict[str, Any], checks: dict[str, Any], rows: list[dict[str, Any]], out: Path) -> None:
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.patches import Rectangle
+    plt.switch_backend("Agg")  # files only, whatever display the machine has
 
     x = np.linspace(0, 100, NPCT)
     fig = plt.figure(figsize=(17, 21))

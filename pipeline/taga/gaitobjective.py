@@ -41,6 +41,7 @@ from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 import numpy as np
+import pandas as pd
 import yaml
 
 from . import gait
@@ -74,7 +75,6 @@ def load_yaml(text: str) -> Any:
 
 
 def fast_trace(path: Path) -> Trace:
-    import pandas as pd  # noqa: PLC0415  (loadtxt is ~10x slower on these traces)
     df = pd.read_csv(path / "trace.csv")
     return Trace(list(df.columns), df.to_numpy(dtype=float))
 

@@ -8,9 +8,8 @@ from typing import Any
 
 import yaml
 
-from . import joints, naming
+from . import joints, naming, sweep
 from .runner import ROOT
-from . import sweep
 from .sweep import grid
 
 REQUIRED = ["model", "results", "run_timeout_s", "axes", "extra_sets", "durations", "model_sets", "traced",

@@ -23,7 +23,7 @@ import math
 import sys
 from pathlib import Path
 
-from . import naming
+from . import atomic, naming, validate
 
 
 def base_run(c: dict) -> str:
@@ -127,7 +127,6 @@ def _lines_from(c: dict, ph: dict, summaries: dict[str, dict]) -> dict[str, list
 
 def _step(a: argparse.Namespace) -> int:
     """The step `a.step` of main() (its errors reported by validate.guarded)."""
-    from . import atomic, validate  # noqa: PLC0415
 
     checker = validate.checker_from_args(a)
     c = checker.cfg
@@ -152,7 +151,6 @@ def _step(a: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from . import validate  # noqa: PLC0415
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("step", choices=["phases", "coarse", "final"])

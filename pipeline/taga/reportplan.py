@@ -8,6 +8,7 @@ PDF. The parts are under <results>/report-parts/ (NAME.json, figures in NAME/fig
 from __future__ import annotations
 
 from . import batch, joints, pconfig, stamps
+from .runner import ROOT
 
 
 def sweep_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gravity", "robustness-cvode",
@@ -114,7 +115,6 @@ REPORT_DATA = ("report/templates/*", "report/reference.yaml", "params/sources/ga
 
 
 def report_code(cfg: dict) -> list[str]:
-    from .runner import ROOT  # noqa: PLC0415
 
     data = sorted(str(p.relative_to(ROOT)) for g in REPORT_DATA for p in ROOT.glob(g) if p.is_file())
     # the model and what it extends: the report counts the resolved model's sources

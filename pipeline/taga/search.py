@@ -32,11 +32,14 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
+from . import atomic, batch, naming, pconfig, pushmap, stamps, validate
+from .runner import ROOT, taga_bin
 from .sweep import intervals  # maximal stable runs, here of grid indices
 
 Oracle = Callable[[int], bool]
@@ -193,7 +196,6 @@ def line_of(c: dict, kind: str, name: str) -> Line:
     if kind.startswith("robustness"):
         # every robustness kind on the same fine grid and limits; each extended by its own
         # coarse step (the CVODE sweep's and the thesis joints' may be coarser than ours)
-        from . import pconfig  # noqa: PLC0415
 
         rb = c["robustness"]
         lo, f = rb["coarse"]["lo"], rb["fine"]
@@ -220,7 +222,6 @@ def confirm_run(c: dict, kind: str, name: str, value: float, since: float) -> st
     least the change's end, `since`, plus the horizon and 1 s) without the early stop, the
     horizon from the change's end to the end of the run (rounded down to 0.01 s, so that the
     run's last step lies past it)."""
-    from . import pconfig  # noqa: PLC0415
 
     d = max(float(c["stable"]["confirm"]), math.ceil(since + float(c["stable"]["horizon"]) + 1.0))
     horizon = math.floor((d - since) * 100) / 100
@@ -230,7 +231,6 @@ def confirm_run(c: dict, kind: str, name: str, value: float, since: float) -> st
 # ---- what the rules give the jobs ----------------------------------------------------------
 def first_run(c: dict, kind: str, name: str, read) -> str | None:
     """A coarse run of the sweep (its shared prefix and parameters stand for the search's)."""
-    from . import batch, pushmap  # noqa: PLC0415
 
     runs = pushmap.coarse_runs(c, read("pushmap", name, "phases")) if kind == "pushmap" else batch.coarse_runs(c, kind, name)
     return runs[0] if runs else None
@@ -238,7 +238,6 @@ def first_run(c: dict, kind: str, name: str, read) -> str | None:
 
 def prefix_inputs(c: dict, kind: str, name: str, read) -> list[str]:
     """The shared prefix a search's runs continue from (that of the sweep's coarse runs)."""
-    from . import batch, pconfig  # noqa: PLC0415
 
     r = first_run(c, kind, name, read)
     return pconfig.prefix_state(c, *batch.scenario_and_key(r)) if r else []
@@ -247,7 +246,6 @@ def prefix_inputs(c: dict, kind: str, name: str, read) -> list[str]:
 def content(c: dict, kind: str, name: str, what: str, read) -> str:
     """A search or confirmation job's params: the task (or the sweep's result), the settings,
     and the parameter hash of a coarse run of the sweep (the model, the version)."""
-    from . import batch, stamps  # noqa: PLC0415
 
     r = first_run(c, kind, name, read)
     stamp = stamps.content(c, *batch.scenario_and_key(r)) if r else "-"
@@ -257,9 +255,7 @@ def content(c: dict, kind: str, name: str, what: str, read) -> str:
 
 def floquet_content(c: dict, eps: str) -> str:
     """rule floquet's params: the model's parameter hash and version, and the settings."""
-    import subprocess  # noqa: PLC0415
 
-    from .runner import ROOT, taga_bin  # noqa: PLC0415
 
     p = subprocess.run([str(taga_bin()), "resolve", c["model"], "--hash"], capture_output=True, text=True, cwd=ROOT)
     return f"{p.stdout.strip()} eps={eps} {json.dumps(c.get('floquet'), sort_keys=True)}"
@@ -275,7 +271,6 @@ class Runner:
     ran: list[str] = field(default_factory=list)
 
     def __call__(self, n: int) -> bool:
-        from . import batch, validate  # noqa: PLC0415
 
         run = self.run_of(n)
         checker = validate.Checker(self.cfg)
@@ -287,7 +282,6 @@ class Runner:
 
 def _step(a: argparse.Namespace) -> int:
     """The step `a.step` of main() (its errors reported by validate.guarded)."""
-    from . import atomic, batch, pconfig, validate  # noqa: PLC0415
 
     cfg = validate.config_from_args(a)
     read = batch.file_reader(cfg["results"])
@@ -299,7 +293,6 @@ def _step(a: argparse.Namespace) -> int:
             return 0
         t = tasks_[a.task]
         if a.kind == "pushmap":  # one line of the map: a direction at a phase
-            from . import pushmap  # noqa: PLC0415
 
             line = line_of(cfg, a.kind, t["line"])
             oracle = Runner(cfg, lambda n: pushmap.push_runs(cfg, coarse["phases"], t["line"], [line.value(n)])[0])
@@ -340,7 +333,6 @@ def _step(a: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from . import atomic, validate  # noqa: PLC0415
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("step", choices=["task", "confirm", "merge"])
@@ -362,7 +354,6 @@ def main(argv: list[str] | None = None) -> int:
 
 def naming_duration(runs: list[str]) -> float:
     """The duration of the long runs (their key's `duration`)."""
-    from . import naming  # noqa: PLC0415
 
     return float(naming.decode(runs[0].split("/")[2])["duration"]) if runs else 0.0
 
@@ -370,7 +361,6 @@ def naming_duration(runs: list[str]) -> float:
 def _since(cfg: dict, kind: str, name: str, value: float) -> float:
     """When the change of a sweep's run at `value` had finished (its summary's stable_since):
     the long run's horizon reaches from there to its end."""
-    from . import batch, pconfig, validate  # noqa: PLC0415
 
     run = pconfig.sweep_runs(cfg, kind, name, [value])[0]
     s = validate.read(batch.results_dir(cfg) / run / "summary.json")

@@ -13,7 +13,6 @@ from typing import Iterable
 from . import pconfig
 from .runner import ROOT, set_args, taga_bin
 
-
 # (binary, model, scenario, sets) -> "HASH VERSION", or the error of a run taga refused
 _HASHES: dict[tuple, str | pconfig.ConfigError] = {}
 
@@ -150,7 +149,7 @@ def _imports(f: Path, rel: str) -> list[str]:
 def code_files(*entries: str) -> list[str]:
     """The Python files a script runs (relative to the checkout): each entry and, transitively,
     every module of the checkout it imports (`from . import x`, `from pipeline.taga.y import z`,
-    or a module beside it, as report/build.py imports figures)."""
+    `from report import figures`), and the packages' __init__.py on the way."""
     seen: dict[str, None] = {}
     todo = [ROOT / e for e in entries]
     while todo:
@@ -161,7 +160,7 @@ def code_files(*entries: str) -> list[str]:
         seen[rel] = None
         for n in _imports(f, rel):
             parts = n.split(".")
-            for cand in (ROOT.joinpath(*parts).with_suffix(".py"), f.parent / f"{parts[0]}.py"):
+            for cand in (ROOT.joinpath(*parts).with_suffix(".py"), ROOT.joinpath(*parts, "__init__.py")):
                 if cand.is_file() and cand != f:
                     todo.append(cand)
     return sorted(seen)

@@ -30,6 +30,9 @@ import sys
 from pathlib import Path
 from typing import Any, Callable
 
+from . import atomic, naming, pconfig, stamps
+from .runner import ROOT
+
 SIM_OUTCOMES = ("walking", "stalled", "fell", "exploded")
 FAIL_OUTCOMES = ("crashed", "killed", "timeout", "infrastructure")  # written by run_one, never by the simulator
 # Not the model's doing, so never a run's cached verdict: a kill (an out-of-memory kill looks the
@@ -167,8 +170,6 @@ class Checker:
     def expected(self, path: str | Path) -> tuple[str, str] | None:
         """(params_hash, version) the rule gives runs/<scenario>/<key>/summary.json, or None when
         the folder is not one the plan can name (no such scenario, a key of unknown axes)."""
-        from . import naming, stamps  # noqa: PLC0415
-        from .runner import ROOT  # noqa: PLC0415
 
         d = Path(path).parent
         sc, key = d.parent.name, d.name
@@ -195,7 +196,6 @@ class Checker:
 
     def prime(self, paths: list[str | Path]) -> None:
         """Compute the hashes of these summaries' runs at once (stamps.prime)."""
-        from . import stamps  # noqa: PLC0415
 
         stamps.prime(self.cfg, [(Path(p).parent.parent.name, Path(p).parent.name) for p in paths])
 
@@ -208,7 +208,6 @@ def add_config_args(ap: argparse.ArgumentParser) -> None:
 
 def config_from_args(a: argparse.Namespace) -> dict:
     """The pipeline config of add_config_args's options (and a command's --results, if it has one)."""
-    from . import pconfig  # noqa: PLC0415
 
     over: dict[str, Any] = {"quick": a.quick}
     if a.model:
@@ -230,7 +229,6 @@ def config_args(cfg: dict) -> str:
 def guarded(prog: str, step: Callable[[], int]) -> int:
     """A pipeline command's step with its errors as messages and exit 2: an invalid summary
     (named, with how to recompute it), a bad config, value, file or missing key."""
-    from . import pconfig  # noqa: PLC0415
 
     try:
         return step()
@@ -357,7 +355,6 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("summaries", nargs="*", type=Path, help="check: these summaries")
     a = ap.parse_args(argv)
     a.results_text, a.results = a.results, Path(a.results)  # as Snakemake names its outputs, and as a path
-    from . import atomic, pconfig  # noqa: PLC0415
 
     try:
         ch = checker_from_args(a)
