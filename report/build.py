@@ -31,7 +31,7 @@ import yaml
 
 from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, sourcekinds, validate
 from pipeline.taga.runner import ROOT
-from pipeline.taga.trace import read_events, read_trace, survived
+from pipeline.taga.trace import RunFileError, read_events, read_params, read_trace, survived
 from report import claims as C, figures as F, gaitcard as G, joints as J, player as P, stability as ST
 from report.stick import stride_plot, strip_plot
 
@@ -91,8 +91,8 @@ def touchdowns(run_dir: Path) -> list[float]:
 def resolved(R: "Results", scenario: str, key: str = "default") -> dict:
     """The resolved parameters a run was made with."""
     try:
-        return yaml.safe_load((R.dir(scenario, key) / "params.resolved.yaml").read_text()) or {}
-    except (OSError, yaml.YAMLError):
+        return read_params(R.dir(scenario, key))
+    except RunFileError:
         return {}
 
 
@@ -647,7 +647,7 @@ def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
         fn = validate.load_json(d / "functions.json") if (d / "functions.json").is_file() else None
         params = {}
         if (d / "baseline" / "params.resolved.yaml").is_file():
-            params = yaml.safe_load((d / "baseline" / "params.resolved.yaml").read_text()) or {}
+            params = read_params(d / "baseline")
         kinds = sourcekinds.source_kinds(ROOT / model)
         card = (fn or {}).get("gait_card") or {}
         png = d / "baseline" / "gait.png"

@@ -13,11 +13,9 @@ import math
 from pathlib import Path
 from typing import Callable
 
-import yaml
-
 from pipeline.taga import joints
 from pipeline.taga.runner import ROOT
-from pipeline.taga.trace import read_events
+from pipeline.taga.trace import RunFileError, read_events, read_params
 
 OURS = "ball joints with a projection, merged feet"
 THESIS = "ODE hinges, a plane-2d joint, ODE fixed joints"
@@ -200,7 +198,7 @@ def section(R, cfg: dict, rows_of: Callable[[list[str], str], tuple[list[dict], 
 def settle_time(R, key: str) -> float:
     """outcome.measure.settle_time of a steady run (the start-up, whose states are not counted)."""
     try:
-        p = yaml.safe_load((R.dir("steady", key) / "params.resolved.yaml").read_text()) or {}
-    except (OSError, yaml.YAMLError):
+        p = read_params(R.dir("steady", key))
+    except RunFileError:
         return 0.0
     return float(((p.get("outcome") or {}).get("measure") or {}).get("settle_time") or 0.0)

@@ -11,7 +11,7 @@ import pytest
 import yaml
 from conftest import MODEL95, ROOT, SANITIZED
 
-from pipeline.taga import gait, gaitobjective
+from pipeline.taga import gait, gaitobjective, yamltext
 
 MODEL_H4 = ROOT / "params" / "models" / "taga1995-human-4-base.yaml"
 
@@ -67,8 +67,8 @@ def test_libyaml_reads_the_resolved_parameters_as_pyyaml(run_taga):
     r = run_taga("run", str(MODEL_H4), "--duration", "0.05", "--no-trace", "--quiet")
     assert r.code == 0, r.stderr
     text = (r.out / "params.resolved.yaml").read_text()
-    assert gaitobjective.load_yaml(text) == yaml.safe_load(text)
-    assert gaitobjective.YAML_LOADER is getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    assert yamltext.load(text) == yaml.safe_load(text)
+    assert yamltext.LOADER is getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def test_the_cards_columns(run_taga):

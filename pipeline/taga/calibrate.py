@@ -37,7 +37,6 @@ import json
 import math
 import os
 import statistics
-import subprocess
 import sys
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -50,7 +49,7 @@ import numpy as np
 import yaml
 
 from . import atomic, gait, gaitobjective, objective, yamltext
-from .runner import ROOT, TagaError, run, taga_bin
+from .runner import ROOT, TagaError, resolve, run
 from .sourcekinds import overridden_sources
 from .sweep import grid
 from .trace import survived
@@ -232,10 +231,10 @@ def load_config(path: Path) -> Config:
 
 
 def resolved_model(model: Path) -> dict:
-    out = subprocess.run([str(taga_bin()), "resolve", str(model)], capture_output=True, text=True)
-    if out.returncode:
-        raise ConfigError(out.stderr.strip())
-    return yaml.safe_load(out.stdout)
+    try:
+        return resolve([model])
+    except TagaError as e:
+        raise ConfigError(str(e)) from e
 
 
 def get_path(tree: Any, path: str) -> Any:

@@ -29,7 +29,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import subprocess
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
@@ -39,6 +38,7 @@ from typing import Any
 import numpy as np
 
 from . import gait as G
+from .runner import TagaError, run
 from .trace import Trace, read_trace
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -63,14 +63,12 @@ def scenario_text(group: str, factor: float, at: float) -> str:
 
 
 def run_taga(taga: Path, model: Path, out: Path, duration: float, scenario: Path | None, trace: bool) -> dict:
-    cmd = [str(taga), "run", str(model)] + ([str(scenario)] if scenario else []) + [
-        "--duration", repr(duration), "--out", str(out), "--quiet", "--no-sync"]
-    if not trace:
-        cmd.append("--no-trace")
-    p = subprocess.run(cmd, capture_output=True, text=True, timeout=3600)
-    if p.returncode != 0:
-        raise FunctionsError(f"{' '.join(cmd)}: exit {p.returncode}: {p.stderr.strip()}")
-    return json.loads((out / "summary.json").read_text())
+    files = [model] + ([scenario] if scenario else [])
+    try:
+        return run(files, out=out, trace=trace, timeout=3600, binary=taga,
+                   extra=["--duration", repr(duration), "--no-sync"])
+    except TagaError as e:
+        raise FunctionsError(f"taga run {' '.join(map(str, files))}: {e}") from e
 
 
 def fall_time(summary: dict) -> float | None:

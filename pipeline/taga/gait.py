@@ -116,7 +116,7 @@ import numpy as np
 import yaml
 from matplotlib.patches import Rectangle
 
-from pipeline.taga.trace import Trace, read_events, read_trace
+from pipeline.taga.trace import RunFileError, Trace, read_events, read_params, read_summary, read_trace
 
 ROOT = Path(__file__).resolve().parents[2]
 CHECKS_FILE = ROOT / "params" / "sources" / "gait-checks.yaml"
@@ -152,24 +152,25 @@ def load_run(path: str | Path) -> Run:
             raise GaitInputError(f"{d / name}: missing (a run folder written by `taga run` with its trace)")
     try:
         trace = read_trace(d)
-    except (ValueError, StopIteration) as e:
-        raise GaitInputError(f"{d / 'trace.csv'}: cannot be read ({e})") from e
+        events = read_events(d)
+        params = read_params(d)
+        summary = read_summary(d) if (d / "summary.json").is_file() else None
+    except RunFileError as e:
+        raise GaitInputError(str(e)) from e
     if trace.data.shape[0] < 3:
         raise GaitInputError(f"{d / 'trace.csv'}: fewer than 3 rows")
-    events = read_events(d)
     if events and not {"t", "kind", "detail"} <= set(events[0]):
         raise GaitInputError(f"{d / 'events.csv'}: needs the columns t, kind, detail")
-    try:
-        params = yaml.safe_load((d / "params.resolved.yaml").read_text())
-    except yaml.YAMLError as e:
-        raise GaitInputError(f"{d / 'params.resolved.yaml'}: {e}") from e
-    if not isinstance(params, dict):
-        raise GaitInputError(f"{d / 'params.resolved.yaml'}: not a mapping")
     for key in ("segments", "joints", "contacts"):
         if not isinstance(params.get(key), dict):
             raise GaitInputError(f"{d / 'params.resolved.yaml'}: key '{key}' missing or not a mapping")
-    summary = json.loads((d / "summary.json").read_text()) if (d / "summary.json").is_file() else None
-    run = Run(d, trace, events, params, summary)
+    return check_run(Run(d, trace, events, params, summary))
+
+
+def check_run(run: Run) -> Run:
+    """The run, when its trace has every column the card reads (GaitInputError otherwise)."""
+    d = run.path
+    trace = run.trace
     missing = [c for c in required_columns(run) if not trace.has(c)]
     if missing:
         raise GaitInputError(f"{d / 'trace.csv'}: missing columns {', '.join(missing)}")

@@ -34,19 +34,17 @@ import functools
 import json
 import math
 import shutil
-import subprocess
 import sys
 import tempfile
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
 import numpy as np
-import pandas as pd
 import yaml
 
 from . import gait
-from .runner import TagaError, run, taga_bin
-from .trace import Trace, read_events, survived
+from .runner import TagaError, resolve, run, taga_bin
+from .trace import read_events, read_params, read_summary, read_trace, survived
 
 # scales of the open-ended checks (the unit of the value; one scale = one unit of penalty)
 SCALES: dict[str, float] = {
@@ -64,25 +62,10 @@ MIN_SPEED = 0.6
 TRACE_EVERY = 0.001
 
 
-# libyaml's parser under PyYAML's safe constructor and resolver: the same values as
-# yaml.safe_load, 10x faster on a params.resolved.yaml (the pure-Python parser took more time
-# than the card); PyYAML built without libyaml falls back to its own parser.
-YAML_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-
-
-def load_yaml(text: str) -> Any:
-    return yaml.load(text, Loader=YAML_LOADER)  # noqa: S506 (a safe loader)
-
-
-def fast_trace(path: Path) -> Trace:
-    df = pd.read_csv(path / "trace.csv")
-    return Trace(list(df.columns), df.to_numpy(dtype=float))
-
-
 def load_run(d: Path) -> gait.Run:
-    params = load_yaml((d / "params.resolved.yaml").read_text())
-    summary = json.loads((d / "summary.json").read_text()) if (d / "summary.json").is_file() else None
-    return gait.Run(d, fast_trace(d), read_events(d), params, summary)
+    """A candidate's run as the card reads it, however short (trace.py's readers)."""
+    summary = read_summary(d) if (d / "summary.json").is_file() else None
+    return gait.Run(d, read_trace(d), read_events(d), read_params(d), summary)
 
 
 @functools.lru_cache(maxsize=32)
@@ -90,10 +73,7 @@ def model_columns(files: tuple[str, ...], binary: str) -> tuple[str, ...]:
     """The card's trace columns for a model and its scenario files (`taga resolve`, once per
     files): what a candidate's run writes (`taga run --trace-columns`). A candidate's sets change
     numbers, not which joints and contacts there are; `evaluate` checks the run's own columns."""
-    out = subprocess.run([binary, "resolve", *files], capture_output=True, text=True)
-    if out.returncode:
-        raise TagaError(out.stderr.strip() or f"taga resolve exited with {out.returncode}", out.returncode)
-    return tuple(gait.columns_needed(load_yaml(out.stdout)))
+    return tuple(gait.columns_needed(resolve(files, binary=Path(binary))))
 
 
 def violation(v: Any, band: list, scale: float) -> float:

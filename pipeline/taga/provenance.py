@@ -25,7 +25,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from .runner import ROOT, taga_bin
+from .runner import ROOT, TagaError, taga_bin, version
 
 FILE = "provenance.json"
 
@@ -65,6 +65,13 @@ def _out(cmd: list[str]) -> str | None:
     return p.stdout.strip() if p.returncode == 0 else None
 
 
+def _version(binary: Path) -> str | None:
+    try:
+        return version(binary).strip()
+    except TagaError:
+        return None
+
+
 def packages() -> dict[str, str | None]:
     """The installed version of every package pinned in requirements.txt."""
     out: dict[str, str | None] = {}
@@ -89,7 +96,7 @@ def checkout() -> dict[str, Any]:
 def _collect(binary: str) -> str:
     b = Path(binary)
     rec = {"date": dt.datetime.now(dt.timezone.utc).date().isoformat(),
-           "taga": _out([binary, "--version"]), "compiler": elf_comment(b),
+           "taga": _version(b), "compiler": elf_comment(b),
            "python": platform.python_version(), "packages": packages(),
            "host": {"name": platform.node(), "system": f"{platform.system()} {platform.release()}",
                     "machine": platform.machine()},

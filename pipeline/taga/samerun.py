@@ -28,15 +28,15 @@ import argparse
 import hashlib
 import json
 import re
-import subprocess
 import sys
 import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from .provenance import elf_comment
+from .runner import ROOT, TagaError, call, version
+from .trace import read_summary
 
-ROOT = Path(__file__).resolve().parents[2]
 NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "build", "state_saved", "state_loaded",
                "files"}
 # What names the parameters, not a result: with --against, checked against `taga resolve --hash`.
@@ -51,9 +51,12 @@ SKIPPED = 3  # exit status of --against on another toolchain than the record's
 def toolchain(taga: Path) -> dict:
     """What built taga and what it links: the compiler (the binary's ELF .comment), the ODE and
     SUNDIALS versions (`taga --version`). None for a part that cannot be read."""
-    p = subprocess.run([str(taga), "--version"], capture_output=True, text=True, cwd=ROOT)
-    ode = re.search(r"\bODE ([^\s,;)]+)", p.stdout)
-    sundials = re.search(r"\bSUNDIALS ([^\s,;)]+)", p.stdout)
+    try:
+        text = version(taga)
+    except TagaError:
+        text = ""
+    ode = re.search(r"\bODE ([^\s,;)]+)", text)
+    sundials = re.search(r"\bSUNDIALS ([^\s,;)]+)", text)
     return {"compiler": elf_comment(taga), "ode": ode and ode.group(1), "sundials": sundials and sundials.group(1)}
 
 
@@ -78,16 +81,18 @@ def cases(models: list[Path]) -> list[tuple[str, list[Path]]]:
 
 
 def fingerprint(taga: Path, files: list[Path], sets: list[str], out: Path) -> dict:
-    cmd = [str(taga), "run", *map(str, files), *sum((["--set", s] for s in sets), []), "--out", str(out),
-           "--quiet"]
-    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT)
-    if p.returncode:
-        return {"error": p.stderr.strip() or f"exit {p.returncode}"}
-    summary = json.loads((out / "summary.json").read_text())
-    h = subprocess.run([str(taga), "resolve", *map(str, files), *sum((["--set", s] for s in sets), []), "--hash"],
-                       capture_output=True, text=True, cwd=ROOT)
+    setargs = sum((["--set", s] for s in sets), [])
+    try:
+        call(["run", *files, *setargs, "--out", out, "--quiet"], taga, cwd=ROOT)
+        summary = read_summary(out)
+    except TagaError as e:
+        return {"error": str(e)}
+    try:
+        h = call(["resolve", *files, *setargs, "--hash"], taga, cwd=ROOT).split()
+    except TagaError:
+        h = []
     return {
-        "resolved_hash": h.stdout.split()[0] if h.returncode == 0 and h.stdout.split() else None,
+        "resolved_hash": h[0] if h else None,
         "trace": hashlib.sha256((out / "trace.csv").read_bytes()).hexdigest(),
         "events": hashlib.sha256((out / "events.csv").read_bytes()).hexdigest(),
         "summary": {k: v for k, v in summary.items() if k not in NOT_PHYSICS},

@@ -32,14 +32,13 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import subprocess
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
 from . import atomic, batch, naming, pconfig, pushmap, stamps, validate
-from .runner import ROOT, taga_bin
+from .runner import ROOT, TagaError, resolve_hash
 from .sweep import intervals  # maximal stable runs, here of grid indices
 
 Oracle = Callable[[int], bool]
@@ -257,8 +256,11 @@ def floquet_content(c: dict, eps: str) -> str:
     """rule floquet's params: the model's parameter hash and version, and the settings."""
 
 
-    p = subprocess.run([str(taga_bin()), "resolve", c["model"], "--hash"], capture_output=True, text=True, cwd=ROOT)
-    return f"{p.stdout.strip()} eps={eps} {json.dumps(c.get('floquet'), sort_keys=True)}"
+    try:
+        h = resolve_hash([c["model"]], cwd=ROOT)
+    except TagaError as e:
+        raise pconfig.ConfigError(f"floquet: {c['model']}: {e}") from e
+    return f"{h} eps={eps} {json.dumps(c.get('floquet'), sort_keys=True)}"
 
 
 # ---- the pipeline's jobs -----------------------------------------------------------------

@@ -6,12 +6,11 @@ import ast
 import hashlib
 import json
 import shlex
-import subprocess
 from pathlib import Path
 from typing import Iterable
 
 from . import pconfig
-from .runner import ROOT, set_args, taga_bin
+from .runner import ROOT, TagaError, hash_each, set_args, taga_bin
 
 # (binary, model, scenario, sets) -> "HASH VERSION", or the error of a run taga refused
 _HASHES: dict[tuple, str | pconfig.ConfigError] = {}
@@ -27,13 +26,10 @@ def _resolve(model: str, scenario: str, many: list[tuple]) -> None:
     if not taga_bin().exists():
         _HASHES.update({(binary, model, scenario, s): "unbuilt" for s in todo})
         return
-    lines = "".join(json.dumps(set_args(list(s))[1::2]) + "\n" for s in todo)  # the PATH=VALUE texts of --set
-    p = subprocess.run([binary, "resolve", model, scenario, "--hash-each", "-"],
-                       input=lines, capture_output=True, text=True, cwd=ROOT)
-    out = p.stdout.splitlines()
-    if p.returncode or len(out) != len(todo):
-        why = p.stderr.strip() or f"taga resolve --hash-each answered {len(out)} of {len(todo)} runs"
-        _HASHES.update({(binary, model, scenario, s): pconfig.ConfigError(f"run {scenario} {s}: {why}") for s in todo})
+    try:  # each run's PATH=VALUE texts of --set
+        out = hash_each([model, scenario], [set_args(list(s))[1::2] for s in todo], Path(binary), cwd=ROOT)
+    except TagaError as e:
+        _HASHES.update({(binary, model, scenario, s): pconfig.ConfigError(f"run {scenario} {s}: {e}") for s in todo})
         return
     for s, line in zip(todo, out):
         bad = line.startswith("error: ")

@@ -10,8 +10,22 @@ import math
 import re
 from typing import Any
 
+import yaml
+
 # a number the C side would read but PyYAML reads as text: exponent without a dot
 _LOOSE = re.compile(r"^[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)[eE][-+]?[0-9]+$")
+
+
+# libyaml's parser under PyYAML's safe constructor and resolver: the same values as
+# yaml.safe_load, about 10x faster on a params.resolved.yaml; PyYAML built without libyaml falls
+# back to its own parser. The one loader of what build/taga writes (pipeline/taga/runner.py,
+# trace.py).
+LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def load(text: str) -> Any:
+    """YAML text that build/taga wrote (`taga resolve`, params.resolved.yaml) as Python values."""
+    return yaml.load(text, Loader=LOADER)  # noqa: S506 (a safe loader)
 
 
 def number(x: float) -> str:
