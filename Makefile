@@ -62,7 +62,8 @@ help:
 	@echo "make test [TEST_JOBS=2] [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and"
 	@echo "                pytest (on TEST_JOBS workers)"
 	@echo "make test-fast [PYTEST_ARGS=...]   the C unit tests and pytest -m 'not slow' (the edit-compile-test loop)"
-	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python"
+	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python,"
+	@echo "                its imports layered and without cycles (lint-imports, pyproject.toml)"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader, then on state files, for FUZZ_S"
 	@echo "                seconds each (tests/fuzz)"
@@ -186,13 +187,15 @@ test-c: $(BUILD)/test_units
 	$(BUILD)/test_units
 
 # The simulator's sources under gcc's static analyzer (-fanalyzer, every finding an error), the
-# module graph without cycles (tests/lint/cycles.py, from the symbols of the objects), and ruff
-# on the Python (ruff.toml).
+# module graph without cycles (tests/lint/cycles.py, from the symbols of the objects), ruff on the
+# Python (ruff.toml), and the Python's imports against pyproject.toml's contracts (import-linter:
+# its layers import only downwards, no circle among the modules of a package).
 PY_SOURCES := pipeline report tests bench
 lint: deps
 	$(MAKE) BUILD=build/lint OPT="-O1 -fanalyzer" build/lint/taga
 	$(PY) tests/lint/cycles.py build/lint/obj
 	$(VENV)/bin/ruff check $(PY_SOURCES)
+	$(VENV)/bin/lint-imports --no-cache
 
 asan: deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g" SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \
