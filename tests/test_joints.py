@@ -75,12 +75,13 @@ def test_without_a_joints_entry_nothing_more_runs():
     ({"thesis": {"planar": "hinges"}}, "one of ball_projection, hinge_plane2d"),
     ({"thesis": {"dt": 0.001}}, "joints.thesis.dt"),
     ({"thesis": {"planar": "hinge_plane2d"}, "robustness_groups": ["mass"]}, "'mass' is not one of robustness.groups"),
-    ({"thesis": {"planar": "hinge_plane2d"}, "steady": "yes"}, "joints.steady"),
-    ({"thesis": {}, "sweeps": []}, "a mapping of thesis, steady, steady_duration, robustness_groups"),
+    ({"thesis": {"planar": "hinge_plane2d"}, "steady": "yes"}, "joints.steady: 'yes' is not of type 'boolean'"),
+    ({"thesis": {}, "sweeps": []},
+     "joints: unknown key 'sweeps' (allowed: coarse, robustness_groups, steady, steady_duration, thesis)"),
     ({"thesis": {"planar": "hinge_plane2d"}, "coarse": {"lo": 1.2, "hi": 2.0, "step": 0.2}}, "containing robustness.reference"),
-    ({"thesis": {"planar": "hinge_plane2d"}, "steady_duration": -1}, "joints.steady_duration: seconds"),
+    ({"thesis": {"planar": "hinge_plane2d"}, "steady_duration": -1}, "joints.steady_duration: -1 is less than or equal to the minimum of 0 (seconds, a number > 0)"),
     ({"thesis": {"planar": "hinge_plane2d"}, "coarse": {"lo": 0.0, "hi": 2.0, "step": 0.205}}, "on the fine grid"),
-    ({"thesis": {"planar": "hinge_plane2d"}, "coarse": {"lo": 0.0, "step": 0.2}}, "joints.coarse"),
+    ({"thesis": {"planar": "hinge_plane2d"}, "coarse": {"lo": 0.0, "step": 0.2}}, "joints.coarse: missing key 'hi'"),
 ])
 def test_a_bad_joints_entry_stops_the_pipeline_before_any_run(bad, msg):
     with pytest.raises(pconfig.ConfigError, match=msg.replace("(", r"\(").replace(")", r"\)")):

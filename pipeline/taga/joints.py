@@ -75,27 +75,17 @@ def coarse_runs(c: dict, group: str) -> list[str]:
 
 
 def check(c: dict, need: Callable[[bool, str], None]) -> None:
-    """The `joints:` entry (optional): axes of config `axes:` with values the simulator takes."""
+    """The `joints:` entry (optional) beyond its schema (pipeline/schemas/config.schema.yaml):
+    axes of config `axes:` with values the simulator takes, groups of robustness.groups, a
+    grid of the robustness sweeps' fine grid containing their reference."""
     j = c.get("joints")
     if j is None:
         return
-    need(isinstance(j, dict) and set(j) <= {"thesis", "steady", "steady_duration", "robustness_groups", "coarse"},
-         "joints: a mapping of thesis, steady, steady_duration, robustness_groups, coarse")
-    th = j.get("thesis") or {}
-    need(isinstance(th, dict), "joints.thesis: a mapping of run-key axis to value")
-    for k, v in th.items():
+    for k, v in (j.get("thesis") or {}).items():
         path = c["axes"].get(k)
         need(path in ALLOWED, f"joints.thesis.{k}: an axis of `axes:` naming one of {sorted(ALLOWED)}")
         need(v in ALLOWED[path], f"joints.thesis.{k}: one of {', '.join(ALLOWED[path])} (found {v!r})")
-    need(isinstance(j.get("steady", False), bool), "joints.steady: true or false")
-    d = j.get("steady_duration")
-    need(d is None or (isinstance(d, (int, float)) and not isinstance(d, bool) and d > 0),
-         "joints.steady_duration: seconds, a number > 0")
-    need(d is None or "duration" in c["axes"], "joints.steady_duration needs the run-key axis `duration` (axes:)")
-    need(d is None or "steady" not in c["durations"], "joints.steady_duration: durations.steady would replace it")
-    gs = j.get("robustness_groups") or []
-    need(isinstance(gs, list), "joints.robustness_groups: a list of robustness groups")
-    for g in gs:
+    for g in j.get("robustness_groups") or []:
         need(g in c["robustness"]["groups"], f"joints.robustness_groups: '{g}' is not one of robustness.groups")
     if j.get("coarse") is not None:
         need(*grid_problem(j["coarse"], c["robustness"], "joints.coarse"))

@@ -4,46 +4,39 @@ from __future__ import annotations
 import math
 import os
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import yaml
 
-from . import joints, naming, sweep
+from . import joints, naming, schemas, sweep
 from .runner import ROOT
 from .sweep import grid
 
-REQUIRED = ["model", "results", "run_timeout_s", "axes", "extra_sets", "durations", "model_sets", "traced",
-            "trace_every", "single", "robustness", "slopes", "gravity", "timestep", "integrators", "stable"]
+CONFIG = "pipeline/config.yaml"
+QUICK = "pipeline/config-quick.yaml"
 
 
 class ConfigError(ValueError):
     pass
 
 
-def load(overrides: dict[str, Any]) -> dict:
+def load(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None = None) -> dict:
     """config.yaml, then config-quick.yaml (each of its top-level keys replaces) when quick,
-    then results=/model= given to snakemake --config."""
-    base = yaml.safe_load((ROOT / "pipeline" / "config.yaml").read_text())
+    then results=/model= given to snakemake --config; checked (check). `schema_check`: how the
+    schema is checked (the Snakefile's snakemake.utils.validate), else the jsonschema library."""
+    base = yaml.safe_load((ROOT / CONFIG).read_text())
+    origin = dict.fromkeys(base, CONFIG)
     if str(overrides.get("quick", "0")) not in ("0", "", "False", "false"):
-        base.update(yaml.safe_load((ROOT / "pipeline" / "config-quick.yaml").read_text()))
+        quick = yaml.safe_load((ROOT / QUICK).read_text())
+        base.update(quick)
+        origin.update(dict.fromkeys(quick, QUICK))
         base["quick"] = True
     for k in ("results", "model"):
         if k in overrides:
             base[k] = overrides[k]
-    check(base)
+            origin[k] = f"--config {k}="
+    check(base, origin, schema_check)
     return base
-
-
-def _need(cond: bool, msg: str) -> None:
-    if not cond:
-        raise ConfigError(f"pipeline config: {msg}")
-
-
-def _range(r: Any, where: str) -> None:
-    _need(isinstance(r, dict) and {"lo", "hi", "step"} <= set(r), f"{where}: expected {{lo, hi, step}}")
-    _need(all(isinstance(r[k], (int, float)) and math.isfinite(r[k]) for k in ("lo", "hi", "step")),
-          f"{where}: lo, hi and step are numbers")
-    _need(r["step"] > 0 and r["hi"] > r["lo"], f"{where}: need step > 0 and hi > lo (found {r})")
 
 
 def results_problem(results: Any) -> str | None:
@@ -67,88 +60,93 @@ def results_problem(results: Any) -> str | None:
     return None
 
 
-def check(c: dict) -> None:
-    for k in REQUIRED:
-        _need(k in c, f"missing key '{k}'")
+def check(c: dict, origin: dict[str, str] | None = None, schema_check: Callable[[dict], None] | None = None) -> None:
+    """The config by its schema (pipeline/schemas/config.schema.yaml: keys, types, ranges,
+    allowed values), then what a schema cannot say (cross_check). A ConfigError names the key's
+    path, what it is and, when known (`origin`: top-level key -> the file it came from), the file."""
+    def fail(msg: str) -> None:
+        top = msg.split(":", 1)[0].split(".", 1)[0]
+        where = (origin or {}).get(top) or (" + ".join(dict.fromkeys((origin or {}).values())) if origin else None)
+        raise ConfigError(f"pipeline config: {msg}" + (f" [{where}]" if where else ""))
+
+    if schema_check is None:
+        why = schemas.problem(c, schemas.CONFIG)
+    else:
+        try:
+            schema_check(c)
+            why = None
+        except Exception as e:  # noqa: BLE001  snakemake's WorkflowError, raised from jsonschema's error
+            why = schemas.from_error(e, schemas.CONFIG)
+            if why is None:
+                raise
+    why = why or schemas.float_for_integer(c, schemas.CONFIG) or schemas.nonfinite(c)
+    if why:
+        fail(why)
+
+    def need(cond: bool, msg: str) -> None:
+        if not cond:
+            fail(msg)
+    cross_check(c, need)
+
+
+def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
+    """What the schema cannot say: files that exist, scenarios that exist, a grid's hi > lo and
+    its reference inside, limits around their grid, fine <= step, names of other keys."""
     why = results_problem(c["results"])
-    _need(why is None, str(why))
-    _need((ROOT / c["model"]).exists(), f"model: {c['model']} does not exist")
-    t = c["run_timeout_s"]
-    _need(isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t) and t > 0,
-          f"run_timeout_s: seconds a run may take, a number > 0 (found {t!r})")
+    need(why is None, str(why))
+    need((ROOT / c["model"]).exists(), f"model: {c['model']} does not exist")
     scen = {p.stem for p in (ROOT / "params" / "scenarios").glob("*.yaml")}
+
     def scenario(name: str, where: str) -> None:
-        _need(name in scen, f"{where}: unknown scenario '{name}' (known: {', '.join(sorted(scen))})")
+        need(name in scen, f"{where}: unknown scenario '{name}' (known: {', '.join(sorted(scen))})")
+
+    def grid_ok(r: dict, where: str, reference: float | None = None, ref_name: str = "") -> None:
+        need(r["hi"] > r["lo"], f"{where}: need hi > lo (found {r})")
+        if reference is not None:
+            need(r["lo"] <= reference <= r["hi"], f"{where} must contain {ref_name} ({reference:g}; found {r})")
+
+    def around(lim: dict, r: dict, where: str, what: str) -> None:
+        need(lim["lo"] <= r["lo"] and lim["hi"] >= r["hi"], f"{where}: {{lo, hi}} around {what} (found {lim}, {r})")
+
     for s in c["single"]:
         scenario(s, "single")
-    w = c.get("walkers") or {}
-    _need(isinstance(w, dict) and all(isinstance(k, str) and k.replace("-", "").replace("_", "").isalnum() for k in w),
-          "walkers: a mapping of names (letters, digits, - and _) to model files")
-    for k, f in w.items():
-        _need(isinstance(f, str) and (ROOT / f).is_file(), f"walkers.{k}: {f!r} is not a model file")
-    fn = c.get("functions") or {}
-    if w:
-        _need(isinstance(fn, dict) and all(isinstance(fn.get(k), (int, float)) and fn.get(k) > 0 for k in ("at", "after")),
-              "functions: {at: seconds > 0 (the knockout time), after: seconds > 0 (judged this long after)}")
+    for k, f in (c.get("walkers") or {}).items():
+        need((ROOT / f).is_file(), f"walkers.{k}: {f!r} is not a model file")
     for s in c["traced"]:
         scenario(s, "traced")
     for s in c["durations"]:
         scenario(s, "durations")
-        _need(isinstance(c["durations"][s], (int, float)) and c["durations"][s] > 0, f"durations.{s}: a positive number")
     rb = c["robustness"]
     for g, s in rb["groups"].items():
         scenario(s, f"robustness.groups.{g}")
-    _range(rb["coarse"], "robustness.coarse")
-    _need(0 < rb["fine"] <= rb["coarse"]["step"], "robustness.fine: between 0 and the coarse step")
-    _need(rb["coarse"]["lo"] <= rb["reference"] <= rb["coarse"]["hi"], "robustness.coarse must contain its reference")
-    for name, sw in c["slopes"]["sweeps"].items():
+    grid_ok(rb["coarse"], "robustness.coarse", rb["reference"], "its reference")
+    need(rb["fine"] <= rb["coarse"]["step"], "robustness.fine: between 0 and the coarse step")
+    around(rb["limit"], rb["coarse"], "robustness.limit", "the coarse scan (where a range that reaches the scan's end stops)")
+    sl = c["slopes"]
+    for name, sw in sl["sweeps"].items():
         scenario(sw["scenario"], f"slopes.sweeps.{name}")
-        _need(sw.get("sign") in (1, -1), f"slopes.sweeps.{name}.sign: 1 or -1")
-    _range(c["slopes"]["coarse"], "slopes.coarse")
-    _need(0 < c["slopes"]["fine"] <= c["slopes"]["coarse"]["step"], "slopes.fine: between 0 and the coarse step")
+    grid_ok(sl["coarse"], "slopes.coarse")
+    need(sl["fine"] <= sl["coarse"]["step"], "slopes.fine: between 0 and the coarse step")
+    need(sl["limit"] >= sl["coarse"]["hi"], "slopes.limit: degrees, at least the coarse scan's end")
     for name, sw in c["gravity"]["sweeps"].items():
         scenario(sw["scenario"], f"gravity.sweeps.{name}")
-        _range(sw["coarse"], f"gravity.sweeps.{name}.coarse")
-        _need(sw["coarse"]["lo"] <= c["gravity"]["reference"] <= sw["coarse"]["hi"],
-              f"gravity.sweeps.{name}.coarse must contain gravity.reference")
-        _need(sw["coarse"]["lo"] > 0, f"gravity.sweeps.{name}.coarse.lo: gravity is > 0")
+        grid_ok(sw["coarse"], f"gravity.sweeps.{name}.coarse", c["gravity"]["reference"], "gravity.reference")
+        around(sw["limit"], sw["coarse"], f"gravity.sweeps.{name}.limit", "its coarse scan")
     scenario(c["timestep"]["scenario"], "timestep.scenario")
-    _need(all(isinstance(d, (int, float)) and 0 < d <= 0.05 for d in c["timestep"]["dt"]),
-          f"timestep.dt: time steps in seconds, > 0 and <= 0.05 (found {c['timestep']['dt']})")
-    _need(set(c["timestep"]["gravity"]) <= {"per_body", "world"}, "timestep.gravity: per_body and/or world")
-    _need(set(c["integrators"]["steady"]) <= {"euler", "cvode"}, "integrators.steady: euler and/or cvode")
-    _need(all(isinstance(n, int) and n >= 1 for n in c["integrators"]["substeps"]), "integrators.substeps: whole numbers >= 1")
     for g in c["integrators"].get("robustness_groups") or []:
-        _need(g in rb["groups"], f"integrators.robustness_groups: '{g}' is not one of robustness.groups")
-    for k in ("robustness_solver", "shadow_solver"):
-        _need(c["integrators"].get(k) in ("dense", "diagonal"), f"integrators.{k}: dense or diagonal")
+        need(g in rb["groups"], f"integrators.robustness_groups: '{g}' is not one of robustness.groups")
     if c["integrators"].get("robustness_coarse") is not None:
-        _need(*sweep.grid_problem(c["integrators"]["robustness_coarse"], rb, "integrators.robustness_coarse"))
-    r = c["integrators"].get("robustness_rtol")
-    _need(isinstance(r, (int, float)) and 0 < r < 1, "integrators.robustness_rtol: a tolerance between 0 and 1")
-    for k, v in c["extra_sets"].items():
-        _need(isinstance(k, str) and "." in k, f"extra_sets: '{k}' is not a parameter path")
+        need(*sweep.grid_problem(c["integrators"]["robustness_coarse"], rb, "integrators.robustness_coarse"))
     for m, per in c["model_sets"].items():
-        _need(isinstance(per, dict), f"model_sets.{m}: a mapping of scenario to values")
         for sc in per:
             scenario(sc, f"model_sets.{m}")
-    for k in c["axes"]:
-        _need(k.isidentifier(), f"axes: '{k}' is not a name")
-    joints.check(c, _need)  # the thesis's joints beside ours (pipeline/taga/joints.py)
-    _need(isinstance(c.get("prefixes", True), bool), "prefixes: true or false")
-    from .search import check_config  # noqa: PLC0415  (the stable rule, limits, confirmations, push map)
-
-    check_config(c, _need, scenario)
-    g = c.get("gait")
-    if g is not None:
-        _need(isinstance(g, dict) and {"scenario", "duration", "trace_every"} <= set(g), "gait: {scenario, duration, trace_every}")
-        scenario(g["scenario"], "gait.scenario")
-        _need(all(isinstance(g[k], (int, float)) and g[k] > 0 for k in ("duration", "trace_every")),
-              "gait: duration and trace_every are seconds > 0")
-        _need({"duration", "trace"} <= set(c["axes"]), "gait: needs the axes duration and trace")
-    for k in ("batch_size", "batch_jobs"):
-        v = c.get(k, 1)
-        _need(isinstance(v, int) and not isinstance(v, bool) and v >= 1, f"{k}: a whole number >= 1 (found {v!r})")
+    joints.check(c, need)  # the thesis's joints beside ours (pipeline/taga/joints.py)
+    pm = c.get("pushmap")
+    if pm:
+        scenario(pm["scenario"], "pushmap.scenario")
+        need(pm["fine"] <= pm["step"] <= pm["max"], "pushmap: fine <= step <= max")
+    if c.get("gait") is not None:
+        scenario(c["gait"]["scenario"], "gait.scenario")
 
 
 # ---- the plan -------------------------------------------------------------------------

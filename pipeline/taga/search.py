@@ -154,40 +154,6 @@ def confirm(inside: int, outside: int | None, reference: int, steps: int,
 
 
 # ---- the config ---------------------------------------------------------------------------
-def check_config(c: dict, need: Callable[[bool, str], None], scenario: Callable[[str, str], None]) -> None:
-    """The config's `stable` block, the sweeps' declared limits and the push map (pconfig.check)."""
-    def pos(v) -> bool:
-        return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v) and v > 0
-    st = c["stable"]
-    need(isinstance(st, dict) and st.get("rule") in ("hold", "horizon"), "stable.rule: hold or horizon")
-    for k in ("horizon", "confirm"):
-        need(pos(st.get(k)), f"stable.{k}: seconds, a number > 0 (found {st.get(k)!r})")
-    need(isinstance(st.get("stop_early"), bool), "stable.stop_early: true or false")
-    need(isinstance(st.get("confirm_steps"), int) and not isinstance(st["confirm_steps"], bool) and st["confirm_steps"] >= 0,
-         "stable.confirm_steps: a whole number >= 0")
-    for k in ("horizon", "stop", "duration", "fx", "at"):
-        need(k in c["axes"], f"axes: '{k}' is needed (the edges' confirmations, the push map)")
-    rb = c["robustness"]
-    lim = rb.get("limit") or {}
-    need(isinstance(lim.get("lo"), (int, float)) and isinstance(lim.get("hi"), (int, float))
-         and lim["lo"] <= rb["coarse"]["lo"] and lim["hi"] >= rb["coarse"]["hi"],
-         "robustness.limit: {lo, hi} around the coarse scan (where a range that reaches the scan's end stops)")
-    need(isinstance(c["slopes"].get("limit"), (int, float)) and c["slopes"]["limit"] >= c["slopes"]["coarse"]["hi"],
-         "slopes.limit: degrees, at least the coarse scan's end")
-    for name, sw in c["gravity"]["sweeps"].items():
-        g = sw.get("limit") or {}
-        need(isinstance(g.get("lo"), (int, float)) and isinstance(g.get("hi"), (int, float))
-             and 0 < g["lo"] <= sw["coarse"]["lo"] and g["hi"] >= sw["coarse"]["hi"],
-             f"gravity.sweeps.{name}.limit: {{lo, hi}} around its coarse scan, lo > 0")
-    pm = c.get("pushmap")
-    if pm:
-        scenario(pm.get("scenario", ""), "pushmap.scenario")
-        need(isinstance(pm.get("phases"), int) and pm["phases"] >= 1, "pushmap.phases: a whole number >= 1")
-        need(all(pos(pm.get(k)) for k in ("step", "fine", "max", "after", "base_duration")),
-             "pushmap: step, fine, max, after and base_duration are numbers > 0")
-        need(pm["fine"] <= pm["step"] <= pm["max"], "pushmap: fine <= step <= max")
-
-
 def line_of(c: dict, kind: str, name: str) -> Line:
     """The fine grid of a sweep's values and its declared limits."""
     def steps(x: float, fine: float) -> int:

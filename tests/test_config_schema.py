@@ -1,0 +1,125 @@
+"""The pipeline config's schema (pipeline/schemas/config.schema.yaml): the shipped configs pass
+it, a bad value is refused naming its key, what is allowed and the file it came from, the same
+through Snakemake's validate (the Snakefile) as through jsonschema (every other loader), and
+what a schema cannot say (pconfig.cross_check) is still refused."""
+from __future__ import annotations
+
+import copy
+import math
+import re
+
+import pytest
+import yaml
+from conftest import ROOT
+from snakemake.utils import validate as snakemake_validate
+
+from pipeline.taga import pconfig, schemas
+
+
+def shipped(quick: bool) -> dict:
+    c = yaml.safe_load((ROOT / pconfig.CONFIG).read_text())
+    if quick:
+        c.update(yaml.safe_load((ROOT / pconfig.QUICK).read_text()), quick=True)
+    return c
+
+
+def through_snakemake(c: dict) -> None:
+    snakemake_validate(c, str(schemas.CONFIG), set_default=False)
+
+
+@pytest.mark.parametrize("quick", [False, True])
+def test_the_shipped_configs_pass_the_schema_both_ways(quick):
+    c = shipped(quick)
+    assert schemas.problem(c, schemas.CONFIG) is None
+    before = copy.deepcopy(c)
+    through_snakemake(c)
+    assert c == before  # no defaults written into the config (it keys the report)
+    pconfig.check(c)
+
+
+# (a change to the full config, the message's key path and what it says is allowed)
+BAD = [
+    (lambda c: c["stable"].update(rule="always"), "stable.rule: 'always' is not one of hold, horizon"),
+    (lambda c: c["stable"].update(horizon=0), "stable.horizon: 0 is less than or equal to the minimum of 0 (seconds, a number > 0)"),
+    (lambda c: c["stable"].update(confirm_steps=-1), "stable.confirm_steps: -1 is less than the minimum of 0 (a whole number >= 0)"),
+    (lambda c: c["stable"].update(stop_early="yes"), "stable.stop_early: 'yes' is not of type 'boolean'"),
+    (lambda c: c.update(run_timeout_s=-5), "run_timeout_s: -5 is less than or equal to the minimum of 0 (seconds a run may take"),
+    (lambda c: c.update(batch_size=0), "batch_size: 0 is less than the minimum of 1 (a whole number >= 1)"),
+    (lambda c: c.update(prefixes="no"), "prefixes: 'no' is not of type 'boolean'"),
+    (lambda c: c.pop("timestep"), "missing key 'timestep'"),
+    (lambda c: c.update(sweeps={}), "unknown key 'sweeps' (allowed: axes, batch_jobs, batch_size,"),
+    (lambda c: c["axes"].pop("fx"), "axes: missing key 'fx'"),
+    (lambda c: c["axes"].update({"not a name": "run.duration"}), "axes: key 'not a name'"),
+    (lambda c: c["extra_sets"].update(nodot=1), "extra_sets: key 'nodot'"),
+    (lambda c: c["timestep"].update(dt=[1e-4, 0.1]), "timestep.dt.1: 0.1 is greater than the maximum of 0.05 (a time step in seconds"),
+    (lambda c: c["timestep"].update(gravity=["moon"]), "timestep.gravity.0: 'moon' is not one of per_body, world"),
+    (lambda c: c["integrators"].update(steady=["rk4"]), "integrators.steady.0: 'rk4' is not one of euler, cvode"),
+    (lambda c: c["integrators"].update(substeps=[0]), "integrators.substeps.0: 0 is less than the minimum of 1"),
+    (lambda c: c["integrators"].update(robustness_solver="sparse"), "integrators.robustness_solver: 'sparse' is not one of dense, diagonal"),
+    (lambda c: c["integrators"].update(robustness_rtol=1.5), "integrators.robustness_rtol: 1.5 is greater than or equal to the maximum of 1"),
+    (lambda c: c["integrators"].update(robustness_coarse={"lo": 0.0, "step": 0.2}), "integrators.robustness_coarse: missing key 'hi'"),
+    (lambda c: c["slopes"]["sweeps"]["sudden-up"].update(sign=2), "slopes.sweeps.sudden-up.sign: 2 is not one of 1, -1"),
+    (lambda c: c["robustness"]["coarse"].update(step=0), "robustness.coarse.step: 0 is less than or equal to the minimum of 0"),
+    (lambda c: c["robustness"].pop("limit"), "robustness: missing key 'limit'"),
+    (lambda c: c["gravity"]["sweeps"]["decrease"]["coarse"].update(lo=0.0), "gravity.sweeps.decrease.coarse.lo: 0.0 is less than or equal to the minimum of 0 (gravity is > 0)"),
+    (lambda c: c["pushmap"].update(phases=0), "pushmap.phases: 0 is less than the minimum of 1"),
+    (lambda c: c["floquet"].update(eps=[]), "floquet.eps: [] should be non-empty"),
+    (lambda c: c["walkers"].update({"a b": "params/models/taga1991.yaml"}), "walkers: key 'a b'"),
+    (lambda c: c.pop("functions"), "missing key 'functions'"),
+    (lambda c: c["axes"].pop("trace"), "axes: missing key 'trace' (gait needs the run-key axes duration and trace)"),
+    (lambda c: c["durations"].update(steady=5.0), "durations: key 'steady' may not be given here (joints.steady_duration"),
+    (lambda c: c["joints"].update(steady=1), "joints.steady: 1 is not of type 'boolean'"),
+]
+
+
+@pytest.mark.parametrize("change, msg", BAD, ids=[m.split(":")[0] for _, m in BAD])
+def test_a_bad_value_is_refused_naming_its_key_and_what_is_allowed(change, msg):
+    c = shipped(False)
+    change(c)
+    with pytest.raises(pconfig.ConfigError, match=re.escape(f"pipeline config: {msg}")):
+        pconfig.check(c)
+    # the Snakefile's check (snakemake.utils.validate) says the same
+    with pytest.raises(pconfig.ConfigError) as e:
+        pconfig.check(c, schema_check=through_snakemake)
+    assert f"pipeline config: {msg}" in str(e.value)
+
+
+@pytest.mark.parametrize("change, msg", [
+    (lambda c: c.update(batch_jobs=2.0), "batch_jobs: 2.0: a whole number, written without a decimal point"),
+    (lambda c: c["stable"].update(confirm_steps=3.0), "stable.confirm_steps: 3.0: a whole number"),
+    (lambda c: c["stable"].update(horizon=math.nan), "stable.horizon: nan: a finite number"),
+    (lambda c: c["robustness"]["limit"].update(hi=math.inf), "robustness.limit.hi: inf: a finite number"),
+    # cross-field: a schema cannot compare two values
+    (lambda c: c["robustness"]["coarse"].update(lo=2.0, hi=1.0), "robustness.coarse: need hi > lo"),
+    (lambda c: c["robustness"].update(reference=3.0), "robustness.coarse must contain its reference"),
+    (lambda c: c["robustness"].update(fine=0.5), "robustness.fine: between 0 and the coarse step"),
+    (lambda c: c["robustness"]["limit"].update(hi=1.5), "robustness.limit: {lo, hi} around the coarse scan"),
+    (lambda c: c["slopes"].update(limit=10.0), "slopes.limit: degrees, at least the coarse scan's end"),
+    (lambda c: c["gravity"]["sweeps"]["increase"]["limit"].update(lo=10.0), "gravity.sweeps.increase.limit: {lo, hi} around its coarse scan"),
+    (lambda c: c["gravity"].update(reference=25.0), "gravity.sweeps.increase.coarse must contain gravity.reference"),
+    (lambda c: c["pushmap"].update(fine=200.0), "pushmap: fine <= step <= max"),
+    (lambda c: c["integrators"].update(robustness_groups=["mass"]), "integrators.robustness_groups: 'mass' is not one of robustness.groups"),
+    (lambda c: c.update(single=["steady", "no-such-scenario"]), "single: unknown scenario 'no-such-scenario'"),
+    (lambda c: c["gait"].update(scenario="nowhere"), "gait.scenario: unknown scenario 'nowhere'"),
+    (lambda c: c["walkers"].update(x="params/models/none.yaml"), "walkers.x: 'params/models/none.yaml' is not a model file"),
+    (lambda c: c.update(model="params/models/none.yaml"), "model: params/models/none.yaml does not exist"),
+])
+def test_what_a_schema_cannot_say_is_still_refused(change, msg):
+    c = shipped(False)
+    change(c)
+    assert schemas.problem(c, schemas.CONFIG) is None  # the schema lets each of these through
+    with pytest.raises(pconfig.ConfigError, match=re.escape(f"pipeline config: {msg}")):
+        pconfig.check(c)
+
+
+def test_the_message_names_the_file_the_key_came_from(tmp_path, monkeypatch):
+    quick = yaml.safe_load((ROOT / pconfig.QUICK).read_text())
+    quick["stable"]["horizon"] = -3.0
+    f = tmp_path / "config-quick.yaml"
+    f.write_text(yaml.safe_dump(quick))
+    monkeypatch.setattr(pconfig, "QUICK", str(f))
+    with pytest.raises(pconfig.ConfigError, match=re.escape(f"stable.horizon: -3.0 is less than or equal to the minimum of 0 "
+                                                            f"(seconds, a number > 0) [{f}]")):
+        pconfig.load({"quick": "1", "results": "R"})
+    with pytest.raises(pconfig.ConfigError, match=re.escape("model: '' should be non-empty") + r".*\[--config model=\]"):
+        pconfig.load({"quick": "0", "results": "R", "model": ""})
