@@ -86,7 +86,8 @@ def test_sweep_step_refuses_an_invalid_summary_naming_it(res, damage):
                         str(out), "--quick", "1", str(other), str(bad)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 2, p.stderr
     assert f"sweep_step: cannot go on: {bad}: " in p.stderr
-    reason = {"truncated": "not valid JSON", "empty object": "missing key 'outcome'", "wrong type": "'stable' is 'yes'",
+    reason = {"truncated": "not valid JSON", "empty object": "missing key 'outcome'",
+              "wrong type": "stable: 'yes' is not of type 'boolean', 'null'",
               "another run's": "is not the rule's"}[damage]
     assert reason in p.stderr
     assert "Traceback" not in p.stderr
@@ -112,7 +113,7 @@ def test_sweep_step_and_regress_accept_valid_summaries(res, tmp_path):
     m.unlink()
     b.write_text(json.dumps({**json.loads(b.read_text()), "outcome": "flying"}))
     bad = subprocess.run(collect, cwd=ROOT, capture_output=True, text=True)
-    assert bad.returncode == 2 and f"regress: cannot go on: {b}: 'outcome' is 'flying'" in bad.stderr
+    assert bad.returncode == 2 and f"regress: cannot go on: {b}: outcome: 'flying' is not one of walking, stalled, fell, exploded" in bad.stderr
     assert not m.exists()
 
 

@@ -33,7 +33,7 @@ def load(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None 
         base["quick"] = True
     for k in ("results", "model"):
         if k in overrides:
-            base[k] = overrides[k]
+            base[k] = os.fspath(overrides[k]) if isinstance(overrides[k], os.PathLike) else overrides[k]  # a folder's name
             origin[k] = f"--config {k}="
     check(base, origin, schema_check)
     return base

@@ -1,7 +1,8 @@
 """What the pipeline's cache holds is checked before anything uses it.
 
-A run's summary.json is valid when it parses as a JSON object with the keys and types of its
-kind (a simulator's summary, or the record run_one writes when the simulator failed) and its
+A run's summary.json is valid when it parses as a JSON object that its schema
+(pipeline/schemas/summary.schema.json) accepts, with the keys and types of its kind (a
+simulator's summary, or the record run_one writes when the simulator failed), and its
 `params_hash` and `version` equal the rule's (`taga resolve --hash` on the run's parameters,
 pipeline/taga/stamps.py). The sweep steps, the regression and the report load summaries
 through `Checker.summary`, which raises InvalidSummary naming the file.
@@ -23,17 +24,15 @@ from __future__ import annotations
 
 import argparse
 import json
-import math
-import re
 import shutil
 import sys
 from pathlib import Path
 from typing import Any, Callable
 
-from . import atomic, naming, pconfig, stamps
+from . import atomic, naming, pconfig, schemas, stamps
 from .runner import ROOT
 
-SIM_OUTCOMES = ("walking", "stalled", "fell", "exploded")
+SIM_OUTCOMES = ("walking", "stalled", "fell", "exploded")  # a verdict; the schema also knows not_started
 FAIL_OUTCOMES = ("crashed", "killed", "timeout", "infrastructure")  # written by run_one, never by the simulator
 # Not the model's doing, so never a run's cached verdict: a kill (an out-of-memory kill looks the
 # same) and taga's exit 1 (its output could not be written: a full disk, a folder not writable,
@@ -52,76 +51,18 @@ class InvalidSummary(ValueError):
         self.reason = reason
 
 
-# ---- a small typed checker --------------------------------------------------------------
-def _num(v: Any) -> bool:
-    return isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v)
-
-
-def _int(v: Any) -> bool:
-    return isinstance(v, int) and not isinstance(v, bool)
-
-
-def _opt(f: Callable[[Any], bool]) -> Callable[[Any], bool]:
-    return lambda v: v is None or f(v)
-
-
-def _hash(v: Any) -> bool:
-    return isinstance(v, str) and re.fullmatch(r"[0-9a-f]{64}", v) is not None
-
-
-Check = tuple[Callable[[Any], bool], str]
-NUMBER: Check = (_num, "a finite number")
-OPT_NUMBER: Check = (_opt(_num), "a finite number or null")
-OPT_INT: Check = (_opt(_int), "a whole number or null")
-STRING: Check = (lambda v: isinstance(v, str), "a string")
-LIST: Check = (lambda v: isinstance(v, list), "a list")
-
-# What a consumer of a simulator's summary may rely on (README, "What a run writes").
-SIM_KEYS: dict[str, Check] = {
-    "outcome": (lambda v: v in SIM_OUTCOMES, f"one of {', '.join(SIM_OUTCOMES)}"),
-    "stable": (lambda v: v is None or isinstance(v, bool), "true, false or null"),
-    "simulated_time": NUMBER,
-    "steps": (_int, "a whole number"),
-    "distance": OPT_NUMBER,
-    "cycles": OPT_INT,
-    "mean_speed": OPT_NUMBER,
-    "stride_period": OPT_NUMBER,
-    "step_length": OPT_NUMBER,
-    "phi_amplitude": OPT_NUMBER,
-    "dphi_mean": OPT_NUMBER,
-    "changes": LIST,
-    "duration": NUMBER,
-    "dt": NUMBER,
-    "params_hash": (_hash, "64 hexadecimal digits"),
-    "version": STRING,
-    "files": LIST,
-    "sets": LIST,
-}
-# The record of a run whose simulator failed (pipeline/taga/run_one.py).
-FAIL_KEYS: dict[str, Check] = {
-    "outcome": (lambda v: v in FAIL_OUTCOMES, f"one of {', '.join(FAIL_OUTCOMES)}"),
-    "stable": (lambda v: v is False, "false"),
-    "error": STRING,
-    "exit": OPT_INT,
-    "params_hash": (_opt(_hash), "64 hexadecimal digits or null"),
-    "version": (_opt(lambda v: isinstance(v, str)), "a string or null"),
-    "files": LIST,
-    "sets": LIST,
-}
-
-
+# ---- the schema, and what it cannot say -------------------------------------------------
 def check(summary: Any, path: str | Path, expected: tuple[str, str] | None = None) -> dict:
-    """The summary itself if it is valid, else InvalidSummary. `expected` is the rule's
-    (params_hash, version); None when the run is not one the plan can name."""
-    if not isinstance(summary, dict):
-        raise InvalidSummary(path, f"expected a JSON object, found {type(summary).__name__}")
-    out = summary.get("outcome")
-    keys = FAIL_KEYS if out in FAIL_OUTCOMES else SIM_KEYS
-    for k, (ok, what) in keys.items():
-        if k not in summary:
-            raise InvalidSummary(path, f"missing key '{k}' (outcome {out!r})")
-        if not ok(summary[k]):
-            raise InvalidSummary(path, f"'{k}' is {summary[k]!r}: expected {what}")
+    """The summary itself if it is valid, else InvalidSummary. Valid: by its schema
+    (pipeline/schemas/summary.schema.json: the keys, types and ranges of a simulator's summary or
+    of run_one's record of a failed run, no other key), every number finite, a run's verdict
+    (not `not_started`), and, when `expected` (the rule's (params_hash, version); None when the
+    run is not one the plan can name) is given, of the rule's parameters and simulator."""
+    why = schemas.problem(summary, schemas.SUMMARY) or schemas.nonfinite(summary)
+    if why:
+        raise InvalidSummary(path, why)
+    if summary["outcome"] not in SIM_OUTCOMES + FAIL_OUTCOMES:
+        raise InvalidSummary(path, f"outcome {summary['outcome']}: nothing was simulated, not a run's verdict")
     if expected is not None:
         h, v = expected
         if summary["params_hash"] != h:
