@@ -7,7 +7,7 @@ import sys
 
 from conftest import ROOT
 
-from pipeline.taga import pconfig, search, stamps
+from pipeline.taga import batch, joints, pconfig, search, stamps
 
 
 def cfg(**over):
@@ -92,3 +92,25 @@ def test_solvers_step_compares_verdicts_point_by_point(run_taga, tmp_path):
     p = subprocess.run([sys.executable, "-m", "pipeline.taga.sweep_step", "solvers", "--axis", "factor", "--final",
                         str(final), "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0 and json.loads(out.read_text())["compared"] == 0
+
+
+def test_one_rule_pair_steps_every_sweep_of_the_plan_each_with_its_kinds_arguments():
+    """rules/sweeps.smk's sweep_coarse and sweep_range take every kind of the plan (their {kind}
+    wildcard is pconfig.SWEEP_KINDS); each kind's axis, fine step and reference come from its
+    own config section (sweep_step_args)."""
+    for quick in ("0", "1"):
+        c = pconfig.load({"quick": quick, "results": "R"})
+        kinds = {k for k, _ in batch.sweeps(c)}
+        assert kinds <= set(pconfig.SWEEP_KINDS), kinds - set(pconfig.SWEEP_KINDS)
+        for kind, name in batch.sweeps(c):
+            a = pconfig.sweep_step_args(c, kind, name)
+            section = c[pconfig.SWEEP_SECTION[kind]]
+            assert a["reference"] == float(section["reference"])
+            # the axis is the one the kind's runs set in their keys
+            first = batch.coarse_runs(c, kind, name)[0]
+            assert first.split("/")[2].split("=")[0] == a["axis"], (kind, first)
+            if kind == "slopes":  # degrees in the config, radians in the runs
+                assert a["fine"] == pconfig.slope_fine(c, name) != section["fine"]
+            else:
+                assert a["fine"] == section["fine"]
+    assert joints.KIND in pconfig.SWEEP_KINDS and "pushmap" not in pconfig.SWEEP_KINDS  # the push map has its own rules

@@ -185,6 +185,21 @@ def sweep_reference(c: dict, kind: str) -> float:
     return float(c[SWEEP_SECTION[kind]]["reference"])
 
 
+# The sweep kinds whose steps are the rule pair of pipeline/rules/sweeps.smk (a coarse grid, then
+# its search's final range); the push map has its own (rules/search.smk).
+SWEEP_KINDS = ("robustness", "slopes", "gravity", "robustness-cvode", joints.KIND)
+
+
+def sweep_step_args(c: dict, kind: str, name: str) -> dict[str, Any]:
+    """What the sweep steps of a kind are given (pipeline/taga/sweep_step.py): the axis its runs
+    vary (`factor` for the robustness kinds, `value` for slopes and gravity), its fine step (a
+    slope's in the radians of its runs, the others the config's own) and the reference its
+    range contains."""
+    fine = slope_fine(c, name) if kind == "slopes" else c[SWEEP_SECTION[kind]]["fine"]
+    return {"axis": "factor" if SWEEP_SECTION[kind] == "robustness" else "value", "fine": fine,
+            "reference": sweep_reference(c, kind)}
+
+
 def slope_fine(c: dict, sweep: str) -> float:
     """The fine step of a slope sweep, in the radians of its runs."""
     return round(abs(slope_values(c, sweep, [c["slopes"]["fine"]])[0]), 7)
