@@ -80,7 +80,7 @@ help:
 	@echo "                asserted about cost, the test suite's time (bench/RESULTS.md); REF: side by side with another build"
 	@echo "make bench-report [CORES=N] [KEEP=DIR]   wall time of make report from empty (bench/RESULTS.md)"
 	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR] [MODEL=FILE]   the pipeline and the report (DIR/report/);"
-	@echo "                MODEL: the walker every experiment runs on (default: model: of pipeline/config.yaml)"
+	@echo "                MODEL: the walker every experiment runs on (default: model: of pipeline/config/config.yaml)"
 	@echo "make regress [UPDATE=1]   robustness ranges and steady gait against pipeline/regress/baseline.yaml"
 	@echo "make unlock [QUICK=1] [RESULTS=DIR]   remove Snakemake's lock after a hard kill"
 	@echo "make clean      remove build/"

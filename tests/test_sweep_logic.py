@@ -234,7 +234,7 @@ def test_a_range_stable_up_to_the_declared_limit_is_marked_as_such():
 
 
 def test_the_cvode_and_thesis_joints_sweeps_extend_by_their_own_coarser_step():
-    cfg = yaml.safe_load(open("pipeline/config.yaml"))
+    cfg = yaml.safe_load(open("pipeline/config/config.yaml"))
     rb, fine = cfg["robustness"], cfg["robustness"]["fine"]
     line = search.line_of(cfg, "robustness", "feedback")
     assert line.step == round(rb["coarse"]["step"] / fine) and line.value(line.hi) == rb["limit"]["hi"]

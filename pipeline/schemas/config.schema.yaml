@@ -1,4 +1,4 @@
-# The pipeline's config (pipeline/config.yaml, with config-quick.yaml's top-level keys on top
+# The pipeline's config (pipeline/config/config.yaml, with config-quick.yaml's top-level keys on top
 # for QUICK=1), as JSON Schema (draft 2020-12, written in YAML). The Snakefile checks it with
 # snakemake.utils.validate, every other Python loader with the jsonschema library
 # (pipeline/taga/schemas.py, through pconfig.load and pconfig.check): the same file, the same

@@ -1,6 +1,6 @@
 """Run folders named from their overrides: <results>/runs/<scenario>/<key>.
 
-A key is `default` or `axis=value+axis=value`, the axes named in pipeline/config.yaml
+A key is `default` or `axis=value+axis=value`, the axes named in pipeline/config/config.yaml
 (`axes:` maps a short name to a parameter path, e.g. factor: schedule.0.factor)."""
 from __future__ import annotations
 

@@ -12,8 +12,8 @@ from . import joints, naming, schemas, sweep
 from .runner import ROOT
 from .sweep import grid
 
-CONFIG = "pipeline/config.yaml"
-QUICK = "pipeline/config-quick.yaml"
+CONFIG = "pipeline/config/config.yaml"
+QUICK = "pipeline/config/config-quick.yaml"
 
 
 class ConfigError(ValueError):
