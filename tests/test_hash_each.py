@@ -8,7 +8,7 @@ import subprocess
 import pytest
 from conftest import ROOT
 
-from pipeline.taga import pconfig, stamps
+from pipeline.taga import pconfig, runner, stamps
 
 MODEL = "params/models/taga1995.yaml"
 SCEN = "params/scenarios/robustness-weights.yaml"
@@ -65,7 +65,7 @@ def test_the_cache_check_hashes_a_batch_in_one_process(monkeypatch):
         calls.append(cmd)
         return real(cmd, *a, **k)
     monkeypatch.setattr(stamps, "_HASHES", {})
-    monkeypatch.setattr(stamps.subprocess, "run", counted)
+    monkeypatch.setattr(runner.subprocess, "run", counted)  # every call of build/taga (the client)
     stamps.prime(cfg, runs + [("robustness-weights", "nosuchaxis=1"), ("no-such-scenario", "default")])
     assert len(calls) == 2  # one per scenario; the runs that cannot be named are left to run_hash
     hashes = [stamps.run_hash(cfg, *r) for r in runs]

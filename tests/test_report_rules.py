@@ -136,7 +136,10 @@ def test_the_report_is_keyed_on_its_code_template_reference_and_config():
         assert f in code, f
     assert reportplan.report_stamp(cfg) == reportplan.report_stamp(pconfig.load({"quick": "1"}))
     assert reportplan.report_stamp(cfg) != reportplan.report_stamp(pconfig.load({"quick": "0"}))  # the config counts
-    assert "pipeline/taga/sweep.py" in stamps.code_files("pipeline/taga/sweep_step.py")
+    steps = stamps.code_files("pipeline/taga/sweep_step.py")
+    assert "pipeline/taga/sweep.py" in steps
+    # the schemas validate.py checks summaries with are code too: a change to one redoes the steps
+    assert {"pipeline/schemas/summary.schema.json", "pipeline/schemas/config.schema.yaml"} <= set(steps)
 
 
 def test_a_change_to_a_file_changes_the_stamp_and_touching_it_does_not(tmp_path, monkeypatch):

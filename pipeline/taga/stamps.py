@@ -9,7 +9,7 @@ import shlex
 from pathlib import Path
 from typing import Iterable
 
-from . import pconfig
+from . import pconfig, schemas
 from .runner import ROOT, TagaError, hash_each, set_args, taga_bin
 
 # (binary, model, scenario, sets) -> "HASH VERSION", or the error of a run taga refused
@@ -142,10 +142,16 @@ def _imports(f: Path, rel: str) -> list[str]:
     return _IMPORTS[key]
 
 
+# Data a module reads as part of what it does: the schemas that validate.py and pconfig.py
+# check with. A change to one is a change to the code that reads it.
+DATA = {"pipeline/taga/schemas.py": tuple(str(p.relative_to(ROOT)) for p in (schemas.CONFIG, schemas.SUMMARY))}
+
+
 def code_files(*entries: str) -> list[str]:
     """The Python files a script runs (relative to the checkout): each entry and, transitively,
     every module of the checkout it imports (`from . import x`, `from pipeline.taga.y import z`,
-    `from report import figures`), and the packages' __init__.py on the way."""
+    `from report import figures`), the packages' __init__.py on the way, and the data files
+    those modules read as code (DATA)."""
     seen: dict[str, None] = {}
     todo = [ROOT / e for e in entries]
     while todo:
@@ -159,6 +165,8 @@ def code_files(*entries: str) -> list[str]:
             for cand in (ROOT.joinpath(*parts).with_suffix(".py"), ROOT.joinpath(*parts, "__init__.py")):
                 if cand.is_file() and cand != f:
                     todo.append(cand)
+    for rel in list(seen):
+        seen.update(dict.fromkeys(DATA.get(rel, ())))
     return sorted(seen)
 
 
