@@ -240,7 +240,7 @@ def write_posed_run(d: Path, human: bool = False, tilt: float = 0.0, recontact: 
 @pytest.fixture(scope="module")
 def posed(tmp_path_factory) -> tuple[Path, dict]:
     d = write_posed_run(tmp_path_factory.mktemp("posed") / "run")
-    return d, gait.write_card(d)
+    return d, gait.write_card(d, png=False)   # its figure: test_the_posed_card_draws_its_figure (slow)
 
 
 # ---- the posed walker's card ----------------------------------------------------------------
@@ -411,6 +411,16 @@ def test_check_table(posed):
     assert v["allowed"]["passed"] == sum(r["pass"] for r in rows.values() if r["objective"] == "allowed")
     assert on_disk["verdict_line"] == (f"{v['allowed']['passed']} of {v['allowed']['total']} allowed checks pass, "
                                        f"{v['held_out']['passed']} of {v['held_out']['total']} held-out checks pass")
+    assert not list(d.glob("*.part"))
+
+
+@pytest.mark.slow  # the card's figure drawn by matplotlib: 3 s; left out of `make test-fast`
+def test_the_posed_card_draws_its_figure(tmp_path, posed):
+    """The card written with its figure: the same card as without it, and the figure beside it."""
+    d = write_posed_run(tmp_path / "run")
+    c = gait.write_card(d)
+    assert {k: v for k, v in c.items() if k != "run"} == {k: v for k, v in posed[1].items() if k != "run"}
+    assert json.loads((d / "gait.json").read_text())["checks"] == c["checks"]
     assert (d / "gait.png").stat().st_size > 20000
     assert not list(d.glob("*.part"))
 
