@@ -80,6 +80,7 @@ def test_stance_is_split_into_its_halves():
     assert F.extension_sign("abdomen") == -1.0 and F.extension_sign("r_hip") == 1.0
 
 
+@pytest.mark.slow  # the walker and its five knockouts, 8 s each: 2 s of CPU; left out of `make test-fast`
 def test_end_to_end_on_the_walking_published_model(taga, tmp_path):
     model = ROOT / "params" / "models" / "taga1995-published-corrected.yaml"
     p = subprocess.run([sys.executable, "-m", "pipeline.taga.functions", str(model), "--at", "4", "--after", "4",
