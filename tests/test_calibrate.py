@@ -143,8 +143,10 @@ def test_until_ends_the_search_at_a_global_generation_then_finishes(tmp_path):
 @pytest.mark.slow  # a CMA-ES search: several seconds to half a minute
 def test_calibration_resumes_after_a_kill(tmp_path):
     out = tmp_path / "cal"
+    # the tiny search's 0.3 s per candidate (TINY): the kill and the resume are the generations' bookkeeping,
+    # not the walk's (its 4 stages x 3 generations leave many to do after the first one saved)
     args = [sys.executable, "-m", "pipeline.taga.calibrate", str(FREE), "--out", str(out), "--population", "4",
-            "--duration", "1.0", "--jobs", "2", "--generations", "3"]
+            "--duration", "0.3", "--jobs", "2", "--generations", "3"]
     p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 600  # a hang guard
     while time.time() < deadline and not (out / "state.json").exists():
