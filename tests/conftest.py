@@ -79,22 +79,48 @@ def run_taga(taga: Path, tmp_path: Path):
     return _runner(taga, tmp_path)
 
 
+def _shared_dir(tmp_path_factory, request) -> Path:
+    """A folder all pytest-xdist workers of the session see (their temporary folders are beside
+    each other); the session's own temporary folder when run without workers."""
+    shared = tmp_path_factory.getbasetemp()
+    return shared.parent if hasattr(request.config, "workerinput") else shared
+
+
 @pytest.fixture(scope="session")
-def shipped_walk(taga: Path, tmp_path_factory, request) -> Result:
+def taga_once(taga: Path, tmp_path_factory, request):
+    """`taga_once("run", FILE, ...)`: that command run once in the session, however many tests
+    ask for it (under pytest-xdist the workers share it: the first makes it under a lock, the
+    others read what it recorded). The run's files are shared: never change them. The
+    key is the command and the binary (its path, size and time), so a rebuilt taga runs again."""
+    shared = _shared_dir(tmp_path_factory, request)
+
+    def once(*args: str, timeout: float = 600) -> Result:
+        st = taga.stat()
+        key = json.dumps([str(taga), st.st_size, st.st_mtime_ns, [str(a) for a in args]])
+        index = shared / "taga-once.json"   # key -> the run's folder name, given out under a lock
+        with open(shared / "taga-once.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            names = json.loads(index.read_text()) if index.exists() else {}
+            if key not in names:
+                names[key] = f"once-{len(names)}"
+                index.write_text(json.dumps(names))
+            name = names[key]
+        record = shared / f"{name}.json"     # then each run under its own lock
+        with open(shared / f"{name}.lock", "w") as lock:
+            fcntl.flock(lock, fcntl.LOCK_EX)
+            if not record.exists():
+                r = _runner(taga, shared)(*args, out=name, timeout=timeout)
+                record.write_text(json.dumps({"code": r.code, "stdout": r.stdout, "stderr": r.stderr,
+                                              "out": str(r.out) if r.out else None}))
+            rec = json.loads(record.read_text())
+        return Result(subprocess.CompletedProcess([], rec["code"], rec["stdout"], rec["stderr"]),
+                      Path(rec["out"]) if rec["out"] else None)
+    return once
+
+
+@pytest.fixture(scope="session")
+def shipped_walk(taga_once) -> Result:
     """The shipped 1995 walker's 20 s run with a fine trace (every 0.5 ms), simulated once for
     the tests that read it (test_calibrate.py its speed and stride, test_gait.py its gait card):
-    the trace is output only, the summary is the untraced run's. Under pytest-xdist the workers
-    share it: the first makes it under a lock, the others read it (their temporary folders
-    are beside each other)."""
-    shared = tmp_path_factory.getbasetemp()
-    if hasattr(request.config, "workerinput"):
-        shared = shared.parent
-    record = shared / "shipped-walk.json"
-    with open(shared / "shipped-walk.lock", "w") as lock:
-        fcntl.flock(lock, fcntl.LOCK_EX)
-        if not record.exists():
-            r = _runner(taga, shared)("run", str(MODEL95), "--duration", "20", "--trace-every", "0.0005",
-                                      "--quiet", out="shipped-walk")
-            record.write_text(json.dumps({"code": r.code, "stdout": r.stdout, "stderr": r.stderr, "out": str(r.out)}))
-        rec = json.loads(record.read_text())
-    return Result(subprocess.CompletedProcess([], rec["code"], rec["stdout"], rec["stderr"]), Path(rec["out"]))
+    the trace is output only, the summary is the untraced run's."""
+    return taga_once("run", str(MODEL95), "--duration", "20", "--trace-every", "0.0005", "--quiet")

@@ -14,8 +14,8 @@ TIMING = {"wall_time", "real_time_factor", "step_cost_us", "version", "files"}
 
 
 @pytest.mark.slow  # runs to convergence; left out of `make test-fast`
-def test_the_1991_walker_converges_onto_its_limit_cycle(run_taga):
-    r = run_taga("run", MODEL91, "--duration", "20", "--no-trace")
+def test_the_1991_walker_converges_onto_its_limit_cycle(taga_once):
+    r = taga_once("run", MODEL91, "--duration", "20", "--no-trace")  # test_physics.py's 20 s walk
     assert r.code == 0, r.stderr
     s = r.summary
     rm = s["return_map"]

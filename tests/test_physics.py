@@ -30,8 +30,8 @@ def test_ode_engine_matches_the_1991_equations(run_taga, planar):
 
 @pytest.mark.slow  # a 20 s walk (`make test-fast` runs the 1991 walker short); left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="20 s of walking is covered by the plain build")
-def test_1991_walker_walks_20_s(run_taga):
-    r = run_taga("run", MODEL91, "--duration", "20", "--no-trace")
+def test_1991_walker_walks_20_s(taga_once):
+    r = taga_once("run", MODEL91, "--duration", "20", "--no-trace")  # test_limit_cycle.py's too
     assert r.code == 0
     s = r.summary
     assert s["outcome"] == "walking"

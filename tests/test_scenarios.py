@@ -81,10 +81,10 @@ def test_step_ramp_and_distance_trigger_fire_at_the_right_step(run_taga, tmp_pat
 
 @pytest.mark.slow  # two runs per group: 1 s each; left out of `make test-fast`
 @pytest.mark.parametrize("group", ["weights", "feedback", "impedance", "rhythmic", "time-constants"])
-def test_scale_of_one_reproduces_the_unscaled_run(run_taga, group):
+def test_scale_of_one_reproduces_the_unscaled_run(run_taga, taga_once, group):
     dur = "1.5" if SANITIZED else "6"
     scen = ROOT / "params" / "scenarios" / f"robustness-{group}.yaml"
-    a = run_taga("run", MODEL91, "--duration", dur, out="plain")
+    a = taga_once("run", MODEL91, "--duration", dur)  # the unscaled run: one for every group
     b = run_taga("run", MODEL91, scen, "--duration", dur, "--set", "schedule.0.factor=1.0", out="scaled")
     assert a.code == b.code == 0
     ra, rb = rows(a), rows(b)
