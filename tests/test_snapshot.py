@@ -88,11 +88,12 @@ def test_chained_splits_and_cvode(run_taga, tmp_path):
     assert end.summary["cpg_steps"] == full.summary["cpg_steps"]
 
 
-@pytest.mark.slow  # 6 s with CVODE's shadow three times: 20 s of CPU, left out of `make test-fast`
+@pytest.mark.slow  # 5 s with CVODE's shadow, whole and split: 14 s of CPU, left out of `make test-fast`
 def test_shadow_and_scheduled_ramp(run_taga, tmp_path):
     """Euler's CVODE shadow, and a split in the middle of a slope ramp (the schedule writes
-    into the parameters while it ramps)."""
-    args = [ROOT / "params/scenarios/slope-progressive-up.yaml", "--duration", "6", "--set",
+    into the parameters while it ramps: from 3 to 8 s; split at 4.2 s, the ramp still running at
+    the end)."""
+    args = [ROOT / "params/scenarios/slope-progressive-up.yaml", "--duration", "5", "--set",
             "numerics.cpg_shadow=cvode"]
     full = run_taga("run", *args, out="full")
     state = tmp_path / "s.state"
