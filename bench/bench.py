@@ -9,7 +9,7 @@ their ratio; `make bench REF=PATH` passes it.
     .venv/bin/python bench/bench.py [--repeats 3] [--duration 10] [--ref OLD_TAGA] [--cases WORD]
     .venv/bin/python bench/bench.py --report [--cores 2] [--quick]
     .venv/bin/python bench/bench.py --costs
-    .venv/bin/python bench/bench.py --tests [--suites fast,all]
+    .venv/bin/python bench/bench.py --tests [--suites fast,all] [--ref-tree OTHER_CHECKOUT]
 
 The tests assert behaviour only: a wall time depends on the machine's load, so what a test used
 to assert about cost (the quick report under 180 s, a refusal "at once") is measured here, with
@@ -108,11 +108,11 @@ def report_timing(cores: int, quick: bool, keep: Path | None = None) -> str:
             shutil.rmtree(tmp, ignore_errors=True)
 
 
-def timed(cmd: list[str], **kw) -> tuple[subprocess.CompletedProcess, float, float]:
+def timed(cmd: list[str], cwd: Path = ROOT, **kw) -> tuple[subprocess.CompletedProcess, float, float]:
     """Run cmd; its wall time and the CPU time (user + system) of every process it started."""
     r0 = resource.getrusage(resource.RUSAGE_CHILDREN)
     t0 = time.monotonic()
-    p = subprocess.run(cmd, capture_output=True, text=True, cwd=ROOT, **kw)
+    p = subprocess.run(cmd, capture_output=True, text=True, cwd=cwd, **kw)
     wall = time.monotonic() - t0
     r1 = resource.getrusage(resource.RUSAGE_CHILDREN)
     return p, wall, (r1.ru_utime - r0.ru_utime) + (r1.ru_stime - r0.ru_stime)
@@ -191,6 +191,8 @@ def cost_section() -> str:
 
 
 SUITES = {"fast": ("make test-fast", ["test-fast"]), "all": ("make test", ["test"])}
+# issue 24's targets on 2 idle cores: (wall, CPU) in seconds
+TARGETS = {"fast": (60, 45), "all": (360, 480)}
 
 
 def durations(out: str, n: int) -> list[str]:
@@ -199,30 +201,40 @@ def durations(out: str, n: int) -> list[str]:
     return [ln for ln in (m.group(1).splitlines() if m else []) if ln.strip()][:n]
 
 
-def test_section(suites: list[str]) -> str:
+def test_section(suites: list[str], ref_tree: Path | None = None) -> str:
     """The test suite's own time: `make test-fast`, `make test` (wall, and the CPU of every
-    process make started), with their slowest tests."""
+    process make started), with their slowest tests. With ref_tree (another checkout, built), each
+    target runs there first and then here, so that the two are measured side by side."""
     build = os.path.relpath(taga_bin().parent, ROOT)
+    trees = ([("reference", ref_tree)] if ref_tree else []) + [("this tree", ROOT)]
     rows, slow = [], []
     for name in suites:
         label, target = SUITES[name]
-        before = load()
-        p, wall, cpu = timed(["make", f"BUILD={build}", *target, "PYTEST_ARGS=--durations=12"])
-        summary = next((ln.strip("= ") for ln in reversed(p.stdout.splitlines()) if " passed" in ln or " failed" in ln), "?")
-        if p.returncode:  # the figures are still written; what failed is shown
-            sys.stderr.write(p.stdout[-6000:] + p.stderr[-3000:])
-        rows.append(f"| `{label}` | {wall:.0f} | {cpu:.0f} | {summary} | {before} | {load()} |")
-        print(f"bench: {label}: {wall:.0f} s wall, {cpu:.0f} s CPU ({summary})", file=sys.stderr)
-        slow += [f"- `{label}`:", "", "```", *durations(p.stdout, 12), "```", ""]
+        for tree_name, tree in trees:
+            before = load()
+            p, wall, cpu = timed(["make", f"BUILD={build}", *target, "PYTEST_ARGS=--durations=12"], cwd=tree)
+            summary = next((ln.strip("= ") for ln in reversed(p.stdout.splitlines())
+                            if " passed" in ln or " failed" in ln), "?")
+            if p.returncode:  # the figures are still written; what failed is shown
+                sys.stderr.write(p.stdout[-6000:] + p.stderr[-3000:])
+            tw, tc = TARGETS[name]
+            within = "yes" if wall <= tw and cpu <= tc else "no"
+            where = f" ({tree_name}: {tree.name})" if ref_tree else ""
+            rows.append(f"| `{label}`{where} | {wall:.0f} | {cpu:.0f} | {tw} / {tc} | {within} | {summary} | "
+                        f"{before} | {load()} |")
+            print(f"bench: {label}{where}: {wall:.0f} s wall, {cpu:.0f} s CPU ({summary})", file=sys.stderr)
+            slow += [f"- `{label}`{where}:", "", "```", *durations(p.stdout, 12), "```", ""]
     return "\n".join([
         "## The test suite",
         "",
         f"`bench/bench.py --tests`, {dt.date.today().isoformat()}: each target from a built tree (the C unit",
-        "tests and pytest), wall time and the CPU time of every process it started; the load average",
-        f"(1, 5, 15 min) before and after. Machine: {cpu_name()}, {os.cpu_count()} cores.",
+        "tests and pytest), wall time and the CPU time (user + system) of every process it started;",
+        "the target is issue 24's (wall / CPU, on 2 idle cores); the load average (1, 5, 15 min) before",
+        f"and after. Machine: {cpu_name()}, {os.cpu_count()} cores."
+        + (f" Side by side with the checkout `{ref_tree.name}` (`--ref-tree`), each target there first." if ref_tree else ""),
         "",
-        "| target | wall (s) | CPU (s) | pytest | load before | load after |",
-        "|---|---|---|---|---|---|",
+        "| target | wall (s) | CPU (s) | target (s) | within | pytest | load before | load after |",
+        "|---|---|---|---|---|---|---|---|",
         *rows,
         "",
         "The slowest tests of each (pytest --durations):",
@@ -246,9 +258,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--costs", action="store_true", help="time what the tests once asserted about cost instead")
     ap.add_argument("--tests", action="store_true", help="time the test suite instead (make test-fast, make test)")
     ap.add_argument("--suites", default="fast,all", help="with --tests: which of fast, all (default both)")
+    ap.add_argument("--ref-tree", type=Path, default=None,
+                    help="with --tests: another built checkout (the previous main), each target run there first")
     a = ap.parse_args(argv)
     if a.costs or a.tests:
-        name, text = ("costs", cost_section()) if a.costs else ("tests", test_section([x for x in a.suites.split(",") if x]))
+        name, text = ("costs", cost_section()) if a.costs else ("tests", test_section([x for x in a.suites.split(",") if x], a.ref_tree.resolve() if a.ref_tree else None))
         write_section(a.out, name, text)
         print(text)
         return 0
