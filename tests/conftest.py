@@ -74,8 +74,31 @@ def _runner(taga: Path, where: Path):
     return _run
 
 
+@pytest.fixture(scope="session")
+def _params_lock(tmp_path_factory, request) -> Path:
+    return _shared_dir(tmp_path_factory, request) / "params-edit.lock"
+
+
 @pytest.fixture
-def run_taga(taga: Path, tmp_path: Path):
+def params_read(_params_lock: Path):
+    """Held, shared, while a test runs the simulator (run_taga): a test that edits a file of
+    params/ in place holds it alone (params_edit), so that no test on the other pytest-xdist
+    worker reads that file half-way, e.g. saves a state before the edit and continues it after."""
+    with open(_params_lock, "a") as f:
+        fcntl.flock(f, fcntl.LOCK_SH)
+        yield
+
+
+@pytest.fixture
+def params_edit(_params_lock: Path):
+    """Held alone while a test edits a file of params/ in place (see params_read)."""
+    with open(_params_lock, "a") as f:
+        fcntl.flock(f, fcntl.LOCK_EX)
+        yield
+
+
+@pytest.fixture
+def run_taga(taga: Path, tmp_path: Path, params_read):
     return _runner(taga, tmp_path)
 
 

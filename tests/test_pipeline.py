@@ -371,10 +371,12 @@ def _physics(p: Path) -> dict:
     return {k: v for k, v in json.loads(p.read_text()).items() if k not in TIMING}
 
 
-def test_an_unrelated_model_edit_reruns_nothing(quick):
+def test_an_unrelated_model_edit_reruns_nothing(quick, params_edit):
     """Issue 22: changing u0 in taga1991.yaml, which no rule of this pipeline reads, reran the
     Floquet, prefix and gait jobs and 19 batches; a new model file reran 46 jobs. Each rule now
-    reads its model and the files it extends (tests/test_rule_inputs.py on the DAG)."""
+    reads its model and the files it extends (tests/test_rule_inputs.py on the DAG). The edit is
+    made in the checkout: params_edit keeps the tests that run taga on the other worker out of it
+    (a split run of taga1991.yaml saved before the edit and continued during it was refused)."""
     m91, extra = ROOT / "params/models/taga1991.yaml", ROOT / "params/models/zz-issue22-unrelated.yaml"
     text = m91.read_text()
     assert "\n  u0: 5.5\n" in text
