@@ -33,8 +33,34 @@ def make(*args: str, timeout: float = 600, env: dict | None = None) -> subproces
 
 
 @pytest.fixture(scope="module")
-def quick(tmp_path_factory) -> Path:
+def killed(tmp_path_factory) -> dict:
+    """Snakemake interrupted while it runs, then started again, on the regression's measures of
+    the quick pipeline (18 jobs: its sweeps and single runs): what it left, for
+    test_killed_pipeline_resumes_without_redoing_runs. `quick` goes on in the same folder, so
+    that these runs are not simulated a second time."""
     res = tmp_path_factory.mktemp("report")
+    target = res / "regress" / "measures.json"
+    cmd = SNAKEMAKE + [str(target), "--rerun-incomplete", "--rerun-triggers", "params", "input", "code",
+                       "--config", "quick=1", f"results={res}"]
+    p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+    deadline = time.time() + 600  # a hang guard
+    while time.time() < deadline and len(list(res.glob("runs/*/*/summary.json"))) < 3:
+        time.sleep(0.2)
+    time.sleep(1.5)
+    killed_at = time.time()
+    os.killpg(p.pid, signal.SIGINT)
+    p.wait(timeout=60)
+    # runs whose job had finished well before the kill (a job still closing is rerun, rightly)
+    done = {q: q.stat().st_mtime for q in res.glob("runs/*/*/summary.json") if q.stat().st_mtime < killed_at - 1.0}
+    target_at_kill = target.exists()
+    q = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=1200)
+    return {"res": res, "target": target, "done": done, "target_at_kill": target_at_kill, "again": q,
+            "made": {s: s.stat().st_mtime for s in res.glob("runs/*/*/summary.json")}}
+
+
+@pytest.fixture(scope="module")
+def quick(killed) -> Path:
+    res = killed["res"]  # the killed and resumed pipeline's runs, which make report finds made
     p = make("report", "QUICK=1", f"RESULTS={res}", timeout=1800)  # a hang guard; its cost: `make bench`
     assert p.returncode == 0, p.stdout[-3000:] + p.stderr[-3000:]
     assert f"{res}/report/index.html" in p.stdout
@@ -165,34 +191,22 @@ def test_rerun_is_cached_and_regress_passes_then_fails_on_a_shifted_baseline(qui
     assert "DRIFT" in r.stdout and key in r.stdout
 
 
-def test_killed_pipeline_resumes_without_redoing_runs(tmp_path):
+def test_killed_pipeline_resumes_without_redoing_runs(killed, quick):
     """Snakemake interrupted while it runs, then started again: it finishes, and no run whose job
-    had finished is made again. The target is the regression's measures of the quick pipeline
-    (18 runs: its sweeps and single runs), not the whole report, to keep the test short."""
-    res = tmp_path / "killed"
-    target = res / "regress" / "measures.json"
-    cmd = SNAKEMAKE + [str(target), "--rerun-incomplete", "--rerun-triggers", "params", "input", "code",
-                       "--config", "quick=1", f"results={res}"]
-    p = subprocess.Popen(cmd, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    deadline = time.time() + 600  # a hang guard
-    while time.time() < deadline and len(list(res.glob("runs/*/*/summary.json"))) < 3:
-        time.sleep(0.2)
-    time.sleep(1.5)
-    killed_at = time.time()
-    os.killpg(p.pid, signal.SIGINT)
-    p.wait(timeout=60)
-    # runs whose job had finished well before the kill (a job still closing is rerun, rightly)
-    done = {q: q.stat().st_mtime for q in res.glob("runs/*/*/summary.json") if q.stat().st_mtime < killed_at - 1.0}
+    had finished is made again (the `killed` fixture: the regression's measures of the quick
+    pipeline, 18 runs, not the whole report, to keep it short); nor does the `make report` that
+    went on from there (`quick`), before the tests that damage its runs."""
+    done, target, q = killed["done"], killed["target"], killed["again"]
     assert len(done) >= 2
-    assert not target.exists()
-    q = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=1200)
+    assert not killed["target_at_kill"]
     assert q.returncode == 0, q.stderr[-3000:]
     assert target.exists()
     json.loads(target.read_text())
     for f, m in done.items():
         assert f.stat().st_mtime == m, f"{f} was redone"
-    for s in res.glob("runs/*/*/summary.json"):
-        json.loads(s.read_text())  # none is corrupt
+    for f, m in killed["made"].items():
+        json.loads(f.read_text())  # none is corrupt
+        assert f.stat().st_mtime == m, f"{f} was made again by make report"
 
 
 def test_bad_config_stops_before_any_run(tmp_path):
