@@ -30,7 +30,9 @@ def test_scenario_checks_and_runs(run_taga, scenario):
     assert r.code == 0, r.stderr
     s = r.summary
     assert s["outcome"] in ("walking", "fell", "stalled", "exploded")
-    schedule = yaml.safe_load((r.out / "params.resolved.yaml").read_text()).get("schedule") or []
+    # libyaml's parser under PyYAML's safe constructor: yaml.safe_load's tree, 9x faster on 1,200 lines
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    schedule = yaml.load((r.out / "params.resolved.yaml").read_text(), Loader=loader).get("schedule") or []  # noqa: S506
     assert [c["name"] for c in s["changes"]] == [c.get("name", f"change{i}") for i, c in enumerate(schedule)]
 
 
@@ -80,10 +82,10 @@ def test_step_ramp_and_distance_trigger_fire_at_the_right_step(run_taga, tmp_pat
 
 @pytest.mark.slow  # two runs per group: 1 s each; left out of `make test-fast`
 @pytest.mark.parametrize("group", ["weights", "feedback", "impedance", "rhythmic", "time-constants"])
-def test_scale_of_one_reproduces_the_unscaled_run(run_taga, group):
+def test_scale_of_one_reproduces_the_unscaled_run(run_taga, taga_once, group):
     dur = "1.5" if SANITIZED else "6"
     scen = ROOT / "params" / "scenarios" / f"robustness-{group}.yaml"
-    a = run_taga("run", MODEL91, "--duration", dur, out="plain")
+    a = taga_once("run", MODEL91, "--duration", dur)  # the unscaled run: one for every group
     b = run_taga("run", MODEL91, scen, "--duration", dur, "--set", "schedule.0.factor=1.0", out="scaled")
     assert a.code == b.code == 0
     ra, rb = rows(a), rows(b)
