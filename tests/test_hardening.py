@@ -117,10 +117,9 @@ def test_params_read_alike(run_taga, path):
     """The C reader and PyYAML give every scalar of the file (resolved) the same number."""
     resolved = run_taga("resolve", path)
     assert resolved.code == 0, resolved.stderr
-    # libyaml's parser (9x faster on these 1,200 lines) under PyYAML's own resolver and safe
-    # constructor: the scalars' numbers are still PyYAML's reading (yaml.CSafeLoader)
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    py = dict(leaves(yaml.load(resolved.stdout, Loader=loader)))  # noqa: S506 (a safe loader)
+    # the pipeline's one loader: libyaml's parser (9x faster on these 1,200 lines) under PyYAML's
+    # own resolver and safe constructor, so the scalars' numbers are still PyYAML's reading
+    py = dict(leaves(yamltext.load(resolved.stdout)))
     c = c_numbers(run_taga, path)
     assert c, "no numbers"
     for p, v in py.items():

@@ -27,8 +27,9 @@ import subprocess
 from pathlib import Path
 
 import pytest
-import yaml
 from conftest import MODEL91, MODEL95, ROOT, SANITIZED
+
+from pipeline.taga import yamltext
 
 README = ROOT / "README.md"
 # The manual: the top README and the READMEs of the folders it points to for the rest.
@@ -144,9 +145,8 @@ def trees(taga: Path) -> dict[str, dict]:
     for f in [MODEL91, MODEL95, *sorted((ROOT / "params" / "scenarios").glob("*.yaml"))]:
         p = subprocess.run([str(taga), "resolve", str(f)], capture_output=True, text=True, timeout=60, cwd=ROOT)
         assert p.returncode == 0, p.stderr
-        # libyaml's parser under PyYAML's safe constructor: the same tree as yaml.safe_load, 9x faster
-        loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-        out[str(f.relative_to(ROOT))] = yaml.load(p.stdout, Loader=loader)  # noqa: S506 (a safe loader)
+        # the pipeline's one loader (libyaml under PyYAML's safe constructor): safe_load's tree, 9x faster
+        out[str(f.relative_to(ROOT))] = yamltext.load(p.stdout)
     return out
 
 

@@ -4,8 +4,9 @@ from __future__ import annotations
 import csv
 
 import pytest
-import yaml
 from conftest import MODEL91, ROOT, SANITIZED
+
+from pipeline.taga.trace import read_params
 
 SCENARIOS = sorted((ROOT / "params" / "scenarios").glob("*.yaml"))
 
@@ -30,9 +31,7 @@ def test_scenario_checks_and_runs(run_taga, scenario):
     assert r.code == 0, r.stderr
     s = r.summary
     assert s["outcome"] in ("walking", "fell", "stalled", "exploded")
-    # libyaml's parser under PyYAML's safe constructor: yaml.safe_load's tree, 9x faster on 1,200 lines
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    schedule = yaml.load((r.out / "params.resolved.yaml").read_text(), Loader=loader).get("schedule") or []  # noqa: S506
+    schedule = read_params(r.out).get("schedule") or []  # the pipeline's reader (yamltext.load)
     assert [c["name"] for c in s["changes"]] == [c.get("name", f"change{i}") for i, c in enumerate(schedule)]
 
 

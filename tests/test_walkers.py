@@ -6,12 +6,13 @@ import csv
 import math
 
 import pytest
-import yaml
-
 from conftest import ROOT
 
-WALKERS = ["taga1995-published.yaml", "taga1995-published-corrected.yaml", "taga1995-thesis.yaml",
-           "taga1995-thesis-corrected.yaml", "taga1995.yaml"]
+from pipeline.taga import pconfig
+from pipeline.taga.trace import read_params
+
+# the shipped walkers, as the full pipeline's config names them (`walkers:`)
+WALKERS = sorted(set(pconfig.walkers(pconfig.load({"quick": "0"})).values()))
 
 
 @pytest.mark.parametrize("walker", WALKERS)
@@ -19,7 +20,7 @@ def test_each_walker_runs_its_first_second(run_taga, walker):
     """1 s of the walker from its own initial state (the published one, as printed, falls only
     at 1.25 s): the run ends at its duration on its time step, upright and moving forward, its
     trace finite, its files named after its model."""
-    model = ROOT / "params" / "models" / walker
+    model = ROOT / walker
     r = run_taga("run", model, "--duration", "1", "--trace-every", "0.05")
     assert r.code == 0, r.stderr
     s = r.summary
@@ -27,8 +28,7 @@ def test_each_walker_runs_its_first_second(run_taga, walker):
     assert s["duration"] == 1.0 and abs(s["simulated_time"] - 1.0) <= s["dt"]
     assert s["steps"] == round(s["simulated_time"] / s["dt"])
     assert s["distance"] > 0
-    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
-    resolved = yaml.load((r.out / "params.resolved.yaml").read_text(), Loader=loader)  # noqa: S506 (a safe loader)
+    resolved = read_params(r.out)
     assert s["model"] == resolved["model"]["name"]
     rows = list(csv.reader((r.out / "trace.csv").open()))
     ts = [float(row[0]) for row in rows[1:]]

@@ -8,7 +8,7 @@ from typing import Any, Callable
 
 import yaml
 
-from . import joints, naming, schemas, sweep
+from . import joints, naming, schemas, sweep, yamltext
 from .runner import ROOT
 from .sweep import grid
 
@@ -282,7 +282,7 @@ def extends_chain(model: str) -> list[str]:
     out, f = [], ROOT / model
     while f.is_file() and str(f) not in out and len(out) < 16:
         out.append(str(f))
-        ext = (yaml.safe_load(f.read_text()) or {}).get("extends")
+        ext = (yamltext.load(f.read_text()) or {}).get("extends")
         if not isinstance(ext, str):
             break
         f = (f.parent / ext).resolve()
@@ -405,7 +405,7 @@ def scenario_info(scenario: str) -> dict:
     """Whether a scenario file schedules a change, and its own run.duration (None: the model's)."""
     if scenario not in _SCEN:
         try:
-            d = yaml.safe_load((ROOT / "params" / "scenarios" / f"{scenario}.yaml").read_text()) or {}
+            d = yamltext.load((ROOT / "params" / "scenarios" / f"{scenario}.yaml").read_text()) or {}
         except (OSError, yaml.YAMLError):
             d = {}
         _SCEN[scenario] = {"schedule": bool(d.get("schedule")), "duration": (d.get("run") or {}).get("duration")}

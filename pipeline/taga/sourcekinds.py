@@ -19,7 +19,7 @@ import sys
 from pathlib import Path
 from typing import Any, Sequence
 
-import yaml
+from . import yamltext
 
 KINDS = ("thesis", "Taga 1995", "Taga 1991", "anthropometric", "choice", "calibrated")
 
@@ -71,7 +71,7 @@ def chain(model: Path) -> list[tuple[Path, dict]]:
     files: list[tuple[Path, dict]] = []
     f: Path | None = model.resolve()
     while f is not None and all(f != g for g, _ in files):
-        t = yaml.safe_load(f.read_text()) or {}
+        t = yamltext.load(f.read_text()) or {}
         files.append((f, t))
         ext = t.get("extends")
         f = (f.parent / ext).resolve() if ext else None
