@@ -175,12 +175,13 @@ test: deps build $(BUILD)/test_units
 	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder \
 	  $(PYTEST_ARGS) tests
 
-# The edit-compile-test loop: the C unit tests, the parser and hardening tests, the pipeline's
+# The edit-compile-test loop: the C unit tests (TAGA_UNITS_FAST=1: a sixth of fmt_g9's 6 million
+# random values, 0.7 s of its 4), the parser and hardening tests, the pipeline's
 # logic and short runs of each walker; pytest without the tests marked slow (the pipeline, the
 # CMA-ES searches, the snapshot splits, the long walks, the figures and the players in chromium,
 # the README's examples run as written), so it needs no chromium.
 test-fast: deps build $(BUILD)/test_units
-	$(BUILD)/test_units
+	TAGA_UNITS_FAST=1 $(BUILD)/test_units
 	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" $(PYTEST_ARGS) tests
 
 test-c: $(BUILD)/test_units

@@ -105,27 +105,30 @@ def test_tiny_gait_calibration_end_to_end(tmp_path, run_taga):
     assert run_taga("check", model, "--sources").code == 0
 
 
-def calibrate_with(tmp_path, block: str, key: str, value: float) -> subprocess.CompletedProcess:
-    """make calibrate's command on the human search's free file with objective.<block>.<key> set."""
+def calibrate_with(tmp_path, capsys, block: str, key: str, value: float) -> subprocess.CompletedProcess:
+    """make calibrate's command on the human search's free file with objective.<block>.<key> set,
+    its main() in this process (test_calibration_refuses_a_bad_file runs the program itself)."""
     bad = tmp_path / "bad.free.yaml"
     raw = yaml.safe_load(HUMAN.read_text())
     raw["model"] = str(HUMAN.parent / raw["model"])
     raw["objective"][block][key] = value
     bad.write_text(yaml.safe_dump(raw))
-    return subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(bad), "--out", str(tmp_path / "o")],
-                          cwd=ROOT, capture_output=True, text=True, timeout=60)
+    argv = [str(bad), "--out", str(tmp_path / "o")]
+    code = cal.main(argv)
+    out = capsys.readouterr()
+    return subprocess.CompletedProcess(argv, code, out.out, out.err)
 
 
-def test_a_gait_objective_with_an_unknown_term_is_refused(tmp_path):
-    r = calibrate_with(tmp_path, "weights", "knees", 1.0)
+def test_a_gait_objective_with_an_unknown_term_is_refused(tmp_path, capsys):
+    r = calibrate_with(tmp_path, capsys, "weights", "knees", 1.0)
     assert r.returncode == 2
     assert "unknown terms or checks ['knees']" in r.stderr
 
 
-def test_a_gait_objective_naming_a_held_out_check_is_refused(tmp_path):
+def test_a_gait_objective_naming_a_held_out_check_is_refused(tmp_path, capsys):
     """Issue 23 item 3: the checks marked held_out in gait-checks.yaml are a test, never the
     objective; a free file whose gait objective scales one is refused, naming it."""
-    r = calibrate_with(tmp_path, "scales", "vertical_trough", 0.1)
+    r = calibrate_with(tmp_path, capsys, "scales", "vertical_trough", 0.1)
     assert r.returncode == 2
     assert "names held-out checks ['vertical_trough']" in r.stderr
     assert not (tmp_path / "o").exists() or not list((tmp_path / "o").iterdir())

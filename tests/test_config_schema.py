@@ -13,13 +13,13 @@ import yaml
 from conftest import ROOT
 from snakemake.utils import validate as snakemake_validate
 
-from pipeline.taga import pconfig, schemas
+from pipeline.taga import pconfig, schemas, yamltext
 
 
 def shipped(quick: bool) -> dict:
-    c = yaml.safe_load((ROOT / pconfig.CONFIG).read_text())
+    c = yamltext.load((ROOT / pconfig.CONFIG).read_text())
     if quick:
-        c.update(yaml.safe_load((ROOT / pconfig.QUICK).read_text()), quick=True)
+        c.update(yamltext.load((ROOT / pconfig.QUICK).read_text()), quick=True)
     return c
 
 

@@ -3,6 +3,7 @@ command line, and the card of a short real run of the 1995 walker."""
 from __future__ import annotations
 
 import csv
+import functools
 import json
 import math
 import re
@@ -647,30 +648,44 @@ def cli(*args: str) -> subprocess.CompletedProcess:
                           cwd=ROOT, timeout=300)
 
 
-def test_cli_help_and_bad_input(tmp_path):
-    r = cli("--help")
-    assert r.returncode == 0 and "--last" in r.stdout and "--from" in r.stdout
-    r = cli(str(tmp_path / "nowhere"))
+def in_process(capsys, *args: str) -> subprocess.CompletedProcess:
+    """The CLI's main in this process, its exit status and output as a subprocess gives them: the
+    bad-input paths without each paying for a Python and matplotlib of their own (0.7 s CPU)."""
+    code = gait.main(list(args))
+    out = capsys.readouterr()
+    return subprocess.CompletedProcess(["gait", *args], code, out.out, out.err)
+
+
+def test_cli_help_and_bad_input(tmp_path, capsys):
+    """main() in this process (the module as a program: the pipeline's rule gait, the manual's
+    examples and test_card_of_a_real_run, all slow)."""
+    with pytest.raises(SystemExit) as e:
+        gait.main(["--help"])
+    out = capsys.readouterr().out
+    assert e.value.code == 0 and "--last" in out and "--from" in out
+    main = functools.partial(in_process, capsys)
+    r = main(str(tmp_path / "nowhere"))
     assert r.returncode == 2 and "not a run folder" in r.stderr
     d = write_posed_run(tmp_path / "run")
     (d / "events.csv").rename(d / "events.bak")
-    r = cli(str(d))
+    r = main(str(d))
     assert r.returncode == 2 and "events.csv: missing" in r.stderr
     (d / "events.bak").rename(d / "events.csv")
     rows = list(csv.reader((d / "trace.csv").open()))
     i = rows[0].index("Tp_r_knee")
     with (d / "trace.csv").open("w", newline="") as fh:
         csv.writer(fh).writerows([r[:i] + r[i + 1:] for r in rows])
-    r = cli(str(d))
+    r = main(str(d))
     assert r.returncode == 2 and "missing columns Tp_r_knee" in r.stderr
     assert not (d / "gait.json").exists() and not (d / "gait.png").exists()
 
 
-def test_cli_too_few_strides(tmp_path):
+def test_cli_too_few_strides(tmp_path, capsys):
+    main = functools.partial(in_process, capsys)
     d = write_posed_run(tmp_path / "run")
-    r = cli(str(d), "--from", "6.5")
+    r = main(str(d), "--from", "6.5")
     assert r.returncode == 2 and "no complete" in r.stderr
-    r = cli(str(d), "--last", "2", "--no-png")
+    r = main(str(d), "--last", "2", "--no-png")
     assert r.returncode == 0, r.stderr
     assert json.loads((d / "gait.json").read_text())["analysis"]["strides"]["right"] == [[5.0, 6.0], [6.0, 7.0]]
 

@@ -164,7 +164,7 @@ class ConfigError(ValueError):
 
 def load_config(path: Path) -> Config:
     try:
-        raw = yaml.safe_load(path.read_text())
+        raw = yamltext.load(path.read_text())
     except (OSError, yaml.YAMLError) as e:
         raise ConfigError(f"{path}: {e}") from e
     if not isinstance(raw, dict):

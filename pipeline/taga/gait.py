@@ -116,6 +116,7 @@ import numpy as np
 import yaml
 from matplotlib.patches import Rectangle
 
+from pipeline.taga import yamltext
 from pipeline.taga.trace import RunFileError, Trace, read_events, read_params, read_summary, read_trace
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -1004,7 +1005,7 @@ def warnings(card: dict[str, Any]) -> list[str]:
 
 def load_checks(path: Path = CHECKS_FILE) -> dict[str, Any]:
     try:
-        doc = yaml.safe_load(Path(path).read_text())
+        doc = yamltext.load(Path(path).read_text())
     except (OSError, yaml.YAMLError) as e:
         raise GaitInputError(f"{path}: {e}") from e
     if not isinstance(doc, dict) or not isinstance(doc.get("checks"), list):

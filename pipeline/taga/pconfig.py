@@ -24,10 +24,10 @@ def load(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None 
     """config.yaml, then config-quick.yaml (each of its top-level keys replaces) when quick,
     then results=/model= given to snakemake --config; checked (check). `schema_check`: how the
     schema is checked (the Snakefile's snakemake.utils.validate), else the jsonschema library."""
-    base = yaml.safe_load((ROOT / CONFIG).read_text())
+    base = yamltext.load((ROOT / CONFIG).read_text())
     origin = dict.fromkeys(base, CONFIG)
     if str(overrides.get("quick", "0")) not in ("0", "", "False", "false"):
-        quick = yaml.safe_load((ROOT / QUICK).read_text())
+        quick = yamltext.load((ROOT / QUICK).read_text())
         base.update(quick)
         origin.update(dict.fromkeys(quick, QUICK))
         base["quick"] = True

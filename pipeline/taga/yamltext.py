@@ -19,12 +19,13 @@ _LOOSE = re.compile(r"^[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)[eE][-+]?[0-9]+$")
 # libyaml's parser under PyYAML's safe constructor and resolver: the same values as
 # yaml.safe_load, about 10x faster on a params.resolved.yaml; PyYAML built without libyaml falls
 # back to its own parser. The one loader of what build/taga writes (pipeline/taga/runner.py,
-# trace.py).
+# trace.py) and of the project's own YAML (models, scenarios, the config, the gait checks, the
+# calibration's free files); tests/test_hardening.py reads the raw files with safe_load too.
 LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def load(text: str) -> Any:
-    """YAML text that build/taga wrote (`taga resolve`, params.resolved.yaml) as Python values."""
+    """YAML text (what build/taga wrote, or a file of the project) as Python values."""
     return yaml.load(text, Loader=LOADER)  # noqa: S506 (a safe loader)
 
 

@@ -2,6 +2,7 @@
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "check.h"
@@ -52,13 +53,17 @@ static void test_special(void)
 
 static void test_random(void)
 {
-    for (int i = 0; i < 3000000; i++) { /* any bit pattern: every exponent, NaNs, subnormals */
+    /* 3,000,000 values of each kind (4 s of CPU); `make test-fast` sets TAGA_UNITS_FAST=1 for a
+       sixth of them, the same sequence's start (make test runs them all) */
+    const char *fast = getenv("TAGA_UNITS_FAST");
+    const int n = fast && strcmp(fast, "1") == 0 ? 500000 : 3000000;
+    for (int i = 0; i < n; i++) { /* any bit pattern: every exponent, NaNs, subnormals */
         uint64_t u = next();
         double v;
         memcpy(&v, &u, sizeof v);
         same(v);
     }
-    for (int i = 0; i < 3000000; i++) { /* the trace's values: +-1e-12 to 1e6, uniform in log */
+    for (int i = 0; i < n; i++) { /* the trace's values: +-1e-12 to 1e6, uniform in log */
         double m = (double)(next() >> 11) / 9007199254740992.0;
         double v = pow(10.0, -12.0 + 18.0 * m) * ((next() & 1) ? 1.0 : -1.0);
         same(v);
