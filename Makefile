@@ -115,7 +115,9 @@ deps-python: $(VENV)/.installed
 # The runtime's packages, the tests' and the Slurm executor's, each file pinned, the runtime's
 # whole set locked (requirements.lock, as constraints); then this checkout as the package
 # taga-walker (pyproject.toml), editable, so that `import pipeline.taga` and `import report`
-# need no sys.path edit anywhere.
+# need no sys.path edit anywhere. In setuptools' compat mode: the checkout's path in a .pth
+# file; the default mode's import finder cost about 15 ms of CPU at every start of Python in the
+# venv (measured 2026-12-22), and the tests and the pipeline start hundreds.
 REQUIREMENTS := requirements.txt requirements-test.txt requirements-cluster.txt
 $(VENV)/.installed: $(REQUIREMENTS) requirements.lock pyproject.toml | $(DEPS_STAMP)
 	@[ -x $(PY) ] || { echo "make deps: creating $(VENV) ($(PYTHON) -m venv)"; $(PYTHON) -m venv $(VENV); }
@@ -123,7 +125,7 @@ $(VENV)/.installed: $(REQUIREMENTS) requirements.lock pyproject.toml | $(DEPS_ST
 	  $$(sed -e 's/#.*//' $(REQUIREMENTS) | tr -s ' \n' ' ')
 	@$(PY) -m pip install --disable-pip-version-check -c requirements.lock $(addprefix -r ,$(REQUIREMENTS))
 	@echo "make deps: installing this checkout into $(VENV) (pip install -e ., pyproject.toml)"
-	@$(PY) -m pip install --disable-pip-version-check --quiet --no-deps -e .
+	@$(PY) -m pip install --disable-pip-version-check --quiet --no-deps -e . --config-settings editable_mode=compat
 	@touch $@
 
 # requirements.lock remade: requirements.txt installed into a fresh venv, and what it holds then.
