@@ -46,6 +46,9 @@ SKIP = {
     "make regress UPDATE=1": "rewrites pipeline/regress/baseline.yaml after the whole pipeline",
     "make regress QUICK=1": "the quick pipeline; tests/test_pipeline.py runs it",
     "make calibrate": "the CMA-ES calibration (hours); tests/test_calibrate.py runs `make calibrate` on a tiny search",
+    "build/taga floquet params/models/taga1991.yaml --out runs/t91-floquet":
+        "the same estimate (the defaults: eps 1, 4 phases; 15 s of CPU) that "
+        "tests/test_limit_cycle.py::test_floquet_multipliers_of_the_1991_walker makes and checks",
 }
 # the parts of the checkout a scratch copy does not link: what the examples write, and version control
 NOT_LINKED = {"runs", "results", "build", ".git", ".snakemake"}
