@@ -165,13 +165,7 @@ def load_run(path: str | Path) -> Run:
     for key in ("segments", "joints", "contacts"):
         if not isinstance(params.get(key), dict):
             raise GaitInputError(f"{d / 'params.resolved.yaml'}: key '{key}' missing or not a mapping")
-    return check_run(Run(d, trace, events, params, summary))
-
-
-def check_run(run: Run) -> Run:
-    """The run, when its trace has every column the card reads (GaitInputError otherwise)."""
-    d = run.path
-    trace = run.trace
+    run = Run(d, trace, events, params, summary)
     missing = [c for c in required_columns(run) if not trace.has(c)]
     if missing:
         raise GaitInputError(f"{d / 'trace.csv'}: missing columns {', '.join(missing)}")
