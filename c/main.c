@@ -464,10 +464,11 @@ static int load_state(const opts *o, tg_sim *s, const snapshot_info *info, snaps
     yt_error err = { { 0 } };
     const char *why = NULL;
     if (snapshot_load(o->load_state, s, info, ld, &err)) why = err.msg;
-    else if (o->trace && !ld->has_trace)
+    else if (o->trace && !ld->has_trace && !ld->changes)
         why = "--load-state: the state's run wrote no trace.csv, so this one cannot write the whole trace: "
-              "load it with --no-trace, or save the state from a run with a trace";
-    if (!why && o->trace) {
+              "load it with --no-trace, or save the state from a run with a trace (a run that changes "
+              "something where it goes on writes its trace from the state's time)";
+    if (!why && o->trace && !ld->changes) {
         size_t hl = 0;
         char *h = output_trace_header_text(s->model, &hl);
         if (!h || ld->trace_len < hl || memcmp(h, ld->trace, hl))
@@ -509,8 +510,18 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     json_t *sets = json_array();
     for (int i = 0; i < o->nsets; i++) json_array_append_new(sets, json_string(o->sets[i]));
     json_object_set_new(sum, "sets", sets);
-    if (o->load_state)
-        json_object_set_new(sum, "state_loaded", json_pack("{s:s, s:f}", "file", o->load_state, "time", ld->t));
+    if (o->load_state) {
+        json_t *changed = json_array();
+        for (const char *c = ld->changed; *c;) { /* the paths, comma-separated */
+            size_t n = strcspn(c, ",");
+            json_array_append_new(changed, json_stringn(c, n));
+            c += n + (c[n] == ',');
+        }
+        int added = ld->changes - (int)json_array_size(changed);
+        json_object_set_new(sum, "state_loaded", json_pack("{s:s, s:f, s:f, s:o, s:i}", "file", o->load_state, "time",
+                                                           ld->t, "time_shift", ld->time_shift, "changed", changed,
+                                                           "added_changes", added));
+    }
     if (saved) json_object_set_new(sum, "state_saved", json_pack("{s:s, s:f}", "file", o->save_state, "time", s->t));
     return sum;
 }
@@ -635,8 +646,8 @@ static int cmd_run(const opts *o)
     long nsteps = lround(p->duration / p->dt);
     long progress_k = lround(1.0 / p->dt);
     long save_k = o->save_at >= 0 ? lround(o->save_at / p->dt) : -1;
-    if (o->load_state) output_trace_raw(&out, ld.trace, ld.trace_len);
-    else {
+    if (o->load_state && !ld.changes) output_trace_raw(&out, ld.trace, ld.trace_len);
+    else { /* from the start, or from a state where this run changes something: from its time */
         output_trace_header(&out, p);
         output_trace_row(&out, s);
     }

@@ -95,6 +95,7 @@ static double judged_from(const tg_sim *s, double *from)
         if (d < 0) { *from = -1; return -1; } /* a change that never came */
         if (d > t0) t0 = d;
     }
+    if (s->changed_at > t0) t0 = s->changed_at; /* a state loaded with changes: a change at its time */
     *from = t0 > p->settle_time ? t0 + p->after_settle : t0;
     return t0;
 }

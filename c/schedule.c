@@ -266,11 +266,11 @@ int schedule_x_max(const tg_sim *s, double *x)
     return 1;
 }
 
-int schedule_copy_numbers(const tg_sim *s, tg_params *to, const tg_params *from)
+int schedule_copy_numbers(const tg_sim *s, tg_params *to, const tg_params *from, int nsched)
 {
     if (!s->schedule) return 0;
     int finite = 1;
-    for (int i = 0; i < s->p->nsched; i++) {
+    for (int i = 0; i < nsched && i < s->p->nsched; i++) {
         const sched_state *st = &s->schedule->st[i];
         for (size_t k = 0; k < st->ntg; k++) {
             size_t off = (size_t)((const char *)st->tg[k].ptr - (const char *)&s->cur);
@@ -288,6 +288,7 @@ int schedule_copy_numbers(const tg_sim *s, tg_params *to, const tg_params *from)
  * numbers from the continuing run. */
 int schedule_io(tg_sim *s, snap_io *io, int nsched_saved)
 {
+    if (nsched_saved == 0) return 0; /* a state without changes; this run may add some */
     if (!s->schedule) {
         if (!io->loading) return nsched_saved == 0 ? 0 : -1;
         if (nsched_saved) return -1;

@@ -54,6 +54,7 @@ tg_sim *sim_create(const tg_params *model, tg_registry *reg, yt_error *err)
     s->x_start = s->s.cog[0];
     s->s.phi_meas = s->phi_prev = M_PI / 2;
     s->deb_state = s->raw_state = -1;
+    s->changed_at = -1;
     if (schedule_init(s, err)) {
         sim_destroy(s);
         return NULL;

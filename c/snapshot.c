@@ -119,6 +119,7 @@ static void sim_io(snap_io *io, tg_sim *s)
     SNAP(io, s->flight_time);
     SNAP(io, s->have_settle);
     SNAP(io, s->stride_closed);
+    SNAP(io, s->changed_at);
 }
 
 /* One ODE body as ODE holds it. */
@@ -238,7 +239,7 @@ static int all_finite(const double *x, size_t n);
 
 /* Load a history and replay it into a new solver *c; u, v must come out as saved. */
 static int load_history(snap_io *io, tg_sim *s, tg_cpg_cvode **c, double *u, double *v, yt_error *err,
-                        const char *what)
+                        const char *what, double t_state, long step_state, double dt, int replay)
 {
     const tg_params *p = s->p;
     int n = p->nneuron;
@@ -267,11 +268,11 @@ static int load_history(snap_io *io, tg_sim *s, tg_cpg_cvode **c, double *u, dou
      * of this run: it starts at or before the state's time, and each row is one physics step
      * (dt) on from the last, with finite inputs. */
     int ok = (h.started == 1) && h.steps_before >= 0 && isfinite(h.t_init) && h.t_init >= 0 &&
-             h.t_init <= s->t + p->dt && h.nlog <= (size_t)s->step + 1 && all_finite(x, 2 * (size_t)n);
+             h.t_init <= t_state + dt && h.nlog <= (size_t)step_state + 1 && all_finite(x, 2 * (size_t)n);
     double t0 = h.t_init;
     for (size_t k = 0; ok && k < h.nlog; k++) {
         const double *r = log + k * row;
-        ok = isfinite(r[0]) && r[0] > t0 && r[0] - t0 <= 2 * p->dt && r[0] <= s->t + p->dt && all_finite(r + 1, row - 1);
+        ok = isfinite(r[0]) && r[0] > t0 && r[0] - t0 <= 2 * dt && r[0] <= t_state + dt && all_finite(r + 1, row - 1);
         t0 = r[0];
     }
     if (!ok) {
@@ -279,6 +280,12 @@ static int load_history(snap_io *io, tg_sim *s, tg_cpg_cvode **c, double *u, dou
         free(log);
         yt_fail(err, "the %s's CVODE history is not one of this run (damaged or altered)", what);
         return -1;
+    }
+    if (!replay) { /* another solver, tolerance or step at the load: a new solver from u and v */
+        free(x);
+        free(log);
+        s->cpg_changed = 1;
+        return 0;
     }
     if (!*c) *c = cvode_create(n, p->cvode_rtol, p->cvode_atol, p->cvode_diagonal);
     double uu[TG_MAX_NEURON], vv[TG_MAX_NEURON];
@@ -317,17 +324,122 @@ static const struct {
     { offsetof(tg_params, sched), sizeof(((tg_params *)0)->sched) },
 };
 
+/* What a run that goes on from a state may also change there (c/README.md, "State
+ * snapshots"): the numerics and contact values of LOAD_CHANGE, each a byte range of tg_params
+ * named by its parameter path, and the contact points' radii; and what acts only at the start
+ * (START_ONLY: the initial state, which the state replaces, the model's name, and the start-up
+ * corrections, which must have ended by the state's time). The compatibility text leaves the
+ * same paths out (snapshot_compat_text); the blocks are checked byte for byte but for these. */
+typedef struct {
+    const char *path;
+    size_t off, len;
+} free_field;
+#define FF(path, m) { path, offsetof(tg_params, m), sizeof(((tg_params *)0)->m) }
+static const free_field LOAD_CHANGE[] = {
+    FF("numerics.dt", dt),
+    FF("numerics.cpg_integrator", cpg_integrator),
+    FF("numerics.cpg_substeps", cpg_substeps),
+    FF("numerics.cpg_shadow", cpg_shadow),
+    FF("numerics.cvode.rtol", cvode_rtol),
+    FF("numerics.cvode.atol", cvode_atol),
+    FF("numerics.cvode.linear_solver", cvode_diagonal),
+    FF("numerics.angular_velocity_filter.mode", filter),
+    FF("numerics.angular_velocity_filter.alpha", filter_alpha),
+    FF("world.gravity", grav_mode),
+    FF("world.ground.k", ground_k),
+    FF("world.ground.b", ground_b),
+    FF("world.ground.mu", ground_mu),
+    FF("global_states.definition", states_def),
+    FF("global_angle.sensed", phi_source),
+    FF("global_angle.per_state_from", per_state_from),
+    FF("global_angle.per_state.phi", phi_const),
+    FF("global_angle.per_state.dphi", dphi_const),
+};
+static const free_field START_ONLY[] = {
+    FF("model.name", model_name),
+    FF("corrections.forces", nforce),
+    FF("corrections.forces", force),
+    FF("corrections.stance_hold", hold_enabled),
+    FF("corrections.stance_hold.force", hold_force),
+    FF("corrections.stance_hold.until", hold_until),
+    FF("corrections.stance_hold.at", hold_contact),
+    FF("initial.root.position", root_pos),
+    FF("initial.root.velocity", root_vel),
+    FF("initial.angles", angle0),
+    FF("initial.angular_velocities", angvel0),
+    FF("neurons.initial.u", u_init),
+    FF("neurons.initial.v", v_init),
+};
+#define NFF(t) (sizeof(t) / sizeof(t[0]))
+#define RADIUS_OFF(c) (offsetof(tg_params, contact) + (size_t)(c) * sizeof(tg_contact) + offsetof(tg_contact, radius))
+
+/* Copy the fields a loaded state may differ in from `from` into `to`. */
+static void copy_free(tg_params *to, const tg_params *from)
+{
+    for (size_t i = 0; i < NFF(FREE); i++)
+        memcpy((char *)to + FREE[i].off, (const char *)from + FREE[i].off, FREE[i].len);
+    for (size_t i = 0; i < NFF(LOAD_CHANGE); i++)
+        memcpy((char *)to + LOAD_CHANGE[i].off, (const char *)from + LOAD_CHANGE[i].off, LOAD_CHANGE[i].len);
+    for (size_t i = 0; i < NFF(START_ONLY); i++)
+        memcpy((char *)to + START_ONLY[i].off, (const char *)from + START_ONLY[i].off, START_ONLY[i].len);
+    for (int c = 0; c < TG_MAX_CONTACT; c++)
+        memcpy((char *)to + RADIUS_OFF(c), (const char *)from + RADIUS_OFF(c), sizeof(double));
+}
+
+static int differs(const tg_params *a, const tg_params *b, size_t off, size_t len)
+{
+    return memcmp((const char *)a + off, (const char *)b + off, len) != 0;
+}
+
+/* The paths of LOAD_CHANGE and the radii in which this run's model differs from the state's
+ * run as it began, comma-separated into out: their count. */
+static int load_changes(const tg_params *saved, const tg_params *p, char *out, size_t n)
+{
+    int count = 0;
+    size_t len = 0;
+    out[0] = 0;
+#define ADD(...) do { \
+        int w_ = snprintf(out + len, n - len, "%s", count ? "," : ""); \
+        if (w_ > 0 && (size_t)w_ < n - len) len += (size_t)w_; \
+        w_ = snprintf(out + len, n - len, __VA_ARGS__); \
+        if (w_ > 0 && (size_t)w_ < n - len) len += (size_t)w_; \
+        count++; \
+    } while (0)
+    for (size_t i = 0; i < NFF(LOAD_CHANGE); i++)
+        if (differs(saved, p, LOAD_CHANGE[i].off, LOAD_CHANGE[i].len)) ADD("%s", LOAD_CHANGE[i].path);
+    for (int c = 0; c < p->ncontact; c++)
+        if (differs(saved, p, RADIUS_OFF(c), sizeof(double))) ADD("contacts.%s.radius", p->contact[c].name);
+#undef ADD
+    return count;
+}
+
+/* A start-up correction of p that still acts at time t or later (the name of its path into
+ * what, else -1). */
+static int correction_after(const tg_params *p, double t, char *what, size_t n)
+{
+    for (int k = 0; k < p->nforce; k++)
+        if (p->force[k].duration > 0 && p->force[k].start + p->force[k].duration > t + 1e-12) {
+            snprintf(what, n, "corrections.forces.%d (until %g s)", k, p->force[k].start + p->force[k].duration);
+            return k;
+        }
+    if (p->hold_enabled && p->hold_until > t + 1e-12) {
+        snprintf(what, n, "corrections.stance_hold (until %g s)", p->hold_until);
+        return 0;
+    }
+    return -1;
+}
+
 /* Where a saved parameter block differs from what this run expects of it: -1 where it does
  * not, else the byte offset; *nonfinite when a changed number is not finite. `want` is this
- * run's model with the saved block's free fields (and changed numbers) put in. */
-static long params_mismatch(const tg_sim *s, const tg_params *saved, int numbers, int *nonfinite)
+ * run's model with the saved block's free fields (and the numbers its nsched changes made) put
+ * in. */
+static long params_mismatch(const tg_sim *s, const tg_params *saved, int numbers, int nsched, int *nonfinite)
 {
     tg_params *want = malloc(sizeof *want);
     if (!want) return 0;
     memcpy(want, s->model, sizeof *want);
-    for (size_t i = 0; i < sizeof FREE / sizeof FREE[0]; i++)
-        memcpy((char *)want + FREE[i].off, (const char *)saved + FREE[i].off, FREE[i].len);
-    *nonfinite = numbers && schedule_copy_numbers(s, want, saved) != 0;
+    copy_free(want, saved);
+    *nonfinite = numbers && schedule_copy_numbers(s, want, saved, nsched) != 0;
     const unsigned char *a = (const unsigned char *)want, *b = (const unsigned char *)saved;
     long at = -1;
     for (size_t i = 0; i < sizeof *want; i++)
@@ -353,11 +465,11 @@ static void describe_offset(const tg_sim *s, long off, char *out, size_t n)
     snprintf(out, n, "byte %ld", off);
 }
 
-static int check_params_block(const tg_sim *s, const tg_params *saved, int numbers, const char *which,
+static int check_params_block(const tg_sim *s, const tg_params *saved, int numbers, int nsched, const char *which,
                               const char *path, yt_error *err)
 {
     int nonfinite = 0;
-    long at = params_mismatch(s, saved, numbers, &nonfinite);
+    long at = params_mismatch(s, saved, numbers, nsched, &nonfinite);
     if (at < 0 && !nonfinite) return 0;
     char where[160];
     if (at >= 0) describe_offset(s, at, where, sizeof where);
@@ -396,10 +508,10 @@ static int all_finite(const double *x, size_t n)
  * within what it indexes, each flag a flag, each text ended, the time on this run's step grid,
  * and (for a run that goes on) the numbers the next step starts from finite. NULL, or what is
  * wrong. */
-static const char *sim_fields_bad(const tg_sim *s, int goes_on)
+static const char *sim_fields_bad(const tg_sim *s, int goes_on, double dt)
 {
     const tg_params *p = s->p;
-    if (s->step < 0 || s->t != s->step * p->dt) return "its step and time disagree";
+    if (s->step < 0 || s->t != s->step * dt) return "its step and time disagree";
     if (!IN(s->nrec, 0, TG_MAX_GROUND_REC)) return "a count of ground contacts out of range";
     for (int r = 0; r < s->nrec; r++)
         if (!IN(s->rec[r].contact, -p->nseg, p->ncontact - 1)) return "a ground contact of no contact point";
@@ -417,6 +529,7 @@ static const char *sim_fields_bad(const tg_sim *s, int goes_on)
         return "a flag that is not 0 or 1";
     if (s->sh_n < 0 || s->sh_n > s->step) return "a count of steps out of range";
     if (!memchr(s->fall_rule, 0, sizeof s->fall_rule)) return "a text that does not end";
+    if (!(s->changed_at == -1 || (s->changed_at >= 0 && s->changed_at <= s->t))) return "a time out of range";
     if (goes_on && (!FINITE(s->proj_cs) || !FINITE(s->spring_anchor) || !FINITE(s->u) || !FINITE(s->v) || !FINITE(s->y) ||
         !FINITE(s->S) || !FINITE(s->u_sh) || !FINITE(s->v_sh) || !FINITE(s->w_filt) || !isfinite(s->phi_prev) ||
         !isfinite(s->dphi_filt) || !isfinite(s->start_height) || !isfinite(s->x_start)))
@@ -466,6 +579,19 @@ static int body_state_ok(const tg_sim *s, int seg, const body_state *st, int goe
     return 1;
 }
 
+/* Remove the dotted path from the tree, if it is there. */
+static void drop(ynode *root, const char *path)
+{
+    char parent[128];
+    const char *dot = strrchr(path, '.');
+    ynode *m = root;
+    if (dot) {
+        snprintf(parent, sizeof parent, "%.*s", (int)(dot - path), path);
+        m = yt_find_path(root, parent);
+    }
+    if (m && m->kind == YT_MAP) yt_remove(m, dot ? dot + 1 : path);
+}
+
 char *snapshot_compat_text(const ynode *root)
 {
     ynode *c = yt_clone(root);
@@ -473,9 +599,21 @@ char *snapshot_compat_text(const ynode *root)
     yt_remove(c, "run");
     yt_remove(c, "schedule");
     /* what only judges the run or decides where it ends: no step depends on them */
-    ynode *outcome = yt_find_path(c, "outcome"), *measure = yt_find_path(c, "outcome.measure");
-    if (outcome) yt_remove(outcome, "stop_when_converged");
-    if (measure) yt_remove(measure, "horizon");
+    drop(c, "outcome.stop_when_converged");
+    drop(c, "outcome.measure.horizon");
+    /* what a run may change where it goes on from a state, and what acts only at the start
+     * (LOAD_CHANGE and START_ONLY: they are compared as numbers, with their rules) */
+    static const char *free_paths[] = { "model", "corrections", "initial.root.position", "initial.root.velocity",
+                                        "initial.angles", "initial.angular_velocities", "neurons.initial",
+                                        "numerics.dt", "numerics.cpg_integrator", "numerics.cpg_substeps",
+                                        "numerics.cpg_shadow", "numerics.cvode", "numerics.angular_velocity_filter",
+                                        "world.gravity", "world.ground.k", "world.ground.b", "world.ground.mu",
+                                        "global_states.definition", "global_angle.sensed",
+                                        "global_angle.per_state_from", "global_angle.per_state", NULL };
+    for (int i = 0; free_paths[i]; i++) drop(c, free_paths[i]);
+    ynode *contacts = yt_get(c, "contacts");
+    for (size_t i = 0; contacts && contacts->kind == YT_MAP && i < contacts->n; i++)
+        if (contacts->items[i]->kind == YT_MAP) yt_remove(contacts->items[i], "radius");
     size_t len;
     char *text = yt_emit_string(c, 0, &len);
     yt_free(c);
@@ -548,19 +686,58 @@ int snapshot_save(const char *path, tg_sim *s, const snapshot_info *info, yt_err
     return rc;
 }
 
-/* The first line where two texts differ, for the message. */
+/* A node's text for a message: a scalar's text, else what it is. */
+static const char *shown(const ynode *x)
+{
+    return !x ? "(absent)" : x->kind == YT_SCALAR ? x->text : x->kind == YT_MAP ? "(a mapping)" : "(a list)";
+}
+
+/* The first parameter path where trees a and b differ, with both values, into out: 1, or 0
+ * when they are the same. */
+static int tree_difference(const ynode *a, const ynode *b, char *path, size_t plen, char *out, size_t n)
+{
+    if (!a || !b || a->kind != b->kind || (a->kind == YT_SCALAR && strcmp(a->text, b->text)) ||
+        (a->kind == YT_SEQ && a->n != b->n)) {
+        const char *sa = shown(a), *sb = shown(b);
+        if (a && b && a->kind == YT_SEQ && b->kind == YT_SEQ) {
+            snprintf(out, n, "%s: saved a list of %zu, this run a list of %zu", path[0] ? path : "(top)", a->n, b->n);
+            return 1;
+        }
+        snprintf(out, n, "%s: saved '%.80s', this run '%.80s'", path[0] ? path : "(top)", sa, sb);
+        return 1;
+    }
+    size_t at = strlen(path);
+    for (int pass = 0; pass < 2 && a->kind != YT_SCALAR; pass++) { /* a's keys or items, then b's extra keys */
+        const ynode *x = pass ? b : a, *y = pass ? a : b;
+        for (size_t i = 0; i < x->n; i++) {
+            const ynode *xi = x->items[i], *yi;
+            if (x->kind == YT_MAP) {
+                yi = yt_get(y, x->keys[i]);
+                if (pass && yi) continue;
+                snprintf(path + at, plen - at, "%s%s", at ? "." : "", x->keys[i]);
+            } else {
+                if (pass) break;
+                yi = y->items[i];
+                snprintf(path + at, plen - at, "%s%zu", at ? "." : "", i);
+            }
+            if (tree_difference(pass ? yi : xi, pass ? xi : yi, path, plen, out, n)) return 1;
+            path[at] = 0;
+        }
+    }
+    return 0;
+}
+
+/* Where two compatibility texts differ, as a parameter path and both values (the texts are
+ * YAML the program wrote; a text that does not parse is named as damaged). */
 static void first_difference(const char *a, const char *b, char *out, size_t n)
 {
-    int line = 1;
-    const char *la = a, *lb = b;
-    while (*a && *a == *b) {
-        if (*a == '\n') { line++; la = a + 1; lb = b + 1; }
-        a++;
-        b++;
-    }
-    int na = (int)strcspn(la, "\n"), nb = (int)strcspn(lb, "\n");
-    snprintf(out, n, "line %d of the resolved parameters: saved '%.*s', this run '%.*s'", line,
-             na > 80 ? 80 : na, la, nb > 80 ? 80 : nb, lb);
+    yt_error e1 = { { 0 } }, e2 = { { 0 } };
+    ynode *ta = yt_parse_string(a, "state", 1, &e1), *tb = yt_parse_string(b, "this run", 1, &e2);
+    char path[256] = "";
+    if (!ta || !tb || !tree_difference(ta, tb, path, sizeof path, out, n))
+        snprintf(out, n, "%s", ta ? "its parameters' text (damaged or altered)" : "its parameters' text, which does not parse");
+    yt_free(ta);
+    yt_free(tb);
 }
 
 /* The continuing run may change what the state's run had not done yet: a scheduled change
@@ -569,13 +746,28 @@ static int check_schedule(const tg_sim *s, const tg_params *saved0, const int *f
                           int have_x, const char *path, yt_error *err)
 {
     const tg_params *p = s->p;
-    if (p->nsched != saved0->nsched) {
-        yt_fail(err, "--load-state %s: the state's run had %d scheduled changes, this run has %d", path,
-                saved0->nsched, p->nsched);
+    if (p->nsched < saved0->nsched) {
+        yt_fail(err, "--load-state %s: the state's run had %d scheduled changes, this run has %d (a run that goes "
+                "on from a state keeps its changes and may add more after them)", path, saved0->nsched, p->nsched);
         return -1;
     }
     double t_last = s->step > 0 ? (s->step - 1) * p->dt : -1; /* the last time the schedule looked */
-    for (int i = 0; i < p->nsched; i++) {
+    double P[2];
+    body_point(s, p->root.seg, p->root.frac, P);
+    for (int i = saved0->nsched; i < p->nsched; i++) { /* added here: they fire after the state */
+        const tg_sched *b = &p->sched[i];
+        if (!b->at_x && t_last >= b->at - 1e-12) {
+            yt_fail(err, "--load-state %s: schedule.%d (%s) is added to the state's run and fires at t = %g s, "
+                    "not after the state's time %.9g s (allowed: at.time >= %.9g)", path, i, b->name, b->at, s->t, s->t);
+            return -1;
+        }
+        if (b->at_x && b->at <= P[0]) {
+            yt_fail(err, "--load-state %s: schedule.%d (%s) is added to the state's run and fires at x = %g m, "
+                    "which the walker had passed (its x is %g m at the state's time)", path, i, b->name, b->at, P[0]);
+            return -1;
+        }
+    }
+    for (int i = 0; i < saved0->nsched; i++) {
         const tg_sched *a = &saved0->sched[i], *b = &p->sched[i];
         if (fired[i]) {
             if (memcmp(a, b, sizeof *a)) {
@@ -683,8 +875,9 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
     if (compat && strcmp(compat, info->compat)) {
         char diff[400];
         first_difference(compat, info->compat, diff, sizeof diff);
-        yt_fail(err, "--load-state %s: this run's parameters differ from the state's run beyond run.* and "
-                "the schedule's unfired changes: %s", path, diff);
+        yt_fail(err, "--load-state %s: this run's parameters differ from the state's run at %s (a run may go on "
+                "from a state with other run.*, changes to come, numerics, contact values and start-up values: "
+                "c/README.md, \"State snapshots\")", path, diff);
         free(compat);
         goto fail;
     }
@@ -702,11 +895,15 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
     const tg_params *p = s->p;
     if (io.failed) goto fail_msg;
     /* untrusted input (see FREE): the blocks are this run's model but for what may differ */
-    if (check_params_block(s, saved0, 0, "as its run began", path, err) ||
-        check_params_block(s, now, 1, "as its schedule made them", path, err))
+    if (check_params_block(s, saved0, 0, 0, "as its run began", path, err) ||
+        check_params_block(s, now, 1, saved0->nsched, "as its schedule made them", path, err))
         goto fail;
+    if (!(saved0->dt > 0) || !isfinite(saved0->dt) || !IN(saved0->nsched, 0, TG_MAX_SCHED)) {
+        yt_fail(err, "--load-state %s: damaged or altered (its time step or schedule out of range)", path);
+        goto fail;
+    }
     /* the schedule never writes its own entries: they are those the run began with */
-    if (!sched_texts_ok(saved0, p->nsched) || now->nsched != saved0->nsched ||
+    if (!sched_texts_ok(saved0, saved0->nsched) || now->nsched != saved0->nsched ||
         memcmp(now->sched, saved0->sched, sizeof now->sched) || (over != 0 && over != 1 && over != SNAPSHOT_STOPPED)) {
         yt_fail(err, "--load-state %s: damaged or altered (its schedule or end out of range)", path);
         goto fail;
@@ -714,7 +911,7 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
     /* the saved run's values (what the schedule made of them) in this run's parameters: the
      * numbers the schedule changes; everything else is this run's own (equal but for its
      * duration, trace interval, schedule, horizon and stop rule) */
-    schedule_copy_numbers(s, &s->cur, now);
+    schedule_copy_numbers(s, &s->cur, now, saved0->nsched);
     cpg_build(p, &s->cpg);
     free(now);
     now = NULL;
@@ -722,11 +919,33 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
     if (io.failed) goto fail_msg;
     /* a run that had ended (a fall, an explosion) only ends again: its numbers may be NaN */
     int goes_on = over != 1;
-    const char *bad = sim_fields_bad(s, goes_on);
+    const char *bad = sim_fields_bad(s, goes_on, saved0->dt);
     if (bad) {
         yt_fail(err, "--load-state %s: damaged or altered (%s)", path, bad);
         goto fail;
     }
+    /* what this run changes where it goes on (LOAD_CHANGE, added changes), and the start-up
+     * values it may hold otherwise if they have ended */
+    int changes = load_changes(saved0, s->model, out->changed, sizeof out->changed);
+    int start_differs = 0;
+    for (size_t i = 0; i < NFF(START_ONLY); i++)
+        start_differs |= i > 0 && differs(saved0, s->model, START_ONLY[i].off, START_ONLY[i].len);
+    char what[96];
+    if (start_differs && (correction_after(s->model, s->t, what, sizeof what) >= 0 ||
+                          correction_after(saved0, s->t, what, sizeof what) >= 0)) {
+        yt_fail(err, "--load-state %s: the start-up corrections differ from the state's run, and %s acts after the "
+                "state's time %g s (allowed: corrections that have ended)", path, what, s->t);
+        goto fail;
+    }
+    double t_saved = s->t, hist_dt = saved0->dt;
+    long step_saved = s->step;
+    if (saved0->dt != p->dt) { /* the clock on this run's step grid: at most half a step on */
+        s->step = lround(s->t / p->dt);
+        s->t = s->step * p->dt;
+        out->time_shift = s->t - t_saved;
+    }
+    int replay_cvode = saved0->cvode_rtol == p->cvode_rtol && saved0->cvode_atol == p->cvode_atol &&
+                       saved0->cvode_diagonal == p->cvode_diagonal && saved0->dt == p->dt;
     long nsteps = lround(p->duration / p->dt);
     if (s->step > nsteps) {
         yt_fail(err, "--load-state %s: the state was saved at t = %g s, past this run's end (run.duration %g s)",
@@ -757,7 +976,7 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
     int nsaved = 0, nsched = p->nsched;
     SNAP(&io, nsaved);
     int fired[TG_MAX_SCHED] = { 0 };
-    if (!io.failed && (nsaved != nsched || schedule_io(s, &io, nsaved))) {
+    if (!io.failed && (nsaved != saved0->nsched || nsaved > nsched || schedule_io(s, &io, nsaved))) {
         yt_fail(err, "--load-state %s: the state's schedule (%d changes) does not fit this run's (%d), or is "
                 "damaged", path, nsaved, nsched);
         goto fail;
@@ -766,6 +985,8 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
     double x_max = 0;
     int have_x = schedule_x_max(s, &x_max);
     if (!io.failed && check_schedule(s, saved0, fired, x_max, have_x, path, err)) goto fail;
+    int added = p->nsched - saved0->nsched;
+    int cvode_same = saved0->cpg_integrator == p->cpg_integrator, shadow_same = saved0->cpg_shadow == p->cpg_shadow;
     free(saved0);
     saved0 = NULL;
     unsigned long seed = 0;
@@ -775,8 +996,10 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
         yt_fail(err, "--load-state %s: ODE did not restore body '%s' bit for bit", path, p->seg[bad_body].name);
         goto fail;
     }
-    if (!io.failed && load_history(&io, s, &s->cvode, s->u, s->v, err, "integrator")) goto fail_msg;
-    if (!io.failed && load_history(&io, s, &s->shadow, s->u_sh, s->v_sh, err, "shadow")) goto fail_msg;
+    if (!io.failed && load_history(&io, s, &s->cvode, s->u, s->v, err, "integrator", t_saved, step_saved, hist_dt,
+                                   replay_cvode && cvode_same && p->cpg_integrator == CPG_CVODE)) goto fail_msg;
+    if (!io.failed && load_history(&io, s, &s->shadow, s->u_sh, s->v_sh, err, "shadow", t_saved, step_saved, hist_dt,
+                                   replay_cvode && shadow_same && p->cpg_shadow)) goto fail_msg;
     SNAP(&io, out->has_trace);
     if (!io.failed && out->has_trace) out->trace = snap_read_blob(&io, &out->trace_len);
     if (io.failed || io.pos != io.len || !FLAG(out->has_trace)) {
@@ -784,6 +1007,9 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
                 io.failed ? "too early" : "with unread bytes");
         goto fail;
     }
+    /* a run that changes something here is judged from here, as after a scheduled change */
+    out->changes = changes + added;
+    if (out->changes > 0) s->changed_at = s->t;
     /* a run the stop rule ended goes on when this run's rule would not have ended it there */
     if (over == SNAPSHOT_STOPPED) {
         s->stop_reason = outcome_stop_rule(s);

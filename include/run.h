@@ -168,6 +168,8 @@ typedef struct tg_sim {
     int have_settle;
     int stride_closed;                         /* a stride closed on the last step */
     int stop_reason;                           /* STOP_*: why outcome.stop_when_converged ended the run */
+    double changed_at; /* s: a state was loaded here with changed parameters (snapshot.c); the stable
+                        * and convergence rules count from then, as from a scheduled change; -1 none */
 } tg_sim;
 
 enum { STOP_NONE, STOP_CONVERGED, STOP_HORIZON };

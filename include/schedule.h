@@ -18,10 +18,11 @@ int schedule_would_fire(const tg_sim *s);
 int schedule_fired_flag(const tg_sim *s, int i);
 /* The furthest root x seen while a change waited for a place: 1 and *x, or 0 if none did. */
 int schedule_x_max(const tg_sim *s, double *x);
-/* Copy every number the schedule may change (each change's targets, by their place in
+/* Copy every number the first nsched changes may change (their targets, by their place in
  * tg_params) from `from` into `to`; -1 when one of them is not finite (snapshot.c). */
-int schedule_copy_numbers(const tg_sim *s, tg_params *to, const tg_params *from);
-/* Save or load the schedule's position (snapshot.c); nsched_saved changes in the state. */
+int schedule_copy_numbers(const tg_sim *s, tg_params *to, const tg_params *from, int nsched);
+/* Save or load the schedule's position (snapshot.c); nsched_saved changes in the state (the
+ * first of this run's: a run that goes on from a state may add changes after them). */
 #include "snapio.h"
 int schedule_io(tg_sim *s, snap_io *io, int nsched_saved);
 #endif

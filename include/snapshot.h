@@ -55,8 +55,11 @@ typedef struct {
     char *trace;
     size_t trace_len;
     int has_trace, over;
-    double t;  /* the state's time (s) and step */
+    double t;  /* the state's time (s) and step, on this run's step grid */
     long step;
+    double time_shift;  /* s: this run's clock minus the state's (another numerics.dt: at most dt/2) */
+    int changes;        /* what this run changes where it goes on: LOAD_CHANGE paths, radii, added changes */
+    char changed[1024]; /* the paths of those parameters, comma-separated */
 } snapshot_loaded;
 
 /* Restore the state in path into s, a simulation just created from the continuing run's

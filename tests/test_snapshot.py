@@ -176,7 +176,7 @@ def test_states_that_cannot_continue_are_refused(run_taga, tmp_path):
     assert run_taga("run", scen, "--duration", "4", "--no-trace", "--save-state", state,
                     "--save-state-at", "change", out="pre").code == 0
     cases = {
-        "neurons.u0": (["--set", "neurons.u0=3"], "line"),
+        "neurons.u0": (["--set", "neurons.u0=3"], "at neurons.u0: saved '3.1892567941855274', this run '3'"),
         "an earlier change": (["--set", "schedule.0.at.time=1"], "before the state's time"),
         "a trace it lacks": ([], "no trace.csv"),
     }
