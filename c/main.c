@@ -335,7 +335,7 @@ static int load(const opts *o, loaded *l)
     yt_error err = { { 0 } };
     if (!l->p || !l->reg) return -1;
     l->root = load_layers(o->nfiles, o->files, o->nsets, o->sets, &err);
-    if (!l->root || params_bind(l->root, l->p, l->reg, &err)) {
+    if (!l->root || params_bind(l->root, l->p, l->reg, &err) || schedule_check_values(l->root, l->p, l->reg, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         unload(l);
         return -1;
@@ -388,7 +388,8 @@ static const char *hash_line(const ynode *base, const char *line, size_t n, char
         if (!set) snprintf(msg, cap, "item %zu is not a text PATH=VALUE", i + 1);
         else if (load_apply_set(root, set, &err)) snprintf(msg, cap, "%s", err.msg);
     }
-    if (!msg[0] && params_bind(root, p, reg, &err)) snprintf(msg, cap, "%s", err.msg);
+    if (!msg[0] && (params_bind(root, p, reg, &err) || schedule_check_values(root, p, reg, &err)))
+        snprintf(msg, cap, "%s", err.msg);
     if (!msg[0] && tree_hash(root, hash)) snprintf(msg, cap, "out of memory");
     for (char *c = msg; *c; c++)
         if (*c == '\n') *c = ' ';

@@ -15,6 +15,7 @@
 #include "schedule.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -323,4 +324,141 @@ int schedule_io(tg_sim *s, snap_io *io, int nsched_saved)
         }
     }
     return io->failed ? -1 : 0;
+}
+
+/* ---- scheduled values under the reader's rules --------------------------------------------
+ * A `set` or `scale` writes numbers the reader never saw. Before the run, each change's end
+ * values are computed (set: its value; scale: the values it starts from times its factor, the
+ * changes taken in the order they fire, each on what the earlier ones made), written into a
+ * copy of the files' tree at their paths and bound again (params_bind, without the schedule):
+ * a value the files could not hold is refused as they would refuse it (its range, finite, a
+ * lower limit above the upper, ...). A ramp passes between the values it starts and ends at. */
+
+/* The text of v that both readers take as v (c/README.md, "Numbers"): "1.0e+05", "0.5". */
+static void number_text(double v, char *out, size_t n)
+{
+    char t[40];
+    snprintf(t, sizeof t, "%.17g", v);
+    char *e = strchr(t, 'e');
+    if (!isfinite(v)) snprintf(out, n, "%s", t); /* the reader refuses it: not finite */
+    else if (e) {
+        const char *x = e + 1;
+        char sign = *x == '-' || *x == '+' ? *x++ : '+';
+        *e = 0;
+        snprintf(out, n, "%s%se%c%s", t, strchr(t, '.') ? "" : ".0", sign, x);
+    } else snprintf(out, n, "%s%s", t, strchr(t, '.') ? "" : ".0");
+}
+
+static int put_scalar(ynode *node, double v)
+{
+    char text[48];
+    number_text(v, text, sizeof text);
+    char *copy = strdup(text);
+    if (!copy) return -1;
+    free(node->text);
+    node->text = copy;
+    node->quoted = 0;
+    return 0;
+}
+
+/* Registry entry e's numbers (in p) into the tree at its path: a number, a list of them, or one
+ * number for a whole list (made a list when its values differ). Matrices keep their text: their
+ * numbers are checked as numbers (finite, within TG_MAX_MAGNITUDE). 0, or -1 out of memory. */
+static int put_entry(ynode *tree, const tg_reg_entry *e, const tg_params *p)
+{
+    const double *v = (const double *)((const char *)p + e->off);
+    if (e->rows > 1) return 0;
+    ynode *node = yt_find_path(tree, e->path);
+    yt_error err = { { 0 } };
+    if (e->cols == 1) {
+        if (node && node->kind == YT_SCALAR) return put_scalar(node, v[0]);
+        char text[48];
+        number_text(v[0], text, sizeof text);
+        return node ? 0 : yt_set_path(tree, e->path, yt_new_scalar(text, "schedule", 0), &err) ? -1 : 0;
+    }
+    if (node && node->kind == YT_SEQ && node->n == (size_t)e->cols) {
+        for (int k = 0; k < e->cols; k++)
+            if (node->items[k]->kind == YT_SCALAR && put_scalar(node->items[k], v[k])) return -1;
+        return 0;
+    }
+    if (node && node->kind != YT_SCALAR) return 0;
+    ynode *seq = yt_new_seq(node ? node->file : "schedule", node ? node->line : 0);
+    for (int k = 0; seq && k < e->cols; k++) {
+        char text[48];
+        number_text(v[k], text, sizeof text);
+        if (yt_seq_push(seq, yt_new_scalar(text, node ? node->file : "schedule", node ? node->line : 0))) {
+            yt_free(seq);
+            return -1;
+        }
+    }
+    return yt_set_path(tree, e->path, seq, &err) ? -1 : 0;
+}
+
+/* The order changes fire in: by time, then those that wait for a place, as listed. */
+static void firing_order(const tg_params *p, int *order)
+{
+    int n = 0;
+    for (int pass = 0; pass < 2; pass++)
+        for (int i = 0; i < p->nsched; i++)
+            if (p->sched[i].at_x == pass) order[n++] = i;
+    for (int i = 1; i < n; i++) /* insertion sort, stable: the times of the first pass */
+        for (int k = i; k > 0 && !p->sched[order[k]].at_x && !p->sched[order[k - 1]].at_x &&
+                        p->sched[order[k - 1]].at > p->sched[order[k]].at; k--) {
+            int t = order[k];
+            order[k] = order[k - 1];
+            order[k - 1] = t;
+        }
+}
+
+int schedule_check_values(const ynode *root, const tg_params *p, const tg_registry *reg, yt_error *err)
+{
+    if (p->nsched == 0) return 0;
+    tg_params *cur = malloc(sizeof *cur), *again = malloc(sizeof *again);
+    ynode *tree = yt_clone(root);
+    int rc = -1, order[TG_MAX_SCHED];
+    if (!cur || !again || !tree) {
+        yt_fail(err, "out of memory");
+        goto done;
+    }
+    memcpy(cur, p, sizeof *cur);
+    yt_remove(tree, "schedule");
+    firing_order(p, order);
+    for (int n = 0; n < p->nsched; n++) {
+        int i = order[n];
+        const tg_sched *c = &p->sched[i];
+        if ((c->action != SCH_SET && c->action != SCH_SCALE) || (c->path[0] && forbidden(c->path))) continue;
+        const char *at = memchr(reg->sched_at[i], 0, sizeof reg->sched_at[i]) ? reg->sched_at[i] : "";
+        for (size_t k = 0; k < reg->n; k++) {
+            const tg_reg_entry *e = &reg->e[k];
+            if (!(c->group ? (e->group & c->group) != 0 : under(e->path, c->path))) continue;
+            if (e->off + (size_t)((e->rows - 1) * e->stride + e->cols) * sizeof(double) > sizeof *cur) continue;
+            double *v = (double *)((char *)cur + e->off);
+            for (int r = 0; r < e->rows; r++)
+                for (int q = 0; q < e->cols; q++) {
+                    double *x = v + r * e->stride + q;
+                    *x = c->action == SCH_SET ? c->value : *x * c->value;
+                    if (!isfinite(*x) || fabs(*x) > TG_MAX_MAGNITUDE) {
+                        yt_fail(err, "%s%sschedule.%d (%s) would make %s %g (allowed: finite, at most %g in "
+                                "magnitude)", at, at[0] ? ": " : "", i, c->name, e->path, *x, TG_MAX_MAGNITUDE);
+                        goto done;
+                    }
+                }
+            if (put_entry(tree, e, cur)) {
+                yt_fail(err, "out of memory");
+                goto done;
+            }
+        }
+        yt_error why = { { 0 } };
+        if (params_bind(tree, again, NULL, &why)) {
+            yt_fail(err, "%s%sschedule.%d (%s) sets %s to values the parameters refuse: %s", at, at[0] ? ": " : "",
+                    i, c->name, c->group ? "its group" : c->path, why.msg);
+            goto done;
+        }
+    }
+    rc = 0;
+done:
+    yt_free(tree);
+    free(cur);
+    free(again);
+    return rc;
 }

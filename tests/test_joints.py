@@ -59,7 +59,8 @@ def test_a_coarser_grid_for_the_thesis_joints_costs_fewer_runs():
     pconfig.check(c)
     runs = batch.coarse_runs(c, joints.KIND, "weights")
     assert len(runs) == 11 and runs[5] == f"runs/robustness-weights/factor=1+{THESIS_KEY}"
-    assert len(pconfig.robustness_coarse(c, "weights")) == 21  # ours keep theirs
+    ours = c["robustness"]["coarse"]
+    assert len(pconfig.robustness_coarse(c, "weights")) == round((ours["hi"] - ours["lo"]) / ours["step"]) + 1  # ours keep theirs
 
 
 def test_without_a_joints_entry_nothing_more_runs():

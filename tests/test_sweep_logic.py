@@ -240,6 +240,7 @@ def test_the_cvode_and_thesis_joints_sweeps_extend_by_their_own_coarser_step():
     assert line.step == round(rb["coarse"]["step"] / fine) and line.value(line.hi) == rb["limit"]["hi"]
     line = search.line_of(cfg, "robustness-cvode", "feedback")  # the shipped config: ours' grid
     assert line.step == round(rb["coarse"]["step"] / fine) and line.value(line.hi) == rb["limit"]["hi"]
+    cfg["robustness"]["coarse"]["lo"] = cfg["robustness"]["limit"]["lo"] = 0.0  # a grid from 0, as before tau > 0
     cfg["joints"]["coarse"] = {"lo": 0.0, "hi": 2.0, "step": 0.2}
     line = search.line_of(cfg, "robustness-joints", "feedback")
     assert line.step == 20 and (line.lo, line.hi) == (0, 400)

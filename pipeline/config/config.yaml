@@ -110,10 +110,12 @@ robustness:
     impedance: robustness-impedance
     rhythmic: robustness-rhythmic
     time_constants: robustness-time-constants
-  coarse: {lo: 0.0, hi: 2.0, step: 0.1}
+  # From 0.1: a factor 0 of the time constants is tau = 0, which the reader refuses (tau > 0), also
+  # as a scheduled scale; every lower edge measured lies above 0.3 (pipeline/regress/baseline.yaml).
+  coarse: {lo: 0.1, hi: 2.0, step: 0.1}
   fine: 0.01                            # edges found by bisection to this step
   reference: 1.0                        # the unchanged factor: the range reported contains it
-  limit: {lo: 0.0, hi: 4.0}             # a range that reaches the scan's end is extended by coarse steps up to here
+  limit: {lo: 0.1, hi: 4.0}             # a range that reaches the scan's end is extended by coarse steps up to here
 
 # Thesis 4.2: the largest slope (degrees) that still walks, progressive and sudden, up and down.
 slopes:

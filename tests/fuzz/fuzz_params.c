@@ -15,6 +15,7 @@
 #include "load.h"
 #include "odeguard.h"
 #include "params.h"
+#include "schedule.h"
 #include "sim.h"
 #include "ynum.h"
 #include "ytree.h"
@@ -114,7 +115,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         tree_hash(root, hash);
         tg_params *p = calloc(1, sizeof *p);
         tg_registry *reg = calloc(1, sizeof *reg);
-        if (p && reg && params_bind(root, p, reg, &err) == 0) {
+        if (p && reg && params_bind(root, p, reg, &err) == 0 && schedule_check_values(root, p, reg, &err) == 0) {
             tg_sim *s = odeguard_create(p, reg, &err);
             if (!s && strstr(err.msg, "ODE refused")) {
                 fprintf(stderr, "fuzz_params: passed the checks, then %s\n", err.msg);

@@ -7,7 +7,9 @@
  * digest. Most changes of packed bytes keep the packing valid (a literal byte is still a
  * literal). The state is loaded into a simulation of one fixed run (TAGA_FUZZ_STATE_FILE, with
  * the sets below: a scheduled change at 0.05 s, CVODE's shadow for a history to replay) and, when
- * it loads, stepped and summarised under the ODE guard.
+ * it loads, stepped and summarised under the ODE guard; then into a run that changes what a
+ * state may take where it goes on (another dt, CVODE as the integrator, the filter, the ground,
+ * a contact radius, the states' definition, a change added at 0.25 s), the same way.
  *
  * Seeds: with TAGA_FUZZ_STATE_SEEDS=DIR the target first runs that simulation and writes its
  * states at a few times into DIR, as inputs (make fuzz does this before fuzzing).
@@ -35,9 +37,9 @@
 #define FUZZ_STEPS 20
 #define FUZZ_VERSION "fuzz"
 
-static tg_params *params;
-static tg_registry *reg;
-static char *compat;
+static tg_params *params, *params2;
+static tg_registry *reg, *reg2;
+static char *compat, *compat2;
 
 static void seal(const unsigned char *data, size_t n, unsigned char *out)
 {
@@ -103,8 +105,41 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
         exit(1);
     }
     yt_free(root);
+    char *changed[] = { "schedule=[{name: scale, at: {time: 0.05}, action: scale, group: feedback, factor: 1.3}, "
+                        "{name: more, at: {time: 0.25}, action: scale, group: rhythmic, factor: 1.1}]",
+                        "numerics.cpg_shadow=cvode",
+                        "run.duration=0.3", "numerics.dt=0.0002", "numerics.cpg_integrator=cvode",
+                        "numerics.angular_velocity_filter.alpha=0.5", "world.ground.mu=3.0",
+                        "contacts.r_heel.radius=0.01", "global_states.definition=eq4.4" };
+    root = load_layers(1, files, (int)(sizeof changed / sizeof changed[0]), changed, &err);
+    params2 = calloc(1, sizeof *params2);
+    reg2 = calloc(1, sizeof *reg2);
+    if (!root || !params2 || !reg2 || params_bind(root, params2, reg2, &err) || !(compat2 = snapshot_compat_text(root))) {
+        fprintf(stderr, "fuzz_state: the changed run: %s\n", err.msg);
+        exit(1);
+    }
+    yt_free(root);
     if (getenv("TAGA_FUZZ_STATE_SEEDS")) write_seeds(getenv("TAGA_FUZZ_STATE_SEEDS"));
     return 0;
+}
+
+/* Load the sealed file into a new simulation of p and, when it loads, step and summarise it. */
+static void load_and_step(const unsigned char *file, size_t n, const tg_params *p, tg_registry *r, const char *text)
+{
+    yt_error err = { { 0 } };
+    tg_sim *s = odeguard_create(p, r, &err);
+    if (!s) return;
+    snapshot_info info = { FUZZ_VERSION, text, NULL, 0, 0 };
+    snapshot_loaded ld;
+    if (snapshot_load_bytes("fuzz.state", file, n, s, &info, &ld, &err) == 0) {
+        int over = ld.over;
+        for (int i = 0; i < FUZZ_STEPS && !over && s->step < lround(p->duration / p->dt); i++)
+            over = odeguard_step(s);
+        outcome_finish(s);
+        json_decref(summary_json(s));
+        free(ld.trace);
+    }
+    sim_destroy(s);
 }
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
@@ -113,23 +148,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     unsigned char *file = malloc(n);
     if (!file) return 0;
     seal(data, size, file);
-    yt_error err = { { 0 } };
-    tg_sim *s = odeguard_create(params, reg, &err);
-    if (!s) {
-        free(file);
-        return 0;
-    }
-    snapshot_info info = { FUZZ_VERSION, compat, NULL, 0, 0 };
-    snapshot_loaded ld;
-    if (snapshot_load_bytes("fuzz.state", file, n, s, &info, &ld, &err) == 0) {
-        int over = ld.over;
-        for (int i = 0; i < FUZZ_STEPS && !over && s->step < lround(params->duration / params->dt); i++)
-            over = odeguard_step(s);
-        outcome_finish(s);
-        json_decref(summary_json(s));
-        free(ld.trace);
-    }
-    sim_destroy(s);
+    load_and_step(file, n, params, reg, compat);
+    load_and_step(file, n, params2, reg2, compat2);
     free(file);
     return 0;
 }
