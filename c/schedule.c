@@ -9,8 +9,10 @@
  *   force    an external force at a point of a segment, for `duration` seconds
  *   add_mass a mass at a segment's centre of mass (its weight follows from g)
  * Paths are resolved through the registry the parameter binder fills: any number of the
- * files can change, except those that only matter at the start (initial, numerics, run,
- * outcome, and a segment's own mass: use add_mass).
+ * files can change, except those that only matter at the start (initial, numerics but the
+ * filter's alpha, run, outcome, and a segment's own mass: use add_mass). A contact point's
+ * radius changes its ODE sphere too. (dt, the integrators and the modes change where a run goes
+ * on from a state: snapshot.c.)
  */
 #include "schedule.h"
 
@@ -36,6 +38,7 @@ typedef struct {
     target *tg;
     size_t ntg, captg;
     int neural;       /* it changes a coefficient of the rhythm generator (neurons.*) */
+    int radii;        /* it changes a contact point's radius (its ODE sphere follows) */
     double mass_base; /* add_mass: the body's mass when it fired */
 } sched_state;
 
@@ -48,6 +51,7 @@ struct tg_schedule {
 static int forbidden(const char *path)
 {
     static const char *fixed[] = { "initial", "numerics", "run", "outcome", "segments", "model", NULL };
+    if (!strcmp(path, "numerics.angular_velocity_filter.alpha")) return 0; /* read at every step */
     for (int i = 0; fixed[i]; i++) {
         size_t n = strlen(fixed[i]);
         if (!strncmp(path, fixed[i], n) && (path[n] == '.' || !path[n])) return 1;
@@ -123,6 +127,8 @@ int schedule_init(tg_sim *s, yt_error *err)
             if (c->group ? (e->group & c->group) != 0 : under(e->path, c->path)) {
                 if (add_targets(s, st, e, err)) return -1;
                 st->neural |= under(e->path, "neurons");
+                size_t n = strlen(e->path);
+                st->radii |= under(e->path, "contacts") && n > 7 && !strcmp(e->path + n - 7, ".radius");
             }
         }
         if (st->ntg == 0) {
@@ -161,7 +167,7 @@ void schedule_apply(tg_sim *s)
 {
     const tg_params *p = s->p;
     if (!s->schedule) return;
-    int neural = 0;
+    int neural = 0, radii = 0;
     for (int i = 0; i < p->nsched; i++) {
         const tg_sched *c = &p->sched[i];
         sched_state *st = &s->schedule->st[i];
@@ -198,6 +204,7 @@ void schedule_apply(tg_sim *s)
         }
         if (c->action == SCH_ADD_MASS) set_mass(s, c->point.seg, st->mass_base + f * c->value);
         neural |= st->neural;
+        radii |= st->radii;
         if (f >= 1) {
             st->done = 1;
             if (c->ramp > 0) sim_event(s, "schedule_end", "%s", c->name);
@@ -207,6 +214,7 @@ void schedule_apply(tg_sim *s)
         cpg_build(s->p, &s->cpg);
         s->cpg_changed = 1;
     }
+    for (int c = 0; radii && c < p->ncontact; c++) dGeomSphereSetRadius(s->contact_geom[c], p->contact[c].radius);
 }
 
 void schedule_forces(tg_sim *s)

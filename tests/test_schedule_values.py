@@ -51,3 +51,20 @@ def test_allowed_changes_and_groups_still_run(run_taga):
     assert r.code == 0, r.stderr
     h = run_taga("resolve", PUBLISHED, "--set", ok, "--hash")
     assert h.code == 0, h.stderr
+
+
+def test_a_scheduled_contact_radius_and_filter_alpha_act(run_taga):
+    """contacts.*.radius moves its ODE sphere, the filter's alpha is read at every step: each
+    scheduled changes the walk, as the same value from the start would."""
+    model = ROOT / "params/models/taga1995-thesis-corrected.yaml"
+    base = run_taga("run", model, "--duration", "1.5", "--no-trace", out="base")
+    assert base.code == 0, base.stderr
+    for name, path, value in (("radius", "contacts.r_heel.radius", "0.02"),
+                              ("alpha", "numerics.angular_velocity_filter.alpha", "0.5")):
+        sched = f"schedule=[{{name: c, at: {{time: 0.0}}, action: set, path: {path}, value: {value}}}]"
+        by_schedule = run_taga("run", model, "--duration", "1.5", "--no-trace", "--set", sched, out=f"s-{name}")
+        from_start = run_taga("run", model, "--duration", "1.5", "--no-trace", "--set", f"{path}={value}",
+                              out=f"f-{name}")
+        assert by_schedule.code == 0 and from_start.code == 0, (by_schedule.stderr, from_start.stderr)
+        assert by_schedule.summary["distance"] != base.summary["distance"], name
+        assert by_schedule.summary["distance"] == pytest.approx(from_start.summary["distance"], abs=1e-9), name
