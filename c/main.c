@@ -31,7 +31,8 @@
 static const char *USAGE =
     "usage: taga run FILE... [--set PATH=VALUE]... [--duration S] [--out DIR] [--trace-every S]\n"
     "                        [--no-trace | --trace-columns LIST] [--no-sync] [--quiet | --progress]\n"
-    "                        [--save-state FILE [--save-state-at T|change]] [--load-state FILE]\n"
+    "                        [--save-state FILE [--save-state-at T|change]] [--load-state FILE\n"
+    "                        [--trace-from-state]]\n"
     "                        [--dump FILE]\n"
     "       taga floquet FILE... [--set PATH=VALUE]... [--duration S] [--at T] [--eps E] [--phases K]\n"
     "                            --out DIR [--quiet]\n"
@@ -98,7 +99,19 @@ static const char *HELP =
     "                      scheduled changes that had not fired (at, value, factor, ramp, ...),\n"
     "                      outcome.measure.horizon and outcome.stop_when_converged: a run that\n"
     "                      the early stop ended goes on from its end when this run's rule would\n"
-    "                      not have stopped it there (a sweep's run continued into a longer one)\n"
+    "                      not have stopped it there (a sweep's run continued into a longer one).\n"
+    "                      It may also change, from the state's time on: numerics.dt,\n"
+    "                      cpg_integrator, cpg_substeps, cpg_shadow, cvode.*,\n"
+    "                      angular_velocity_filter.*; world.gravity, world.ground.k, b, mu;\n"
+    "                      contacts.*.radius; global_states.definition; global_angle.sensed,\n"
+    "                      per_state_from, per_state.*; add scheduled changes after the state's\n"
+    "                      (firing after its time or place); and hold other initial.*,\n"
+    "                      neurons.initial, model.* and start-up corrections that have ended (a\n"
+    "                      state of another model file with the same bodies). Such a run is\n"
+    "                      judged from the state's time and traces from it (summary.json\n"
+    "                      state_loaded.changed); anything else is refused, naming its path\n"
+    "  --trace-from-state  with --load-state: write trace.csv from the state's time on (for a\n"
+    "                      state saved without its trace)\n"
     "\n"
     "floquet options:\n"
     "  --at T              look for the section after t = T s (default outcome.measure.settle_time);\n"
@@ -134,7 +147,7 @@ typedef struct {
     char **owned; /* the sets this parser wrote, freed with the options */
     int nowned;
     const char *out;
-    int trace, quiet, progress, sources, help, hash, numbers, nosync;
+    int trace, quiet, progress, sources, help, hash, numbers, nosync, trace_from_state;
     const char *save_state, *load_state;
     const char *hash_each;     /* resolve --hash-each FILE: one hash per line of extra sets */
     const char *trace_columns; /* --trace-columns LIST, NULL: every column */
@@ -163,7 +176,7 @@ static int bad(const char *fmt, const char *arg)
 
 enum { OPT_SET = 256, OPT_DURATION, OPT_TRACE_EVERY, OPT_OUT, OPT_NO_TRACE, OPT_NO_SYNC, OPT_QUIET, OPT_PROGRESS, OPT_SOURCES,
        OPT_HASH, OPT_NUMBERS, OPT_SAVE_STATE, OPT_SAVE_STATE_AT, OPT_LOAD_STATE, OPT_AT, OPT_EPS, OPT_PHASES,
-       OPT_TRACE_COLUMNS, OPT_HASH_EACH, OPT_DUMP };
+       OPT_TRACE_COLUMNS, OPT_HASH_EACH, OPT_DUMP, OPT_TRACE_FROM_STATE };
 
 static const struct option LONG_OPTS[] = {
     { "set", required_argument, NULL, OPT_SET },
@@ -183,6 +196,7 @@ static const struct option LONG_OPTS[] = {
     { "save-state", required_argument, NULL, OPT_SAVE_STATE },
     { "save-state-at", required_argument, NULL, OPT_SAVE_STATE_AT },
     { "load-state", required_argument, NULL, OPT_LOAD_STATE },
+    { "trace-from-state", no_argument, NULL, OPT_TRACE_FROM_STATE },
     { "at", required_argument, NULL, OPT_AT },
     { "eps", required_argument, NULL, OPT_EPS },
     { "phases", required_argument, NULL, OPT_PHASES },
@@ -235,6 +249,7 @@ static int parse_args(int argc, char **argv, opts *o)
         case OPT_TRACE_COLUMNS: o->trace_columns = optarg; break;
         case OPT_DUMP: o->dump = optarg; break;
         case OPT_NO_SYNC: o->nosync = 1; break;
+        case OPT_TRACE_FROM_STATE: o->trace_from_state = 1; break;
         case OPT_QUIET: o->quiet = 1; break;
         case OPT_PROGRESS: o->progress = 1; break;
         case OPT_SOURCES: o->sources = 1; break;
@@ -289,6 +304,8 @@ static int parse_args(int argc, char **argv, opts *o)
     if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
     if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
     if (o->nosync && strcmp(o->cmd, "run")) return bad("--no-sync is an option of run, not %s", o->cmd);
+    if (o->trace_from_state && !o->load_state)
+        return bad("--trace-from-state goes with --load-state (the trace then starts at the state's time)%s", "");
     if (o->hash_each && (strcmp(o->cmd, "resolve") || o->numbers))
         return bad("--hash-each is an option of resolve (with or without --hash), not of %s or with --numbers", o->cmd);
     if (o->trace_columns && strcmp(o->cmd, "run")) return bad("--trace-columns is an option of run, not %s", o->cmd);
@@ -465,11 +482,11 @@ static int load_state(const opts *o, tg_sim *s, const snapshot_info *info, snaps
     yt_error err = { { 0 } };
     const char *why = NULL;
     if (snapshot_load(o->load_state, s, info, ld, &err)) why = err.msg;
-    else if (o->trace && !ld->has_trace && !ld->changes)
+    else if (o->trace && !ld->has_trace && !ld->changes && !o->trace_from_state)
         why = "--load-state: the state's run wrote no trace.csv, so this one cannot write the whole trace: "
               "load it with --no-trace, or save the state from a run with a trace (a run that changes "
-              "something where it goes on writes its trace from the state's time)";
-    if (!why && o->trace && !ld->changes) {
+              "something where it goes on, or --trace-from-state, writes its trace from the state's time)";
+    if (!why && o->trace && !ld->changes && !o->trace_from_state) {
         size_t hl = 0;
         char *h = output_trace_header_text(s->model, &hl);
         if (!h || ld->trace_len < hl || memcmp(h, ld->trace, hl))
@@ -647,7 +664,7 @@ static int cmd_run(const opts *o)
     long nsteps = lround(p->duration / p->dt);
     long progress_k = lround(1.0 / p->dt);
     long save_k = o->save_at >= 0 ? lround(o->save_at / p->dt) : -1;
-    if (o->load_state && !ld.changes) output_trace_raw(&out, ld.trace, ld.trace_len);
+    if (o->load_state && !ld.changes && !o->trace_from_state) output_trace_raw(&out, ld.trace, ld.trace_len);
     else { /* from the start, or from a state where this run changes something: from its time */
         output_trace_header(&out, p);
         output_trace_row(&out, s);
