@@ -524,13 +524,15 @@ def same_results(a: dict | None, b: dict | None) -> bool | None:
 
 
 def global_angle_section(R: Results) -> Part:
-    """Section 6, the global-angle variants (4.5): does each reach and keep a stable gait?"""
+    """Section 6, the global-angle variants (4.5): does each reach and keep a stable gait? From the
+    start as the thesis ran them, and from the converged cycle where the config has it."""
     rows = []
-    for scen in ("steady", "states-without-phi", "no-global-angle"):
+    for scen in ("steady", "states-without-phi", "no-global-angle", "states-without-phi-cycle", "no-global-angle-cycle"):
         s = R.run(scen)
         if s:
             rows.append({"scenario": scen, "outcome": s.get("outcome"), "speed": s.get("mean_speed"),
-                         "period": s.get("stride_period"), "in_order": s.get("states_in_order"), "stable": s.get("stable")})
+                         "period": s.get("stride_period"), "in_order": s.get("states_in_order"), "stable": s.get("stable"),
+                         "start": "the cycle state" if s.get("state_loaded") else "Appendix K (the thesis's protocol)"})
     # 4.5: "the system is able to reach and maintain stable gait" without the global angle (Fig. 4.18, a 10 s
     # run): the stable rule when it can judge the run; a run shorter than its horizon, by what Fig. 4.18 shows:
     # it walks to the end of the run with its global states in order
@@ -562,25 +564,50 @@ def timestep_claim(rows: list[dict], dts: list[float]) -> tuple[dict, dict]:
     return {"per_body": lp, "world": lw}, check
 
 
-def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
-    """Section 6, time step and gravity mode (4.6, 3.6.1)."""
-    tcfg = cfg["timestep"]
-    rows = []
+def timestep_rows(R: Results, cfg: dict, scenario: str) -> list[dict]:
+    """The time-step sweep's runs of one scenario: per step and gravity mode, what it did. From the
+    cycle state, `after` is the seconds it lasted after the state's time and `stable` its verdict."""
+    tcfg, rows = cfg["timestep"], []
     for d in tcfg["dt"]:
         for g in tcfg["gravity"]:
             key = naming.encode({"dt": d, "gravity": g})
-            s = R.run(tcfg["scenario"], key)
+            s = R.run(scenario, key)
             if not s:
                 continue
+            t0 = (s.get("state_loaded") or {}).get("time") or 0.0
             rows.append({"dt": d, "gravity": g, "outcome": s.get("outcome"), "survived": survived(s),
+                         "after": survived(s) - t0, "stable": s.get("stable"),
                          "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key,
-                         "duration": s.get("duration")})
+                         "period": s.get("stride_period"), "duration": s.get("duration")})
+    return rows
+
+
+def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
+    """Section 6, time step and gravity mode (4.6, 3.6.1): from Appendix K as the thesis ran it,
+    and from the converged cycle (config timestep.cycle_scenario)."""
+    tcfg = cfg["timestep"]
+    rows = timestep_rows(R, cfg, tcfg["scenario"])
+    scenarios = pconfig.timestep_scenarios(cfg)
+    cycle_rows = timestep_rows(R, cfg, scenarios[1]) if len(scenarios) > 1 else []
+    walking = [r["dt"] for r in cycle_rows if r["stable"] is True]
+    cycle_range = {"lo": min(walking), "hi": max(walking)} if walking else None
+    ref = next((r for r in cycle_rows if abs(r["dt"] - 1.3e-4) < 1e-12 and r["gravity"] == "per_body"), None)
+    for r in cycle_rows:  # the gait's change against the thesis's 0.13 ms, from the cycle
+        r["speed_change"] = (r["speed"] / ref["speed"] - 1) if ref and ref.get("speed") and r.get("speed") else None
     pairs = [same_results(R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "per_body"})),
                           R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "world"}))) for d in tcfg["dt"]]
     pairs = [x for x in pairs if x is not None]
     same = {"compared": len(pairs), "same": sum(pairs)}  # time steps at which both gravity modes gave the same run
-    part = Part(context={"timestep_rows": rows, "gravity_modes_same": same},
-                numbers={"timestep": rows, "gravity_modes_same": same})
+    part = Part(context={"timestep_rows": rows, "gravity_modes_same": same, "timestep_cycle_rows": cycle_rows,
+                         "timestep_cycle_range": cycle_range},
+                numbers={"timestep": rows, "gravity_modes_same": same, "timestep_cycle": cycle_rows,
+                         "timestep_cycle_stable_range": cycle_range})
+    if cycle_rows:
+        part.checks.append({"claim": "From its converged cycle the walker keeps walking at every time step of the sweep",
+                            "section": "4.6", "measure": f"stable at {len(walking)} of {len(cycle_rows)} (time step, gravity "
+                            f"mode) pairs from the cycle state" + (f", {cycle_range['lo'] * 1e3:g} to {cycle_range['hi'] * 1e3:g} ms"
+                                                                   if cycle_range else ""),
+                            "verdict": len(walking) == len(cycle_rows)})
     if not rows:
         return part
     figs.add("timestep", F.timestep(rows, figs.dir / "fig4_20_timestep.png", "Time step and gravity mode (Figs. 3.6, 4.20)"))
@@ -673,10 +700,22 @@ def gait_section(R: Results, cfg: dict, figs: Figures) -> Part:
     return Part(context=d["context"], numbers=d["numbers"])
 
 
+def cycle_section(R: Results, cfg: dict, ref: dict) -> Part:
+    """The converged cycle chapter 4 starts from (pipeline/taga/cycle.py): its time, the phase of
+    its stride, the gait there, and the global angle's means per state beside the thesis's."""
+    info = load(R.res / "cycle" / "cycle.json") if pconfig.cycle_at(cfg) is not None else None
+    per = (info or {}).get("per_state") or {}
+    thesis = {k: list(ref["per_state"][k]) * 2 for k in ("phi", "dphi")}  # thesis 4.5 (report/reference.yaml)
+    return Part(context={"cycle": info, "cycle_thesis_per_state": thesis},
+                numbers={"cycle": None if not info else {k: info.get(k) for k in (
+                    "time", "converged_at", "phase", "strike_before", "mean_speed", "stride_period")} | {"per_state": per}})
+
+
 def section_table(cfg: dict, ref: dict, model: str) -> list[tuple[str, Callable[[Results, Figures], Part]]]:
     """Every section by name, with the function that computes its part, in the order of the
     report and of numbers.json."""
-    return [("walkers", lambda R, figs: walkers_section(R, cfg, figs)),
+    return [("cycle", lambda R, figs: cycle_section(R, cfg, ref)),
+            ("walkers", lambda R, figs: walkers_section(R, cfg, figs)),
             ("steady", lambda R, figs: steady_section(R, ref, figs)),
             ("gait", lambda R, figs: gait_section(R, cfg, figs)),
             ("robustness", lambda R, figs: robustness_section(R, ref, cfg, figs)),

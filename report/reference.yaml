@@ -10,6 +10,9 @@ robustness:
   impedance:      {section: "4.7.3", what: "impedance parameters", thesis: [0.60, 1.20], taga: [0.80, 1.50], taga1: [0.80, 1.50]}
   rhythmic:       {section: "4.7.4", what: "rhythmic force controller (p_1..p_18)", thesis: [0.50, 1.15], taga: [0.90, 1.10], taga1: [0.90, 1.10]}
   time_constants: {section: "4.7.5", what: "neuron time constants (tau, tau')", thesis: [0.95, 1.10], taga: [0.90, 1.10], taga1: [0.90, 1.10]}
+# Thesis 4.5: the mean global angle and its rate per global state in its steady walking, the
+# symmetric states averaged (sg1 = sg4, sg2 = sg5, sg3 = sg6), rad and rad/s.
+per_state: {section: "4.5", phi: [1.7193, 1.4738, 1.7434], dphi: [1.3358, 1.2488, 1.1757]}
 steady:
   time_step_ms: {section: "4.1", thesis: 0.13}
   stick_every_s: {section: "4.1", thesis: 0.09}   # the spacing of the thesis's stick figures

@@ -298,8 +298,8 @@ def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_
     checked = 0
     for summary in sorted(quick.glob("runs/*/*/summary.json")):
         scenario, key = summary.parent.parent.name, summary.parent.name
-        if not pconfig.prefix_state(cfg, scenario, key):
-            continue
+        if not pconfig.prefix_state(cfg, scenario, key) or pconfig.loads_cycle(cfg, scenario):
+            continue  # a cycle.load scenario starts from the cycle state by design: not a run from t = 0
         assert "refused" not in (summary.parent / "run.log").read_text()
         if checked >= 2:
             continue

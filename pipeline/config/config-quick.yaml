@@ -7,11 +7,13 @@ extra_sets:
 traced:
   steady: [default]
   timestep: ["*"]
+  timestep-cycle: ["*"]
   push-forward: [default]
+cycle: {at: 15.0, load: [timestep-cycle]}   # the corrected thesis walker converges by 15 s
 single: [steady, push-forward, added-weight]
 gait: {scenario: steady, duration: 6.0, trace_every: 0.0005}   # the card's section, on a short run
 stable: {rule: horizon, horizon: 3.0, stop_early: true, confirm: 9.0, confirm_steps: 2}   # 3 s: a few strides for the states-in-order check
-pushmap: {scenario: push-phase, phases: 2, step: 250.0, max: 500.0, fine: 125.0, after: 12.0, base_duration: 20.0,
+pushmap: {scenario: push-phase, phases: 2, step: 250.0, max: 500.0, fine: 125.0, after: 15.0, base_duration: 18.0,
           verdict: 250.0}
 floquet: {duration: 20.0, eps: [0.5, 1.0], phases: 1, agree: 0.1}
 robustness:
@@ -36,6 +38,7 @@ gravity:
   reference: 9.81
 timestep:
   scenario: timestep
+  cycle_scenario: timestep-cycle
   dt: [1.3e-4, 5.0e-4]
   gravity: [per_body, world]
 integrators:

@@ -26,6 +26,20 @@ run_timeout_s: 600
 # for bit as runs from t = 0, which `prefixes: false` gives.
 prefixes: true
 
+# Chapter 4 on the walker's limit cycle, not its start-up. Rule `cycle` runs the unchanged walk
+# (the steady scenario) to `at` s and saves its state there (results/cycle/cycle.state, with
+# cycle.json: its time, the phase of its stride, the gait); the walk's gait must have converged by
+# then (the limit-cycle rule, c/README.md "The limit cycle"), else the pipeline stops. Every
+# scheduled change of chapter 4 (robustness, slopes, gravity, pushes, added weight) fires at `at`
+# and its runs go on from that state (the same runs as from t = 0: the state only saves the time);
+# the `load` scenarios (the time step, the global-angle ablations) start from it with their own
+# numerics or states (the state is their input). The corrected thesis walker converges at 14.4 s.
+# The thesis's own protocol, from Appendix K (the first walk 4.1, the ablations 4.5, the time
+# step 4.6), stays in the scenario files: the report shows both.
+cycle:
+  at: 20.0
+  load: [timestep-cycle, states-without-phi-cycle, no-global-angle-cycle]
+
 # Runs per pipeline job (pipeline/taga/batch.py): each step of the plan (a sweep's coarse grid or
 # its refinement, the single runs, ...) is dealt to ceil(runs / batch_size) jobs, and to at least
 # batch_jobs of them when it has that many runs, so that the cores share even a small step. Each
@@ -83,11 +97,14 @@ model_sets:
 traced:
   steady: [default]
   timestep: ["*"]
+  timestep-cycle: ["*"]
   push-forward: [default]
   push-backward: [default]
   added-weight: [default]
   states-without-phi: [default]
   no-global-angle: [default]
+  states-without-phi-cycle: [default]
+  no-global-angle-cycle: [default]
   slope-progressive-up: [value=0.0349066]
   slope-sudden-up: [value=0.0349066]
   gravity-increase: [default]
@@ -100,7 +117,8 @@ trace_every: 0.01
 gait: {scenario: steady, duration: 20.0, trace_every: 0.0005}
 
 # Thesis 4.1, 4.4, 4.5: single runs.
-single: [steady, push-forward, push-backward, added-weight, states-without-phi, no-global-angle]
+single: [steady, push-forward, push-backward, added-weight, states-without-phi, no-global-angle,
+         states-without-phi-cycle, no-global-angle-cycle]
 
 # Thesis 4.7.1-4.7.5: the factor of each group, a coarse grid and then 1 % steps at every edge.
 robustness:
@@ -148,8 +166,8 @@ pushmap:
   step: 100.0
   max: 500.0
   fine: 5.0
-  after: 12.0
-  base_duration: 20.0   # the corrected thesis walker converges at 14.4 s: the map needs a whole stride after
+  after: 20.0           # cycle.at: the pushes start from the cycle state (its stride's phases after it)
+  base_duration: 23.0   # the unpushed walk to a whole stride after `after`
   verdict: 200.0
 
 # Issue 13, item 2: the Floquet multipliers of the steady gait (`taga floquet`) at each of these
@@ -164,7 +182,8 @@ floquet:
 
 # Thesis 4.6 and 3.6.1 (Figs. 4.20, 3.6): time steps (s) with both gravity modes.
 timestep:
-  scenario: timestep
+  scenario: timestep              # the thesis's protocol: 10 s from Appendix K
+  cycle_scenario: timestep-cycle  # from the converged cycle (cycle.at), judged 30 s on
   dt: [5.0e-5, 8.0e-5, 1.0e-4, 1.3e-4, 2.0e-4, 3.0e-4, 5.0e-4, 1.0e-3, 2.0e-3]
   gravity: [per_body, world]
 

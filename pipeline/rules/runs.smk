@@ -65,3 +65,28 @@ rule prefix:
     shell:
         "{TAGA} run {input.model} {input.scenario} {params.sets} --no-trace --quiet --out {params.out} "
         "--save-state {output.state} --save-state-at change 2> {log} || : > {output.state}"
+
+
+# The walker's converged cycle (config `cycle`, pipeline/taga/cycle.py): the unchanged walk to
+# cycle.at, saved there; it fails when the gait has not converged by then. The runs whose change
+# fires at cycle.at go on from it (the same runs as from t = 0), the `cycle.load` scenarios start
+# from it with their own numerics or states.
+rule cycle:
+    input:
+        scenario="params/scenarios/steady.yaml",
+        model=CFG["model"],
+        models=MODEL_CHAIN,
+        taga=TAGA,
+    output:
+        state=pconfig.cycle_files(CFG)[0],
+        info=pconfig.cycle_files(CFG)[1],
+    params:
+        content=lambda w: stamps.cycle_content(CFG),
+        out=f"{RES}/cycle",
+    log:
+        f"{RES}/cycle/cycle.log",
+    resources:
+        mem_mb=300,
+        runtime=10,
+    shell:
+        "{PY} -m pipeline.taga.cycle --out {params.out} {VALIDATE} 2> {log}"

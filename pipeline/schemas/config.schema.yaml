@@ -72,6 +72,14 @@ properties:
   results: {type: string, minLength: 1, description: "the results folder"}
   run_timeout_s: {type: number, exclusiveMinimum: 0, description: "seconds a run may take, a number > 0"}
   prefixes: {type: boolean, description: "true or false"}
+  cycle:
+    type: object
+    additionalProperties: false
+    required: [at, load]
+    description: "chapter 4 on the converged cycle: the unchanged walk saved at `at` s (rule cycle), every scheduled change fired there, the `load` scenarios started from it"
+    properties:
+      at: {type: number, exclusiveMinimum: 0, maximum: 600, description: "seconds, > 0 and at most 600: the cycle state's time, where every scheduled change fires"}
+      load: {$ref: "#/$defs/scenarios"}
   batch_size: {$ref: "#/$defs/whole1"}
   batch_jobs: {$ref: "#/$defs/whole1"}
   axes:
@@ -208,6 +216,7 @@ properties:
     required: [scenario, dt, gravity]
     properties:
       scenario: {$ref: "#/$defs/scenario"}
+      cycle_scenario: {$ref: "#/$defs/scenario"}
       dt:
         type: array
         items: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: "a time step in seconds, > 0 and <= 0.05"}

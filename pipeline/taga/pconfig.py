@@ -232,9 +232,15 @@ def gravity_coarse(c: dict, sweep: str) -> list[str]:
     return sweep_runs(c, "gravity", sweep, grid(**c["gravity"]["sweeps"][sweep]["coarse"]))
 
 
+def timestep_scenarios(c: dict) -> list[str]:
+    """The time-step sweep's scenarios: the thesis's protocol, then from the cycle (if any)."""
+    t = c["timestep"]
+    return [t["scenario"]] + ([t["cycle_scenario"]] if t.get("cycle_scenario") and c.get("cycle") else [])
+
+
 def timestep_runs(c: dict) -> list[str]:
     t = c["timestep"]
-    return [run(t["scenario"], dt=d, gravity=g) for d in t["dt"] for g in t["gravity"]]
+    return [run(s, dt=d, gravity=g) for s in timestep_scenarios(c) for d in t["dt"] for g in t["gravity"]]
 
 
 def shadow_key(c: dict, substeps: int) -> str:
@@ -317,6 +323,34 @@ def trace_every(c: dict, scenario: str, key: str) -> str:
 JUDGED = ("run.duration", "outcome.measure.horizon", "outcome.stop_when_converged")
 
 
+# ---- chapter 4 on the converged cycle (config `cycle`) ------------------------------------------
+def cycle_at(c: dict) -> float | None:
+    """The cycle state's time, where every scheduled change of chapter 4 fires; None: no cycle."""
+    cy = c.get("cycle")
+    return float(cy["at"]) if cy else None
+
+
+def cycle_files(c: dict) -> tuple[str, str]:
+    """The cycle state and its description (rule cycle, pipeline/taga/cycle.py)."""
+    return f"{c['results']}/cycle/cycle.state", f"{c['results']}/cycle/cycle.json"
+
+
+def loads_cycle(c: dict, scenario: str) -> bool:
+    """A scenario that starts from the cycle state with its own numerics or states (config
+    `cycle.load`): the state is its input, not a shortcut."""
+    return bool(c.get("cycle")) and scenario in c["cycle"]["load"]
+
+
+def from_cycle(c: dict, scenario: str) -> bool:
+    """A scenario whose scheduled change fires at the cycle's time (it schedules one)."""
+    return cycle_at(c) is not None and bool(scenario_info(scenario)["schedule"]) and not loads_cycle(c, scenario)
+
+
+def cycle_sets(c: dict) -> list[tuple[str, Any]]:
+    """The --set values of the cycle run: the steady scenario as every run has it, to `at`."""
+    return [kv for kv in run_sets(c, "steady", "default") if kv[0] != "run.duration"] + [("run.duration", cycle_at(c))]
+
+
 def prefix_key(c: dict, scenario: str, key: str) -> str | None:
     """The key of the shared prefix a run starts from (`taga run --load-state`): its key without
     the axes that set a scheduled change (schedule.*), which cannot act before that change
@@ -333,8 +367,14 @@ def prefix_key(c: dict, scenario: str, key: str) -> str | None:
 
 
 def prefix_state(c: dict, scenario: str, key: str) -> list[str]:
-    """The state file of a run's prefix under the results folder, or [] (see prefix_key)."""
+    """The state file of a run's prefix under the results folder, or [] (see prefix_key): the
+    cycle state for a run of a `cycle.load` scenario (also traced), and for a run whose change
+    fires at the cycle's time and that sets nothing else (its prefix is the unchanged walk)."""
+    if loads_cycle(c, scenario):
+        return [cycle_files(c)[0]]
     pk = prefix_key(c, scenario, key)
+    if pk == "default" and from_cycle(c, scenario):
+        return [cycle_files(c)[0]]
     return [f"{c['results']}/prefix/{scenario}/{pk}.state"] if pk else []
 
 
@@ -387,10 +427,19 @@ def run_sets(c: dict, scenario: str, key: str) -> list[tuple[str, Any]]:
     info = scenario_info(scenario)
     judged = {"outcome.measure.stable_rule": st["rule"], "outcome.measure.horizon": st["horizon"]}
     duration = c["durations"].get(scenario)
-    if info["schedule"] and st["rule"] == "horizon" and st["stop_early"]:
-        judged["outcome.stop_when_converged"] = "true"
+    at = cycle_at(c)
+    if from_cycle(c, scenario) and not any(p.startswith("schedule.0.at") for p in paths):
+        # the change at the cycle's time, the run as long after it as the scenario's after its own
+        sets.append(("schedule.0.at", f"{{time: {yamltext.number(at)}}}"))
         base = duration if duration is not None else info["duration"]
         if base is not None:
+            duration = round(float(base) - float(info["at"] or 0.0) + at, 6)
+    if loads_cycle(c, scenario):  # judged from the state's time: the horizon after it
+        duration = round(at + float(st["horizon"]), 6)
+    if (info["schedule"] or loads_cycle(c, scenario)) and st["rule"] == "horizon" and st["stop_early"]:
+        judged["outcome.stop_when_converged"] = "true"
+        base = duration if duration is not None else info["duration"]
+        if base is not None and not loads_cycle(c, scenario):
             duration = round(float(base) + float(st["horizon"]), 6)
     sets += [(p, v) for p, v in judged.items() if p not in paths]
     if duration is not None and "run.duration" not in paths:
@@ -408,5 +457,8 @@ def scenario_info(scenario: str) -> dict:
             d = yamltext.load((ROOT / "params" / "scenarios" / f"{scenario}.yaml").read_text()) or {}
         except (OSError, yaml.YAMLError):
             d = {}
-        _SCEN[scenario] = {"schedule": bool(d.get("schedule")), "duration": (d.get("run") or {}).get("duration")}
+        sch = d.get("schedule") or []
+        at = (sch[0].get("at") or {}) if sch and isinstance(sch[0], dict) else {}
+        _SCEN[scenario] = {"schedule": bool(sch), "duration": (d.get("run") or {}).get("duration"),
+                           "at": at.get("time") if isinstance(at, dict) else None}
     return _SCEN[scenario]

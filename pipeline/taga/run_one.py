@@ -56,6 +56,9 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
     ap.add_argument("--load-state", type=Path, action="append", default=[],
                     help="start from this saved state (a sweep's run's end, the sweep's shared prefix); "
                          "given more than once, the first that exists and fits the run (an empty file: none)")
+    ap.add_argument("--require-state", action="store_true",
+                    help="the run starts from its --load-state (a cycle.load scenario), never from t = 0: a "
+                         "state missing or refused is a crashed run; its trace starts at the state's time")
     ap.add_argument("--save-state", type=Path, default=None,
                     help="save the run's state where it ends (for a longer run to go on from it)")
     a = ap.parse_args(argv)
@@ -71,13 +74,16 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
         save = ["--save-state", str(a.save_state)]
     for attempt in (1, 2):
         try:
-            for state in [*states, None]:
+            if a.require_state and not states:
+                raise TagaError(f"the state it starts from is missing or empty: {', '.join(map(str, a.load_state))}", code=2)
+            for state in [*states, *([] if a.require_state else [None])]:
                 try:
                     run(files, sets, out=a.out, trace=a.trace, timeout=a.timeout or None,
-                        extra=(["--load-state", str(state)] if state else []) + save)
+                        extra=(["--load-state", str(state)] + (["--trace-from-state"] if a.require_state and a.trace
+                                                                 else []) if state else []) + save)
                     break
                 except TagaError as e:
-                    if not state or e.code != 2:
+                    if not state or e.code != 2 or (a.require_state and state == states[-1]):
                         raise
                     # the state does not fit this run: the next one, or the whole run, the same result
                     print(f"run_one: {a.scenario} {a.key}: state {state} refused ({e}); "

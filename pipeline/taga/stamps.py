@@ -87,6 +87,13 @@ def content(cfg: dict, scenario: str, key: str) -> str:
     return f"{run_hash(cfg, scenario, key)} trace={trace}"
 
 
+def cycle_content(cfg: dict) -> str:
+    """What the cycle state is made of (rule cycle): the hashes of its two runs."""
+    files = (cfg["model"], "params/scenarios/steady.yaml")
+    sets = tuple((k, str(v)) for k, v in pconfig.cycle_sets(cfg))
+    return f"{file_hash(*files, sets)} {file_hash(*files, sets + (('run.trace_every', '0.005'),))}"
+
+
 def prefix_args(cfg: dict, scenario: str, pkey: str) -> str:
     """The --set arguments of a prefix run (the sweep's scenario with its own change values)."""
     return " ".join(shlex.quote(x) for x in set_args(pconfig.run_sets(cfg, scenario, pkey)))
@@ -103,6 +110,8 @@ def args(cfg: dict, scenario: str, key: str) -> str:
         out += ["--trace", "--trace-every", pconfig.trace_every(cfg, scenario, key)]
     for state in pconfig.confirm_states(cfg, scenario, key):  # the furthest first
         out += ["--load-state", state]
+    if pconfig.loads_cycle(cfg, scenario):  # the cycle state is the run's input: never from t = 0
+        out += ["--require-state"]
     for state in pconfig.end_state(cfg, scenario, key):
         out += ["--save-state", state]
     return " ".join(shlex.quote(x) for x in out)
