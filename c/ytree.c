@@ -83,18 +83,21 @@ int yt_seq_push(ynode *seq, ynode *value)
 }
 
 /* A mapping's keys in a hash table (open addressing), so that building a mapping of n keys,
- * refusing a key that appears twice, and merging one mapping into another take time linear in
- * their keys instead of quadratic (issue 22: 118,614 keys in a 1 MiB file took 444 s). The
- * table holds pointers to the keys' texts, which the mapping owns, and their indices. */
+ * refusing a key that appears twice, setting a path in it and merging one mapping into another
+ * take time linear in their keys instead of quadratic (issue 22: 118,614 keys in a 1 MiB file
+ * took 444 s; issue 29: a `set:` block of 88k new keys took 27 s in yt_set_path). Every mapping
+ * of YT_INDEX_MIN keys or more keeps one (ynode.index); it holds pointers to the keys' texts,
+ * which the mapping owns, and their indices. When memory for it runs out the mapping goes
+ * without (index NULL: searched key by key, the same answers, slower). */
 typedef struct {
     const char *key;
     size_t idx;
 } key_slot;
 
-typedef struct {
-    key_slot *slot; /* cap slots; a NULL key is empty */
+struct yt_keyindex {
+    key_slot *slot; /* cap slots (a power of 2); a NULL key is empty */
     size_t cap, n;
-} key_table;
+};
 
 static size_t key_hash(const char *k)
 {
@@ -103,16 +106,17 @@ static size_t key_hash(const char *k)
     return (size_t)(h ^ (h >> 32));
 }
 
-static void key_table_free(key_table *t)
+static void index_drop(ynode *map)
 {
-    free(t->slot);
-    t->slot = NULL;
-    t->cap = t->n = 0;
+    if (!map->index) return;
+    free(map->index->slot);
+    free(map->index);
+    map->index = NULL;
 }
 
-/* The index of key in t (1 and *idx), or 0 after adding it with index `idx` (*idx unchanged);
- * -1 when memory runs out. */
-static int key_table_add(key_table *t, const char *key, size_t *idx)
+/* Add key (with its index in the mapping) to t, growing it to twice its keys: 0, or -1 when
+ * memory runs out. The key must not be in t. */
+static int index_put(struct yt_keyindex *t, const char *key, size_t idx)
 {
     if ((t->n + 1) * 2 > t->cap) {
         size_t cap = t->cap ? 2 * t->cap : 16;
@@ -130,22 +134,54 @@ static int key_table_add(key_table *t, const char *key, size_t *idx)
         t->cap = cap;
     }
     size_t h = key_hash(key) & (t->cap - 1);
-    while (t->slot[h].key) {
-        if (!strcmp(t->slot[h].key, key)) {
-            *idx = t->slot[h].idx;
-            return 1;
-        }
-        h = (h + 1) & (t->cap - 1);
-    }
+    while (t->slot[h].key) h = (h + 1) & (t->cap - 1);
     t->slot[h].key = key;
-    t->slot[h].idx = *idx;
+    t->slot[h].idx = idx;
     t->n++;
     return 0;
+}
+
+/* The mapping's index made anew from its keys (none below YT_INDEX_MIN, or without memory). */
+static void index_rebuild(ynode *map)
+{
+    index_drop(map);
+    if (map->kind != YT_MAP || map->n < YT_INDEX_MIN) return;
+    struct yt_keyindex *t = calloc(1, sizeof *t);
+    if (!t) return;
+    map->index = t;
+    for (size_t i = 0; i < map->n; i++)
+        if (index_put(t, map->keys[i], i)) { index_drop(map); return; }
+}
+
+/* keys[n - 1] was just added to the mapping: into its index. */
+static void index_added(ynode *map)
+{
+    if (!map->index) {
+        if (map->n >= YT_INDEX_MIN) index_rebuild(map); /* also after a failure to build it */
+        return;
+    }
+    if (index_put(map->index, map->keys[map->n - 1], map->n - 1)) index_drop(map);
+}
+
+/* Append key (owned by the mapping from now on), its line and its value to a mapping with room
+ * for them (grow). */
+static void map_append(ynode *map, char *key, int line, ynode *item)
+{
+    map->keys[map->n] = key;
+    map->key_lines[map->n] = line;
+    map->items[map->n++] = item;
+    index_added(map);
 }
 
 int yt_index(const ynode *map, const char *key)
 {
     if (!map || map->kind != YT_MAP) return -1;
+    const struct yt_keyindex *t = map->index;
+    if (t) {
+        for (size_t h = key_hash(key) & (t->cap - 1); t->slot[h].key; h = (h + 1) & (t->cap - 1))
+            if (!strcmp(t->slot[h].key, key)) return (int)t->slot[h].idx;
+        return -1;
+    }
     for (size_t i = 0; i < map->n; i++)
         if (strcmp(map->keys[i], key) == 0) return (int)i;
     return -1;
@@ -168,9 +204,7 @@ int yt_map_put(ynode *map, const char *key, ynode *value)
     }
     char *k = grow(map) ? NULL : dup_text(key);
     if (!k) { yt_free(value); return -1; }
-    map->keys[map->n] = k;
-    map->key_lines[map->n] = value->line;
-    map->items[map->n++] = value;
+    map_append(map, k, value->line, value);
     return 0;
 }
 
@@ -186,6 +220,7 @@ int yt_remove(ynode *map, const char *key)
         map->key_lines[j - 1] = map->key_lines[j];
     }
     map->n--;
+    index_rebuild(map); /* the keys after it moved: a handful of removals per run */
     return 1;
 }
 
@@ -212,12 +247,8 @@ ynode *yt_clone(const ynode *n)
             yt_free(c);
             return NULL;
         }
-        if (n->kind == YT_MAP) {
-            c->keys[i] = key;
-            c->key_lines[i] = n->key_lines[i];
-        }
-        c->items[i] = item;
-        c->n++;
+        if (n->kind == YT_MAP) map_append(c, key, n->key_lines[i], item);
+        else c->items[c->n++] = item;
     }
     return c;
 }
@@ -229,6 +260,7 @@ void yt_free(ynode *n)
         yt_free(n->items[i]);
         if (n->kind == YT_MAP) free(n->keys[i]);
     }
+    index_drop(n);
     free(n->items);
     free(n->keys);
     free(n->key_lines);
@@ -316,17 +348,15 @@ static int anchor_ok(pstate *ps, const yaml_char_t *anchor, int line)
 
 static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int depth)
 {
-    key_table keys = { 0 }; /* a mapping's keys so far */
     for (;;) {
         yaml_event_t ev;
-        if (next_event(ps, &ev)) { key_table_free(&keys); yt_free(n); return NULL; }
-        if (ev.type == end) { yaml_event_delete(&ev); key_table_free(&keys); return n; }
+        if (next_event(ps, &ev)) { yt_free(n); return NULL; }
+        if (ev.type == end) { yaml_event_delete(&ev); return n; }
         if (n->kind == YT_MAP) {
             if (ev.type != YAML_SCALAR_EVENT) {
                 yt_fail(ps->err, "%s:%d: a mapping key must be a plain word", ps->origin,
                         (int)ev.start_mark.line + 1 + ps->line_offset);
                 yaml_event_delete(&ev);
-                key_table_free(&keys);
                 yt_free(n);
                 return NULL;
             }
@@ -335,22 +365,15 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
                 if (ev.data.scalar.tag)
                     yt_fail(ps->err, "%s:%d: a mapping key must be a plain word (no YAML tag)", ps->origin, kline);
                 yaml_event_delete(&ev);
-                key_table_free(&keys);
                 yt_free(n);
                 return NULL;
             }
             char *key = dup_text((const char *)ev.data.scalar.value);
             yaml_event_delete(&ev);
-            if (!key) { key_table_free(&keys); yt_free(n); return out_of_memory(ps->err); }
-            size_t at = n->n;
-            int seen = key_table_add(&keys, key, &at);
-            if (seen) {
-                if (seen > 0)
-                    yt_fail(ps->err, "%s:%d: key '%s' appears twice in the same mapping", ps->origin,
-                            kline, key);
-                else out_of_memory(ps->err);
+            if (!key) { yt_free(n); return out_of_memory(ps->err); }
+            if (yt_index(n, key) >= 0) { /* the mapping's index: constant time per key */
+                yt_fail(ps->err, "%s:%d: key '%s' appears twice in the same mapping", ps->origin, kline, key);
                 free(key);
-                key_table_free(&keys);
                 yt_free(n);
                 return NULL;
             }
@@ -360,13 +383,10 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
                 if (v) out_of_memory(ps->err);
                 free(key);
                 yt_free(v);
-                key_table_free(&keys);
                 yt_free(n);
                 return NULL;
             }
-            n->keys[n->n] = key;
-            n->key_lines[n->n] = kline;
-            n->items[n->n++] = v;
+            map_append(n, key, kline, v);
         } else {
             ynode *v = parse_node(ps, &ev, depth + 1);
             if (!v) { yt_free(n); return NULL; }
@@ -542,20 +562,11 @@ int yt_merge(ynode *dst, ynode *src)
 {
     if (dst->kind != YT_MAP || src->kind != YT_MAP) return 0;
     int rc = 0;
-    key_table keys = { 0 }; /* dst's keys, so that each of src's is found in constant time */
-    for (size_t i = 0; i < dst->n && !rc; i++) {
-        size_t at = i;
-        rc = key_table_add(&keys, dst->keys[i], &at) < 0 ? -1 : 0;
-    }
     for (size_t i = 0; i < src->n && !rc; i++) {
         ynode *sv = src->items[i];
         src->items[i] = NULL;
-        size_t at = dst->n;
-        int found = key_table_add(&keys, src->keys[i], &at);
-        if (found < 0) {
-            yt_free(sv);
-            rc = -1;
-        } else if (found) {
+        int at = yt_index(dst, src->keys[i]); /* dst's index: constant time per key */
+        if (at >= 0) {
             ynode *dv = dst->items[at];
             if (dv->kind == YT_MAP && sv->kind == YT_MAP) rc = yt_merge(dv, sv); /* consumes sv */
             else {
@@ -566,14 +577,10 @@ int yt_merge(ynode *dst, ynode *src)
             yt_free(sv);
             rc = -1;
         } else {
-            /* the table points at src's text of the key: dst takes it over */
-            dst->keys[dst->n] = src->keys[i];
+            map_append(dst, src->keys[i], sv->line, sv); /* dst takes src's text of the key over */
             src->keys[i] = NULL;
-            dst->key_lines[dst->n] = sv->line;
-            dst->items[dst->n++] = sv;
         }
     }
-    key_table_free(&keys);
     yt_free(src); /* with what a failure left unmerged */
     return rc;
 }

@@ -22,7 +22,11 @@ typedef struct ynode {
     char **keys;        /* YT_MAP: key of each child */
     int *key_lines;     /* YT_MAP: line of each key */
     struct ynode **items;
+    struct yt_keyindex *index; /* YT_MAP of YT_INDEX_MIN keys or more: its keys hashed, so that
+                                * yt_index takes constant time (ytree.c keeps it) */
 } ynode;
+
+#define YT_INDEX_MIN 8 /* a mapping with fewer keys is searched key by key */
 
 #define YT_ERR_LEN 1024
 /* Limits of a parameter file (or a --set value): its size in bytes and how deep lists and

@@ -141,8 +141,40 @@ static void set_blocks(void)
     free(reg);
 }
 
+/* A mapping's key index (ytree.c) answers as a search key by key would, through every change. */
+static int index_agrees(const ynode *m)
+{
+    for (size_t i = 0; i < m->n; i++)
+        if (yt_index(m, m->keys[i]) != (int)i) return 0;
+    return yt_index(m, "absent") == -1;
+}
+
+static void key_index(void)
+{
+    ynode *m = yt_new_map("t", 1), *o = yt_new_map("u", 1);
+    char k[32];
+    for (int i = 0; i < 100; i++) {
+        snprintf(k, sizeof k, "k%d", i);
+        CHECK(yt_map_put(m, k, yt_new_scalar("1", "t", i)) == 0);
+        if (i < 50) { snprintf(k, sizeof k, "k%d", 2 * i); CHECK(yt_map_put(o, k, yt_new_scalar("2", "u", i)) == 0); }
+        else { snprintf(k, sizeof k, "n%d", i); CHECK(yt_map_put(o, k, yt_new_scalar("3", "u", i)) == 0); }
+    }
+    CHECK(m->n == 100 && m->index != NULL && index_agrees(m));
+    CHECK(yt_map_put(m, "k7", yt_new_scalar("x", "t", 1)) == 0 && m->n == 100); /* replaced, not added */
+    CHECK(yt_remove(m, "k3") == 1 && m->n == 99 && yt_index(m, "k3") == -1 && index_agrees(m));
+    for (int i = 0; i < 95; i++) { snprintf(k, sizeof k, "k%d", i); yt_remove(m, k); }
+    CHECK(m->n == 5 && m->index == NULL && index_agrees(m)); /* below YT_INDEX_MIN: searched */
+    ynode *c = yt_clone(o);
+    CHECK(c && c->n == 100 && c->index != NULL && index_agrees(c));
+    CHECK(yt_merge(m, c) == 0); /* k95..k99 and 100 keys, k96 and k98 among them */
+    CHECK(m->n == 103 && index_agrees(m) && yt_index(m, "n77") >= 0 && yt_index(m, "k98") >= 0);
+    yt_free(m);
+    yt_free(o);
+}
+
 void tests_parser(void)
 {
+    run_test("parser: key index of a mapping", key_index);
     run_test("parser: set blocks and extends", set_blocks);
     run_test("parser: bad input messages", bad_inputs);
     run_test("parser: missing file", missing_file);

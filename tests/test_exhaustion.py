@@ -1,0 +1,33 @@
+"""Issue 29: resource exhaustion and ODE's failures. Inputs that once took time or memory out of
+all proportion to their size (a `set:` block of many keys, a re-sealed state that declares a
+huge unpacked size, `--hash-each` on an endless line) are refused or read in time linear in
+them; tags other than !!str are refused; an ODE failure inside a step is a result (exit 0,
+exploded), never an exit 1 from ODE's own clean-up."""
+from __future__ import annotations
+
+import subprocess
+
+from conftest import MODEL91
+
+KEYS = 75000  # about a 1 MiB file of `kL_N: 1` lines
+
+
+def _set_file(path, layer: int, n: int = KEYS) -> None:
+    lines = ["set:\n"] + [f"  k{layer}_{i}: 1\n" for i in range(n)]
+    path.write_text("".join(lines))
+    assert path.stat().st_size <= 1 << 20
+
+
+def test_set_block_of_many_new_keys_is_linear(taga, tmp_path):
+    """Each key of a `set:` block is a new key of the root mapping: yt_set_path searched it key
+    by key (88k keys: 27 s). Four such layers make 300k keys, 16 times that if it were still
+    quadratic (minutes); with the mapping's key index they take about a second. The timeout is a
+    hang guard that the quadratic search would pass only at 1 layer."""
+    files = []
+    for layer in range(4):
+        f = tmp_path / f"set{layer}.yaml"
+        _set_file(f, layer)
+        files.append(str(f))
+    r = subprocess.run([str(taga), "check", str(MODEL91), *files], capture_output=True, text=True, timeout=120)
+    assert r.returncode == 2, r.stderr
+    assert "k0_0: unknown key" in r.stderr
