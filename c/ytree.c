@@ -395,15 +395,15 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
     }
 }
 
-/* The YAML tags a parameter file may carry: !!str (or the non-specific !) makes a value text,
- * as quotes do; !!map and !!seq change nothing. Anything else (!!float, !!binary, !!set,
- * local tags) the two readers would not read alike. */
-static int tag_ok(pstate *ps, const yaml_char_t *tag, const char *want, int line)
+/* The one YAML tag a parameter file may carry: !!str on a single value makes it text, as quotes
+ * do (README, "Parameter files"). Every other tag is refused, on a value, a list or a mapping
+ * (!!map, !!seq, !!float, !!binary, !!set, the non-specific !, local tags): a tag says the file
+ * relies on typing that the two readers do not share. */
+static int tag_ok(pstate *ps, const yaml_char_t *tag, int scalar, int line)
 {
-    if (!tag || !strcmp((const char *)tag, want)) return 0;
-    if (!strcmp(want, "tag:yaml.org,2002:str") && !strcmp((const char *)tag, "!")) return 0;
-    yt_fail(ps->err, "%s:%d: YAML tag '%s' is not supported in parameter files (allowed: !!str on a value, to make "
-            "it text)", ps->origin, line, (const char *)tag);
+    if (!tag || (scalar && !strcmp((const char *)tag, "tag:yaml.org,2002:str"))) return 0;
+    yt_fail(ps->err, "%s:%d: YAML tag '%s' is not supported in parameter files (allowed: only !!str, on a single "
+            "value, to make it text)", ps->origin, line, (const char *)tag);
     return -1;
 }
 
@@ -420,7 +420,7 @@ static ynode *parse_node(pstate *ps, yaml_event_t *ev, int depth)
     }
     switch (ev->type) {
     case YAML_SCALAR_EVENT:
-        if (tag_ok(ps, ev->data.scalar.tag, "tag:yaml.org,2002:str", line) ||
+        if (tag_ok(ps, ev->data.scalar.tag, 1, line) ||
             anchor_ok(ps, ev->data.scalar.anchor, line)) {
             yaml_event_delete(ev);
             return NULL;
@@ -430,7 +430,7 @@ static ynode *parse_node(pstate *ps, yaml_event_t *ev, int depth)
         yaml_event_delete(ev);
         return n ? n : out_of_memory(ps->err);
     case YAML_SEQUENCE_START_EVENT:
-        if (tag_ok(ps, ev->data.sequence_start.tag, "tag:yaml.org,2002:seq", line) ||
+        if (tag_ok(ps, ev->data.sequence_start.tag, 0, line) ||
             anchor_ok(ps, ev->data.sequence_start.anchor, line)) {
             yaml_event_delete(ev);
             return NULL;
@@ -439,7 +439,7 @@ static ynode *parse_node(pstate *ps, yaml_event_t *ev, int depth)
         if (!(n = yt_new_seq(ps->origin, line))) return out_of_memory(ps->err);
         return parse_children(ps, n, YAML_SEQUENCE_END_EVENT, depth);
     case YAML_MAPPING_START_EVENT:
-        if (tag_ok(ps, ev->data.mapping_start.tag, "tag:yaml.org,2002:map", line) ||
+        if (tag_ok(ps, ev->data.mapping_start.tag, 0, line) ||
             anchor_ok(ps, ev->data.mapping_start.anchor, line)) {
             yaml_event_delete(ev);
             return NULL;

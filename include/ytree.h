@@ -48,7 +48,7 @@ void yt_fail(yt_error *err, const char *fmt, ...) __attribute__((format(printf, 
  * "out of memory"; the tree handed in stays whole and is still the caller's to free. */
 
 /* Parse one YAML document. Returns NULL and fills err on failure: malformed YAML, more than
- * YT_MAX_BYTES, nesting deeper than YT_MAX_DEPTH, anchors, tags other than !!str, a mapping
+ * YT_MAX_BYTES, nesting deeper than YT_MAX_DEPTH, anchors, a tag other than !!str on a value, a mapping
  * key PyYAML would not read as text, or out of memory. A scalar written quoted or tagged !!str
  * is `quoted`. */
 ynode *yt_parse_file(const char *path, yt_error *err);

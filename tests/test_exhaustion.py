@@ -31,3 +31,18 @@ def test_set_block_of_many_new_keys_is_linear(taga, tmp_path):
     r = subprocess.run([str(taga), "check", str(MODEL91), *files], capture_output=True, text=True, timeout=120)
     assert r.returncode == 2, r.stderr
     assert "k0_0: unknown key" in r.stderr
+
+
+def test_only_str_tag(taga, tmp_path):
+    """README: the only YAML tag allowed is !!str. A !!map (or !!seq) was let through."""
+    for text, tag in [("world: !!map\n  g: 9.81\n", "map"), ("neurons:\n  tau: !!seq [1, 2]\n", "seq")]:
+        f = tmp_path / f"{tag}.yaml"
+        f.write_text(text)
+        r = subprocess.run([str(taga), "check", str(MODEL91), str(f)], capture_output=True, text=True, timeout=60)
+        assert r.returncode == 2, r.stderr
+        line = 1 if tag == "map" else 2
+        assert f"{f}:{line}: YAML tag 'tag:yaml.org,2002:{tag}' is not supported" in r.stderr
+    f = tmp_path / "str.yaml"
+    f.write_text("model:\n  name: !!str t91\n")
+    r = subprocess.run([str(taga), "check", str(MODEL91), str(f)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
