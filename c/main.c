@@ -749,7 +749,7 @@ int main(int argc, char **argv)
         else if (!strcmp(o.cmd, "check")) rc = cmd_check(&o);
         else rc = cmd_resolve(&o);
     }
-    if (ode) dCloseODE();
+    if (ode) odeguard_close(); /* dCloseODE, unless ODE failed under a guard */
     opts_free(&o);
     return rc < 0 ? 0 : rc;
 }

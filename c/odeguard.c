@@ -25,6 +25,7 @@ typedef struct guard {
 
 static _Thread_local guard *current;
 static _Thread_local int messages; /* ODE's non-fatal messages since the last set-up */
+static _Thread_local int failed;   /* a guarded call was left by longjmp (odeguard_close) */
 
 static void on_failure(int num, const char *fmt, va_list ap, const char *kind)
 {
@@ -66,6 +67,7 @@ int odeguard_call(void (*fn)(void *), void *arg, char *msg, size_t n)
     current = &g;
     if (setjmp(g.jb)) {
         current = g.outer;
+        failed = 1;
         if (msg) snprintf(msg, n, "%s", g.msg);
         return -1;
     }
@@ -125,3 +127,14 @@ int odeguard_step(tg_sim *s)
     }
     return st.done;
 }
+
+void odeguard_close(void)
+{
+    /* After a longjmp out of ODE its process-wide state is not whole: a failure inside
+     * dWorldStep leaves the step's job in the default threading's job list, and dCloseODE's
+     * assertion on it (m_job_list == NULL in ~dxtemplateJobListContainer) would reach the
+     * debug handler outside every guard: exit 1 after a run that had written its results
+     * (issue 29). The process ends next, and what dCloseODE would free goes with it. */
+    if (!failed) dCloseODE();
+}
+

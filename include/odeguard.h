@@ -21,6 +21,11 @@ tg_sim *odeguard_create(const tg_params *p, tg_registry *reg, yt_error *err);
  * with "ODE: <message>", and 1 (the run is over). */
 int odeguard_step(tg_sim *s);
 
+/* dCloseODE, unless a guarded call of this thread failed: ODE's state is then not whole (the
+ * failed step's job is still in its threading's job list) and dCloseODE would fail an assertion
+ * of its own; the process is about to end, so nothing is closed. Called once, at the end. */
+void odeguard_close(void);
+
 /* fn(arg) under the guard: 0, or -1 with ODE's message in msg (the tests use it). */
 int odeguard_call(void (*fn)(void *), void *arg, char *msg, size_t n);
 

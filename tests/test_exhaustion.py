@@ -5,6 +5,7 @@ them; tags other than !!str are refused; an ODE failure inside a step is a resul
 exploded), never an exit 1 from ODE's own clean-up."""
 from __future__ import annotations
 
+import json
 import subprocess
 
 from conftest import MODEL91
@@ -46,3 +47,21 @@ def test_only_str_tag(taga, tmp_path):
     f.write_text("model:\n  name: !!str t91\n")
     r = subprocess.run([str(taga), "check", str(MODEL91), str(f)], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stderr
+
+
+def test_ode_failure_inside_a_step_is_a_result(taga, tmp_path):
+    """Time constants scaled to 0 make the neurons infinite within the step, so the torques are
+    NaN inside dWorldStep and ODE fails its quaternion check there (dxNormalize4). The guard
+    leaves the step by longjmp; ODE's default threading then still held the step's job and
+    dCloseODE failed an assertion on it: exit 1 after the results were written, an explosion
+    recorded as an infrastructure failure. Now: exit 0, outcome exploded, ODE's message."""
+    out = tmp_path / "o"
+    r = subprocess.run([str(taga), "run", str(MODEL91), "--duration", "0.3", "--no-trace", "--quiet", "--out", str(out),
+                        "--set", "schedule=[{action: scale, group: time_constants, factor: 0, at: {time: 0.01}}]"],
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stderr
+    assert "ODE failed at t = 0.0100 s" in r.stderr and "internal error" not in r.stderr
+    s = json.loads((out / "summary.json").read_text())
+    assert s["outcome"] == "exploded"
+    assert s["explosion"]["reason"].startswith("ODE: ") and "dxNormalize4" in s["explosion"]["reason"]
+    assert "exploded,ODE: " in (out / "events.csv").read_text()
