@@ -31,6 +31,14 @@
 
 #define MAGIC "taga-state 2\n"
 #define MAX_STATE_BYTES (1ul << 30)
+/* What a state's runs of zeros may unpack to beyond its fixed part: this many times the file's
+ * length. Measured on the shipped 1995 walker, the part that grows with the run (events,
+ * touchdowns, strides, CVODE's history, the trace) unpacks to 2.6 times its packed bytes (a
+ * 60 s run without a trace), the whole trace-free state of 12 s to 5.3 times. */
+#define STATE_GROWTH 32
+/* Room for the small fields of a state (bodies, the collision space's order, the schedule,
+ * flags and counts) besides the blocks state_max_bytes counts. */
+#define STATE_SMALL_BYTES (1ul << 16)
 
 /* A block of variable length (text, a parameter struct): its length, then its bytes. */
 static void snap_blob(snap_io *io, void *ptr, size_t n)
@@ -647,6 +655,19 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
     return rc;
 }
 
+/* The most bytes a state of this run can unpack to: its fixed part (the version and the
+ * compatibility text this run has, the parameters twice, at most the whole simulation, the
+ * small fields) and STATE_GROWTH times the file for what grows with the run. A file that
+ * declares more is refused before anything is allocated (issue 29: a re-sealed file of 61 bytes
+ * declared 1 GiB of zeros and took 7 s to fill them). */
+static size_t state_max_bytes(const snapshot_info *info, size_t file_len)
+{
+    size_t fixed = strlen(info->version) + strlen(info->compat) + 2 * sizeof(tg_params) + sizeof(tg_sim) +
+                   STATE_SMALL_BYTES;
+    size_t max = file_len > (MAX_STATE_BYTES - fixed) / STATE_GROWTH ? MAX_STATE_BYTES : fixed + STATE_GROWTH * file_len;
+    return max < MAX_STATE_BYTES ? max : MAX_STATE_BYTES;
+}
+
 int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len, tg_sim *s,
                         const snapshot_info *info, snapshot_loaded *out, yt_error *err)
 {
@@ -665,7 +686,15 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
         yt_fail(err, "--load-state %s: damaged (its SHA-256 does not match: truncated or altered)", path);
         goto fail;
     }
-    if (zeros_unpack(file + mlen, len - 32 - mlen, MAX_STATE_BYTES, &buf, &io.len)) {
+    size_t max = state_max_bytes(info, len);
+    uint64_t declared = 0;
+    for (int k = 0; k < 8 && mlen + k < len - 32; k++) declared |= (uint64_t)file[mlen + k] << (8 * k);
+    if (declared > max) {
+        yt_fail(err, "--load-state %s: damaged or altered (it declares %llu unpacked bytes; a state of this run "
+                "unpacks to at most %zu from a file of %zu bytes)", path, (unsigned long long)declared, max, len);
+        goto fail;
+    }
+    if (zeros_unpack(file + mlen, len - 32 - mlen, max, &buf, &io.len)) {
         yt_fail(err, "--load-state %s: damaged or out of memory (its runs of bytes do not unpack)", path);
         goto fail;
     }

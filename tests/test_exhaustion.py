@@ -5,7 +5,9 @@ them; tags other than !!str are refused; an ODE failure inside a step is a resul
 exploded), never an exit 1 from ODE's own clean-up."""
 from __future__ import annotations
 
+import hashlib
 import json
+import struct
 import subprocess
 
 from conftest import MODEL91
@@ -65,3 +67,25 @@ def test_ode_failure_inside_a_step_is_a_result(taga, tmp_path):
     assert s["outcome"] == "exploded"
     assert s["explosion"]["reason"].startswith("ODE: ") and "dxNormalize4" in s["explosion"]["reason"]
     assert "exploded,ODE: " in (out / "events.csv").read_text()
+
+
+def _sealed(body: bytes) -> bytes:
+    """A state file's framing around body (the packed records): the magic line and the SHA-256."""
+    d = b"taga-state 2\n" + body
+    return d + hashlib.sha256(d).digest()
+
+
+def test_resealed_state_declaring_a_huge_size_is_refused_at_once(taga, tmp_path):
+    """61 bytes that declare 1 GiB of zeros, re-sealed with a valid SHA-256: the unpacker
+    allocated and cleared 1 GiB (7 s) before it refused. A state of this run unpacks to at most
+    its fixed part and a bounded multiple of the file's length: refused before any allocation."""
+    f = tmp_path / "huge.state"
+    f.write_bytes(_sealed(struct.pack("<Q", 1 << 30) + struct.pack("<II", 1 << 30, 0)))
+    assert f.stat().st_size == 61
+    out = tmp_path / "o"
+    r = subprocess.run([str(taga), "run", str(MODEL91), "--duration", "0.2", "--no-trace", "--out", str(out),
+                        "--load-state", str(f)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2, r.stderr
+    assert f"--load-state {f}: damaged or altered (it declares 1073741824 unpacked bytes" in r.stderr
+    assert "from a file of 61 bytes" in r.stderr
+    assert not out.exists()
