@@ -13,6 +13,7 @@
 #include "atomicfile.h"
 #include "cpg_cvode.h"
 #include "floquet.h"
+#include "grow.h"
 #include "load.h"
 #include "odeguard.h"
 #include "measures.h"
@@ -399,9 +400,40 @@ static const char *hash_line(const ynode *base, const char *line, size_t n, char
     return msg[0] ? NULL : hash;
 }
 
+/* Limits of --hash-each's input (README, "The command line"). The pipeline's lines are a JSON
+ * list of a few PATH=VALUE texts, about 100 bytes, a few thousand per process at most
+ * (pipeline/taga/stamps.py, one process per scenario); a line may carry --set values of up to
+ * YT_MAX_BYTES each, so it may be twice that long. Past a limit the input is refused (exit 2):
+ * an endless line (/dev/zero) no longer grows the process without bound. */
+#define HASH_EACH_MAX_LINE (2 * (size_t)YT_MAX_BYTES)
+#define HASH_EACH_MAX_LINES 1000000L
+#define HASH_EACH_MAX_BYTES ((size_t)256 << 20)
+
+/* One line of in (with its '\n', if any) into *line (of *cap bytes, grown up to the limit):
+ * its length, 0 at the end of the input, or -1 for a line past HASH_EACH_MAX_LINE (or no memory
+ * for it: -2). Bytes are bytes: a NUL is kept (json_loadb refuses it). */
+static long read_line(FILE *in, char **line, size_t *cap)
+{
+    size_t n = 0;
+    int c;
+    while ((c = getc(in)) != EOF) {
+        if (n >= HASH_EACH_MAX_LINE) return -1;
+        if (n + 1 >= *cap) {
+            char *b = grow_to(*line, cap, n + 2, 1, 4096);
+            if (!b) return -2;
+            *line = b;
+        }
+        (*line)[n++] = (char)c;
+        if (c == '\n') break;
+    }
+    return (long)n;
+}
+
 /* resolve --hash-each FILE: the files (and --set) read once, then for each line of FILE (`-`:
  * standard input) "HASH VERSION", or "error: MESSAGE" for a line whose parameters are refused:
- * what --hash prints for each run, without a process per run (the pipeline's cache check). */
+ * what --hash prints for each run, without a process per run (the pipeline's cache check).
+ * FILE is a regular file (a FIFO, a device, a socket or a folder is refused before it is read);
+ * standard input is read as it comes, within the same limits. */
 static int resolve_each(const opts *o)
 {
     yt_error err = { { 0 } };
@@ -410,29 +442,40 @@ static int resolve_each(const opts *o)
         fprintf(stderr, "taga: %s\n", err.msg);
         return 2;
     }
-    FILE *in = strcmp(o->hash_each, "-") ? fopen(o->hash_each, "r") : stdin;
-    struct stat st;
-    if (in && in != stdin && !fstat(fileno(in), &st) && S_ISDIR(st.st_mode)) { /* opens, then reads EISDIR */
-        fclose(in);
-        in = NULL;
-        errno = EISDIR;
-    }
-    if (!in) { /* a missing file, a folder: the input is wrong (exit 2), as for a parameter file */
-        fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
+    FILE *in = stdin;
+    if (strcmp(o->hash_each, "-") && !(in = yt_open_regular(o->hash_each, &err))) {
+        /* missing, a folder, a FIFO, a device: the input is wrong (exit 2), as for a parameter file */
+        fprintf(stderr, "taga: --hash-each %s\n", err.msg);
         yt_free(base);
         return 2;
     }
     char *line = NULL, hash[65], msg[YT_ERR_LEN + 64];
-    size_t cap = 0;
-    ssize_t n;
-    long lineno = 0;
-    while ((n = getline(&line, &cap, in)) >= 0) {
+    size_t cap = 0, total = 0;
+    long n, lineno = 0;
+    int rc = 0;
+    while ((n = read_line(in, &line, &cap)) > 0) {
         lineno++;
+        total += (size_t)n;
+        if (lineno > HASH_EACH_MAX_LINES || total > HASH_EACH_MAX_BYTES) {
+            fprintf(stderr, "taga: --hash-each %s:%ld: more than %s (at most %ld lines and %zu bytes in one call: "
+                    "split the runs among several)\n", o->hash_each, lineno,
+                    lineno > HASH_EACH_MAX_LINES ? "the lines one call answers" : "the bytes one call reads",
+                    HASH_EACH_MAX_LINES, HASH_EACH_MAX_BYTES);
+            rc = 2;
+            break;
+        }
         if (hash_line(base, line, (size_t)n, hash, msg, sizeof msg)) printf("%s %s\n", hash, TAGA_VERSION);
         else printf("error: --hash-each %s:%ld: %s\n", o->hash_each, lineno, msg);
     }
-    int rc = ferror(in) ? 1 : 0;
-    if (rc) fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
+    if (n == -1)
+        fprintf(stderr, "taga: --hash-each %s:%ld: a line longer than %zu bytes (a line is a JSON list of "
+                "PATH=VALUE texts)\n", o->hash_each, lineno + 1, HASH_EACH_MAX_LINE);
+    else if (n == -2) fprintf(stderr, "taga: --hash-each %s: out of memory\n", o->hash_each);
+    if (n < 0) rc = n == -1 ? 2 : 1;
+    if (!rc && ferror(in)) {
+        fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
+        rc = 1;
+    }
     free(line);
     if (in != stdin) fclose(in);
     yt_free(base);

@@ -89,3 +89,21 @@ def test_resealed_state_declaring_a_huge_size_is_refused_at_once(taga, tmp_path)
     assert f"--load-state {f}: damaged or altered (it declares 1073741824 unpacked bytes" in r.stderr
     assert "from a file of 61 bytes" in r.stderr
     assert not out.exists()
+
+
+def test_hash_each_reads_bounded_lines(taga, tmp_path):
+    """`--hash-each /dev/zero` grew to 2.1 GB in 5 s (getline on a line that never ends). A path
+    must be a regular file; standard input is read in lines of at most 2 MiB (a --set value may
+    be 1 MiB), so an endless line is refused at once, while a line with a 1 MiB value is answered."""
+    base = [str(taga), "resolve", str(MODEL91), "--hash-each"]
+    r = subprocess.run([*base, "/dev/zero"], capture_output=True, timeout=60)
+    assert r.returncode == 2 and not r.stdout
+    assert b"--hash-each /dev/zero: cannot read: not a regular file" in r.stderr
+    r = subprocess.run([*base, "-"], input=b"\0" * (3 << 20), capture_output=True, timeout=60)
+    assert r.returncode == 2 and not r.stdout
+    assert b"--hash-each -:1: a line longer than 2097152 bytes" in r.stderr
+    big = json.dumps(["model.description=" + "x" * 1000000, "neurons.u0=5"]) + "\n"
+    r = subprocess.run([*base, "-"], input=(big + '["neurons.u0=5"]\n').encode(), capture_output=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    lines = r.stdout.decode().splitlines()
+    assert len(lines) == 2 and not lines[0].startswith("error") and lines[0] != lines[1]
