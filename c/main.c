@@ -443,6 +443,12 @@ static int resolve_each(const opts *o)
         return 2;
     }
     FILE *in = stdin;
+    struct stat st;
+    if (strcmp(o->hash_each, "-") && !stat(o->hash_each, &st) && S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(EISDIR));
+        yt_free(base);
+        return 2;
+    }
     if (strcmp(o->hash_each, "-") && !(in = yt_open_regular(o->hash_each, &err))) {
         /* missing, a folder, a FIFO, a device: the input is wrong (exit 2), as for a parameter file */
         fprintf(stderr, "taga: --hash-each %s\n", err.msg);
