@@ -4,6 +4,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 int atomic_sync_path(const char *path)
@@ -25,6 +26,21 @@ int atomic_sync_parent(const char *path)
     return atomic_sync_path(dir);
 }
 
+int atomic_rename(const char *from, const char *to, yt_error *err)
+{
+    struct stat st;
+    if (!lstat(to, &st) && !S_ISREG(st.st_mode)) { /* checked before the run; changed since */
+        yt_fail(err, "cannot write %s: it is no longer a regular file (a folder, a link, a FIFO, a device or a "
+                "socket: left as it is)", to);
+        return -1;
+    }
+    if (rename(from, to)) {
+        yt_fail(err, "cannot write %s: %s", to, strerror(errno));
+        return -1;
+    }
+    return 0;
+}
+
 int atomic_open(atomic_file *a, const char *path, int sync, yt_error *err)
 {
     a->f = NULL;
@@ -35,9 +51,20 @@ int atomic_open(atomic_file *a, const char *path, int sync, yt_error *err)
         a->path[0] = a->part[0] = 0;
         return -1;
     }
-    int fd = open(a->part, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    /* a new file, never through what is at PATH.part: a regular file there is what a killed
+     * run left (or a run writing the same output at the same time, whose rename then fails);
+     * anything else (a link, a FIFO, a device) is refused */
+    int fd = -1;
+    for (int attempt = 0; fd < 0 && attempt < 2; attempt++) {
+        fd = open(a->part, O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, 0666);
+        struct stat st;
+        if (fd < 0 && errno == EEXIST && !attempt && !lstat(a->part, &st) && S_ISREG(st.st_mode)) unlink(a->part);
+        else if (fd < 0) break;
+    }
     if (fd < 0) {
-        yt_fail(err, "cannot write %s: %s", a->part, strerror(errno));
+        yt_fail(err, "cannot write %s: %s", a->part,
+                errno == EEXIST ? "it exists and is not a regular file (remove it)" : strerror(errno));
+        a->part[0] = 0; /* not ours: atomic_abort leaves it */
         return -1;
     }
     a->f = fdopen(fd, "w");
@@ -70,8 +97,7 @@ int atomic_commit(atomic_file *a, yt_error *err)
     if (!e && a->sync && fsync(fileno(f))) e = errno;
     if (fclose(f) && !e) e = errno;
     if (e) return failed(a, e, err);
-    if (rename(a->part, a->path)) {
-        yt_fail(err, "cannot write %s: %s", a->path, strerror(errno));
+    if (atomic_rename(a->part, a->path, err)) {
         unlink(a->part);
         return -1;
     }

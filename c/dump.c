@@ -1,20 +1,18 @@
 /* dump.c: the blocks of one step as a CSV row (include/dump.h). */
 #include "dump.h"
 
-#include <errno.h>
 #include <string.h>
 
 #include "cpg.h"
 
-int dump_open(tg_dump *d, const char *path, const tg_params *p, yt_error *err)
+int dump_open(tg_dump *d, const char *path, const tg_params *p, int sync, yt_error *err)
 {
-    snprintf(d->path, sizeof d->path, "%s", path);
-    snprintf(d->part, sizeof d->part, "%s.part", path);
-    d->f = fopen(d->part, "w");
-    if (!d->f) {
-        yt_fail(err, "--dump %s: %s", path, strerror(errno));
+    yt_error inner = { { 0 } };
+    if (atomic_open(&d->file, path, sync, &inner)) {
+        yt_fail(err, "--dump %s: %s", path, inner.msg);
         return -1;
     }
+    d->f = d->file.f;
     FILE *f = d->f;
     fprintf(f, "t");
     for (int i = 0; i < p->nseg; i++) fprintf(f, ",th_%s,w_%s", p->seg[i].name, p->seg[i].name);
@@ -58,13 +56,14 @@ void dump_row(tg_dump *d, const tg_sim *s)
 int dump_close(tg_dump *d, int ok, yt_error *err)
 {
     if (!d->f) return 0;
-    int bad = ferror(d->f);
-    bad |= fclose(d->f) != 0;
     d->f = NULL;
-    if (ok && !bad && rename(d->part, d->path) == 0) return 0;
-    remove(d->part);
-    if (ok) {
-        yt_fail(err, "--dump %s: cannot write the file", d->path);
+    if (!ok) {
+        atomic_abort(&d->file);
+        return 0;
+    }
+    yt_error inner = { { 0 } };
+    if (atomic_commit(&d->file, &inner)) { /* closes it, also on failure */
+        yt_fail(err, "--dump %s: %s", d->file.path, inner.msg);
         return -1;
     }
     return 0;

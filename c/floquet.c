@@ -201,8 +201,10 @@ static int find_section(map_ctx *m, const floquet_opts *o, const char *next, bas
         }
         if (s->ntd > ntd && s->td[s->ntd - 1].foot == 0 && have_next && s->cur_stride.sec_ok &&
             s->cur_stride.t_sec0 == next_t) { /* its touchdown confirmed: the section */
-            if (rename(next, m->state)) {
-                yt_fail(err, "floquet: cannot rename %s to %s: %s", next, m->state, strerror(errno));
+            if (atomic_rename(next, m->state, err)) { /* over a regular file only */
+                char inner[YT_ERR_LEN];
+                snprintf(inner, sizeof inner, "%s", err->msg);
+                yt_fail(err, "floquet: %s", inner);
                 rc = 1;
                 break;
             }

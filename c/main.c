@@ -691,7 +691,7 @@ static int cmd_run(const opts *o)
     }
     int over = ld.over;
     if (o->dump) {
-        if (dump_open(&dump, o->dump, p, &err)) {
+        if (dump_open(&dump, o->dump, p, !o->nosync, &err)) {
             fprintf(stderr, "taga: %s\n", err.msg);
             rc = 1;
             goto done;

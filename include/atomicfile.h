@@ -4,7 +4,7 @@
  * synced, so that PATH holds either its old content or all of the new one, also after a crash
  * or a kill. Without sync (taga run --no-sync, for throwaway runs) the two fsyncs are left out:
  * a kill still leaves the old or the new file whole; a power loss may not. Every file taga writes goes through here: the run's files (output.c), a saved
- * state (snapshot.c); outdir.c syncs the folders it swaps with atomic_sync_path. */
+ * state (snapshot.c), --dump (dump.c), floquet.json; outdir.c syncs the folders it swaps with atomic_sync_path. */
 #ifndef TAGA_ATOMICFILE_H
 #define TAGA_ATOMICFILE_H
 
@@ -24,8 +24,9 @@ typedef struct {
     char part[ATOMIC_PATH_MAX];
 } atomic_file;
 
-/* Create (truncate) PATH.part for writing: 0, or -1 with err ("cannot write PATH.part: reason").
- * sync: 1 to fsync at atomic_commit, 0 not to. */
+/* Create PATH.part for writing, a new file (O_EXCL, O_NOFOLLOW: a regular file left there by a
+ * killed run is removed first; a link, FIFO or device there is refused): 0, or -1 with err
+ * ("cannot write PATH.part: reason"). sync: 1 to fsync at atomic_commit, 0 not to. */
 int atomic_open(atomic_file *a, const char *path, int sync, yt_error *err);
 /* Flush, sync (if asked) and close the stream, then rename PATH.part to PATH and sync the folder: 0, or
  * -1 with err when any of that, or an earlier write to f, failed (the .part file is removed). */
@@ -36,6 +37,10 @@ void atomic_abort(atomic_file *a);
 /* The whole of a buffer: n bytes of buf as PATH, as atomic_open, fwrite and atomic_commit do.
  * Returns 0, or -1 with err ("cannot write FILE: reason"; the .part file is removed). */
 int atomic_write(const char *path, const void *buf, size_t n, int sync, yt_error *err);
+
+/* rename(from, to), only over nothing or a regular file (outcheck.h checks every output before
+ * a command starts; this is the last look): 0, or -1 with err ("cannot write TO: reason"). */
+int atomic_rename(const char *from, const char *to, yt_error *err);
 
 /* fsync a file or a folder by its path: 0, or -1 with errno. */
 int atomic_sync_path(const char *path);

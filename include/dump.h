@@ -14,18 +14,19 @@
 
 #include <stdio.h>
 
+#include "atomicfile.h"
 #include "run.h"
 #include "ytree.h"
 
 #define DUMP_FIRST_STEPS 3
 
 typedef struct {
-    FILE *f;
-    char path[4096], part[4200];
+    FILE *f;           /* file.f while open, else NULL */
+    atomic_file file;  /* FILE.part until dump_close renames it (atomicfile.h) */
 } tg_dump;
 
-/* Open FILE.part and write the header; -1 with err on failure. */
-int dump_open(tg_dump *d, const char *path, const tg_params *p, yt_error *err);
+/* Open FILE.part (atomic_open; sync: fsync it at the end) and write the header; -1 with err. */
+int dump_open(tg_dump *d, const char *path, const tg_params *p, int sync, yt_error *err);
 /* One row of the run's present state. */
 void dump_row(tg_dump *d, const tg_sim *s);
 /* Rename FILE.part to FILE when ok (else remove it); -1 with err when writing failed. */
