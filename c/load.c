@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "grow.h"
+
 static void zero_lines(ynode *n);
 
 /* A file's `set:` block: dotted paths and their values, applied after the file is merged
@@ -45,7 +47,35 @@ static int merge_layer(ynode *root, ynode *t, yt_error *err)
     return rc;
 }
 
-static ynode *load_file(const char *path, int follow, int depth, yt_error *err)
+void load_files_free(load_files *r)
+{
+    if (!r) return;
+    for (int i = 0; i < r->n; i++) free(r->path[i]);
+    free(r->path);
+    r->path = NULL;
+    r->n = r->cap = 0;
+}
+
+/* path, read, into r (when r is not NULL): 0, or -1 when out of memory. */
+static int note_file(load_files *r, const char *path, yt_error *err)
+{
+    if (!r) return 0;
+    size_t cap = (size_t)r->cap;
+    char **b = r->n < r->cap ? r->path : grow_to(r->path, &cap, (size_t)r->n + 1, sizeof *r->path, 8);
+    char *d = b ? strdup(path) : NULL;
+    if (b) {
+        r->path = b;
+        r->cap = (int)cap;
+    }
+    if (!d) {
+        yt_fail(err, "out of memory");
+        return -1;
+    }
+    r->path[r->n++] = d;
+    return 0;
+}
+
+static ynode *load_file(const char *path, int follow, int depth, load_files *read, yt_error *err)
 {
     if (depth > 8) {
         yt_fail(err, "%s: extends nests more than 8 files deep (a loop?)", path);
@@ -53,6 +83,7 @@ static ynode *load_file(const char *path, int follow, int depth, yt_error *err)
     }
     ynode *t = yt_parse_file(path, err);
     if (!t) return NULL;
+    if (note_file(read, path, err)) { yt_free(t); return NULL; }
     if (t->kind != YT_MAP) {
         yt_fail(err, "%s:%d: a parameter file is a mapping of blocks, found a %s", path, t->line,
                 t->kind == YT_SEQ ? "list" : "single value");
@@ -75,7 +106,7 @@ static ynode *load_file(const char *path, int follow, int depth, yt_error *err)
     const char *slash = strrchr(path, '/');
     if (ext->text[0] == '/' || !slash) snprintf(base, sizeof base, "%s", ext->text);
     else snprintf(base, sizeof base, "%.*s/%s", (int)(slash - path), path, ext->text);
-    ynode *under = load_file(base, 1, depth + 1, err);
+    ynode *under = load_file(base, 1, depth + 1, read, err);
     if (!under) {
         char inner[YT_ERR_LEN];
         snprintf(inner, sizeof inner, "%s", err->msg);
@@ -132,13 +163,19 @@ int load_merge_layer(ynode *root, ynode *layer, yt_error *err)
 
 ynode *load_layers(int nfiles, char *const *files, int nsets, char *const *sets, yt_error *err)
 {
+    return load_layers_read(nfiles, files, nsets, sets, NULL, err);
+}
+
+ynode *load_layers_read(int nfiles, char *const *files, int nsets, char *const *sets, load_files *read,
+                        yt_error *err)
+{
     if (nfiles < 1) {
         yt_fail(err, "no parameter file given (try: taga run params/models/taga1991.yaml)");
         return NULL;
     }
     ynode *root = NULL;
     for (int i = 0; i < nfiles; i++) {
-        ynode *t = load_file(files[i], i == 0, 0, err);
+        ynode *t = load_file(files[i], i == 0, 0, read, err);
         if (!t) { yt_free(root); return NULL; }
         if (!root) root = t;
         else if (merge_layer(root, t, err)) { yt_free(root); return NULL; }

@@ -19,6 +19,7 @@
 #include "measures.h"
 #include "outcome.h"
 #include "dump.h"
+#include "outcheck.h"
 #include "output.h"
 #include "params.h"
 #include "schedule.h"
@@ -287,6 +288,11 @@ static int parse_args(int argc, char **argv, opts *o)
     }
     for (int i = optind; i < n; i++) o->files[o->nfiles++] = av[i];
     if (o->nfiles == 0 && !o->help) return bad("%s needs at least one parameter file", o->cmd);
+    /* an empty path names nothing: refused before anything is read */
+    const char *paths[][2] = { { "--out", o->out }, { "--dump", o->dump }, { "--save-state", o->save_state },
+                               { "--load-state", o->load_state }, { "--hash-each", o->hash_each } };
+    for (size_t i = 0; i < sizeof paths / sizeof paths[0]; i++)
+        if (paths[i][1] && !*paths[i][1]) return bad("%s '': an empty path (name the file or folder)", paths[i][0]);
     if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
     if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
     if (o->nosync && strcmp(o->cmd, "run")) return bad("--no-sync is an option of run, not %s", o->cmd);
@@ -318,10 +324,12 @@ typedef struct {
     tg_params *p;
     tg_registry *reg;
     ynode *root;
+    load_files read; /* every parameter file read: inputs no output may replace (outcheck.h) */
 } loaded;
 
 static void unload(loaded *l)
 {
+    load_files_free(&l->read);
     yt_free(l->root);
     free(l->p);
     free(l->reg);
@@ -333,9 +341,10 @@ static int load(const opts *o, loaded *l)
     l->p = calloc(1, sizeof *l->p);
     l->reg = calloc(1, sizeof *l->reg);
     l->root = NULL;
+    memset(&l->read, 0, sizeof l->read);
     yt_error err = { { 0 } };
     if (!l->p || !l->reg) return -1;
-    l->root = load_layers(o->nfiles, o->files, o->nsets, o->sets, &err);
+    l->root = load_layers_read(o->nfiles, o->files, o->nsets, o->sets, &l->read, &err);
     if (!l->root || params_bind(l->root, l->p, l->reg, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         unload(l);
@@ -564,6 +573,33 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     return sum;
 }
 
+/* The command's outputs (named, and in DIR: names[]) checked against each other and its inputs
+ * before anything is simulated or written (outcheck.h): 0, or 2 with the message. */
+static int check_outputs(const opts *o, const loaded *l, const char *dir, const char *const *names, int nnames)
+{
+    oc_output out[8];
+    oc_input *in = calloc((size_t)l->read.n + 1, sizeof *in);
+    char paths[6][4200];
+    int nout = 0, nin = 0;
+    if (!in) {
+        fprintf(stderr, "taga: out of memory\n");
+        return 1;
+    }
+    for (int i = 0; i < nnames && i < 6; i++) {
+        snprintf(paths[i], sizeof paths[i], "%.4000s/%s", dir, names[i]);
+        out[nout++] = (oc_output){ paths[i], "--out", OC_IN_DIR };
+    }
+    if (o->dump) out[nout++] = (oc_output){ o->dump, "--dump", OC_NAMED };
+    if (o->save_state) out[nout++] = (oc_output){ o->save_state, "--save-state", OC_NAMED };
+    for (int i = 0; i < l->read.n; i++) in[nin++] = (oc_input){ l->read.path[i], "the parameter file" };
+    if (o->load_state) in[nin++] = (oc_input){ o->load_state, "the state it loads, --load-state" };
+    yt_error err = { { 0 } };
+    int rc = outcheck(out, nout, in, nin, &err) ? 2 : 0;
+    if (rc) fprintf(stderr, "taga: %s\n", err.msg);
+    free(in);
+    return rc;
+}
+
 /* taga floquet: the gait's Floquet multipliers (floquet.c) into DIR/floquet.json. */
 static int cmd_floquet(const opts *o)
 {
@@ -575,8 +611,13 @@ static int cmd_floquet(const opts *o)
         return 2;
     }
     sim_destroy(s);
+    static const char *const FLOQUET_FILES[] = { "floquet.json", "section.state", ".section-next.state" };
+    int rc = check_outputs(o, &l, o->out, FLOQUET_FILES, 3);
+    if (rc) {
+        unload(&l);
+        return rc;
+    }
     yt_error err = { { 0 } };
-    int rc = 0;
     char hash[65], *compat = NULL, *text = NULL;
     json_t *out = NULL;
     if (tree_hash(l.root, hash) || !(compat = snapshot_compat_text(l.root)) || !(out = json_object())) {
@@ -629,8 +670,22 @@ static int cmd_run(const opts *o)
         return 2;
     }
     const tg_params *p = s->model;
+    char outdir[4096];
+    if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);
+    else { /* runs/<name of the last file, without folder and extension> */
+        const char *last = o->files[o->nfiles - 1], *slash = strrchr(last, '/');
+        const char *base = slash ? slash + 1 : last, *dot = strrchr(base, '.');
+        snprintf(outdir, sizeof outdir, "runs/%.*s", dot ? (int)(dot - base) : (int)strlen(base), base);
+    }
+    static const char *const RUN_FILES[] = { "trace.csv", "events.csv", "params.resolved.yaml", "summary.json" };
+    int rc = check_outputs(o, &l, outdir, RUN_FILES, 4);
+    if (rc) {
+        sim_destroy(s);
+        unload(&l);
+        return rc;
+    }
     yt_error err = { { 0 } };
-    int rc = 0, opened = 0, saved = 0;
+    int opened = 0, saved = 0;
     char *compat = NULL;
     json_t *sum = NULL;
     snapshot_loaded ld = { 0 };
@@ -659,13 +714,6 @@ static int cmd_run(const opts *o)
                 at_k > last_k ? "past the run's end" : "before the loaded state's time", ld.t, p->duration);
         rc = 2;
         goto done;
-    }
-    char outdir[4096];
-    if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);
-    else { /* runs/<name of the last file, without folder and extension> */
-        const char *last = o->files[o->nfiles - 1], *slash = strrchr(last, '/');
-        const char *base = slash ? slash + 1 : last, *dot = strrchr(base, '.');
-        snprintf(outdir, sizeof outdir, "runs/%.*s", dot ? (int)(dot - base) : (int)strlen(base), base);
     }
     if (output_open(&out, outdir, o->trace, !o->nosync, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);

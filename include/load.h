@@ -12,6 +12,18 @@
  * Returns the merged tree or NULL with err. */
 ynode *load_layers(int nfiles, char *const *files, int nsets, char *const *sets, yt_error *err);
 
+/* The files a load read: every file named and every file of the first one's extends chain,
+ * each path as it was opened (an extends path joined to its file's folder). */
+typedef struct {
+    char **path;
+    int n, cap;
+} load_files;
+/* load_layers, also adding to *read (caller frees with load_files_free, also after a failure)
+ * every file it read. */
+ynode *load_layers_read(int nfiles, char *const *files, int nsets, char *const *sets, load_files *read,
+                        yt_error *err);
+void load_files_free(load_files *r);
+
 /* One "path=value" of --set applied to root (the value is YAML). 0 or -1 with err. */
 int load_apply_set(ynode *root, const char *set, yt_error *err);
 /* A later layer (consumed: its extends ignored, its set block applied) merged into root. */
