@@ -2,6 +2,7 @@
 #include "load.h"
 
 #include <openssl/evp.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -50,28 +51,26 @@ static int merge_layer(ynode *root, ynode *t, yt_error *err)
 void load_files_free(load_files *r)
 {
     if (!r) return;
-    for (int i = 0; i < r->n; i++) free(r->path[i]);
-    free(r->path);
-    r->path = NULL;
-    r->n = r->cap = 0;
+    free(r->text);
+    r->text = NULL;
+    r->len = r->cap = 0;
+    r->n = 0;
 }
 
 /* path, read, into r (when r is not NULL): 0, or -1 when out of memory. */
 static int note_file(load_files *r, const char *path, yt_error *err)
 {
     if (!r) return 0;
-    size_t cap = (size_t)r->cap;
-    char **b = r->n < r->cap ? r->path : grow_to(r->path, &cap, (size_t)r->n + 1, sizeof *r->path, 8);
-    char *d = b ? strdup(path) : NULL;
-    if (b) {
-        r->path = b;
-        r->cap = (int)cap;
-    }
-    if (!d) {
+    size_t len = strlen(path) + 1;
+    char *b = len > SIZE_MAX - r->len ? NULL : grow_to(r->text, &r->cap, r->len + len, 1, 256);
+    if (!b) {
         yt_fail(err, "out of memory");
         return -1;
     }
-    r->path[r->n++] = d;
+    r->text = b;
+    memcpy(r->text + r->len, path, len);
+    r->len += len;
+    r->n++;
     return 0;
 }
 

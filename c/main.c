@@ -343,7 +343,11 @@ static int load(const opts *o, loaded *l)
     l->root = NULL;
     memset(&l->read, 0, sizeof l->read);
     yt_error err = { { 0 } };
-    if (!l->p || !l->reg) return -1;
+    if (!l->p || !l->reg) {
+        fprintf(stderr, "taga: out of memory\n");
+        unload(l);
+        return -1;
+    }
     l->root = load_layers_read(o->nfiles, o->files, o->nsets, o->sets, &l->read, &err);
     if (!l->root || params_bind(l->root, l->p, l->reg, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
@@ -591,7 +595,8 @@ static int check_outputs(const opts *o, const loaded *l, const char *dir, const 
     }
     if (o->dump) out[nout++] = (oc_output){ o->dump, "--dump", OC_NAMED };
     if (o->save_state) out[nout++] = (oc_output){ o->save_state, "--save-state", OC_NAMED };
-    for (int i = 0; i < l->read.n; i++) in[nin++] = (oc_input){ l->read.path[i], "the parameter file" };
+    for (const char *f = l->read.text; f && f < l->read.text + l->read.len; f += strlen(f) + 1)
+        in[nin++] = (oc_input){ f, "the parameter file" };
     if (o->load_state) in[nin++] = (oc_input){ o->load_state, "the state it loads, --load-state" };
     yt_error err = { { 0 } };
     int rc = outcheck(out, nout, in, nin, &err) ? 2 : 0;

@@ -15,8 +15,9 @@ ynode *load_layers(int nfiles, char *const *files, int nsets, char *const *sets,
 /* The files a load read: every file named and every file of the first one's extends chain,
  * each path as it was opened (an extends path joined to its file's folder). */
 typedef struct {
-    char **path;
-    int n, cap;
+    char *text;      /* the n paths, each ending in its NUL, one after the other */
+    size_t len, cap; /* bytes of text used and allocated */
+    int n;
 } load_files;
 /* load_layers, also adding to *read (caller frees with load_files_free, also after a failure)
  * every file it read. */
