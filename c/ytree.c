@@ -396,12 +396,14 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
 }
 
 /* The one YAML tag a parameter file may carry: !!str on a single value makes it text, as quotes
- * do (README, "Parameter files"). Every other tag is refused, on a value, a list or a mapping
- * (!!map, !!seq, !!float, !!binary, !!set, the non-specific !, local tags): a tag says the file
- * relies on typing that the two readers do not share. */
+ * do (README, "Parameter files"); so does the non-specific ! on a single value, which libyaml's
+ * emitter writes before a quoted scalar that was plain (yt_emit_string: the resolved files must
+ * read back). Every other tag is refused, on a value, a list or a mapping (!!map, !!seq, !!float,
+ * !!binary, !!set, local tags): a tag says the file relies on typing the two readers do not share. */
 static int tag_ok(pstate *ps, const yaml_char_t *tag, int scalar, int line)
 {
-    if (!tag || (scalar && !strcmp((const char *)tag, "tag:yaml.org,2002:str"))) return 0;
+    if (!tag || (scalar && (!strcmp((const char *)tag, "tag:yaml.org,2002:str") || !strcmp((const char *)tag, "!"))))
+        return 0;
     yt_fail(ps->err, "%s:%d: YAML tag '%s' is not supported in parameter files (allowed: only !!str, on a single "
             "value, to make it text)", ps->origin, line, (const char *)tag);
     return -1;

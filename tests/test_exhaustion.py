@@ -107,3 +107,24 @@ def test_hash_each_reads_bounded_lines(taga, tmp_path):
     assert r.returncode == 0, r.stderr
     lines = r.stdout.decode().splitlines()
     assert len(lines) == 2 and not lines[0].startswith("error") and lines[0] != lines[1]
+
+
+def test_the_emitters_own_tag_reads_back(taga, tmp_path):
+    """A plain text with a comma inside a list's mapping is emitted in flow style as `! '...'`
+    (libyaml's non-specific tag): refusing `!` with the other tags made such a resolved file
+    unreadable (the fuzzer's round trip found it). `!` stays allowed on a single value only."""
+    layer = tmp_path / "comma.yaml"
+    layer.write_text("corrections:\n  forces:\n    - {segment: hat, at: com, force: [0.0, 0.0], start: 0.0, duration: 0.1}\n"
+                     "    - segment: hat\n      at: com\n      force: [0.0, 0.0]\n      start: 0.0\n      duration: 0.1\n"
+                     "      source: choice, with a comma\n")
+    r = subprocess.run([str(taga), "resolve", str(MODEL91), str(layer)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    assert "source: ! 'choice, with a comma'" in r.stdout
+    resolved = tmp_path / "r.yaml"
+    resolved.write_text(r.stdout)
+    r = subprocess.run([str(taga), "check", str(resolved)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stderr
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("world: ! {g: 9.81}\n")
+    r = subprocess.run([str(taga), "check", str(MODEL91), str(bad)], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 2 and f"{bad}:1: YAML tag '!' is not supported" in r.stderr, r.stderr

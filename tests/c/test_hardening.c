@@ -117,7 +117,7 @@ static void tree_limits(void)
     yt_free(n);
     CHECK(yt_parse_string("a: !!float 2\n", "t", 1, &err) == NULL);
     CHECK_CONTAINS(err.msg, "YAML tag 'tag:yaml.org,2002:float' is not supported");
-    /* issue 29: !!map and !!seq were let through; !!str only on a single value; ! neither */
+    /* issue 29: !!map and !!seq were let through; !!str (and the emitter's !) only on a single value */
     CHECK(yt_parse_string("a: 1\nb: !!map {c: 1}\n", "t.yaml", 1, &err) == NULL);
     CHECK_CONTAINS(err.msg, "t.yaml:2: YAML tag 'tag:yaml.org,2002:map' is not supported");
     CHECK(yt_parse_string("b: !!seq [1]\n", "t.yaml", 1, &err) == NULL);
@@ -126,7 +126,10 @@ static void tree_limits(void)
     CHECK_CONTAINS(err.msg, "t.yaml:1: YAML tag 'tag:yaml.org,2002:map'");
     CHECK(yt_parse_string("b: !!str [1]\n", "t.yaml", 1, &err) == NULL);
     CHECK_CONTAINS(err.msg, "YAML tag 'tag:yaml.org,2002:str' is not supported");
-    CHECK(yt_parse_string("b: ! 2\n", "t.yaml", 1, &err) == NULL);
+    n = yt_parse_string("b: ! 2\n", "t.yaml", 1, &err);
+    CHECK(n && yt_get(n, "b")->quoted);
+    yt_free(n);
+    CHECK(yt_parse_string("b: ! {c: 1}\n", "t.yaml", 1, &err) == NULL);
     CHECK_CONTAINS(err.msg, "t.yaml:1: YAML tag '!' is not supported");
     CHECK(yt_parse_string("on: 2\n", "t", 1, &err) == NULL);
     CHECK_CONTAINS(err.msg, "key 'on': PyYAML (YAML 1.1) reads it as a boolean");
