@@ -2,8 +2,11 @@
 #include "load.h"
 
 #include <openssl/evp.h>
+#include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "grow.h"
 
 static void zero_lines(ynode *n);
 
@@ -45,7 +48,33 @@ static int merge_layer(ynode *root, ynode *t, yt_error *err)
     return rc;
 }
 
-static ynode *load_file(const char *path, int follow, int depth, yt_error *err)
+void load_files_free(load_files *r)
+{
+    if (!r) return;
+    free(r->text);
+    r->text = NULL;
+    r->len = r->cap = 0;
+    r->n = 0;
+}
+
+/* path, read, into r (when r is not NULL): 0, or -1 when out of memory. */
+static int note_file(load_files *r, const char *path, yt_error *err)
+{
+    if (!r) return 0;
+    size_t len = strlen(path) + 1;
+    char *b = len > SIZE_MAX - r->len ? NULL : grow_to(r->text, &r->cap, r->len + len, 1, 256);
+    if (!b) {
+        yt_fail(err, "out of memory");
+        return -1;
+    }
+    r->text = b;
+    memcpy(r->text + r->len, path, len);
+    r->len += len;
+    r->n++;
+    return 0;
+}
+
+static ynode *load_file(const char *path, int follow, int depth, load_files *read, yt_error *err)
 {
     if (depth > 8) {
         yt_fail(err, "%s: extends nests more than 8 files deep (a loop?)", path);
@@ -53,6 +82,7 @@ static ynode *load_file(const char *path, int follow, int depth, yt_error *err)
     }
     ynode *t = yt_parse_file(path, err);
     if (!t) return NULL;
+    if (note_file(read, path, err)) { yt_free(t); return NULL; }
     if (t->kind != YT_MAP) {
         yt_fail(err, "%s:%d: a parameter file is a mapping of blocks, found a %s", path, t->line,
                 t->kind == YT_SEQ ? "list" : "single value");
@@ -75,7 +105,7 @@ static ynode *load_file(const char *path, int follow, int depth, yt_error *err)
     const char *slash = strrchr(path, '/');
     if (ext->text[0] == '/' || !slash) snprintf(base, sizeof base, "%s", ext->text);
     else snprintf(base, sizeof base, "%.*s/%s", (int)(slash - path), path, ext->text);
-    ynode *under = load_file(base, 1, depth + 1, err);
+    ynode *under = load_file(base, 1, depth + 1, read, err);
     if (!under) {
         char inner[YT_ERR_LEN];
         snprintf(inner, sizeof inner, "%s", err->msg);
@@ -132,13 +162,19 @@ int load_merge_layer(ynode *root, ynode *layer, yt_error *err)
 
 ynode *load_layers(int nfiles, char *const *files, int nsets, char *const *sets, yt_error *err)
 {
+    return load_layers_read(nfiles, files, nsets, sets, NULL, err);
+}
+
+ynode *load_layers_read(int nfiles, char *const *files, int nsets, char *const *sets, load_files *read,
+                        yt_error *err)
+{
     if (nfiles < 1) {
         yt_fail(err, "no parameter file given (try: taga run params/models/taga1991.yaml)");
         return NULL;
     }
     ynode *root = NULL;
     for (int i = 0; i < nfiles; i++) {
-        ynode *t = load_file(files[i], i == 0, 0, err);
+        ynode *t = load_file(files[i], i == 0, 0, read, err);
         if (!t) { yt_free(root); return NULL; }
         if (!root) root = t;
         else if (merge_layer(root, t, err)) { yt_free(root); return NULL; }

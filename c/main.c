@@ -13,11 +13,13 @@
 #include "atomicfile.h"
 #include "cpg_cvode.h"
 #include "floquet.h"
+#include "grow.h"
 #include "load.h"
 #include "odeguard.h"
 #include "measures.h"
 #include "outcome.h"
 #include "dump.h"
+#include "outcheck.h"
 #include "output.h"
 #include "params.h"
 #include "schedule.h"
@@ -301,6 +303,11 @@ static int parse_args(int argc, char **argv, opts *o)
     }
     for (int i = optind; i < n; i++) o->files[o->nfiles++] = av[i];
     if (o->nfiles == 0 && !o->help) return bad("%s needs at least one parameter file", o->cmd);
+    /* an empty path names nothing: refused before anything is read */
+    const char *paths[][2] = { { "--out", o->out }, { "--dump", o->dump }, { "--save-state", o->save_state },
+                               { "--load-state", o->load_state }, { "--hash-each", o->hash_each } };
+    for (size_t i = 0; i < sizeof paths / sizeof paths[0]; i++)
+        if (paths[i][1] && !*paths[i][1]) return bad("%s '': an empty path (name the file or folder)", paths[i][0]);
     if ((o->save_at >= 0 || o->save_at_change) && !o->save_state) return bad("--save-state-at needs --save-state FILE%s", "");
     if ((o->save_state || o->load_state) && strcmp(o->cmd, "run")) return bad("--save-state and --load-state are options of run, not %s", o->cmd);
     if (o->nosync && strcmp(o->cmd, "run")) return bad("--no-sync is an option of run, not %s", o->cmd);
@@ -334,10 +341,12 @@ typedef struct {
     tg_params *p;
     tg_registry *reg;
     ynode *root;
+    load_files read; /* every parameter file read: inputs no output may replace (outcheck.h) */
 } loaded;
 
 static void unload(loaded *l)
 {
+    load_files_free(&l->read);
     yt_free(l->root);
     free(l->p);
     free(l->reg);
@@ -349,9 +358,14 @@ static int load(const opts *o, loaded *l)
     l->p = calloc(1, sizeof *l->p);
     l->reg = calloc(1, sizeof *l->reg);
     l->root = NULL;
+    memset(&l->read, 0, sizeof l->read);
     yt_error err = { { 0 } };
-    if (!l->p || !l->reg) return -1;
-    l->root = load_layers(o->nfiles, o->files, o->nsets, o->sets, &err);
+    if (!l->p || !l->reg) {
+        fprintf(stderr, "taga: out of memory\n");
+        unload(l);
+        return -1;
+    }
+    l->root = load_layers_read(o->nfiles, o->files, o->nsets, o->sets, &l->read, &err);
     if (!l->root || params_bind(l->root, l->p, l->reg, &err) || schedule_check_values(l->root, l->p, l->reg, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         unload(l);
@@ -417,9 +431,40 @@ static const char *hash_line(const ynode *base, const char *line, size_t n, char
     return msg[0] ? NULL : hash;
 }
 
+/* Limits of --hash-each's input (README, "The command line"). The pipeline's lines are a JSON
+ * list of a few PATH=VALUE texts, about 100 bytes, a few thousand per process at most
+ * (pipeline/taga/stamps.py, one process per scenario); a line may carry --set values of up to
+ * YT_MAX_BYTES each, so it may be twice that long. Past a limit the input is refused (exit 2):
+ * an endless line (/dev/zero) no longer grows the process without bound. */
+#define HASH_EACH_MAX_LINE (2 * (size_t)YT_MAX_BYTES)
+#define HASH_EACH_MAX_LINES 1000000L
+#define HASH_EACH_MAX_BYTES ((size_t)256 << 20)
+
+/* One line of in (with its '\n', if any) into *line (of *cap bytes, grown up to the limit):
+ * its length, 0 at the end of the input, or -1 for a line past HASH_EACH_MAX_LINE (or no memory
+ * for it: -2). Bytes are bytes: a NUL is kept (json_loadb refuses it). */
+static long read_line(FILE *in, char **line, size_t *cap)
+{
+    size_t n = 0;
+    int c;
+    while ((c = getc(in)) != EOF) {
+        if (n >= HASH_EACH_MAX_LINE) return -1;
+        if (n + 1 >= *cap) {
+            char *b = grow_to(*line, cap, n + 2, 1, 4096);
+            if (!b) return -2;
+            *line = b;
+        }
+        (*line)[n++] = (char)c;
+        if (c == '\n') break;
+    }
+    return (long)n;
+}
+
 /* resolve --hash-each FILE: the files (and --set) read once, then for each line of FILE (`-`:
  * standard input) "HASH VERSION", or "error: MESSAGE" for a line whose parameters are refused:
- * what --hash prints for each run, without a process per run (the pipeline's cache check). */
+ * what --hash prints for each run, without a process per run (the pipeline's cache check).
+ * FILE is a regular file (a FIFO, a device, a socket or a folder is refused before it is read);
+ * standard input is read as it comes, within the same limits. */
 static int resolve_each(const opts *o)
 {
     yt_error err = { { 0 } };
@@ -428,29 +473,46 @@ static int resolve_each(const opts *o)
         fprintf(stderr, "taga: %s\n", err.msg);
         return 2;
     }
-    FILE *in = strcmp(o->hash_each, "-") ? fopen(o->hash_each, "r") : stdin;
+    FILE *in = stdin;
     struct stat st;
-    if (in && in != stdin && !fstat(fileno(in), &st) && S_ISDIR(st.st_mode)) { /* opens, then reads EISDIR */
-        fclose(in);
-        in = NULL;
-        errno = EISDIR;
+    if (strcmp(o->hash_each, "-") && !stat(o->hash_each, &st) && S_ISDIR(st.st_mode)) {
+        fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(EISDIR));
+        yt_free(base);
+        return 2;
     }
-    if (!in) { /* a missing file, a folder: the input is wrong (exit 2), as for a parameter file */
-        fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
+    if (strcmp(o->hash_each, "-") && !(in = yt_open_regular(o->hash_each, &err))) {
+        /* missing, a folder, a FIFO, a device: the input is wrong (exit 2), as for a parameter file */
+        fprintf(stderr, "taga: --hash-each %s\n", err.msg);
         yt_free(base);
         return 2;
     }
     char *line = NULL, hash[65], msg[YT_ERR_LEN + 64];
-    size_t cap = 0;
-    ssize_t n;
-    long lineno = 0;
-    while ((n = getline(&line, &cap, in)) >= 0) {
+    size_t cap = 0, total = 0;
+    long n, lineno = 0;
+    int rc = 0;
+    while ((n = read_line(in, &line, &cap)) > 0) {
         lineno++;
+        total += (size_t)n;
+        if (lineno > HASH_EACH_MAX_LINES || total > HASH_EACH_MAX_BYTES) {
+            fprintf(stderr, "taga: --hash-each %s:%ld: more than %s (at most %ld lines and %zu bytes in one call: "
+                    "split the runs among several)\n", o->hash_each, lineno,
+                    lineno > HASH_EACH_MAX_LINES ? "the lines one call answers" : "the bytes one call reads",
+                    HASH_EACH_MAX_LINES, HASH_EACH_MAX_BYTES);
+            rc = 2;
+            break;
+        }
         if (hash_line(base, line, (size_t)n, hash, msg, sizeof msg)) printf("%s %s\n", hash, TAGA_VERSION);
         else printf("error: --hash-each %s:%ld: %s\n", o->hash_each, lineno, msg);
     }
-    int rc = ferror(in) ? 1 : 0;
-    if (rc) fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
+    if (n == -1)
+        fprintf(stderr, "taga: --hash-each %s:%ld: a line longer than %zu bytes (a line is a JSON list of "
+                "PATH=VALUE texts)\n", o->hash_each, lineno + 1, HASH_EACH_MAX_LINE);
+    else if (n == -2) fprintf(stderr, "taga: --hash-each %s: out of memory\n", o->hash_each);
+    if (n < 0) rc = n == -1 ? 2 : 1;
+    if (!rc && ferror(in)) {
+        fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(errno));
+        rc = 1;
+    }
     free(line);
     if (in != stdin) fclose(in);
     yt_free(base);
@@ -544,6 +606,34 @@ static json_t *run_summary(const opts *o, const tg_sim *s, const char *hash, dou
     return sum;
 }
 
+/* The command's outputs (named, and in DIR: names[]) checked against each other and its inputs
+ * before anything is simulated or written (outcheck.h): 0, or 2 with the message. */
+static int check_outputs(const opts *o, const loaded *l, const char *dir, const char *const *names, int nnames)
+{
+    oc_output out[8];
+    oc_input *in = calloc((size_t)l->read.n + 1, sizeof *in);
+    char paths[6][4200];
+    int nout = 0, nin = 0;
+    if (!in) {
+        fprintf(stderr, "taga: out of memory\n");
+        return 1;
+    }
+    for (int i = 0; i < nnames && i < 6; i++) {
+        snprintf(paths[i], sizeof paths[i], "%.4000s/%s", dir, names[i]);
+        out[nout++] = (oc_output){ paths[i], "--out", OC_IN_DIR };
+    }
+    if (o->dump) out[nout++] = (oc_output){ o->dump, "--dump", OC_NAMED };
+    if (o->save_state) out[nout++] = (oc_output){ o->save_state, "--save-state", OC_NAMED };
+    for (const char *f = l->read.text; f && f < l->read.text + l->read.len; f += strlen(f) + 1)
+        in[nin++] = (oc_input){ f, "the parameter file" };
+    if (o->load_state) in[nin++] = (oc_input){ o->load_state, "the state it loads, --load-state" };
+    yt_error err = { { 0 } };
+    int rc = outcheck(out, nout, in, nin, &err) ? 2 : 0;
+    if (rc) fprintf(stderr, "taga: %s\n", err.msg);
+    free(in);
+    return rc;
+}
+
 /* taga floquet: the gait's Floquet multipliers (floquet.c) into DIR/floquet.json. */
 static int cmd_floquet(const opts *o)
 {
@@ -555,8 +645,13 @@ static int cmd_floquet(const opts *o)
         return 2;
     }
     sim_destroy(s);
+    static const char *const FLOQUET_FILES[] = { "floquet.json", "section.state", ".section-next.state" };
+    int rc = check_outputs(o, &l, o->out, FLOQUET_FILES, 3);
+    if (rc) {
+        unload(&l);
+        return rc;
+    }
     yt_error err = { { 0 } };
-    int rc = 0;
     char hash[65], *compat = NULL, *text = NULL;
     json_t *out = NULL;
     if (tree_hash(l.root, hash) || !(compat = snapshot_compat_text(l.root)) || !(out = json_object())) {
@@ -609,8 +704,22 @@ static int cmd_run(const opts *o)
         return 2;
     }
     const tg_params *p = s->model;
+    char outdir[4096];
+    if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);
+    else { /* runs/<name of the last file, without folder and extension> */
+        const char *last = o->files[o->nfiles - 1], *slash = strrchr(last, '/');
+        const char *base = slash ? slash + 1 : last, *dot = strrchr(base, '.');
+        snprintf(outdir, sizeof outdir, "runs/%.*s", dot ? (int)(dot - base) : (int)strlen(base), base);
+    }
+    static const char *const RUN_FILES[] = { "trace.csv", "events.csv", "params.resolved.yaml", "summary.json" };
+    int rc = check_outputs(o, &l, outdir, RUN_FILES, 4);
+    if (rc) {
+        sim_destroy(s);
+        unload(&l);
+        return rc;
+    }
     yt_error err = { { 0 } };
-    int rc = 0, opened = 0, saved = 0;
+    int opened = 0, saved = 0;
     char *compat = NULL;
     json_t *sum = NULL;
     snapshot_loaded ld = { 0 };
@@ -640,13 +749,6 @@ static int cmd_run(const opts *o)
         rc = 2;
         goto done;
     }
-    char outdir[4096];
-    if (o->out) snprintf(outdir, sizeof outdir, "%s", o->out);
-    else { /* runs/<name of the last file, without folder and extension> */
-        const char *last = o->files[o->nfiles - 1], *slash = strrchr(last, '/');
-        const char *base = slash ? slash + 1 : last, *dot = strrchr(base, '.');
-        snprintf(outdir, sizeof outdir, "runs/%.*s", dot ? (int)(dot - base) : (int)strlen(base), base);
-    }
     if (output_open(&out, outdir, o->trace, !o->nosync, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         rc = 1;
@@ -671,7 +773,7 @@ static int cmd_run(const opts *o)
     }
     int over = ld.over;
     if (o->dump) {
-        if (dump_open(&dump, o->dump, p, &err)) {
+        if (dump_open(&dump, o->dump, p, !o->nosync, &err)) {
             fprintf(stderr, "taga: %s\n", err.msg);
             rc = 1;
             goto done;
@@ -778,7 +880,7 @@ int main(int argc, char **argv)
         else if (!strcmp(o.cmd, "check")) rc = cmd_check(&o);
         else rc = cmd_resolve(&o);
     }
-    if (ode) dCloseODE();
+    if (ode) odeguard_close(); /* dCloseODE, unless ODE failed under a guard */
     opts_free(&o);
     return rc < 0 ? 0 : rc;
 }

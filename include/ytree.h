@@ -22,7 +22,11 @@ typedef struct ynode {
     char **keys;        /* YT_MAP: key of each child */
     int *key_lines;     /* YT_MAP: line of each key */
     struct ynode **items;
+    struct yt_keyindex *index; /* YT_MAP of YT_INDEX_MIN keys or more: its keys hashed, so that
+                                * yt_index takes constant time (ytree.c keeps it) */
 } ynode;
+
+#define YT_INDEX_MIN 8 /* a mapping with fewer keys is searched key by key */
 
 #define YT_ERR_LEN 1024
 /* Limits of a parameter file (or a --set value): its size in bytes and how deep lists and
@@ -44,7 +48,7 @@ void yt_fail(yt_error *err, const char *fmt, ...) __attribute__((format(printf, 
  * "out of memory"; the tree handed in stays whole and is still the caller's to free. */
 
 /* Parse one YAML document. Returns NULL and fills err on failure: malformed YAML, more than
- * YT_MAX_BYTES, nesting deeper than YT_MAX_DEPTH, anchors, tags other than !!str, a mapping
+ * YT_MAX_BYTES, nesting deeper than YT_MAX_DEPTH, anchors, a tag other than !!str on a value, a mapping
  * key PyYAML would not read as text, or out of memory. A scalar written quoted or tagged !!str
  * is `quoted`. */
 ynode *yt_parse_file(const char *path, yt_error *err);
