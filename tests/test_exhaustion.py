@@ -52,14 +52,14 @@ def test_only_str_tag(taga, tmp_path):
 
 
 def test_ode_failure_inside_a_step_is_a_result(taga, tmp_path):
-    """Time constants scaled to 0 make the neurons infinite within the step, so the torques are
-    NaN inside dWorldStep and ODE fails its quaternion check there (dxNormalize4). The guard
+    """Time constants scaled by 1e-300 (0 is refused: tau > 0) make the neurons infinite within the
+    step, so the torques are NaN inside dWorldStep and ODE fails its quaternion check there (dxNormalize4). The guard
     leaves the step by longjmp; ODE's default threading then still held the step's job and
     dCloseODE failed an assertion on it: exit 1 after the results were written, an explosion
     recorded as an infrastructure failure. Now: exit 0, outcome exploded, ODE's message."""
     out = tmp_path / "o"
     r = subprocess.run([str(taga), "run", str(MODEL91), "--duration", "0.3", "--no-trace", "--quiet", "--out", str(out),
-                        "--set", "schedule=[{action: scale, group: time_constants, factor: 0, at: {time: 0.01}}]"],
+                        "--set", "schedule=[{action: scale, group: time_constants, factor: 1.0e-300, at: {time: 0.01}}]"],
                        capture_output=True, text=True, timeout=120)
     assert r.returncode == 0, r.stderr
     assert "ODE failed at t = 0.0100 s" in r.stderr and "internal error" not in r.stderr

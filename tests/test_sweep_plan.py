@@ -21,7 +21,13 @@ def test_prefix_key_drops_only_the_scheduled_change():
     assert pconfig.prefix_key(c, "robustness-feedback", "factor=0.8") == "default"
     assert pconfig.prefix_key(c, "robustness-feedback", "factor=0.8+integrator=cvode+rtol=1e-06") == \
         "integrator=cvode+rtol=1e-06"
-    assert pconfig.prefix_state(c, "gravity-increase", "value=11.81") == ["R/prefix/gravity-increase/default.state"]
+    # with the cycle (config `cycle`), the prefix of a run that sets only its change is the cycle state
+    assert pconfig.prefix_state(c, "gravity-increase", "value=11.81") == ["R/cycle/cycle.state"]
+    assert pconfig.prefix_state(c, "robustness-feedback", "factor=0.8+integrator=cvode+rtol=1e-06") == \
+        ["R/prefix/robustness-feedback/integrator=cvode+rtol=1e-06.state"]
+    assert pconfig.prefix_state(c, "timestep-cycle", "dt=0.0005+gravity=world") == ["R/cycle/cycle.state"]  # its input
+    nocycle = {k: v for k, v in c.items() if k != "cycle"}
+    assert pconfig.prefix_state(nocycle, "gravity-increase", "value=11.81") == ["R/prefix/gravity-increase/default.state"]
     assert pconfig.prefix_key(c, "timestep", "dt=0.0005+gravity=world") is None  # no scheduled change
     assert pconfig.prefix_key(c, "steady", "default") is None
     traced = next(k for k in c["traced"]["slope-progressive-up"])
@@ -38,9 +44,10 @@ def test_a_confirmation_goes_on_from_its_sweep_runs_end():
     scen, key = long.split("/")[1:]
     assert key == "duration=60+factor=1.46+horizon=55+stop=false"
     assert pconfig.end_state(c, scen, "factor=1.46") == [f"R/ends/{scen}/factor=1.46.state"]
-    assert pconfig.confirm_states(c, scen, key) == [f"R/ends/{scen}/factor=1.46.state", f"R/prefix/{scen}/default.state"]
+    assert pconfig.confirm_states(c, scen, key) == [f"R/ends/{scen}/factor=1.46.state", "R/cycle/cycle.state"]
     args = stamps.args(c, scen, key)
-    assert args.index("--load-state R/ends/") < args.index("--load-state R/prefix/") and "--save-state" not in args
+    assert args.index("--load-state R/ends/") < args.index("--load-state R/cycle/") and "--save-state" not in args
+    assert "--require-state" not in args  # the cycle state only saves time here: the run from t = 0 is the same
     assert f"--save-state R/ends/{scen}/factor=1.46.state" in stamps.args(c, scen, "factor=1.46")
     # the thesis's joints, a slope and a gravity sweep too; the shared prefix of the joints
     thesis = "factor=0.61+fixed=joint+planar=hinge_plane2d"
@@ -57,7 +64,7 @@ def test_a_confirmation_goes_on_from_its_sweep_runs_end():
     assert pconfig.end_state(c, scen, key) == []
     assert pconfig.end_state(cfg(prefixes=False), scen, "factor=1.46") == []
     assert pconfig.confirm_states(cfg(prefixes=False), scen, key) == []
-    assert pconfig.confirm_states(c, scen, "factor=1.46") == [f"R/prefix/{scen}/default.state"]
+    assert pconfig.confirm_states(c, scen, "factor=1.46") == ["R/cycle/cycle.state"]
 
 
 def test_edge_values_are_both_sides_of_every_change_of_verdict():
