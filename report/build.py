@@ -578,8 +578,26 @@ def timestep_rows(R: Results, cfg: dict, scenario: str) -> list[dict]:
             rows.append({"dt": d, "gravity": g, "outcome": s.get("outcome"), "survived": survived(s),
                          "after": survived(s) - t0, "stable": s.get("stable"),
                          "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key,
-                         "period": s.get("stride_period"), "duration": s.get("duration")})
+                         "period": s.get("stride_period"), "duration": s.get("duration"),
+                         "weight_borne": weight_borne(R, scenario, key, t0)})
     return rows
+
+
+def weight_borne(R: Results, scenario: str, key: str, t0: float) -> float | None:
+    """The mean vertical ground force over the body's weight, from a second after t0 until a fall
+    (thesis 4.6's "floating" at small steps would show as well below 1); None without a trace."""
+    tr = R.trace(scenario, key)
+    if tr is None or not (tr.has("grf_r_y") and tr.has("grf_l_y")):
+        return None
+    p = resolved(R, scenario, key)
+    mass = sum(float(sg.get("mass", 0.0)) for sg in (p.get("segments") or {}).values() if isinstance(sg, dict))
+    g = float((p.get("world") or {}).get("g", 9.81))
+    s = R.run(scenario, key) or {}
+    end = (s.get("fall") or {}).get("time") or math.inf if s.get("outcome") == "fell" else math.inf
+    sel = (tr.t >= t0 + 1.0) & (tr.t < end)
+    if not sel.any() or mass <= 0 or g <= 0:
+        return None
+    return float(np.mean(tr["grf_r_y"][sel] + tr["grf_l_y"][sel]) / (mass * g))
 
 
 def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
@@ -603,6 +621,17 @@ def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
                 numbers={"timestep": rows, "gravity_modes_same": same, "timestep_cycle": cycle_rows,
                          "timestep_cycle_stable_range": cycle_range})
     if cycle_rows:
+        largest_c, check_c = timestep_claim([dict(r, outcome="walking" if r["stable"] else r["outcome"]) for r in cycle_rows],
+                                            tcfg["dt"])
+        part.numbers["timestep_cycle_largest_stable"] = largest_c
+        part.checks.append(dict(check_c, claim=check_c["claim"] + " (from the converged cycle, stable 30 s on)"))
+        borne = [r["weight_borne"] for r in cycle_rows if r["weight_borne"] is not None]
+        if borne:
+            part.numbers["timestep_cycle_weight_borne"] = {"min": min(borne), "max": max(borne)}
+            part.checks.append({"claim": "At small time steps the robot starts floating (gravity's influence disappears)",
+                                "section": "4.6", "measure": f"mean vertical ground force over body weight from the cycle: "
+                                f"{min(borne):.3f} to {max(borne):.3f} over the time steps",
+                                "verdict": min(borne) < 0.9})
         part.checks.append({"claim": "From its converged cycle the walker keeps walking at every time step of the sweep",
                             "section": "4.6", "measure": f"stable at {len(walking)} of {len(cycle_rows)} (time step, gravity "
                             f"mode) pairs from the cycle state" + (f", {cycle_range['lo'] * 1e3:g} to {cycle_range['hi'] * 1e3:g} ms"

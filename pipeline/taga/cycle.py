@@ -15,7 +15,6 @@ and `cycle.json`; the rule's params are the runs' hashes, so a changed model mak
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
