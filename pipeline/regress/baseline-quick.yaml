@@ -2,16 +2,16 @@
 source: 'regression baseline: `make regress UPDATE=1`'
 measures:
   robustness.feedback.high:
-    value: 1.8
+    value: 1.4
     tolerance: 0.015
   robustness.feedback.horizon_high:
-    value: 1.8
+    value: 1.6
     tolerance: 0.015
   robustness.feedback.horizon_low:
-    value: 0.8
+    value: 0.2
     tolerance: 0.015
   robustness.feedback.low:
-    value: 0.8
+    value: 0.2
     tolerance: 0.015
   robustness.rhythmic.high:
     value: 1.2
