@@ -93,3 +93,27 @@ def test_end_to_end_on_the_walking_published_model(taga, tmp_path):
     # without rhythmic torques nothing holds the body up
     assert not r["knockouts"]["rhythmic_x0"]["walks"]
     assert "r_knee" in r["contributions"] and "Taga-like" in p.stdout
+
+
+# ---- issue 29, item 6: numbers given to the simulator as it reads them ------------------------------
+@pytest.mark.parametrize("at", [0.00001, 1e-7, 12.5, 1e11])
+def test_the_knockout_scenario_holds_numbers_the_simulator_accepts(taga, tmp_path, at):
+    """`make functions AT=0.00001` was refused: the scenario said `time: 1e-05`, which the simulator
+    (and YAML 1.1) does not read as a number; it is written 1.0e-05."""
+    f = tmp_path / "ko.yaml"
+    f.write_text(F.scenario_text("time_constants", 0.01, at))
+    p = subprocess.run([str(taga), "check", str(ROOT / "params/models/taga1995.yaml"), str(f)],
+                       capture_output=True, text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    assert "e-05" not in f.read_text() or "1.0e-05" in f.read_text()
+
+
+def test_the_simulator_is_taga_bin_unless_given(tmp_path, monkeypatch):
+    """`make functions BUILD=DIR` ran build/taga: the default is $TAGA_BIN (make passes its BUILD's)."""
+    seen = {}
+    monkeypatch.setenv("TAGA_BIN", str(tmp_path / "b" / "taga"))
+    monkeypatch.setattr(F, "check", lambda taga, *a, **k: seen.setdefault("taga", taga) and (_ for _ in ()).throw(
+        F.FunctionsError("stop")))
+    (tmp_path / "m.yaml").write_text("{}\n")
+    assert F.main([str(tmp_path / "m.yaml"), "--out", str(tmp_path / "o")]) == 2
+    assert seen["taga"] == tmp_path / "b" / "taga"

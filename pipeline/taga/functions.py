@@ -37,8 +37,8 @@ from typing import Any
 
 import numpy as np
 
-from . import gait as G
-from .runner import TagaError, run
+from . import atomic, gait as G, yamltext
+from .runner import TagaError, run, taga_bin
 from .trace import Trace, read_trace
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -58,15 +58,15 @@ class FunctionsError(Exception):
 
 def scenario_text(group: str, factor: float, at: float) -> str:
     return (f'source: "choice: a function check (pipeline/taga/functions.py)"\n'
-            f"schedule:\n  - {{name: knockout, at: {{time: {at!r}}}, action: scale, group: {group}, "
-            f"factor: {factor!r}}}\n")
+            f"schedule:\n  - {{name: knockout, at: {{time: {yamltext.number(at)}}}, action: scale, group: {group}, "
+            f"factor: {yamltext.number(factor)}}}\n")
 
 
 def run_taga(taga: Path, model: Path, out: Path, duration: float, scenario: Path | None, trace: bool) -> dict:
     files = [model] + ([scenario] if scenario else [])
     try:
         return run(files, out=out, trace=trace, timeout=3600, binary=taga,
-                   extra=["--duration", repr(duration), "--no-sync"])
+                   extra=["--duration", yamltext.number(duration), "--no-sync"])
     except TagaError as e:
         raise FunctionsError(f"taga run {' '.join(map(str, files))}: {e}") from e
 
@@ -216,7 +216,7 @@ def check(taga: Path, model: Path, out: Path, at: float, after: float, jobs: int
     if gait:
         result["gait_card"] = (gait_card(out / "baseline", at) if base.get("outcome") == "walking"
                                else {"made": False, "why": f"the baseline did not walk ({base.get('outcome')})"})
-    (out / "functions.json").write_text(json.dumps(result, indent=1) + "\n")
+    atomic.write_text(out / "functions.json", json.dumps(result, indent=1) + "\n")
     return result
 
 
@@ -263,7 +263,7 @@ def main(argv: list[str] | None = None) -> int:
                     "(default runs/functions/<model name>)")
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--gait", action="store_true", help="also the baseline's gait card (strides after --at)")
-    ap.add_argument("--taga", type=Path, default=ROOT / "build" / "taga")
+    ap.add_argument("--taga", type=Path, default=None, help="the simulator (default $TAGA_BIN, else build/taga)")
     a = ap.parse_args(argv)
     if not a.model.is_file():
         print(f"functions: {a.model}: no such file", file=sys.stderr)
@@ -273,7 +273,7 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     out = a.out or Path("runs") / "functions" / a.model.stem
     try:
-        r = check(a.taga, a.model, out, a.at, a.after, a.jobs, a.gait)
+        r = check(a.taga or taga_bin(), a.model, out, a.at, a.after, a.jobs, a.gait)
     except FunctionsError as e:
         print(f"functions: {e}", file=sys.stderr)
         return 2
