@@ -2,7 +2,10 @@
 # and runs every test; `make report` runs the whole pipeline. See README.md.
 
 SHELL := /bin/bash
-CC ?= gcc
+# gcc unless CC is given (make's own default, `cc`, would win over `CC ?= gcc`)
+ifeq ($(origin CC),default)
+CC := gcc
+endif
 BUILD ?= build
 PYTHON ?= python3
 VENV := .venv
@@ -39,10 +42,21 @@ OPT ?= -O2
 SAN :=
 # more pytest options for `make test` and `make test-fast` (e.g. PYTEST_ARGS=--durations=10)
 PYTEST_ARGS ?=
-CFLAGS_ALL = -std=c11 $(OPT) $(WARN) $(SAN) -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Iinclude $(PKG_CFLAGS) -MMD -MP
+# CFLAGS: more compiler flags, after the project's own (make CFLAGS=-g); part of the build's identity
+CFLAGS ?=
+CFLAGS_ALL = -std=c11 $(OPT) $(WARN) $(SAN) -D_POSIX_C_SOURCE=200809L -D_DEFAULT_SOURCE -Iinclude $(PKG_CFLAGS) $(CFLAGS) -MMD -MP
 # $(call argq,TEXT): TEXT quoted for the shell; $(call cq,TEXT): as a C string literal, quoted.
 argq = '$(subst ','\'',$(1))'
 cq = $(call argq,"$(subst ",\",$(subst \,\\,$(1)))")
+# The make variables that reach a shell, refused (exit 2, before anything runs) when they hold a
+# character the shell reads, and quoted with argq where they are used: paths, numbers, a list
+# of options. (CC, OPT, SAN, CFLAGS and PYTEST_ARGS are words for the compiler and pytest, given
+# to the shell as they are, as make's own CFLAGS is.)
+ARG_PATHS := BUILD PYTHON MODEL RUN CALIBRATION CAL_APPLY KEEP REF
+ARG_NUMBERS := EVERY LAST FROM AT AFTER FUZZ_S FUZZ_SEED TEST_JOBS
+argcheck = $(shell sh pipeline/checkargs.sh $(1) $(foreach v,$(2),$(if $($(v)),$(call argq,$(v)=$($(v))))))
+ARGS_ERROR := $(call argcheck,paths,$(ARG_PATHS))$(call argcheck,numbers,$(ARG_NUMBERS))$(call argcheck,words,CAL_ARGS)
+$(if $(ARGS_ERROR),$(error $(ARGS_ERROR)))
 BUILD_ID := $(BUILD)/build-id
 BUILD_TEXT = $(shell $(CC) --version 2>/dev/null | head -n 1); $(filter-out -MMD -MP,$(CFLAGS_ALL)); \
              ODE $(ODE_VERSION); SUNDIALS $(SUNDIALS_VERSION)
@@ -58,7 +72,8 @@ all: build
 
 help:
 	@echo "make            build build/taga"
-	@echo "make [BUILD=DIR] [CC=gcc] [OPT=-O2]   build DIR/taga (default build/); every target takes BUILD"
+	@echo "make [BUILD=DIR] [CC=gcc] [OPT=-O2] [CFLAGS=...]   build DIR/taga (default build/); every target takes BUILD;"
+	@echo "                CFLAGS: more compiler flags, after the project's own"
 	@echo "make test [TEST_JOBS=2] [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and"
 	@echo "                pytest (on TEST_JOBS workers)"
 	@echo "make test-fast [PYTEST_ARGS=...]   the C unit tests and pytest -m 'not slow' (the edit-compile-test loop)"
@@ -174,7 +189,7 @@ TEST_JOBS ?= 2
 test: deps build $(BUILD)/test_units
 	$(call apt_install,test,$(TEST_APT))
 	$(BUILD)/test_units
-	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder \
+	TAGA_BIN=$(call argq,$(abspath $(BUILD)/taga)) $(PY) -m pytest -q -n $(TEST_JOBS) --dist loadfile --no-loadscope-reorder \
 	  $(PYTEST_ARGS) tests
 
 # The edit-compile-test loop: the C unit tests (TAGA_UNITS_FAST=1: a sixth of fmt_g9's 6 million
@@ -184,7 +199,7 @@ test: deps build $(BUILD)/test_units
 # the README's examples run as written), so it needs no chromium.
 test-fast: deps build $(BUILD)/test_units
 	TAGA_UNITS_FAST=1 $(BUILD)/test_units
-	TAGA_BIN=$(abspath $(BUILD)/taga) $(PY) -m pytest -q -m "not slow" $(PYTEST_ARGS) tests
+	TAGA_BIN=$(call argq,$(abspath $(BUILD)/taga)) $(PY) -m pytest -q -m "not slow" $(PYTEST_ARGS) tests
 
 test-c: $(BUILD)/test_units
 	$(BUILD)/test_units
@@ -246,7 +261,7 @@ $(BUILD)/fuzz_state: $(LIB_OBJ) tests/fuzz/fuzz_state.c | $(DEPS_STAMP)
 	$(CC) $(CFLAGS_ALL) -fsanitize=fuzzer $(LIB_OBJ) tests/fuzz/fuzz_state.c -o $@ $(PKG_LIBS)
 
 # The simulator of this BUILD, for the pipeline and the calibration (pipeline/taga/runner.py).
-TAGA_ENV = TAGA_BIN=$(abspath $(BUILD)/taga)
+TAGA_ENV = TAGA_BIN=$(call argq,$(abspath $(BUILD)/taga))
 # An exclusive lock on a results folder for the recipe's whole life (flock(1) of util-linux,
 # on fd 9, which every process the recipe starts inherits): a second `make report`, `regress`
 # or `calibrate` on the same folder stops at once instead of running the same jobs.
@@ -254,12 +269,13 @@ TAGA_ENV = TAGA_BIN=$(abspath $(BUILD)/taga)
 # .snakemake/locks.) $(1) is the folder.
 LOCK = mkdir -p "$(1)" && exec 9>"$(1)/.lock" && flock -n 9 || { echo "make $@: $(1) is in use by another make report, regress or calibrate (it holds $(1)/.lock); wait for it to end, or use another folder" >&2; exit 1; }
 # Before Snakemake: remove the summaries that fail their check (pipeline/taga/validate.py), so they are rerun.
-PURGE = $(TAGA_ENV) $(PY) -m pipeline.taga.validate purge --results $(RESULTS) --quick $(QUICK) $(if $(MODEL),--model $(MODEL))
+PURGE = $(TAGA_ENV) $(PY) -m pipeline.taga.validate purge --results $(call argq,$(RESULTS)) --quick $(QUICK) \
+        $(if $(MODEL),--model $(call argq,$(MODEL)))
 # What the purge removed (and earlier purges, until made again: $(RESULTS)/.purged) is forced, so
 # that Snakemake makes it and what depends on it again: alone it does not remake a missing file
 # that no job it must run needs ("Nothing to be done"). After Snakemake, what exists is dropped.
-FORCE = $$(test -s "$(RESULTS)/.purged" && echo --forcerun $$(cat "$(RESULTS)/.purged"))
-SETTLED = $(PY) -m pipeline.taga.validate settled --results $(RESULTS) --quick $(QUICK)
+FORCE = $$(test -s $(call argq,$(RESULTS)/.purged) && echo --forcerun $$(cat $(call argq,$(RESULTS)/.purged)))
+SETTLED = $(PY) -m pipeline.taga.validate settled --results $(call argq,$(RESULTS)) --quick $(QUICK)
 
 # ---- calibration, figures, benchmarks --------------------------------------------------
 CALIBRATION ?= params/calibration/taga1995-human-5.free.yaml
@@ -267,37 +283,39 @@ CAL_ARGS ?=
 CAL_APPLY ?= params/models/taga1995.yaml
 # The search, then --apply of the same folder (--out DIR of CAL_ARGS, else the default) to CAL_APPLY.
 calibrate: deps build
-	@out=results/calibration/$$(basename $(CALIBRATION) | cut -d. -f1); set -- $(CAL_ARGS); \
+	@out=results/calibration/$$(basename $(call argq,$(CALIBRATION)) | cut -d. -f1); set -- $(CAL_ARGS); \
 	while [ $$# -gt 0 ]; do case "$$1" in --out) out="$$2"; shift;; --out=*) out="$${1#--out=}";; esac; shift; done; \
 	$(call LOCK,$$out); \
 	echo "$(PY) -m pipeline.taga.calibrate $(CALIBRATION) $(CAL_ARGS)"; \
-	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(CALIBRATION) $(CAL_ARGS) && \
+	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(call argq,$(CALIBRATION)) $(CAL_ARGS) && \
 	echo "$(PY) -m pipeline.taga.calibrate $(CALIBRATION) --out $$out --apply $(CAL_APPLY)" && \
-	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(CALIBRATION) --out "$$out" --apply $(CAL_APPLY)
+	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(call argq,$(CALIBRATION)) --out "$$out" --apply $(call argq,$(CAL_APPLY))
 
 EVERY ?= 0.09
 stick: deps
 	@[ -n "$(RUN)" ] || { echo "usage: make stick RUN=DIR [EVERY=0.09]" >&2; exit 2; }
-	$(PY) -m report.stick $(RUN) --every $(EVERY)
+	$(PY) -m report.stick $(call argq,$(RUN)) --every $(call argq,$(EVERY))
 
 gait: deps
 	@[ -n "$(RUN)" ] || { echo "usage: make gait RUN=DIR [LAST=N] [FROM=T]" >&2; exit 2; }
-	$(PY) -m pipeline.taga.gait $(RUN) $(if $(LAST),--last $(LAST)) $(if $(FROM),--from $(FROM))
+	$(PY) -m pipeline.taga.gait $(call argq,$(RUN)) $(if $(LAST),--last $(call argq,$(LAST))) \
+	  $(if $(FROM),--from $(call argq,$(FROM)))
 
 functions: deps build
 	@[ -n "$(MODEL)" ] || { echo "usage: make functions MODEL=params/models/X.yaml [AT=10] [AFTER=30]" >&2; exit 2; }
-	$(PY) -m pipeline.taga.functions $(MODEL) $(if $(AT),--at $(AT)) $(if $(AFTER),--after $(AFTER))
+	$(TAGA_ENV) $(PY) -m pipeline.taga.functions $(call argq,$(MODEL)) $(if $(AT),--at $(call argq,$(AT))) \
+	  $(if $(AFTER),--after $(call argq,$(AFTER))) --taga $(call argq,$(abspath $(BUILD)/taga))
 
 # BENCH: which sections of bench/RESULTS.md to measure (the simulator's speed, what the tests once
 # asserted about cost, the test suite's own time); `make bench BENCH=tests` for one.
 BENCH ?= simulator costs tests
 bench: deps build
-	$(if $(filter simulator,$(BENCH)),$(PY) bench/bench.py $(if $(REF),--ref $(REF)))
+	$(if $(filter simulator,$(BENCH)),$(PY) bench/bench.py $(if $(REF),--ref $(call argq,$(REF))))
 	$(if $(filter costs,$(BENCH)),$(PY) bench/bench.py --costs)
 	$(if $(filter tests,$(BENCH)),$(PY) bench/bench.py --tests)
 
 bench-report: deps build
-	$(PY) bench/bench.py --report --quick --cores $(CORES) $(if $(KEEP),--results $(KEEP))
+	$(PY) bench/bench.py --report --quick --cores $(CORES) $(if $(KEEP),--results $(call argq,$(KEEP)))
 
 # ---- pipeline, report, regression -----------------------------------------------------
 CORES ?= 2
@@ -307,9 +325,13 @@ SNAKEMAKE = $(VENV)/bin/snakemake -s pipeline/Snakefile
 # RESULTS and CORES checked as make reads this file, before anything runs (the build, the lock's
 # mkdir, Snakemake): RESULTS=/ wrote the pipeline's folders into the root, CORES=0 hung Snakemake
 # past SIGTERM. pipeline/checkargs.sh says what is wrong and what is allowed.
+# RESULTS is refused outside A-Z a-z 0-9 . _ / + - and in a system or source folder (and quoted
+# where used); QUICK is 0 or 1.
 ifneq ($(filter report regress unlock,$(MAKECMDGOALS)),)
 RESULTS_ERROR := $(shell sh pipeline/checkargs.sh results $(call argq,$(RESULTS)))
 $(if $(RESULTS_ERROR),$(error $(RESULTS_ERROR)))
+QUICK_ERROR := $(shell sh pipeline/checkargs.sh quick $(call argq,$(QUICK)))
+$(if $(QUICK_ERROR),$(error $(QUICK_ERROR)))
 endif
 ifneq ($(filter report regress bench-report,$(MAKECMDGOALS)),)
 CORES_ERROR := $(shell sh pipeline/checkargs.sh cores $(call argq,$(CORES)))
@@ -322,7 +344,7 @@ endif
 # a fifth, and its exit waits up to 5 s more. Local runs never come near 1000 jobs per 5 s.
 SNAKE_OPTS = --cores $(CORES) --rerun-incomplete --rerun-triggers params input code --quiet rules \
              --max-jobs-per-timespan 1000/5s \
-             --config quick=$(QUICK) results=$(RESULTS) $(if $(MODEL),model=$(MODEL))
+             --config quick=$(QUICK) results=$(call argq,$(RESULTS)) $(if $(MODEL),model=$(call argq,$(MODEL)))
 
 report: deps build
 	@$(call LOCK,$(RESULTS)); \
@@ -332,13 +354,13 @@ report: deps build
 regress: deps build
 	@$(call LOCK,$(RESULTS)); \
 	$(PURGE) && echo "$(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) $(FORCE)" && \
-	$(TAGA_ENV) $(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) $(FORCE) && $(SETTLED) && \
-	$(PY) -m pipeline.taga.regress compare --measures $(RESULTS)/regress/measures.json \
+	$(TAGA_ENV) $(SNAKEMAKE) $(call argq,$(RESULTS)/regress/measures.json) $(SNAKE_OPTS) $(FORCE) && $(SETTLED) && \
+	$(PY) -m pipeline.taga.regress compare --measures $(call argq,$(RESULTS)/regress/measures.json) \
 	  --baseline pipeline/regress/baseline$(if $(filter 1,$(QUICK)),-quick).yaml $(if $(filter 1,$(UPDATE)),--update)
 
 # After a hard kill (SIGKILL, power loss) Snakemake leaves its lock behind; this removes it.
 unlock: deps
-	$(SNAKEMAKE) --unlock --config quick=$(QUICK) results=$(RESULTS)
+	$(SNAKEMAKE) --unlock --config quick=$(QUICK) results=$(call argq,$(RESULTS))
 
 clean:
 	rm -rf $(BUILD)

@@ -3,6 +3,7 @@ from __future__ import annotations
 
 import math
 import os
+import re
 from pathlib import Path
 from typing import Any, Callable
 
@@ -39,16 +40,44 @@ def load(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None 
     return base
 
 
+# What a results folder may not be or be in (pipeline/checkargs.sh refuses the same for make).
+RESULTS_CHARS = re.compile(r"[A-Za-z0-9._/+-]+")
+SYSTEM = ("/etc", "/proc", "/sys", "/dev", "/usr", "/bin", "/sbin", "/boot", "/lib", "/lib32", "/lib64", "/libx32",
+          "/run", "/var")
+SOURCE = (".git", "params", "build", ".venv", "c", "include", "pipeline", "report", "tests", "bench")
+RESULTS_ALLOWED = ("a writable folder of its own, named with A-Z a-z 0-9 . _ / + - only, not the filesystem root, "
+                   "the checkout or a folder that holds it, one of its source or control folders "
+                   f"({', '.join(SOURCE)}; results/ is allowed), a top-level or system folder (/tmp, /etc, /usr, "
+                   "/var, /proc, ...; /tmp/NAME and /var/tmp/NAME are allowed), nor an existing file that is not a folder")
+
+
+def _within(p: Path, folders: list[Path]) -> bool:
+    return any(p == f or f in p.parents for f in folders)
+
+
+def _git_dirs(root: Path) -> list[Path]:
+    """The checkout's git data: .git, or where a worktree's .git file points and its common folder."""
+    out = [root / ".git"]
+    try:
+        text = (root / ".git").read_text() if (root / ".git").is_file() else ""
+    except OSError:
+        text = ""
+    if text.startswith("gitdir: "):
+        g = Path(os.path.realpath(root / text[len("gitdir: "):].strip()))
+        out += [g, g.parent.parent]
+    return out
+
+
 def results_problem(results: Any) -> str | None:
     """What is wrong with a results folder (pipeline/checkargs.sh says the same to make before
-    anything runs), or None: relative to the checkout, it may not be empty, the filesystem root,
-    the checkout or a folder that holds it, nor an existing file that is not a folder."""
-    allowed = ("a folder of its own, not the filesystem root, the checkout or a folder that holds it, "
-               "nor an existing file that is not a folder")
+    anything runs), or None: relative to the checkout; see RESULTS_ALLOWED."""
+    allowed = RESULTS_ALLOWED
     if isinstance(results, os.PathLike):
         results = os.fspath(results)
     if not isinstance(results, str) or not results:
         return f"results: {results!r}: expected {allowed}"
+    if not RESULTS_CHARS.fullmatch(results) or results.startswith("-"):
+        return f"results: {results!r} has a character outside A-Z a-z 0-9 . _ / + - (or starts with -): expected {allowed}"
     p = ROOT / results
     r, root = Path(os.path.realpath(p)), ROOT.resolve()
     if r == Path(r.anchor):
@@ -57,6 +86,19 @@ def results_problem(results: Any) -> str | None:
         return f"results: {results} exists and is not a folder: expected {allowed}"
     if r == root or r in root.parents:
         return f"results: {results} ({r}) is or holds the checkout ({root}): expected {allowed}"
+    if _within(r, _git_dirs(root)):
+        return f"results: {results} ({r}) is in the checkout's git data: expected {allowed}"
+    if _within(r, [root / s for s in SOURCE]):
+        return f"results: {results} ({r}) is in a source or control folder of the checkout: expected {allowed}"
+    if len(r.parts) == 2:
+        return f"results: {results} ({r}) is a top-level folder: expected {allowed}"
+    if r == Path("/var/tmp") or (_within(r, [Path(f) for f in SYSTEM]) and not _within(r, [Path("/var/tmp")])):
+        return f"results: {results} ({r}) is in a system folder: expected {allowed}"
+    e = r
+    while not e.exists():
+        e = e.parent
+    if not e.is_dir() or not os.access(e, os.W_OK | os.X_OK):
+        return f"results: {results} ({r}): {e} is not a writable folder: expected {allowed}"
     return None
 
 
