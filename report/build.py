@@ -29,7 +29,7 @@ import numpy as np
 import weasyprint
 import yaml
 
-from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, sourcekinds, validate
+from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, safejson, sourcekinds, validate
 from pipeline.taga.runner import ROOT
 from pipeline.taga.trace import RunFileError, read_events, read_params, read_trace, survived
 from report import claims as C, figures as F, gaitcard as G, joints as J, player as P, stability as ST
@@ -714,7 +714,7 @@ def save_part(part: Part, figs: Figures, path: Path) -> None:
 
 def load_part(path: Path, figs: Figures) -> Part:
     """A part save_part wrote; its figures are copied into figs."""
-    d = json.loads(path.read_text())
+    d = safejson.read_object(path)  # the cache's bounded reader
     src = path.with_suffix("")
     for key, rel in d["figs"].items():
         shutil.copy2(src / rel, figs.out / rel)

@@ -5,12 +5,11 @@ as params/sources/gait-checks.yaml quotes them). Every number is read from the r
 """
 from __future__ import annotations
 
-import json
 import shutil
 from pathlib import Path
 from typing import Any
 
-from pipeline.taga import pconfig
+from pipeline.taga import pconfig, safejson
 from pipeline.taga.gait import fmt_band, fmt_value, load_checks
 from report import figures as F
 
@@ -65,7 +64,7 @@ def section(res: Path, cfg: dict, fig_dir: Path, fig_root: Path) -> dict[str, An
     path = res / run / "gait.json" if run else None
     if path is None or not path.exists():
         return {"context": {"gait": None}, "numbers": {"gait": None}, "figs": {}}
-    card = json.loads(path.read_text())
+    card = safejson.read_object(path)
     figs = {}
     png = path.with_name("gait.png")
     if png.exists():  # the whole card, as make gait draws it (linked at full size)

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 from conftest import ROOT
 
-from pipeline.taga import atomic, batch, pconfig, run_one as run_one_mod, stamps, validate
+from pipeline.taga import atomic, batch, pconfig, run_one as run_one_mod, safejson, stamps, validate
 from pipeline.taga.runner import taga_bin
 
 PY = sys.executable
@@ -185,8 +185,10 @@ def test_a_run_past_its_timeout_is_recorded_as_timeout(cfg, tmp_path):
     s = validate.read(summary(tmp_path, sc, over), validate.Checker(cfg).expected(summary(tmp_path, sc, over)))
     assert s["outcome"] == "timeout" and s["timeout_s"] == 1.5 and s["stable"] is False
     assert (tmp_path / "count").read_text().strip() == "1"  # a timeout is not retried
-    # a larger limit in the config makes purge recompute it; the same limit keeps it
-    assert validate.stale_reason(s, 600) and not validate.stale_reason(s, 1.5)
+    # a larger limit in the config makes purge recompute it; since issue 29 (item 10) the same
+    # limit does too: a wall-clock timeout (a busy machine) is never a cached verdict
+    assert validate.stale_reason(s, 600) and validate.stale_reason(s, 1.5)
+    assert "tried again" in validate.stale_reason(s, 1.5)
 
 
 def test_a_summary_the_simulator_cut_short_is_recorded_as_crashed(cfg, tmp_path):
@@ -405,3 +407,112 @@ def test_purge_survives_a_summary_that_is_not_utf8_or_is_a_folder_and_lists_what
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert not (res / ".purged").exists()
+
+
+# ---- issue 29, items 2 and 10: damaged cache files are invalid, never a traceback or a hang ----------
+def purge(res: Path) -> subprocess.CompletedProcess:
+    # a hang guard, not a timing: a FIFO once blocked the purge forever
+    return subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+                          capture_output=True, text=True, timeout=120)
+
+
+DAMAGE = {
+    "nested": lambda p: p.write_bytes(b"[" * 100_000 + b"]" * 100_000),  # was a RecursionError
+    "long integer": lambda p: p.write_text('{"runs": [], "n": ' + "7" * 5000 + "}"),  # was a ValueError
+    "fifo": lambda p: (p.unlink(missing_ok=True), os.mkfifo(p)),  # blocked the purge forever
+    "too big": lambda p: os.truncate(p, safejson.MAX_BYTES + 1),  # a sparse file: nothing written
+    "duplicate key": lambda p: p.write_text('{"runs": [], "runs": []}'),
+}
+
+
+@pytest.mark.parametrize("where", ["summary", "manifest", "sweep"])
+def test_a_damaged_cache_file_is_removed_by_the_purge(cfg, res, where):
+    """A summary, batch manifest or sweep file of 100,000 nested brackets, a 5,000-digit number, a
+    FIFO, a file past the size limit, a key given twice: the purge removes each (exit 0, a line
+    naming it) and the rest is recomputed; nothing raises, nothing hangs. (One purge per kind of
+    file, each damage in a file of its own.)"""
+    good = summary(res, *RUNS[2])
+    (res / "batches").mkdir(exist_ok=True)
+    (res / "sweeps" / "slopes").mkdir(parents=True, exist_ok=True)
+    targets = {}
+    for i, damage in enumerate(DAMAGE):
+        if where == "summary":
+            t = summary(res, "robustness-feedback", {"factor": round(0.2 + 0.1 * i, 1)})
+            t.parent.mkdir(parents=True, exist_ok=True)
+        else:
+            t = res / "batches" / f"single.{i}.json" if where == "manifest" else res / "sweeps" / "slopes" / f"x{i}.json"
+        t.write_text("{}")
+        DAMAGE[damage](t)
+        targets[damage] = t
+    before = good.read_bytes()
+    p = purge(res)
+    assert p.returncode == 0, p.stderr
+    for damage, t in targets.items():
+        assert f"validate: removing {t}: " in p.stderr, (damage, p.stderr)
+        assert not os.path.lexists(t), damage
+    assert "Traceback" not in p.stderr
+    assert good.read_bytes() == before
+
+
+@pytest.mark.parametrize("damage", list(DAMAGE))
+def test_every_reader_of_the_cache_refuses_a_damaged_file_naming_it(tmp_path, damage):
+    f = tmp_path / "summary.json"
+    f.write_text("{}")
+    DAMAGE[damage](f)
+    with pytest.raises(validate.InvalidSummary, match=str(f)):
+        validate.read(f)
+    with pytest.raises(validate.InvalidSummary, match=str(f)):
+        validate.load_json(f)
+    with pytest.raises(safejson.JsonFileError, match=str(f)):
+        safejson.read_object(f)
+
+
+def test_the_bounds_keep_what_the_pipeline_writes():
+    ok = {"a": [1, {"b": "x[[[{"}], "n": int("9" * safejson.MAX_INT_DIGITS), "nested": [[[[[[[[1]]]]]]]]}
+    assert safejson.loads(json.dumps(ok).encode()) == ok
+    assert safejson.loads(b"[" * safejson.MAX_DEPTH + b"]" * safejson.MAX_DEPTH)
+    with pytest.raises(safejson.JsonFileError, match="deeper than"):
+        safejson.loads(b"[" * (safejson.MAX_DEPTH + 1) + b"]" * (safejson.MAX_DEPTH + 1))
+
+
+def test_a_summary_edited_within_its_schema_is_detected_and_recomputed(cfg, res):
+    """A forged mean_speed (valid by the schema, the rule's hash) does not match the sha256 run_one
+    recorded: the purge removes it, a batch would run it again."""
+    forged = summary(res, *RUNS[0])
+    s = json.loads(forged.read_text())
+    s["mean_speed"] = 1.234
+    forged.write_text(json.dumps(s))
+    validate.Checker(cfg).summary(forged)  # valid by everything a summary says of itself...
+    c = dict(cfg, results=str(res))
+    why = batch.why_rerun(c, validate.Checker(c), str(forged.parent.relative_to(res)))
+    assert why and "edited since" in why  # ...but not the run's own: a batch runs it again
+    unsealed = summary(res, *RUNS[1])
+    safejson.sidecar(unsealed).unlink()
+    p = purge(res)
+    assert p.returncode == 0, p.stderr
+    assert f"validate: removing {forged}: its sha256" in p.stderr and "edited since" in p.stderr
+    assert f"validate: removing {unsealed}: no checksum recorded" in p.stderr
+    assert not forged.exists() and not safejson.sidecar(forged).exists() and not unsealed.exists()
+    assert summary(res, *RUNS[2]).exists()
+
+
+def test_run_one_seals_what_it_leaves(made):
+    for sc, over in RUNS:
+        p = summary(made, sc, over)
+        assert validate.seal_problem(p) is None
+        assert safejson.sidecar(p).read_text() == f"{safejson.sha256(p.read_bytes())}  summary.json\n"
+
+
+def test_a_timed_out_run_is_not_a_cached_verdict(cfg, res):
+    """issue 29, item 10: a wall-clock timeout stayed cached under the same run_timeout_s."""
+    t = summary(res, *RUNS[1])
+    k = json.loads(t.read_text())
+    t.write_text(json.dumps({"outcome": "timeout", "exit": None, "error": "taga run did not finish within 600 s (killed)",
+                             "timeout_s": cfg["run_timeout_s"], "attempts": 1, "stable": False, "files": k["files"],
+                             "sets": k["sets"], "params_hash": k["params_hash"], "version": k["version"]}))
+    validate.seal(t)
+    validate.read(t, validate.Checker(cfg).expected(t), sealed=True)  # a valid, sealed record...
+    p = purge(res)
+    assert p.returncode == 0, p.stderr
+    assert f"validate: removing {t}: timed out" in p.stderr and "tried again" in p.stderr  # ...run again
+    assert not t.exists()

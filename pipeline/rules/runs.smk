@@ -17,7 +17,7 @@ def _checkpoint(kind, name, stage):
 
 
 def _read(kind, name, stage):
-    return json.loads(Path(_checkpoint(kind, name, stage)).read_text())
+    return safejson.read_object(_checkpoint(kind, name, stage))  # the cache's bounded reader
 
 
 rule run:

@@ -44,7 +44,7 @@ import sys
 from pathlib import Path
 from typing import Callable, Iterable, Iterator
 
-from . import atomic, joints, pconfig, pushmap, run_one, stamps, validate
+from . import atomic, joints, pconfig, pushmap, run_one, safejson, stamps, validate
 from .runner import ROOT
 
 # (kind, name, stage) -> the JSON of a sweep's checkpoint: stage "coarse" is
@@ -61,7 +61,7 @@ def file_reader(results: str | Path) -> Reader:
 
     def read(kind: str, name: str, stage: str) -> dict:
         f = base / "sweeps" / kind / (f"{name}.{stage}.json" if stage in ("coarse", "phases") else f"{name}.json")
-        return json.loads(f.read_text())
+        return safejson.read_object(f)
     return read
 
 
@@ -253,7 +253,8 @@ def why_rerun(cfg: dict, checker: validate.Checker, run: str) -> str | None:
         s = checker.summary(p)
     except validate.InvalidSummary as e:
         return e.reason
-    why = validate.stale_reason(s, cfg.get("run_timeout_s"))
+    # a kill, a shorter timeout; else its checksum must be the one run_one recorded: not edited since
+    why = validate.stale_reason(s, cfg.get("run_timeout_s")) or validate.seal_problem(p)
     if why:
         return why
     if pconfig.traced(cfg, *scenario_and_key(run)) and not (d / "trace.csv").exists():
@@ -308,8 +309,9 @@ def run_batch(cfg: dict, batch: str, read: Reader, out: Path, log=sys.stderr) ->
     stamps.prime(cfg, [scenario_and_key(r) for r in runs])
     for run in runs:
         why = ensure(cfg, checker, run, run_argv(cfg, run), lambda m: print(f"batch {batch}: {m}", file=log, flush=True))
-        s = validate.read(base / run / "summary.json")
-        rows.append({"run": run, "outcome": s["outcome"], "params_hash": s["params_hash"], "ran": bool(why)})
+        s = validate.read(base / run / "summary.json", sealed=True)
+        rows.append({"run": run, "outcome": s["outcome"], "params_hash": s["params_hash"], "ran": bool(why),
+                     "sha256": safejson.recorded_sha256(base / run / "summary.json")})
     atomic.write_json(out, {"batch": batch, "runs": rows})
     print(f"batch {batch}: {sum(r['ran'] for r in rows)} of {len(rows)} runs run", file=log)
     return 0

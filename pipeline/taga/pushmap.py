@@ -18,12 +18,11 @@ lines (a phase) whose first fatal magnitude on the grid is the smallest, the edg
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 from pathlib import Path
 
-from . import atomic, naming, validate
+from . import atomic, naming, safejson, validate
 
 
 def base_run(c: dict) -> str:
@@ -133,17 +132,17 @@ def _step(a: argparse.Namespace) -> int:
     if a.step == "phases":
         atomic.write_json(a.out, phases(checker.summary(a.base), c))
         return 0
-    ph = json.loads(a.phases.read_text())
+    ph = safejson.read_object(a.phases)
     if a.step == "coarse":
         sums = dict(zip(("/".join(Path(f).parts[-4:-1]) for f in a.files), checker.summaries(a.files)))
         lines = _lines_from(c, ph, sums)
         atomic.write_json(a.out, {"phases": ph, "lines": {n: [[m, s] for m, s in sorted(p)] for n, p in lines.items()},
                                   "tasks": tasks(lines, c["pushmap"]["fine"])})
         return 0
-    coarse = json.loads(a.coarse.read_text())
+    coarse = safejson.read_object(a.coarse)
     lines = {n: [tuple(p) for p in pts] for n, pts in coarse["lines"].items()}
     for f in a.files:
-        res = json.loads(Path(f).read_text())
+        res = safejson.read_object(f)
         if res.get("task"):
             lines[res["task"]["line"]] += [(abs(v), s) for v, s in res["probes"]]
     atomic.write_json(a.out, summarise(c, ph, lines))

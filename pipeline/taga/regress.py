@@ -14,14 +14,13 @@ summary or sweep file.
 from __future__ import annotations
 
 import argparse
-import json
 import math
 import sys
 from pathlib import Path
 
 import yaml
 
-from . import atomic, validate
+from . import atomic, safejson, validate
 
 STEADY = ["mean_speed", "stride_period", "step_length", "phi_amplitude", "dphi_mean", "cycles"]
 DEFAULT_TOL = {"range": 0.015, "mean_speed": 0.02, "stride_period": 0.02, "step_length": 0.02,
@@ -56,17 +55,17 @@ def collect(sweeps: list[Path], steady: Path, checker: validate.Checker | None =
     conf = {f.name.split(".")[0]: f for f in confirms or []}
     for f in sorted(sweeps):
         try:
-            sw = json.loads(f.read_text())
-        except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
-            raise validate.InvalidSummary(f, f"not a readable sweep ({e})") from e
+            sw = safejson.read(f)
+        except safejson.JsonFileError as e:
+            raise validate.InvalidSummary(f, f"not a readable sweep ({e.reason})") from e
         if not isinstance(sw, dict) or "containing_reference" not in sw:
             raise validate.InvalidSummary(f, "not a sweep (no 'containing_reference')")
         iv = sw.get("containing_reference")
         if f.stem in conf:
             try:
-                c = json.loads(conf[f.stem].read_text())
-            except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
-                raise validate.InvalidSummary(conf[f.stem], f"not a readable confirmation ({e})") from e
+                c = safejson.read(conf[f.stem])
+            except safejson.JsonFileError as e:
+                raise validate.InvalidSummary(conf[f.stem], f"not a readable confirmation ({e.reason})") from e
             m[f"robustness.{f.stem}.horizon_low"] = iv[0] if iv else None
             m[f"robustness.{f.stem}.horizon_high"] = iv[1] if iv else None
             iv = confirmed_range(c, iv)
@@ -134,8 +133,8 @@ def main(argv: list[str] | None = None) -> int:
         atomic.write_json(a.out, m)
         return 0
     try:
-        measures = json.loads(a.measures.read_text())
-    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
+        measures = safejson.read(a.measures)
+    except safejson.JsonFileError as e:
         print(f"regress: cannot read the measures {a.measures}: {e}", file=sys.stderr)
         return 2
     if a.update:

@@ -5,10 +5,12 @@ dropping it: outcome `crashed` (the simulator exited with an error: a model fail
 summary that is not valid), `infrastructure` (it exited 1: its output could not be written,
 a full disk, a folder not writable, the run's lock held by another process), `killed` (it was
 killed by a signal twice: the run is tried once more at once, since an out-of-memory kill looks
-the same); neither of the last two is the model's doing, and the next pipeline retries them
-(validate.RETRIED_OUTCOMES); `timeout` (it ran longer
-than --timeout seconds, the config's `run_timeout_s`). The record carries the run's
-params_hash, so that the pipeline's cache check (validate.py) accepts it.
+the same); `timeout` (it ran longer than --timeout seconds, the config's `run_timeout_s`: a
+wall-clock limit, met on a busy machine too). None of the last three is the model's verdict,
+and the next pipeline retries them (validate.RETRIED_OUTCOMES). The record carries the run's
+params_hash, so that the pipeline's cache check (validate.py) accepts it. Every summary it
+leaves (the simulator's, once checked, or its own record) is sealed: its sha256 is written
+beside it (summary.json.sha256), and the cache trusts no summary whose bytes differ.
 
     python -m pipeline.taga.run_one --model M --scenario S --key K --axes JSON --out DIR [--trace]
         [--timeout S] [--load-state FILE]... [--save-state FILE]
@@ -24,7 +26,7 @@ import sys
 from pathlib import Path
 from typing import TextIO
 
-from . import atomic, naming, pconfig, provenance, stamps, validate
+from . import atomic, naming, pconfig, provenance, safejson, stamps, validate
 from .runner import TagaError, TagaTimeout, run
 
 
@@ -69,6 +71,8 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
     if a.save_state:
         a.save_state.parent.mkdir(parents=True, exist_ok=True)
         save = ["--save-state", str(a.save_state)]
+    summary = a.out / "summary.json"
+    safejson.sidecar(summary).unlink(missing_ok=True)  # the previous run's checksum: not this one's
     for attempt in (1, 2):
         try:
             for state in [*states, None]:
@@ -82,7 +86,9 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
                     # the state does not fit this run: the next one, or the whole run, the same result
                     print(f"run_one: {a.scenario} {a.key}: state {state} refused ({e}); "
                           f"{'trying the next' if state != states[-1] else 'running from t = 0'}", file=log)
-            validate.read(a.out / "summary.json")
+            data = safejson.read_bytes(summary)
+            validate.check(safejson.loads(data, summary), summary)
+            validate.seal(summary, data)  # the checksum the cache trusts it by
             atomic.write_json(a.out / provenance.FILE, provenance.collect(), indent=1)  # where it was made
             return 0
         except TagaTimeout as e:
@@ -97,13 +103,14 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
             record = {"outcome": outcome, "exit": e.code, "error": str(e)}
             if e.signal is not None:
                 record["signal"] = e.signal
-        except (ValueError, OSError) as e:  # InvalidSummary, or runner's own read of it
+        except (ValueError, OSError) as e:  # InvalidSummary, JsonFileError, or runner's own read of it
             record = {"outcome": "crashed", "exit": 0, "error": f"the simulator wrote no valid summary: {e}"}
         record["attempts"] = attempt
         break
     phash, version = resolved_hash(files, sets)
     record.update(stable=False, files=files, sets=[f"{p}={v}" for p, v in sets], params_hash=phash, version=version)
-    atomic.write_json(a.out / "summary.json", record, indent=2)
+    atomic.write_json(summary, record, indent=2)
+    validate.seal(summary)
     atomic.write_json(a.out / provenance.FILE, provenance.collect(), indent=1)
     print(f"run_one: {a.scenario} {a.key}: {record['outcome']} ({record['exit']}): {record['error']}", file=log)
     return 0

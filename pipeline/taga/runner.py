@@ -15,7 +15,7 @@ import tempfile
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
-from . import yamltext
+from . import safejson, yamltext
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -146,7 +146,7 @@ def run(files: Sequence[str | Path], sets: Mapping[str, Any] | Iterable[tuple[st
             *(["--no-sync"] if tmp else []), *extra, *([] if trace else ["--no-trace"])]
     try:
         call(args, binary, timeout=timeout)
-        return json.loads((Path(out) / "summary.json").read_text())
+        return safejson.read(Path(out) / "summary.json")
     finally:
         if tmp:
             shutil.rmtree(tmp, ignore_errors=True)

@@ -37,7 +37,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
-from . import atomic, batch, naming, pconfig, pushmap, stamps, validate
+from . import atomic, batch, naming, pconfig, pushmap, safejson, stamps, validate
 from .runner import ROOT, TagaError, resolve_hash
 from .sweep import intervals  # maximal stable runs, here of grid indices
 
@@ -314,7 +314,10 @@ def main(argv: list[str] | None = None) -> int:
     validate.add_config_args(ap)
     a = ap.parse_intermixed_args(argv)
     if a.step == "merge":
-        edges = [json.loads(f.read_text()) for f in a.files]
+        try:
+            edges = [safejson.read_object(f) for f in a.files]
+        except safejson.JsonFileError as e:
+            return validate.fail("search", validate.InvalidSummary(e.path, e.reason))
         atomic.write_json(a.out, {"edges": edges, "runs": [r for e in edges for r in e.get("runs", [])]})
         return 0
     return validate.guarded("search", lambda: _step(a))

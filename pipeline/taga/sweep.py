@@ -3,10 +3,11 @@ disagree (one stable, one not), so that each edge of the stable set is found to 
 resolution without assuming the stable set is one interval."""
 from __future__ import annotations
 
-import json
 import math
 from pathlib import Path
 from typing import Iterable, Sequence
+
+from . import safejson
 
 
 def grid(lo: float, hi: float, step: float) -> list[float]:
@@ -66,5 +67,5 @@ def containing(ivs: Sequence[tuple[float, float]], x: float) -> tuple[float, flo
 def read_points(files: Iterable[str | Path], value_of, load=None) -> list[tuple[float, bool, dict]]:
     """(value, stable, summary) of each file; `load` reads them all (validate.Checker.summaries)."""
     files = list(files)
-    sums = load(files) if load else [json.loads(Path(f).read_text()) for f in files]
+    sums = load(files) if load else [safejson.read(f) for f in files]
     return [(value_of(f), stable_of(s), s) for f, s in zip(files, sums)]

@@ -22,11 +22,10 @@ Every summary is checked first (pipeline/taga/validate.py, against the config --
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 from pathlib import Path
 
-from . import atomic, naming, search, sweep, validate
+from . import atomic, naming, safejson, search, sweep, validate
 
 
 def value_of(path: str, axis: str) -> float:
@@ -45,14 +44,14 @@ def search_results(out: Path) -> list[dict]:
     f = out.with_name(out.name.split(".")[0] + ".coarse.json")
     if not f.exists():  # a sweep given its points alone (no coarse step before it): no search
         return []
-    coarse = json.loads(f.read_text())
+    coarse = validate.load_json(f) or {}
     res = []
     for j in range(len(coarse.get("tasks") or [])):
         f = out.with_name(f"{out.name.split('.')[0]}.search.{j}.json")
         try:
-            res.append(json.loads(f.read_text()))
-        except (OSError, json.JSONDecodeError) as e:
-            raise validate.InvalidSummary(f, f"not a search result ({e})") from e
+            res.append(safejson.read_object(f))
+        except safejson.JsonFileError as e:
+            raise validate.InvalidSummary(f, f"not a search result ({e.reason})") from e
     return res
 
 
@@ -108,9 +107,9 @@ def main(argv: list[str] | None = None) -> int:
         return validate.fail("sweep_step", e)
     if a.step == "solvers":
         try:
-            final = json.loads(a.final.read_text())
-        except (OSError, json.JSONDecodeError) as e:
-            return validate.fail("sweep_step", validate.InvalidSummary(a.final, f"not a sweep result ({e})"))
+            final = safejson.read_object(a.final)
+        except safejson.JsonFileError as e:
+            return validate.fail("sweep_step", validate.InvalidSummary(a.final, f"not a sweep result ({e.reason})"))
         by_value = {p["value"]: p for p in final["points"]}
         rows = [{"value": x, "sweep": by_value.get(x, {}).get("stable"), "check": st, "outcome": s.get("outcome"),
                  "agree": by_value.get(x, {}).get("stable") == st} for x, st, s in sorted(pts, key=lambda t: t[0])]

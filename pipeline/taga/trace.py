@@ -5,7 +5,6 @@ and each failure a RunFileError (a TagaError) that names the file."""
 from __future__ import annotations
 
 import csv
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -13,7 +12,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from . import yamltext
+from . import safejson, yamltext
 from .runner import TagaError
 
 
@@ -61,9 +60,9 @@ def read_trace(run: str | Path) -> Trace:
 def read_summary(run: str | Path) -> dict:
     path = Path(run) / "summary.json"
     try:
-        out = json.loads(path.read_text())
-    except (OSError, ValueError) as e:
-        raise RunFileError(path, f"cannot be read ({e})") from e
+        out = safejson.read(path)  # bounded: a regular file, its size, depth and digits
+    except safejson.JsonFileError as e:
+        raise RunFileError(path, e.reason) from e
     if not isinstance(out, dict):
         raise RunFileError(path, "not a JSON object")
     return out

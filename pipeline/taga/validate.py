@@ -12,9 +12,12 @@ through `Checker.summary`, which raises InvalidSummary naming the file.
 removes every invalid summary under DIR/runs (and any sweep or measures file that is not a
 JSON object), and the manifest of every batch (DIR/batches, pipeline/taga/batch.py) one of
 whose runs has no summary left, so that Snakemake recomputes them; `make report` and `make
-regress` run it before Snakemake starts. It also removes the records of runs killed by a signal or
-that could not write their output (taga's exit 1; both tried again, never a run's verdict), and of
-runs that timed out under a smaller `run_timeout_s` than the config's now. A summary that is not
+regress` run it before Snakemake starts. It also removes the records of runs killed by a signal,
+that could not write their output (taga's exit 1) or that timed out (a wall-clock limit, met on a
+busy machine as well): all tried again, never a run's verdict. A summary whose sha256 is not the
+one run_one recorded beside it (summary.json.sha256) was edited after its run and is removed too.
+Every file is read by the bounded reader (pipeline/taga/safejson.py): a FIFO, a file too big, too
+deeply nested or with a huge integer is invalid, never a hang or a traceback. A summary that is not
 UTF-8 or is a folder is removed like any invalid one. The rule outputs it removed are listed in
 DIR/.purged, which make passes to Snakemake's --forcerun, so that they and what depends on them
 are made again (Snakemake alone does not remake a missing file no job it must run needs);
@@ -23,13 +26,14 @@ are made again (Snakemake alone does not remake a missing file no job it must ru
 from __future__ import annotations
 
 import argparse
-import json
+import os
+import re
 import shutil
 import sys
 from pathlib import Path
 from typing import Any, Callable
 
-from . import atomic, naming, pconfig, schemas, stamps
+from . import atomic, naming, pconfig, safejson, schemas, stamps
 from .runner import ROOT
 
 SIM_OUTCOMES = ("walking", "stalled", "fell", "exploded")  # a verdict; the schema also knows not_started
@@ -37,11 +41,13 @@ FAIL_OUTCOMES = ("crashed", "killed", "timeout", "infrastructure")  # written by
 # Not the model's doing, so never a run's cached verdict: a kill (an out-of-memory kill looks the
 # same) and taga's exit 1 (its output could not be written: a full disk, a folder not writable,
 # the run's lock held by another process). The purge and the batches retry them.
-RETRIED_OUTCOMES = ("killed", "infrastructure")
+# A timeout is a wall-clock limit met on a machine that may have been busy: not a verdict either.
+RETRIED_OUTCOMES = ("killed", "infrastructure", "timeout")
 # The rule outputs the purge removed, until a Snakemake run has made them again: make passes them
 # to Snakemake's --forcerun (Snakemake does not remake a missing file that no job it must run
 # needs, so the batch of a removed summary and what depends on it would stay as they are).
 FORCED = ".purged"
+RUN_NAME = re.compile(r"runs/[^/.][^/]*/[^/.][^/]*")  # a run folder as the listings name it
 
 
 class InvalidSummary(ValueError):
@@ -73,31 +79,56 @@ def check(summary: Any, path: str | Path, expected: tuple[str, str] | None = Non
     return summary
 
 
-def read(path: str | Path, expected: tuple[str, str] | None = None) -> dict:
+def read(path: str | Path, expected: tuple[str, str] | None = None, sealed: bool = False) -> dict:
+    """A summary, checked (check), read by the cache's bounded reader (safejson: a regular file,
+    bounded in size, depth and digits). `sealed`: its sha256 must also be the one run_one
+    recorded beside it (summary.json.sha256, seal_problem)."""
     path = Path(path)
     try:
-        data = path.read_bytes()
-    except OSError as e:  # a folder, no permission, gone
-        raise InvalidSummary(path, f"cannot be read: {e.strerror or e}") from e
+        data = safejson.read_bytes(path)
+        s = safejson.loads(data, path)
+    except safejson.JsonFileError as e:  # a folder, a FIFO, too big, too deep, not UTF-8 or JSON
+        raise InvalidSummary(path, e.reason) from e
+    check(s, path, expected)
+    why = seal_problem(path, data) if sealed else None
+    if why:
+        raise InvalidSummary(path, why)
+    return s
+
+
+def seal_problem(path: str | Path, data: bytes | None = None) -> str | None:
+    """Why a summary is not the one its run made, or None: the sha256 of its bytes (`data`, else
+    the file's) must be the one run_one recorded beside it (summary.json.sha256); else it was
+    edited after its run (a forged mean_speed within the schema), or its run never finished."""
     try:
-        s = json.loads(data.decode("utf-8"))
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InvalidSummary(path, f"not valid JSON ({e})") from e
-    return check(s, path, expected)
+        now = safejson.sha256(safejson.read_bytes(path) if data is None else data)
+    except safejson.JsonFileError as e:
+        return e.reason
+    rec = safejson.recorded_sha256(path)
+    if rec is None:
+        return f"no checksum recorded beside it ({safejson.sidecar(path).name}): not trusted"
+    if rec != now:
+        return f"its sha256 {now[:12]}... is not the {rec[:12]}... recorded when its run made it (edited since)"
+    return None
+
+
+def seal(path: str | Path, data: bytes | None = None) -> None:
+    """Record the sha256 of a summary the cache trusts beside it (summary.json.sha256); `data`:
+    the bytes it was checked from (else the file's)."""
+    data = safejson.read_bytes(path) if data is None else data
+    atomic.write_text(safejson.sidecar(path), safejson.sidecar_text(path, safejson.sha256(data)))
 
 
 def load_json(p: Path) -> dict | None:
-    """A JSON object of the results (a sweep's, the push map's, a summary read as data): None
-    when the file does not exist; a damaged one raises InvalidSummary naming it."""
-    if not p.exists():
+    """A JSON object of the results (a sweep's, the push map's, a summary read as data), read by
+    the bounded reader (safejson): None when the file does not exist; a damaged one (also a FIFO
+    or a folder in its place) raises InvalidSummary naming it."""
+    if not os.path.lexists(p):
         return None
     try:
-        d = json.loads(p.read_text())
-    except (OSError, json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InvalidSummary(p, f"not valid JSON ({e})") from e
-    if not isinstance(d, dict):
-        raise InvalidSummary(p, "expected a JSON object")
-    return d
+        return safejson.read_object(p)
+    except safejson.JsonFileError as e:
+        raise InvalidSummary(p, e.reason) from e
 
 
 # ---- the rule's hash for a run folder ---------------------------------------------------
@@ -126,8 +157,8 @@ class Checker:
             self._expected[(sc, key)] = exp
         return self._expected[(sc, key)]
 
-    def summary(self, path: str | Path) -> dict:
-        return read(path, self.expected(path))
+    def summary(self, path: str | Path, sealed: bool = False) -> dict:
+        return read(path, self.expected(path), sealed)
 
     def summaries(self, paths: list[str | Path]) -> list[dict]:
         """Every summary, in order; the first invalid one raises (after the hashes are computed
@@ -193,17 +224,21 @@ def stale_reason(s: dict, timeout_s: float | None) -> str | None:
         return "the simulator was killed by a signal: tried again"
     if s.get("outcome") == "infrastructure":
         return "the simulator could not write its output (exit 1: not the model's doing): tried again"
-    if s.get("outcome") == "timeout" and timeout_s and float(s.get("timeout_s") or 0) < timeout_s:
-        return f"timed out under {s.get('timeout_s')} s, the limit is now {timeout_s} s"
+    if s.get("outcome") == "timeout":
+        return (f"timed out under {s.get('timeout_s')} s (a wall-clock limit, not the model's verdict; "
+                f"the limit is now {timeout_s} s): tried again")
     return None
 
 
 def _remove(p: Path) -> None:
-    """A file, or a folder where a file of the results should be (it would stop every run into it)."""
+    """A file (a FIFO, a link), or a folder where a file of the results should be (it would stop
+    every run into it); a summary's recorded checksum with it."""
     if p.is_dir() and not p.is_symlink():
         shutil.rmtree(p)
     else:
         p.unlink(missing_ok=True)
+    if p.name == "summary.json":
+        safejson.sidecar(p).unlink(missing_ok=True)
 
 
 def _readers(res: Path, removed: list[Path]) -> list[Path]:
@@ -217,8 +252,8 @@ def _readers(res: Path, removed: list[Path]) -> list[Path]:
     out = []
     for p in sorted(res.glob("sweeps/*/*.json")) + sorted(res.glob("regress/*.json")):
         try:
-            text = p.read_bytes().decode("utf-8", errors="replace")
-        except OSError:
+            text = safejson.read_bytes(p).decode("utf-8", errors="replace")
+        except safejson.JsonFileError:
             continue
         if p.parent.name == "regress" or any(g in text for g in gone):
             out.append(p)
@@ -234,7 +269,10 @@ def forced_targets(results: str, removed: list[Path]) -> list[str]:
     old, since = [], None
     if f.is_file():
         since = f.stat().st_mtime_ns
-        old = [line for line in f.read_text(errors="replace").splitlines() if line.strip()]
+        try:
+            old = [line for line in safejson.read_bytes(f).decode("utf-8", errors="replace").splitlines() if line.strip()]
+        except safejson.JsonFileError:
+            old = []
     name = lambda p: f"{results.rstrip('/') or '/'}/{p.relative_to(res)}"  # noqa: E731
     new = [name(p) for p in removed if p.name != "summary.json"] + [name(p) for p in _readers(res, removed)]
     def pending(t: str) -> bool:
@@ -250,7 +288,7 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
     timeout_s = checker.cfg.get("run_timeout_s")
     for p in paths:
         try:
-            why = stale_reason(checker.summary(p), timeout_s)
+            why = stale_reason(checker.summary(p), timeout_s) or seal_problem(p)
         except InvalidSummary as e:
             why = e.reason
         if why:
@@ -263,14 +301,16 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
         + sorted(results.glob("sweeps/*/*.edge.*.json"))
     for p in listing:
         try:
-            runs = [r if isinstance(r, str) else r["run"] for r in json.loads(p.read_bytes().decode("utf-8"))["runs"]]
+            runs = [r if isinstance(r, str) else r["run"] for r in safejson.read_object(p)["runs"]]
+            if not all(isinstance(r, str) and RUN_NAME.fullmatch(r) for r in runs):
+                raise TypeError("a run that is not runs/SCENARIO/KEY")
             missing = [r for r in runs if not (results / r / "summary.json").exists()]
             gone = missing[0] if missing else None
             why = f"its run {gone} has no summary" if gone else None
             # a summary deleted by hand: what reads it is made again too (_readers)
             removed += [results / r / "summary.json" for r in missing
                         if results / r / "summary.json" not in removed]
-        except (OSError, json.JSONDecodeError, UnicodeDecodeError, KeyError, TypeError) as e:
+        except (safejson.JsonFileError, KeyError, TypeError) as e:
             why = f"not a batch manifest ({e})"
         if why:
             log(f"validate: removing {p}: {why}")
@@ -278,11 +318,12 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
             removed.append(p)
     for p in sorted(results.glob("sweeps/*/*.json")) + sorted(results.glob("regress/*.json")):
         try:
-            ok = isinstance(json.loads(p.read_bytes().decode("utf-8")), dict)
-        except (OSError, json.JSONDecodeError, UnicodeDecodeError):
-            ok = False
-        if not ok:
-            log(f"validate: removing {p}: not a JSON object")
+            safejson.read_object(p)
+            why = None
+        except safejson.JsonFileError as e:
+            why = e.reason
+        if why:
+            log(f"validate: removing {p}: {why}")
             _remove(p)
             removed.append(p)
     return removed
