@@ -516,3 +516,34 @@ def test_a_timed_out_run_is_not_a_cached_verdict(cfg, res):
     assert p.returncode == 0, p.stderr
     assert f"validate: removing {t}: timed out" in p.stderr and "tried again" in p.stderr  # ...run again
     assert not t.exists()
+
+
+def test_the_forced_list_holds_only_targets_of_the_configuration_run(cfg, res):
+    """issue 29, item 3: `make regress` (full) then `make report QUICK=1` in one folder stopped as
+    Snakemake built its DAG (`batch: unknown step 'coarse.robustness-joints.time_constants'`):
+    the quick purge had removed and listed the full configuration's batches for --forcerun. Now
+    what is not a target of the configuration run is dropped from .purged, with a note."""
+    (res / "batches").mkdir()
+    full_only = res / "batches" / "coarse.robustness-joints.time_constants.0.json"  # its run is gone
+    full_only.write_text(json.dumps({"runs": ["runs/robustness-joints/factor=1.2+fixed=joint"]}))
+    ours = res / "batches" / "coarse.robustness.feedback.0.json"
+    ours.write_text(json.dumps({"runs": ["runs/robustness-feedback/factor=1.3"]}))
+    stale = [f"{res}/batches/coarse.robustness.nosuch.0.json", f"{res}/sweeps/robustness-joints/weights.json",
+             f"{res}/batches/dense.robustness-cvode.feedback.0.json", f"{res}/batches/single.0.log",
+             "/elsewhere/batches/single.0.json"]
+    kept = f"{res}/batches/single.0.json"
+    (res / validate.FORCED).write_text("".join(t + "\n" for t in [*stale, kept]))
+    p = purge(res)
+    assert p.returncode == 0, p.stderr
+    assert f"validate: removing {full_only}: its run" in p.stderr and f"validate: removing {ours}: its run" in p.stderr
+    forced = (res / validate.FORCED).read_text().splitlines()
+    assert str(ours) in forced and kept in forced and f"{res}/report/index.html" in forced
+    for t in [str(full_only), *stale]:
+        assert t not in forced
+        assert f"validate: not forcing {t}: " in p.stderr, (t, p.stderr)
+    assert "no step coarse.robustness-joints.time_constants in this configuration" in p.stderr
+    # every entry left is one the quick plan can name: rule `run` resolves its batch
+    c = dict(cfg, results=str(res))
+    for t in forced:
+        if "/batches/" in t:
+            batch.batch_runs(c, Path(t).name[:-len(".json")], batch.file_reader(res))

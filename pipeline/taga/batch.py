@@ -65,14 +65,7 @@ def file_reader(results: str | Path) -> Reader:
     return read
 
 
-def sweeps(cfg: dict) -> list[tuple[str, str]]:
-    """Every sweep of the plan, as (kind, name)."""
-    out = [("robustness", g) for g in cfg["robustness"]["groups"]]
-    out += [("slopes", s) for s in cfg["slopes"]["sweeps"]]
-    out += [("gravity", s) for s in cfg["gravity"]["sweeps"]]
-    out += [("robustness-cvode", g) for g in cfg["integrators"].get("robustness_groups") or []]
-    out += [(joints.KIND, g) for g in joints.groups(cfg)]  # the thesis's joints (pipeline/taga/joints.py)
-    return out
+sweeps = pconfig.sweeps  # every sweep of the plan, as (kind, name)
 
 
 def coarse_runs(cfg: dict, kind: str, name: str) -> list[str]:

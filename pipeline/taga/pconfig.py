@@ -196,6 +196,53 @@ def run(scenario: str, **overrides: Any) -> str:
     return naming.run_dir(scenario, overrides)
 
 
+def sweeps(c: dict) -> list[tuple[str, str]]:
+    """Every sweep of the plan, as (kind, name)."""
+    out = [("robustness", g) for g in c["robustness"]["groups"]]
+    out += [("slopes", s) for s in c["slopes"]["sweeps"]]
+    out += [("gravity", s) for s in c["gravity"]["sweeps"]]
+    out += [("robustness-cvode", g) for g in c["integrators"].get("robustness_groups") or []]
+    out += [(joints.KIND, g) for g in joints.groups(c)]  # the thesis's joints (pipeline/taga/joints.py)
+    return out
+
+
+# The steps of pipeline/taga/batch.py whose runs the plan knows before any checkpoint (besides
+# each sweep's coarse.KIND.NAME), and whether a config has runs for each.
+STATIC_STEPS: dict[str, Callable[[dict], bool]] = {
+    "single": lambda c: bool(c["single"]), "traced": lambda c: True, "timestep": lambda c: True,
+    "integrators": lambda c: True, "joints": lambda c: bool(joints.settings(c)), "pushbase": lambda c: bool(c.get("pushmap")),
+}
+_FORCEABLE = re.compile(r"(?:batches/(?P<batch>[^/]+)\.(?P<j>[0-9]+)\.json"
+                        r"|sweeps/(?P<kind>[^/.]+)/(?P<name>[^/.]+)(?:\.(?:coarse|phases|dense|confirm|search\.[0-9]+|edge\.(?:lo|hi)))?\.json"
+                        r"|regress/measures\.json|report/index\.html)")
+
+
+def target_problem(c: dict, rel: str) -> str | None:
+    """Why a rule output (relative to the results folder) the purge would force is not one of
+    this config's plan, or None: a batch of a step it has (a sweep's coarse grid, a static step
+    with runs, the push map's grid, a CVODE sweep's dense checks), a file of one of its sweeps
+    (or of its push map), the regression's measures, the report. A forced target it has not
+    stops Snakemake as it builds its DAG (`batch: unknown step ...`)."""
+    m = _FORCEABLE.fullmatch(rel)
+    if not m:
+        return "not an output the purge forces"
+    sw = set(sweeps(c)) | ({("pushmap", "map")} if c.get("pushmap") else set())
+    if m["batch"]:
+        step = m["batch"].split(".")
+        if len(step) == 1:
+            ok = step[0] in STATIC_STEPS and STATIC_STEPS[step[0]](c)
+        elif len(step) == 3 and step[0] == "coarse":
+            ok = (step[1], step[2]) in sw
+        elif len(step) == 3 and step[0] == "dense" and step[1] == "robustness-cvode":
+            ok = step[2] in (c["integrators"].get("robustness_groups") or [])
+        else:
+            ok = False
+        return None if ok else f"no step {m['batch']} in this configuration"
+    if m["kind"] and (m["kind"], m["name"]) not in sw:
+        return f"no sweep {m['kind']}/{m['name']} in this configuration"
+    return None
+
+
 # The sweeps: kind -> the config section, and the runs of a sweep at given values.
 SWEEP_SECTION = {"robustness": "robustness", "robustness-cvode": "robustness", "slopes": "slopes", "gravity": "gravity",
                  joints.KIND: "robustness"}

@@ -260,10 +260,13 @@ def _readers(res: Path, removed: list[Path]) -> list[Path]:
     return out + [res / "report" / "index.html"]
 
 
-def forced_targets(results: str, removed: list[Path]) -> list[str]:
+def forced_targets(results: str, removed: list[Path], cfg: dict | None = None, log=None) -> list[str]:
     """What Snakemake is to make again, named as it names its outputs ({results}/...): the rule
     outputs the purge removed, what reads a removed run (_readers), and what earlier purges listed
-    (FORCED) that has not been made since (missing, or not newer than that list)."""
+    (FORCED) that has not been made since (missing, or not newer than that list). With `cfg`,
+    only targets of that config's plan (pconfig.target_problem): an entry of another
+    configuration's (the full one's batches in a quick run) or of a step that no longer exists
+    is dropped, with a note to `log`, never passed to Snakemake (its DAG could not resolve it)."""
     res = Path(results)
     f = res / FORCED
     old, since = [], None
@@ -273,11 +276,25 @@ def forced_targets(results: str, removed: list[Path]) -> list[str]:
             old = [line for line in safejson.read_bytes(f).decode("utf-8", errors="replace").splitlines() if line.strip()]
         except safejson.JsonFileError:
             old = []
-    name = lambda p: f"{results.rstrip('/') or '/'}/{p.relative_to(res)}"  # noqa: E731
+    prefix = f"{results.rstrip('/') or '/'}/"
+    name = lambda p: f"{prefix}{p.relative_to(res)}"  # noqa: E731
     new = [name(p) for p in removed if p.name != "summary.json"] + [name(p) for p in _readers(res, removed)]
+
     def pending(t: str) -> bool:
         return not Path(t).exists() or (since is not None and Path(t).stat().st_mtime_ns <= since)
-    return list(dict.fromkeys([t for t in old if pending(t)] + new))
+
+    out = []
+    for t in dict.fromkeys([t for t in old if pending(t)] + new):
+        why = None
+        if cfg is not None:
+            why = (pconfig.target_problem(cfg, t[len(prefix):]) if t.startswith(prefix)
+                   else f"not under {prefix}")
+        if why:
+            if log:
+                log(f"validate: not forcing {t}: {why} (of another configuration, or of a step that no longer exists)")
+        else:
+            out.append(t)
+    return out
 
 
 def purge(results: Path, checker: Checker, log=print) -> list[Path]:
@@ -352,7 +369,7 @@ def main(argv: list[str] | None = None) -> int:
     if a.step == "settled":  # after Snakemake: what it has made again is no longer forced
         f = a.results / FORCED
         if f.is_file():
-            left = forced_targets(a.results_text, [])  # what it has not made (not in its DAG: make regress)
+            left = forced_targets(a.results_text, [], ch.cfg)  # what it has not made (not in its DAG: make regress)
             if left:
                 atomic.write_text(f, "".join(t + "\n" for t in left))
             else:
@@ -360,7 +377,7 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     if a.results.exists():
         removed = purge(a.results, ch, log=lambda m: print(m, file=sys.stderr))
-        forced = forced_targets(a.results_text, removed)
+        forced = forced_targets(a.results_text, removed, ch.cfg, log=lambda m: print(m, file=sys.stderr))
         if forced:
             atomic.write_text(a.results / FORCED, "".join(t + "\n" for t in forced))
         elif (a.results / FORCED).exists():
