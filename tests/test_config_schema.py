@@ -7,13 +7,15 @@ from __future__ import annotations
 import copy
 import math
 import re
+import subprocess
+import sys
 
 import pytest
 import yaml
 from conftest import ROOT
 from snakemake.utils import validate as snakemake_validate
 
-from pipeline.taga import pconfig, schemas, yamltext
+from pipeline.taga import pconfig, schemas, validate, yamltext
 
 
 def shipped(quick: bool) -> dict:
@@ -123,3 +125,112 @@ def test_the_message_names_the_file_the_key_came_from(tmp_path, monkeypatch):
         pconfig.load({"quick": "1", "results": "R"})
     with pytest.raises(pconfig.ConfigError, match=re.escape("model: '' should be non-empty") + r".*\[--config model=\]"):
         pconfig.load({"quick": "0", "results": "R", "model": ""})
+
+
+# ---- issue 29, item 9: every count and size bounded; the config read by the strict loader ----------
+BOUNDS = [
+    (lambda c: c["pushmap"].update(phases=1000000000), "pushmap.phases: 1000000000 is greater than the maximum of 64 (phases of a stride"),
+    (lambda c: c["floquet"].update(eps=[1e300]), "floquet.eps.0: 1e+300 is greater than the maximum of 10 (a perturbation"),
+    (lambda c: c["floquet"].update(eps=[0.5] * 17), "floquet.eps: [0.5, "),
+    (lambda c: c["floquet"].update(phases=65), "floquet.phases: 65 is greater than the maximum of 64"),
+    (lambda c: c["timestep"].update(dt=[1.0]), "timestep.dt.0: 1.0 is greater than the maximum of 0.05"),
+    (lambda c: c["timestep"].update(dt=[1e-9]), "timestep.dt.0: 1e-09 is less than the minimum of 1e-06"),
+    (lambda c: c["integrators"].update(substeps=[0]), "integrators.substeps.0: 0 is less than the minimum of 1"),
+    (lambda c: c["integrators"].update(substeps=[100000]), "integrators.substeps.0: 100000 is greater than the maximum of 1000 (Euler sub-steps"),
+    (lambda c: c.update(batch_size=10**9), "batch_size: 1000000000 is greater than the maximum of 10000 (runs per batch job"),
+    (lambda c: c.update(run_timeout_s=1e9), "run_timeout_s: 1000000000.0 is greater than the maximum of 86400"),
+    (lambda c: c["stable"].update(confirm_steps=10**6), "stable.confirm_steps: 1000000 is greater than the maximum of 100"),
+    (lambda c: c["stable"].update(horizon=1e7), "stable.horizon: 10000000.0 is greater than the maximum of 3600 (seconds, at most 3600"),
+    (lambda c: c.update(trace_every=5.0), "trace_every: 5.0 is greater than the maximum of 1 (seconds, at most 1"),
+    (lambda c: c["robustness"].update(fine=1e-12), "robustness.fine: 1e-12 is less than the minimum of 1e-06"),
+    (lambda c: c["pushmap"].update(fine=1e-9), "pushmap.fine: 1e-09 is less than the minimum of 0.01"),
+    (lambda c: c["integrators"].update(robustness_rtol=1e-300), "integrators.robustness_rtol: 1e-300 is less than the minimum of 1e-12"),
+]
+
+
+@pytest.mark.parametrize("change, msg", BOUNDS, ids=[m.split(":")[0] for _, m in BOUNDS])
+def test_every_count_and_size_is_bounded_both_ways(change, msg):
+    """pushmap.phases: 1000000000 and floquet.eps: [1e300] were accepted and failed only when runs
+    started; each bound now stops the config with its reason."""
+    test_a_bad_value_is_refused_naming_its_key_and_what_is_allowed(change, msg)
+
+
+@pytest.mark.parametrize("change, msg", [
+    (lambda c: c["robustness"]["coarse"].update(step=1e-9), "robustness.coarse: (hi - lo) / step is 2e+09 coarse steps, at most 1000"),
+    (lambda c: c["robustness"]["limit"].update(hi=1e6), "robustness.limit: (hi - lo) / step is 1e+07 coarse steps, at most 1000"),
+    (lambda c: c["slopes"].update(limit=1e6), "slopes.limit: (hi - lo) / step is 500000 coarse steps"),
+    (lambda c: c["pushmap"].update(step=1.0, fine=1.0), "pushmap: max / step is 500 pushes per line, at most 100"),
+])
+def test_the_number_of_points_of_a_grid_is_bounded(change, msg):
+    c = shipped(False)
+    change(c)
+    with pytest.raises(pconfig.ConfigError, match=re.escape(f"pipeline config: {msg}")):
+        pconfig.check(c)
+
+
+def alias_bomb(levels: int = 9) -> str:
+    return 'bomb0: &a0 ["lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol", "lol"]\n' + "".join(
+        f"bomb{i}: &a{i} [{', '.join([f'*a{i - 1}'] * 9)}]\n" for i in range(1, levels))
+
+
+QUICK_TEXT = (ROOT / pconfig.QUICK).read_text()
+DAMAGED = {  # a damaged config-quick.yaml: bytes, and what the one line says (after the file:line)
+    "alias bomb": ((QUICK_TEXT + alias_bomb()).encode(), ":%d: an anchor (&a0): anchors and aliases are not allowed"
+                   % (QUICK_TEXT.count("\n") + 1)),
+    "alias": (b"stable: &s {horizon: 3.0}\nother: *s\n", ":1: an anchor (&s)"),
+    "duplicate key": ((QUICK_TEXT + "stable: {rule: hold}\n").encode(), f":{QUICK_TEXT.count(chr(10)) + 1}: key 'stable' given twice"),
+    "nested duplicate": (b"stable:\n  horizon: 3.0\n  horizon: 4.0\n", ":3: key 'horizon' given twice"),
+    "empty": (b"", ": empty, expected a mapping of the config's keys"),
+    "comments only": (b"# nothing\n", ": empty, expected a mapping"),
+    "list": (b"- steady\n- walk\n", ": a list, expected a mapping"),
+    "not utf-8": (b"stable:\n  rule: \xff\xfe\n", ":2: not UTF-8 (byte 0xff)"),
+    "tab-indented": (b"stable:\n\thorizon: 3.0\n", ":2: "),
+    "two documents": (b"single: [steady]\n---\nsingle: [walk]\n", ":2: expected a single document in the stream"),
+    "not yaml": (b"stable: [1, 2\n", ":2: "),
+}
+
+
+@pytest.mark.parametrize("damage", list(DAMAGED))
+def test_a_damaged_config_file_is_one_line_naming_the_file_and_line(tmp_path, monkeypatch, capsys, damage):
+    """An empty, list, non-UTF-8, tab-indented or multi-document config gave a traceback, duplicate
+    keys were taken silently, an alias bomb hung Snakemake: each is one line, exit 2, from the
+    loader every reader shares (pconfig.read_config: the purge's, the batches', the Snakefile's)."""
+    data, says = DAMAGED[damage]
+    f = tmp_path / "config-quick.yaml"
+    f.write_bytes(data)
+    monkeypatch.setattr(pconfig, "QUICK", str(f))
+    with pytest.raises(pconfig.ConfigError) as e:
+        pconfig.load({"quick": "1", "results": str(tmp_path / "r")})
+    msg = str(e.value)
+    assert msg.startswith(f"pipeline config: {f}{says}"), msg
+    assert "\n" not in msg
+    # the purge (make report's first step) says the same in one line, exit 2, and writes nothing
+    assert validate.main(["purge", "--results", str(tmp_path / "r"), "--quick", "1"]) == 2
+    err = capsys.readouterr().err
+    assert err == f"validate: {msg}\n"
+    assert not (tmp_path / "r").exists()
+
+
+SNAKEMAKE_WITH = """import sys
+from pipeline.taga import pconfig
+pconfig.QUICK = sys.argv[1]
+from snakemake.cli import main
+sys.argv = ["snakemake", "-s", "pipeline/Snakefile", "-n", "--cores", "1", "--quiet", "--config", "quick=1",
+            "results=" + sys.argv[2]]
+main()
+"""
+
+
+@pytest.mark.slow  # Snakemake's start: seconds
+@pytest.mark.parametrize("damage", ["alias bomb", "duplicate key", "two documents"])
+def test_snakemake_reads_the_config_through_the_same_loader(tmp_path, damage):
+    """Where Snakemake gets `config` (the Snakefile's pconfig.load_or_exit): the alias bomb hung it
+    for more than 60 s; now it stops at once with the loader's one line and exit 2."""
+    data, says = DAMAGED[damage]
+    f = tmp_path / "config-quick.yaml"
+    f.write_bytes(data)
+    p = subprocess.run([sys.executable, "-c", SNAKEMAKE_WITH, str(f), str(tmp_path / "r")], cwd=ROOT,
+                       capture_output=True, text=True, timeout=120)  # a hang guard
+    assert p.returncode == 2, p.stdout + p.stderr
+    assert p.stderr.strip().splitlines()[-1].startswith(f"pipeline config: {f}{says}"), p.stderr
+    assert "Traceback" not in p.stderr

@@ -8,6 +8,10 @@
 # robustness.groups, a whole number is written without a decimal point.
 # No `default:` here: snakemake.utils.validate would write defaults into the config, and the
 # config is part of what the report is keyed on.
+# Every count and size is bounded to what a machine can run (issue 29, item 9: pushmap.phases:
+# 1000000000 or floquet.eps: [1e300] were accepted and failed only when the runs started): each
+# bound's reason is in its description. The number of points of a grid ((hi - lo) / step, and its
+# extension to the limit) is bounded in pconfig.cross_check (a schema cannot divide).
 $schema: "https://json-schema.org/draft/2020-12/schema"
 title: the pipeline config
 type: object
@@ -16,12 +20,18 @@ required: [model, results, run_timeout_s, axes, extra_sets, durations, model_set
            single, robustness, slopes, gravity, timestep, integrators, stable]
 
 $defs:
-  seconds: {type: number, exclusiveMinimum: 0, description: "seconds, a number > 0"}
-  positive: {type: number, exclusiveMinimum: 0, description: "a number > 0"}
+  seconds:
+    allOf:
+      - {type: number, exclusiveMinimum: 0, description: "seconds, a number > 0"}
+      - {maximum: 3600, description: "seconds, at most 3600 (a pipeline runs hundreds of runs: an hour of simulated time each is already days of CPU)"}
+  interval:
+    allOf:
+      - {type: number, exclusiveMinimum: 0, description: "seconds, a number > 0"}
+      - {maximum: 1, description: "seconds, at most 1 (a trace row at least every second; the simulator also needs it >= numerics.dt)"}
   whole1: {type: integer, minimum: 1, description: "a whole number >= 1"}
   name: {type: string, minLength: 1}
   scenario: {type: string, minLength: 1, description: "a scenario of params/scenarios (its file name without .yaml)"}
-  scenarios: {type: array, items: {$ref: "#/$defs/scenario"}, description: "a list of scenarios"}
+  scenarios: {type: array, maxItems: 256, items: {$ref: "#/$defs/scenario"}, description: "a list of at most 256 scenarios"}
   grid:
     type: object
     description: "a coarse grid {lo, hi, step}: numbers, step > 0"
@@ -50,7 +60,8 @@ $defs:
       hi: {type: number}
   groups:
     type: array
-    description: "a list of robustness groups (names of robustness.groups)"
+    maxItems: 64
+    description: "a list of at most 64 robustness groups (names of robustness.groups)"
     items: {$ref: "#/$defs/name"}
 
 properties:
@@ -60,6 +71,7 @@ properties:
     type: object
     description: "a mapping of names (letters, digits, - and _) to model files"
     propertyNames: {pattern: "^[A-Za-z0-9_-]+$"}
+    maxProperties: 64
     additionalProperties: {type: string, minLength: 1, description: "a model file"}
   functions:
     type: object
@@ -70,20 +82,29 @@ properties:
       at: {$ref: "#/$defs/seconds"}
       after: {$ref: "#/$defs/seconds"}
   results: {type: string, minLength: 1, description: "the results folder"}
-  run_timeout_s: {type: number, exclusiveMinimum: 0, description: "seconds a run may take, a number > 0"}
+  run_timeout_s: {type: number, exclusiveMinimum: 0, maximum: 86400,
+                  description: "seconds a run may take, > 0 and <= 86400 (a day: a run that needs more is not a pipeline's run)"}
   prefixes: {type: boolean, description: "true or false"}
-  batch_size: {$ref: "#/$defs/whole1"}
-  batch_jobs: {$ref: "#/$defs/whole1"}
+  batch_size:
+    allOf:
+      - {$ref: "#/$defs/whole1"}
+      - {maximum: 10000, description: "runs per batch job, at most 10000 (one job's manifest and Python process)"}
+  batch_jobs:
+    allOf:
+      - {$ref: "#/$defs/whole1"}
+      - {maximum: 1024, description: "the fewest jobs a step is dealt to, at most 1024 (more jobs than cores only queue)"}
   axes:
     type: object
-    description: "run-key axis names (identifiers) -> parameter paths"
+    description: "run-key axis names (identifiers) -> parameter paths (at most 256)"
+    maxProperties: 256
     propertyNames: {pattern: "^[A-Za-z_][A-Za-z0-9_]*$"}
     additionalProperties: {type: string, pattern: "^[A-Za-z0-9_.]+$", description: "a parameter path"}
     # the edges' confirmations and the push map set these
     required: [horizon, stop, duration, fx, at]
   extra_sets:
     type: object
-    description: "parameter path -> value, given to every run"
+    description: "parameter path -> value, given to every run (at most 256: each is a --set of every run)"
+    maxProperties: 256
     propertyNames: {pattern: "\\.", description: "a parameter path (with a dot)"}
     additionalProperties: {type: [number, string, boolean]}
   durations:
@@ -102,8 +123,8 @@ properties:
   traced:
     type: object
     description: "scenario -> the run keys whose trace is written (\"*\": every key)"
-    additionalProperties: {type: array, items: {type: string, minLength: 1}}
-  trace_every: {$ref: "#/$defs/seconds"}
+    additionalProperties: {type: array, maxItems: 256, items: {type: string, minLength: 1}}
+  trace_every: {$ref: "#/$defs/interval"}
   gait:
     type: object
     description: "{scenario, duration, trace_every}: the gait card's run"
@@ -112,7 +133,7 @@ properties:
     properties:
       scenario: {$ref: "#/$defs/scenario"}
       duration: {$ref: "#/$defs/seconds"}
-      trace_every: {$ref: "#/$defs/seconds"}
+      trace_every: {$ref: "#/$defs/interval"}
   single: {$ref: "#/$defs/scenarios"}
   stable:
     type: object
@@ -124,7 +145,10 @@ properties:
       horizon: {$ref: "#/$defs/seconds"}
       stop_early: {type: boolean}
       confirm: {$ref: "#/$defs/seconds"}
-      confirm_steps: {type: integer, minimum: 0, description: "a whole number >= 0"}
+      confirm_steps:
+        allOf:
+          - {type: integer, minimum: 0, description: "a whole number >= 0"}
+          - {maximum: 100, description: "at most 100 (each step is another long run at an edge)"}
   robustness:
     type: object
     additionalProperties: false
@@ -132,11 +156,12 @@ properties:
     properties:
       groups:
         type: object
-        description: "group name -> its scenario"
+        description: "group name -> its scenario (1 to 64 groups: each is a sweep)"
         minProperties: 1
+        maxProperties: 64
         additionalProperties: {$ref: "#/$defs/scenario"}
       coarse: {$ref: "#/$defs/grid"}
-      fine: {type: number, exclusiveMinimum: 0, description: "the fine step, > 0 and at most the coarse step"}
+      fine: {type: number, minimum: 1.0e-6, description: "the fine step, >= 1e-6 (a bisection to it takes log2(step / fine) runs per edge) and at most the coarse step"}
       reference: {type: number}
       limit: {$ref: "#/$defs/limits"}
   slopes:
@@ -146,6 +171,8 @@ properties:
     properties:
       sweeps:
         type: object
+        maxProperties: 64
+        description: "at most 64 sweeps"
         additionalProperties:
           type: object
           additionalProperties: false
@@ -154,7 +181,7 @@ properties:
             scenario: {$ref: "#/$defs/scenario"}
             sign: {enum: [1, -1], description: "1 (up) or -1 (down)"}
       coarse: {$ref: "#/$defs/grid"}
-      fine: {type: number, exclusiveMinimum: 0, description: "degrees, > 0 and at most the coarse step"}
+      fine: {type: number, minimum: 1.0e-4, description: "degrees, >= 1e-4 (a bisection to it takes log2(step / fine) runs per edge) and at most the coarse step"}
       reference: {type: number}
       limit: {type: number, description: "degrees, at least the coarse scan's end"}
   gravity:
@@ -164,6 +191,8 @@ properties:
     properties:
       sweeps:
         type: object
+        maxProperties: 64
+        description: "at most 64 sweeps"
         additionalProperties:
           type: object
           additionalProperties: false
@@ -174,11 +203,13 @@ properties:
               $ref: "#/$defs/grid"
               properties:
                 lo: {type: number, exclusiveMinimum: 0, description: "gravity is > 0"}
+                hi: {type: number, maximum: 1000, description: "m/s^2, at most 1000 (the simulator's bound of gravity)"}
             limit:
               $ref: "#/$defs/limits"
               properties:
                 lo: {type: number, exclusiveMinimum: 0, description: "gravity is > 0"}
-      fine: {type: number, exclusiveMinimum: 0}
+                hi: {type: number, maximum: 1000, description: "m/s^2, at most 1000 (the simulator's bound of gravity)"}
+      fine: {type: number, minimum: 1.0e-4, description: "m/s^2, >= 1e-4 (a bisection to it takes log2(step / fine) runs per edge)"}
       reference: {type: number, exclusiveMinimum: 0}
   pushmap:
     type: object
@@ -186,22 +217,31 @@ properties:
     required: [scenario, phases, step, max, fine, after, base_duration, verdict]
     properties:
       scenario: {$ref: "#/$defs/scenario"}
-      phases: {$ref: "#/$defs/whole1"}
-      step: {type: number, exclusiveMinimum: 0, description: "N, a number > 0"}
-      max: {type: number, exclusiveMinimum: 0, description: "N, a number > 0"}
-      fine: {type: number, exclusiveMinimum: 0, description: "N, a number > 0"}
+      phases:
+        allOf:
+          - {$ref: "#/$defs/whole1"}
+          - {maximum: 64, description: "phases of a stride, at most 64 (each phase is two lines of pushes, each line max / step runs and a bisection)"}
+      step: {type: number, minimum: 1, description: "N, >= 1 (max / step pushes per line; at most 100, pconfig.cross_check)"}
+      max: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "N, > 0 and <= 100000 (the largest push; far past any walker's)"}
+      fine: {type: number, minimum: 0.01, description: "N, >= 0.01 (a bisection to it takes log2(step / fine) runs per line)"}
       after: {$ref: "#/$defs/seconds"}
       base_duration: {$ref: "#/$defs/seconds"}
-      verdict: {type: number, exclusiveMinimum: 0, description: "N, a number > 0"}
+      verdict: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "N, > 0 and <= 100000 (a push judged at every phase)"}
   floquet:
     type: object
     additionalProperties: false
     required: [duration, eps, phases, agree]
     properties:
       duration: {$ref: "#/$defs/seconds"}
-      eps: {type: array, minItems: 1, items: {$ref: "#/$defs/positive"}}
-      phases: {$ref: "#/$defs/whole1"}
-      agree: {type: number, exclusiveMinimum: 0, description: "a relative tolerance, > 0"}
+      eps:
+        type: array
+        minItems: 1
+        maxItems: 16
+        description: "1 to 16 perturbations (each a floquet job)"
+        items: {type: number, exclusiveMinimum: 0, maximum: 10,
+                description: "a perturbation in units of each coordinate's scale, > 0 and <= 10 (taga floquet --eps: at most 10)"}
+      phases: {type: integer, minimum: 1, maximum: 64, description: "starts within a time step, 1 to 64 (taga floquet --phases: 1 to 64)"}
+      agree: {type: number, exclusiveMinimum: 0, maximum: 10, description: "a relative tolerance, > 0 and <= 10"}
   timestep:
     type: object
     additionalProperties: false
@@ -210,17 +250,31 @@ properties:
       scenario: {$ref: "#/$defs/scenario"}
       dt:
         type: array
-        items: {type: number, exclusiveMinimum: 0, maximum: 0.05, description: "a time step in seconds, > 0 and <= 0.05"}
-      gravity: {type: array, items: {enum: [per_body, world]}}
+        minItems: 1
+        maxItems: 64
+        description: "1 to 64 time steps (each a run per gravity mode)"
+        items:
+          type: number
+          minimum: 1.0e-6
+          maximum: 0.05
+          description: "a time step in seconds, > 0 and <= 0.05 (the simulator's own bound, c/README.md \"Limits\"), and >= 1e-6 (below it a run is millions of steps a simulated second)"
+      gravity: {type: array, minItems: 1, maxItems: 2, uniqueItems: true, items: {enum: [per_body, world]}}
   integrators:
     type: object
     additionalProperties: false
     required: [steady, substeps, robustness_rtol, robustness_solver, shadow_solver]
     properties:
-      steady: {type: array, items: {enum: [euler, cvode]}}
-      substeps: {type: array, items: {$ref: "#/$defs/whole1"}}
+      steady: {type: array, maxItems: 2, uniqueItems: true, items: {enum: [euler, cvode]}}
+      substeps:
+        type: array
+        maxItems: 32
+        description: "at most 32 numbers of sub-steps (each a steady walk beside a CVODE copy)"
+        items:
+          allOf:
+            - {$ref: "#/$defs/whole1"}
+            - {maximum: 1000, description: "Euler sub-steps of the rhythm generator per physics step, at most 1000 (the cost grows with it; the simulator takes up to 100000)"}
       robustness_groups: {$ref: "#/$defs/groups"}
-      robustness_rtol: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "a tolerance between 0 and 1"}
+      robustness_rtol: {type: number, minimum: 1.0e-12, exclusiveMaximum: 1, description: "a tolerance from 1e-12 (below it CVODE cannot meet it in doubles) to 1"}
       robustness_solver: {enum: [dense, diagonal]}
       shadow_solver: {enum: [dense, diagonal]}
       robustness_coarse: {$ref: "#/$defs/optional_grid"}

@@ -4,12 +4,13 @@ from __future__ import annotations
 import math
 import os
 import re
+import sys
 from pathlib import Path
 from typing import Any, Callable
 
 import yaml
 
-from . import joints, naming, schemas, sweep, yamltext
+from . import joints, naming, safejson, schemas, sweep, yamltext
 from .runner import ROOT
 from .sweep import grid
 
@@ -25,10 +26,10 @@ def load(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None 
     """config.yaml, then config-quick.yaml (each of its top-level keys replaces) when quick,
     then results=/model= given to snakemake --config; checked (check). `schema_check`: how the
     schema is checked (the Snakefile's snakemake.utils.validate), else the jsonschema library."""
-    base = yamltext.load((ROOT / CONFIG).read_text())
+    base = read_config(CONFIG)
     origin = dict.fromkeys(base, CONFIG)
     if str(overrides.get("quick", "0")) not in ("0", "", "False", "false"):
-        quick = yamltext.load((ROOT / QUICK).read_text())
+        quick = read_config(QUICK)
         base.update(quick)
         origin.update(dict.fromkeys(quick, QUICK))
         base["quick"] = True
@@ -66,6 +67,49 @@ def _git_dirs(root: Path) -> list[Path]:
         g = Path(os.path.realpath(root / text[len("gitdir: "):].strip()))
         out += [g, g.parent.parent]
     return out
+
+
+CONFIG_BYTES = 1024 * 1024  # the shipped config is 20 kB
+MAX_GRID_POINTS = 1000      # coarse steps of a grid or its extension: each is a run of every sweep on it
+
+
+def read_config(rel: str) -> dict:
+    """A config file (relative to the checkout) as a mapping, read by the strict loader
+    (yamltext.load_strict: one document, no anchor or alias, no key twice), UTF-8, a regular
+    file of at most CONFIG_BYTES; else ConfigError, one line: the file, its line, why."""
+    path = ROOT / rel
+    try:
+        data = safejson.read_bytes(path, CONFIG_BYTES)
+    except safejson.JsonFileError as e:
+        raise ConfigError(f"pipeline config: {rel}: {e.reason}") from e
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data[:e.start].count(b"\n") + 1
+        raise ConfigError(f"pipeline config: {rel}:{line}: not UTF-8 (byte {data[e.start]:#04x})") from e
+    try:
+        doc = yamltext.load_strict(text)
+    except yaml.MarkedYAMLError as e:
+        mark = e.problem_mark or e.context_mark
+        where = f"{rel}:{mark.line + 1}" if mark else rel
+        why = " ".join(str(x) for x in (e.context, e.problem) if x) or type(e).__name__
+        raise ConfigError(f"pipeline config: {where}: {' '.join(why.split())}") from e
+    except (yaml.YAMLError, RecursionError) as e:  # a tree nested past Python's own limit
+        raise ConfigError(f"pipeline config: {rel}: not YAML ({type(e).__name__})") from e
+    if not isinstance(doc, dict):
+        what = "empty" if doc is None else f"a {type(doc).__name__}"
+        raise ConfigError(f"pipeline config: {rel}: {what}, expected a mapping of the config's keys")
+    return doc
+
+
+def load_or_exit(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None = None) -> dict:
+    """load, for the Snakefile: a bad config is its one line on standard error and exit 2 (not
+    Snakemake's report of an exception, with the frames it went through)."""
+    try:
+        return load(overrides, schema_check)
+    except ConfigError as e:
+        print(e, file=sys.stderr)
+        raise SystemExit(2) from None
 
 
 def results_problem(results: Any) -> str | None:
@@ -144,11 +188,18 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
 
     def grid_ok(r: dict, where: str, reference: float | None = None, ref_name: str = "") -> None:
         need(r["hi"] > r["lo"], f"{where}: need hi > lo (found {r})")
+        points(r, r, where)
         if reference is not None:
             need(r["lo"] <= reference <= r["hi"], f"{where} must contain {ref_name} ({reference:g}; found {r})")
 
     def around(lim: dict, r: dict, where: str, what: str) -> None:
         need(lim["lo"] <= r["lo"] and lim["hi"] >= r["hi"], f"{where}: {{lo, hi}} around {what} (found {lim}, {r})")
+        points(lim, r, where)
+
+    def points(span: dict, r: dict, where: str) -> None:  # a schema cannot divide
+        n = (span["hi"] - span["lo"]) / r["step"]
+        need(n <= MAX_GRID_POINTS, f"{where}: (hi - lo) / step is {n:.6g} coarse steps, at most {MAX_GRID_POINTS} "
+                                   f"(each is a run of every sweep on it; found {span}, step {r['step']:g})")
 
     for s in c["single"]:
         scenario(s, "single")
@@ -170,6 +221,7 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     grid_ok(sl["coarse"], "slopes.coarse")
     need(sl["fine"] <= sl["coarse"]["step"], "slopes.fine: between 0 and the coarse step")
     need(sl["limit"] >= sl["coarse"]["hi"], "slopes.limit: degrees, at least the coarse scan's end")
+    points({"lo": sl["coarse"]["lo"], "hi": sl["limit"]}, sl["coarse"], "slopes.limit")
     for name, sw in c["gravity"]["sweeps"].items():
         scenario(sw["scenario"], f"gravity.sweeps.{name}")
         grid_ok(sw["coarse"], f"gravity.sweeps.{name}.coarse", c["gravity"]["reference"], "gravity.reference")
@@ -177,8 +229,12 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     scenario(c["timestep"]["scenario"], "timestep.scenario")
     for g in c["integrators"].get("robustness_groups") or []:
         need(g in rb["groups"], f"integrators.robustness_groups: '{g}' is not one of robustness.groups")
-    if c["integrators"].get("robustness_coarse") is not None:
-        need(*sweep.grid_problem(c["integrators"]["robustness_coarse"], rb, "integrators.robustness_coarse"))
+    for where, g in (("integrators.robustness_coarse", c["integrators"].get("robustness_coarse")),
+                     ("joints.coarse", (c.get("joints") or {}).get("coarse"))):
+        if g is not None:
+            if where.startswith("integrators"):
+                need(*sweep.grid_problem(g, rb, where))
+            points({"lo": min(g["lo"], rb["limit"]["lo"]), "hi": max(g["hi"], rb["limit"]["hi"])}, g, where)
     for m, per in c["model_sets"].items():
         for sc in per:
             scenario(sc, f"model_sets.{m}")
@@ -187,6 +243,8 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     if pm:
         scenario(pm["scenario"], "pushmap.scenario")
         need(pm["fine"] <= pm["step"] <= pm["max"], "pushmap: fine <= step <= max")
+        need(pm["max"] / pm["step"] <= 100, f"pushmap: max / step is {pm['max'] / pm['step']:.6g} pushes per line, at most 100 "
+                                            "(each is a run at every phase and direction)")
     if c.get("gait") is not None:
         scenario(c["gait"]["scenario"], "gait.scenario")
 

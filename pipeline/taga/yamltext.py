@@ -29,6 +29,43 @@ def load(text: str) -> Any:
     return yaml.load(text, Loader=LOADER)  # noqa: S506 (a safe loader)
 
 
+class StrictLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, stricter, for the project's own settings (the pipeline config): one
+    document, no anchor or alias (an alias bomb expands to billions of nodes in whatever walks
+    the tree, Snakemake's validate among them), no key given twice in a mapping. Each refusal is
+    a yaml.MarkedYAMLError with its line (load_strict)."""
+
+    def compose_node(self, parent, index):  # noqa: ANN001, ANN201 (PyYAML's signature)
+        ev = self.peek_event()
+        if isinstance(ev, yaml.AliasEvent):
+            raise yaml.composer.ComposerError(None, None, f"an alias (*{ev.anchor}): anchors and aliases are not "
+                                              "allowed here", ev.start_mark)
+        if getattr(ev, "anchor", None) is not None:
+            raise yaml.composer.ComposerError(None, None, f"an anchor (&{ev.anchor}): anchors and aliases are not "
+                                              "allowed here", ev.start_mark)
+        return super().compose_node(parent, index)
+
+    def construct_mapping(self, node, deep=False):  # noqa: ANN001, ANN201
+        seen: set = set()
+        for key_node, _ in node.value:
+            key = (key_node.tag, key_node.value) if isinstance(key_node, yaml.ScalarNode) else None
+            if key is not None and key in seen:
+                raise yaml.constructor.ConstructorError(None, None, f"key {key_node.value!r} given twice in one mapping",
+                                                        key_node.start_mark)
+            seen.add(key)
+        return super().construct_mapping(node, deep)
+
+
+def load_strict(text: str) -> Any:
+    """One YAML document by StrictLoader; a yaml.YAMLError (MarkedYAMLError: with its line) when
+    it is more than one, holds an anchor or alias or a key twice, or is not YAML."""
+    loader = StrictLoader(text)
+    try:
+        return loader.get_single_data()
+    finally:
+        loader.dispose()
+
+
 def number(x: float) -> str:
     """A finite float as YAML 1.1 text that reads back as exactly x."""
     if not math.isfinite(x):
