@@ -6,7 +6,9 @@ import csv
 import functools
 import json
 import math
+import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -744,3 +746,79 @@ def test_the_shipped_walker_walks_like_a_person(shipped_walk):
     failed = {x["id"]: x["value"] for x in c["checks"] if not x["pass"]}
     assert set(failed) == NOT_MET_YET, failed
     assert c["checks_passed"] == c["checks_total"] - len(NOT_MET_YET)
+
+
+# ---- issue 29, item 7: a damaged run is exit 2 with the file, line and why, and no stale card ---------
+def _lines(name: str, edit):
+    def damage(d: Path) -> None:
+        lines = (d / name).read_text().splitlines(True)
+        edit(lines)
+        (d / name).write_text("".join(lines))
+    return damage
+
+
+def _last_value(line: str, v: str) -> str:
+    return line.rsplit(",", 1)[0] + f",{v}\n"
+
+
+def _params(edit):
+    def damage(d: Path) -> None:
+        p = yaml.safe_load((d / "params.resolved.yaml").read_text())
+        edit(p)
+        (d / "params.resolved.yaml").write_text(yaml.safe_dump(p))
+    return damage
+
+
+GAIT_DAMAGE = {
+    "repeated row": (_lines("trace.csv", lambda L: L.insert(50, L[50])), "trace.csv:52: t 0.049 is not after the row before's"),
+    "reversed rows": (_lines("trace.csv", lambda L: L.insert(50, L.pop(60))), "trace.csv:52: t "),
+    "NaN in t": (_lines("trace.csv", lambda L: L.__setitem__(50, "nan" + L[50][L[50].index(","):])),
+                 "trace.csv:51: column t: nan is not a finite number"),
+    "NaN": (_lines("trace.csv", lambda L: L.__setitem__(50, _last_value(L[50], "nan"))), "trace.csv:51: column F_l_toe_y: nan"),
+    "Inf": (_lines("trace.csv", lambda L: L.__setitem__(50, _last_value(L[50], "-inf"))), "trace.csv:51: column F_l_toe_y: -inf"),
+    "1e308": (_lines("trace.csv", lambda L: L.__setitem__(50, _last_value(L[50], "1e308"))),
+              "trace.csv:51: column F_l_toe_y: 1e+308 is not a finite number within 1e+12"),
+    "text in the trace": (_lines("trace.csv", lambda L: L.__setitem__(50, _last_value(L[50], "abc"))),
+                          "trace.csv:51: column F_l_toe_y: 'abc' is not a number"),
+    "non-numeric event time": (_lines("events.csv", lambda L: L.__setitem__(3, "abc,touchdown,right\n")),
+                               "events.csv:4: t 'abc' is not a number"),
+    "reversed event time": (_lines("events.csv", lambda L: L.insert(5, "99.0,touchdown,right\n")),
+                            "events.csv:7: t 1.0 is before the event above's 99.0"),
+    "NaN event time": (_lines("events.csv", lambda L: L.__setitem__(3, "nan,touchdown,right\n")), "events.csv:4: t 'nan'"),
+    "empty segments": (_params(lambda p: p.update(segments={})), "params.resolved.yaml: 'segments' is empty"),
+    "a segment not a mapping": (_params(lambda p: p["segments"].update(hat=3)), "params.resolved.yaml: segments.hat is not a mapping"),
+    "nested summary": (lambda d: (d / "summary.json").write_text("[" * 100_000 + "]" * 100_000),
+                       "summary.json: not valid JSON: nested deeper than 64"),
+    "summary a FIFO": (lambda d: ((d / "summary.json").unlink(), os.mkfifo(d / "summary.json")),
+                       "summary.json: cannot be read: not a regular file"),
+}
+
+
+@pytest.mark.parametrize("damage", list(GAIT_DAMAGE))
+def test_a_damaged_run_is_refused_naming_the_file_and_line_and_its_stale_card_removed(posed, tmp_path, capsys, damage):
+    """`make gait RUN=DIR` gave a traceback (exit 1) on a repeated trace row (ZeroDivisionError),
+    NaN in t, a non-numeric or reversed event time, empty segments, a deeply nested summary.json,
+    took NaN/Inf/1e308 silently, and left the previous gait.json in place."""
+    d = tmp_path / "run"
+    shutil.copytree(posed[0], d)
+    (d / "gait.png").write_bytes(b"an earlier card")
+    assert (d / "gait.json").is_file()
+    edit, says = GAIT_DAMAGE[damage]
+    edit(d)
+    before = sorted(p.name for p in d.iterdir())
+    assert gait.main([str(d), "--no-png"]) == 2
+    err = capsys.readouterr().err
+    assert err.startswith(f"gait: {d}/{says}"), err
+    assert err.count("\n") == 1 and "removed the stale gait.json, gait.png" in err
+    assert sorted(p.name for p in d.iterdir()) == [n for n in before if n not in ("gait.json", "gait.png")]
+
+
+def test_make_gait_on_a_damaged_run_exits_2_with_one_line(posed, tmp_path):
+    d = tmp_path / "run"
+    shutil.copytree(posed[0], d)
+    GAIT_DAMAGE["repeated row"][0](d)
+    env = {k: v for k, v in os.environ.items() if k not in ("MAKELEVEL", "MAKEFLAGS", "MFLAGS", "MAKEOVERRIDES")}
+    p = subprocess.run(["make", "-s", "gait", f"RUN={d}"], cwd=ROOT, capture_output=True, text=True, timeout=300, env=env)
+    assert p.returncode == 2, p.stdout + p.stderr
+    assert f"gait: {d}/trace.csv:52: t 0.049 is not after the row before's 0.049" in p.stderr
+    assert "Traceback" not in p.stderr and not (d / "gait.json").exists()

@@ -116,7 +116,7 @@ import numpy as np
 import yaml
 from matplotlib.patches import Rectangle
 
-from pipeline.taga import yamltext
+from pipeline.taga import gaitinput, yamltext
 from pipeline.taga.trace import RunFileError, Trace, read_events, read_params, read_summary, read_trace
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -155,16 +155,17 @@ def load_run(path: str | Path) -> Run:
         trace = read_trace(d)
         events = read_events(d)
         params = read_params(d)
-        summary = read_summary(d) if (d / "summary.json").is_file() else None
+        summary = read_summary(d) if os.path.lexists(d / "summary.json") else None  # a FIFO there: refused, never read
     except RunFileError as e:
         raise GaitInputError(str(e)) from e
     if trace.data.shape[0] < 3:
         raise GaitInputError(f"{d / 'trace.csv'}: fewer than 3 rows")
     if events and not {"t", "kind", "detail"} <= set(events[0]):
         raise GaitInputError(f"{d / 'events.csv'}: needs the columns t, kind, detail")
-    for key in ("segments", "joints", "contacts"):
-        if not isinstance(params.get(key), dict):
-            raise GaitInputError(f"{d / 'params.resolved.yaml'}: key '{key}' missing or not a mapping")
+    why = (gaitinput.trace_problem(trace, d / "trace.csv") or gaitinput.events_problem(events, d / "events.csv")
+           or gaitinput.params_problem(params, d / "params.resolved.yaml"))
+    if why:
+        raise GaitInputError(why)
     run = Run(d, trace, events, params, summary)
     missing = [c for c in required_columns(run) if not trace.has(c)]
     if missing:
@@ -1348,7 +1349,10 @@ def write_card(run_dir: str | Path, last: int | None = None, t_from: float | Non
     """Compute the card of a run and write gait.json (and gait.png); returns the card."""
     run = load_run(run_dir)
     checks = load_checks(checks_file)
-    card = gait_card(run, last, t_from)
+    try:
+        card = gait_card(run, last, t_from)
+    except (ArithmeticError, ValueError, KeyError, IndexError, TypeError) as e:  # what the checks above do not catch
+        raise GaitInputError(f"{run.path}: no gait card can be made of its files ({type(e).__name__}: {e})") from e
     rows = evaluate_checks(clean(card), checks)
     card["checks"] = rows
     card["checks_passed"] = sum(r["pass"] for r in rows)
@@ -1360,6 +1364,19 @@ def write_card(run_dir: str | Path, last: int | None = None, t_from: float | Non
         plot(clean(card), checks, rows, run.path / "gait.png")
     write_json_atomic(run.path / "gait.json", card)
     return clean(card)
+
+
+def remove_card(run_dir: Path) -> list[str]:
+    """Remove a run's card (gait.json, gait.png, and what a write left half made): a card that
+    could not be made again from the run's files is not that run's card. The names removed."""
+    out = []
+    if run_dir.is_dir():
+        for name in ("gait.json", "gait.png", "gait.json.part", "gait.png.part"):
+            f = run_dir / name
+            if f.is_file() or f.is_symlink():
+                f.unlink()
+                out.append(name)
+    return out
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -1375,10 +1392,13 @@ def main(argv: list[str] | None = None) -> int:
     a = ap.parse_args(argv)
     if a.last is not None and a.last < 1:
         ap.error("--last must be 1 or more")
+    if a.t_from is not None and not math.isfinite(a.t_from):
+        ap.error("--from must be a finite number of seconds")
     try:
         card = write_card(a.run, a.last, a.t_from, a.checks, png=not a.no_png)
     except GaitInputError as e:
-        print(f"gait: {e}", file=sys.stderr)
+        stale = remove_card(Path(a.run))
+        print(f"gait: {e}" + (f" (removed the stale {', '.join(stale)})" if stale else ""), file=sys.stderr)
         return 2
     rows = card["checks"]
     for kind in OBJECTIVE:

@@ -19,8 +19,8 @@ from .runner import TagaError
 class RunFileError(TagaError):
     """A run's file is missing or cannot be read (`path` names it)."""
 
-    def __init__(self, path: Path, why: str):
-        super().__init__(f"{path}: {why}")
+    def __init__(self, path: Path, why: str, line: int | None = None):
+        super().__init__(f"{path}{f':{line}' if line else ''}: {why}")
         self.path = path
 
 
@@ -54,7 +54,27 @@ def read_trace(run: str | Path) -> Trace:
         df = pd.read_csv(path)
         return Trace([str(c) for c in df.columns], df.to_numpy(dtype=float))
     except (OSError, ValueError) as e:  # pandas' EmptyDataError and ParserError are ValueErrors
-        raise RunFileError(path, f"cannot be read ({e})") from e
+        line, why = _bad_cell(path) or (None, f"cannot be read ({e})")
+        raise RunFileError(path, why, line) from e
+
+
+def _bad_cell(path: Path) -> tuple[int, str] | None:
+    """Where a trace that pandas refused stops being a table of numbers: (line, why), or None."""
+    try:
+        with path.open(newline="") as f:
+            rows = csv.reader(f)
+            header = next(rows, None)
+            for line, row in enumerate(rows, start=2):
+                if header is not None and len(row) != len(header):
+                    return line, f"{len(row)} values, the header names {len(header)}"
+                for name, v in zip(header or [], row):
+                    try:
+                        float(v)
+                    except ValueError:
+                        return line, f"column {name}: {v!r} is not a number"
+    except (OSError, UnicodeDecodeError, csv.Error):
+        return None
+    return None
 
 
 def read_summary(run: str | Path) -> dict:
