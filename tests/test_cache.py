@@ -416,6 +416,13 @@ def purge(res: Path) -> subprocess.CompletedProcess:
                           capture_output=True, text=True, timeout=120)
 
 
+def purge_here(res: Path, capsys) -> subprocess.CompletedProcess:
+    """The purge in this process (no file here can block it: the FIFOs are purge()'s)."""
+    capsys.readouterr()
+    rc = validate.main(["purge", "--results", str(res), "--quick", "1"])
+    return subprocess.CompletedProcess([], rc, "", capsys.readouterr().err)
+
+
 DAMAGE = {
     "nested": lambda p: p.write_bytes(b"[" * 100_000 + b"]" * 100_000),  # was a RecursionError
     "long integer": lambda p: p.write_text('{"runs": [], "n": ' + "7" * 5000 + "}"),  # was a ValueError
@@ -475,7 +482,7 @@ def test_the_bounds_keep_what_the_pipeline_writes():
         safejson.loads(b"[" * (safejson.MAX_DEPTH + 1) + b"]" * (safejson.MAX_DEPTH + 1))
 
 
-def test_a_summary_edited_within_its_schema_is_detected_and_recomputed(cfg, res):
+def test_a_summary_edited_within_its_schema_is_detected_and_recomputed(cfg, res, capsys):
     """A forged mean_speed (valid by the schema, the rule's hash) does not match the sha256 run_one
     recorded: the purge removes it, a batch would run it again."""
     forged = summary(res, *RUNS[0])
@@ -488,7 +495,7 @@ def test_a_summary_edited_within_its_schema_is_detected_and_recomputed(cfg, res)
     assert why and "edited since" in why  # ...but not the run's own: a batch runs it again
     unsealed = summary(res, *RUNS[1])
     safejson.sidecar(unsealed).unlink()
-    p = purge(res)
+    p = purge_here(res, capsys)
     assert p.returncode == 0, p.stderr
     assert f"validate: removing {forged}: its sha256" in p.stderr and "edited since" in p.stderr
     assert f"validate: removing {unsealed}: no checksum recorded" in p.stderr
@@ -503,7 +510,7 @@ def test_run_one_seals_what_it_leaves(made):
         assert safejson.sidecar(p).read_text() == f"{safejson.sha256(p.read_bytes())}  summary.json\n"
 
 
-def test_a_timed_out_run_is_not_a_cached_verdict(cfg, res):
+def test_a_timed_out_run_is_not_a_cached_verdict(cfg, res, capsys):
     """issue 29, item 10: a wall-clock timeout stayed cached under the same run_timeout_s."""
     t = summary(res, *RUNS[1])
     k = json.loads(t.read_text())
@@ -512,13 +519,13 @@ def test_a_timed_out_run_is_not_a_cached_verdict(cfg, res):
                              "sets": k["sets"], "params_hash": k["params_hash"], "version": k["version"]}))
     validate.seal(t)
     validate.read(t, validate.Checker(cfg).expected(t), sealed=True)  # a valid, sealed record...
-    p = purge(res)
+    p = purge_here(res, capsys)
     assert p.returncode == 0, p.stderr
     assert f"validate: removing {t}: timed out" in p.stderr and "tried again" in p.stderr  # ...run again
     assert not t.exists()
 
 
-def test_the_forced_list_holds_only_targets_of_the_configuration_run(cfg, res):
+def test_the_forced_list_holds_only_targets_of_the_configuration_run(cfg, res, capsys):
     """issue 29, item 3: `make regress` (full) then `make report QUICK=1` in one folder stopped as
     Snakemake built its DAG (`batch: unknown step 'coarse.robustness-joints.time_constants'`):
     the quick purge had removed and listed the full configuration's batches for --forcerun. Now
@@ -533,7 +540,7 @@ def test_the_forced_list_holds_only_targets_of_the_configuration_run(cfg, res):
              "/elsewhere/batches/single.0.json"]
     kept = f"{res}/batches/single.0.json"
     (res / validate.FORCED).write_text("".join(t + "\n" for t in [*stale, kept]))
-    p = purge(res)
+    p = purge_here(res, capsys)
     assert p.returncode == 0, p.stderr
     assert f"validate: removing {full_only}: its run" in p.stderr and f"validate: removing {ours}: its run" in p.stderr
     forced = (res / validate.FORCED).read_text().splitlines()

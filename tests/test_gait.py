@@ -813,6 +813,7 @@ def test_a_damaged_run_is_refused_naming_the_file_and_line_and_its_stale_card_re
     assert sorted(p.name for p in d.iterdir()) == [n for n in before if n not in ("gait.json", "gait.png")]
 
 
+@pytest.mark.slow  # make's deps check and a Python start: 2 s; the refusal itself is tested in process above
 def test_make_gait_on_a_damaged_run_exits_2_with_one_line(posed, tmp_path):
     d = tmp_path / "run"
     shutil.copytree(posed[0], d)

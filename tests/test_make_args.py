@@ -121,7 +121,7 @@ def test_results_in_a_folder_that_is_not_writable_is_refused(tmp_path):
 
 @pytest.mark.parametrize("results", ["results", "results/other", "/var/tmp/taga-r"])
 def test_the_pipelines_own_folder_and_a_folder_of_its_own_pass(tmp_path, results):
-    p = make(tmp_path, "-n", "report", "QUICK=1", f"RESULTS={results}")
+    p = make(tmp_path, "-n", "unlock", "QUICK=1", f"RESULTS={results}")  # unlock: RESULTS's check, a short recipe
     assert p.returncode == 0, p.stderr
     assert pconfig.results_problem(results) is None
 
