@@ -328,7 +328,7 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
             removed += [results / r / "summary.json" for r in missing
                         if results / r / "summary.json" not in removed]
         except (safejson.JsonFileError, KeyError, TypeError) as e:
-            why = f"not a batch manifest ({e})"
+            why = f"not a batch manifest ({e.reason if isinstance(e, safejson.JsonFileError) else e})"
         if why:
             log(f"validate: removing {p}: {why}")
             _remove(p)
