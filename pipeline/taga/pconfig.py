@@ -3,12 +3,14 @@ from __future__ import annotations
 
 import math
 import os
+import re
+import sys
 from pathlib import Path
 from typing import Any, Callable
 
 import yaml
 
-from . import joints, naming, schemas, sweep, yamltext
+from . import joints, naming, safejson, schemas, sweep, yamltext
 from .runner import ROOT
 from .sweep import grid
 
@@ -24,10 +26,10 @@ def load(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None 
     """config.yaml, then config-quick.yaml (each of its top-level keys replaces) when quick,
     then results=/model= given to snakemake --config; checked (check). `schema_check`: how the
     schema is checked (the Snakefile's snakemake.utils.validate), else the jsonschema library."""
-    base = yamltext.load((ROOT / CONFIG).read_text())
+    base = read_config(CONFIG)
     origin = dict.fromkeys(base, CONFIG)
     if str(overrides.get("quick", "0")) not in ("0", "", "False", "false"):
-        quick = yamltext.load((ROOT / QUICK).read_text())
+        quick = read_config(QUICK)
         base.update(quick)
         origin.update(dict.fromkeys(quick, QUICK))
         base["quick"] = True
@@ -39,16 +41,87 @@ def load(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None 
     return base
 
 
+# What a results folder may not be or be in (pipeline/checkargs.sh refuses the same for make).
+RESULTS_CHARS = re.compile(r"[A-Za-z0-9._/+-]+")
+SYSTEM = ("/etc", "/proc", "/sys", "/dev", "/usr", "/bin", "/sbin", "/boot", "/lib", "/lib32", "/lib64", "/libx32",
+          "/run", "/var")
+SOURCE = (".git", "params", "build", ".venv", "c", "include", "pipeline", "report", "tests", "bench")
+RESULTS_ALLOWED = ("a writable folder of its own, named with A-Z a-z 0-9 . _ / + - only, not the filesystem root, "
+                   "the checkout or a folder that holds it, one of its source or control folders "
+                   f"({', '.join(SOURCE)}; results/ is allowed), a top-level or system folder (/tmp, /etc, /usr, "
+                   "/var, /proc, ...; /tmp/NAME and /var/tmp/NAME are allowed), nor an existing file that is not a folder")
+
+
+def _within(p: Path, folders: list[Path]) -> bool:
+    return any(p == f or f in p.parents for f in folders)
+
+
+def _git_dirs(root: Path) -> list[Path]:
+    """The checkout's git data: .git, or where a worktree's .git file points and its common folder."""
+    out = [root / ".git"]
+    try:
+        text = (root / ".git").read_text() if (root / ".git").is_file() else ""
+    except OSError:
+        text = ""
+    if text.startswith("gitdir: "):
+        g = Path(os.path.realpath(root / text[len("gitdir: "):].strip()))
+        out += [g, g.parent.parent]
+    return out
+
+
+CONFIG_BYTES = 1024 * 1024  # the shipped config is 20 kB
+MAX_GRID_POINTS = 1000      # coarse steps of a grid or its extension: each is a run of every sweep on it
+
+
+def read_config(rel: str) -> dict:
+    """A config file (relative to the checkout) as a mapping, read by the strict loader
+    (yamltext.load_strict: one document, no anchor or alias, no key twice), UTF-8, a regular
+    file of at most CONFIG_BYTES; else ConfigError, one line: the file, its line, why."""
+    path = ROOT / rel
+    try:
+        data = safejson.read_bytes(path, CONFIG_BYTES)
+    except safejson.JsonFileError as e:
+        raise ConfigError(f"pipeline config: {rel}: {e.reason}") from e
+    try:
+        text = data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data[:e.start].count(b"\n") + 1
+        raise ConfigError(f"pipeline config: {rel}:{line}: not UTF-8 (byte {data[e.start]:#04x})") from e
+    try:
+        doc = yamltext.load_strict(text)
+    except yaml.MarkedYAMLError as e:
+        mark = e.problem_mark or e.context_mark
+        where = f"{rel}:{mark.line + 1}" if mark else rel
+        why = " ".join(str(x) for x in (e.context, e.problem) if x) or type(e).__name__
+        raise ConfigError(f"pipeline config: {where}: {' '.join(why.split())}") from e
+    except (yaml.YAMLError, RecursionError) as e:  # a tree nested past Python's own limit
+        raise ConfigError(f"pipeline config: {rel}: not YAML ({type(e).__name__})") from e
+    if not isinstance(doc, dict):
+        what = "empty" if doc is None else f"a {type(doc).__name__}"
+        raise ConfigError(f"pipeline config: {rel}: {what}, expected a mapping of the config's keys")
+    return doc
+
+
+def load_or_exit(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None = None) -> dict:
+    """load, for the Snakefile: a bad config is its one line on standard error and exit 2 (not
+    Snakemake's report of an exception, with the frames it went through)."""
+    try:
+        return load(overrides, schema_check)
+    except ConfigError as e:
+        print(e, file=sys.stderr)
+        raise SystemExit(2) from None
+
+
 def results_problem(results: Any) -> str | None:
     """What is wrong with a results folder (pipeline/checkargs.sh says the same to make before
-    anything runs), or None: relative to the checkout, it may not be empty, the filesystem root,
-    the checkout or a folder that holds it, nor an existing file that is not a folder."""
-    allowed = ("a folder of its own, not the filesystem root, the checkout or a folder that holds it, "
-               "nor an existing file that is not a folder")
+    anything runs), or None: relative to the checkout; see RESULTS_ALLOWED."""
+    allowed = RESULTS_ALLOWED
     if isinstance(results, os.PathLike):
         results = os.fspath(results)
     if not isinstance(results, str) or not results:
         return f"results: {results!r}: expected {allowed}"
+    if not RESULTS_CHARS.fullmatch(results) or results.startswith("-"):
+        return f"results: {results!r} has a character outside A-Z a-z 0-9 . _ / + - (or starts with -): expected {allowed}"
     p = ROOT / results
     r, root = Path(os.path.realpath(p)), ROOT.resolve()
     if r == Path(r.anchor):
@@ -57,6 +130,19 @@ def results_problem(results: Any) -> str | None:
         return f"results: {results} exists and is not a folder: expected {allowed}"
     if r == root or r in root.parents:
         return f"results: {results} ({r}) is or holds the checkout ({root}): expected {allowed}"
+    if _within(r, _git_dirs(root)):
+        return f"results: {results} ({r}) is in the checkout's git data: expected {allowed}"
+    if _within(r, [root / s for s in SOURCE]):
+        return f"results: {results} ({r}) is in a source or control folder of the checkout: expected {allowed}"
+    if len(r.parts) == 2:
+        return f"results: {results} ({r}) is a top-level folder: expected {allowed}"
+    if r == Path("/var/tmp") or (_within(r, [Path(f) for f in SYSTEM]) and not _within(r, [Path("/var/tmp")])):
+        return f"results: {results} ({r}) is in a system folder: expected {allowed}"
+    e = r
+    while not e.exists():
+        e = e.parent
+    if not e.is_dir() or not os.access(e, os.W_OK | os.X_OK):
+        return f"results: {results} ({r}): {e} is not a writable folder: expected {allowed}"
     return None
 
 
@@ -102,11 +188,18 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
 
     def grid_ok(r: dict, where: str, reference: float | None = None, ref_name: str = "") -> None:
         need(r["hi"] > r["lo"], f"{where}: need hi > lo (found {r})")
+        points(r, r, where)
         if reference is not None:
             need(r["lo"] <= reference <= r["hi"], f"{where} must contain {ref_name} ({reference:g}; found {r})")
 
     def around(lim: dict, r: dict, where: str, what: str) -> None:
         need(lim["lo"] <= r["lo"] and lim["hi"] >= r["hi"], f"{where}: {{lo, hi}} around {what} (found {lim}, {r})")
+        points(lim, r, where)
+
+    def points(span: dict, r: dict, where: str) -> None:  # a schema cannot divide
+        n = (span["hi"] - span["lo"]) / r["step"]
+        need(n <= MAX_GRID_POINTS, f"{where}: (hi - lo) / step is {n:.6g} coarse steps, at most {MAX_GRID_POINTS} "
+                                   f"(each is a run of every sweep on it; found {span}, step {r['step']:g})")
 
     for s in c["single"]:
         scenario(s, "single")
@@ -128,6 +221,7 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     grid_ok(sl["coarse"], "slopes.coarse")
     need(sl["fine"] <= sl["coarse"]["step"], "slopes.fine: between 0 and the coarse step")
     need(sl["limit"] >= sl["coarse"]["hi"], "slopes.limit: degrees, at least the coarse scan's end")
+    points({"lo": sl["coarse"]["lo"], "hi": sl["limit"]}, sl["coarse"], "slopes.limit")
     for name, sw in c["gravity"]["sweeps"].items():
         scenario(sw["scenario"], f"gravity.sweeps.{name}")
         grid_ok(sw["coarse"], f"gravity.sweeps.{name}.coarse", c["gravity"]["reference"], "gravity.reference")
@@ -135,8 +229,12 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     scenario(c["timestep"]["scenario"], "timestep.scenario")
     for g in c["integrators"].get("robustness_groups") or []:
         need(g in rb["groups"], f"integrators.robustness_groups: '{g}' is not one of robustness.groups")
-    if c["integrators"].get("robustness_coarse") is not None:
-        need(*sweep.grid_problem(c["integrators"]["robustness_coarse"], rb, "integrators.robustness_coarse"))
+    for where, g in (("integrators.robustness_coarse", c["integrators"].get("robustness_coarse")),
+                     ("joints.coarse", (c.get("joints") or {}).get("coarse"))):
+        if g is not None:
+            if where.startswith("integrators"):
+                need(*sweep.grid_problem(g, rb, where))
+            points({"lo": min(g["lo"], rb["limit"]["lo"]), "hi": max(g["hi"], rb["limit"]["hi"])}, g, where)
     for m, per in c["model_sets"].items():
         for sc in per:
             scenario(sc, f"model_sets.{m}")
@@ -145,6 +243,8 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     if pm:
         scenario(pm["scenario"], "pushmap.scenario")
         need(pm["fine"] <= pm["step"] <= pm["max"], "pushmap: fine <= step <= max")
+        need(pm["max"] / pm["step"] <= 100, f"pushmap: max / step is {pm['max'] / pm['step']:.6g} pushes per line, at most 100 "
+                                            "(each is a run at every phase and direction)")
     if c.get("gait") is not None:
         scenario(c["gait"]["scenario"], "gait.scenario")
 
@@ -152,6 +252,53 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
 # ---- the plan -------------------------------------------------------------------------
 def run(scenario: str, **overrides: Any) -> str:
     return naming.run_dir(scenario, overrides)
+
+
+def sweeps(c: dict) -> list[tuple[str, str]]:
+    """Every sweep of the plan, as (kind, name)."""
+    out = [("robustness", g) for g in c["robustness"]["groups"]]
+    out += [("slopes", s) for s in c["slopes"]["sweeps"]]
+    out += [("gravity", s) for s in c["gravity"]["sweeps"]]
+    out += [("robustness-cvode", g) for g in c["integrators"].get("robustness_groups") or []]
+    out += [(joints.KIND, g) for g in joints.groups(c)]  # the thesis's joints (pipeline/taga/joints.py)
+    return out
+
+
+# The steps of pipeline/taga/batch.py whose runs the plan knows before any checkpoint (besides
+# each sweep's coarse.KIND.NAME), and whether a config has runs for each.
+STATIC_STEPS: dict[str, Callable[[dict], bool]] = {
+    "single": lambda c: bool(c["single"]), "traced": lambda c: True, "timestep": lambda c: True,
+    "integrators": lambda c: True, "joints": lambda c: bool(joints.settings(c)), "pushbase": lambda c: bool(c.get("pushmap")),
+}
+_FORCEABLE = re.compile(r"(?:batches/(?P<batch>[^/]+)\.(?P<j>[0-9]+)\.json"
+                        r"|sweeps/(?P<kind>[^/.]+)/(?P<name>[^/.]+)(?:\.(?:coarse|phases|dense|confirm|search\.[0-9]+|edge\.(?:lo|hi)))?\.json"
+                        r"|regress/measures\.json|report/index\.html)")
+
+
+def target_problem(c: dict, rel: str) -> str | None:
+    """Why a rule output (relative to the results folder) the purge would force is not one of
+    this config's plan, or None: a batch of a step it has (a sweep's coarse grid, a static step
+    with runs, the push map's grid, a CVODE sweep's dense checks), a file of one of its sweeps
+    (or of its push map), the regression's measures, the report. A forced target it has not
+    stops Snakemake as it builds its DAG (`batch: unknown step ...`)."""
+    m = _FORCEABLE.fullmatch(rel)
+    if not m:
+        return "not an output the purge forces"
+    sw = set(sweeps(c)) | ({("pushmap", "map")} if c.get("pushmap") else set())
+    if m["batch"]:
+        step = m["batch"].split(".")
+        if len(step) == 1:
+            ok = step[0] in STATIC_STEPS and STATIC_STEPS[step[0]](c)
+        elif len(step) == 3 and step[0] == "coarse":
+            ok = (step[1], step[2]) in sw
+        elif len(step) == 3 and step[0] == "dense" and step[1] == "robustness-cvode":
+            ok = step[2] in (c["integrators"].get("robustness_groups") or [])
+        else:
+            ok = False
+        return None if ok else f"no step {m['batch']} in this configuration"
+    if m["kind"] and (m["kind"], m["name"]) not in sw:
+        return f"no sweep {m['kind']}/{m['name']} in this configuration"
+    return None
 
 
 # The sweeps: kind -> the config section, and the runs of a sweep at given values.

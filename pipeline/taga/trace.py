@@ -5,7 +5,6 @@ and each failure a RunFileError (a TagaError) that names the file."""
 from __future__ import annotations
 
 import csv
-import json
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -13,15 +12,15 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from . import yamltext
+from . import safejson, yamltext
 from .runner import TagaError
 
 
 class RunFileError(TagaError):
     """A run's file is missing or cannot be read (`path` names it)."""
 
-    def __init__(self, path: Path, why: str):
-        super().__init__(f"{path}: {why}")
+    def __init__(self, path: Path, why: str, line: int | None = None):
+        super().__init__(f"{path}{f':{line}' if line else ''}: {why}")
         self.path = path
 
 
@@ -55,15 +54,35 @@ def read_trace(run: str | Path) -> Trace:
         df = pd.read_csv(path)
         return Trace([str(c) for c in df.columns], df.to_numpy(dtype=float))
     except (OSError, ValueError) as e:  # pandas' EmptyDataError and ParserError are ValueErrors
-        raise RunFileError(path, f"cannot be read ({e})") from e
+        line, why = _bad_cell(path) or (None, f"cannot be read ({e})")
+        raise RunFileError(path, why, line) from e
+
+
+def _bad_cell(path: Path) -> tuple[int, str] | None:
+    """Where a trace that pandas refused stops being a table of numbers: (line, why), or None."""
+    try:
+        with path.open(newline="") as f:
+            rows = csv.reader(f)
+            header = next(rows, None)
+            for line, row in enumerate(rows, start=2):
+                if header is not None and len(row) != len(header):
+                    return line, f"{len(row)} values, the header names {len(header)}"
+                for name, v in zip(header or [], row):
+                    try:
+                        float(v)
+                    except ValueError:
+                        return line, f"column {name}: {v!r} is not a number"
+    except (OSError, UnicodeDecodeError, csv.Error):
+        return None
+    return None
 
 
 def read_summary(run: str | Path) -> dict:
     path = Path(run) / "summary.json"
     try:
-        out = json.loads(path.read_text())
-    except (OSError, ValueError) as e:
-        raise RunFileError(path, f"cannot be read ({e})") from e
+        out = safejson.read(path)  # bounded: a regular file, its size, depth and digits
+    except safejson.JsonFileError as e:
+        raise RunFileError(path, e.reason) from e
     if not isinstance(out, dict):
         raise RunFileError(path, "not a JSON object")
     return out
