@@ -244,6 +244,8 @@ static void save_history(snap_io *io, const tg_cpg_cvode *c, int n)
 }
 
 static int all_finite(const double *x, size_t n);
+#define FINITE(a) all_finite((const double *)(a), sizeof(a) / sizeof(double))
+#define IN(v, lo, hi) ((v) >= (lo) && (v) <= (hi))
 
 /* Load a history and replay it into a new solver *c; u, v must come out as saved. */
 static int load_history(snap_io *io, tg_sim *s, tg_cpg_cvode **c, double *u, double *v, yt_error *err,
@@ -341,27 +343,29 @@ static const struct {
 typedef struct {
     const char *path;
     size_t off, len;
+    int numbers; /* doubles (else ints: enums, counts, flags, or text) */
 } free_field;
-#define FF(path, m) { path, offsetof(tg_params, m), sizeof(((tg_params *)0)->m) }
+#define FF(path, m) { path, offsetof(tg_params, m), sizeof(((tg_params *)0)->m), 0 }
+#define FD(path, m) { path, offsetof(tg_params, m), sizeof(((tg_params *)0)->m), 1 }
 static const free_field LOAD_CHANGE[] = {
-    FF("numerics.dt", dt),
+    FD("numerics.dt", dt),
     FF("numerics.cpg_integrator", cpg_integrator),
     FF("numerics.cpg_substeps", cpg_substeps),
     FF("numerics.cpg_shadow", cpg_shadow),
-    FF("numerics.cvode.rtol", cvode_rtol),
-    FF("numerics.cvode.atol", cvode_atol),
+    FD("numerics.cvode.rtol", cvode_rtol),
+    FD("numerics.cvode.atol", cvode_atol),
     FF("numerics.cvode.linear_solver", cvode_diagonal),
     FF("numerics.angular_velocity_filter.mode", filter),
-    FF("numerics.angular_velocity_filter.alpha", filter_alpha),
+    FD("numerics.angular_velocity_filter.alpha", filter_alpha),
     FF("world.gravity", grav_mode),
-    FF("world.ground.k", ground_k),
-    FF("world.ground.b", ground_b),
-    FF("world.ground.mu", ground_mu),
+    FD("world.ground.k", ground_k),
+    FD("world.ground.b", ground_b),
+    FD("world.ground.mu", ground_mu),
     FF("global_states.definition", states_def),
     FF("global_angle.sensed", phi_source),
-    FF("global_angle.per_state_from", per_state_from),
-    FF("global_angle.per_state.phi", phi_const),
-    FF("global_angle.per_state.dphi", dphi_const),
+    FD("global_angle.per_state_from", per_state_from),
+    FD("global_angle.per_state.phi", phi_const),
+    FD("global_angle.per_state.dphi", dphi_const),
 };
 static const free_field START_ONLY[] = {
     FF("model.name", model_name),
@@ -380,6 +384,52 @@ static const free_field START_ONLY[] = {
 };
 #define NFF(t) (sizeof(t) / sizeof(t[0]))
 #define RADIUS_OFF(c) (offsetof(tg_params, contact) + (size_t)(c) * sizeof(tg_contact) + offsetof(tg_contact, radius))
+
+/* The saved values of those fields are not this run's, but they are untrusted input all the same:
+ * each within what the reader allows (an enum or flag among its values, a count within its
+ * array, every number finite), as the run's own were checked. NULL, or the path of the first
+ * that is not. */
+static const char *free_fields_bad(const tg_params *p)
+{
+    static const struct {
+        const char *path;
+        size_t off;
+        int lo, hi;
+    } INTS[] = {
+        { "numerics.cpg_integrator", offsetof(tg_params, cpg_integrator), 0, 1 },
+        { "numerics.cpg_substeps", offsetof(tg_params, cpg_substeps), 1, 100000 },
+        { "numerics.cpg_shadow", offsetof(tg_params, cpg_shadow), 0, 1 },
+        { "numerics.cvode.linear_solver", offsetof(tg_params, cvode_diagonal), 0, 1 },
+        { "numerics.angular_velocity_filter.mode", offsetof(tg_params, filter), 0, 2 },
+        { "world.gravity", offsetof(tg_params, grav_mode), 0, 1 },
+        { "global_states.definition", offsetof(tg_params, states_def), 0, 1 },
+        { "global_angle.sensed", offsetof(tg_params, phi_source), 0, 1 },
+        { "corrections.forces", offsetof(tg_params, nforce), 0, TG_MAX_FORCE },
+        { "corrections.stance_hold", offsetof(tg_params, hold_enabled), 0, 1 },
+        { "corrections.stance_hold.at", offsetof(tg_params, hold_contact[0]), 0, TG_MAX_CONTACT - 1 },
+        { "corrections.stance_hold.at", offsetof(tg_params, hold_contact[1]), 0, TG_MAX_CONTACT - 1 },
+    };
+    for (size_t i = 0; i < NFF(INTS); i++) {
+        int v;
+        memcpy(&v, (const char *)p + INTS[i].off, sizeof v);
+        if (v < INTS[i].lo || v > INTS[i].hi) return INTS[i].path;
+    }
+    if (!memchr(p->model_name, 0, sizeof p->model_name)) return "model.name";
+    for (size_t i = 0; i < NFF(LOAD_CHANGE); i++) /* the numbers among them: finite */
+        if (LOAD_CHANGE[i].numbers &&
+            !all_finite((const double *)((const char *)p + LOAD_CHANGE[i].off), LOAD_CHANGE[i].len / sizeof(double)))
+            return LOAD_CHANGE[i].path;
+    for (int c = 0; c < TG_MAX_CONTACT; c++)
+        if (!isfinite(p->contact[c].radius)) return "contacts.*.radius";
+    for (int k = 0; k < p->nforce; k++)
+        if (!IN(p->force[k].seg, 0, TG_MAX_SEG - 1) || !isfinite(p->force[k].frac) || !FINITE(p->force[k].f) ||
+            !isfinite(p->force[k].start) || !isfinite(p->force[k].duration))
+            return "corrections.forces";
+    if (!isfinite(p->hold_until) || !FINITE(p->hold_force) || !FINITE(p->root_pos) || !FINITE(p->root_vel) ||
+        !FINITE(p->angle0) || !FINITE(p->angvel0) || !FINITE(p->u_init) || !FINITE(p->v_init))
+        return "initial or corrections";
+    return NULL;
+}
 
 /* Copy the fields a loaded state may differ in from `from` into `to`. */
 static void copy_free(tg_params *to, const tg_params *from)
@@ -508,8 +558,6 @@ static int all_finite(const double *x, size_t n)
     return 1;
 }
 
-#define FINITE(a) all_finite((const double *)(a), sizeof(a) / sizeof(double))
-#define IN(v, lo, hi) ((v) >= (lo) && (v) <= (hi))
 #define FLAG(v) ((v) == 0 || (v) == 1)
 
 /* The simulation's fields as sim_io loaded them: each count within its array, each index
@@ -929,6 +977,13 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
         goto fail;
     if (!(saved0->dt > 0) || !isfinite(saved0->dt) || !IN(saved0->nsched, 0, TG_MAX_SCHED)) {
         yt_fail(err, "--load-state %s: damaged or altered (its time step or schedule out of range)", path);
+        goto fail;
+    }
+    const char *bad_free = free_fields_bad(saved0);
+    if (!bad_free) bad_free = free_fields_bad(now);
+    if (bad_free) {
+        yt_fail(err, "--load-state %s: damaged or altered: the state's parameters hold a value no file can give "
+                "at %s", path, bad_free);
         goto fail;
     }
     /* the schedule never writes its own entries: they are those the run began with */
