@@ -156,7 +156,7 @@ def test_every_count_and_size_is_bounded_both_ways(change, msg):
 
 
 @pytest.mark.parametrize("change, msg", [
-    (lambda c: c["robustness"]["coarse"].update(step=1e-9), "robustness.coarse: (hi - lo) / step is 2e+09 coarse steps, at most 1000"),
+    (lambda c: c["robustness"]["coarse"].update(lo=0.0, hi=2.0, step=1e-9), "robustness.coarse: (hi - lo) / step is 2e+09 coarse steps, at most 1000"),
     (lambda c: c["robustness"]["limit"].update(hi=1e6), "robustness.limit: (hi - lo) / step is 1e+07 coarse steps, at most 1000"),
     (lambda c: c["slopes"].update(limit=1e6), "slopes.limit: (hi - lo) / step is 500000 coarse steps"),
     (lambda c: c["pushmap"].update(step=1.0, fine=1.0), "pushmap: max / step is 500 pushes per line, at most 100"),
