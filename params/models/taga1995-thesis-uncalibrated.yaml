@@ -22,7 +22,8 @@
 # 54 of 600 walk 15 s (31 of seed 1, 23 of seed 2), none converged within 15 s, 0.47-0.80 m/s;
 # the rule picks seed 2 evaluation 270 (0.799 m/s). The held-out checks (params/README.md, "The
 # thesis's walker") say it is not a gait: it falls at 20.1 s of the 60 s run. Not in the
-# pipeline's walkers.
+# pipeline's walkers. Its start is its own: the corrected walker's cycle (a borrowed start) falls
+# 3.2 s after too. No slip is the cause: from that cycle mu 1.5-100 walk, 1.0e+3 and up fall.
 
 extends: taga1995-thesis.yaml
 
