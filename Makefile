@@ -96,7 +96,7 @@ help:
 	@echo "make bench-report [CORES=N] [KEEP=DIR]   wall time of make report from empty (bench/RESULTS.md)"
 	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR] [MODEL=FILE]   the pipeline and the report (DIR/report/);"
 	@echo "                MODEL: the walker every experiment runs on (default: model: of pipeline/config/config.yaml)"
-	@echo "make regress [UPDATE=1]   robustness ranges and steady gait against pipeline/regress/baseline.yaml"
+	@echo "make regress [UPDATE=1]   every experiment's numbers and every claim's verdict against pipeline/regress/baseline.yaml"
 	@echo "make unlock [QUICK=1] [RESULTS=DIR]   remove Snakemake's lock after a hard kill"
 	@echo "make clean      remove build/"
 
@@ -352,10 +352,11 @@ report: deps build
 	$(SETTLED) && echo "make report: $(RESULTS)/report/index.html and $(RESULTS)/report/report.pdf"
 
 regress: deps build
-	@$(call LOCK,$(RESULTS)); \
+	@$(call LOCK,$(RESULTS)); start=$$(date +%s); \
 	$(PURGE) && echo "$(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) $(FORCE)" && \
 	$(TAGA_ENV) $(SNAKEMAKE) $(call argq,$(RESULTS)/regress/measures.json) $(SNAKE_OPTS) $(FORCE) && $(SETTLED) && \
 	$(PY) -m pipeline.taga.regress compare --measures $(call argq,$(RESULTS)/regress/measures.json) \
+	  --runs $(call argq,$(RESULTS)/runs) --since $$start \
 	  --baseline pipeline/regress/baseline$(if $(filter 1,$(QUICK)),-quick).yaml $(if $(filter 1,$(UPDATE)),--update)
 
 # After a hard kill (SIGKILL, power loss) Snakemake leaves its lock behind; this removes it.

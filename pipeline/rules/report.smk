@@ -32,14 +32,17 @@ rule report:
     shell: "{PY} -m report.build --results {RES} --model {CFG[model]} {params.quick} --parts {RES}/report-parts"
 
 
+# The nightly regression's measures: the robustness ranges, the steady walk, and every other
+# experiment's headline numbers and every claim's verdict from the report (its numbers.json).
 rule regress:
     input:
         sweeps=reportplan.sweep_files(CFG, ("robustness",)),
         confirm=reportplan.confirm_files(CFG, ("robustness",)),
         steady=batch.manifests_of(CFG, ["runs/steady/default"]),
+        numbers=f"{RES}/report/numbers.json",
     output: f"{RES}/regress/measures.json"
     params: steady=f"{RES}/runs/steady/default/summary.json"
-    shell: "{PY} -m pipeline.taga.regress collect --sweeps {input.sweeps} --confirm {input.confirm} --steady {params.steady} --out {output} {VALIDATE}"
+    shell: "{PY} -m pipeline.taga.regress collect --sweeps {input.sweeps} --confirm {input.confirm} --steady {params.steady} --numbers {input.numbers} --out {output} {VALIDATE}"
 
 
 # The gait card of the steady walk (pipeline/taga/gait.py), for the report's "Does it walk

@@ -1,9 +1,21 @@
-"""The nightly regression: the robustness ranges and the steady-gait measures against a
-baseline committed in the repository, each with its tolerance.
+"""The nightly regression: every experiment's headline numbers and every claim's verdict against
+a baseline committed in the repository, each with its tolerance.
 
-    python -m pipeline.taga.regress collect --sweeps ROBUSTNESS.json... --steady SUMMARY.json --out M.json
-        [--quick 0|1 --model M]
+    python -m pipeline.taga.regress collect --sweeps ROBUSTNESS.json... --steady SUMMARY.json
+        [--numbers REPORT/numbers.json] [--runs DIR --since T] --out M.json [--quick 0|1 --model M]
     python -m pipeline.taga.regress compare --measures M.json --baseline B.yaml [--update]
+
+With --numbers (what `make regress` passes: the report's numbers.json, every figure of it
+computed from the runs) the measures are also the slope and gravity limits, the push map's
+smallest fatal pushes and its 200 N verdicts, the added weight's and the pushes' gait before and
+after, the global-angle variants' outcomes, the time step's outcomes from Appendix K and from
+the cycle, the integrators' agreement, the cycle itself, and the verdict of every claim the
+report judges (`verdict.SECTION.CLAIM`). The runs are deterministic (a run again is the same run
+to the bit: the measured noise of a rerun is 0), so each tolerance is the resolution of what is
+measured: a sweep's edge its fine step (robustness 0.01, slopes 0.5 deg, gravity 0.25 m/s^2,
+pushes 5 N, plus a half step for rounding), a speed or period 0.02 of it, a verdict or outcome
+exactly. --runs and --since count the runs of the results folder made since T (recomputed)
+and those older (reused).
 
 `compare` prints measure, baseline, now and verdict, and exits 1 when any measure drifted past
 its tolerance (2 when the baseline cannot be read). --update rewrites the baseline's values
@@ -25,6 +37,67 @@ from . import atomic, safejson, validate
 STEADY = ["mean_speed", "stride_period", "step_length", "phi_amplitude", "dphi_mean", "cycles"]
 DEFAULT_TOL = {"range": 0.015, "mean_speed": 0.02, "stride_period": 0.02, "step_length": 0.02,
                "phi_amplitude": 0.01, "dphi_mean": 0.02, "cycles": 1}
+# by the measure's first word (numbers_measures): the resolution of what it measures (module doc)
+KIND_TOL = {"slopes": 0.75, "gravity": 0.375, "pushmap": 7.5, "speed": 0.02, "period": 0.02, "phase": 0.02,
+            "time": 0.02, "borne": 0.02, "rms": 0.002}
+
+
+def _slug(text: str) -> str:
+    out = "".join(ch.lower() if ch.isalnum() else "_" for ch in text)
+    return "_".join(w for w in out.split("_") if w)[:60]
+
+
+def numbers_measures(n: dict) -> dict:
+    """The headline numbers and verdicts of the report's numbers.json, by measure name."""
+    m: dict = {}
+    st = n.get("stability") or {}
+    for name, r in (st.get("confirmed_ranges") or {}).items():
+        kind = name.split(".", 1)[0]
+        if kind in ("slopes", "gravity"):
+            conf = r.get("confirmed") or [None, None]
+            m[f"{name}.low"], m[f"{name}.high"] = conf[0], conf[1]
+    for d, pm in (st.get("pushmap") or {}).items():
+        m[f"pushmap.{d}.smallest_fatal"] = pm.get("smallest_fatal")
+        m[f"pushmap.{d}.verdict_survived"] = pm.get("verdict_survived")
+    for r in n.get("perturbations") or []:
+        key = f"perturbation.{r['scenario']}"
+        m[f"{key}.outcome"] = r.get("outcome")
+        for i, when in enumerate(("before", "after")):
+            sp = (r.get("speed") or [None, None])[i]
+            m[f"{key}.speed.{when}"] = sp if r.get("outcome") != "fell" or when == "before" else None
+    for r in n.get("global_angle_variants") or []:
+        m[f"global_angle.{r['scenario']}.outcome"] = r.get("outcome")
+        m[f"global_angle.{r['scenario']}.stable"] = r.get("stable")
+    for part in ("timestep", "timestep_cycle"):
+        for r in n.get(part) or []:
+            m[f"{part}.{r['key']}.outcome"] = r.get("outcome")
+            m[f"{part}.{r['key']}.stable"] = r.get("stable")
+    ig = n.get("integrators") or {}
+    m["integrators.fewest_substeps"] = n.get("integrators_enough")
+    m["integrators.cvode.speed"] = (ig.get("cvode") or {}).get("speed")
+    for r in ig.get("substeps") or []:
+        m[f"integrators.substeps={r['substeps']}.outcome"] = r.get("outcome")
+    cy = n.get("cycle") or {}
+    for k in ("converged_at", "phase", "mean_speed", "stride_period"):
+        if k in cy:
+            m[f"cycle.{k}"] = cy[k]
+    for c in n.get("checks") or []:
+        m[f"verdict.{c.get('section', '-')}.{_slug(c.get('claim', ''))}"] = c.get("verdict")
+    return m
+
+
+def made_since(runs: Path, since: float) -> tuple[int, int]:
+    """(recomputed, reused): the runs of runs/*/* whose summary was written at or after `since`
+    (a time.time()), and those older."""
+    new = old = 0
+    for f in runs.glob("*/*/summary.json"):
+        try:
+            t = f.stat().st_mtime
+        except OSError:
+            continue
+        new += t >= since
+        old += t < since
+    return new, old
 
 
 def confirmed_range(conf: dict, horizon_range: list | None) -> list | None:
@@ -79,8 +152,22 @@ def collect(sweeps: list[Path], steady: Path, checker: validate.Checker | None =
 
 
 def tolerance_for(name: str) -> float:
-    key = "range" if name.startswith("robustness.") else name.split(".", 1)[1]
-    return DEFAULT_TOL.get(key, 0.0)
+    """A new measure's tolerance (a baseline keeps its own across updates)."""
+    first, last = name.split(".", 1)[0], name.rsplit(".", 1)[-1]
+    if first == "robustness":
+        return DEFAULT_TOL["range"]
+    if first == "steady":
+        return DEFAULT_TOL.get(name.split(".", 1)[1], 0.0)
+    if first in KIND_TOL:
+        return KIND_TOL[first]
+    for word in name.split("."):
+        if word in KIND_TOL:
+            return KIND_TOL[word]
+    if last in ("converged_at",):
+        return KIND_TOL["time"]
+    if last in ("mean_speed", "stride_period"):
+        return KIND_TOL["speed"]
+    return 0.0
 
 
 def compare(measures: dict, baseline: dict) -> tuple[list[tuple[str, str, str, str, str]], bool]:
@@ -119,6 +206,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--sweeps", type=Path, nargs="*", default=[])
     ap.add_argument("--confirm", type=Path, nargs="*", default=[], help="the sweeps' confirmations (NAME.confirm.json)")
     ap.add_argument("--steady", type=Path)
+    ap.add_argument("--numbers", type=Path, default=None, help="the report's numbers.json: every experiment and verdict")
+    ap.add_argument("--runs", type=Path, default=None, help="the results' runs folder, to count what was recomputed")
+    ap.add_argument("--since", type=float, default=None, help="the time (seconds since the epoch) the pipeline started")
     ap.add_argument("--out", type=Path)
     ap.add_argument("--measures", type=Path)
     ap.add_argument("--baseline", type=Path)
@@ -128,8 +218,12 @@ def main(argv: list[str] | None = None) -> int:
     if a.step == "collect":
         try:
             m = collect(a.sweeps, a.steady, validate.checker_from_args(a), a.confirm)
+            if a.numbers:
+                m.update(numbers_measures(safejson.read(a.numbers)))
         except validate.InvalidSummary as e:
             return validate.fail("regress", e)
+        except safejson.JsonFileError as e:
+            return validate.fail("regress", validate.InvalidSummary(e.path, f"not the report's numbers ({e.reason})"))
         atomic.write_json(a.out, m)
         return 0
     try:
@@ -155,9 +249,17 @@ def main(argv: list[str] | None = None) -> int:
     rows, ok = compare(measures, baseline)
     w = [max(len(r[i]) for r in rows + [("measure", "baseline", "now", "tolerance", "verdict")]) for i in range(5)]
     line = lambda r: "  ".join(x.ljust(w[i]) for i, x in enumerate(r))  # noqa: E731
+    drifted = [r for r in rows if not r[4].startswith(("ok", "new"))]
     print(line(("measure", "baseline", "now", "tolerance", "verdict")))
     for r in rows:
         print(line(r))
+    if a.runs and a.since is not None:
+        new, old = made_since(a.runs, a.since)
+        print(f"regress: {new} runs recomputed, {old} reused from the results folder")
+    if drifted:
+        print(f"regress: {len(drifted)} of {len(rows)} measures drifted:")
+        for r in drifted:
+            print(f"  {r[0]}: {r[1]} -> {r[2]} (tolerance {r[3]})")
     print(f"regress: {'no drift' if ok else 'DRIFT from the baseline'} ({a.baseline})")
     return 0 if ok else 1
 
