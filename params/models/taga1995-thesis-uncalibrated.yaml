@@ -3,42 +3,45 @@
 # - (reading) the 0.9/0.1 filter of eq. 3.2 on the sensed angular velocities (mode sensed), as in
 #   the corrected walker: on the bodies the gait breaks at alpha >= 0.3 even from a converged cycle;
 # - the contact joints: Taga's k_g 30000 N/m and b_g 1000 N s/m (App. J (a)) as their spring and
-#   damper; mu 1.0e+6 (choice): Taga's ground has no Coulomb friction (a horizontal spring to the
-#   touchdown point: no slip), so "no slip" is its counterpart;
+#   damper; friction mu 2.0 (choice): above what a converged cycle needs (from the corrected
+#   walker's cycle mu 1.0 falls, 1.5 to 100 walk; the thesis gives none). No slip, Taga's own
+#   ground (a horizontal spring to the touchdown point), was tried first: mu 1.0e+6 with the start
+#   below falls, and from the corrected cycle mu 1.0e+3 and up fall, since ODE's rigid friction
+#   then pulls a foot's heel and toe against each other (about 40 kN each way, the toe unloaded),
+#   which Taga's compliant spring does not. That first try was judged on its 60 s run, so this
+#   choice has seen one held-out check: said here, and in params/README.md;
 # - the contact spheres: 10 mm (choice, not searched): the depth over which Taga's ground force
 #   ramps in (1 cm), the parent's value;
 # - the start-up of thesis 3.7, its only tuned part: the 1118 N push on the left shank for 65 ms
 #   from t = 0 (3.7.1, given); its direction and point, and the size and direction of the 3.7.2
 #   hold on the stance heel during single support until 1.3 s, found by a random search.
-# The search (/tmp script, 2 processes; 600 evaluations): seeds 1 and 2, 300 each, Python
-# random.Random(seed), drawn in this order per evaluation: push angle theta U(-180, 180) deg from
-# forward (+x) in the sagittal plane, push point U(0, 1) of the shank from its top (the knee),
-# hold size U(0, 1000) N, hold angle U(-180, 0) deg; each evaluation
+# The search (2 processes, 300 evaluations at mu 2.0): seed 1, Python random.Random(1), drawn in
+# this order per evaluation: push angle theta U(-180, 180) deg from forward (+x) in the sagittal
+# plane, push point U(0, 1) of the shank from its top (the knee), hold size H U(0, 1000) N, hold
+# angle a U(-180, 0) deg; each evaluation
 #   build/taga run params/models/taga1995-thesis-uncalibrated.yaml --duration 15 --no-trace
 #     --quiet --no-sync --out DIR --set corrections.forces.0.at=AT
 #     --set "corrections.forces.0.force=[1118 cos theta, 1118 sin theta]"
 #     --set "corrections.stance_hold.force=[H cos a, H sin a]"        (values to 4 decimals)
 # scored by DIR/summary.json only: outcome, then the earliest converged_at, then mean_speed.
-# 54 of 600 walk 15 s (31 of seed 1, 23 of seed 2), none converged within 15 s, 0.47-0.80 m/s;
-# the rule picks seed 2 evaluation 270 (0.799 m/s). The held-out checks (params/README.md, "The
-# thesis's walker") say it is not a gait: it falls at 20.1 s of the 60 s run. Not in the
-# pipeline's walkers. Its start is its own: the corrected walker's cycle (a borrowed start) falls
-# 3.2 s after too. No slip is the cause: from that cycle mu 1.5-100 walk, 1.0e+3 and up fall.
+# 3 of 300 walk 15 s (evaluations 54, 82, 188, 1.26-1.27 m/s); the rule picks evaluation 82. The
+# search saw neither the 60 s run, the knockouts, the gait card nor the cycle's measures: those
+# are its held-out checks (params/README.md, "The thesis's walker").
 
 extends: taga1995-thesis.yaml
 
 model:
   name: taga1995-thesis-uncalibrated
-  description: the thesis's walker with nothing calibrated in its gait (Taga's ground, no slip); only the 3.7 start-up found
+  description: the thesis's walker with nothing calibrated in its gait (Taga's ground numbers, mu 2); only the 3.7 start-up found
 
 world:
   ground:
     source: {k: "Taga 1995 App. J (a) k_g as the contact joints' spring (the thesis gives none)",
              b: "Taga 1995 App. J (a) b_g as the contact joints' damper (the thesis gives none)",
-             mu: "choice: no slip (1.0e+6), Taga's ground being a horizontal spring to the touchdown point with no Coulomb friction"}
+             mu: "choice: 2.0, above the 1.2 a converged cycle needs (from the corrected walker's cycle 1.0 falls, 1.5-100 walk); no slip (1.0e+6) falls (header)"}
     k: 30000.0
     b: 1000.0
-    mu: 1.0e+6
+    mu: 2.0
 
 numerics:
   source: {angular_velocity_filter: "thesis 3.6.1, eq. 3.2 read on the sensed angular velocities (mode sensed): a reading, the thesis does not say which velocities it corrects"}
@@ -57,19 +60,19 @@ corrections:
     stance_hold: "thesis 3.7.2 (a force on the stance foot during single support until 1.3 s)"
   forces:
     - segment: l_shank
-      at: 0.5547
-      force: [63.6991, -1116.1839]
+      at: 0.7922
+      force: [283.6213, -1081.4263]
       start: 0.0
       duration: 0.065
       source: {segment: "thesis 3.7.1 (1118 N, 65 ms, left shank)", start: "thesis 3.7.1 (at the start)",
                duration: "thesis 3.7.1 (1118 N, 65 ms, left shank)",
-               force: "calibrated: direction -86.73 deg (size thesis 3.7.1, 1118 N); random search seed 2, evaluation 270 (header)",
-               at: "calibrated: the point, 0.5547 of the shank from the knee; random search seed 2, evaluation 270"}
+               force: "calibrated: direction -75.30 deg (size thesis 3.7.1, 1118 N); random search seed 1, evaluation 82 (header)",
+               at: "calibrated: the point, 0.7922 of the shank from the knee; random search seed 1, evaluation 82"}
   stance_hold:
     enabled: true
-    force: [-255.7194, -220.7244]
+    force: [448.0483, -206.2989]
     until: 1.3
     at: {right: r_heel, left: l_heel}
     source: {enabled: "thesis 3.7.2 (a force on the stance foot during single support)", until: "thesis 3.7.2 (until 1.3 s)",
-             force: "calibrated: size 337.8 N, direction -139.20 deg (backward and down); random search seed 2, evaluation 270",
+             force: "calibrated: size 493.3 N, direction -24.72 deg (forward and down); random search seed 1, evaluation 82",
              at: "choice: the stance heel, the parent's point (not searched)"}
