@@ -479,10 +479,12 @@ def push_release_claim(R: Results, ref: dict, scen: str) -> dict | None:
         return None
     rule = ref["claims"].get("push_phi_amplitude_rises") or {"strides_before": 3, "strides_after": 2}
     r = C.amplitude_after_release(tr.t, tr["phi"], touchdowns(R.dir(scen)), f[0], rule["strides_before"], rule["strides_after"])
+    fell = s.get("outcome") == "fell"  # a response claim is judged only on a run that survived
     return {"claim": f"{describe_change(R, scen)}: the global angle's amplitude increases when released", "section": "4.4.1",
-            "measure": f"largest Phi amplitude of the {rule['strides_after']} strides from the push {num(r['after'])} rad, of the "
-                       f"{rule['strides_before']} before it {num(r['before'])} rad (strides from right touchdown)",
-            "verdict": r["verdict"]}
+            "measure": ("not judged: the walker fell " if fell else "") +
+                       f"(largest Phi amplitude of the {rule['strides_after']} strides from the push {num(r['after'])} rad, of the "
+                       f"{rule['strides_before']} before it {num(r['before'])} rad, strides from right touchdown)",
+            "verdict": None if fell else r["verdict"]}
 
 
 def perturbations_section(R: Results, ref: dict) -> Part:
@@ -542,8 +544,17 @@ def global_angle_section(R: Results) -> Part:
                "verdict": r["stable"] if r["stable"] is not None else r["outcome"] == "walking" and r["in_order"] is True}
               for r in rows if r["scenario"] != "steady"]
     per_state_from = (resolved(R, "no-global-angle").get("global_angle") or {}).get("per_state_from")
+    used = ((resolved(R, "no-global-angle-cycle").get("global_angle") or {}).get("per_state") or {}) \
+        if R.run("no-global-angle-cycle") else {}
+    measured = ((load(R.res / "cycle" / "cycle.json") or {}).get("per_state") or {}) \
+        if (R.res / "cycle" / "cycle.json").exists() else {}
+    # the ablation from the cycle uses this walker's own means (thesis 4.5's method), when they match
+    own = bool(used and measured) and all(
+        measured.get(k) and all(m is not None and abs(float(u) - float(m)) < 5e-4 for u, m in zip(used.get(k) or [], measured[k]))
+        for k in ("phi", "dphi"))
     eq44_same = same_results(R.run("steady"), R.run("states-without-phi"))
-    return Part(context={"global_angle_rows": rows, "per_state_from": per_state_from, "eq44_same": eq44_same},
+    return Part(context={"global_angle_rows": rows, "per_state_from": per_state_from, "eq44_same": eq44_same,
+                         "per_state_used": used, "per_state_own": own},
                 numbers={"global_angle_variants": rows, "eq44_same_as_steady": eq44_same}, checks=checks)
 
 
@@ -574,9 +585,11 @@ def timestep_rows(R: Results, cfg: dict, scenario: str) -> list[dict]:
             s = R.run(scenario, key)
             if not s:
                 continue
-            t0 = (s.get("state_loaded") or {}).get("time") or 0.0
+            sl = s.get("state_loaded") or {}
+            t0 = sl.get("time") or 0.0
+            itself = bool(sl) and not sl.get("changed") and not sl.get("added_changes")  # the cycle, unchanged
             rows.append({"dt": d, "gravity": g, "outcome": s.get("outcome"), "survived": survived(s),
-                         "after": survived(s) - t0, "stable": s.get("stable"),
+                         "after": None if itself else survived(s) - t0, "stable": s.get("stable"),
                          "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key,
                          "period": s.get("stride_period"), "duration": s.get("duration"),
                          "weight_borne": weight_borne(R, scenario, key, t0)})
@@ -658,13 +671,13 @@ def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
 
 def integrators_section(R: Results, cfg: dict, figs: Figures) -> Part:
     """Section 7, Euler against CVODE: Euler's error by sub-steps and the fewest that match CVODE's gait."""
-    rows = []
+    rows, scen = [], pconfig.integrators_scenario(cfg)
     for n in cfg["integrators"]["substeps"]:
-        s = R.run("steady", pconfig.shadow_key(cfg, n))  # the key the plan ran (its solver in it)
+        s = R.run(scen, pconfig.shadow_key(cfg, n))  # the key the plan ran (its solver in it)
         if s and s.get("cpg_shadow"):
             rows.append({"substeps": n, "rms": s["cpg_shadow"]["rms"], "max": s["cpg_shadow"]["max"],
                          "speed": s.get("mean_speed"), "period": s.get("stride_period"), "outcome": s.get("outcome")})
-    cv = R.run("steady", naming.encode({"integrator": "cvode"}))
+    cv = R.run(scen, naming.encode({"integrator": "cvode"}))
     gait_rtol = cfg["integrators"]["gait_rtol"]
     enough = None  # the fewest sub-steps whose gait is within gait_rtol of CVODE's (speed and stride)
     if cv and cv.get("mean_speed") and cv.get("stride_period"):
@@ -675,7 +688,8 @@ def integrators_section(R: Results, cfg: dict, figs: Figures) -> Part:
                 break
     if rows:
         figs.add("integrators", F.integrators(rows, figs.dir / "integrators.png", "Euler against CVODE on the same inputs (steady walk)"))
-    return Part(context={"integrator_rows": rows, "cvode_run": cv, "fewest_substeps": enough, "gait_rtol": gait_rtol},
+    return Part(context={"integrator_rows": rows, "cvode_run": cv, "fewest_substeps": enough, "gait_rtol": gait_rtol,
+                         "integrators_from_cycle": scen != "steady"},
                 numbers={"integrators_enough": enough, "integrators": {"substeps": rows, "cvode": None if not cv else {
                     "outcome": cv.get("outcome"), "speed": cv.get("mean_speed"), "period": cv.get("stride_period")}}})
 

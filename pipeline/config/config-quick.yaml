@@ -9,7 +9,10 @@ traced:
   timestep: ["*"]
   timestep-cycle: ["*"]
   push-forward: [default]
-cycle: {at: 15.0, load: [timestep-cycle]}   # the corrected thesis walker converges by 15 s
+# the pipeline's wiring on the corrected thesis walker, which converges by 15 s (the report's
+# walker converges at 18.9 s)
+model: params/models/taga1995-thesis-corrected.yaml
+cycle: {at: 15.0, load: [timestep-cycle]}
 single: [steady, push-forward, added-weight]
 gait: {scenario: steady, duration: 6.0, trace_every: 0.0005}   # the card's section, on a short run
 stable: {rule: horizon, horizon: 3.0, stop_early: true, confirm: 9.0, confirm_steps: 2}   # 3 s: a few strides for the states-in-order check

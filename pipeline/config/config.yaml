@@ -2,7 +2,10 @@
 # `make report QUICK=1` layers config-quick.yaml on top. Every number here is an experiment
 # setting of the thesis's chapter 4, named with its section.
 
-model: params/models/taga1995-thesis-corrected.yaml   # the walker every experiment runs on (issue 21)
+# The walker every experiment runs on: the thesis's walker with nothing calibrated in its gait
+# (params/README.md, "The thesis's walker"); the corrected one, whose contact values a search
+# found, stays among the walkers for comparison.
+model: params/models/taga1995-thesis-uncalibrated.yaml
 # The walkers the project ships (issue 21): the report's first page gives each one's origin, its
 # values by source, its function checks (knockouts from steady walking: pipeline/taga/functions.py,
 # knocked out at functions.at s and judged functions.after s later) and its gait card.
@@ -11,6 +14,7 @@ walkers:
   published-corrected: params/models/taga1995-published-corrected.yaml
   thesis: params/models/taga1995-thesis.yaml
   thesis-corrected: params/models/taga1995-thesis-corrected.yaml
+  thesis-uncalibrated: params/models/taga1995-thesis-uncalibrated.yaml
   human-card: params/models/taga1995.yaml
 functions: {at: 10.0, after: 30.0}
 results: results                        # where runs, figures and the report go
@@ -38,7 +42,7 @@ prefixes: true
 # step 4.6), stays in the scenario files: the report shows both.
 cycle:
   at: 20.0
-  load: [timestep-cycle, states-without-phi-cycle, no-global-angle-cycle]
+  load: [timestep-cycle, states-without-phi-cycle, no-global-angle-cycle, steady-cycle]
 
 # Runs per pipeline job (pipeline/taga/batch.py): each step of the plan (a sweep's coarse grid or
 # its refinement, the single runs, ...) is dealt to ceil(runs / batch_size) jobs, and to at least
@@ -92,6 +96,18 @@ stable:
 model_sets:
   taga1991:
     added-weight: {schedule.0.segment: hat}
+  # Thesis 4.5 from the cycle, by the thesis's method: the mean global angle and its rate in each
+  # global state over this walker's converged strides (symmetric states averaged), measured by
+  # rule cycle (results/cycle/cycle.json, per_state) and copied here, as the thesis copied its
+  # own into its code; the report says whether they are still this cycle's.
+  taga1995-thesis-uncalibrated:
+    no-global-angle-cycle:
+      global_angle.per_state.phi: "[1.5309, 1.494, 1.6766, 1.5309, 1.494, 1.6766]"
+      global_angle.per_state.dphi: "[1.1823, 1.2134, 1.1833, 1.1823, 1.2134, 1.1833]"
+  taga1995-thesis-corrected:
+    no-global-angle-cycle:
+      global_angle.per_state.phi: "[1.5078, 1.5004, 1.6782, 1.5078, 1.5004, 1.6782]"
+      global_angle.per_state.dphi: "[1.1879, 1.2024, 1.1661, 1.1879, 1.2024, 1.1661]"
 
 # Runs whose trace the report draws (stick figures, time series); the others skip trace.csv.
 traced:
@@ -191,6 +207,7 @@ timestep:
 # each number of sub-steps beside a CVODE copy on the same inputs (numerics.cpg_shadow); the
 # robustness ranges of these groups again with CVODE.
 integrators:
+  scenario: steady-cycle        # from the converged cycle (cycle.load); steady: from Appendix K
   steady: [euler, cvode]
   substeps: [1, 2, 5, 10, 20]
   robustness_groups: [feedback]

@@ -273,6 +273,7 @@ properties:
     additionalProperties: false
     required: [steady, substeps, robustness_rtol, robustness_solver, shadow_solver]
     properties:
+      scenario: {$ref: "#/$defs/scenario", description: "the scenario the integrator runs are keys of (default steady)"}
       steady: {type: array, maxItems: 2, uniqueItems: true, items: {enum: [euler, cvode]}}
       substeps:
         type: array

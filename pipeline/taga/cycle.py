@@ -4,10 +4,11 @@ The unchanged walk (the steady scenario with every run's settings, pconfig.cycle
 `cycle.at` seconds and saves its whole state there (`taga run --save-state`). Its gait must have
 converged by then (summary `converged_at`, the limit-cycle rule of c/README.md), else the step
 fails: an experiment that starts from a walker still in its start-up measures the start-up. A
-second run, the same walk traced, gives what the report says of the cycle: the phase of the
-state within its stride (from the right heel strike before it), the gait over the converged
-strides, and the mean global angle and its rate per global state over them (thesis 4.5's
-method, symmetric states averaged), beside the thesis's constants. The outputs are the state
+second run, the same walk traced MEASURE_S seconds further, gives what the report says of the
+cycle: the phase of the state within its stride (from the right heel strike before it), the gait
+over the converged strides, and the mean global angle and its rate per global state over the
+converged strides from `converged_at` to the run's end (thesis 4.5's method, symmetric states
+averaged), beside the thesis's constants. The outputs are the state
 and `cycle.json`; the rule's params are the runs' hashes, so a changed model makes both again.
 
     python -m pipeline.taga.cycle --out DIR [--quick 0|1] [--model M]
@@ -23,6 +24,8 @@ import numpy as np
 from . import atomic, pconfig, validate
 from .runner import TagaError, run
 from .trace import RunFileError, read_trace
+
+MEASURE_S = pconfig.CYCLE_MEASURE_S
 
 
 def per_state_means(t: np.ndarray, state: np.ndarray, values: np.ndarray, since: float) -> list[float | None]:
@@ -69,7 +72,8 @@ def make(c: dict, out: Path) -> int:
     state = out / "cycle.state"
     try:
         s = run(files, sets, out=out / "run", extra=["--save-state", str(state) + ".part"])
-        traced = run(files, sets + [("run.trace_every", "0.005")], out=out / "traced", trace=True)
+        longer = [kv for kv in sets if kv[0] != "run.duration"] + [("run.duration", at + MEASURE_S)]
+        traced = run(files, longer + [("run.trace_every", "0.005")], out=out / "traced", trace=True)
     except TagaError as e:
         print(f"cycle: {c['model']}: the walk to {at:g} s failed: {e}", file=sys.stderr)
         return 2

@@ -390,14 +390,22 @@ def timestep_runs(c: dict) -> list[str]:
     return [run(s, dt=d, gravity=g) for s in timestep_scenarios(c) for d in t["dt"] for g in t["gravity"]]
 
 
+def integrators_scenario(c: dict) -> str:
+    """The scenario of the integrator study's runs: steady-cycle from the converged cycle when the
+    config has one and lists it in cycle.load, else the steady walk from Appendix K."""
+    s = c["integrators"].get("scenario", "steady")
+    return s if s == "steady" or loads_cycle(c, s) else "steady"
+
+
 def shadow_key(c: dict, substeps: int) -> str:
     """The run key of the steady walk with Euler at `substeps` beside its CVODE shadow."""
     return naming.encode({"shadow": "cvode", "substeps": substeps, "solver": c["integrators"]["shadow_solver"]})
 
 
 def integrator_runs(c: dict) -> list[str]:
-    out = [run("steady", integrator=i) for i in c["integrators"]["steady"] if i != "euler"]
-    out += [f"runs/steady/{shadow_key(c, n)}" for n in c["integrators"]["substeps"]]
+    s = integrators_scenario(c)
+    out = [run(s, integrator=i) for i in c["integrators"]["steady"] if i != "euler"]
+    out += [f"runs/{s}/{shadow_key(c, n)}" for n in c["integrators"]["substeps"]]
     return out
 
 
@@ -491,6 +499,9 @@ def loads_cycle(c: dict, scenario: str) -> bool:
 def from_cycle(c: dict, scenario: str) -> bool:
     """A scenario whose scheduled change fires at the cycle's time (it schedules one)."""
     return cycle_at(c) is not None and bool(scenario_info(scenario)["schedule"]) and not loads_cycle(c, scenario)
+
+
+CYCLE_MEASURE_S = 10.0  # s past cycle.at the cycle's traced walk goes on (its per-state means, pipeline/taga/cycle.py)
 
 
 def cycle_sets(c: dict) -> list[tuple[str, Any]]:
