@@ -357,44 +357,30 @@ static void number_text(double v, char *out, size_t n)
     } else snprintf(out, n, "%s%s", t, strchr(t, '.') ? "" : ".0");
 }
 
-static int put_scalar(ynode *node, double v)
+/* A new scalar of v where `at` was written (its file and line, for the reader's messages). */
+static ynode *number_node(double v, const ynode *at)
 {
     char text[48];
     number_text(v, text, sizeof text);
-    char *copy = strdup(text);
-    if (!copy) return -1;
-    free(node->text);
-    node->text = copy;
-    node->quoted = 0;
-    return 0;
+    return yt_new_scalar(text, at ? at->file : "schedule", at ? at->line : 0);
 }
 
-/* Registry entry e's numbers (in p) into the tree at its path: a number, a list of them, or one
- * number for a whole list (made a list when its values differ). Matrices keep their text: their
- * numbers are checked as numbers (finite, within TG_MAX_MAGNITUDE). 0, or -1 out of memory. */
+/* Registry entry e's numbers (in p) into the tree at its path, as new nodes in place of the old:
+ * a number, or a list of them (also where the files gave one number for a whole list).
+ * Matrices keep their text: their numbers are checked as numbers (finite, within
+ * TG_MAX_MAGNITUDE). 0, or -1 out of memory. */
 static int put_entry(ynode *tree, const tg_reg_entry *e, const tg_params *p)
 {
     const double *v = (const double *)((const char *)p + e->off);
     if (e->rows > 1) return 0;
-    ynode *node = yt_find_path(tree, e->path);
+    const ynode *node = yt_find_path(tree, e->path);
     yt_error err = { { 0 } };
-    if (e->cols == 1) {
-        if (node && node->kind == YT_SCALAR) return put_scalar(node, v[0]);
-        char text[48];
-        number_text(v[0], text, sizeof text);
-        return node ? 0 : yt_set_path(tree, e->path, yt_new_scalar(text, "schedule", 0), &err) ? -1 : 0;
-    }
-    if (node && node->kind == YT_SEQ && node->n == (size_t)e->cols) {
-        for (int k = 0; k < e->cols; k++)
-            if (node->items[k]->kind == YT_SCALAR && put_scalar(node->items[k], v[k])) return -1;
-        return 0;
-    }
-    if (node && node->kind != YT_SCALAR) return 0;
+    if (e->cols == 1) return yt_set_path(tree, e->path, number_node(v[0], node), &err) ? -1 : 0;
+    if (node && node->kind != YT_SCALAR && !(node->kind == YT_SEQ && node->n == (size_t)e->cols)) return 0;
     ynode *seq = yt_new_seq(node ? node->file : "schedule", node ? node->line : 0);
     for (int k = 0; seq && k < e->cols; k++) {
-        char text[48];
-        number_text(v[k], text, sizeof text);
-        if (yt_seq_push(seq, yt_new_scalar(text, node ? node->file : "schedule", node ? node->line : 0))) {
+        const ynode *at = node && node->kind == YT_SEQ ? node->items[k] : node;
+        if (yt_seq_push(seq, number_node(v[k], at))) {
             yt_free(seq);
             return -1;
         }
