@@ -105,8 +105,8 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
         exit(1);
     }
     yt_free(root);
-    char *changed[] = { "schedule=[{name: scale, at: {time: 0.05}, action: scale, group: feedback, factor: 1.3}, "
-                        "{name: more, at: {time: 0.25}, action: scale, group: rhythmic, factor: 1.1}]",
+    char *changed[] = { ("schedule=[{name: scale, at: {time: 0.05}, action: scale, group: feedback, factor: 1.3}, "
+                         "{name: more, at: {time: 0.25}, action: scale, group: rhythmic, factor: 1.1}]"),
                         "numerics.cpg_shadow=cvode",
                         "run.duration=0.3", "numerics.dt=0.0002", "numerics.cpg_integrator=cvode",
                         "numerics.angular_velocity_filter.alpha=0.5", "world.ground.mu=3.0",
