@@ -40,8 +40,8 @@ def test_every_experiment_and_verdict_is_a_measure():
     assert m["integrators.fewest_substeps"] == 5 and m["cycle.phase"] == 0.54
     assert m["verdict.4.2.the_robot_decreases_its_speed_in_downslope"] is False
     tol = {k: regress.tolerance_for(k) for k in m}
-    assert tol["slopes.progressive-up.high"] == 0.75 and tol["gravity.increase.high"] == 0.375
-    assert tol["pushmap.forward.smallest_fatal"] == 7.5 and tol["perturbation.added-weight.speed.after"] == 0.02
+    assert tol["slopes.progressive-up.high"] == 0.25 and tol["gravity.increase.high"] == 0.125
+    assert tol["pushmap.forward.smallest_fatal"] == 2.5 and tol["perturbation.added-weight.speed.after"] == 0.01
     assert tol["verdict.4.2.the_robot_decreases_its_speed_in_downslope"] == 0.0
 
 
@@ -69,5 +69,5 @@ def test_a_flipped_slope_or_verdict_drifts_naming_the_measure(tmp_path, capsys):
                          "--runs", str(tmp_path / "runs"), "--since", str(since)]) == 1
     out = capsys.readouterr().out
     assert "regress: 1 runs recomputed, 1 reused" in out
-    assert "2 of" in out and "slopes.progressive-up.high: 2.5 -> 8 (tolerance 0.75)" in out
+    assert "2 of" in out and "slopes.progressive-up.high: 2.5 -> 8 (tolerance 0.25)" in out
     assert "verdict.4.2.the_robot_decreases_its_speed_in_downslope: False -> True" in out

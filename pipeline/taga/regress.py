@@ -11,10 +11,10 @@ smallest fatal pushes and its 200 N verdicts, the added weight's and the pushes'
 after, the global-angle variants' outcomes, the time step's outcomes from Appendix K and from
 the cycle, the integrators' agreement, the cycle itself, and the verdict of every claim the
 report judges (`verdict.SECTION.CLAIM`). The runs are deterministic (a run again is the same run
-to the bit: the measured noise of a rerun is 0), so each tolerance is the resolution of what is
-measured: a sweep's edge its fine step (robustness 0.01, slopes 0.5 deg, gravity 0.25 m/s^2,
-pushes 5 N, plus a half step for rounding), a speed or period 0.02 of it, a verdict or outcome
-exactly. --runs and --since count the runs of the results folder made since T (recomputed)
+to the bit: the measured noise of a rerun is 0, tests/test_pipeline.py), and an edge moves only
+in whole fine steps, so each tolerance is half of what is measured's resolution: an edge half its
+sweep's fine step (robustness 0.005, slopes 0.25 deg, gravity 0.125 m/s^2, pushes 2.5 N: any
+move of an edge is a drift), a speed, period or time 0.01, a verdict or outcome exactly. --runs and --since count the runs of the results folder made since T (recomputed)
 and those older (reused).
 
 `compare` prints measure, baseline, now and verdict, and exits 1 when any measure drifted past
@@ -35,11 +35,11 @@ import yaml
 from . import atomic, safejson, validate
 
 STEADY = ["mean_speed", "stride_period", "step_length", "phi_amplitude", "dphi_mean", "cycles"]
-DEFAULT_TOL = {"range": 0.015, "mean_speed": 0.02, "stride_period": 0.02, "step_length": 0.02,
-               "phi_amplitude": 0.01, "dphi_mean": 0.02, "cycles": 1}
+DEFAULT_TOL = {"range": 0.005, "mean_speed": 0.01, "stride_period": 0.01, "step_length": 0.01,
+               "phi_amplitude": 0.005, "dphi_mean": 0.01, "cycles": 1}
 # by the measure's first word (numbers_measures): the resolution of what it measures (module doc)
-KIND_TOL = {"slopes": 0.75, "gravity": 0.375, "pushmap": 7.5, "speed": 0.02, "period": 0.02, "phase": 0.02,
-            "time": 0.02, "borne": 0.02, "rms": 0.002}
+KIND_TOL = {"slopes": 0.25, "gravity": 0.125, "pushmap": 2.5, "speed": 0.01, "period": 0.01, "phase": 0.01,
+            "time": 0.01, "borne": 0.01, "rms": 0.001}
 
 
 def _slug(text: str) -> str:
