@@ -40,15 +40,16 @@ results)
     if [ "$r" = / ]; then echo "RESULTS=$v is the filesystem root: $allowed"
     elif [ -e "$v" ] && [ ! -d "$v" ]; then echo "RESULTS=$v exists and is not a folder: $allowed"
     elif [ "$r" = "$root" ]; then echo "RESULTS=$v is the checkout ($root): $allowed"
+    # a top-level or system folder is named as such first, wherever the checkout lies (a clone in /tmp)
+    elif [ "${top#*/}" = "$top" ]; then echo "RESULTS=$v ($r) is a top-level folder: $allowed"
+    elif [ "$r" = /var/tmp ] || { under "$r" /var && ! under "$r" /var/tmp; } \
+        || under "$r" /etc /proc /sys /dev /usr /bin /sbin /boot /lib /lib32 /lib64 /libx32 /run; then
+        echo "RESULTS=$v ($r) is in a system folder: $allowed"
     elif under "$root" "$r"; then echo "RESULTS=$v ($r) holds the checkout ($root): $allowed"
     elif under "$r" $gitdirs; then echo "RESULTS=$v ($r) is in the checkout's git data: $allowed"
     elif under "$r" "$root/params" "$root/build" "$root/.venv" "$root/c" "$root/include" "$root/pipeline" \
         "$root/report" "$root/tests" "$root/bench"; then
         echo "RESULTS=$v ($r) is in a source or control folder of the checkout: $allowed"
-    elif [ "${top#*/}" = "$top" ]; then echo "RESULTS=$v ($r) is a top-level folder: $allowed"
-    elif [ "$r" = /var/tmp ] || { under "$r" /var && ! under "$r" /var/tmp; } \
-        || under "$r" /etc /proc /sys /dev /usr /bin /sbin /boot /lib /lib32 /lib64 /libx32 /run; then
-        echo "RESULTS=$v ($r) is in a system folder: $allowed"
     else
         # writable: the folder itself, or the nearest folder above it that exists
         e=$r

@@ -61,6 +61,8 @@ def params_problem(params: dict[str, Any], path: Path) -> str | None:
         if not block:
             return f"{path}: '{key}' is empty (the card needs the walker's {key})"
         for name, v in block.items():
+            if name == "source":  # the provenance of the block's values (c/README.md "Sources"): text
+                continue
             if key != "contacts" and not isinstance(v, dict):
                 return f"{path}: {key}.{name} is not a mapping"
     return None
