@@ -86,6 +86,23 @@ static void write_seeds(const char *dir)
     sim_destroy(s);
 }
 
+/* The parameters of one fixed run (the scenario file with these sets), bound, and its
+ * compatibility text; the target stops when they are refused. */
+static void bind_run(const char *path, char **sets, int nsets, tg_params **p, tg_registry **r, char **text,
+                     const char *which)
+{
+    char *files[] = { (char *)path };
+    yt_error err = { { 0 } };
+    ynode *root = load_layers(1, files, nsets, sets, &err);
+    *p = calloc(1, sizeof **p);
+    *r = calloc(1, sizeof **r);
+    if (!root || !*p || !*r || params_bind(root, *p, *r, &err) || !(*text = snapshot_compat_text(root))) {
+        fprintf(stderr, "fuzz_state: %s: %s\n", which, err.msg);
+        exit(1);
+    }
+    yt_free(root);
+}
+
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
     (void)argc;
@@ -93,32 +110,16 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     dInitODE2(0);
     const char *path = getenv("TAGA_FUZZ_STATE_FILE") ? getenv("TAGA_FUZZ_STATE_FILE")
                                                         : "params/scenarios/robustness-feedback.yaml";
-    char *files[] = { (char *)path };
     char *sets[] = { "schedule.0.at.time=0.05", "schedule.0.factor=1.3", "numerics.cpg_shadow=cvode",
                      "run.duration=0.3" };
-    yt_error err = { { 0 } };
-    ynode *root = load_layers(1, files, 4, sets, &err);
-    params = calloc(1, sizeof *params);
-    reg = calloc(1, sizeof *reg);
-    if (!root || !params || !reg || params_bind(root, params, reg, &err) || !(compat = snapshot_compat_text(root))) {
-        fprintf(stderr, "fuzz_state: %s\n", err.msg);
-        exit(1);
-    }
-    yt_free(root);
+    bind_run(path, sets, (int)(sizeof sets / sizeof sets[0]), &params, &reg, &compat, "the run");
     char *changed[] = { ("schedule=[{name: scale, at: {time: 0.05}, action: scale, group: feedback, factor: 1.3}, "
                          "{name: more, at: {time: 0.25}, action: scale, group: rhythmic, factor: 1.1}]"),
                         "numerics.cpg_shadow=cvode",
                         "run.duration=0.3", "numerics.dt=0.0002", "numerics.cpg_integrator=cvode",
                         "numerics.angular_velocity_filter.alpha=0.5", "world.ground.mu=3.0",
                         "contacts.r_heel.radius=0.01", "global_states.definition=eq4.4" };
-    root = load_layers(1, files, (int)(sizeof changed / sizeof changed[0]), changed, &err);
-    params2 = calloc(1, sizeof *params2);
-    reg2 = calloc(1, sizeof *reg2);
-    if (!root || !params2 || !reg2 || params_bind(root, params2, reg2, &err) || !(compat2 = snapshot_compat_text(root))) {
-        fprintf(stderr, "fuzz_state: the changed run: %s\n", err.msg);
-        exit(1);
-    }
-    yt_free(root);
+    bind_run(path, changed, (int)(sizeof changed / sizeof changed[0]), &params2, &reg2, &compat2, "the changed run");
     if (getenv("TAGA_FUZZ_STATE_SEEDS")) write_seeds(getenv("TAGA_FUZZ_STATE_SEEDS"));
     return 0;
 }
