@@ -578,17 +578,17 @@ def timestep_claim(rows: list[dict], dts: list[float]) -> tuple[dict, dict]:
 def timestep_rows(R: Results, cfg: dict, scenario: str) -> list[dict]:
     """The time-step sweep's runs of one scenario: per step and gravity mode, what it did. From the
     cycle state, `after` is the seconds it lasted after the state's time and `stable` its verdict."""
-    tcfg, rows = cfg["timestep"], []
-    for d in tcfg["dt"]:
-        for g in tcfg["gravity"]:
-            key = naming.encode({"dt": d, "gravity": g})
-            s = R.run(scenario, key)
-            if not s:
-                continue
+    rows = []
+    for over in pconfig.timestep_keys(cfg, scenario):
+        d, g = over["dt"], over["gravity"]
+        key = naming.encode(over)
+        s = R.run(scenario, key)
+        if s:
             sl = s.get("state_loaded") or {}
             t0 = sl.get("time") or 0.0
             itself = bool(sl) and not sl.get("changed") and not sl.get("added_changes")  # the cycle, unchanged
-            rows.append({"dt": d, "gravity": g, "outcome": s.get("outcome"), "survived": survived(s),
+            mode = ((resolved(R, scenario, key).get("numerics") or {}).get("angular_velocity_filter") or {}).get("mode")
+            rows.append({"dt": d, "gravity": g, "filter": mode, "outcome": s.get("outcome"), "survived": survived(s),
                          "after": None if itself else survived(s) - t0, "stable": s.get("stable"),
                          "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key,
                          "period": s.get("stride_period"), "duration": s.get("duration"),
@@ -619,20 +619,26 @@ def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
     tcfg = cfg["timestep"]
     rows = timestep_rows(R, cfg, tcfg["scenario"])
     scenarios = pconfig.timestep_scenarios(cfg)
-    cycle_rows = timestep_rows(R, cfg, scenarios[1]) if len(scenarios) > 1 else []
+    all_cycle_rows = timestep_rows(R, cfg, scenarios[1]) if len(scenarios) > 1 else []
+    # the walker's own filter mode carries the claims; the table shows every mode of the sweep
+    own = ((resolved(R, "steady").get("numerics") or {}).get("angular_velocity_filter") or {}).get("mode")
+    cycle_rows = [r for r in all_cycle_rows if r["filter"] == own] or all_cycle_rows
     walking = [r["dt"] for r in cycle_rows if r["stable"] is True]
     cycle_range = {"lo": min(walking), "hi": max(walking)} if walking else None
     ref = next((r for r in cycle_rows if abs(r["dt"] - 1.3e-4) < 1e-12 and r["gravity"] == "per_body"), None)
-    for r in cycle_rows:  # the gait's change against the thesis's 0.13 ms, from the cycle
+    by_filter = {m: [r["dt"] for r in all_cycle_rows if r["filter"] == m and r["stable"] is True]
+                 for m in dict.fromkeys(r["filter"] for r in all_cycle_rows)}
+    for r in all_cycle_rows:  # the gait's change against the thesis's 0.13 ms, from the cycle
         r["speed_change"] = (r["speed"] / ref["speed"] - 1) if ref and ref.get("speed") and r.get("speed") else None
     pairs = [same_results(R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "per_body"})),
                           R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "world"}))) for d in tcfg["dt"]]
     pairs = [x for x in pairs if x is not None]
     same = {"compared": len(pairs), "same": sum(pairs)}  # time steps at which both gravity modes gave the same run
-    part = Part(context={"timestep_rows": rows, "gravity_modes_same": same, "timestep_cycle_rows": cycle_rows,
-                         "timestep_cycle_range": cycle_range},
-                numbers={"timestep": rows, "gravity_modes_same": same, "timestep_cycle": cycle_rows,
-                         "timestep_cycle_stable_range": cycle_range})
+    part = Part(context={"timestep_rows": rows, "gravity_modes_same": same, "timestep_cycle_rows": all_cycle_rows,
+                         "timestep_cycle_range": cycle_range, "timestep_cycle_filter": own,
+                         "timestep_cycle_by_filter": by_filter},
+                numbers={"timestep": rows, "gravity_modes_same": same, "timestep_cycle": all_cycle_rows,
+                         "timestep_cycle_stable_range": cycle_range, "timestep_cycle_by_filter": by_filter})
     if cycle_rows:
         largest_c, check_c = timestep_claim([dict(r, outcome="walking" if r["stable"] else r["outcome"]) for r in cycle_rows],
                                             tcfg["dt"])

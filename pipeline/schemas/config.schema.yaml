@@ -257,6 +257,13 @@ properties:
     properties:
       scenario: {$ref: "#/$defs/scenario"}
       cycle_scenario: {$ref: "#/$defs/scenario"}
+      cycle_filters:
+        type: array
+        minItems: 1
+        maxItems: 3
+        uniqueItems: true
+        items: {enum: [off, bodies, sensed]}
+        description: "the angular-velocity filter modes (thesis 3.6.1, eq. 3.2) the sweep from the cycle runs each step with; absent: the model's own"
       dt:
         type: array
         minItems: 1

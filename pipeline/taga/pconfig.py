@@ -385,9 +385,17 @@ def timestep_scenarios(c: dict) -> list[str]:
     return [t["scenario"]] + ([t["cycle_scenario"]] if t.get("cycle_scenario") and c.get("cycle") else [])
 
 
-def timestep_runs(c: dict) -> list[str]:
+def timestep_keys(c: dict, scenario: str) -> list[dict]:
+    """The overrides of the time-step sweep's runs of one scenario: every step and gravity mode,
+    and from the cycle also every filter mode of `timestep.cycle_filters` (if any)."""
     t = c["timestep"]
-    return [run(s, dt=d, gravity=g) for s in timestep_scenarios(c) for d in t["dt"] for g in t["gravity"]]
+    filters = t.get("cycle_filters") if scenario == t.get("cycle_scenario") else None
+    return [dict(dt=d, gravity=g, **({"filter": f} if f else {}))
+            for f in (filters or [None]) for d in t["dt"] for g in t["gravity"]]
+
+
+def timestep_runs(c: dict) -> list[str]:
+    return [run(s, **k) for s in timestep_scenarios(c) for k in timestep_keys(c, s)]
 
 
 def integrators_scenario(c: dict) -> str:
