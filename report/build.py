@@ -588,6 +588,7 @@ def timestep_rows(R: Results, cfg: dict, scenario: str) -> list[dict]:
             t0 = sl.get("time") or 0.0
             itself = bool(sl) and not sl.get("changed") and not sl.get("added_changes")  # the cycle, unchanged
             mode = ((resolved(R, scenario, key).get("numerics") or {}).get("angular_velocity_filter") or {}).get("mode")
+            mode = "off" if mode is False else mode  # YAML 1.1 reads a plain off as false
             rows.append({"dt": d, "gravity": g, "filter": mode, "outcome": s.get("outcome"), "survived": survived(s),
                          "after": None if itself else survived(s) - t0, "stable": s.get("stable"),
                          "distance": s.get("distance") or 0.0, "speed": s.get("mean_speed"), "key": key,

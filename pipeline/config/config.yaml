@@ -201,7 +201,7 @@ floquet:
 timestep:
   scenario: timestep              # the thesis's protocol: 10 s from Appendix K
   cycle_scenario: timestep-cycle  # from the converged cycle (cycle.at), judged 30 s on
-  cycle_filters: [sensed, off, bodies]   # eq. 3.2 on the sensed rates (the walker's), none, on the bodies
+  cycle_filters: [sensed, "off", bodies]   # eq. 3.2 on the sensed rates (the walker's), none, on the bodies ("off" quoted: YAML reads off as false)
   dt: [5.0e-5, 8.0e-5, 1.0e-4, 1.3e-4, 2.0e-4, 3.0e-4, 5.0e-4, 1.0e-3, 2.0e-3]
   gravity: [per_body, world]
 

@@ -262,7 +262,7 @@ properties:
         minItems: 1
         maxItems: 3
         uniqueItems: true
-        items: {enum: [off, bodies, sensed]}
+        items: {enum: ["off", bodies, sensed]}
         description: "the angular-velocity filter modes (thesis 3.6.1, eq. 3.2) the sweep from the cycle runs each step with; absent: the model's own"
       dt:
         type: array

@@ -390,7 +390,7 @@ def timestep_keys(c: dict, scenario: str) -> list[dict]:
     and from the cycle also every filter mode of `timestep.cycle_filters` (if any)."""
     t = c["timestep"]
     filters = t.get("cycle_filters") if scenario == t.get("cycle_scenario") else None
-    return [dict(dt=d, gravity=g, **({"filter": f} if f else {}))
+    return [dict(dt=d, gravity=g, **({"filter": f} if f is not None else {}))
             for f in (filters or [None]) for d in t["dt"] for g in t["gravity"]]
 
 
