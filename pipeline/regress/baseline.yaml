@@ -1,5 +1,6 @@
 # Written by `make regress UPDATE=1`; tolerances are kept across updates.
-source: "regression baseline: `make regress UPDATE=1` on the full report of the uncalibrated thesis walker, 2026-12-24 (results of 727 runs)"
+source: 'regression baseline: `make regress UPDATE=1` on the full report of the uncalibrated
+  thesis walker, 2026-12-24 (results of 727 runs)'
 measures:
   cycle.converged_at:
     value: 18.86274
@@ -328,112 +329,328 @@ measures:
   timestep.dt=8e-05+gravity=world.stable:
     value: null
     tolerance: 0.0
-  timestep_cycle.dt=0.0001+gravity=per_body.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.0001+gravity=per_body.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.0001+gravity=world.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.0001+gravity=world.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.00013+gravity=per_body.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.00013+gravity=per_body.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.00013+gravity=world.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.00013+gravity=world.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.0002+gravity=per_body.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.0002+gravity=per_body.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.0002+gravity=world.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.0002+gravity=world.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.0003+gravity=per_body.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.0003+gravity=per_body.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.0003+gravity=world.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.0003+gravity=world.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.0005+gravity=per_body.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.0005+gravity=per_body.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.0005+gravity=world.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.0005+gravity=world.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.001+gravity=per_body.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.001+gravity=per_body.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.001+gravity=world.outcome:
-    value: walking
-    tolerance: 0.0
-  timestep_cycle.dt=0.001+gravity=world.stable:
-    value: true
-    tolerance: 0.0
-  timestep_cycle.dt=0.002+gravity=per_body.outcome:
+  timestep_cycle.dt=0.0001+filter=bodies+gravity=per_body.outcome:
     value: fell
     tolerance: 0.0
-  timestep_cycle.dt=0.002+gravity=per_body.stable:
+  timestep_cycle.dt=0.0001+filter=bodies+gravity=per_body.stable:
     value: false
     tolerance: 0.0
-  timestep_cycle.dt=0.002+gravity=world.outcome:
+  timestep_cycle.dt=0.0001+filter=bodies+gravity=world.outcome:
     value: fell
     tolerance: 0.0
-  timestep_cycle.dt=0.002+gravity=world.stable:
+  timestep_cycle.dt=0.0001+filter=bodies+gravity=world.stable:
     value: false
     tolerance: 0.0
-  timestep_cycle.dt=5e-05+gravity=per_body.outcome:
+  timestep_cycle.dt=0.0001+filter=off+gravity=per_body.outcome:
     value: walking
     tolerance: 0.0
-  timestep_cycle.dt=5e-05+gravity=per_body.stable:
+  timestep_cycle.dt=0.0001+filter=off+gravity=per_body.stable:
     value: true
     tolerance: 0.0
-  timestep_cycle.dt=5e-05+gravity=world.outcome:
+  timestep_cycle.dt=0.0001+filter=off+gravity=world.outcome:
     value: walking
     tolerance: 0.0
-  timestep_cycle.dt=5e-05+gravity=world.stable:
+  timestep_cycle.dt=0.0001+filter=off+gravity=world.stable:
     value: true
     tolerance: 0.0
-  timestep_cycle.dt=8e-05+gravity=per_body.outcome:
+  timestep_cycle.dt=0.0001+filter=sensed+gravity=per_body.outcome:
     value: walking
     tolerance: 0.0
-  timestep_cycle.dt=8e-05+gravity=per_body.stable:
+  timestep_cycle.dt=0.0001+filter=sensed+gravity=per_body.stable:
     value: true
     tolerance: 0.0
-  timestep_cycle.dt=8e-05+gravity=world.outcome:
+  timestep_cycle.dt=0.0001+filter=sensed+gravity=world.outcome:
     value: walking
     tolerance: 0.0
-  timestep_cycle.dt=8e-05+gravity=world.stable:
+  timestep_cycle.dt=0.0001+filter=sensed+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=bodies+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=bodies+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=bodies+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=bodies+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=off+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=off+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=off+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=off+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=sensed+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=sensed+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=sensed+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.00013+filter=sensed+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=bodies+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=bodies+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=bodies+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=bodies+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=off+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=off+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=off+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=off+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=sensed+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=sensed+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=sensed+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0002+filter=sensed+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=bodies+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=bodies+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=bodies+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=bodies+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=off+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=off+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=off+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=off+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=sensed+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=sensed+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=sensed+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0003+filter=sensed+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=bodies+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=bodies+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=bodies+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=bodies+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=off+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=off+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=off+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=off+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=sensed+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=sensed+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=sensed+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.0005+filter=sensed+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=bodies+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=bodies+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=bodies+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=bodies+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=off+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=off+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=off+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=off+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=sensed+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=sensed+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=sensed+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=0.001+filter=sensed+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=bodies+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=bodies+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=bodies+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=bodies+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=off+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=off+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=off+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=off+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=sensed+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=sensed+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=sensed+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=0.002+filter=sensed+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=bodies+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=bodies+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=bodies+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=bodies+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=off+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=off+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=off+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=off+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=sensed+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=sensed+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=sensed+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=5e-05+filter=sensed+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=bodies+gravity=per_body.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=bodies+gravity=per_body.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=bodies+gravity=world.outcome:
+    value: fell
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=bodies+gravity=world.stable:
+    value: false
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=off+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=off+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=off+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=off+gravity=world.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=sensed+gravity=per_body.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=sensed+gravity=per_body.stable:
+    value: true
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=sensed+gravity=world.outcome:
+    value: walking
+    tolerance: 0.0
+  timestep_cycle.dt=8e-05+filter=sensed+gravity=world.stable:
     value: true
     tolerance: 0.0
   verdict.3.6.1.per_body_gravity_allows_a_time_step_more_than_ten_times_larg:
