@@ -21,7 +21,9 @@ FINGERPRINTS = ROOT / "tests" / "reference" / "fingerprints.json"
 
 @pytest.mark.slow  # every scenario on both models, 6 s each: 17 s of CPU; left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="the sanitizer build is checked by the other tests; this one compares results")
-def test_every_scenario_gives_the_recorded_results(taga):
+def test_every_scenario_gives_the_recorded_results(taga, params_read):
+    # params_read: held while samerun runs both models, so that a test editing params/ in place
+    # (tests/test_pipeline.py edits taga1991.yaml's u0) waits: its edit once made every 1991 run differ
     why = samerun.other_toolchain(json.loads(FINGERPRINTS.read_text()), taga)
     if why:
         pytest.skip(f"{FINGERPRINTS.name}: {why}")
