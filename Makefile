@@ -12,7 +12,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 
 # Debian packages the build, the tests and the report need (the compiler and make too, for a
-# bare machine: there, `apt-get install make` first, see README "Quick start").
+# bare machine: there, `apt-get install make` first, see README "Set-up: two commands").
 APT_PACKAGES := gcc libc6-dev make pkg-config libode-dev libyaml-dev libjansson-dev libsundials-dev libssl-dev \
                 poppler-utils libpango-1.0-0 libpangoft2-1.0-0 fonts-dejavu-core python3-venv util-linux
 PKGS := ode yaml-0.1 jansson libcrypto
@@ -66,7 +66,7 @@ LIB_OBJ := $(LIB_SRC:c/%.c=$(BUILD)/obj/%.o)
 TEST_OBJ := $(TEST_SRC:tests/c/%.c=$(BUILD)/obj/tests/%.o)
 DEPS_STAMP := $(BUILD)/.deps-system
 
-.PHONY: lock functions lint all build deps deps-system deps-python test test-fast test-c test-py asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
+.PHONY: lock functions lint all build deps deps-system deps-python test test-fast test-c asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
 
 all: build
 
@@ -77,12 +77,14 @@ help:
 	@echo "make test [TEST_JOBS=2] [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and"
 	@echo "                pytest (on TEST_JOBS workers)"
 	@echo "make test-fast [PYTEST_ARGS=...]   the C unit tests and pytest -m 'not slow' (the edit-compile-test loop)"
+	@echo "make test-c     the C unit tests alone (build/test_units)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python,"
 	@echo "                its imports layered and without cycles (lint-imports, pyproject.toml)"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader, then on state files, for FUZZ_S"
 	@echo "                seconds each (tests/fuzz)"
 	@echo "make deps [PYTHON=python3]   install missing Debian packages and the Python environment (.venv)"
+	@echo "make deps-system   the Debian packages alone;  make deps-python   the Python environment alone (.venv)"
 	@echo "make lock      remake requirements.lock (the runtime set, pinned) from requirements.txt"
 	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995-human-5.free.yaml,"
 	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"

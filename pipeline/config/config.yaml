@@ -213,7 +213,7 @@ integrators:
   steady: [euler, cvode]
   substeps: [1, 2, 5, 10, 20]
   robustness_groups: [feedback]
-  robustness_rtol: 1.0e-6
+  robustness_rtol: 1.0e-6       # CVODE's tolerance in those sweeps (1e-8 costs 6x more; bench/)
   # The CVODE sweep runs on ours' grid. `robustness_coarse: {lo, hi, step}` would give it its own
   # (also its extension's step), cheaper but not comparable point for point: measured on the
   # shipped walker at 0.25, the CVODE sweep read feedback 0.00-1.63 where Euler's on 0.1 reads
@@ -222,7 +222,7 @@ integrators:
                                 # either side of each edge are run again with the dense solver, and
                                 # the report compares the two verdicts
   shadow_solver: diagonal       # Euler's CVODE shadow (the same tolerance; the solver sets the cost)
-  gait_rtol: 0.01               # Euler's gait "matches" CVODE's: speed and stride within this fraction       # CVODE's tolerance in those sweeps (1e-8 costs 6x more; bench/)
+  gait_rtol: 0.01               # Euler's gait "matches" CVODE's: speed and stride within this fraction
 
 # The thesis's own joints beside ours (pipeline/taga/joints.py): the run-key axes and values of
 # that realisation (thesis 3.4: ODE hinges, a plane-2d joint, ODE fixed joints in the feet;
