@@ -459,7 +459,7 @@ static const pb_field NUMERICS[] = {
     { "planar", K_ENUM, P(planar), .opts = "ball_projection|hinge_plane2d" },
     { "quickstep_iterations", K_INT, P(quick_iterations), .lo = 1, .hi = 10000 },
     { "cpg_integrator", K_ENUM, P(cpg_integrator), .opts = "euler|cvode" },
-    { "cpg_substeps", K_INT, P(cpg_substeps), .lo = 1, .hi = 100000 },
+    { "cpg_substeps", K_INT, P(cpg_substeps), .lo = 1, .hi = TG_MAX_CPG_SUBSTEPS },
     { "cpg_shadow", K_ENUM, P(cpg_shadow), .opts = "off|cvode" },
     { "cvode", K_MAP, .opts = "rtol atol linear_solver", .sub = CVODE },
     { "v_update", K_ENUM, P(v_update), .opts = "tau_prime|tau" },

@@ -66,12 +66,24 @@ static int under(const char *entry, const char *path)
     return !strncmp(entry, path, n) && (entry[n] == 0 || entry[n] == '.');
 }
 
+/* Registry entry e is a number change c acts on: in its group, or under its path. */
+static int targets(const tg_sched *c, const tg_reg_entry *e)
+{
+    return c->group ? (e->group & c->group) != 0 : under(e->path, c->path);
+}
+
+/* Registry entry e lies within tg_params (the registry and the model agree). */
+static int entry_fits(const tg_reg_entry *e)
+{
+    return e->off + (size_t)((e->rows - 1) * e->stride + e->cols) * sizeof(double) <= sizeof(tg_params);
+}
+
 /* The registry names each number by its place in the model; the schedule changes the same
  * number in the run's copy (s->cur), at the same offset, and never the model itself. */
 static int add_targets(tg_sim *s, sched_state *st, const tg_reg_entry *e, yt_error *err)
 {
     size_t add = (size_t)(e->rows * e->cols);
-    if (e->off + (size_t)((e->rows - 1) * e->stride + e->cols) * sizeof(double) > sizeof s->cur) {
+    if (!entry_fits(e)) {
         yt_fail(err, "schedule: %s is not a number of the model (the registry and the model disagree)", e->path);
         return -1;
     }
@@ -89,13 +101,13 @@ static int add_targets(tg_sim *s, sched_state *st, const tg_reg_entry *e, yt_err
 }
 
 /* "file:line" of scheduled change i (where the files name its target), or "". */
-static const char *where(const tg_sim *s, int i)
+static const char *reg_where(const tg_registry *reg, int i)
 {
-    const char *at = s->reg && i >= 0 && i < TG_MAX_SCHED ? s->reg->sched_at[i] : "";
-    return memchr(at, 0, sizeof s->reg->sched_at[0]) ? at : "";
+    const char *at = reg && i >= 0 && i < TG_MAX_SCHED ? reg->sched_at[i] : "";
+    return memchr(at, 0, sizeof reg->sched_at[0]) ? at : "";
 }
 #define AT_FMT "%s%s"
-#define AT_ARGS(s, i) where(s, i), where(s, i)[0] ? ": " : ""
+#define AT_ARGS(reg, i) reg_where(reg, i), reg_where(reg, i)[0] ? ": " : ""
 
 int schedule_init(tg_sim *s, yt_error *err)
 {
@@ -111,7 +123,7 @@ int schedule_init(tg_sim *s, yt_error *err)
             for (int k = 0; k < p->nseg; k++) alone &= k == seg || s->body[k] != s->body[seg];
             if (!alone) {
                 yt_fail(err, AT_FMT "schedule.%d (%s): add_mass needs a segment that is a body of its own ('%s' is "
-                        "merged with another by a fixed joint)", AT_ARGS(s, i), i, c->name, p->seg[seg].name);
+                        "merged with another by a fixed joint)", AT_ARGS(s->reg, i), i, c->name, p->seg[seg].name);
                 return -1;
             }
         }
@@ -119,12 +131,12 @@ int schedule_init(tg_sim *s, yt_error *err)
         if (c->path[0] && forbidden(c->path)) {
             yt_fail(err, AT_FMT "schedule.%d (%s): %s cannot change during a run (only world, neurons, feedback, "
                     "muscles, impedance, joints, global_angle, global_states and corrections can; a mass: "
-                    "add_mass)", AT_ARGS(s, i), i, c->name, c->path);
+                    "add_mass)", AT_ARGS(s->reg, i), i, c->name, c->path);
             return -1;
         }
         for (size_t k = 0; k < s->reg->n; k++) {
             const tg_reg_entry *e = &s->reg->e[k];
-            if (c->group ? (e->group & c->group) != 0 : under(e->path, c->path)) {
+            if (targets(c, e)) {
                 if (add_targets(s, st, e, err)) return -1;
                 st->neural |= under(e->path, "neurons");
                 size_t n = strlen(e->path);
@@ -132,7 +144,7 @@ int schedule_init(tg_sim *s, yt_error *err)
             }
         }
         if (st->ntg == 0) {
-            yt_fail(err, AT_FMT "schedule.%d (%s): %s names no number of the parameters", AT_ARGS(s, i), i, c->name,
+            yt_fail(err, AT_FMT "schedule.%d (%s): %s names no number of the parameters", AT_ARGS(s->reg, i), i, c->name,
                     c->group ? "the group" : c->path);
             return -1;
         }
@@ -421,19 +433,17 @@ int schedule_check_values(const ynode *root, const tg_params *p, const tg_regist
         int i = order[n];
         const tg_sched *c = &p->sched[i];
         if ((c->action != SCH_SET && c->action != SCH_SCALE) || (c->path[0] && forbidden(c->path))) continue;
-        const char *at = memchr(reg->sched_at[i], 0, sizeof reg->sched_at[i]) ? reg->sched_at[i] : "";
         for (size_t k = 0; k < reg->n; k++) {
             const tg_reg_entry *e = &reg->e[k];
-            if (!(c->group ? (e->group & c->group) != 0 : under(e->path, c->path))) continue;
-            if (e->off + (size_t)((e->rows - 1) * e->stride + e->cols) * sizeof(double) > sizeof *cur) continue;
+            if (!targets(c, e) || !entry_fits(e)) continue;
             double *v = (double *)((char *)cur + e->off);
             for (int r = 0; r < e->rows; r++)
                 for (int q = 0; q < e->cols; q++) {
                     double *x = v + r * e->stride + q;
                     *x = c->action == SCH_SET ? c->value : *x * c->value;
                     if (!isfinite(*x) || fabs(*x) > TG_MAX_MAGNITUDE) {
-                        yt_fail(err, "%s%sschedule.%d (%s) would make %s %g (allowed: finite, at most %g in "
-                                "magnitude)", at, at[0] ? ": " : "", i, c->name, e->path, *x, TG_MAX_MAGNITUDE);
+                        yt_fail(err, AT_FMT "schedule.%d (%s) would make %s %g (allowed: finite, at most %g in "
+                                "magnitude)", AT_ARGS(reg, i), i, c->name, e->path, *x, TG_MAX_MAGNITUDE);
                         goto done;
                     }
                 }
@@ -444,7 +454,7 @@ int schedule_check_values(const ynode *root, const tg_params *p, const tg_regist
         }
         yt_error why = { { 0 } };
         if (params_bind(tree, again, NULL, &why)) {
-            yt_fail(err, "%s%sschedule.%d (%s) sets %s to values the parameters refuse: %s", at, at[0] ? ": " : "",
+            yt_fail(err, AT_FMT "schedule.%d (%s) sets %s to values the parameters refuse: %s", AT_ARGS(reg, i),
                     i, c->name, c->group ? "its group" : c->path, why.msg);
             goto done;
         }

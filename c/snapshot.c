@@ -337,9 +337,10 @@ static const struct {
 /* What a run that goes on from a state may also change there (c/README.md, "State
  * snapshots"): the numerics and contact values of LOAD_CHANGE, each a byte range of tg_params
  * named by its parameter path, and the contact points' radii; and what acts only at the start
- * (START_ONLY: the initial state, which the state replaces, the model's name, and the start-up
- * corrections, which must have ended by the state's time). The compatibility text leaves the
- * same paths out (snapshot_compat_text); the blocks are checked byte for byte but for these. */
+ * (START_ONLY: the initial state, which the state replaces, and the model's name; CORRECTIONS:
+ * the start-up corrections, which must have ended by the state's time). The compatibility text
+ * leaves the same paths out (snapshot_compat_text); the blocks are checked byte for byte but for
+ * these. */
 typedef struct {
     const char *path;
     size_t off, len;
@@ -367,14 +368,18 @@ static const free_field LOAD_CHANGE[] = {
     FD("global_angle.per_state.phi", phi_const),
     FD("global_angle.per_state.dphi", dphi_const),
 };
-static const free_field START_ONLY[] = {
-    FF("model.name", model_name),
+/* the start-up corrections of thesis 3.7: they may differ only if they have ended (correction_after) */
+static const free_field CORRECTIONS[] = {
     FF("corrections.forces", nforce),
     FF("corrections.forces", force),
     FF("corrections.stance_hold", hold_enabled),
     FF("corrections.stance_hold.force", hold_force),
     FF("corrections.stance_hold.until", hold_until),
     FF("corrections.stance_hold.at", hold_contact),
+};
+/* what the state replaces (the model's description is text, not in tg_params: "model" goes whole) */
+static const free_field START_ONLY[] = {
+    FF("model", model_name),
     FF("initial.root.position", root_pos),
     FF("initial.root.velocity", root_vel),
     FF("initial.angles", angle0),
@@ -397,7 +402,7 @@ static const char *free_fields_bad(const tg_params *p)
         int lo, hi;
     } INTS[] = {
         { "numerics.cpg_integrator", offsetof(tg_params, cpg_integrator), 0, 1 },
-        { "numerics.cpg_substeps", offsetof(tg_params, cpg_substeps), 1, 100000 },
+        { "numerics.cpg_substeps", offsetof(tg_params, cpg_substeps), 1, TG_MAX_CPG_SUBSTEPS },
         { "numerics.cpg_shadow", offsetof(tg_params, cpg_shadow), 0, 1 },
         { "numerics.cvode.linear_solver", offsetof(tg_params, cvode_diagonal), 0, 1 },
         { "numerics.angular_velocity_filter.mode", offsetof(tg_params, filter), 0, 2 },
@@ -440,6 +445,8 @@ static void copy_free(tg_params *to, const tg_params *from)
         memcpy((char *)to + LOAD_CHANGE[i].off, (const char *)from + LOAD_CHANGE[i].off, LOAD_CHANGE[i].len);
     for (size_t i = 0; i < NFF(START_ONLY); i++)
         memcpy((char *)to + START_ONLY[i].off, (const char *)from + START_ONLY[i].off, START_ONLY[i].len);
+    for (size_t i = 0; i < NFF(CORRECTIONS); i++)
+        memcpy((char *)to + CORRECTIONS[i].off, (const char *)from + CORRECTIONS[i].off, CORRECTIONS[i].len);
     for (int c = 0; c < TG_MAX_CONTACT; c++)
         memcpy((char *)to + RADIUS_OFF(c), (const char *)from + RADIUS_OFF(c), sizeof(double));
 }
@@ -451,23 +458,26 @@ static int differs(const tg_params *a, const tg_params *b, size_t off, size_t le
 
 /* The paths of LOAD_CHANGE and the radii in which this run's model differs from the state's
  * run as it began, comma-separated into out: their count. */
+static void append_path(char *out, size_t n, const char *a, const char *b, const char *c)
+{
+    size_t len = strlen(out);
+    if (len < n) snprintf(out + len, n - len, "%s%s%s%s", len ? "," : "", a, b, c);
+}
+
 static int load_changes(const tg_params *saved, const tg_params *p, char *out, size_t n)
 {
     int count = 0;
-    size_t len = 0;
     out[0] = 0;
-#define ADD(...) do { \
-        int w_ = snprintf(out + len, n - len, "%s", count ? "," : ""); \
-        if (w_ > 0 && (size_t)w_ < n - len) len += (size_t)w_; \
-        w_ = snprintf(out + len, n - len, __VA_ARGS__); \
-        if (w_ > 0 && (size_t)w_ < n - len) len += (size_t)w_; \
-        count++; \
-    } while (0)
     for (size_t i = 0; i < NFF(LOAD_CHANGE); i++)
-        if (differs(saved, p, LOAD_CHANGE[i].off, LOAD_CHANGE[i].len)) ADD("%s", LOAD_CHANGE[i].path);
+        if (differs(saved, p, LOAD_CHANGE[i].off, LOAD_CHANGE[i].len)) {
+            append_path(out, n, LOAD_CHANGE[i].path, "", "");
+            count++;
+        }
     for (int c = 0; c < p->ncontact; c++)
-        if (differs(saved, p, RADIUS_OFF(c), sizeof(double))) ADD("contacts.%s.radius", p->contact[c].name);
-#undef ADD
+        if (differs(saved, p, RADIUS_OFF(c), sizeof(double))) {
+            append_path(out, n, "contacts.", p->contact[c].name, ".radius");
+            count++;
+        }
     return count;
 }
 
@@ -657,16 +667,11 @@ char *snapshot_compat_text(const ynode *root)
     /* what only judges the run or decides where it ends: no step depends on them */
     drop(c, "outcome.stop_when_converged");
     drop(c, "outcome.measure.horizon");
-    /* what a run may change where it goes on from a state, and what acts only at the start
-     * (LOAD_CHANGE and START_ONLY: they are compared as numbers, with their rules) */
-    static const char *free_paths[] = { "model", "corrections", "initial.root.position", "initial.root.velocity",
-                                        "initial.angles", "initial.angular_velocities", "neurons.initial",
-                                        "numerics.dt", "numerics.cpg_integrator", "numerics.cpg_substeps",
-                                        "numerics.cpg_shadow", "numerics.cvode", "numerics.angular_velocity_filter",
-                                        "world.gravity", "world.ground.k", "world.ground.b", "world.ground.mu",
-                                        "global_states.definition", "global_angle.sensed",
-                                        "global_angle.per_state_from", "global_angle.per_state", NULL };
-    for (int i = 0; free_paths[i]; i++) drop(c, free_paths[i]);
+    /* what a run may change where it goes on from a state, and what acts only at the start: the
+     * paths of LOAD_CHANGE, START_ONLY and CORRECTIONS, compared as numbers with their rules */
+    for (size_t i = 0; i < NFF(LOAD_CHANGE); i++) drop(c, LOAD_CHANGE[i].path);
+    for (size_t i = 0; i < NFF(START_ONLY); i++) drop(c, START_ONLY[i].path);
+    for (size_t i = 0; i < NFF(CORRECTIONS); i++) drop(c, CORRECTIONS[i].path);
     ynode *contacts = yt_get(c, "contacts");
     for (size_t i = 0; contacts && contacts->kind == YT_MAP && i < contacts->n; i++)
         if (contacts->items[i]->kind == YT_MAP) yt_remove(contacts->items[i], "radius");
@@ -1011,11 +1016,11 @@ int snapshot_load_bytes(const char *path, const unsigned char *file, size_t len,
     /* what this run changes where it goes on (LOAD_CHANGE, added changes), and the start-up
      * values it may hold otherwise if they have ended */
     int changes = load_changes(saved0, s->model, out->changed, sizeof out->changed);
-    int start_differs = 0;
-    for (size_t i = 0; i < NFF(START_ONLY); i++)
-        start_differs |= i > 0 && differs(saved0, s->model, START_ONLY[i].off, START_ONLY[i].len);
+    int corrections_differ = 0;
+    for (size_t i = 0; i < NFF(CORRECTIONS); i++)
+        corrections_differ |= differs(saved0, s->model, CORRECTIONS[i].off, CORRECTIONS[i].len);
     char what[96];
-    if (start_differs && (correction_after(s->model, s->t, what, sizeof what) >= 0 ||
+    if (corrections_differ && (correction_after(s->model, s->t, what, sizeof what) >= 0 ||
                           correction_after(saved0, s->t, what, sizeof what) >= 0)) {
         yt_fail(err, "--load-state %s: the start-up corrections differ from the state's run, and %s acts after the "
                 "state's time %g s (allowed: corrections that have ended)", path, what, s->t);

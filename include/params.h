@@ -33,6 +33,7 @@
 /* Limits of the input (README, "Parameter files"): generous for the physics, and so that no
  * value reaching ODE or the step loop can overflow it. */
 #define TG_MAX_MAGNITUDE 1e12   /* every number */
+#define TG_MAX_CPG_SUBSTEPS 100000 /* numerics.cpg_substeps */
 #define TG_MAX_G 1000.0         /* world.g and gravity changes, m/s^2 (about 100 g) */
 #define TG_MIN_MASS 1e-6        /* segment masses, also with every scheduled add_mass, kg */
 #define TG_MAX_MASS 1e4

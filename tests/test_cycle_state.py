@@ -148,3 +148,19 @@ def test_other_changes_are_refused_naming_the_path(run_taga, cycle, tmp_path, na
     assert r.code == 2, (name, r.stderr)
     assert message in r.stderr, (name, r.stderr)
     assert not (tmp_path / "x" / "summary.json").exists()
+
+
+def test_start_values_may_differ_while_equal_corrections_still_act(run_taga, tmp_path):
+    """A state saved during the thesis's 65 ms start-up push goes on into a run whose initial
+    state differs (the state replaces it) and whose push is the same; only a push that differs
+    and still acts is refused."""
+    model = ROOT / "params/models/taga1995-thesis.yaml"
+    state = tmp_path / "early.state"
+    assert run_taga("run", model, "--duration", "0.1", "--no-trace", "--save-state", state,
+                    "--save-state-at", "0.03", out="a").code == 0
+    other_start = run_taga("run", model, "--load-state", state, "--duration", "0.1", "--no-trace",
+                           "--set", "initial.root.velocity=[0.5, 0.0]", out="b")
+    assert other_start.code == 0, other_start.stderr
+    other_push = run_taga("run", model, "--load-state", state, "--duration", "0.1", "--no-trace",
+                          "--set", "corrections.forces.0.duration=0.07", out="c")
+    assert other_push.code == 2 and "corrections.forces.0 (until 0.07 s) acts after" in other_push.stderr
