@@ -324,6 +324,8 @@ CORES ?= 2
 QUICK ?= 0
 RESULTS ?= results
 SNAKEMAKE = $(VENV)/bin/snakemake -s pipeline/Snakefile
+# Snakemake's "N of M steps" with a total that only grows and the time left (pipeline/taga/progress.py)
+PROGRESS = $(PY) -m pipeline.taga.progress --
 # RESULTS and CORES checked as make reads this file, before anything runs (the build, the lock's
 # mkdir, Snakemake): RESULTS=/ wrote the pipeline's folders into the root, CORES=0 hung Snakemake
 # past SIGTERM. pipeline/checkargs.sh says what is wrong and what is allowed.
@@ -350,13 +352,13 @@ SNAKE_OPTS = --cores $(CORES) --rerun-incomplete --rerun-triggers params input c
 
 report: deps build
 	@$(call LOCK,$(RESULTS)); \
-	$(PURGE) && echo "$(SNAKEMAKE) $(SNAKE_OPTS) $(FORCE)" && $(TAGA_ENV) $(SNAKEMAKE) $(SNAKE_OPTS) $(FORCE) && \
+	$(PURGE) && echo "$(SNAKEMAKE) $(SNAKE_OPTS) $(FORCE)" && $(TAGA_ENV) $(PROGRESS) $(SNAKEMAKE) $(SNAKE_OPTS) $(FORCE) && \
 	$(SETTLED) && echo "make report: $(RESULTS)/report/index.html and $(RESULTS)/report/report.pdf"
 
 regress: deps build
 	@$(call LOCK,$(RESULTS)); start=$$(date +%s); \
 	$(PURGE) && echo "$(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) $(FORCE)" && \
-	{ $(TAGA_ENV) $(SNAKEMAKE) $(call argq,$(RESULTS)/regress/measures.json) $(SNAKE_OPTS) $(FORCE) || \
+	{ $(TAGA_ENV) $(PROGRESS) $(SNAKEMAKE) $(call argq,$(RESULTS)/regress/measures.json) $(SNAKE_OPTS) $(FORCE) || \
 	  { echo "regress: DRIFT: the pipeline stopped before its measures (its first error above; e.g. the walker no longer reaches its converged cycle)" >&2; exit 1; }; } && $(SETTLED) && \
 	$(PY) -m pipeline.taga.regress compare --measures $(call argq,$(RESULTS)/regress/measures.json) \
 	  --runs $(call argq,$(RESULTS)/runs) --since $$start \

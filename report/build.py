@@ -17,6 +17,7 @@ import argparse
 import atexit
 import json
 import math
+import re
 import shutil
 import sys
 from dataclasses import dataclass, field
@@ -32,7 +33,16 @@ import yaml
 from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, safejson, sourcekinds, validate
 from pipeline.taga.runner import ROOT
 from pipeline.taga.trace import RunFileError, read_events, read_params, read_trace, survived
-from report import claims as C, figures as F, gaitcard as G, joints as J, player as P, stability as ST
+from report import (
+    claims as C,
+    figures as F,
+    gaitcard as G,
+    joints as J,
+    player as P,
+    scorecard as SC,
+    stability as ST,
+    walkerdiff as WD,
+)
 from report.stick import stride_plot, strip_plot
 
 HERE = Path(__file__).resolve().parent
@@ -53,7 +63,10 @@ def num(x, fmt: str = "{:.3f}") -> str:
         return "-"
     if isinstance(x, bool):
         return "yes" if x else "no"
-    return fmt.format(x)
+    out = fmt.format(x)
+    # no "-0.00": a value that rounds to zero is printed as zero, signed like +0.0 if asked
+    return fmt.format(0.0) if isinstance(x, float) and re.fullmatch(r"[-+]?[0.]*", re.sub(r"[^-+0-9.]", "", out) or "x") \
+        and re.search(r"[0-9]", out) else out
 
 
 class Results:
@@ -174,6 +187,43 @@ def limits(R: Results, kind: str, names: list[str], transform) -> list[dict]:
                      "points": len(sw["points"]), "all": [[transform(x), transform(y)] for x, y in sw.get("intervals") or []],
                      "crashed": sw.get("crashed") or []})
     return rows
+
+
+def slope_speeds(R: Results) -> dict[str, list[tuple[float, float]]]:
+    """The mean speed (m/s, its last measured strides) of every stable run of the sudden slope
+    sweeps, against the slope in degrees: {"up": [...], "down": [...]}, for the scorecard."""
+    out: dict[str, list[tuple[float, float]]] = {}
+    for way in ("up", "down"):
+        sw = R.sweep("slopes", f"sudden-{way}")
+        pts = []
+        for p in (sw or {}).get("points") or []:
+            s = R.run(f"slope-sudden-{way}", Path(p["run"]).name) if p.get("stable") and p.get("run") else None
+            if s and s.get("mean_speed") is not None:
+                pts.append((math.degrees(p["value"]), s["mean_speed"]))
+        out[way] = sorted(pts)
+    return out
+
+
+def robustness_edges(R: Results, groups: list[str]) -> dict[str, list[dict]]:
+    """Per robustness group, the nearest failing point beyond each end of its range: its factor,
+    outcome and the seconds from the change to its fall (the scorecard's word on how it fails)."""
+    out: dict[str, list[dict]] = {}
+    for g in groups:
+        sw, _, iv = sweep_range(R, "robustness", g)
+        if not sw or not iv:
+            continue
+        pts = sorted(sw.get("points") or [], key=lambda p: p["value"])
+        below = [p for p in pts if p["value"] < iv[0] and not p.get("stable")][-1:]
+        above = [p for p in pts if p["value"] > iv[1] and not p.get("stable")][:1]
+        rows = []
+        for p in below + above:
+            s = R.run(f"robustness-{g.replace('_', '-')}", Path(p["run"]).name) if p.get("run") else None
+            f = fired(s) if s else None
+            end = ((s or {}).get("fall") or {}).get("time") if isinstance((s or {}).get("fall"), dict) else None
+            rows.append({"value": p["value"], "outcome": p.get("outcome"),
+                         "after": None if end is None or not f else end - f[0]})
+        out[g] = rows
+    return out
 
 
 def frequency(tr, col: str, t0: float) -> float | None:
@@ -331,16 +381,19 @@ def feedback_speed(R: Results, fb_points: list[dict] | None, figs: Figures, ref:
     verdict, tr = C.rises([p["value"] for p in sp], [p["speed"] for p in sp], rule["min_rho"], rule["min_points"])
     figs.add("feedback_speed", F.speed_vs(pts, figs.dir / "fig4_21_speed_vs_F.png",
                                           "Mean speed after the change against the sensory factor F (4.7.2)", "F",
-                                          note=f"Spearman rho = {num(tr['rho'], '{:+.2f}')} over {tr['n']} stable points"
+                                          note=f"speed {SC.shape([p['value'] for p in sp], [p['speed'] for p in sp])['text']}; "
+                                               f"Spearman rho = {num(tr['rho'], '{:+.2f}')} over {tr['n']} stable points"
                                                + ("" if verdict is not None else f" (fewer than {rule['min_points']}: undecided)")))
     part.numbers["feedback_speed"] = sp
     part.numbers["feedback_speed_trend"] = tr
+    sh = SC.shape([p["value"] for p in sp], [p["speed"] for p in sp])
+    part.numbers["feedback_speed_shape"] = sh
     part.checks.append({"claim": "Within the stable range, mean speed increases with F", "section": "4.7.2",
-                        "measure": f"Spearman rank correlation of speed with F over all {tr['n']} stable points from "
-                                   f"F = {sp[0]['value']:g} to {sp[-1]['value']:g}: rho = {num(tr['rho'], '{:+.2f}')}, "
-                                   f"least-squares slope {num(tr['slope'], '{:+.3f}')} m/s per unit F "
-                                   f"(rises: rho >= {rule['min_rho']:g}; at least {rule['min_points']} points)",
-                        "verdict": verdict})
+                        "measure": f"over all {tr['n']} stable points, speed {sh['text']} (m/s against F); Spearman rank "
+                                   f"correlation rho = {num(tr['rho'], '{:+.2f}')}, least-squares slope "
+                                   f"{num(tr['slope'], '{:+.3f}')} m/s per unit F (it rises: no point 1 % below "
+                                   "the highest before it up to the peak, the peak 1 % above the first; what it does after is said)",
+                        "verdict": SC.rises_to_peak(sh) if len(sp) >= rule["min_points"] else None})
     return part
 
 
@@ -422,7 +475,7 @@ def strip_window(s: dict, f: tuple[float, float] | None, end: float) -> tuple[fl
 def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part:
     """The response figures of the traced runs (sections 3 to 5): the change, Phi and dPhi/dt
     over the run, a strip of walkers around the change, and the run's animation (player.py)."""
-    scenes, strips = {}, {}
+    scenes, strips, outcomes = {}, {}, {}
     for scen, keys in cfg["traced"].items():
         for key in keys:
             if key == "*":
@@ -446,7 +499,20 @@ def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part
                                                  f"(times within the change in red)", mark=f))
             strips[scen] = {"from": t0, "to": t1, "every": step}
             scenes[scen] = P.scene(tr, title, f)
-    return Part(context={"scenes": scenes, "strips": strips})
+            outcomes[scen] = outcome_text(s, f)
+    return Part(context={"scenes": scenes, "strips": strips, "outcomes": outcomes})
+
+
+def outcome_text(s: dict, f: tuple[float, float] | None) -> str:
+    """A response figure's last words: whether its run walks on or falls, and when."""
+    fall = (s.get("fall") or {}).get("time") if isinstance(s.get("fall"), dict) else None
+    if s.get("outcome") == "walking":
+        return "This run walks to its end" + (" and is stable." if s.get("stable") else ".")
+    if fall is not None:
+        since = f" ({fall - f[0]:.1f} s after the change began)" if f else ""
+        return (f"This run falls at t = {fall:.1f} s{since}: it lies beyond what the walker survives, and its "
+                "gait after the change is not a result.")
+    return f"This run ends {s.get('outcome')}."
 
 
 PERTURBATIONS = ("push-forward", "push-backward", "added-weight")
@@ -540,7 +606,7 @@ def global_angle_section(R: Results) -> Part:
     # it walks to the end of the run with its global states in order
     checks = [{"claim": f"{r['scenario']}: the walker reaches and keeps a stable gait", "section": "4.5",
                "measure": f"outcome {r['outcome']}, global states in order {num(r['in_order'])}; stable by the rule of "
-                          f"section 3: {num(r['stable']) if r['stable'] is not None else 'not judged (shorter than its horizon)'}",
+                          f"section 2: {num(r['stable']) if r['stable'] is not None else 'not judged (shorter than its horizon)'}",
                "verdict": r["stable"] if r["stable"] is not None else r["outcome"] == "walking" and r["in_order"] is True}
               for r in rows if r["scenario"] != "steady"]
     per_state_from = (resolved(R, "no-global-angle").get("global_angle") or {}).get("per_state_from")
@@ -719,7 +785,10 @@ def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
     """The first page: each shipped walker (config `walkers`), its origin, its values by source,
     its function checks and its gait card, from <results>/walkers/<name>/ (rule walker_functions)."""
     rows = []
-    for name, model in pconfig.walkers(cfg).items():
+    shipped = pconfig.walkers(cfg)
+    trees = {name: read_params(R.res / "walkers" / name / "baseline")
+             for name in shipped if (R.res / "walkers" / name / "baseline" / "params.resolved.yaml").is_file()}
+    for name, model in shipped.items():
         d = R.res / "walkers" / name
         fn = validate.load_json(d / "functions.json") if (d / "functions.json").is_file() else None
         params = {}
@@ -732,7 +801,9 @@ def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
             dst = figs.dir / f"walker_{name}_gait.png"
             shutil.copy2(png, dst)
             figs.add(f"walker_{name}_gait", dst)
+        changes = walker_changes(name, model, shipped, trees)
         rows.append({"name": name, "model": model, "description": (params.get("model") or {}).get("description"),
+                     "changes": changes,
                      "trace_every": (params.get("run") or {}).get("trace_every"),
                      "kinds": kinds, "calibrated": kinds.get("calibrated", 0), "nvalues": sum(kinds.values()),
                      "functions": fn, "card": card, "figure": f"walker_{name}_gait"})
@@ -740,7 +811,28 @@ def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
         {k: r[k] for k in ("name", "model", "kinds", "calibrated")} | {
             "baseline": (r["functions"] or {}).get("baseline"), "taga_like": (r["functions"] or {}).get("taga_like"),
             "reasons": (r["functions"] or {}).get("reasons"), "knockouts": (r["functions"] or {}).get("knockouts"),
-            "gait_card": r["card"] or None} for r in rows]})
+            "gait_card": r["card"] or None,
+            "changes": {k: {"from": v["from"], "n": v["n"], "blocks": [[b["block"], b["n"]] for b in v["groups"]]}
+                        for k, v in (r["changes"] or {}).items()}} for r in rows]})
+
+
+# The walker every other one is compared with: Taga 1995 as printed (config `walkers`).
+PAPER = "published"
+
+
+def walker_changes(name: str, model: str, shipped: dict[str, str], trees: dict[str, dict]) -> dict:
+    """What a walker changed from the paper and from the shipped walker its file extends
+    (report/walkerdiff.py), from the resolved parameters of their baseline runs: {"paper" and
+    "parent": {"from", "n", "groups"}} (a key only when both runs exist and differ from the walker)."""
+    if name not in trees:
+        return {}
+    out = {}
+    up = WD.parent(ROOT / model, {n: ROOT / m for n, m in shipped.items()})
+    for key, other in (("paper", PAPER), ("parent", up)):
+        if other and other != name and other in trees and not (key == "parent" and other == PAPER):
+            ch = WD.changes(trees[other], trees[name])
+            out[key] = {"from": other, "n": len(ch), "groups": WD.grouped(ch)}
+    return out
 
 
 def gait_section(R: Results, cfg: dict, figs: Figures) -> Part:
@@ -885,9 +977,14 @@ def build(argv: list[str] | None = None) -> int:
     figs = Figures(out)
     parts = None if a.parts is None else a.parts if a.parts.is_absolute() else ROOT / a.parts
     context, numbers = merge(sections(R, cfg, ref, figs, a.model, parts))
+    card = SC.build(numbers, ref, slope_speeds(R), robustness_edges(R, list((numbers.get("robustness") or {}))),
+                    substeps=(resolved(R, "steady").get("numerics") or {}).get("cpg_substeps"))
+    numbers = {"scorecard": {"rows": card, "tally": SC.tally(card)}} | numbers
+    context.update(scorecard=card, scorecard_tally=SC.tally(card))
     dates = (context["provenance"]["all"] or {}).get("dates")  # of the runs, not of this build
     context.update({"title": "Taga's walker on ODE: chapter 4 of the thesis, rerun", "dates": dates,
-                    "model": a.model, "quick": a.quick, "figs": figs.paths, "num": num, "pct": pct, "reference": ref})
+                    "model": a.model, "quick": a.quick, "figs": figs.paths, "num": num, "pct": pct, "reference": ref,
+                    "wfmt": WD.fmt})
     (out / "index.html").write_text(render(context))
     (out / "numbers.json").write_text(json.dumps(numbers, indent=1, default=str))
     weasyprint.HTML(filename=str(out / "index.html"), base_url=str(out)).write_pdf(str(out / "report.pdf"))

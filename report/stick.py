@@ -84,6 +84,14 @@ def stick_plot(tr: Trace, out: str | Path, every: float, t0: float = 0.0, t1: fl
 SIDE_COLOR = {"r": "tab:blue", "l": "tab:orange"}
 
 
+def scale_bar(ax: plt.Axes, x: float, y: float, length: float = 0.5) -> None:
+    """A bar `length` m long, horizontal and vertical from (x, y), labelled: the figure's scale
+    once its axes are off."""
+    ax.plot([x, x + length], [y, y], color="k", lw=1.4, solid_capstyle="butt")
+    ax.plot([x, x], [y, y + length], color="k", lw=1.4, solid_capstyle="butt")
+    ax.text(x + length / 2, y - 0.03, f"{length:g} m", ha="center", va="top", fontsize=7)
+
+
 def side_of(segment: str) -> str | None:
     """"r" or "l" for a segment of one leg (named r_... or l_...), None for the trunk."""
     return segment[0] if segment[:2] in ("r_", "l_") else None
@@ -155,7 +163,9 @@ def frames_plot(tr: Trace, rows: np.ndarray, out: str | Path, title: str, labels
         ax.text(x0, y0 - 0.06, labels[k], ha="center", va="top", fontsize=7.5,
                 color="tab:red" if marked and marked[k] else "k", weight="bold" if marked and marked[k] else "normal")
     ax.set_aspect("equal")
-    ax.set_xlim(0, ncol * cell)
+    bar = 0.5  # metres, drawn left of the last row (the captions name it)
+    scale_bar(ax, -bar - 0.12, -(nrow - 1) * gap - 0.05, bar)
+    ax.set_xlim(-bar - 0.2, ncol * cell)
     ax.set_ylim(-(nrow - 1) * gap - 0.3, top + 0.08)
     ax.axis("off")
     head = "\n".join(textwrap.wrap(title, width=int(14 * max(4.0, ncol * cell * inch_per_m))))  # about 14 characters an inch

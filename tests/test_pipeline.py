@@ -3,6 +3,7 @@ regression against its baseline, resuming after a kill, bad config, the cluster 
 from __future__ import annotations
 
 import fcntl
+import hashlib
 import json
 import os
 import re
@@ -353,6 +354,34 @@ def test_the_same_results_give_the_same_report(quick, tmp_path):
     assert dry.returncode == 0 and "Nothing to be done" in dry.stdout + dry.stderr, dry.stdout[-3000:]
 
 
+def test_the_scorecard_follows_a_changed_run(quick, tmp_path):
+    """The first page's scorecard is computed from the runs: the same results with the forward
+    push's run made to survive (its summary rewritten, its checksum with it) give that row
+    another verdict, and its cause goes with the fall."""
+    res = tmp_path / "res"
+    shutil.copytree(quick, res, ignore=shutil.ignore_patterns("trace.csv", "report", ".snakemake", ".lock"))
+    for t in quick.glob("runs/*/*/trace.csv"):
+        (res / t.relative_to(quick)).symlink_to(t)
+    def row(d: Path) -> dict:
+        return next(r for r in json.loads((d / "report" / "numbers.json").read_text())["scorecard"]["rows"]
+                    if r["id"] == "push.forward")
+    before = row(quick)
+    assert before["verdict"] is False and "fell" in before["cause"]  # the quick walker falls under 200 N forward
+    s = res / "runs" / "push-forward" / "default" / "summary.json"
+    d = json.loads(s.read_text())
+    d.update(outcome="walking", stable=True, fall=None)
+    s.write_bytes(json.dumps(d).encode())
+    (s.parent / "summary.json.sha256").write_text(f"{hashlib.sha256(s.read_bytes()).hexdigest()}  summary.json\n")
+    py = str(ROOT / ".venv" / "bin" / "python")
+    p = subprocess.run([py, "-m", "report.build", "--results", str(res), "--quick", "--parts", str(res / "report-parts")],
+                       cwd=ROOT, capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr[-3000:]
+    after = row(res)
+    assert after["verdict"] is True and after["cycle"].startswith("walking") and "fell" not in after["cause"]
+    html = (res / "report" / "index.html").read_text()
+    assert html.index('id="scorecard"') < html.index('id="steady"')
+
+
 def test_the_report_shows_no_pipeline_timing_no_issue_numbers_and_its_gait_card(quick):
     html = (quick / "report" / "index.html").read_text()
     for bad in (r"real-time factor", r"us/step", r"\bissue \d", r"\bIssue \d", r"wall time of"):
@@ -364,7 +393,9 @@ def test_the_report_shows_no_pipeline_timing_no_issue_numbers_and_its_gait_card(
     assert n["gait"]["passed"] == card["checks_passed"] and n["gait"]["total"] == card["checks_total"] > 10
     assert "Does it walk like a person?" in html and "figures/gait_card_steady.png" in html
     assert f"{card['checks_passed']} of {card['checks_total']} checks pass" in html
-    assert html.index("Steady walking") < html.index("Does it walk like a person?") < html.index("Robustness")
+    # the gait card is an extension: an appendix after chapter 4's sections, the scorecard first
+    assert html.index("The scorecard") < html.index("Steady walking") < html.index("Robustness") \
+        < html.index("Provenance") < html.index("Does it walk like a person?")
     rec = json.loads((quick / "runs" / "steady" / "default" / "provenance.json").read_text())
     assert n["provenance"]["commit"] == (rec["commit"] or "not recorded") and rec["compiler"] in html
     assert "Built by <code>make report</code>" in html and rec["date"] in html

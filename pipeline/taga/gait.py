@@ -1152,9 +1152,14 @@ def fmt_value(v: Any, band: list | None = None) -> str:
 
 
 def fmt_band(b: list) -> str:
+    """A band's ends at one precision, two significant digits of its width (97 - 116, 1.00 - 1.50);
+    an open band's end to 4 significant digits."""
     lo, hi = b
     if lo is not None and hi is not None:
-        return f"{lo:.4g}" if lo == hi else f"{lo:.4g} - {hi:.4g}"
+        if lo == hi:
+            return f"{lo:.4g}"
+        d = min(3, max(0, 1 - math.floor(math.log10(abs(hi - lo)))))
+        return f"{lo:.{d}f} - {hi:.{d}f}"
     return f">= {lo:.4g}" if lo is not None else f"<= {hi:.4g}"
 
 

@@ -83,6 +83,8 @@ def numbers_measures(n: dict) -> dict:
             m[f"cycle.{k}"] = cy[k]
     for c in n.get("checks") or []:
         m[f"verdict.{c.get('section', '-')}.{_slug(c.get('claim', ''))}"] = c.get("verdict")
+    for r in (n.get("scorecard") or {}).get("rows") or []:  # the first page's verdicts (report/scorecard.py)
+        m[f"scorecard.{r['id']}"] = r.get("verdict")
     return m
 
 
