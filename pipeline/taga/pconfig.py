@@ -175,6 +175,12 @@ def check(c: dict, origin: dict[str, str] | None = None, schema_check: Callable[
     cross_check(c, need)
 
 
+def report_reference_groups() -> set[str]:
+    """The robustness groups report/reference.yaml gives the thesis's and Taga's ranges for."""
+    ref = yaml.safe_load((ROOT / "report" / "reference.yaml").read_text(encoding="utf-8")) or {}
+    return set((ref.get("robustness") or {}))
+
+
 def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     """What the schema cannot say: files that exist, scenarios that exist, a grid's hi > lo and
     its reference inside, limits around their grid, fine <= step, names of other keys."""
@@ -210,8 +216,13 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     for s in c["durations"]:
         scenario(s, "durations")
     rb = c["robustness"]
+    rows = report_reference_groups()
     for g, s in rb["groups"].items():
         scenario(s, f"robustness.groups.{g}")
+        # the report compares each group with the thesis's and Taga's range: without its row it
+        # would fail at the end of a full pipeline, so say it now
+        need(g in rows, f"robustness.groups.{g}: no row '{g}' under robustness: in report/reference.yaml (the thesis's "
+                        f"and Taga's ranges the report compares with; rows: {', '.join(sorted(rows))})")
     grid_ok(rb["coarse"], "robustness.coarse", rb["reference"], "its reference")
     need(rb["fine"] <= rb["coarse"]["step"], "robustness.fine: between 0 and the coarse step")
     around(rb["limit"], rb["coarse"], "robustness.limit", "the coarse scan (where a range that reaches the scan's end stops)")
