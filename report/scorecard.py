@@ -123,7 +123,7 @@ def robustness_rows(n: dict, ref: dict, edges: dict[str, list[dict]] | None = No
             conf = stab.get(f"robustness.{g}") or {}
             past = ", ".join(f"at x{p['value']:.2f} it {p['outcome']} {p['after']:.1f} s after the change"
                              for p in (edges or {}).get(g, []) if p.get("after") is not None)
-            cause = (f"ours ends inside {' and '.join(short)}"
+            cause = (("it holds the thesis's range; " if holds else "") + f"ours ends inside {' and '.join(short)}"
                      + (f"; just past its edge {past}" if past else "")
                      + ("" if conf.get("held", True) else "; its edge not confirmed by the long run")
                      + "; which parameter of the group binds is the sensitivity's (the adaptability section)")
@@ -150,17 +150,27 @@ def speed_F_row(n: dict) -> Row:
                cause if pts else "no stable point", "#robustness")
 
 
+# The slope each way a walker must walk for "walks up and down slopes" (choice, degrees).
+SLOPE_DEG = 1.0
+# What an independent simulation of Taga's printed model found (params/sources/PUBLISHED.md 5.1).
+PRINTED_SLOPES = ("an independent simulation of the printed model also falls beyond about half a degree uphill and "
+                  "one to two degrees downhill (PUBLISHED.md 5.1)")
+PRINTED_PUSH = ("an independent simulation of the printed model also falls under 200 N at almost every phase, its "
+                "fatal pushes a few tens of newtons to about 100 N (PUBLISHED.md 5.1)")
+
+
 def slope_rows(n: dict, speeds: dict[str, list[tuple[float, float]]], atlas_cause: str) -> list[Row]:
     lim = n.get("slopes_deg") or {}
     out = []
     for kind in ("progressive", "sudden"):
         up, down = lim.get(f"{kind}-up"), lim.get(f"{kind}-down")
-        holds = None if up is None or down is None else up > 0.05 and down < -0.05
+        holds = None if up is None or down is None else up >= SLOPE_DEG - 1e-6 and down <= -SLOPE_DEG + 1e-6
         out.append(row(f"slopes.{kind}", f"walks up and down {kind} slopes", "thesis 4.2.%d; Taga II" % (1 if kind == "progressive" else 2),
                        "walks (limits in Figs. 4.9-4.12, not in its text)", "walks on slopes (Part II)",
                        f"up to {_f(up, '{:+.1f}')} deg, down to {_f(down, '{:+.1f}')} deg", "-", holds,
-                       "walks at a slope both ways, the limits measured by the sweep",
-                       "" if holds is not False else atlas_cause or "cause open (the adaptability section)", "#slopes"))
+                       f"walks at {SLOPE_DEG:g} degree up and down (choice: the thesis's figures draw several slopes "
+                       "each way, their values not in its text)",
+                       "" if holds is not False else atlas_cause or PRINTED_SLOPES, "#slopes"))
     pts = speeds.get("up", []) + speeds.get("down", [])
     if pts:
         level = [v for s, v in pts if abs(s) < 1e-9]
@@ -202,7 +212,7 @@ def push_rows(n: dict, atlas_cause: str) -> list[Row]:
         if not all_ok:
             cause = (f"the smallest fatal push is {_f(fw.get('smallest_fatal'), '{:g}')} N forward, "
                      f"{_f(bw.get('smallest_fatal'), '{:g}')} N backward (push map); "
-                     + (atlas_cause or "an independent simulation of the printed model also falls (PUBLISHED.md 5.1)"))
+                     + (atlas_cause or PRINTED_PUSH))
         out.append(row("push.map", "200 N for 0.1 s at the HAT, forward and backward, survived at every phase",
                        "thesis 4.4.1; Taga II", "survived (one phase, Fig. 4.16)", "robust against mechanical perturbations",
                        f"forward {fw.get('verdict_survived', '-')} of {fw.get('verdict_phases', '-')} phases, backward "

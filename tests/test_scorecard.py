@@ -63,7 +63,7 @@ def test_a_walker_that_does_what_the_thesis_says_holds_every_row_it_is_judged_on
     ("robustness.feedback", lambda n: n["robustness"]["feedback"].update(range=[0.9, 1.2]), "thesis's low end x0.80"),
     ("per_state", lambda n: n["global_angle_variants"][1].update(outcome="fell", stable=False), "cycle too"),
     ("gravity", lambda n: n["gravity"].update(decrease=9.7), "0.25"),
-    ("slopes.sudden", lambda n: n["slopes_deg"].update({"sudden-up": 0.0}), "adaptability"),
+    ("slopes.sudden", lambda n: n["slopes_deg"].update({"sudden-up": 0.5}), "PUBLISHED.md 5.1"),
     ("steady", lambda n: n["steady"].update(outcome="fell"), "fell"),
 ])
 def test_one_changed_result_changes_its_verdict_and_names_a_cause(rid, change, cause_has):
