@@ -317,15 +317,22 @@ def timestep_rows(n: dict) -> list[Row]:
     byf = n.get("timestep_cycle_by_filter") or {}
     if byf:
         total = {m: sum(1 for r in n.get("timestep_cycle") or [] if r["filter"] == m) for m in byf}
-        sensed = len(byf.get("sensed") or [])
-        bodies = len(byf.get("bodies") or [])
-        out.append(row("filter", "the 0.9/0.1 filter of eq. 3.2 on the angular velocities", "thesis 3.6.1 (eq. 3.2)",
-                       "on the bodies' rates, needed against explosions", "-",
-                       "; ".join(f"{m}: stable at {len(v)} of {total[m]}" for m, v in byf.items()), "-",
-                       None, "not a claim the thesis quantifies: the modes are compared",
-                       ("on the bodies' rates (the thesis's literal reading) it is stable at no step; on the sensed rates "
-                        f"at {sensed} of {total.get('sensed')}") if total.get("bodies") and bodies == 0 and sensed else "",
-                       "#timestep"))
+        k = {m: len(v or []) for m, v in byf.items()}
+        best = max((m for m in byf if m != "off"), key=lambda m: k[m], default=None)
+        # thesis 3.6.1: "It is possible to generate steady walking without this correction.
+        # Nevertheless, stability increases in general when it is included."
+        ok = None if "off" not in byf or best is None else k["off"] > 0 and k[best] > k["off"]
+        cause = ""
+        if ok is False:
+            cause = (f"unfiltered it is stable at {k['off']} of {total['off']} steps, filtered at most {k[best]} "
+                     f"({best}): the filter adds no stability to this double-precision walker")
+            if "bodies" in byf and total.get("bodies") and k["bodies"] == 0:
+                cause += "; on the bodies' own rates (the thesis's literal reading) it is stable at none"
+        out.append(row("filter", "walking without eq. 3.2's 0.9/0.1 filter is possible; with it stability increases",
+                       "thesis 3.6.1 (eq. 3.2)", "yes, both", "-",
+                       "; ".join(f"{m}: stable at {k[m]} of {total[m]}" for m in byf), "-", ok,
+                       "unfiltered it walks at some step, and a filtered mode is stable at more steps (from the cycle)",
+                       cause, "#timestep"))
     return out
 
 

@@ -141,3 +141,13 @@ def test_a_walkers_parent_is_the_nearest_shipped_walker_it_extends(tmp_path):
     assert WD.parent(tmp_path / "mine.yaml", shipped) == "thesis"
     assert WD.parent(tmp_path / "thesis.yaml", shipped) == "paper"  # through a file that is not shipped
     assert WD.parent(tmp_path / "paper.yaml", shipped) is None
+
+
+def test_the_filter_row_compares_the_modes_from_the_cycle():
+    n = numbers()
+    n["timestep_cycle"] = [{"filter": m, "dt": dt} for m in ("sensed", "off", "bodies") for dt in (1e-4, 1e-3)]
+    n["timestep_cycle_by_filter"] = {"sensed": [1e-4, 1e-3], "off": [1e-4], "bodies": []}
+    assert by_id(SC.build(n, REF))["filter"]["verdict"] is True  # walks unfiltered, and more steps filtered
+    n["timestep_cycle_by_filter"]["off"] = [1e-4, 1e-3]
+    r = by_id(SC.build(n, REF))["filter"]
+    assert r["verdict"] is False and "adds no stability" in r["cause"] and "stable at none" in r["cause"]
