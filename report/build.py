@@ -812,7 +812,8 @@ def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
             "baseline": (r["functions"] or {}).get("baseline"), "taga_like": (r["functions"] or {}).get("taga_like"),
             "reasons": (r["functions"] or {}).get("reasons"), "knockouts": (r["functions"] or {}).get("knockouts"),
             "gait_card": r["card"] or None,
-            "changes": {k: {"from": v["from"], "n": v["n"], "blocks": [[b["block"], b["n"]] for b in v["groups"]]}
+            "changes": {k: {"from": v["from"], "n": v["n"], "blocks": [[b["block"], b["n"]] for b in v["groups"]],
+                            "words": v["words"]}
                         for k, v in (r["changes"] or {}).items()}} for r in rows]})
 
 
@@ -830,8 +831,9 @@ def walker_changes(name: str, model: str, shipped: dict[str, str], trees: dict[s
     up = WD.parent(ROOT / model, {n: ROOT / m for n, m in shipped.items()})
     for key, other in (("paper", PAPER), ("parent", up)):
         if other and other != name and other in trees and not (key == "parent" and other == PAPER):
-            ch = WD.changes(trees[other], trees[name])
-            out[key] = {"from": other, "n": len(ch), "groups": WD.grouped(ch)}
+            ch = WD.compact(WD.changes(trees[other], trees[name]))
+            out[key] = {"from": other, "n": sum(c["n"] for c in ch), "groups": WD.grouped(ch),
+                        "words": [WD.words(c) for c in ch]}
     return out
 
 

@@ -35,20 +35,22 @@ def flatten(tree: Any, prefix: str = "") -> dict[str, Any]:
 
 
 def source_of(tree: Any, path: str) -> str | None:
-    """The source text the file gives for a path: the `source` table beside its value."""
-    node, parts = tree, path.split(".")
-    for p in parts[:-1]:
-        if isinstance(node, list):
-            node = node[int(p)] if p.isdigit() and int(p) < len(node) else None
-        elif isinstance(node, dict):
+    """The source text the file gives for a path: the `source` table nearest above its value that
+    names the next part of the path (world.ground.source.mu; neurons.source.tau for neurons.tau.3)."""
+    node, parts, found = tree, path.split("."), None
+    for i, p in enumerate(parts):
+        if isinstance(node, dict):
+            src = node.get("source")
+            if isinstance(src, dict) and isinstance(src.get(p), str):
+                found = src[p]
+            elif isinstance(src, str) and i == len(parts) - 1:
+                found = src
             node = node.get(p)
-        if node is None:
-            return None
-    src = node.get("source") if isinstance(node, dict) else None
-    if isinstance(src, dict):
-        v = src.get(parts[-1])
-        return v if isinstance(v, str) else None
-    return src if isinstance(src, str) else None
+        elif isinstance(node, list) and p.isdigit() and int(p) < len(node):
+            node = node[int(p)]
+        else:
+            break
+    return found
 
 
 def fmt(v: Any) -> str:
@@ -77,6 +79,36 @@ def changes(base: dict, walker: dict) -> list[dict]:
         # one line for a left/right pair changed alike; a side changed alone keeps its own path
         out += [dict(cs[0], path=path)] if len(cs) == 2 and SIDE.search(cs[0]["path"]) else cs
     return sorted(out, key=lambda c: c["path"])
+
+
+INDEX = re.compile(r"\.(\d+)(?=\.|$)")
+
+
+def compact(ch: list[dict]) -> list[dict]:
+    """The changes in few words: the entries of one list (neurons.tau.0 .. .13) changed by one
+    factor, or to one value, are one line `neurons.tau.*` with "x1.04" or the value, and `n`."""
+    groups: dict[tuple, list[dict]] = {}
+    for c in ch:
+        was, now = c["was"], c["now"]
+        num = isinstance(was, (int, float)) and isinstance(now, (int, float)) and not isinstance(was, bool) and was
+        how = ("x", round(now / was, 3)) if num else ("=", repr(now))
+        groups.setdefault((INDEX.sub(".*", c["path"]), how), []).append(c)
+    out = []
+    for (path, how), cs in groups.items():
+        if len(cs) == 1:
+            out.append(dict(cs[0], n=1, factor=None))
+        else:
+            out.append({"path": path, "was": cs[0]["was"], "now": cs[0]["now"], "source": cs[0]["source"], "n": len(cs),
+                        "factor": how[1] if how[0] == "x" else None})
+    return sorted(out, key=lambda c: c["path"])
+
+
+def words(c: dict) -> str:
+    """One compacted change in words: `world.ground.mu 1 -> 2`, `neurons.tau.* (14) x1.04`."""
+    if c.get("n", 1) > 1 and c.get("factor") is not None:
+        return f"{c['path']} ({c['n']}) x{c['factor']:g}"
+    many = f" ({c['n']})" if c.get("n", 1) > 1 else ""
+    return f"{c['path']}{many} {fmt(c['was'])} -> {fmt(c['now'])}"
 
 
 def block(path: str) -> str:

@@ -151,3 +151,25 @@ def test_the_filter_row_compares_the_modes_from_the_cycle():
     n["timestep_cycle_by_filter"]["off"] = [1e-4, 1e-3]
     r = by_id(SC.build(n, REF))["filter"]
     assert r["verdict"] is False and "adds no stability" in r["cause"] and "stable at none" in r["cause"]
+
+
+def test_the_first_page_lists_each_walkers_changes_from_its_runs(tmp_path, taga):
+    """The walkers section reads the walkers' baseline runs (resolved parameters) and says what
+    the corrected published walker changed from the paper: Taga's time constants x1.04."""
+    import subprocess
+
+    from report import build
+    cfg = {"walkers": {"published": "params/models/taga1995-published.yaml",
+                       "published-corrected": "params/models/taga1995-published-corrected.yaml"}}
+    for name, model in cfg["walkers"].items():
+        d = tmp_path / "walkers" / name / "baseline"
+        d.mkdir(parents=True)
+        p = subprocess.run([str(taga), "resolve", model], cwd=Path(__file__).resolve().parents[1], capture_output=True,
+                           text=True, timeout=60, check=True)
+        (d / "params.resolved.yaml").write_text(p.stdout)
+    part = build.walkers_section(build.Results(tmp_path), cfg, build.Figures(tmp_path / "report"))
+    rows = {r["name"]: r for r in part.context["walker_rows"]}
+    c = rows["published-corrected"]["changes"]["paper"]
+    assert c["from"] == "published" and c["n"] == 28
+    assert c["words"] == ["neurons.tau.* (14) x1.04", "neurons.tau_prime.* (14) x1.04"]
+    assert rows["published"]["changes"] == {}
