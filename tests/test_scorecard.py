@@ -4,12 +4,13 @@ its curve's shape, and the walkers' changes are computed from their resolved par
 from __future__ import annotations
 
 import copy
+import subprocess
 from pathlib import Path
 
 import pytest
 import yaml
 
-from report import scorecard as SC, walkerdiff as WD
+from report import build, scorecard as SC, walkerdiff as WD
 
 REF = yaml.safe_load((Path(__file__).resolve().parents[1] / "report" / "reference.yaml").read_text())
 
@@ -156,9 +157,6 @@ def test_the_filter_row_compares_the_modes_from_the_cycle():
 def test_the_first_page_lists_each_walkers_changes_from_its_runs(tmp_path, taga):
     """The walkers section reads the walkers' baseline runs (resolved parameters) and says what
     the corrected published walker changed from the paper: Taga's time constants x1.04."""
-    import subprocess
-
-    from report import build
     cfg = {"walkers": {"published": "params/models/taga1995-published.yaml",
                        "published-corrected": "params/models/taga1995-published-corrected.yaml"}}
     for name, model in cfg["walkers"].items():
