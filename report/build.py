@@ -475,32 +475,45 @@ def strip_window(s: dict, f: tuple[float, float] | None, end: float) -> tuple[fl
 def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part:
     """The response figures of the traced runs (sections 3 to 5): the change, Phi and dPhi/dt
     over the run, a strip of walkers around the change, and the run's animation (player.py)."""
-    scenes, strips, outcomes = {}, {}, {}
-    for scen, keys in cfg["traced"].items():
-        for key in keys:
-            if key == "*":
-                continue
-            s, tr = R.run(scen, key), R.trace(scen, key)
-            if not s or tr is None or scen in ("steady",):
-                continue
-            f = fired(s)
-            extra, label, scale = None, "", 1.0
-            if scen.startswith("slope"):
-                extra, label, scale = "sched_slope", "slope (degrees)", 180 / math.pi
-            elif scen.startswith("gravity"):
-                extra, label = "sched_gravity", "g (m/s^2)"
-            title = f"{response_title(R, scen, key)}: {s.get('outcome')}"
-            end = float(tr.t[-1])
-            figs.add(f"resp_{scen}", F.response(tr, figs.dir / f"resp_{scen}.png", title, 0.0, end, None, f,
-                                                extra if tr.has(extra or "") else None, label, scale))
-            t0, t1, step = strip_window(s, f, end)
-            figs.add(f"strip_{scen}", strip_plot(tr, t0, t1, step, figs.dir / f"strip_{scen}.png",
-                                                 f"{response_title(R, scen, key)}: a walker every {step:g} s "
-                                                 f"(times within the change in red)", mark=f))
-            strips[scen] = {"from": t0, "to": t1, "every": step}
-            scenes[scen] = P.scene(tr, title, f)
-            outcomes[scen] = outcome_text(s, f)
-    return Part(context={"scenes": scenes, "strips": strips, "outcomes": outcomes})
+    scenes, strips, outcomes, edges = {}, {}, {}, {}
+    todo = [(scen, scen, key, "") for scen, keys in cfg["traced"].items() for key in keys if key != "*" and scen != "steady"]
+    for kind, name in pconfig.illustrated(cfg):  # a sweep's edge: the last surviving run, the first failure
+        final = R.sweep(kind, name)
+        runs = pconfig.illustrate_runs(cfg, kind, name, final) if final else []
+        scen = pconfig.sweep_runs(cfg, kind, name, [0.0])[0].split("/")[1]
+        edges[scen] = []
+        for run, which in zip(runs, ("last", "fail")):
+            key = run.split("/")[2]
+            label = "the last run that survives" if which == "last" else "the first run that falls"
+            todo.append((f"{scen}--{which}", scen, key, label))
+            edges[scen].append({"id": f"{scen}--{which}", "label": label})
+    for fid, scen, key, label in todo:
+        s, tr = R.run(scen, key), R.trace(scen, key)
+        if not s or tr is None:
+            continue
+        f = fired(s)
+        extra, ylabel, scale = None, "", 1.0
+        if scen.startswith("slope"):
+            extra, ylabel, scale = "sched_slope", "slope (degrees)", 180 / math.pi
+        elif scen.startswith("gravity"):
+            extra, ylabel = "sched_gravity", "g (m/s^2)"
+        head = f"{label[0].upper()}{label[1:]}: " if label else ""
+        title = f"{head}{response_title(R, scen, key)}: {s.get('outcome')}"
+        end = float(tr.t[-1])
+        png = fid
+        figs.add(f"resp_{fid}", F.response(tr, figs.dir / f"resp_{png}.png", title, 0.0, end, None, f,
+                                           extra if tr.has(extra or "") else None, ylabel, scale))
+        t0, t1, step = strip_window(s, f, end)
+        figs.add(f"strip_{fid}", strip_plot(tr, t0, t1, step, figs.dir / f"strip_{png}.png",
+                                            f"{head}{response_title(R, scen, key)}: a walker every {step:g} s "
+                                            f"(times within the change in red)", mark=f))
+        strips[fid] = {"from": t0, "to": t1, "every": step}
+        scenes[fid] = P.scene(tr, title, f)
+        outcomes[fid] = outcome_text(s, f)
+        for e in edges.get(scen, []):
+            if e["id"] == fid:
+                e["change"] = describe_change(R, scen, key)
+    return Part(context={"scenes": scenes, "strips": strips, "outcomes": outcomes, "edges": edges})
 
 
 def outcome_text(s: dict, f: tuple[float, float] | None) -> str:

@@ -30,8 +30,9 @@ def test_prefix_key_drops_only_the_scheduled_change():
     assert pconfig.prefix_state(nocycle, "gravity-increase", "value=11.81") == ["R/prefix/gravity-increase/default.state"]
     assert pconfig.prefix_key(c, "timestep", "dt=0.0005+gravity=world") is None  # no scheduled change
     assert pconfig.prefix_key(c, "steady", "default") is None
-    traced = next(k for k in c["traced"]["slope-progressive-up"])
-    assert pconfig.prefix_key(c, "slope-progressive-up", traced) is None  # its trace starts at t = 0
+    traced = next(k for k in c["traced"]["push-forward"])
+    assert pconfig.prefix_key(c, "push-forward", traced) is None  # its trace starts at t = 0
+    assert pconfig.prefix_key(c, "slope-progressive-up", "trace=0.01+value=0.0174533") is None  # an illustration
     assert pconfig.prefix_key(cfg(prefixes=False), "robustness-feedback", "factor=0.8") is None
 
 
@@ -121,3 +122,40 @@ def test_one_rule_pair_steps_every_sweep_of_the_plan_each_with_its_kinds_argumen
             else:
                 assert a["fine"] == section["fine"]
     assert joints.KIND in pconfig.SWEEP_KINDS and "pushmap" not in pconfig.SWEEP_KINDS  # the push map has its own rules
+
+
+def test_a_sweeps_illustration_is_its_last_surviving_run_and_first_failure_traced():
+    """Config `illustrate`: the report draws a slope or gravity sweep by the last run inside the
+    stable range on its swept side and the first failing run beyond it, each again with a trace
+    (batch step edge.KIND.NAME, known once the sweep's range is)."""
+    c = cfg()
+    up = {"reference": 9.81, "containing_reference": [9.81, 13.31],
+          "points": [{"value": v, "stable": ok} for v, ok in [(9.81, True), (11.81, True), (13.31, True), (13.81, False),
+                                                              (14.81, True), (15.81, False)]]}
+    assert [p["value"] for p in pconfig.edge_pair(up)] == [13.31, 13.81]  # not the stable 14.81 past the edge
+    down = {"reference": 9.81, "containing_reference": [9.31, 9.81],
+            "points": [{"value": v, "stable": ok} for v, ok in [(7.81, False), (8.81, False), (9.31, True), (9.81, True)]]}
+    assert [p["value"] for p in pconfig.edge_pair(down)] == [9.31, 8.81]
+    end = dict(up, points=[p for p in up["points"] if p["value"] <= 13.31])  # the scan ends stable: no failure to draw
+    assert [p["value"] for p in pconfig.edge_pair(end)] == [13.31]
+    runs = pconfig.illustrate_runs(c, "gravity", "increase", up)
+    assert runs == ["runs/gravity-increase/trace=0.01+value=13.31", "runs/gravity-increase/trace=0.01+value=13.81"]
+    for r in runs:  # traced, from t = 0 (a trace starts there), and no end state for a confirmation
+        _, sc, key = r.split("/")
+        assert pconfig.traced(c, sc, key) and pconfig.prefix_state(c, sc, key) == [] and pconfig.end_state(c, sc, key) == []
+    step = batch.step_runs(c, "edge.gravity.increase", lambda k, n, s: up)
+    assert [r for r, _ in step] == runs and {b for _, b in step} <= {"edge.gravity.increase.0", "edge.gravity.increase.1"}
+    assert batch.checkpoints_read("edge.gravity.increase.0") == [("gravity", "increase", "coarse"), ("gravity", "increase", "range")]
+    assert pconfig.target_problem(c, "batches/edge.gravity.increase.0.json") is None
+    assert pconfig.target_problem(c, "batches/edge.gravity.nothing.0.json")
+
+
+def test_an_illustration_of_no_such_sweep_is_refused_at_load():
+    c = cfg()
+    c["illustrate"] = ["slopes/sideways"]
+    try:
+        pconfig.check(c)
+    except pconfig.ConfigError as e:
+        assert "illustrate: 'slopes/sideways' is not a sweep of this config" in str(e)
+    else:
+        raise AssertionError("accepted")

@@ -9,6 +9,7 @@ traced:
   timestep: ["*"]
   timestep-cycle: ["*"]
   push-forward: [default]
+illustrate: [gravity/increase]
 # the pipeline's wiring on the corrected thesis walker, which converges by 15 s (the report's
 # walker converges at 18.9 s)
 model: params/models/taga1995-thesis-corrected.yaml

@@ -122,11 +122,10 @@ traced:
   no-global-angle: [default]
   states-without-phi-cycle: [default]
   no-global-angle-cycle: [default]
-  slope-progressive-up: [value=0.0349066]
-  slope-sudden-up: [value=0.0349066]
-  gravity-increase: [default]
-  gravity-decrease: [default]
 trace_every: 0.01
+# The sweeps whose figures show their edge: the last run that survives beside the first that falls,
+# each again with a trace (thesis Figs. 4.8-4.15: slopes and gravity), labelled in the report.
+illustrate: [slopes/progressive-up, slopes/sudden-up, gravity/increase, gravity/decrease]
 
 # The gait card of the report's "Does it walk like a person?" (pipeline/taga/gait.py, rule gait):
 # the steady walk for `duration` s, traced every `trace_every` s (the card's 20 ms force

@@ -6,7 +6,7 @@
 # (reportplan.report_code), and take their hash as a param: a change to any rebuilds the report.
 rule report_part:
     input:
-        lambda w: reportplan.part_inputs(CFG, w.part),
+        lambda w: reportplan.part_inputs(CFG, w.part, _read),
         code=reportplan.report_code(CFG),
     output: f"{RES}/report-parts/{{part}}.json"
     params:

@@ -133,6 +133,11 @@ properties:
     description: "scenario -> the run keys whose trace is written (\"*\": every key)"
     additionalProperties: {type: array, maxItems: 256, items: {type: string, minLength: 1}}
   trace_every: {$ref: "#/$defs/interval"}
+  illustrate:
+    type: array
+    description: "the slope and gravity sweeps the report illustrates by their last surviving run and first failure (kind/name)"
+    maxItems: 16
+    items: {type: string, pattern: "^(slopes|gravity)/[A-Za-z0-9_-]+$"}
   gait:
     type: object
     description: "{scenario, duration, trace_every}: the gait card's run"

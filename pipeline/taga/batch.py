@@ -27,7 +27,8 @@ Step names: `coarse.KIND.NAME`, `fine.KIND.NAME`, `dense.robustness-cvode.NAME` 
 robustness, slopes, gravity, robustness-cvode, robustness-joints), `single`, `traced`, `timestep`,
 `integrators`, `joints` (the steady walk with the thesis's joints, pipeline/taga/joints.py),
 `pushbase` (the unpushed walk of the push-phase map), `coarse.pushmap.map` (its grid, known once
-the phases are). `fine.KIND.NAME` names no batch: a sweep's search after its coarse grid runs in
+the phases are), `edge.KIND.NAME` (a slope or gravity sweep's last surviving run and first
+failure again with a trace, known once its range is: config `illustrate`). `fine.KIND.NAME` names no batch: a sweep's search after its coarse grid runs in
 search jobs (pipeline/taga/search.py, rule sweep_search), one per bisection or extension, whose
 results list the runs they made.
 """
@@ -138,6 +139,8 @@ def step_runs(cfg: dict, step: str, read: Reader) -> list[tuple[str, str]]:
         runs = list(dict.fromkeys(pushmap.coarse_runs(cfg, read("pushmap", kind[2], "phases"))))
     elif kind[0] == "dense" and len(kind) == 3 and kind[1] == "robustness-cvode":
         runs = list(dict.fromkeys(dense_runs(cfg, kind[2], read)))
+    elif kind[0] == "edge" and len(kind) == 3:  # a sweep's illustration: its edge pair, traced
+        runs = list(dict.fromkeys(pconfig.illustrate_runs(cfg, kind[1], kind[2], read(kind[1], kind[2], "range"))))
     else:
         raise ValueError(f"batch: unknown step {step!r}")
     owner.update(_deal(step, [r for r in runs if r not in owner], cfg))
@@ -209,7 +212,7 @@ def checkpoints_read(batch: str) -> list[tuple[str, str, str]]:
     kind = step.split(".")
     if kind[:2] == ["coarse", "pushmap"]:
         return [("pushmap", kind[2], "phases")]
-    if kind[0] == "dense":
+    if kind[0] in ("dense", "edge"):
         return [(kind[1], kind[2], "coarse"), (kind[1], kind[2], "range")]
     return []
 

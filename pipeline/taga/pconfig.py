@@ -213,6 +213,10 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
         need((ROOT / f).is_file(), f"walkers.{k}: {f!r} is not a model file")
     for s in c["traced"]:
         scenario(s, "traced")
+    sweeps_named = {(k, n) for k in ("slopes", "gravity") for n in c[k]["sweeps"]}
+    for x in c.get("illustrate") or []:
+        need(tuple(x.split("/", 1)) in sweeps_named, f"illustrate: {x!r} is not a sweep of this config "
+                                                     f"(known: {', '.join(sorted('/'.join(k) for k in sweeps_named))})")
     for s in c["durations"]:
         scenario(s, "durations")
     rb = c["robustness"]
@@ -304,6 +308,8 @@ def target_problem(c: dict, rel: str) -> str | None:
             ok = (step[1], step[2]) in sw
         elif len(step) == 3 and step[0] == "dense" and step[1] == "robustness-cvode":
             ok = step[2] in (c["integrators"].get("robustness_groups") or [])
+        elif len(step) == 3 and step[0] == "edge":
+            ok = (step[1], step[2]) in illustrated(c)
         else:
             ok = False
         return None if ok else f"no step {m['batch']} in this configuration"
@@ -438,6 +444,34 @@ def edge_values(points: list[dict]) -> list[float]:
     return sorted(out)
 
 
+def illustrated(c: dict) -> list[tuple[str, str]]:
+    """(kind, name) of the sweeps the report illustrates by their edge (config `illustrate`)."""
+    return [tuple(x.split("/", 1)) for x in c.get("illustrate") or []]  # type: ignore[misc]
+
+
+def edge_pair(final: dict) -> list[dict]:
+    """A sweep's last surviving point on its swept side (the far end of the stable range that
+    holds the reference) and the first failing point beyond it, in that order (the failure
+    missing where the scan ends stable)."""
+    iv, pts = final.get("containing_reference"), sorted(final.get("points") or [], key=lambda p: p["value"])
+    if not iv or not pts:
+        return []
+    ref = final.get("reference")
+    ref = float(ref) if ref is not None else (iv[0] + iv[1]) / 2
+    up = pts[-1]["value"] - ref >= ref - pts[0]["value"]
+    far = iv[1] if up else iv[0]
+    last = [p for p in pts if abs(p["value"] - far) <= 1e-12 and p["stable"]]
+    beyond = [p for p in (pts if up else pts[::-1]) if (p["value"] > far if up else p["value"] < far) and not p["stable"]]
+    return last[:1] + beyond[:1]
+
+
+def illustrate_runs(c: dict, kind: str, name: str, final: dict) -> list[str]:
+    """The traced runs that illustrate a sweep: its edge pair (edge_pair), each again with a
+    trace (axis `trace`, the config's trace_every), so the report draws the last surviving run
+    beside the first failure."""
+    return sweep_runs(c, kind, name, [p["value"] for p in edge_pair(final)], trace=str(c["trace_every"]))
+
+
 def robustness_cvode_dense(c: dict, group: str, final: dict) -> list[str]:
     """The dense-solver runs that check the diagonal CVODE sweep's verdicts at its edges."""
     return sweep_runs(c, "robustness-cvode-dense", group, edge_values(final["points"]))
@@ -482,8 +516,10 @@ def traced_runs(c: dict) -> list[str]:
 
 
 def traced(c: dict, scenario: str, key: str) -> bool:
+    """Whether a run writes trace.csv: config `traced`, the gait card's run, and every run whose
+    key sets its trace interval (axis `trace`: a sweep's illustration, illustrate_runs)."""
     keys = c["traced"].get(scenario) or []
-    return key in keys or "*" in keys or f"runs/{scenario}/{key}" == gait_run(c)
+    return key in keys or "*" in keys or f"runs/{scenario}/{key}" == gait_run(c) or "trace=" in key
 
 
 def trace_every(c: dict, scenario: str, key: str) -> str:
@@ -568,7 +604,7 @@ def end_state(c: dict, scenario: str, key: str) -> list[str]:
     a confirmed sweep (a scheduled axis, no JUDGED one) that integrates its rhythm by Euler (a
     CVODE state holds the solver's whole history), with prefixes on. The file is an accelerator,
     never an input: without it the long run starts from the prefix, or from t = 0, the same run."""
-    if not c.get("prefixes", True) or scenario not in confirmed_scenarios(c):
+    if not c.get("prefixes", True) or scenario not in confirmed_scenarios(c) or traced(c, scenario, key):
         return []
     over = naming.decode(key)
     paths = {c["axes"][k]: v for k, v in over.items()}

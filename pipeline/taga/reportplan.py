@@ -92,11 +92,15 @@ def gait_stamp() -> str:
 PARTS = ("steady", "responses", "timestep")
 
 
-def part_inputs(cfg: dict, part: str) -> list[str]:
+def part_inputs(cfg: dict, part: str, read: batch.Reader | None = None) -> list[str]:
+    """The batches a figure section reads; `read` (a checkpoint reader) for the responses' sweep
+    illustrations (batch step edge.KIND.NAME), which are known once their sweep's range is."""
     if part == "steady":
         return batch.manifests_of(cfg, ["runs/steady/default"])
     if part == "responses":
-        return batch.manifests_of(cfg, pconfig.traced_runs(cfg))
+        edges = [f"edge.{k}.{n}" for k, n in pconfig.illustrated(cfg)] if read is not None else []
+        return batch.manifests_of(cfg, pconfig.traced_runs(cfg)) + batch.manifests(cfg, edges, read) if edges else \
+            batch.manifests_of(cfg, pconfig.traced_runs(cfg))
     if part == "timestep":
         return batch.manifests_of(cfg, pconfig.timestep_runs(cfg))
     raise ValueError(f"report: unknown part {part!r} (known: {', '.join(PARTS)})")
