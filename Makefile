@@ -66,7 +66,8 @@ LIB_OBJ := $(LIB_SRC:c/%.c=$(BUILD)/obj/%.o)
 TEST_OBJ := $(TEST_SRC:tests/c/%.c=$(BUILD)/obj/tests/%.o)
 DEPS_STAMP := $(BUILD)/.deps-system
 
-.PHONY: lock functions lint all build deps deps-system deps-python test test-fast test-c asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
+.PHONY: lock functions lint all build deps deps-system deps-python test test-fast test-c asan fuzz clean help calibrate stick gait bench report regress unlock bench-report \
+        params-doc
 
 all: build
 
@@ -80,6 +81,8 @@ help:
 	@echo "make test-c     the C unit tests alone (build/test_units)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python,"
 	@echo "                its imports layered and without cycles (lint-imports, pyproject.toml)"
+	@echo "                and params/REFERENCE.md against the binary's output"
+	@echo "make params-doc  write params/REFERENCE.md, every parameter key, from the reader's own tables"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader, then on state files, for FUZZ_S"
 	@echo "                seconds each (tests/fuzz)"
@@ -214,8 +217,16 @@ PY_SOURCES := pipeline report tests bench
 lint: deps
 	$(MAKE) BUILD=build/lint OPT="-O1 -fanalyzer" build/lint/taga
 	$(PY) tests/lint/cycles.py build/lint/obj
+	@build/lint/taga params-reference | diff -u $(PARAMS_DOC) - > build/lint/params-doc.diff || \
+	  { cat build/lint/params-doc.diff; echo "make lint: $(PARAMS_DOC) is not what the reader's tables give: make params-doc" >&2; exit 1; }
 	$(VENV)/bin/ruff check $(PY_SOURCES)
 	$(VENV)/bin/lint-imports --no-cache
+
+# The parameter-file reference, written by the binary from the reader's own tables (c/paramsdoc.c);
+# `make lint` fails when the checked-in file differs from what the binary prints.
+PARAMS_DOC := params/REFERENCE.md
+params-doc: build
+	$(BUILD)/taga params-reference > $(PARAMS_DOC).part && mv $(PARAMS_DOC).part $(PARAMS_DOC)
 
 asan: deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g" SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \

@@ -22,6 +22,7 @@
 #include "outcheck.h"
 #include "output.h"
 #include "params.h"
+#include "paramsdoc.h"
 #include "schedule.h"
 #include "sim.h"
 #include "snapshot.h"
@@ -40,6 +41,7 @@ static const char *USAGE =
     "                            --out DIR [--quiet]\n"
     "       taga check FILE... [--set PATH=VALUE]... [--sources]\n"
     "       taga resolve FILE... [--set PATH=VALUE]... [--hash | --numbers | --hash-each LINES]\n"
+    "       taga params-reference\n"
     "       taga --help | --version\n";
 
 static const char *HELP =
@@ -64,6 +66,8 @@ static const char *HELP =
     "           with --hash-each LINES (a file, or - for standard input), the files read once and\n"
     "           for each line, a JSON list of more PATH=VALUE texts, its hash and the version\n"
     "           as --hash prints them, or `error: MESSAGE` (the pipeline's cache check)\n"
+    "  params-reference  every key of the parameter files with its kind, allowed values, range,\n"
+    "           unit and group, as Markdown from the reader's own tables (params/REFERENCE.md)\n"
     "\n"
     "parameters, applied in this order:\n"
     "  FILE...             a model file (params/models/*.yaml), then scenario files\n"
@@ -858,6 +862,11 @@ int main(int argc, char **argv)
         printf("taga %s (ODE %s %s, SUNDIALS %s; build: %s)\n", TAGA_VERSION, TAGA_ODE_VERSION,
                dCheckConfiguration("ODE_double_precision") ? "double precision" : "single precision",
                TAGA_SUNDIALS_VERSION, TAGA_BUILD);
+        return 0;
+    }
+    if (!strcmp(argv[1], "params-reference")) {
+        if (argc > 2) return bad("params-reference takes no arguments (found %s)", argv[2]);
+        if (paramsdoc_write(stdout)) { fprintf(stderr, "taga: params-reference: cannot write the output\n"); return 1; }
         return 0;
     }
     if (strcmp(argv[1], "run") && strcmp(argv[1], "check") && strcmp(argv[1], "resolve") && strcmp(argv[1], "floquet"))

@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "paramsdoc.h"
 #include "pbind.h"
 
 #define HOOK(fn) static void fn(pb_ctx *b, const ynode *m, __attribute__((unused)) const pb_field *f, \
@@ -632,6 +633,9 @@ static const pb_field ROOT[] = {
     { "schedule", K_HOOK, ARR(tg_params, sched, nsched, TG_MAX_SCHED, "scheduled changes"), .hook = schedule,
       .msg = "a scheduled change is a mapping", .sub = CHANGE },
     { "run", K_MAP, .opts = "duration trace_every", .sub = RUN }, { 0 } };
+
+const pb_field *params_table(void) { return ROOT; }
+const char *params_groups(void) { return GROUPS; }
 
 int params_bind(const ynode *root, tg_params *p, tg_registry *reg, yt_error *err)
 {
