@@ -72,7 +72,9 @@ DEPS_STAMP := $(BUILD)/.deps-system
 all: build
 
 help:
-	@echo "make            build build/taga"
+	@echo "make, make all, make build   build build/taga (make build-id-check, run by it: rewrites BUILD/build-id when"
+	@echo "                the build's identity changes: CC, OPT, SAN, CFLAGS, a library's version)"
+	@echo "make help       this list"
 	@echo "make [BUILD=DIR] [CC=gcc] [OPT=-O2] [CFLAGS=...]   build DIR/taga (default build/); every target takes BUILD;"
 	@echo "                CFLAGS: more compiler flags, after the project's own"
 	@echo "make test [TEST_JOBS=2] [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and"
