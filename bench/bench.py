@@ -121,7 +121,7 @@ def load() -> str:
 
 
 def cost_section() -> str:
-    """What the tests asserted about cost before they asserted behaviour only (issue 24): each
+    """What the tests asserted about cost before they asserted behaviour only: each
     case as its test runs it, its wall time against the limit the test had."""
     py, taga = sys.executable, str(taga_bin())
     build = os.path.relpath(taga_bin().parent, ROOT)
@@ -189,7 +189,7 @@ def cost_section() -> str:
 
 
 SUITES = {"fast": ("make test-fast", ["test-fast"]), "all": ("make test", ["test"])}
-# issue 24's targets on 2 idle cores: (wall, CPU) in seconds
+# the test suite's targets on 2 idle cores: (wall, CPU) in seconds
 TARGETS = {"fast": (60, 45), "all": (360, 480)}
 
 
@@ -227,7 +227,7 @@ def test_section(suites: list[str], ref_tree: Path | None = None) -> str:
         "",
         f"`bench/bench.py --tests`, {dt.date.today().isoformat()}: each target from a built tree (the C unit",
         "tests and pytest), wall time and the CPU time (user + system) of every process it started;",
-        "the target is issue 24's (wall / CPU, on 2 idle cores); the load average (1, 5, 15 min) before",
+        "the target is the suite's budget (wall / CPU, on 2 idle cores); the load average (1, 5, 15 min) before",
         f"and after. Machine: {cpu_name()}, {os.cpu_count()} cores."
         + (f" Side by side with the checkout `{ref_tree.name}` (`--ref-tree`), each target there first." if ref_tree else ""),
         "",

@@ -148,7 +148,7 @@ int measures_states_in_order(const tg_sim *s, double t0, double t1)
     return viol == 0 && ordered > 0;
 }
 
-/* The horizon rule (issue 13): no fall and no explosion for outcome.measure.horizon seconds
+/* The horizon rule: no fall and no explosion for outcome.measure.horizon seconds
  * after the last change had finished (t0), and over the strides from `from` to the end of what
  * is judged: forward speed >= min_speed, and in the last last_cycles of them the global states
  * in order and no flight. A run that ends before the horizon without falling is judged at its

@@ -134,7 +134,7 @@ void odeguard_close(void)
      * dWorldStep leaves the step's job in the default threading's job list, and dCloseODE's
      * assertion on it (m_job_list == NULL in ~dxtemplateJobListContainer) would reach the
      * debug handler outside every guard: exit 1 after a run that had written its results
-     * (issue 29). The process ends next, and what dCloseODE would free goes with it. */
+     * (found by the fuzzer). The process ends next, and what dCloseODE would free goes with it. */
     if (!failed) dCloseODE();
 }
 

@@ -903,7 +903,7 @@ int snapshot_load(const char *path, tg_sim *s, const snapshot_info *info, snapsh
 /* The most bytes a state of this run can unpack to: its fixed part (the version and the
  * compatibility text this run has, the parameters twice, at most the whole simulation, the
  * small fields) and STATE_GROWTH times the file for what grows with the run. A file that
- * declares more is refused before anything is allocated (issue 29: a re-sealed file of 61 bytes
+ * declares more is refused before anything is allocated (a re-sealed file of 61 bytes
  * declared 1 GiB of zeros and took 7 s to fill them). */
 static size_t state_max_bytes(const snapshot_info *info, size_t file_len)
 {

@@ -84,8 +84,8 @@ int yt_seq_push(ynode *seq, ynode *value)
 
 /* A mapping's keys in a hash table (open addressing), so that building a mapping of n keys,
  * refusing a key that appears twice, setting a path in it and merging one mapping into another
- * take time linear in their keys instead of quadratic (issue 22: 118,614 keys in a 1 MiB file
- * took 444 s; issue 29: a `set:` block of 88k new keys took 27 s in yt_set_path). Every mapping
+ * take time linear in their keys instead of quadratic (118,614 keys in a 1 MiB file
+ * took 444 s; a `set:` block of 88k new keys took 27 s in yt_set_path). Every mapping
  * of YT_INDEX_MIN keys or more keeps one (ynode.index); it holds pointers to the keys' texts,
  * which the mapping owns, and their indices. When memory for it runs out the mapping goes
  * without (index NULL: searched key by key, the same answers, slower). */

@@ -277,7 +277,7 @@ typedef struct {
 
     double after_settle;  /* after a scheduled change: seconds before "after" is measured */
     double hold_time;     /* stable (rule hold): walking this long after the last change */
-    tg_stable_rule stable_rule; /* measure.stable_rule: hold (the first rule) or horizon (issue 13) */
+    tg_stable_rule stable_rule; /* measure.stable_rule: hold (the first rule) or horizon (stricter) */
     double horizon;       /* stable (rule horizon): no fall for this long after the last change (s) */
     double lc_tol;        /* limit_cycle.tol: converged below this return-map distance (scaled RMS) */
     int lc_strides;       /* limit_cycle.strides: for this many consecutive strides */

@@ -16,9 +16,9 @@ from report import figures as F
 
 def human(source: str) -> str:
     """The human reference of a check's source (the parts naming NORMS.md or METHODS.md; the
-    parts naming the project's own bookkeeping are left out)."""
+    parts that are the project's own choice of a band, "project choice ...", are left out)."""
     parts = [p.strip() for p in source.split(";")]
-    keep = [p for p in parts if not p.lower().startswith("issue")]
+    keep = [p for p in parts if not p.lower().startswith("project")]
     return "; ".join(keep) or "-"
 
 
@@ -32,7 +32,7 @@ def rows(card: dict[str, Any]) -> list[dict[str, Any]]:
 
 def walkers_side_by_side(walker_rows: list[dict[str, Any]]) -> dict[str, list[dict[str, Any]]]:
     """Each check (in the first card's order) with every shipped walker's value and verdict
-    (None where a walker has no card), allowed and held-out checks apart (issue 23 item 5);
+    (None where a walker has no card), allowed and held-out checks apart;
     from the walkers' cards as pipeline/taga/functions.py keeps them."""
     order: list[str] = []
     meta: dict[str, dict[str, Any]] = {}

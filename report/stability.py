@@ -1,4 +1,4 @@
-"""The report's stability block (issue 13): the stable rule the report judges by, the long
+"""The report's stability block: the stable rule the report judges by, the long
 confirmations of every range's edges, the push-phase map and the gait's Floquet multipliers.
 
 Everything here is read from the pipeline's results: sweeps/KIND/NAME.json and NAME.confirm.json

@@ -1,4 +1,4 @@
-"""The build's identity in the version (issue 22, point 10): the compiler and its version, the
+"""The build's identity in the version: the compiler and its version, the
 flags, ODE's and SUNDIALS' versions are in `taga --version` and summary.json ("build"), and their
 hash ends the version, which a state and a cached summary are checked against: a
 `make OPT="-O2 -ffast-math"` build (traces differ from 1e-9 on) loads no state of the default

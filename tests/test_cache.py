@@ -1,4 +1,4 @@
-"""The pipeline's cache proves what it holds (issue 10, item 3): a run's summary is checked
+"""The pipeline's cache proves what it holds: a run's summary is checked
 (JSON, keys, types, the rule's params_hash) before a sweep, the regression or the report uses
 it; `validate purge` removes what fails; a simulator killed by a signal is tried once more and
 then recorded as `killed`; a run past its timeout is recorded as `timeout`; writes are atomic."""
@@ -185,7 +185,7 @@ def test_a_run_past_its_timeout_is_recorded_as_timeout(cfg, tmp_path):
     s = validate.read(summary(tmp_path, sc, over), validate.Checker(cfg).expected(summary(tmp_path, sc, over)))
     assert s["outcome"] == "timeout" and s["timeout_s"] == 1.5 and s["stable"] is False
     assert (tmp_path / "count").read_text().strip() == "1"  # a timeout is not retried
-    # a larger limit in the config makes purge recompute it; since issue 29 (item 10) the same
+    # a larger limit in the config makes purge recompute it; the same
     # limit does too: a wall-clock timeout (a busy machine) is never a cached verdict
     assert validate.stale_reason(s, 600) and validate.stale_reason(s, 1.5)
     assert "tried again" in validate.stale_reason(s, 1.5)
@@ -348,7 +348,7 @@ def test_two_jobs_that_need_the_same_run_make_it_once(tmp_path, monkeypatch):
     assert batch.ensure(cfg, None, run, ["--x"], said.append) is None and len(calls) == 1  # made: nothing to do
 
 
-# ---- issue 22: what the purge removes is remade; a transient failure is no verdict ------------
+# ---- what the purge removes is remade; a transient failure is no verdict ------------
 
 def test_a_run_whose_output_cannot_be_written_is_an_infrastructure_failure_and_retried(cfg, tmp_path):
     """taga's exit 1 (here: the run's lock held by another process, as a second run into the same
@@ -373,7 +373,7 @@ def test_a_run_whose_output_cannot_be_written_is_an_infrastructure_failure_and_r
 
 
 def test_purge_survives_a_summary_that_is_not_utf8_or_is_a_folder_and_lists_what_to_force(cfg, res):
-    """Before issue 22 a summary that was not UTF-8 (UnicodeDecodeError) or a folder
+    """A summary that was not UTF-8 (UnicodeDecodeError) or a folder
     (IsADirectoryError) crashed the purge, and every later make report with it. What it removes of
     the rules' outputs is listed in .purged for Snakemake's --forcerun until it exists again."""
     bin_, folder, good = summary(res, *RUNS[0]), summary(res, *RUNS[1]), summary(res, *RUNS[2])
@@ -409,7 +409,7 @@ def test_purge_survives_a_summary_that_is_not_utf8_or_is_a_folder_and_lists_what
     assert not (res / ".purged").exists()
 
 
-# ---- issue 29, items 2 and 10: damaged cache files are invalid, never a traceback or a hang ----------
+# ---- damaged cache files are invalid, never a traceback or a hang ----------
 def purge(res: Path) -> subprocess.CompletedProcess:
     # a hang guard, not a timing: a FIFO once blocked the purge forever
     return subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
@@ -511,7 +511,7 @@ def test_run_one_seals_what_it_leaves(made):
 
 
 def test_a_timed_out_run_is_not_a_cached_verdict(cfg, res, capsys):
-    """issue 29, item 10: a wall-clock timeout stayed cached under the same run_timeout_s."""
+    """A wall-clock timeout once stayed cached under the same run_timeout_s."""
     t = summary(res, *RUNS[1])
     k = json.loads(t.read_text())
     t.write_text(json.dumps({"outcome": "timeout", "exit": None, "error": "taga run did not finish within 600 s (killed)",
@@ -526,7 +526,7 @@ def test_a_timed_out_run_is_not_a_cached_verdict(cfg, res, capsys):
 
 
 def test_the_forced_list_holds_only_targets_of_the_configuration_run(cfg, res, capsys):
-    """issue 29, item 3: `make regress` (full) then `make report QUICK=1` in one folder stopped as
+    """`make regress` (full) then `make report QUICK=1` in one folder stopped as
     Snakemake built its DAG (`batch: unknown step 'coarse.robustness-joints.time_constants'`):
     the quick purge had removed and listed the full configuration's batches for --forcerun. Now
     what is not a target of the configuration run is dropped from .purged, with a note."""

@@ -1,4 +1,4 @@
-"""The cheaper gait evaluation of a calibration's candidate (issue 9, `make calibrate` evaluations
+"""The cheaper gait evaluation of a calibration's candidate (`make calibrate` evaluations
 per second): `taga run --trace-columns`, and gaitobjective's temporary runs with only the card's
 columns and libyaml's parser, which must give the objective of the whole trace to the bit."""
 from __future__ import annotations

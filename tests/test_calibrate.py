@@ -75,7 +75,7 @@ HUMAN = ROOT / "params" / "calibration" / "taga1995-human-3.free.yaml"
 
 @pytest.mark.slow  # a CMA-ES search scored by the gait card: about half a minute
 def test_tiny_gait_calibration_end_to_end(tmp_path, run_taga):
-    """A stage of objective `kind: gait` (the human-gait search of issue 12): each candidate is
+    """A stage of objective `kind: gait` (the human-gait searches): each candidate is
     scored by its gait card; a candidate that falls is not run under the stage's other conditions."""
     out = tmp_path / "cal"
     p = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(HUMAN), "--out", str(out),
@@ -126,7 +126,7 @@ def test_a_gait_objective_with_an_unknown_term_is_refused(tmp_path, capsys):
 
 
 def test_a_gait_objective_naming_a_held_out_check_is_refused(tmp_path, capsys):
-    """Issue 23 item 3: the checks marked held_out in gait-checks.yaml are a test, never the
+    """The checks marked held_out in gait-checks.yaml are a test, never the
     objective; a free file whose gait objective scales one is refused, naming it."""
     r = calibrate_with(tmp_path, capsys, "scales", "vertical_trough", 0.1)
     assert r.returncode == 2
@@ -204,7 +204,7 @@ def test_a_stage_in_progress_may_change_its_budget_but_not_its_set_up():
     assert cfg.digest(1) != before[1]          # anything else of the stage counts
 
 
-# ---- issue 10, item 5: the state is JSON, resumes exactly, refuses other settings -------------
+# ---- the state is JSON, resumes exactly, refuses other settings -------------
 TINY = ["--generations", "2", "--population", "4", "--duration", "0.3", "--jobs", "2"]
 
 
@@ -328,7 +328,7 @@ def test_make_calibrate_applies_the_folder_it_searched_and_holds_its_lock(tmp_pa
 
 
 def test_the_source_texts_that_a_calibration_overrides_say_so():
-    """Issue 12 item 3: a text such as "Taga 1991 (p_hf = 15)" must not stand beside a calibrated gain."""
+    """A text such as "Taga 1991 (p_hf = 15)" must not stand beside a calibrated gain."""
     tree = {"source": {"impedance": "choice: rows"},
             "muscles": {"source": {"m03": "Taga 1991 (p_hf = 15)"}, "m03": {"terms": [{"gain": 15.0}]}},
             "impedance": [{"k": 1.0}, {"source": "Taga 1991 (b1)", "k": 2.0, "b": 10.0}],

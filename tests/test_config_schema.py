@@ -127,7 +127,7 @@ def test_the_message_names_the_file_the_key_came_from(tmp_path, monkeypatch):
         pconfig.load({"quick": "0", "results": "R", "model": ""})
 
 
-# ---- issue 29, item 9: every count and size bounded; the config read by the strict loader ----------
+# ---- every count and size bounded; the config read by the strict loader ----------
 BOUNDS = [
     (lambda c: c["pushmap"].update(phases=1000000000), "pushmap.phases: 1000000000 is greater than the maximum of 64 (phases of a stride"),
     (lambda c: c["floquet"].update(eps=[1e300]), "floquet.eps.0: 1e+300 is greater than the maximum of 10 (a perturbation"),

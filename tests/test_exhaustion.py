@@ -1,4 +1,4 @@
-"""Issue 29: resource exhaustion and ODE's failures. Inputs that once took time or memory out of
+"""Resource exhaustion and ODE's failures. Inputs that once took time or memory out of
 all proportion to their size (a `set:` block of many keys, a re-sealed state that declares a
 huge unpacked size, `--hash-each` on an endless line) are refused or read in time linear in
 them; tags other than !!str are refused; an ODE failure inside a step is a result (exit 0,

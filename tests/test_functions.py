@@ -95,7 +95,7 @@ def test_end_to_end_on_the_walking_published_model(taga, tmp_path):
     assert "r_knee" in r["contributions"] and "Taga-like" in p.stdout
 
 
-# ---- issue 29, item 6: numbers given to the simulator as it reads them ------------------------------
+# ---- numbers given to the simulator as it reads them ------------------------------
 @pytest.mark.parametrize("at", [0.00001, 1e-7, 12.5, 1e11])
 def test_the_knockout_scenario_holds_numbers_the_simulator_accepts(taga, tmp_path, at):
     """`make functions AT=0.00001` was refused: the scenario said `time: 1e-05`, which the simulator

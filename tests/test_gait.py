@@ -48,7 +48,7 @@ ANKLE_HEIGHT = 0.1 * math.sin(REAR_ANGLE)
 HEIGHT = 0.70 + 0.10 + 0.42 + 0.42 + ANKLE_HEIGHT
 
 
-# The variants of the posed walker (issue 23): `human` moves the hip and ankle peaks to NORMS.md's
+# The variants of the posed walker: `human` moves the hip and ankle peaks to NORMS.md's
 # points of the cycle, gives the vertical force two humps, lifts the swing foot and keeps the
 # feet out of the ground; `tilt` tilts the pelvis forward by that many degrees (the hip's joint
 # angle unchanged, the thigh in space further back); `recontact` puts each right foot down again,
@@ -392,7 +392,7 @@ def test_check_table(posed):
     spec = yaml.safe_load((ROOT / "params" / "sources" / "gait-checks.yaml").read_text())
     assert list(rows) == [x["id"] for x in spec["checks"]]
     assert all(r["source"] and r["unit"] for r in rows.values())
-    # cadence and vertical_force: since issue 23 their bands follow the speed (NORMS.md), and
+    # cadence and vertical_force: their bands follow the speed (NORMS.md), and
     # 120 steps/min and a 1.2 BW peak are above them at 1.2 m/s (95.7-113.6, 1.06-1.16)
     expect = {"speed": True, "cadence": False, "stance": True, "double_support": True, "flight": True,
               "hip_flexion_heel_strike": True, "hip_range": True, "knee_swing_peak": True,
@@ -428,7 +428,7 @@ def test_the_posed_card_draws_its_figure(tmp_path, posed):
     assert not list(d.glob("*.part"))
 
 
-# ---- issue 23: the new checks on a human-like posed walker, and the loopholes ---------------
+# ---- the second revision's checks on a human-like posed walker, and the loopholes ---------------
 
 @pytest.fixture(scope="module")
 def human(tmp_path_factory) -> tuple[Path, dict]:
@@ -570,7 +570,7 @@ def test_trunk_heel_off_clearance_and_the_thigh_in_space(human, posed):
 
 
 def test_loophole_a_tilted_pelvis_hides_the_thigh_behind_its_limit(tmp_path):
-    """Issue 23: the hip's joint angle and its passive-limit share pass with a pelvis tilted
+    """The hip's joint angle and its passive-limit share pass with a pelvis tilted
     forward, while the thigh in space swings past the limit; the thigh checks catch it."""
     c = gait.write_card(write_posed_run(tmp_path / "run", human=True, tilt=PELVIS_TILT), png=False)
     r = rows_of(c)
@@ -588,7 +588,7 @@ def test_loophole_a_tilted_pelvis_hides_the_thigh_behind_its_limit(tmp_path):
 
 
 def test_loophole_a_re_contact_is_not_a_step(tmp_path):
-    """Issue 23: a trailing foot that comes down again behind the other after its toe off was
+    """A trailing foot that comes down again behind the other after its toe off was
     counted as a step (a stride's start); it is now a re-contact, and the check fails on it."""
     d = write_posed_run(tmp_path / "run", human=True, recontact=True)
     run = gait.load_run(d)
@@ -610,7 +610,7 @@ def test_loophole_a_re_contact_is_not_a_step(tmp_path):
 
 
 def test_loophole_a_one_hump_force_with_an_impact_spike(tmp_path, posed):
-    """Issue 23: a vertical force of an impact spike, a dip and a single mid-stance hump met the
+    """A vertical force of an impact spike, a dip and a single mid-stance hump met the
     card's ceiling; its shape checks catch it (and the plain half-sine's single hump)."""
     c = gait.write_card(write_posed_run(tmp_path / "run", human=True, spike=True), png=False)
     r = rows_of(c)
@@ -713,9 +713,9 @@ def test_card_of_a_real_run(run_taga):
     assert (r.out / "gait.png").stat().st_size > 20000
 
 
-# The checks the shipped walker does not meet yet. None of issue 12's card since search 7
-# (params/README.md); issue 23 gave every band both ends from NORMS.md, made the speed-dependent
-# ones follow the speed and added the held-out checks, and the walker calibrated on the old card
+# The checks the shipped walker does not meet yet. None of the first card's since search 7
+# (params/HISTORY.md); its second revision gave every band both ends from NORMS.md, made the
+# speed-dependent ones follow the speed and added the held-out checks, and the walker calibrated on the old card
 # fails these (measured on this 20 s run, 1.19 m/s): its cadence (91/min), stride (0.92 x height),
 # stance and double support (58 %, 16 %), hip range (62 deg) and peak flexion (42 deg), heel
 # loading (36 % of stance, heel off at 21 %), its one-hump vertical force (a 1.26 BW impact
@@ -735,7 +735,7 @@ NOT_MET_YET: set[str] = {
 @pytest.mark.slow  # the 20 s walk with a fine trace (shared) and its card: 6 s; left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="20 s of the 1995 walker with a fine trace is covered by the plain build")
 def test_the_shipped_walker_walks_like_a_person(shipped_walk):
-    """Issue 12: the shipped model passes its gait card on a 20 s run (conftest.py: its trace
+    """The shipped model passes its gait card on a 20 s run (conftest.py: its trace
     every 0.5 ms, simulated once for this and test_calibrate.py)."""
     r = shipped_walk
     assert r.code == 0, r.stderr
@@ -748,7 +748,7 @@ def test_the_shipped_walker_walks_like_a_person(shipped_walk):
     assert c["checks_passed"] == c["checks_total"] - len(NOT_MET_YET)
 
 
-# ---- issue 29, item 7: a damaged run is exit 2 with the file, line and why, and no stale card ---------
+# ---- a damaged run is exit 2 with the file, line and why, and no stale card ---------
 def _lines(name: str, edit):
     def damage(d: Path) -> None:
         lines = (d / name).read_text().splitlines(True)

@@ -1,4 +1,4 @@
-"""Issue 10, the simulator's side: limits of the input, derived quantities checked before ODE,
+"""Hardening, the simulator's side: limits of the input, derived quantities checked before ODE,
 one number syntax with PyYAML, and a locked --out replaced whole."""
 from __future__ import annotations
 
@@ -274,7 +274,7 @@ def test_fuzz_regressions(run_taga, tmp_path, case):
     assert r.code in (0, 2), (r.code, r.stderr)
 
 
-# ---- issue 22: linear-time keys, files that are not regular ------------------------------------
+# ---- linear-time keys, files that are not regular ------------------------------------
 
 def _keys_file(path: Path, extends: Path | None, dup: bool) -> int:
     """One mapping with as many keys as fit in the 1 MiB limit (about 88,000), the first key
@@ -312,7 +312,7 @@ def test_duplicate_keys_found_in_linear_time(taga, tmp_path):
 
 @pytest.mark.parametrize("where", ["file", "extends", "state"])
 def test_a_fifo_or_device_is_refused_before_it_is_read(taga, tmp_path, where):
-    """Opening a FIFO to read waits for a writer: before issue 22 `taga check FIFO` hung forever."""
+    """Opening a FIFO to read waits for a writer: `taga check FIFO` once hung forever."""
     fifo = tmp_path / "params.fifo"
     os.mkfifo(fifo)
     if where == "file":

@@ -1,4 +1,4 @@
-"""The gait's limit cycle (issue 13, item 2): the return map at right heel strike in
+"""The gait's limit cycle: the return map at right heel strike in
 summary.json, convergence and the opt-in early stop, the horizon stable rule, `taga floquet`,
 and the refusal of bad values of the new parameters."""
 from __future__ import annotations

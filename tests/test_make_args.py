@@ -1,6 +1,6 @@
-"""make's RESULTS and CORES, refused before anything runs (issue 22, point 9): `make report
+"""make's RESULTS and CORES, refused before anything runs: `make report
 RESULTS=/` wrote the pipeline's folders into the filesystem root, `make report CORES=0` hung past
-SIGTERM. Issue 29, item 4: `RESULTS='/tmp/x;echo INJECTED'` ran echo, `RESULTS="/tmp/a b"` left
+SIGTERM. `RESULTS='/tmp/x;echo INJECTED'` ran echo, `RESULTS="/tmp/a b"` left
 `/tmp/a b/.lock`, /etc, /proc/self and the checkout's .git, params, build and .venv were accepted:
 every variable that reaches a shell is refused with a character the shell reads, and quoted. Cheap: each make stops as it reads the Makefile, before the build and the pipeline (a
 fresh BUILD folder stays unmade, as does RESULTS)."""
@@ -82,7 +82,7 @@ def test_good_values_pass_the_check(tmp_path):
     assert not res.exists()
 
 
-# ---- issue 29, item 4: RESULTS (and every variable that reaches a shell) quoted or refused ----------
+# ---- RESULTS (and every variable that reaches a shell) quoted or refused ----------
 @pytest.mark.parametrize("results", ["x;echo INJECTED", "a b", "it's", "$$(touch INJECTED)", "x`id`", "a\\b", "x\"y"])
 def test_results_with_a_character_the_shell_reads_is_refused_and_nothing_runs(tmp_path, results):
     res = f"{tmp_path}/{results}"
@@ -151,7 +151,7 @@ def test_a_variable_that_reaches_a_shell_with_a_character_it_reads_is_refused(tm
 
 
 def test_functions_runs_the_build_it_makes_with_numbers_the_cli_accepts(tmp_path):
-    """issue 29, item 6: `make functions BUILD=DIR` ran build/taga; AT=0.00001 is passed as given."""
+    """`make functions BUILD=DIR` once ran build/taga; AT=0.00001 is passed as given."""
     p = make(tmp_path, "-n", "functions", "MODEL=params/models/taga1995.yaml", "AT=0.00001")
     assert p.returncode == 0, p.stderr
     line = p.stdout.replace("\\\n", "")
@@ -159,7 +159,7 @@ def test_functions_runs_the_build_it_makes_with_numbers_the_cli_accepts(tmp_path
     assert "--at '0.00001'" in line
 
 
-# ---- issue 29, item 10: CC's default is gcc, CFLAGS adds to the flags ---------------------------------
+# ---- CC's default is gcc, CFLAGS adds to the flags ---------------------------------
 def compile_line(tmp_path: Path, *args: str) -> str:
     """The command make would compile c/ynum.c with (make -n: nothing is built)."""
     p = make(tmp_path, "-n", *args, f"{tmp_path / 'build'}/obj/ynum.o")

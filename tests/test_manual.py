@@ -1,4 +1,4 @@
-"""The manual stays true (issue 11, item 5): every example in the manual (README.md and the
+"""The manual stays true: every example in the manual (README.md and the
 READMEs of c/, pipeline/, report/ and tests/, where its sections moved: MANUAL) and `taga --help`
 runs as written, and every option of the command line and every make variable is documented.
 

@@ -1,4 +1,4 @@
-"""Issue 29, item 1: what a run writes replaces only a regular file, and only one that is not
+"""What a run writes replaces only a regular file, and only one that is not
 an input or another output of the same run. Every output (--out's files, --dump, --save-state,
 floquet's) is written aside and renamed over its path; before the run starts, a device, a FIFO,
 a socket, a folder or any symbolic link at an output's path is refused (exit 2, naming the

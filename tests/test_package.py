@@ -1,4 +1,4 @@
-"""The Python side as one package (issue 24 item 3): pyproject.toml's import contracts hold and
+"""The Python side as one package: pyproject.toml's import contracts hold and
 cover every module, a circle of imports is caught, nothing edits sys.path, and the runtime's
 requirements agree with their lock."""
 from __future__ import annotations

@@ -124,7 +124,7 @@ def test_every_table_number_comes_from_the_runs(quick):
 
 
 def test_the_stability_block_is_read_from_its_runs(quick):
-    """Issue 13 on the quick pipeline: every run is judged by the horizon rule of the config, the
+    """The stable rule on the quick pipeline: every run is judged by the horizon rule of the config, the
     sweeps' edges are searched and confirmed by long runs, the push-phase map and the Floquet
     estimates are in the report as their files give them."""
     cfg = pconfig.load({"quick": "1", "results": str(quick)})
@@ -227,7 +227,7 @@ def test_slurm_profile_dry_run():
     assert "run " in p.stdout + p.stderr
 
 
-# ---- issue 10: the cache, the locks, the report, the set-up ---------------------------------
+# ---- the cache, the locks, the report, the set-up ---------------------------------
 def test_a_damaged_summary_stops_the_report_naming_it_and_the_previous_report_stays(quick, tmp_path):
     res = Path(shutil.copytree(quick, tmp_path / "res", ignore=shutil.ignore_patterns("trace.csv")))
     for s in quick.glob("runs/*/*/trace.csv"):  # the traces, linked: the report only reads them
@@ -384,7 +384,7 @@ def _physics(p: Path) -> dict:
 
 
 def test_an_unrelated_model_edit_reruns_nothing(quick, params_edit):
-    """Issue 22: changing u0 in taga1991.yaml, which no rule of this pipeline reads, reran the
+    """Changing u0 in taga1991.yaml, which no rule of this pipeline reads, reran the
     Floquet, prefix and gait jobs and 19 batches; a new model file reran 46 jobs. Each rule now
     reads its model and the files it extends (tests/test_rule_inputs.py on the DAG). The edit is
     made in the checkout: params_edit keeps the tests that run taga on the other worker out of it
@@ -407,7 +407,7 @@ def test_an_unrelated_model_edit_reruns_nothing(quick, params_edit):
 
 
 def test_what_the_purge_removes_is_recomputed_and_used(quick):
-    """Issue 22: the purge removed invalid summaries, then Snakemake said "Nothing to be done" (it
+    """The purge once removed invalid summaries, then Snakemake said "Nothing to be done" (it
     does not remake a missing file that no job it must run needs), and the report and the
     regression kept what they had. A damaged summary, one deleted by hand, and a transient failure
     (`infrastructure`, taga's exit 1) are now run again, and the sweeps, the report and the

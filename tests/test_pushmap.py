@@ -1,4 +1,4 @@
-"""The push-phase map's logic (pipeline/taga/pushmap.py, issue 13 item 4) and the confirmed
+"""The push-phase map's logic (pipeline/taga/pushmap.py) and the confirmed
 ranges the regression and the report take (pipeline/taga/regress.py, report/stability.py), on
 synthetic summaries: no simulator run."""
 from __future__ import annotations

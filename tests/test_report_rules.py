@@ -87,9 +87,9 @@ def test_the_gait_section_reads_the_card_and_leaves_out_the_project_bookkeeping(
     card = {"analysis": {"trace_every": 0.0005, "from": 5.0, "strides": {"right": [[5, 6], [6, 7]]}},
             "spatiotemporal": {"speed": {"mean": 1.2}, "cadence": {"mean": 110.0}},
             "checks": [{"id": "speed", "label": "speed", "value": 1.2, "band": [1.0, 1.5], "unit": "m/s", "pass": True,
-                        "source": "issue 12 item 2; NORMS.md Spatio-temporal (free speed ~1.3-1.4 m/s)"},
+                        "source": "project choice; NORMS.md Spatio-temporal (free speed ~1.3-1.4 m/s)"},
                        {"id": "knee", "label": "knee stop", "value": {"right": 9.0, "left": 1.0}, "band": [None, 5.0],
-                        "unit": "% cycle", "pass": False, "source": "issue 12 item 2 (< 5 %)"}],
+                        "unit": "% cycle", "pass": False, "source": "project choice (< 5 %)"}],
             "checks_passed": 1, "checks_total": 2}
     (d / "gait.json").write_text(json.dumps(card))
     (d / "gait.png").write_bytes(b"\x89PNG\r\n\x1a\n")
@@ -105,7 +105,7 @@ def test_the_gait_section_reads_the_card_and_leaves_out_the_project_bookkeeping(
 
 
 def test_the_walkers_cards_side_by_side_keep_the_held_out_checks_apart():
-    """Issue 23 item 5: each check with every walker's value and verdict, held-out checks apart."""
+    """Each check with every walker's value and verdict, held-out checks apart."""
     card = lambda v, ok: {"made": True, "checks": [                         # noqa: E731
         {"id": "speed", "label": "speed", "objective": "allowed", "pass": True, "value": "1.2", "band": "1 - 1.5", "unit": "m/s"},
         {"id": "trough", "label": "trough", "objective": "held_out", "pass": ok, "value": v, "band": "0.7 - 0.85", "unit": "BW"}]}

@@ -1,4 +1,4 @@
-"""What each Snakemake rule reads, from the DAG (issue 22, point 8): a rule that runs the model
+"""What each Snakemake rule reads, from the DAG: a rule that runs the model
 takes as inputs that model file and the files it extends (pconfig.extends_chain), a walker's
 rule its walker's, never every file of params/models: an edit of a model no rule reads (u0 in
 taga1991.yaml, for the 1995 pipeline) or a new model file reruns nothing. On the dry run of an

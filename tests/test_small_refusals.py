@@ -1,4 +1,4 @@
-"""Issue 22, point 11: the smaller failures, each refused (or handled) clearly. A schedule's
+"""The smaller failures, each refused (or handled) clearly. A schedule's
 errors name the file and line; --hash-each of a folder exits 2 as a missing file does; YAML
 anchors are refused even without an alias; --save-state-at past the run's end is refused and at
 0 the summary says nothing was judged; --sources checks a source a --set gives; a path index is

@@ -1,4 +1,4 @@
-"""The report's count of values by source: each value once, from the file that set it last (issue 12 item 3)."""
+"""The report's count of values by source: each value once, from the file that set it last."""
 from __future__ import annotations
 
 from pathlib import Path

@@ -147,7 +147,7 @@ def test_a_scan_that_is_stable_at_its_end_reports_the_end():
     assert close(ivs, [(0.35, 2.0)])  # the upper end is the scan's (the report marks it "scan end")
 
 
-# ---- the search after the coarse grid (pipeline/taga/search.py, issue 13 item 3) -------------
+# ---- the search after the coarse grid (pipeline/taga/search.py) -------------
 LINE = search.Line(anchor=0.0, fine=0.01, step=10, lo=0, hi=400)  # factors 0 to 4 by 0.01, coarse 0.1
 
 

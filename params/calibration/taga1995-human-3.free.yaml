@@ -1,4 +1,4 @@
-# The third human-gait search of issue 12 item 2 (`make calibrate CALIBRATION=` this file, pipeline/taga/calibrate.py): the free values of
+# The third human-gait search (`make calibrate CALIBRATION=` this file, pipeline/taga/calibrate.py): the free values of
 # taga1995-human.free.yaml, started at taga1995-human-2.yaml's, on the structure of
 # params/models/taga1995-human-3-base.yaml, which gives each knee muscle a term per phase of its
 # leg (gated by the global states) beside human-2's fixed gain (ke_*: knee extensor, kf_*: knee flexor, kh_*: the knee flexor driven by the
@@ -7,7 +7,7 @@
 # Objective: the gait card's checks plus a tracking term on the human key points of the joint
 # curves (gaitobjective.py `track`), survival first. The knee extensor's and flexor's fixed
 # gains (human-2's) are not searched, so that the per-state deltas keep every net gain >= 0.
-source: 'choice: the third human-gait search of issue 12 item 2'
+source: 'choice: the third human-gait search'
 model: ../models/taga1995-human-3-base.yaml
 seed: 1
 population: 16

@@ -1,4 +1,4 @@
-# The sixth human-gait search of issue 12 item 2 (`make calibrate CALIBRATION=` this file,
+# The sixth human-gait search (`make calibrate CALIBRATION=` this file,
 # pipeline/taga/calibrate.py) on params/models/taga1995-human-4-base.yaml: Taga 1991's
 # oscillators and muscles on the 8-segment body with the impedance controller phased by the
 # global states (stance, pre-swing, early and late swing of each leg), the two-joint muscles
@@ -8,10 +8,10 @@
 # The start (taga1995-human-4-base.yaml) already walks (a survival search, params/README.md,
 # Search 6); stage `human` scores the gait card (pipeline/taga/gaitobjective.py: every check of
 # sources/gait-checks.yaml, the tracking term on NORMS.md's key points, survival first); stage
-# `robust` adds what issue 12 item 2 asks the walker to keep (the filter off, dt 0.10 and 0.16 ms,
+# `robust` adds what the walker must keep (the filter off, dt 0.10 and 0.16 ms,
 # u0 +-10 % with a speed that follows it, the backward push at three phases, the added weight)
 # over 20 s.
-source: 'choice: the sixth human-gait search of issue 12 item 2'
+source: 'choice: the sixth human-gait search'
 model: ../models/taga1995-human-4-base.yaml
 seed: 1
 population: 14
@@ -31,7 +31,7 @@ stages:
                 scales: {heel_loaded: 10.0, knee_extension_stop: 8.0, knee_swing_peak: 8.0, penetration: 0.005, vertical_force: 0.3}}
     # speed follows u0 (thesis 2.4: it rises with u0): the u0 -10 % and +10 % conditions ask for
     # 1.05 and 1.35 m/s where the nominal asks for 1.2; the backward push (the harder one) at three
-    # phases of a stride after t = 10 s; the added weight of issue 3
+    # phases of a stride after t = 10 s; the thesis's added weight
     conditions:
       - {name: nominal}
       - {name: filter-off, set: {numerics.angular_velocity_filter.mode: 'off'}}

@@ -1,4 +1,4 @@
-# The seventh human-gait search (issue 12: the last two failures of the shipped walker,
+# The seventh human-gait search (to mend the last two failures of the shipped walker,
 # params/README.md "Search 7"; `.venv/bin/python -m pipeline.taga.calibrate` this file) on
 # params/models/taga1995-human-5-base.yaml: generation 100 of taga1995-human-4.free.yaml (the
 # walker shipped on 2026-12-15) with the stance hip holding the pelvis at an anterior tilt. The
@@ -7,12 +7,12 @@
 # Stage `card` (20 s, the nominal walk) scores the gait card with the passive-limit share and the
 # cost of transport weighted far more than in search 6 (scales 0.01: 0.01 above the band costs
 # one unit, where search 6's 0.2 and 0.25 let generation 100 keep 0.26); stage `robust` adds
-# what issue 12 asks the walker to keep, over 40 s: the 15 kg on the pelvis from t = 5 s (the
+# what the walker must keep, over 40 s: the 15 kg on the pelvis from t = 5 s (the
 # shipped walker falls with it at 31 s, which search 6's 20 s runs could not see), the filter off,
 # u0 -10 % at dt 0.16 ms asking 1.05 m/s and u0 +10 % at dt 0.10 ms asking 1.35 m/s (speed
 # follows u0, thesis 2.4). The pushes are left to the 60 s check (params/README.md, Search 7):
 # generation 100 survives all 16.
-source: 'choice: the seventh human-gait search of issue 12'
+source: 'choice: the seventh human-gait search'
 model: ../models/taga1995-human-5-base.yaml
 seed: 1
 population: 14

@@ -1,4 +1,4 @@
-# The human-gait search of issue 12 item 2 (`make calibrate CALIBRATION=` this file; searches 1-4
+# The human-gait search (`make calibrate CALIBRATION=` this file; searches 1-4
 # ran in pipeline/taga/gaitsearch.py, since folded into pipeline/taga/calibrate.py as stages of
 # objective `kind: gait`): CMA-ES over the free coefficients of the 1995 walker on the structure of
 # params/models/taga1995-human-base.yaml, scored by the gait card's checks
@@ -11,7 +11,7 @@
 # started at the base file's 100 kN/m every candidate fell within 2-7 s, search 1-2). Parameters use the format of taga1995.free.yaml; the right leg's states are
 # sg1-sg3 (stance), sg4 (pre-swing: both feet down, left in front), sg5-sg6 (swing); the
 # left's mirror them (sg4-sg6, sg1, sg2-sg3). gain_per_state index 0 is sg1.
-source: "choice: the human-gait search of issue 12 item 2"
+source: "choice: the human-gait search"
 model: ../models/taga1995-human-base.yaml
 seed: 1
 population: 16

@@ -10,7 +10,7 @@
 # The objective (pipeline/taga/objective.py, README "Calibration") is the mean over the
 # conditions of the weighted terms; a fall dominates every other term.
 
-source: "choice: the calibration set-up of issue 3"
+source: "choice: the first calibration's set-up"
 model: ../models/taga1995-uncalibrated.yaml
 seed: 1
 population: 24
@@ -34,7 +34,7 @@ stages:
     sigma0: 0.15
     conditions:
       - {name: held-5s, set: {corrections.stance_hold.until: 5.0}}
-  - name: robust           # the thesis's 1.3 s hold, the perturbations issue 3 asks for, human joints
+  - name: robust           # the thesis's 1.3 s hold, the perturbations it must survive, human joints
     duration: 14.0
     generations: 60
     sigma0: 0.12
@@ -54,7 +54,7 @@ stages:
       - {name: u0-5%-dt0.16ms, scale: {neurons.u0: 0.95}, set: {numerics.dt: 1.6e-4}}
       - {name: u0+5%-dt0.10ms, scale: {neurons.u0: 1.05}, set: {numerics.dt: 1.0e-4}}
       - {name: push-forward, files: [../scenarios/push-forward.yaml]}
-  - name: loaded           # each perturbation issue 3 asks for, at one of the time steps or u0s it names
+  - name: loaded           # each perturbation it must survive, at one of the time steps or u0s it names
     duration: 20.0
     generations: 25
     sigma0: 0.08

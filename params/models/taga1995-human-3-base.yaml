@@ -1,4 +1,4 @@
-# The human-gait search's third structure (issue 12 item 2; params/README.md "Toward a human
+# The human-gait search's third structure (the human gait card; params/README.md "Toward a human
 # gait"): taga1995-human-2.yaml (a stiff-legged compass gait, 11 of 19 checks) with the knee
 # muscles given, beside human-2's fixed gain (which also acts when no state holds, e.g. in the
 # start-up), one term per phase of their leg, gated by the global states (terms 1-4: stance,
@@ -16,10 +16,10 @@ extends: taga1995-human-2.yaml
 
 muscles:
   source:
-    m07_r_knee_flexor: "choice: a per-state term (thesis 2.5) beside human-2's gain, and a hip-flexor-driven term in pre-swing and early swing (issue 12 item 2); start values: taga1995-human-2.yaml (calibrated), the new term 0"
-    m08_r_knee_extensor: "choice: a per-state term (thesis 2.5; issue 12 item 2) beside human-2's gain; start values: taga1995-human-2.yaml (calibrated)"
-    m09_l_knee_flexor: "choice: a per-state term (thesis 2.5) beside human-2's gain, and a hip-flexor-driven term in pre-swing and early swing (issue 12 item 2); start values: taga1995-human-2.yaml (calibrated), the new term 0"
-    m10_l_knee_extensor: "choice: a per-state term (thesis 2.5; issue 12 item 2) beside human-2's gain; start values: taga1995-human-2.yaml (calibrated)"
+    m07_r_knee_flexor: "choice: a per-state term (thesis 2.5) beside human-2's gain, and a hip-flexor-driven term in pre-swing and early swing (for the human gait card); start values: taga1995-human-2.yaml (calibrated), the new term 0"
+    m08_r_knee_extensor: "choice: a per-state term (thesis 2.5; for the human gait card) beside human-2's gain; start values: taga1995-human-2.yaml (calibrated)"
+    m09_l_knee_flexor: "choice: a per-state term (thesis 2.5) beside human-2's gain, and a hip-flexor-driven term in pre-swing and early swing (for the human gait card); start values: taga1995-human-2.yaml (calibrated), the new term 0"
+    m10_l_knee_extensor: "choice: a per-state term (thesis 2.5; for the human gait card) beside human-2's gain; start values: taga1995-human-2.yaml (calibrated)"
   m07_r_knee_flexor:
     joints: {r_knee: -1}
     terms:

@@ -1,4 +1,4 @@
-# The fourth human-gait structure (issue 12 item 2; params/README.md "Search 6: a state-phased
+# The fourth human-gait structure (the human gait card; params/README.md "Search 6: a state-phased
 # impedance walker with the 1991 oscillators"): Taga 1991's oscillators, feedback and muscles
 # mapped onto the 8-segment body (taga1995-uncalibrated.yaml), with the impedance controller's
 # rows phased by the global states of thesis 2.6 for each leg: stance (right leg sg1-3),

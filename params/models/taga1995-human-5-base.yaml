@@ -1,4 +1,4 @@
-# The start of the seventh human-gait search (issue 12: the last two failures of the shipped
+# The start of the seventh human-gait search (to mend the last two failures of the shipped
 # walker; params/README.md, "Search 7"): the structure of taga1995-human-4-base.yaml (Taga 1991's
 # oscillators, feedback and muscles, the impedance rows phased by the global states) with every
 # value of generation 100 of params/calibration/taga1995-human-4.free.yaml (seed 1), i.e. the

@@ -1,4 +1,4 @@
-# The first calibrated 1995 walker (taga1995-first.yaml, shipped until 2026-12-15) with the structural changes that issue 12 item 2
+# The first calibrated 1995 walker (taga1995-first.yaml, shipped until 2026-12-15) with the structural changes that the human gait card
 # allows in the parts of MODEL.md that are our reconstruction, as the starting point of the
 # human-gait search (params/calibration/taga1995-human.free.yaml, make calibrate).
 # Every value this file sets names its reason; the searched values are set by the candidate
@@ -44,7 +44,7 @@ impedance:
      joint: r_knee, angle: joint, k: 0.0, b: 1.6436113403902783, set: 0.0, damping: constant, gate: {states: [5, 6]}}
   - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (b; taga1995.yaml); row: choice (MODEL.md: swing knee damping)",
      joint: l_knee, angle: joint, k: 0.0, b: 1.6436113403902783, set: 0.0, damping: constant, gate: {states: [2, 3]}}
-  - {source: "choice: swing-ankle dorsiflexor stiffness (issue 12 item 2: which impedance rows act in which state is our reconstruction; NORMS.md ankle ~0 in swing); values: starting point of the search",
+  - {source: "choice: swing-ankle dorsiflexor stiffness (for the human gait card: which impedance rows act in which state is our reconstruction; NORMS.md ankle ~0 in swing); values: starting point of the search",
      joint: r_ankle, angle: joint, k: 30.0, b: 1.0, set: 0.6621, damping: constant, gate: {states: [5, 6]}}
-  - {source: "choice: swing-ankle dorsiflexor stiffness (issue 12 item 2: which impedance rows act in which state is our reconstruction; NORMS.md ankle ~0 in swing); values: starting point of the search",
+  - {source: "choice: swing-ankle dorsiflexor stiffness (for the human gait card: which impedance rows act in which state is our reconstruction; NORMS.md ankle ~0 in swing); values: starting point of the search",
      joint: l_ankle, angle: joint, k: 30.0, b: 1.0, set: 0.6621, damping: constant, gate: {states: [2, 3]}}

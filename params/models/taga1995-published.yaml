@@ -503,11 +503,11 @@ outcome:
   stop_after_fall: 0.5
   stop_when_converged: false
   limit_cycle:
-    source: "choice: the gait has converged when the return-map distance at right heel strike (a scaled RMS, include/poincare.h) stays below tol for `strides` strides in a row (issue 13)"
+    source: "choice: the gait has converged when the return-map distance at right heel strike (a scaled RMS, include/poincare.h) stays below tol for `strides` strides in a row"
     tol: 1.0
     strides: 5
   measure:
-    source: {stable_rule: "choice: horizon, issue 13's stricter rule", horizon: "choice: issue 13 (30 s after the last change)"}
+    source: {stable_rule: "choice: horizon, the stricter rule", horizon: "choice: 30 s after the last change"}
     settle_time: 4.0
     debounce: 0.02
     last_cycles: 5

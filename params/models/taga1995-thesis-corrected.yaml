@@ -1,5 +1,5 @@
 # The thesis's walker (taga1995-thesis.yaml: Taga 1995 as published with the thesis's documented
-# deviations) with the corrections that make it walk on ODE, found in issue 21's order: (a)
+# deviations) with the corrections that make it walk on ODE, found in this order: (a)
 # readings of the thesis where it is open, (b) numerics; no parameter of Taga's (c) was needed.
 # params/README.md, "The thesis's walker: does it walk?", gives each with its reason and effect:
 # - (a) the 0.9/0.1 filter of eq. 3.2 on the sensed angular velocities, not set back on the
@@ -23,24 +23,24 @@ model:
 
 world:
   ground:
-    source: {k: "calibrated: issue 21's random search (params/README.md 'The thesis's walker', stage bs seed 5 evaluation 10)",
+    source: {k: "calibrated: a random search (params/HISTORY.md 'The thesis's walker', stage bs seed 5 evaluation 10)",
              b: "calibrated: the same search", mu: "calibrated: the same search"}
     k: 25397.1
     b: 629.0
     mu: 1.853
 
 numerics:
-  source: {angular_velocity_filter: "thesis 3.6.1, eq. 3.2 read on the sensed angular velocities (mode sensed): issue 21 correction (a)"}
+  source: {angular_velocity_filter: "thesis 3.6.1, eq. 3.2 read on the sensed angular velocities (mode sensed): correction (a), a reading"}
   angular_velocity_filter: {mode: sensed, alpha: 0.9}
 
 contacts:
   source: "thesis 2.2, 3.4.2 (heel and toe, the bottom ends of the foot's two parts)"
-  r_heel: {radius: 0.003891, source: {radius: "calibrated: the same search (issue 21 correction (a): the thesis gives no radius)"}}
-  r_toe: {radius: 0.003891, source: {radius: "calibrated: the same search (issue 21 correction (a): the thesis gives no radius)"}}
-  l_heel: {radius: 0.003891, source: {radius: "calibrated: the same search (issue 21 correction (a): the thesis gives no radius)"}}
-  l_toe: {radius: 0.003891, source: {radius: "calibrated: the same search (issue 21 correction (a): the thesis gives no radius)"}}
+  r_heel: {radius: 0.003891, source: {radius: "calibrated: the same search (correction (a): the thesis gives no radius)"}}
+  r_toe: {radius: 0.003891, source: {radius: "calibrated: the same search (correction (a): the thesis gives no radius)"}}
+  l_heel: {radius: 0.003891, source: {radius: "calibrated: the same search (correction (a): the thesis gives no radius)"}}
+  l_toe: {radius: 0.003891, source: {radius: "calibrated: the same search (correction (a): the thesis gives no radius)"}}
 
 corrections:
-  source: "thesis 3.7 left out (issue 21 correction (a): their size, direction and point are not given, and none tried walks)"
+  source: "thesis 3.7 left out (correction (a): their size, direction and point are not given, and none tried walks)"
   forces: []
   stance_hold: {enabled: false, force: [0.0, 0.0], until: 0.0, at: {right: r_heel, left: l_heel}}

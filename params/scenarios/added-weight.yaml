@@ -4,7 +4,7 @@
 extends: ../models/taga1995.yaml
 schedule:
   - name: weight
-    source: "thesis 4.4.2 (15 kg, 147.15 N) (mass); segment: thesis 4.4.2 (the pelvis); at: choice: after steady walking is reached (issue 3: after t = 5 s)"
+    source: "thesis 4.4.2 (15 kg, 147.15 N) (mass); segment: thesis 4.4.2 (the pelvis); at: choice: after steady walking is reached (from t = 5 s)"
     at: {time: 5.0}
     action: add_mass
     segment: pelvis

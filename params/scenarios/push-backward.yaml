@@ -3,7 +3,7 @@
 extends: ../models/taga1995.yaml
 schedule:
   - name: push
-    source: "thesis 4.4.1 (200 N backward) (force); duration: thesis 4.4.1 (0.1 s); at: choice: after steady walking is reached (issue 3: after t = 5 s)"
+    source: "thesis 4.4.1 (200 N backward) (force); duration: thesis 4.4.1 (0.1 s); at: choice: after steady walking is reached (from t = 5 s)"
     at: {time: 5.0}
     action: force
     segment: hat

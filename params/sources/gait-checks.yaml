@@ -1,9 +1,11 @@
 # The gait card's checks and human reference bands (read by pipeline/taga/gait.py).
-# Checks: issue 12 item 2 and issue 23 item 1; each names where its band comes from (NORMS.md:
-# params/sources/NORMS.md, the textbook values of human walking; "choice" where NORMS.md gives no
-# number and the project chose one). `value` is a dotted path into gait.json (`*` matches every key
+# Checks: the first card's 19 and those a second revision added; each names where its band
+# comes from (NORMS.md: params/sources/NORMS.md, the textbook values of human walking; "choice"
+# where NORMS.md gives no number and the project chose one; "project choice" for a band the
+# project set itself, which the report leaves out of its human column).
+# `value` is a dotted path into gait.json (`*` matches every key
 # at that level, e.g. each foot or each joint; the check passes when every matched value is inside
-# the band). Every band has both ends (issue 23): `band: [lo, hi]`, inclusive, or
+# the band). Every band has both ends (so that no loophole passes): `band: [lo, hi]`, inclusive, or
 # `band_by_speed: {speeds: [v_slow, v_free], bands: [[lo, hi], [lo, hi]]}` where NORMS.md gives a
 # value at slow (~1.0 m/s) and at free speed (~1.3-1.4 m/s, taken as 1.35): each end is
 # interpolated linearly at the card's measured speed (spatiotemporal.speed.mean) and held at the
@@ -16,11 +18,11 @@
 # (choices).
 # `objective`: `allowed` (a calibration's gait objective may score it: pipeline/taga/gaitobjective.py)
 # or `held_out` (never scored by a calibration; `make calibrate` refuses a free file whose gait
-# objective names it): the 19 checks of issue 12, on which the human-card walker was calibrated,
-# are allowed; every check added by issue 23 is held out, so that a walker meets it untaught.
+# objective names it): the first card's 19 checks, on which the human-card walker was calibrated,
+# are allowed; every check the second revision added is held out, so that a walker meets it untaught.
 # Statistics: `mean` over the analysed strides for the per-stride gait measures, `max` (the worst
 # stride) for peaks, penetration and limits.
-source: "issue 12 item 2, issue 23 item 1 (checks); NORMS.md (human reference values); paths, widenings: choice"
+source: "choice: the first card and its second revision (checks); NORMS.md (human reference values); paths, widenings: choice"
 
 checks:
   # ---- spatio-temporal ----------------------------------------------------------------------
@@ -30,7 +32,7 @@ checks:
     band: [1.0, 1.5]
     unit: m/s
     objective: allowed
-    source: "NORMS.md Spatio-temporal (slow ~1.0, free speed ~1.3-1.4 m/s); issue 12 item 2 (the upper end, 1.5)"
+    source: "NORMS.md Spatio-temporal (slow ~1.0, free speed ~1.3-1.4 m/s); project choice (the upper end, 1.5)"
   - id: cadence
     label: cadence
     value: spatiotemporal.cadence.mean
@@ -129,7 +131,7 @@ checks:
     band: [0.0, 5.0]
     unit: "% cycle"
     objective: held_out
-    source: "issue 23 item 1 (the thigh in space against its hip's passive limit); issue 12 item 2 (< 5 % of the cycle, as for the knee's stop)"
+    source: "project choice: the thigh in space against its hip's passive limit, < 5 % of the cycle as for the knee's stop"
   - id: knee_swing_peak
     label: knee swing peak flexion
     value: kinematics.*.knee.swing_peak.mean
@@ -157,7 +159,7 @@ checks:
     band: [0.0, 5.0]
     unit: "% cycle"
     objective: allowed
-    source: "issue 12 item 2 (< 5 % of the cycle)"
+    source: "project choice: < 5 % of the cycle"
   - id: ankle_range
     label: ankle range
     value: kinematics.*.ankle.range.mean
@@ -207,7 +209,7 @@ checks:
     band: [95.0, 100.0]
     unit: "% touchdowns"
     objective: allowed
-    source: "NORMS.md Foot roll-over (heel strike at 0 %); issue 12 item 2 (the lower end, 95)"
+    source: "NORMS.md Foot roll-over (heel strike at 0 %); project choice (the lower end, 95)"
   - id: heel_loaded
     label: heel loaded, share of stance
     value: rollover.*.heel_loaded_pct_of_stance.mean
@@ -321,21 +323,21 @@ checks:
     band: [0.0, 0.015]
     unit: m
     objective: allowed
-    source: "issue 12 item 2 (<= 1.5 cm)"
+    source: "project choice: <= 1.5 cm"
   - id: passive_limit_share
     label: passive-limit torque RMS / joint torque RMS
     value: torques.*.passive_share
     band: [0.0, 0.10]
     unit: fraction
     objective: allowed
-    source: "issue 12 item 2; METHODS.md (a penalty on joint-limit torques gives natural gaits)"
+    source: "project choice; METHODS.md (a penalty on joint-limit torques gives natural gaits)"
   - id: peak_joint_torque
     label: peak joint torque per kg
     value: torques_summary.peak_per_kg
     band: [0.5, 3.0]
     unit: N m/kg
     objective: allowed
-    source: "NORMS.md Joint moments (peaks 0.5-1.6 N m/kg: 0.5 the smallest); issue 12 item 2 (the upper end, 3.0)"
+    source: "NORMS.md Joint moments (peaks 0.5-1.6 N m/kg: 0.5 the smallest); project choice (the upper end, 3.0)"
   - id: cost_of_transport
     label: mechanical cost of transport
     value: energetics.cost_of_transport.mean

@@ -6,7 +6,7 @@
 # (params/README.md, "The thesis's walker"); the corrected one, whose contact values a search
 # found, stays among the walkers for comparison.
 model: params/models/taga1995-thesis-uncalibrated.yaml
-# The walkers the project ships (issue 21): the report's first page gives each one's origin, its
+# The walkers the project ships: the report's first page gives each one's origin, its
 # values by source, its function checks (knockouts from steady walking: pipeline/taga/functions.py,
 # knocked out at functions.at s and judged functions.after s later) and its gait card.
 walkers:
@@ -78,7 +78,7 @@ axes:
 extra_sets: {}
 durations: {}
 
-# Issue 13: the one stable rule of every run (README, "Outcome"): no fall and no explosion for
+# The one stable rule of every run (c/README.md, "Outcome"): no fall and no explosion for
 # `horizon` seconds after the last scheduled change has finished, forward speed >= min_speed,
 # and over the last strides the global states in order and no flight. A run of a scenario with a
 # change stops early (`stop_early`) once its gait has converged (then judged stable early), once
@@ -172,7 +172,7 @@ gravity:
   fine: 0.25
   reference: 9.81                       # the model's g (world.g); every coarse range contains it
 
-# Issue 13, item 4: the push-phase map. Pushes forward and backward at the HAT for 0.1 s
+# The push-phase map. Pushes forward and backward at the HAT for 0.1 s
 # (params/scenarios/push-phase.yaml) of `step` to `max` N, at `phases` phases of the first stride
 # from a right heel strike at or after `after` s once the unpushed walk (steady, `base_duration` s)
 # has converged; the smallest fatal push of each direction bisected to `fine` N; the thesis's
@@ -187,7 +187,7 @@ pushmap:
   base_duration: 23.0   # the unpushed walk to a whole stride after `after`
   verdict: 200.0
 
-# Issue 13, item 2: the Floquet multipliers of the steady gait (`taga floquet`) at each of these
+# The Floquet multipliers of the steady gait (`taga floquet`) at each of these
 # perturbations (units of each coordinate's scale); the largest |multiplier| is the stability
 # margin only when the estimates agree within `agree` (relative), else the report says it is not
 # determined.
@@ -205,7 +205,7 @@ timestep:
   dt: [5.0e-5, 8.0e-5, 1.0e-4, 1.3e-4, 2.0e-4, 3.0e-4, 5.0e-4, 1.0e-3, 2.0e-3]
   gravity: [per_body, world]
 
-# Issue 6: the rhythm generator's integrator. The steady walk with CVODE, and with Euler at
+# The rhythm generator's integrator (Euler against CVODE). The steady walk with CVODE, and with Euler at
 # each number of sub-steps beside a CVODE copy on the same inputs (numerics.cpg_shadow); the
 # robustness ranges of these groups again with CVODE.
 integrators:

@@ -1,5 +1,5 @@
 # The searches after each sweep's coarse grid, the long confirmations of its edges, and the
-# push-phase map (issue 13; pipeline/taga/search.py, pushmap.py). A search job runs the points of
+# push-phase map (pipeline/taga/search.py, pushmap.py). A search job runs the points of
 # one task (a bisection of an edge, or an extension past a stable end of the scan) one after the
 # other, each its own cached run; the sweep's final step reads their results
 # (sweeps/KIND/NAME.search.J.json, one per task of the coarse checkpoint). The edges of the range

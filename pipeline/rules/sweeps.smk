@@ -21,7 +21,7 @@ def _step(key):
     return lambda w: pconfig.sweep_step_args(CFG, w.kind, w.name)[key]
 
 
-# Every kind of pconfig.SWEEP_KINDS: robustness, slopes, gravity, robustness-cvode (issue 6: the
+# Every kind of pconfig.SWEEP_KINDS: robustness, slopes, gravity, robustness-cvode (the
 # robustness sweep with CVODE as the rhythm generator's integrator) and robustness-joints (with
 # the thesis's joints: pipeline/taga/joints.py). The range is a checkpoint too: the CVODE
 # sweep's dense-solver runs (below) are read from it.

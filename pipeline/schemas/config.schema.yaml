@@ -8,7 +8,7 @@
 # robustness.groups, a whole number is written without a decimal point.
 # No `default:` here: snakemake.utils.validate would write defaults into the config, and the
 # config is part of what the report is keyed on.
-# Every count and size is bounded to what a machine can run (issue 29, item 9: pushmap.phases:
+# Every count and size is bounded to what a machine can run (pushmap.phases:
 # 1000000000 or floquet.eps: [1e300] were accepted and failed only when the runs started): each
 # bound's reason is in its description. The number of points of a grid ((hi - lo) / step, and its
 # extension to the limit) is bounded in pconfig.cross_check (a schema cannot divide).

@@ -1,4 +1,4 @@
-"""Batches: one pipeline job runs many simulations (issue 9, item 5).
+"""Batches: one pipeline job runs many simulations (one job per run cost more than the runs).
 
 A *step* is a list of runs the plan names at once: the coarse grid of a sweep, its refinement
 (known when the coarse step is judged), the dense-solver checks of the CVODE sweep's edges

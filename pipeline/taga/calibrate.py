@@ -99,7 +99,7 @@ class GaitSpec:
         held = sorted(set(w) & gait.held_out_ids(checks)) + sorted(set(sc) & gait.held_out_ids(checks))
         if held:
             raise ValueError(f"objective (kind gait) names held-out checks {held}: a calibration may not score them "
-                             f"(objective: held_out in {gait.CHECKS_FILE.relative_to(ROOT)}, issue 23)")
+                             f"(objective: held_out in {gait.CHECKS_FILE.relative_to(ROOT)}: a test, never a target)")
         bad = sorted(set(w) - set(gaitobjective.WEIGHTS)) or sorted(set(sc) - set(gaitobjective.SCALES))
         if bad:
             raise ValueError(f"objective (kind gait): unknown terms or checks {bad} (weights: {sorted(gaitobjective.WEIGHTS)}; "
@@ -347,7 +347,7 @@ def write_overlay(cfg: Config, x: Sequence[float], gen: int, dest: Path, f: floa
     sets = finished_sets(cfg, x, finish)
     for p, v in sets.items():
         lines.append(f"  {p}: {yamltext.text(v)}")
-    # the source texts of the model that these values override say so (issue 12 item 3: a text
+    # the source texts of the model that these values override say so (a text
     # such as "Taga 1991 (p_hf = 15)" must not stand beside a calibrated gain)
     for sp, text in overridden_sources(resolved_model(cfg.model), list(sets), tag).items():
         lines.append(f"  {sp}: {json.dumps(text)}")

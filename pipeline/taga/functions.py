@@ -1,4 +1,4 @@
-"""Function checks: is a walker Taga's model in what it does? (issue 21 item 5)
+"""Function checks: is a walker Taga's model in what it does?
 
     .venv/bin/python -m pipeline.taga.functions MODEL.yaml [--at 10] [--after 30] [--out DIR] [--jobs 2]
 

@@ -1,4 +1,4 @@
-"""The gait card of a run: does it walk like a person? (issue 12, item 1)
+"""The gait card of a run: does it walk like a person?
 
     python -m pipeline.taga.gait RUN_DIR [--last N] [--from T] [--checks FILE]
     make gait RUN=DIR
@@ -8,7 +8,7 @@ the fall time) and writes RUN_DIR/gait.json and RUN_DIR/gait.png: per stride (ri
 to right heel strike; each foot's own measures over its own strides) and as mean and SD over
 the last N strides that begin at or after T (default N: the run's outcome.measure.last_cycles,
 else 10; default T: outcome.measure.settle_time, else 0) and end before a fall. The checks and
-the human bands are data: params/sources/gait-checks.yaml (bands of issue 12 item 2, key points
+the human bands are data: params/sources/gait-checks.yaml (the bands, key points
 of params/sources/NORMS.md).
 
 Conventions: from the project's to the human ones of NORMS.md
@@ -50,7 +50,7 @@ Other definitions
   heel strike is a touchdown of a foot that lands ahead of the other foot (it has swung past
   it since it was last down); a touchdown behind the other foot (a trailing foot that came down
   again after its toe off, before swinging) is a re-contact, not a step, listed per foot and
-  counted per stride (`steps`, issue 23 item 2). Stance is every contact, re-contacts
+  counted per stride (`steps`, so that a re-contact is no stride). Stance is every contact, re-contacts
   included; toe off is the first lift-off. Cadence = 2 steps per stride, 120 / stride time (steps/min). Speed and
   stride length: the centre of gravity's forward travel over the stride. Double support: the
   share of the stride with both feet down (both periods together); flight: seconds with none.
@@ -68,7 +68,7 @@ Other definitions
 - Thigh in space (`thigh_space`): hip flexion read with the pelvis upright, 90 deg - angle(thigh),
   its peaks, and the share of the cycle in which angle(thigh) - pi/2, read as a hip joint angle,
   is outside the hip's passive limit range: a pelvis tilted so that the hip joint stays inside
-  its limit does not hide a thigh swung behind it (issue 23 item 1).
+  its limit does not hide a thigh swung behind it.
 - Swing-foot clearance: the least height above the ground of the foot's lowest contact point
   (its sphere's bottom with ODE contacts) over the middle half of each swing (25-75 % of the time
   from toe off to the next heel strike).
@@ -126,7 +126,7 @@ LOAD_BW = 0.01             # a contact point is loaded above 1 % of body weight
 AVG_WINDOW_S = 0.020       # moving average of the ground forces
 FINE_TRACE_S = 0.001       # a trace coarser than this gets a warning (force peaks, averages)
 SIDES = {"right": "r", "left": "l"}
-OBJECTIVE = ("allowed", "held_out")   # a check a calibration may score, or one it may not (issue 23 item 3)
+OBJECTIVE = ("allowed", "held_out")   # a check a calibration may score, or one it may not (a held-out test)
 
 
 class GaitInputError(Exception):
@@ -404,7 +404,7 @@ def foot_x(run: Run, pos: dict[str, tuple[np.ndarray, np.ndarray, float]], side:
 
 
 def steps(run: Run, pos: dict[str, tuple[np.ndarray, np.ndarray, float]]) -> dict[str, dict[str, np.ndarray]]:
-    """Each foot's touchdowns split into steps and re-contacts (issue 23 item 2). A touchdown is a
+    """Each foot's touchdowns split into steps and re-contacts. A touchdown is a
     step (a heel strike, the start of a stride) when the foot lands ahead of the other foot, that
     is, it has swung past it since it was last on the ground; a touchdown behind the other foot
     (a trailing foot that lifted off and came down again before swinging) is a re-contact.
@@ -775,7 +775,7 @@ def ground_forces(run: Run, side: str, strides: list[tuple[float, float]], n_avg
 
 
 def thigh_space(run: Run, side: str, strides: list[tuple[float, float]]) -> dict[str, Any] | None:
-    """The thigh's angle in space (issue 23 item 1): hip flexion (+) read with the pelvis upright,
+    """The thigh's angle in space: hip flexion (+) read with the pelvis upright,
     -(angle(thigh) - 90 deg), so that a pelvis tilted to put the hip inside its limit does not
     hide a thigh swung far behind the vertical; and the share of the cycle in which that angle,
     as a joint angle (angle(thigh) - pi/2), lies outside the hip's passive limit range."""

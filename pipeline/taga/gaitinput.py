@@ -1,5 +1,5 @@
 """What the gait card (gait.py) needs of a run's files before it reads a stride of them: each
-problem one line naming the file, the line where there is one, and why (issue 29, item 7: a
+problem one line naming the file, the line where there is one, and why (a
 repeated trace row gave a ZeroDivisionError, NaN in t or a reversed event time a traceback, and
 NaN, infinities or 1e308 were taken silently)."""
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""A calibration objective built on the gait card (issue 12 item 2): does the candidate walk like a person?
+"""A calibration objective built on the gait card: does the candidate walk like a person?
 
     .venv/bin/python -m pipeline.taga.gaitobjective FILE... [--set PATH=VALUE]... [--duration S]
         [--out DIR] [--last N] [--from T] [--png]
@@ -13,7 +13,7 @@ Terms (all >= 0, lower is better):
             MIN_SPEED): 300 + 300 x (1 - distance / (MIN_SPEED x duration)), clipped to [300, 600];
             the checks are not counted, so that a backward or standing shuffle never pays
   checks    for every check of the card marked `objective: allowed` in gait-checks.yaml (the
-            held-out ones are never scored: issue 23 item 3), the distance of its value outside
+            held-out ones are never scored: they are a test), the distance of its value outside
             the band (at the card's speed for a speed-dependent band) divided by a scale (the
             band's width when it has one, else SCALES[id]); a check that matches several values
             (each foot, each joint) counts their mean violation

@@ -1,4 +1,4 @@
-"""The push-phase map (issue 13, item 4): pushes forward and backward at the HAT's centre of
+"""The push-phase map: pushes forward and backward at the HAT's centre of
 mass for 0.1 s (params/scenarios/push-phase.yaml), of 0 to `pushmap.max` N by `pushmap.step`,
 at `pushmap.phases` phases of one stride of the converged gait; survived means stable by the
 pipeline's rule (config `stable`: the horizon after the push).

@@ -1,6 +1,6 @@
 """The documented scan of Taga's 1991 walker over u0 and the ankle gains (and nothing else).
 
-Issue 2 asks the 1991 model to walk 20 s at u0 = 5.5 with the ankle gains p_af = 10,
+The 1991 model is to walk 20 s at u0 = 5.5 with the ankle gains p_af = 10,
 p_ae = 124; where our engine needs other values they are found by this scan. Each grid point
 is one 20 s run of params/models/taga1991.yaml with u0 and both sides' ankle gains set.
 

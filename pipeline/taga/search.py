@@ -1,4 +1,4 @@
-"""Searches that find a sweep's ends (issue 13, item 3), and the confirmations of its edges.
+"""Searches that find a sweep's ends, and the confirmations of its edges.
 
 A sweep's values lie on a fine grid: value(n) for whole n (`Line`: the anchor, the fine step,
 the sign and whether the grid is in degrees of a value in radians). After the coarse grid:

@@ -6,7 +6,7 @@ A model file may extend another (`extends:`) and override its values, by a mappi
 by key, a list that replaces the whole list, or a `set:` block of dotted paths (README,
 "Parameter files"). A value counts once, with the source of the file that set it last: a
 coefficient that Taga 1991 gave and the calibration overrode is `calibrated`, not `Taga 1991`
-(issue 12 item 3). Each number counts (a list of six gains is six values). A value's source is
+(so that no value is counted twice). Each number counts (a list of six gains is six values). A value's source is
 the nearest `source:` text above it: a string, or in a mapping of `source:` texts the entry of
 its key (README, "Sources"); the kind is the text's first word(s): thesis, Taga 1995, Taga 1991,
 anthropometric, choice or calibrated, else `none`. covering_source finds, for one value, the

@@ -127,7 +127,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"sweep_step: --fine {a.fine} is not the config's fine step of {kind}/{name}", file=sys.stderr)
             return 2
         res["tasks"] = search.tasks([(line.index(x), st) for x, st in flags], line)
-        res["refine"] = []  # the every-fine-step refinement before issue 13: replaced by the tasks
+        res["refine"] = []  # the every-fine-step refinement of the first sweeps: replaced by the tasks
     else:
         ivs = sweep.intervals(flags)
         res["intervals"] = [list(i) for i in ivs]

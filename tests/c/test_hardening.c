@@ -117,7 +117,7 @@ static void tree_limits(void)
     yt_free(n);
     CHECK(yt_parse_string("a: !!float 2\n", "t", 1, &err) == NULL);
     CHECK_CONTAINS(err.msg, "YAML tag 'tag:yaml.org,2002:float' is not supported");
-    /* issue 29: !!map and !!seq were let through; !!str (and the emitter's !) only on a single value */
+    /* !!map and !!seq were once let through; !!str (and the emitter's !) only on a single value */
     CHECK(yt_parse_string("a: 1\nb: !!map {c: 1}\n", "t.yaml", 1, &err) == NULL);
     CHECK_CONTAINS(err.msg, "t.yaml:2: YAML tag 'tag:yaml.org,2002:map' is not supported");
     CHECK(yt_parse_string("b: !!seq [1]\n", "t.yaml", 1, &err) == NULL);
