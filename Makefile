@@ -12,7 +12,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 
 # Debian packages the build, the tests and the report need (the compiler and make too, for a
-# bare machine: there, `apt-get install make` first, see README "Set-up: two commands").
+# bare machine: there, `apt-get install make` first, see README "Set-up").
 APT_PACKAGES := gcc libc6-dev make pkg-config libode-dev libyaml-dev libjansson-dev libsundials-dev libssl-dev \
                 poppler-utils libpango-1.0-0 libpangoft2-1.0-0 fonts-dejavu-core python3-venv util-linux
 PKGS := ode yaml-0.1 jansson libcrypto

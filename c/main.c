@@ -435,7 +435,7 @@ static const char *hash_line(const ynode *base, const char *line, size_t n, char
     return msg[0] ? NULL : hash;
 }
 
-/* Limits of --hash-each's input (README, "The command line"). The pipeline's lines are a JSON
+/* Limits of --hash-each's input (c/README.md, "The command line"). The pipeline's lines are a JSON
  * list of a few PATH=VALUE texts, about 100 bytes, a few thousand per process at most
  * (pipeline/taga/stamps.py, one process per scenario); a line may carry --set values of up to
  * YT_MAX_BYTES each, so it may be twice that long. Past a limit the input is refused (exit 2):

@@ -79,7 +79,7 @@ double measures_change_done(const tg_sim *s, int i)
     return t + (c->action == SCH_FORCE ? c->duration : c->ramp);
 }
 
-/* The definition of "stable" the whole project uses (README, "Outcome"): the walker neither
+/* The definition of "stable" the whole project uses (c/README.md, "Outcome"): the walker neither
  * fell nor exploded until hold_time after the last scheduled change had finished (the start
  * when there is none), the run lasted that long, and it walked forward at min_speed or more
  * over the strides that began after_settle after that change. A run that ends earlier without

@@ -1,7 +1,7 @@
 /* outcome.c: events (touchdowns, lift-offs, state changes, fall), the fall rule, and the gait
  * measures in summary.json.
  *
- * Fall rule (README, "Outcome"): the run has fallen at the first step where
+ * Fall rule (c/README.md, "Outcome"): the run has fallen at the first step where
  *   - a segment marked fall_contact touches the ground, or
  *   - the centre of mass of outcome.fall.height_segment drops below height_fraction of its
  *     height at the start, or

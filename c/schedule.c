@@ -1,4 +1,4 @@
-/* schedule.c: changes during a run (params `schedule:`, README "Schedule").
+/* schedule.c: changes during a run (params `schedule:`, c/README.md "Schedule").
  *
  * Each change fires at a time, or when the root point (the hip) passes a distance x, and is
  * a step or a linear ramp over `ramp` seconds:

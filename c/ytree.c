@@ -336,7 +336,7 @@ static int check_key(pstate *ps, const yaml_event_t *ev, int line)
     return -1;
 }
 
-/* Anchors are refused like aliases (README, "Parameter files"), even without an alias: a
+/* Anchors are refused like aliases (c/README.md, "Parameter files"), even without an alias: a
  * file that names a node for reuse says it relies on a feature the files do not have. */
 static int anchor_ok(pstate *ps, const yaml_char_t *anchor, int line)
 {
@@ -396,7 +396,7 @@ static ynode *parse_children(pstate *ps, ynode *n, yaml_event_type_t end, int de
 }
 
 /* The one YAML tag a parameter file may carry: !!str on a single value makes it text, as quotes
- * do (README, "Parameter files"); so does the non-specific ! on a single value, which libyaml's
+ * do (c/README.md, "Parameter files"); so does the non-specific ! on a single value, which libyaml's
  * emitter writes before a quoted scalar that was plain (yt_emit_string: the resolved files must
  * read back). Every other tag is refused, on a value, a list or a mapping (!!map, !!seq, !!float,
  * !!binary, !!set, local tags): a tag says the file relies on typing the two readers do not share. */

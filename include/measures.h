@@ -21,7 +21,7 @@ tg_gait measures_gait(const tg_sim *s, double t0, double t1, int last);
 const char *measures_outcome(const tg_sim *s);
 /* When scheduled change i has finished changing (fired + ramp or duration), or -1. */
 double measures_change_done(const tg_sim *s, int i);
-/* "Stable" (README, "Outcome"): 1, 0, or -1 when the run is too short to judge; *since is
+/* "Stable" (c/README.md, "Outcome"): 1, 0, or -1 when the run is too short to judge; *since is
  * when the last change finished (the settle time when there is none, -1 if one never came).
  * By outcome.measure.stable_rule: `hold` (the default) or `horizon`. */
 int measures_stable(const tg_sim *s, double *since);

@@ -1,7 +1,7 @@
 /* params.h: the typed parameters of one run, bound from the layered YAML tree.
  *
  * Nothing here has a value of its own: every coefficient comes from the parameter files.
- * Conventions (README, "Conventions"): the walker moves along +x, y is up, z points out of the
+ * Conventions (c/README.md, "Conventions"): the walker moves along +x, y is up, z points out of the
  * sagittal plane. Segment angles are Taga's: measured from the forward horizontal, clockwise,
  * along the segment's axis from its top end to its bottom end, so pi/2 is vertical. A positive
  * joint torque turns body1 clockwise (increases its angle) and body2 the other way.
@@ -30,7 +30,7 @@
 #define TG_NSTATE 6
 #define TG_GROUND (-1)
 
-/* Limits of the input (README, "Parameter files"): generous for the physics, and so that no
+/* Limits of the input (c/README.md, "Parameter files"): generous for the physics, and so that no
  * value reaching ODE or the step loop can overflow it. */
 #define TG_MAX_MAGNITUDE 1e12   /* every number */
 #define TG_MAX_CPG_SUBSTEPS 100000 /* numerics.cpg_substeps */

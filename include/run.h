@@ -4,7 +4,7 @@
  * run: `model` points to it. The values the schedule may change live here, in `cur`, a copy of
  * the model the schedule writes into (schedule.c, by each value's offset in the struct), and
  * every block reads the run's parameters through `p` (= &cur). Units are SI; angles in Taga's
- * convention (README, "Conventions"); [n] gives an array's used length.
+ * convention (c/README.md, "Conventions"); [n] gives an array's used length.
  */
 #ifndef TAGA_RUN_H
 #define TAGA_RUN_H

@@ -358,7 +358,7 @@ def test_a_run_whose_output_cannot_be_written_is_an_infrastructure_failure_and_r
     key = pconfig.naming.encode(over)
     out = tmp_path / "runs" / sc / key
     out.parent.mkdir(parents=True)
-    with open(out.parent / f".{key}.lock", "w") as lock:  # the lock file taga takes (README, "The output folder")
+    with open(out.parent / f".{key}.lock", "w") as lock:  # the lock file taga takes (c/README.md, "The output folder")
         fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
         p = run_one(cfg, tmp_path, sc, key)
     assert p.returncode == 0, p.stderr

@@ -253,7 +253,7 @@ def test_resume_refuses_other_settings_naming_them(tmp_path, first_generation):
     assert "--population: saved 4, now 6" in r.stderr
     assert "--duration of stage 1 (assisted): saved 0.3 s, now 0.4 s" in r.stderr
     assert (out / "state.json").read_bytes() == before
-    # the budget of the stage in progress may change (README, "Calibration")
+    # the budget of the stage in progress may change (pipeline/README.md, "Calibration")
     ok = calibrate("--out", str(out), "--generations", "3", "--population", "4", "--duration", "0.3", "--jobs", "2",
                    "--until", "2")
     assert ok.returncode == 0, ok.stderr[-2000:]

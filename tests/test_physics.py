@@ -34,10 +34,10 @@ def test_1991_walker_walks_20_s(taga_once):
     assert r.code == 0
     s = r.summary
     assert s["outcome"] == "walking"
-    # Its limit cycle, which any start from 0.5 to 1.5 m/s reaches (params/README.md): 0.889 m/s
+    # Its limit cycle, which any start from 0.5 to 1.5 m/s reaches (params/HISTORY.md): 0.889 m/s
     # with a 0.843 s stride, the same with either planar realisation. The tolerance (10 % on the
     # speed, 5 % on the stride) admits another ODE build or solver setting, and still tells this
-    # gait from the others the scan of params/README.md found (1.9 m/s with the ankle gains 10, 75).
+    # gait from the others the scan of params/HISTORY.md found (1.9 m/s with the ankle gains 10, 75).
     assert s["mean_speed"] == pytest.approx(0.889, rel=0.10)
     assert s["stride_period"] == pytest.approx(0.843, rel=0.05)
     assert s["cycles"] >= 15  # 20 s at 0.843 s a stride is 23 strides, less the start-up

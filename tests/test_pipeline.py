@@ -290,7 +290,7 @@ def test_make_deps_installs_the_compiler_and_shows_what_it_installs(tmp_path):
 
 
 def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_path):
-    """Every run of a sweep continued its sweep's shared prefix (README, "State snapshots"), and
+    """Every run of a sweep continued its sweep's shared prefix (c/README.md, "State snapshots"), and
     gave what the same run from t = 0 gives (timing aside)."""
     cfg = pconfig.load({"quick": "1", "results": str(quick)})
     states = sorted(quick.glob("prefix/*/*.state"))

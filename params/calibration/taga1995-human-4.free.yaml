@@ -5,7 +5,7 @@
 # with one gain per phase. Left and right share every value. Paths with list indices refer to
 # the rows of taga1995-human-4-base.yaml (impedance) and taga1995-uncalibrated.yaml (feedback).
 #
-# The start (taga1995-human-4-base.yaml) already walks (a survival search, params/README.md,
+# The start (taga1995-human-4-base.yaml) already walks (a survival search, params/HISTORY.md,
 # Search 6); stage `human` scores the gait card (pipeline/taga/gaitobjective.py: every check of
 # sources/gait-checks.yaml, the tracking term on NORMS.md's key points, survival first); stage
 # `robust` adds what the walker must keep (the filter off, dt 0.10 and 0.16 ms,

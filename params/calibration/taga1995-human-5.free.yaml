@@ -1,5 +1,5 @@
 # The seventh human-gait search (to mend the last two failures of the shipped walker,
-# params/README.md "Search 7"; `.venv/bin/python -m pipeline.taga.calibrate` this file) on
+# params/HISTORY.md "Search 7"; `.venv/bin/python -m pipeline.taga.calibrate` this file) on
 # params/models/taga1995-human-5-base.yaml: generation 100 of taga1995-human-4.free.yaml (the
 # walker shipped on 2026-12-15) with the stance hip holding the pelvis at an anterior tilt. The
 # free values are search 6's 53 (the same bounds; left and right share each) plus that tilt.
@@ -10,7 +10,7 @@
 # what the walker must keep, over 40 s: the 15 kg on the pelvis from t = 5 s (the
 # shipped walker falls with it at 31 s, which search 6's 20 s runs could not see), the filter off,
 # u0 -10 % at dt 0.16 ms asking 1.05 m/s and u0 +10 % at dt 0.10 ms asking 1.35 m/s (speed
-# follows u0, thesis 2.4). The pushes are left to the 60 s check (params/README.md, Search 7):
+# follows u0, thesis 2.4). The pushes are left to the 60 s check (params/HISTORY.md, Search 7):
 # generation 100 survives all 16.
 source: 'choice: the seventh human-gait search'
 model: ../models/taga1995-human-5-base.yaml
@@ -28,7 +28,7 @@ stages:
   - name: robust
     duration: 40.0
     # planned 8; ended after 4 (global generations 13-16, 27 min of evaluation on 2 shared cores
-    # at load 5-8): generation 15's best met every check of the 60 s verification (params/README.md,
+    # at load 5-8): generation 15's best met every check of the 60 s verification (params/HISTORY.md,
     # Search 7); a stage's own budget may change, so this file reproduces that run
     generations: 4
     sigma0: 0.01

@@ -1,7 +1,7 @@
 # Calibrated by `make calibrate` (params/calibration/taga1995.free.yaml, seed 1, generation 256,
 # objective 34.1820). Regenerate with: make calibrate CALIBRATION=params/calibration/taga1995.free.yaml
 # CAL_APPLY=params/models/taga1995-first.yaml; every value below is calibrated. This was the shipped
-# walker until 2026-12-15 (a stiff-legged gait, 1 of 19 checks of its gait card; params/README.md).
+# walker until 2026-12-15 (a stiff-legged gait, 1 of 19 checks of its gait card; params/HISTORY.md).
 # Then the finish steps: start_push_direction 1118 at 135 deg (scan of 24 directions, stage loaded) (objective 34.2639).
 extends: taga1995-uncalibrated.yaml
 set:

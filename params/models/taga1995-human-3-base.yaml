@@ -1,4 +1,4 @@
-# The human-gait search's third structure (the human gait card; params/README.md "Toward a human
+# The human-gait search's third structure (the human gait card; params/HISTORY.md "Toward a human
 # gait"): taga1995-human-2.yaml (a stiff-legged compass gait, 11 of 19 checks) with the knee
 # muscles given, beside human-2's fixed gain (which also acts when no state holds, e.g. in the
 # start-up), one term per phase of their leg, gated by the global states (terms 1-4: stance,

@@ -497,7 +497,7 @@ initial:
                        r_foot: -8.0, l_foot: 0.0}
 
 outcome:
-  source: "choice: the fall rule and measures of the README"
+  source: "choice: the fall rule and measures of c/README.md"
   fall: {height_segment: hat, height_fraction: 0.7, tilt_segment: hat, tilt_max: 0.8}
   explode: {max_velocity: 50.0, max_angular_velocity: 500.0}
   stop_after_fall: 0.5

@@ -1,7 +1,7 @@
 # The thesis's walker (taga1995-thesis.yaml: Taga 1995 as published with the thesis's documented
 # deviations) with the corrections that make it walk on ODE, found in this order: (a)
 # readings of the thesis where it is open, (b) numerics; no parameter of Taga's (c) was needed.
-# params/README.md, "The thesis's walker: does it walk?", gives each with its reason and effect:
+# params/HISTORY.md, "The thesis's walker: does it walk?", gives each with its reason and effect:
 # - (a) the 0.9/0.1 filter of eq. 3.2 on the sensed angular velocities, not set back on the
 #   bodies (the thesis does not say which velocities it corrects; on the bodies nothing walked);
 # - (a) the start-up corrections of 3.7 left out: their size, direction and point are not given,

@@ -9,7 +9,7 @@
 #   below falls, and from the corrected cycle mu 1.0e+3 and up fall, since ODE's rigid friction
 #   then pulls a foot's heel and toe against each other (about 40 kN each way, the toe unloaded),
 #   which Taga's compliant spring does not. That first try was judged on its 60 s run, so this
-#   choice has seen one held-out check: said here, and in params/README.md;
+#   choice has seen one held-out check: said here, and in params/HISTORY.md;
 # - the contact spheres: 10 mm (choice, not searched): the depth over which Taga's ground force
 #   ramps in (1 cm), the parent's value;
 # - the start-up of thesis 3.7, its only tuned part: the 1118 N push on the left shank for 65 ms
@@ -26,7 +26,7 @@
 # scored by DIR/summary.json only: outcome, then the earliest converged_at, then mean_speed.
 # 3 of 300 walk 15 s (evaluations 54, 82, 188, 1.26-1.27 m/s); the rule picks evaluation 82. The
 # search saw neither the 60 s run, the knockouts, the gait card nor the cycle's measures: those
-# are its held-out checks (params/README.md, "The thesis's walker").
+# are its held-out checks (params/HISTORY.md, "The thesis's walker").
 
 extends: taga1995-thesis.yaml
 

@@ -3,7 +3,7 @@
 # setting of the thesis's chapter 4, named with its section.
 
 # The walker every experiment runs on: the thesis's walker with nothing calibrated in its gait
-# (params/README.md, "The thesis's walker"); the corrected one, whose contact values a search
+# (params/HISTORY.md, "The thesis's walker"); the corrected one, whose contact values a search
 # found, stays among the walkers for comparison.
 model: params/models/taga1995-thesis-uncalibrated.yaml
 # The walkers the project ships: the report's first page gives each one's origin, its
@@ -25,7 +25,7 @@ results: results                        # where runs, figures and the report go
 run_timeout_s: 600
 
 # Every run of a sweep starts from its sweep's shared prefix: the scenario simulated once up to
-# its scheduled change and saved (README, "State snapshots"), and each long confirmation of an
+# its scheduled change and saved (c/README.md, "State snapshots"), and each long confirmation of an
 # edge goes on from where its sweep's run stopped (results/ends/); the results are the same bit
 # for bit as runs from t = 0, which `prefixes: false` gives.
 prefixes: true

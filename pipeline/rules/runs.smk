@@ -43,7 +43,7 @@ rule run:
 
 # The prefix every run of a sweep shares: the scenario simulated once up to its scheduled
 # change and saved there (taga run --save-state-at change); each run of the sweep continues
-# from it bit for bit (README, "State snapshots"). A prefix that cannot be made leaves an
+# from it bit for bit (c/README.md, "State snapshots"). A prefix that cannot be made leaves an
 # empty file, and its runs start from t = 0.
 rule prefix:
     input:

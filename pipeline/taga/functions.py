@@ -19,7 +19,7 @@ joint work that the rhythmic (Tr), impedance (Ti) and passive (Tp) terms give. S
 each term over the samples where the total is extensor (or the power positive), divided by the
 total's sum there: they add to 1, and a term working against the total has a negative share.
 Extension is +T at hips, knees and ankles and -T at the trunk (the project's joints turn body1,
-the thigh, the thigh, the foot and the HAT, clockwise by +T: README "Conventions").
+the thigh, the thigh, the foot and the HAT, clockwise by +T: c/README.md "Conventions").
 
 Writes DIR/functions.json and prints a table; the runs go to DIR/<name>/. With --gait, the gait
 card of the baseline's strides after the knockout time (pipeline/taga/gait.py, DIR/baseline/

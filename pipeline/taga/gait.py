@@ -13,7 +13,7 @@ of params/sources/NORMS.md).
 
 Conventions: from the project's to the human ones of NORMS.md
 -------------------------------------------------------------
-The project's segment angles are Taga's (README "Conventions"): from the forward horizontal,
+The project's segment angles are Taga's (c/README.md "Conventions"): from the forward horizontal,
 clockwise, along the segment from its top to its bottom end, so a segment pointing straight
 down is pi/2, a thigh swung forward is below pi/2 and a shank whose knee is ahead of its ankle
 is above pi/2. A joint's angle is th = angle(body1) - angle(body2) (trace column th_<joint>).

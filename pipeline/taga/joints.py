@@ -2,7 +2,7 @@
 
 The defaults solve each hinge as an ODE ball joint with every body projected back onto the
 sagittal plane after each step, and make each foot's two parts one rigid body
-(`numerics.planar: ball_projection`, `fixed_joints: merge`; README, "Conventions"); the thesis
+(`numerics.planar: ball_projection`, `fixed_joints: merge`; c/README.md, "Conventions"); the thesis
 (3.4) uses ODE hinges, a plane-2d joint and ODE fixed joints. `joints:` in pipeline/config/config.yaml
 names the run-key axes (config `axes:`) and values that give the thesis's realisation,
 `thesis: {planar: hinge_plane2d, fixed: joint}`. With `steady: true` the steady walk runs again

@@ -1,6 +1,6 @@
 """The calibration objective: one summary.json in, named penalty terms out (all >= 0, lower is better).
 
-Terms (README, "Calibration"):
+Terms (pipeline/README.md, "Calibration"):
   survival   a fall or explosion ends the run early: 100 + 1000 x (1 - progress), where
              progress is the distance covered as a fraction of what a walker at the lowest
              target speed covers in the whole run, but no more than the fraction of the run

@@ -8,7 +8,7 @@ by key, a list that replaces the whole list, or a `set:` block of dotted paths (
 coefficient that Taga 1991 gave and the calibration overrode is `calibrated`, not `Taga 1991`
 (so that no value is counted twice). Each number counts (a list of six gains is six values). A value's source is
 the nearest `source:` text above it: a string, or in a mapping of `source:` texts the entry of
-its key (README, "Sources"); the kind is the text's first word(s): thesis, Taga 1995, Taga 1991,
+its key (c/README.md, "Sources"); the kind is the text's first word(s): thesis, Taga 1995, Taga 1991,
 anthropometric, choice or calibrated, else `none`. covering_source finds, for one value, the
 text that covers it by the same rule; `make calibrate --apply` marks the texts it overrides.
 """

@@ -1,4 +1,4 @@
-"""Values as YAML text that build/taga and PyYAML read alike (README, "Parameter files").
+"""Values as YAML text that build/taga and PyYAML read alike (c/README.md, "Parameter files").
 
 PyYAML reads numbers by YAML 1.1: `1e-05` (no dot) is text, `1.0e-05` a number. Python's
 repr writes the first; build/taga refuses what the two readers would read differently, so
