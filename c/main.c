@@ -141,8 +141,8 @@ static const char *HELP =
     "exit status: 0 when the run completed (a walker that falls or explodes is a result, see\n"
     "summary.json `outcome`; so is a failure inside ODE: exploded), 2 for bad input (nothing is\n"
     "written), 1 when the output cannot be written or another run holds DIR (a run locks DIR and\n"
-    "replaces it whole when it is complete). The README documents the files, the limits of the\n"
-    "input, the conventions and the fall rule.\n";
+    "replaces it whole when it is complete). c/README.md documents the files, the limits of the\n"
+    "input, the conventions and the fall rule; params/REFERENCE.md every parameter key.\n";
 
 typedef struct {
     const char *cmd;

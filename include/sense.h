@@ -1,7 +1,7 @@
 /* sense.h: what the neural system and the controllers sense at a step (sense.c).
  *
  * Plain data, free of ODE, so that the pure blocks (feedback, torques, global states) can be
- * computed and tested on a posed state. Angles follow Taga's convention (README,
+ * computed and tested on a posed state. Angles follow Taga's convention (c/README.md,
  * "Conventions"): from the forward horizontal, clockwise, pi/2 vertical.
  */
 #ifndef TAGA_SENSE_H
