@@ -12,7 +12,7 @@ VENV := .venv
 PY := $(VENV)/bin/python
 
 # Debian packages the build, the tests and the report need (the compiler and make too, for a
-# bare machine: there, `apt-get install make` first, see README "Set-up: two commands").
+# bare machine: there, `apt-get install make` first, see README "Set-up").
 APT_PACKAGES := gcc libc6-dev make pkg-config libode-dev libyaml-dev libjansson-dev libsundials-dev libssl-dev \
                 poppler-utils libpango-1.0-0 libpangoft2-1.0-0 fonts-dejavu-core python3-venv util-linux
 PKGS := ode yaml-0.1 jansson libcrypto
@@ -66,12 +66,15 @@ LIB_OBJ := $(LIB_SRC:c/%.c=$(BUILD)/obj/%.o)
 TEST_OBJ := $(TEST_SRC:tests/c/%.c=$(BUILD)/obj/tests/%.o)
 DEPS_STAMP := $(BUILD)/.deps-system
 
-.PHONY: lock functions lint all build deps deps-system deps-python test test-fast test-c asan fuzz clean help calibrate stick gait bench report regress unlock bench-report
+.PHONY: lock functions lint all build deps deps-system deps-python test test-fast test-c asan fuzz clean help calibrate stick gait bench report regress unlock bench-report \
+        params-doc
 
 all: build
 
 help:
-	@echo "make            build build/taga"
+	@echo "make, make all, make build   build build/taga (make build-id-check, run by it: rewrites BUILD/build-id when"
+	@echo "                the build's identity changes: CC, OPT, SAN, CFLAGS, a library's version)"
+	@echo "make help       this list"
 	@echo "make [BUILD=DIR] [CC=gcc] [OPT=-O2] [CFLAGS=...]   build DIR/taga (default build/); every target takes BUILD;"
 	@echo "                CFLAGS: more compiler flags, after the project's own"
 	@echo "make test [TEST_JOBS=2] [PYTEST_ARGS=...]   install what is missing, build, run the C unit tests and"
@@ -80,6 +83,8 @@ help:
 	@echo "make test-c     the C unit tests alone (build/test_units)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python,"
 	@echo "                its imports layered and without cycles (lint-imports, pyproject.toml)"
+	@echo "                and params/REFERENCE.md against the binary's output"
+	@echo "make params-doc  write params/REFERENCE.md, every parameter key, from the reader's own tables"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader, then on state files, for FUZZ_S"
 	@echo "                seconds each (tests/fuzz)"
@@ -214,8 +219,16 @@ PY_SOURCES := pipeline report tests bench
 lint: deps
 	$(MAKE) BUILD=build/lint OPT="-O1 -fanalyzer" build/lint/taga
 	$(PY) tests/lint/cycles.py build/lint/obj
+	@build/lint/taga params-reference | diff -u $(PARAMS_DOC) - > build/lint/params-doc.diff || \
+	  { cat build/lint/params-doc.diff; echo "make lint: $(PARAMS_DOC) is not what the reader's tables give: make params-doc" >&2; exit 1; }
 	$(VENV)/bin/ruff check $(PY_SOURCES)
 	$(VENV)/bin/lint-imports --no-cache
+
+# The parameter-file reference, written by the binary from the reader's own tables (c/paramsdoc.c);
+# `make lint` fails when the checked-in file differs from what the binary prints.
+PARAMS_DOC := params/REFERENCE.md
+params-doc: build
+	$(BUILD)/taga params-reference > $(PARAMS_DOC).part && mv $(PARAMS_DOC).part $(PARAMS_DOC)
 
 asan: deps
 	$(MAKE) BUILD=build/asan OPT="-O1 -g" SAN="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all" \

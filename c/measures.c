@@ -79,7 +79,7 @@ double measures_change_done(const tg_sim *s, int i)
     return t + (c->action == SCH_FORCE ? c->duration : c->ramp);
 }
 
-/* The definition of "stable" the whole project uses (README, "Outcome"): the walker neither
+/* The definition of "stable" the whole project uses (c/README.md, "Outcome"): the walker neither
  * fell nor exploded until hold_time after the last scheduled change had finished (the start
  * when there is none), the run lasted that long, and it walked forward at min_speed or more
  * over the strides that began after_settle after that change. A run that ends earlier without
@@ -148,7 +148,7 @@ int measures_states_in_order(const tg_sim *s, double t0, double t1)
     return viol == 0 && ordered > 0;
 }
 
-/* The horizon rule (issue 13): no fall and no explosion for outcome.measure.horizon seconds
+/* The horizon rule: no fall and no explosion for outcome.measure.horizon seconds
  * after the last change had finished (t0), and over the strides from `from` to the end of what
  * is judged: forward speed >= min_speed, and in the last last_cycles of them the global states
  * in order and no flight. A run that ends before the horizon without falling is judged at its

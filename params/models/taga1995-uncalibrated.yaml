@@ -340,18 +340,18 @@ initial:
                        r_foot_rear: 0.0, r_foot_front: 0.0, l_foot_rear: 0.0, l_foot_front: 0.0}
 
 outcome:
-  source: "choice: the fall rule and measures of the README"
+  source: "choice: the fall rule and measures of c/README.md"
   fall: {height_segment: hat, height_fraction: 0.7, tilt_segment: hat, tilt_max: 0.8}
   explode: {max_velocity: 50.0, max_angular_velocity: 500.0}
   stop_after_fall: 0.5
   stop_when_converged: false
   limit_cycle:
-    source: "choice: the gait has converged when the return-map distance at right heel strike (a scaled RMS, include/poincare.h) stays below tol for `strides` strides in a row (issue 13)"
+    source: "choice: the gait has converged when the return-map distance at right heel strike (a scaled RMS, include/poincare.h) stays below tol for `strides` strides in a row"
     tol: 1.0
     strides: 5
   measure:
-    source: {stable_rule: "choice: horizon, issue 13's stricter rule (hold: the rule every result before it was judged by)",
-             horizon: "choice: issue 13 (30 s after the last change)"}
+    source: {stable_rule: "choice: horizon, the stricter rule (hold: the rule every result before it was judged by)",
+             horizon: "choice: 30 s after the last change"}
     settle_time: 4.0
     debounce: 0.02
     last_cycles: 5
