@@ -504,10 +504,11 @@ def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part
         figs.add(f"resp_{fid}", F.response(tr, figs.dir / f"resp_{png}.png", title, 0.0, end, None, f,
                                            extra if tr.has(extra or "") else None, ylabel, scale))
         t0, t1, step = strip_window(s, f, end)
-        figs.add(f"strip_{fid}", strip_plot(tr, t0, t1, step, figs.dir / f"strip_{png}.png",
-                                            f"{head}{response_title(R, scen, key)}: a walker every {step:g} s "
-                                            f"(times within the change in red)", mark=f))
-        strips[fid] = {"from": t0, "to": t1, "every": step}
+        if not fid.endswith("--fail"):  # the edge's failure: its response figure and player only
+            figs.add(f"strip_{fid}", strip_plot(tr, t0, t1, step, figs.dir / f"strip_{png}.png",
+                                                f"{head}{response_title(R, scen, key)}: a walker every {step:g} s "
+                                                f"(times within the change in red)", mark=f))
+            strips[fid] = {"from": t0, "to": t1, "every": step}
         scenes[fid] = P.scene(tr, title, f)
         outcomes[fid] = outcome_text(s, f)
         for e in edges.get(scen, []):

@@ -185,8 +185,10 @@ def slope_rows(n: dict, speeds: dict[str, list[tuple[float, float]]], atlas_caus
                        f"level {_f(base)}, steepest up {_f(v_up)}, steepest down {_f(v_dn)} m/s (sudden, walking runs)", ok,
                        "the steepest walking slope's speed against level walking's",
                        "" if ok or ok is None else
-                       f"here the walk slows upslope ({base:.2f} -> {v_up:.2f} m/s at {max(s for s, _ in pts):+.1f} deg) "
-                       f"and downslope ({v_dn:.2f} m/s at {min(s for s, _ in pts):+.1f} deg); the thesis gives no speeds",
+                       f"here the walk {'slows' if v_up < base else 'speeds up'} upslope ({base:.2f} -> {v_up:.2f} m/s at "
+                       f"{max(s for s, _ in pts):+.1f} deg) and {'speeds up' if v_dn > base else 'slows'} downslope "
+                       f"({v_dn:.2f} m/s at {min(s for s, _ in pts):+.1f} deg), as PUBLISHED.md 5.1's independent "
+                       "simulation found; the thesis's sentence says the reverse",
                        "#slopes"))
     return out
 
@@ -301,8 +303,8 @@ def timestep_rows(n: dict) -> list[Row]:
     out.append(row("floating", "at small time steps the robot floats", "thesis 4.6", "yes (blamed on rounding)", "-",
                    f"vertical ground force / weight {_f(wb.get('min'))} to {_f(wb.get('max'))}" if wb else "-", "-",
                    fl["verdict"] if fl else None, "the mean vertical ground force falls below 0.95 of the weight at some dt",
-                   "double-precision ODE bears the weight at every step of the sweep (measured ratio): the thesis's "
-                   "floating was its build's" if fl and fl["verdict"] is False else "", "#timestep"))
+                   "double-precision ODE bears the weight at every step of the sweep (the measured ratio): the "
+                   "rounding the thesis blamed is not reproduced" if fl and fl["verdict"] is False else "", "#timestep"))
     same = n.get("gravity_modes_same") or {}
     g = _check(n, "Per-body gravity allows a time step more than ten times larger than world gravity (from")
     out.append(row("gravity_modes", "per-body gravity allows a time step ten times world gravity's", "thesis 3.6.1",
