@@ -86,9 +86,10 @@ help:
 	@echo "make deps [PYTHON=python3]   install missing Debian packages and the Python environment (.venv)"
 	@echo "make deps-system   the Debian packages alone;  make deps-python   the Python environment alone (.venv)"
 	@echo "make lock      remake requirements.lock (the runtime set, pinned) from requirements.txt"
-	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/calibration/taga1995-human-5.free.yaml,"
+	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/archive/calibration/taga1995-human-5.free.yaml,"
 	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"
-	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) goes to CAL_APPLY=params/models/taga1995.yaml)"
+	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) is DIR/best.yaml, and goes to"
+	@echo "                CAL_APPLY=FILE when given)"
 	@echo "make stick RUN=DIR [EVERY=0.09]   stick figure of a run (DIR/stick.png)"
 	@echo "make gait RUN=DIR [LAST=N] [FROM=T]   gait card of a run against human walking (DIR/gait.json, DIR/gait.png)"
 	@echo "make functions MODEL=FILE [AT=10] [AFTER=30]   function checks: knockouts from steady walking and the"
@@ -97,7 +98,7 @@ help:
 	@echo "                asserted about cost, the test suite's time (bench/RESULTS.md); REF: side by side with another build"
 	@echo "make bench-report [CORES=N] [KEEP=DIR]   wall time of make report from empty (bench/RESULTS.md)"
 	@echo "make report [CORES=N] [QUICK=1] [RESULTS=DIR] [MODEL=FILE]   the pipeline and the report (DIR/report/);"
-	@echo "                MODEL: the walker every experiment runs on (default: model: of pipeline/config/config.yaml)"
+	@echo "                MODEL: the walker every experiment runs on (default: the walker params/walker.yaml names)"
 	@echo "make regress [UPDATE=1]   every experiment's numbers and every claim's verdict against pipeline/regress/baseline.yaml"
 	@echo "make unlock [QUICK=1] [RESULTS=DIR]   remove Snakemake's lock after a hard kill"
 	@echo "make clean      remove build/"
@@ -280,18 +281,21 @@ FORCE = $$(test -s $(call argq,$(RESULTS)/.purged) && echo --forcerun $$(cat $(c
 SETTLED = $(PY) -m pipeline.taga.validate settled --results $(call argq,$(RESULTS)) --quick $(QUICK)
 
 # ---- calibration, figures, benchmarks --------------------------------------------------
-CALIBRATION ?= params/calibration/taga1995-human-5.free.yaml
+CALIBRATION ?= params/archive/calibration/taga1995-human-5.free.yaml
 CAL_ARGS ?=
-CAL_APPLY ?= params/models/taga1995.yaml
-# The search, then --apply of the same folder (--out DIR of CAL_ARGS, else the default) to CAL_APPLY.
+CAL_APPLY ?=
+# The search (its best in DIR/best.yaml, DIR the --out of CAL_ARGS, else the default), then, when
+# CAL_APPLY is given, --apply of the same folder to that file. A shipped walker is self-contained:
+# `build/taga resolve` of the best, as params/models/taga1995-human-card.yaml was made.
 calibrate: deps build
 	@out=results/calibration/$$(basename $(call argq,$(CALIBRATION)) | cut -d. -f1); set -- $(CAL_ARGS); \
 	while [ $$# -gt 0 ]; do case "$$1" in --out) out="$$2"; shift;; --out=*) out="$${1#--out=}";; esac; shift; done; \
 	$(call LOCK,$$out); \
 	echo "$(PY) -m pipeline.taga.calibrate $(CALIBRATION) $(CAL_ARGS)"; \
 	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(call argq,$(CALIBRATION)) $(CAL_ARGS) && \
+	if [ -n $(call argq,$(CAL_APPLY)) ]; then \
 	echo "$(PY) -m pipeline.taga.calibrate $(CALIBRATION) --out $$out --apply $(CAL_APPLY)" && \
-	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(call argq,$(CALIBRATION)) --out "$$out" --apply $(call argq,$(CAL_APPLY))
+	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(call argq,$(CALIBRATION)) --out "$$out" --apply $(call argq,$(CAL_APPLY)); fi
 
 EVERY ?= 0.09
 stick: deps

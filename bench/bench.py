@@ -37,7 +37,7 @@ from pipeline.taga import pconfig, stamps
 from pipeline.taga.runner import ROOT, run, taga_bin
 
 M91 = "params/models/taga1991.yaml"
-M95 = "params/models/taga1995.yaml"
+M95 = "params/models/taga1995-human-card.yaml"
 CASES = [
     ("taga1991, defaults (ball joints + projection)", M91, {}),
     ("taga1991, ODE hinges + plane-2d joint", M91, {"numerics.planar": "hinge_plane2d"}),

@@ -74,6 +74,95 @@ static int note_file(load_files *r, const char *path, yt_error *err)
     return 0;
 }
 
+/* The file rel names, relative to the folder of the file at path (rel itself when absolute or
+ * when path has no folder), into out. */
+static void join_rel(char *out, size_t n, const char *path, const char *rel)
+{
+    const char *slash = strrchr(path, '/');
+    if (rel[0] == '/' || !slash) snprintf(out, n, "%s", rel);
+    else snprintf(out, n, "%.*s/%s", (int)(slash - path), path, rel);
+}
+
+/* The default walker of a scenario at path: LOAD_WALKER_FILE in the folder above the
+ * scenario's own (params/walker.yaml for params/scenarios/X.yaml), written as plainly as the
+ * path allows ("../walker.yaml" for X.yaml, "walker.yaml" for scenarios/X.yaml). */
+static void default_walker_path(char *out, size_t n, const char *path)
+{
+    const char *slash = strrchr(path, '/');
+    if (!slash) {
+        snprintf(out, n, "../%s", LOAD_WALKER_FILE);
+        return;
+    }
+    size_t dlen = (size_t)(slash - path); /* the scenario's folder: path[0, dlen) */
+    while (dlen > 0 && path[dlen - 1] == '/') dlen--;
+    if (dlen == 0) { /* a file in / : its folder has no folder above */
+        snprintf(out, n, "/%s", LOAD_WALKER_FILE);
+        return;
+    }
+    size_t up = dlen; /* the start of the folder's last name */
+    while (up > 0 && path[up - 1] != '/') up--;
+    size_t last = dlen - up;
+    if ((last == 1 && path[up] == '.') || (last == 2 && path[up] == '.' && path[up + 1] == '.'))
+        snprintf(out, n, "%.*s/../%s", (int)dlen, path, LOAD_WALKER_FILE);
+    else if (up == 0) snprintf(out, n, "%s", LOAD_WALKER_FILE);
+    else snprintf(out, n, "%.*s%s", (int)up, path, LOAD_WALKER_FILE);
+}
+
+static ynode *load_file(const char *path, int follow, int depth, load_files *read, yt_error *err);
+
+/* A first file that is no model (no `model:` block) and extends none, t (consumed), layered on
+ * the default walker: the model its walker file's `extends:` names, then t merged as a later
+ * layer (its set block applied), as `taga run MODEL path` would. The merged tree, or NULL. */
+static ynode *on_default_walker(ynode *t, const char *path, load_files *read, yt_error *err)
+{
+    char wpath[4096], model[4096];
+    default_walker_path(wpath, sizeof wpath, path);
+    yt_error inner = { { 0 } };
+    ynode *w = yt_parse_file(wpath, &inner);
+    if (!w) {
+        yt_fail(err, "%s: names no model (no `model:` block, no `extends:`), so it runs on the default "
+                "walker, but %s (a scenario alone runs on %s of the folder above its own; or name a "
+                "model first: taga run MODEL %s)", path, inner.msg, LOAD_WALKER_FILE, path);
+        yt_free(t);
+        return NULL;
+    }
+    ynode *ext = NULL;
+    if (note_file(read, wpath, err)) goto fail;
+    if (w->kind != YT_MAP) {
+        yt_fail(err, "%s:%d: the default walker file holds `extends: MODEL`, found a %s (the walker "
+                "%s runs on)", wpath, w->line, w->kind == YT_SEQ ? "list" : "single value", path);
+        goto fail;
+    }
+    for (size_t i = 0; i < w->n; i++)
+        if (strcmp(w->keys[i], "extends")) {
+            yt_fail(err, "%s:%d: %s: the default walker file holds only `extends: MODEL` (the walker %s "
+                    "runs on; change the model itself, or the scenario)", wpath, w->key_lines[i], w->keys[i],
+                    path);
+            goto fail;
+        }
+    ext = yt_get(w, "extends");
+    if (!ext || ext->kind != YT_SCALAR || yt_is_null(ext)) {
+        yt_fail(err, "%s:%d: extends: %s (the default walker file names the model %s runs on)", wpath,
+                ext ? ext->line : w->line, ext ? "expected the path of a model file" : "missing (required)", path);
+        goto fail;
+    }
+    join_rel(model, sizeof model, wpath, ext->text);
+    ynode *under = load_file(model, 1, 1, read, err);
+    if (!under) {
+        char msg[YT_ERR_LEN];
+        snprintf(msg, sizeof msg, "%s", err->msg);
+        yt_fail(err, "%s (extended by %s:%d, the default walker of %s)", msg, wpath, ext->line, path);
+        goto fail;
+    }
+    yt_free(w);
+    if (merge_layer(under, t, err)) { yt_free(under); return NULL; }
+    return under;
+fail:
+    yt_free(w);
+    yt_free(t);
+    return NULL;
+}
+
 static ynode *load_file(const char *path, int follow, int depth, load_files *read, yt_error *err)
 {
     if (depth > 8) {
@@ -95,6 +184,7 @@ static ynode *load_file(const char *path, int follow, int depth, load_files *rea
         yt_free(t);
         return NULL;
     }
+    if (follow && depth == 0 && !ext && !yt_get(t, "model")) return on_default_walker(t, path, read, err);
     if (!follow || !ext) {
         /* a later layer keeps its set block for load_layers to apply on the merged tree */
         if (ext) yt_remove(t, "extends");
@@ -102,9 +192,7 @@ static ynode *load_file(const char *path, int follow, int depth, load_files *rea
         return t;
     }
     char base[4096];
-    const char *slash = strrchr(path, '/');
-    if (ext->text[0] == '/' || !slash) snprintf(base, sizeof base, "%s", ext->text);
-    else snprintf(base, sizeof base, "%.*s/%s", (int)(slash - path), path, ext->text);
+    join_rel(base, sizeof base, path, ext->text);
     ynode *under = load_file(base, 1, depth + 1, read, err);
     if (!under) {
         char inner[YT_ERR_LEN];

@@ -4,9 +4,15 @@
 
 #include "ytree.h"
 
+/* The file naming the default walker, the model a scenario alone runs on. */
+#define LOAD_WALKER_FILE "walker.yaml"
+
 /* Files are merged in order. A first file with `extends: PATH` is layered on the file it
  * names (relative to its own folder), recursively; in later files `extends` is ignored, so
- * a scenario can be run on another model by naming that model first. A file may hold a
+ * a scenario can be run on another model by naming that model first. A first file that is no
+ * model (no `model:` block) and extends none is a scenario alone: it is layered on the default
+ * walker, the model that LOAD_WALKER_FILE in the folder above its own names with its only key,
+ * `extends:` (params/walker.yaml for params/scenarios/X.yaml). A file may hold a
  * `set:` block of dotted paths and values, applied once that file is merged (this is how one
  * entry of a list is changed). Then each of sets ("path=value", a YAML value) is applied.
  * Returns the merged tree or NULL with err. */

@@ -1,6 +1,6 @@
 """Build the report (HTML and PDF from the same content) from the pipeline's results.
 
-    .venv/bin/python -m report.build --results results [--model params/models/taga1995.yaml] [--quick]
+    .venv/bin/python -m report.build --results results [--model params/models/taga1995-human-card.yaml] [--quick]
         [--parts DIR | --part NAME --out DIR/NAME.json]
 
 The pipeline builds each section whose figures are costly as its own job (--part, as soon as
@@ -935,7 +935,7 @@ def render(context: dict, template: str = "report.html.j2") -> str:
 def parse_args(argv: list[str] | None) -> argparse.Namespace:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--results", type=Path, default=ROOT / "results", help="the results folder (default results/)")
-    ap.add_argument("--model", default=None, help="the model the pipeline ran (default: model: of pipeline/config/config.yaml)")
+    ap.add_argument("--model", default=None, help="the model the pipeline ran (default: the walker params/walker.yaml names)")
     ap.add_argument("--quick", action="store_true", help="the results are of the quick pipeline (QUICK=1)")
     ap.add_argument("--part", choices=FIGURE_SECTIONS, default=None,
                     help="build only this section into --out (JSON; its figures in the folder of that name)")

@@ -14,8 +14,8 @@ from pipeline.taga.runner import taga_bin
 ROOT = Path(__file__).resolve().parents[1]
 
 MODEL91 = ROOT / "params" / "models" / "taga1991.yaml"
-MODEL95 = ROOT / "params" / "models" / "taga1995.yaml"
-MODEL95U = ROOT / "params" / "models" / "taga1995-uncalibrated.yaml"
+MODEL95 = ROOT / "params" / "models" / "taga1995-human-card.yaml"
+MODEL95U = ROOT / "params" / "archive" / "models" / "taga1995-uncalibrated.yaml"
 # under the sanitizers every run is several times slower: tests shorten what they can
 SANITIZED = bool(os.environ.get("TAGA_SANITIZED"))
 

@@ -13,7 +13,7 @@ from conftest import MODEL95, ROOT, SANITIZED
 
 from pipeline.taga import gait, gaitobjective, yamltext
 
-MODEL_H4 = ROOT / "params" / "models" / "taga1995-human-4-base.yaml"
+MODEL_H4 = ROOT / "params" / "archive" / "models" / "taga1995-human-4-base.yaml"
 
 
 def rows(path: Path) -> list[list[str]]:

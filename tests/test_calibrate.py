@@ -22,7 +22,7 @@ from pipeline.taga.calibrate import load_config
 from pipeline.taga.runner import taga_bin
 from pipeline.taga.sourcekinds import covering_source, overridden_sources
 
-FREE = ROOT / "params" / "calibration" / "taga1995.free.yaml"
+FREE = ROOT / "params" / "archive" / "calibration" / "taga1995.free.yaml"
 
 
 def calibrate(*args: str) -> subprocess.CompletedProcess:
@@ -50,7 +50,7 @@ def test_tiny_calibration_end_to_end(tmp_path, run_taga):
     a = calibrate("--out", str(out), "--apply", str(model))
     assert a.returncode == 0, a.stderr
     text = model.read_text()
-    assert "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation" in text
+    assert "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation" in text
     # the finish step: the thesis's 1118 N back in place of the searched forward component, tried
     # in every direction of the file's scan (0 to 345 degrees by 15), the best of them written
     tried = {float(a): float(f) for a, f in
@@ -70,7 +70,7 @@ def test_tiny_calibration_end_to_end(tmp_path, run_taga):
     assert r.code == 0
 
 
-HUMAN = ROOT / "params" / "calibration" / "taga1995-human-3.free.yaml"
+HUMAN = ROOT / "params" / "archive" / "calibration" / "taga1995-human-3.free.yaml"
 
 
 @pytest.mark.slow  # a CMA-ES search scored by the gait card: about half a minute
@@ -101,7 +101,7 @@ def test_tiny_gait_calibration_end_to_end(tmp_path, run_taga):
     a = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(HUMAN), "--out", str(out),
                         "--apply", str(model)], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert a.returncode == 0, a.stderr
-    assert "calibrated: params/calibration/taga1995-human-3.free.yaml, seed 1, generation" in model.read_text()
+    assert "calibrated: params/archive/calibration/taga1995-human-3.free.yaml, seed 1, generation" in model.read_text()
     assert run_taga("check", model, "--sources").code == 0
 
 
@@ -185,7 +185,7 @@ def test_shipped_1995_walker_walks_20_s(shipped_walk):
     assert r.code == 0, r.stderr
     s = r.summary
     assert s["outcome"] == "walking", s["fall"]
-    # The band the calibration must reach (params/calibration/taga1995.free.yaml `targets`:
+    # The band the calibration must reach (params/archive/calibration/taga1995.free.yaml `targets`:
     # human walking, 0.9-1.8 m/s with a 0.8-1.4 s stride, around its 1.0-1.6 m/s and 0.9-1.3 s
     # targets). Wide on purpose: this checks that the shipped walker walks like a person, not that
     # its gait is unchanged (the regression baseline's tolerances do that, `make regress`).
@@ -343,7 +343,7 @@ def test_the_source_texts_that_a_calibration_overrides_say_so():
                    "impedance.1.source": "Taga 1991 (b1) [overridden here: b, k (calibrated: x, seed 1, generation 3)]"}
 
 
-HUMAN4 = ROOT / "params" / "calibration" / "taga1995-human-4.free.yaml"
+HUMAN4 = ROOT / "params" / "archive" / "calibration" / "taga1995-human-4.free.yaml"
 
 
 def _with_condition(tmp_path, stage: int, cond: dict):

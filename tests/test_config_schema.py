@@ -19,7 +19,9 @@ from pipeline.taga import pconfig, schemas, validate, yamltext
 
 
 def shipped(quick: bool) -> dict:
+    """The config as pconfig.load builds it: config.yaml, its `model` from params/walker.yaml."""
     c = yamltext.load((ROOT / pconfig.CONFIG).read_text())
+    c["model"] = pconfig.default_walker()
     if quick:
         c.update(yamltext.load((ROOT / pconfig.QUICK).read_text()), quick=True)
     return c
@@ -237,3 +239,25 @@ def test_snakemake_reads_the_config_through_the_same_loader(tmp_path, damage):
     assert p.returncode == 2, p.stdout + p.stderr
     assert p.stderr.strip().splitlines()[-1].startswith(f"pipeline config: {f}{says}"), p.stderr
     assert "Traceback" not in p.stderr
+
+
+def test_the_reports_walker_is_named_in_one_place(tmp_path, monkeypatch):
+    """The config's `model` is the walker params/walker.yaml names (the simulator's default walker),
+    not a key of config.yaml that could drift from it; --config model= still gives another."""
+    assert pconfig.load({"quick": "0", "results": "R"})["model"] == pconfig.default_walker()
+    assert pconfig.load({"quick": "0", "results": "R", "model": "params/models/taga1991.yaml"})["model"] == \
+        "params/models/taga1991.yaml"
+    conf = yaml.safe_load((ROOT / pconfig.CONFIG).read_text())
+    conf["model"] = "params/models/taga1991.yaml"
+    f = tmp_path / "config.yaml"
+    f.write_text(yaml.safe_dump(conf))
+    monkeypatch.setattr(pconfig, "CONFIG", str(f))
+    with pytest.raises(pconfig.ConfigError, match=re.escape(f"{f}: model: the report's walker is named in one place, "
+                                                            f"{pconfig.WALKER}")):
+        pconfig.load({"quick": "0", "results": "R"})
+    monkeypatch.undo()
+    w = tmp_path / "walker.yaml"
+    w.write_text("extends: models/taga1991.yaml\nworld: {g: 1.0}\n")
+    monkeypatch.setattr(pconfig, "WALKER", str(w))
+    with pytest.raises(pconfig.ConfigError, match=re.escape(f"{w}: expected only `extends: MODEL`")):
+        pconfig.load({"quick": "0", "results": "R"})

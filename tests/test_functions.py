@@ -102,7 +102,7 @@ def test_the_knockout_scenario_holds_numbers_the_simulator_accepts(taga, tmp_pat
     (and YAML 1.1) does not read as a number; it is written 1.0e-05."""
     f = tmp_path / "ko.yaml"
     f.write_text(F.scenario_text("time_constants", 0.01, at))
-    p = subprocess.run([str(taga), "check", str(ROOT / "params/models/taga1995.yaml"), str(f)],
+    p = subprocess.run([str(taga), "check", str(ROOT / "params/models/taga1995-human-card.yaml"), str(f)],
                        capture_output=True, text=True, timeout=60)
     assert p.returncode == 0, p.stderr
     assert "e-05" not in f.read_text() or "1.0e-05" in f.read_text()

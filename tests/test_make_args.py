@@ -132,7 +132,7 @@ def test_the_config_check_refuses_what_make_refuses(results):
 
 
 @pytest.mark.parametrize("var, value, target", [
-    ("MODEL", "params/models/taga1995.yaml;echo INJECTED", "report"),
+    ("MODEL", "params/models/taga1995-human-card.yaml;echo INJECTED", "report"),
     ("RUN", "x;echo INJECTED", "gait"),
     ("RUN", "$$(echo INJECTED)", "stick"),
     ("LAST", "3;echo INJECTED", "gait"),
@@ -152,7 +152,7 @@ def test_a_variable_that_reaches_a_shell_with_a_character_it_reads_is_refused(tm
 
 def test_functions_runs_the_build_it_makes_with_numbers_the_cli_accepts(tmp_path):
     """issue 29, item 6: `make functions BUILD=DIR` ran build/taga; AT=0.00001 is passed as given."""
-    p = make(tmp_path, "-n", "functions", "MODEL=params/models/taga1995.yaml", "AT=0.00001")
+    p = make(tmp_path, "-n", "functions", "MODEL=params/models/taga1995-human-card.yaml", "AT=0.00001")
     assert p.returncode == 0, p.stderr
     line = p.stdout.replace("\\\n", "")
     assert f"TAGA_BIN='{tmp_path / 'build' / 'taga'}'" in line and f"--taga '{tmp_path / 'build' / 'taga'}'" in line

@@ -150,7 +150,7 @@ def test_a_change_to_a_file_changes_the_stamp_and_touching_it_does_not(tmp_path,
     shutil.copytree(ROOT / "params" / "models", tmp_path / "params" / "models")
     monkeypatch.setattr(stamps, "ROOT", tmp_path)
     monkeypatch.setattr(runner, "ROOT", tmp_path)
-    cfg = {"model": "params/models/taga1995.yaml", "quick": True}
+    cfg = {"model": "params/models/taga1995-human-card.yaml", "quick": True}
     before = reportplan.report_stamp(cfg)
     for f in ("report/build.py", "report/templates/report.html.j2", "report/reference.yaml", "report/stick.py"):
         p = tmp_path / f

@@ -4,8 +4,9 @@ from __future__ import annotations
 import csv
 
 import pytest
-from conftest import MODEL91, ROOT, SANITIZED
+from conftest import MODEL91, MODEL95, ROOT, SANITIZED
 
+from pipeline.taga import pconfig, yamltext
 from pipeline.taga.trace import read_params
 
 SCENARIOS = sorted((ROOT / "params" / "scenarios").glob("*.yaml"))
@@ -33,6 +34,37 @@ def test_scenario_checks_and_runs(run_taga, scenario):
     assert s["outcome"] in ("walking", "fell", "stalled", "exploded")
     schedule = read_params(r.out).get("schedule") or []  # the pipeline's reader (yamltext.load)
     assert [c["name"] for c in s["changes"]] == [c.get("name", f"change{i}") for i, c in enumerate(schedule)]
+
+
+def test_a_scenario_names_no_model_and_alone_runs_on_the_reports_walker(run_taga):
+    """No scenario names a model (no `extends:`, no `model:` block): alone, each runs on the walker
+    params/walker.yaml names, the pipeline's `model:` (the same parameters, so the same hash, as
+    that model named first), and on any model named first."""
+    walker = pconfig.default_walker()
+    assert pconfig.load({"quick": "0", "results": "R"})["model"] == walker
+    for p in SCENARIOS:
+        tree = yamltext.load(p.read_text()) or {}
+        assert "extends" not in tree and "model" not in tree, p.name
+        alone = run_taga("resolve", p, "--hash")
+        named = run_taga("resolve", ROOT / walker, p, "--hash")
+        other = run_taga("resolve", MODEL95, p, "--hash")
+        assert alone.code == named.code == other.code == 0, (p.name, alone.stderr, named.stderr, other.stderr)
+        assert alone.stdout.split()[0] == named.stdout.split()[0] != other.stdout.split()[0], p.name
+    r = run_taga("run", SCENARIOS[0], "--duration", "0.2", "--no-trace")
+    assert r.code == 0 and r.summary["model"] == yamltext.load((ROOT / walker).read_text())["model"]["name"]
+
+
+def test_a_scenario_alone_without_its_default_walker_is_refused(run_taga, tmp_path):
+    (tmp_path / "scenarios").mkdir()
+    scen = tmp_path / "scenarios" / "steady.yaml"
+    scen.write_text((ROOT / "params" / "scenarios" / "steady.yaml").read_text())
+    r = run_taga("run", scen, "--duration", "0.1")
+    assert r.code == 2
+    assert (f"{scen}: names no model (no `model:` block, no `extends:`), so it runs on the default walker, but "
+            f"{tmp_path}/walker.yaml: cannot read: No such file or directory") in r.stderr
+    (tmp_path / "walker.yaml").write_text(f"extends: {MODEL91}\n")
+    r = run_taga("run", scen, "--duration", "0.1", "--no-trace")
+    assert r.code == 0 and r.summary["model"] == "taga1991", r.stderr
 
 
 @pytest.mark.parametrize("scenario", ["push-forward", "robustness-feedback", "slope-sudden-down", "timestep"])

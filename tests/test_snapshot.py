@@ -49,8 +49,9 @@ def test_the_thesis_joints_split_and_share_a_prefix(run_taga, tmp_path):
     """With ODE hinges, a plane-2d joint and fixed joints the body rotations are the steps' own
     (not the projection's): split mid-stride, and saved before the change and continued into
     other factors, the runs are the runs never split."""
-    scen = ROOT / "params/scenarios/robustness-rhythmic.yaml"
-    args = [scen, "--duration", "6", "--trace-every", "0.005", *THESIS_JOINTS]
+    # on the human-card walker, named (a scenario alone runs on the report's): its outcomes below
+    scen = [MODEL95, ROOT / "params/scenarios/robustness-rhythmic.yaml"]
+    args = [*scen, "--duration", "6", "--trace-every", "0.005", *THESIS_JOINTS]
     full = run_taga("run", *args, out="full")
     assert full.code == 0, full.stderr
     state = tmp_path / "mid.state"
@@ -59,13 +60,13 @@ def test_the_thesis_joints_split_and_share_a_prefix(run_taga, tmp_path):
     assert cont.code == 0, cont.stderr
     same_run(full.out, cont.out)
     pre = tmp_path / "prefix.state"
-    assert run_taga("run", scen, "--duration", "6", "--no-trace", *THESIS_JOINTS, "--save-state", pre,
+    assert run_taga("run", *scen, "--duration", "6", "--no-trace", *THESIS_JOINTS, "--save-state", pre,
                     "--save-state-at", "change", out="pre").code == 0
     outcomes = []
     for factor in ("0.5", "2.6"):
         one = ["--duration", "8", "--no-trace", *THESIS_JOINTS, "--set", f"schedule.0.factor={factor}"]
-        alone = run_taga("run", scen, *one, out=f"alone{factor}")
-        again = run_taga("run", scen, *one, "--load-state", pre, out=f"cont{factor}")
+        alone = run_taga("run", *scen, *one, out=f"alone{factor}")
+        again = run_taga("run", *scen, *one, "--load-state", pre, out=f"cont{factor}")
         assert again.code == 0, again.stderr
         assert physics(again.summary) == physics(alone.summary)
         assert (again.out / "events.csv").read_bytes() == (alone.out / "events.csv").read_bytes()
@@ -92,7 +93,7 @@ def test_shadow_and_scheduled_ramp(run_taga, tmp_path):
     """Euler's CVODE shadow, and a split in the middle of a slope ramp (the schedule writes
     into the parameters while it ramps: from 3 to 8 s; split at 4.2 s, the ramp still running at
     the end)."""
-    args = [ROOT / "params/scenarios/slope-progressive-up.yaml", "--duration", "5", "--set",
+    args = [MODEL95, ROOT / "params/scenarios/slope-progressive-up.yaml", "--duration", "5", "--set",
             "numerics.cpg_shadow=cvode"]
     full = run_taga("run", *args, out="full")
     state = tmp_path / "s.state"
@@ -106,16 +107,16 @@ def test_shadow_and_scheduled_ramp(run_taga, tmp_path):
 @pytest.mark.slow  # a prefix and its sweep's runs: 1.5 s; left out of `make test-fast`
 def test_a_sweep_shares_its_prefix(run_taga, tmp_path):
     """Saved just before the change fires, the prefix continues into any factor of the sweep."""
-    scen = ROOT / "params/scenarios/robustness-feedback.yaml"
+    scen = [MODEL95, ROOT / "params/scenarios/robustness-feedback.yaml"]
     state = tmp_path / "prefix.state"
-    pre = run_taga("run", scen, "--duration", "6", "--no-trace", "--save-state", state,
+    pre = run_taga("run", *scen, "--duration", "6", "--no-trace", "--save-state", state,
                    "--save-state-at", "change", out="pre")
     assert pre.code == 0, pre.stderr
     assert pre.summary["state_saved"]["time"] == pytest.approx(3.0, abs=1e-3)  # the scenario's change
     for factor in ("0.7", "1.3"):
-        alone = run_taga("run", scen, "--duration", "6", "--no-trace", "--set", f"schedule.0.factor={factor}",
+        alone = run_taga("run", *scen, "--duration", "6", "--no-trace", "--set", f"schedule.0.factor={factor}",
                          out=f"alone{factor}")
-        cont = run_taga("run", scen, "--duration", "6", "--no-trace", "--set", f"schedule.0.factor={factor}",
+        cont = run_taga("run", *scen, "--duration", "6", "--no-trace", "--set", f"schedule.0.factor={factor}",
                         "--load-state", state, out=f"cont{factor}")
         assert cont.code == 0, cont.stderr
         assert physics(cont.summary) == physics(alone.summary)
@@ -134,7 +135,7 @@ def test_a_run_the_early_stop_ended_goes_on_into_a_longer_run(run_taga, tmp_path
     longer duration): that run from t = 0, bit for bit, its trace too (the stopped run's last
     row lay off the trace's grid). Loaded by a run with the stopped run's own rule, it stops at
     once and is the stopped run again."""
-    scen = ROOT / "params/scenarios/robustness-weights.yaml"
+    scen = [MODEL95, ROOT / "params/scenarios/robustness-weights.yaml"]
     rule = ["--set", "outcome.measure.stable_rule=horizon", "--set", "schedule.0.factor=1.3"]
     cases = {  # the early stop's settings, the long run's; the stop's reason
         "horizon": (["--set", "outcome.measure.horizon=1.5", "--duration", "9", "--trace-every", "0.005"],
@@ -144,18 +145,18 @@ def test_a_run_the_early_stop_ended_goes_on_into_a_longer_run(run_taga, tmp_path
     }
     for name, (short, long, reason) in cases.items():
         state = tmp_path / f"{name}.state"
-        stop = run_taga("run", scen, *rule, *short, "--set", "outcome.stop_when_converged=true",
+        stop = run_taga("run", *scen, *rule, *short, "--set", "outcome.stop_when_converged=true",
                         "--save-state", state, out=f"stop-{name}")
         assert stop.code == 0, stop.stderr
         assert reason in stop.summary["stopped_early"]["reason"]
         assert (stop.out / "events.csv").read_text().rstrip().splitlines()[-1].split(",")[1] == "stop"
-        full = run_taga("run", scen, *rule, *long, "--set", "outcome.stop_when_converged=false", out=f"full-{name}")
-        cont = run_taga("run", scen, *rule, *long, "--set", "outcome.stop_when_converged=false",
+        full = run_taga("run", *scen, *rule, *long, "--set", "outcome.stop_when_converged=false", out=f"full-{name}")
+        cont = run_taga("run", *scen, *rule, *long, "--set", "outcome.stop_when_converged=false",
                         "--load-state", state, out=f"cont-{name}")
         assert cont.code == 0, cont.stderr
         assert full.summary["simulated_time"] > stop.summary["simulated_time"] + 1
         assert full.summary["stopped_early"] is None
-        again = run_taga("run", scen, *rule, *short, "--set", "outcome.stop_when_converged=true",
+        again = run_taga("run", *scen, *rule, *short, "--set", "outcome.stop_when_converged=true",
                          "--load-state", state, out=f"again-{name}")
         assert again.code == 0, again.stderr
         if name == "horizon":
@@ -171,9 +172,9 @@ def test_a_run_the_early_stop_ended_goes_on_into_a_longer_run(run_taga, tmp_path
 
 
 def test_states_that_cannot_continue_are_refused(run_taga, tmp_path):
-    scen = ROOT / "params/scenarios/robustness-feedback.yaml"
+    scen = [MODEL95, ROOT / "params/scenarios/robustness-feedback.yaml"]
     state = tmp_path / "prefix.state"
-    assert run_taga("run", scen, "--duration", "4", "--no-trace", "--save-state", state,
+    assert run_taga("run", *scen, "--duration", "4", "--no-trace", "--save-state", state,
                     "--save-state-at", "change", out="pre").code == 0
     cases = {
         "neurons.u0": (["--set", "neurons.u0=3"], "at neurons.u0: saved '3.1892567941855274', this run '3'"),
@@ -181,18 +182,18 @@ def test_states_that_cannot_continue_are_refused(run_taga, tmp_path):
         "a trace it lacks": ([], "no trace.csv"),
     }
     for name, (extra, message) in cases.items():
-        r = run_taga("run", scen, "--duration", "4", *extra, *([] if name == "a trace it lacks" else ["--no-trace"]),
+        r = run_taga("run", *scen, "--duration", "4", *extra, *([] if name == "a trace it lacks" else ["--no-trace"]),
                      "--load-state", state, out="x")
         assert r.code == 2, name
         assert message in r.stderr, (name, r.stderr)
         assert not (tmp_path / "x" / "summary.json").exists()
     damaged = tmp_path / "damaged.state"
     damaged.write_bytes(state.read_bytes()[:-100])
-    r = run_taga("run", scen, "--no-trace", "--load-state", damaged, out="y")
+    r = run_taga("run", *scen, "--no-trace", "--load-state", damaged, out="y")
     assert r.code == 2 and "damaged" in r.stderr
     other = tmp_path / "other.state"
     other.write_bytes(b"not a state\n" * 10)
-    r = run_taga("run", scen, "--no-trace", "--load-state", other, out="z")
+    r = run_taga("run", *scen, "--no-trace", "--load-state", other, out="z")
     assert r.code == 2 and "not a taga state" in r.stderr
     r = run_taga("run", MODEL95, "--save-state-at", "1", out="n")
     assert r.code == 2 and "--save-state FILE" in r.stderr

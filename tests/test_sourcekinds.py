@@ -51,8 +51,8 @@ set:
 
 
 def test_the_shipped_model_counts_its_calibrated_values_as_calibrated():
-    kinds = source_kinds(ROOT / "params" / "models" / "taga1995.yaml")
-    v = value_sources(ROOT / "params" / "models" / "taga1995.yaml")
+    kinds = source_kinds(ROOT / "params" / "models" / "taga1995-human-card.yaml")
+    v = value_sources(ROOT / "params" / "models" / "taga1995-human-card.yaml")
     assert v["neurons.u0"].startswith("calibrated")
     assert v["corrections.forces.0.force.0"].startswith("calibrated")
     assert kinds["calibrated"] >= 70

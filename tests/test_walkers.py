@@ -15,6 +15,17 @@ from pipeline.taga.trace import read_params
 WALKERS = sorted(set(pconfig.walkers(pconfig.load({"quick": "0"})).values()))
 
 
+def test_params_models_holds_the_shipped_walkers_alone_each_self_contained():
+    """params/models holds the walkers the report ships (config `walkers:`) and the 1991 walker, no
+    history (params/archive/); none of them extends an archived file."""
+    shipped = {*WALKERS, "params/models/taga1991.yaml"}
+    assert {str(p.relative_to(ROOT)) for p in (ROOT / "params" / "models").glob("*.yaml")} == shipped
+    assert pconfig.default_walker() in shipped
+    for w in sorted(shipped):
+        chain = pconfig.extends_chain(w)
+        assert chain[0] == w and all(f.startswith("params/models/") for f in chain), chain
+
+
 @pytest.mark.parametrize("walker", WALKERS)
 def test_each_walker_runs_its_first_second(run_taga, walker):
     """1 s of the walker from its own initial state (the published one, as printed, falls only

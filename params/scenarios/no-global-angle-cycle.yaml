@@ -3,7 +3,6 @@
 # the global angle and its velocity in the sensory input replaced by their mean per state (the
 # model's global_angle.per_state constants), from the state's time.
 #   build/taga run params/scenarios/no-global-angle-cycle.yaml --load-state results/cycle/cycle.state
-extends: ../models/taga1995.yaml
 global_states:
   source: "thesis 4.5, eq. 4.4"
   definition: eq4.4

@@ -2,7 +2,6 @@
 # The slope ramps from 0 to the target over 5 s and then holds; 20 s runs. The target is
 # the parameter (radians; positive is uphill):
 #   build/taga run params/scenarios/slope-progressive-up.yaml --set schedule.0.value=0.05
-extends: ../models/taga1995.yaml
 schedule:
   - name: slope
     source: "thesis 4.2.1 (5 s) (ramp); at: choice: after the start-up corrections (1.3 s) and two strides, as thesis 4.7.2 waits 3 s; value: choice: a slope the walker can take; the pipeline sweeps it"

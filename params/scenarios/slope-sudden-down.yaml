@@ -1,7 +1,6 @@
 # Thesis 4.2.2, Figs. 4.11-4.13: a sudden slope change at x = 14 m, downslope.
 # The target slope is the parameter (radians; positive is uphill):
 #   build/taga run params/scenarios/slope-sudden-down.yaml --set schedule.0.value=-0.03
-extends: ../models/taga1995.yaml
 schedule:
   - name: slope
     source: "thesis 4.2.2 (the hip passes x = 14 m) (at); value: choice: the pipeline sweeps it"

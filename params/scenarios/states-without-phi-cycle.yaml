@@ -2,7 +2,6 @@
 # states-without-phi.yaml): the walk saved on its limit cycle goes on with the global states of
 # eq. 4.4, by the feet alone; the sensory input still uses the measured global angle.
 #   build/taga run params/scenarios/states-without-phi-cycle.yaml --load-state results/cycle/cycle.state
-extends: ../models/taga1995.yaml
 global_states:
   source: "thesis 4.5, eq. 4.4"
   definition: eq4.4

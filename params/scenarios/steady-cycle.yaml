@@ -3,7 +3,6 @@
 # the rhythm generator (the pipeline's integrator study: CVODE, Euler's sub-steps beside a CVODE
 # shadow). The pipeline's cycle state is the start (config `cycle`):
 #   build/taga run params/scenarios/steady-cycle.yaml --load-state results/cycle/cycle.state --set numerics.cpg_integrator=cvode
-extends: ../models/taga1995.yaml
 run:
   source: {duration: "choice: the cycle state (20 s, pipeline config cycle.at) and outcome.measure.horizon (30 s) after it", trace_every: "choice"}
   duration: 50.0

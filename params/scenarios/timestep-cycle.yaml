@@ -2,7 +2,6 @@
 # the same start with another time step): the walk saved on its limit cycle goes on at another
 # time step. The step is the parameter; the pipeline's cycle state is the start (config `cycle`):
 #   build/taga run params/scenarios/timestep-cycle.yaml --load-state results/cycle/cycle.state --set numerics.dt=0.0005
-extends: ../models/taga1995.yaml
 numerics:
   source: "thesis 4.6 (the time step varied; 0.13 ms here)"
   dt: 1.3e-4

@@ -2,10 +2,11 @@
 # `make report QUICK=1` layers config-quick.yaml on top. Every number here is an experiment
 # setting of the thesis's chapter 4, named with its section.
 
-# The walker every experiment runs on: the thesis's walker with nothing calibrated in its gait
+# The walker every experiment runs on (`model`) is not set here: it is the one params/walker.yaml
+# names, the simulator's default walker too (pconfig.load reads it; --config model= or
+# config-quick.yaml gives another): the thesis's walker with nothing calibrated in its gait
 # (params/README.md, "The thesis's walker"); the corrected one, whose contact values a search
 # found, stays among the walkers for comparison.
-model: params/models/taga1995-thesis-uncalibrated.yaml
 # The walkers the project ships (issue 21): the report's first page gives each one's origin, its
 # values by source, its function checks (knockouts from steady walking: pipeline/taga/functions.py,
 # knocked out at functions.at s and judged functions.after s later) and its gait card.
@@ -15,7 +16,7 @@ walkers:
   thesis: params/models/taga1995-thesis.yaml
   thesis-corrected: params/models/taga1995-thesis-corrected.yaml
   thesis-uncalibrated: params/models/taga1995-thesis-uncalibrated.yaml
-  human-card: params/models/taga1995.yaml
+  human-card: params/models/taga1995-human-card.yaml
 functions: {at: 10.0, after: 30.0}
 results: results                        # where runs, figures and the report go
 # Seconds one run may take (wall time); a run still going then is killed and recorded as

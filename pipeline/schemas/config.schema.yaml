@@ -66,7 +66,7 @@ $defs:
 
 properties:
   quick: {type: boolean, description: "set by pconfig.load when config-quick.yaml is on top"}
-  model: {type: string, minLength: 1, description: "the model file every experiment runs on"}
+  model: {type: string, minLength: 1, description: "the model file every experiment runs on (set by pconfig.load from params/walker.yaml, or --config model=)"}
   walkers:
     type: object
     description: "a mapping of names (letters, digits, - and _) to model files"

@@ -1,6 +1,6 @@
 """CMA-ES calibration of a walker's free coefficients (`make calibrate`).
 
-    .venv/bin/python -m pipeline.taga.calibrate params/calibration/taga1995.free.yaml
+    .venv/bin/python -m pipeline.taga.calibrate params/archive/calibration/taga1995.free.yaml
         [--out DIR] [--generations N] [--population N] [--jobs N] [--duration S] [--restart]
         [--until GEN] [--apply MODEL.yaml]
 

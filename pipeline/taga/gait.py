@@ -17,7 +17,7 @@ The project's segment angles are Taga's (README "Conventions"): from the forward
 clockwise, along the segment from its top to its bottom end, so a segment pointing straight
 down is pi/2, a thigh swung forward is below pi/2 and a shank whose knee is ahead of its ankle
 is above pi/2. A joint's angle is th = angle(body1) - angle(body2) (trace column th_<joint>).
-In the 1995 model (params/models/taga1995-uncalibrated.yaml):
+In the 1995 model (params/archive/models/taga1995-uncalibrated.yaml):
 
 - hip: body1 thigh, body2 pelvis. A thigh ahead of the pelvis axis has a smaller angle than the
   pelvis, so th_hip < 0 is flexion: **hip flexion = -th_hip** (the limit range [-1.3, 0.35] rad

@@ -16,6 +16,10 @@ from .sweep import grid
 
 CONFIG = "pipeline/config/config.yaml"
 QUICK = "pipeline/config/config-quick.yaml"
+# The one place that names the walker the report runs on: the simulator's default walker (a
+# scenario alone runs on the model this file extends, c/README.md "Parameter files"), and the
+# config's `model:` unless config-quick.yaml or --config model= gives another.
+WALKER = "params/walker.yaml"
 
 
 class ConfigError(ValueError):
@@ -27,7 +31,12 @@ def load(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None 
     then results=/model= given to snakemake --config; checked (check). `schema_check`: how the
     schema is checked (the Snakefile's snakemake.utils.validate), else the jsonschema library."""
     base = read_config(CONFIG)
+    if "model" in base:
+        raise ConfigError(f"pipeline config: {CONFIG}: model: the report's walker is named in one place, {WALKER} "
+                          "(the simulator's default walker too): remove it here, or give another walker with "
+                          "--config model= (make report MODEL=)")
     origin = dict.fromkeys(base, CONFIG)
+    base["model"], origin["model"] = default_walker(), WALKER
     if str(overrides.get("quick", "0")) not in ("0", "", "False", "false"):
         quick = read_config(QUICK)
         base.update(quick)
@@ -100,6 +109,17 @@ def read_config(rel: str) -> dict:
         what = "empty" if doc is None else f"a {type(doc).__name__}"
         raise ConfigError(f"pipeline config: {rel}: {what}, expected a mapping of the config's keys")
     return doc
+
+
+def default_walker() -> str:
+    """The model params/walker.yaml names with its only key, `extends:` (relative to that file, as
+    the simulator reads it), as a path relative to the checkout; else ConfigError."""
+    doc = read_config(WALKER)
+    ext = doc.get("extends")
+    if set(doc) != {"extends"} or not isinstance(ext, str) or not ext:
+        raise ConfigError(f"pipeline config: {WALKER}: expected only `extends: MODEL` (the walker a scenario alone "
+                          f"and the report run on), found {', '.join(sorted(map(str, doc)))}")
+    return os.path.normpath(os.path.join(os.path.dirname(WALKER), ext))
 
 
 def load_or_exit(overrides: dict[str, Any], schema_check: Callable[[dict], None] | None = None) -> dict:

@@ -44,7 +44,7 @@ PARAMS_ID = "params_hash"
 
 
 # The models samerun runs by default (every scenario on each): the fingerprints' runs.
-MODELS = [ROOT / "params/models/taga1995.yaml", ROOT / "params/models/taga1991.yaml"]
+MODELS = [ROOT / "params/models/taga1995-human-card.yaml", ROOT / "params/models/taga1991.yaml"]
 SKIPPED = 3  # exit status of --against on another toolchain than the record's
 
 

@@ -1,6 +1,6 @@
 """Where each value of a model comes from: the source of every number the resolved model holds.
 
-    .venv/bin/python -m pipeline.taga.sourcekinds params/models/taga1995.yaml [--list]
+    .venv/bin/python -m pipeline.taga.sourcekinds params/models/taga1995-human-card.yaml [--list]
 
 A model file may extend another (`extends:`) and override its values, by a mapping merged key
 by key, a list that replaces the whole list, or a `set:` block of dotted paths (README,

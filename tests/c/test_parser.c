@@ -1,5 +1,8 @@
 /* test_parser.c: parameter files: layering, --set, and the errors for bad input. */
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "check.h"
@@ -172,12 +175,115 @@ static void key_index(void)
     yt_free(o);
 }
 
+/* The hash of files[0..n) as loaded, or "" with err (the caller's buffer out). */
+static void hash_of(int n, char **files, char out[65], yt_error *err)
+{
+    out[0] = 0;
+    ynode *t = load_layers(n, files, 0, NULL, err);
+    if (t) tree_hash(t, out);
+    yt_free(t);
+}
+
+/* path's text written as a file (0) or -1. */
+static int write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    if (!f) return -1;
+    fputs(text, f);
+    return fclose(f);
+}
+
+/* A scenario alone (no model: block, no extends:) runs on the default walker, the model
+ * params/walker.yaml extends: the same parameters as that model named first; a model named first
+ * is the one run; a missing or wrong walker file is refused, saying what happened. */
+static void default_walker(void)
+{
+    yt_error err = { { 0 } };
+    ynode *w = yt_parse_file("params/" LOAD_WALKER_FILE, &err);
+    CHECK(w != NULL);
+    ynode *ext = w ? yt_get(w, "extends") : NULL;
+    CHECK(ext != NULL && ext->kind == YT_SCALAR);
+    if (!ext) { yt_free(w); return; }
+    char walker[512];
+    snprintf(walker, sizeof walker, "params/%s", ext->text);
+    yt_free(w);
+    char *scen = "params/scenarios/steady.yaml";
+    char alone[65], named[65], other[65];
+    char *f1[] = { scen };
+    char *f2[] = { walker, scen };
+    char *f3[] = { MODEL, scen };
+    hash_of(1, f1, alone, &err);
+    CHECK(alone[0]);
+    hash_of(2, f2, named, &err);
+    CHECK(named[0] && !strcmp(alone, named));
+    hash_of(2, f3, other, &err);
+    CHECK(other[0] && strcmp(alone, other));
+    ynode *t = load_layers(2, f3, 0, NULL, &err);
+    ynode *m = t ? yt_get(t, "model") : NULL;
+    ynode *name = m ? yt_get(m, "name") : NULL;
+    CHECK(name && !strcmp(name->text, "taga1991"));
+    yt_free(t);
+
+    /* a scenario in a folder with no walker.yaml above it */
+    char dir[256], sub[300], sfile[350], wfile[350], mfile[350], text[4300], cwd[4096];
+    snprintf(dir, sizeof dir, "%s/taga-test-walkerXXXXXX", getenv("TMPDIR") ? getenv("TMPDIR") : "/tmp");
+    CHECK(mkdtemp(dir) != NULL);
+    snprintf(sub, sizeof sub, "%s/scenarios", dir);
+    snprintf(sfile, sizeof sfile, "%s/x.yaml", sub);
+    snprintf(wfile, sizeof wfile, "%s/" LOAD_WALKER_FILE, dir);
+    snprintf(mfile, sizeof mfile, "%s/m.yaml", sub);
+    CHECK(mkdir(sub, 0700) == 0);
+    CHECK(write_file(sfile, "run: {duration: 1.0}\n") == 0);
+    char *fs[] = { sfile };
+    CHECK(load_layers(1, fs, 0, NULL, &err) == NULL);
+    CHECK_CONTAINS(err.msg, "x.yaml: names no model (no `model:` block, no `extends:`), so it runs on the default walker");
+    CHECK_CONTAINS(err.msg, "/" LOAD_WALKER_FILE ": cannot read");
+    CHECK_CONTAINS(err.msg, "or name a model first: taga run MODEL");
+    /* a first file with a model: block is a model: no walker is looked for */
+    CHECK(write_file(mfile, "model: {name: m}\n") == 0);
+    char *fm[] = { mfile };
+    ynode *mt = load_layers(1, fm, 0, NULL, &err);
+    CHECK(mt != NULL);
+    yt_free(mt);
+    /* the walker file holds only extends: */
+    CHECK(write_file(wfile, "extends: x.yaml\nworld: {g: 1.0}\n") == 0);
+    CHECK(load_layers(1, fs, 0, NULL, &err) == NULL);
+    CHECK_CONTAINS(err.msg, LOAD_WALKER_FILE ":2: world: the default walker file holds only `extends: MODEL`");
+    CHECK(write_file(wfile, "# nothing\n") == 0);
+    CHECK(load_layers(1, fs, 0, NULL, &err) == NULL);
+    CHECK_CONTAINS(err.msg, ": extends: missing (required) (the default walker file names the model");
+    CHECK(write_file(wfile, "extends: no-such-model.yaml\n") == 0);
+    CHECK(load_layers(1, fs, 0, NULL, &err) == NULL);
+    CHECK_CONTAINS(err.msg, "no-such-model.yaml: cannot read");
+    CHECK_CONTAINS(err.msg, LOAD_WALKER_FILE ":1, the default walker of");
+    /* and with a walker there, the scenario runs on it, its set block applied after */
+    CHECK(getcwd(cwd, sizeof cwd) != NULL);
+    snprintf(text, sizeof text, "extends: %s/%s\n", cwd, MODEL);
+    CHECK(write_file(wfile, text) == 0);
+    CHECK(write_file(sfile, "run: {duration: 1.0}\nset: {neurons.u0: 6.5}\n") == 0);
+    t = load_layers(1, fs, 0, NULL, &err);
+    CHECK(t != NULL);
+    m = t ? yt_get(t, "model") : NULL;
+    name = m ? yt_get(m, "name") : NULL;
+    CHECK(name && !strcmp(name->text, "taga1991"));
+    ynode *nu = t ? yt_get(t, "neurons") : NULL;
+    ynode *u0 = nu ? yt_get(nu, "u0") : NULL;
+    CHECK(u0 && !strcmp(u0->text, "6.5"));
+    yt_free(t);
+    unlink(sfile);
+    unlink(mfile);
+    unlink(wfile);
+    rmdir(sub);
+    rmdir(dir);
+}
+
 void tests_parser(void)
 {
     run_test("parser: key index of a mapping", key_index);
     run_test("parser: set blocks and extends", set_blocks);
     run_test("parser: bad input messages", bad_inputs);
     run_test("parser: missing file", missing_file);
+    run_test("parser: a scenario alone runs on the default walker", default_walker);
     run_test("parser: --set overrides", set_overrides);
     run_test("parser: layering and hash", layering_and_hash);
 }

@@ -1,6 +1,6 @@
 # The first calibrated 1995 walker (taga1995-first.yaml, shipped until 2026-12-15) with the structural changes that issue 12 item 2
 # allows in the parts of MODEL.md that are our reconstruction, as the starting point of the
-# human-gait search (params/calibration/taga1995-human.free.yaml, make calibrate).
+# human-gait search (params/archive/calibration/taga1995-human.free.yaml, make calibrate).
 # Every value this file sets names its reason; the searched values are set by the candidate
 # files taga1995-human-*.yaml that extend this one.
 #
@@ -26,23 +26,23 @@ world:
     mu: 1.0
 
 impedance:
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (k, b; taga1995.yaml); row: choice (MODEL.md: trunk upright always)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (k, b; taga1995.yaml); row: choice (MODEL.md: trunk upright always)",
      joint: abdomen, angle: segment, segment: hat, k: 1011.9752185074917, b: 33.43290799881571, set: 1.5707963267948966, damping: constant}
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (k, b; taga1995.yaml); row: choice (stance hip holds the pelvis upright)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (k, b; taga1995.yaml); row: choice (stance hip holds the pelvis upright)",
      joint: r_hip, angle: segment, segment: pelvis, k: 3288.4984472256037, b: 32.140933230935545, set: 1.5707963267948966, damping: constant, gate: {states: [1, 2, 3, 4]}}
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (k, b; taga1995.yaml); row: choice (stance hip holds the pelvis upright)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (k, b; taga1995.yaml); row: choice (stance hip holds the pelvis upright)",
      joint: l_hip, angle: segment, segment: pelvis, k: 3288.4984472256037, b: 32.140933230935545, set: 1.5707963267948966, damping: constant, gate: {states: [4, 5, 6, 1]}}
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (k, set; taga1995.yaml); b and row: choice (MODEL.md: stance knee stiffness)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (k, set; taga1995.yaml); b and row: choice (MODEL.md: stance knee stiffness)",
      joint: r_knee, angle: joint, k: 7.875812923663498, b: 10.0, set: -0.06795772797021526, damping: constant, gate: {states: [1, 2, 3]}}
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (k, set; taga1995.yaml); b and row: choice (MODEL.md: stance knee stiffness)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (k, set; taga1995.yaml); b and row: choice (MODEL.md: stance knee stiffness)",
      joint: l_knee, angle: joint, k: 7.875812923663498, b: 10.0, set: -0.06795772797021526, damping: constant, gate: {states: [4, 5, 6]}}
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (k; taga1995.yaml); b, set and row: choice (MODEL.md: stance ankle stiffness, set at the foot-flat neutral)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (k; taga1995.yaml); b, set and row: choice (MODEL.md: stance ankle stiffness, set at the foot-flat neutral)",
      joint: r_ankle, angle: joint, k: 575.0145708655077, b: 5.0, set: 0.6621, damping: constant, gate: {states: [1, 2, 3, 4]}}
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (k; taga1995.yaml); b, set and row: choice (MODEL.md: stance ankle stiffness, set at the foot-flat neutral)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (k; taga1995.yaml); b, set and row: choice (MODEL.md: stance ankle stiffness, set at the foot-flat neutral)",
      joint: l_ankle, angle: joint, k: 575.0145708655077, b: 5.0, set: 0.6621, damping: constant, gate: {states: [4, 5, 6, 1]}}
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (b; taga1995.yaml); row: choice (MODEL.md: swing knee damping)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (b; taga1995.yaml); row: choice (MODEL.md: swing knee damping)",
      joint: r_knee, angle: joint, k: 0.0, b: 1.6436113403902783, set: 0.0, damping: constant, gate: {states: [5, 6]}}
-  - {source: "calibrated: params/calibration/taga1995.free.yaml, seed 1, generation 256 (b; taga1995.yaml); row: choice (MODEL.md: swing knee damping)",
+  - {source: "calibrated: params/archive/calibration/taga1995.free.yaml, seed 1, generation 256 (b; taga1995.yaml); row: choice (MODEL.md: swing knee damping)",
      joint: l_knee, angle: joint, k: 0.0, b: 1.6436113403902783, set: 0.0, damping: constant, gate: {states: [2, 3]}}
   - {source: "choice: swing-ankle dorsiflexor stiffness (issue 12 item 2: which impedance rows act in which state is our reconstruction; NORMS.md ankle ~0 in swing); values: starting point of the search",
      joint: r_ankle, angle: joint, k: 30.0, b: 1.0, set: 0.6621, damping: constant, gate: {states: [5, 6]}}

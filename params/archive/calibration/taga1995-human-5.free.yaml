@@ -1,51 +1,53 @@
-# The sixth human-gait search of issue 12 item 2 (`make calibrate CALIBRATION=` this file,
-# pipeline/taga/calibrate.py) on params/models/taga1995-human-4-base.yaml: Taga 1991's
-# oscillators and muscles on the 8-segment body with the impedance controller phased by the
-# global states (stance, pre-swing, early and late swing of each leg), the two-joint muscles
-# with one gain per phase. Left and right share every value. Paths with list indices refer to
-# the rows of taga1995-human-4-base.yaml (impedance) and taga1995-uncalibrated.yaml (feedback).
+# The seventh human-gait search (issue 12: the last two failures of the shipped walker,
+# params/README.md "Search 7"; `.venv/bin/python -m pipeline.taga.calibrate` this file) on
+# params/archive/models/taga1995-human-5-base.yaml: generation 100 of taga1995-human-4.free.yaml (the
+# walker shipped on 2026-12-15) with the stance hip holding the pelvis at an anterior tilt. The
+# free values are search 6's 53 (the same bounds; left and right share each) plus that tilt.
 #
-# The start (taga1995-human-4-base.yaml) already walks (a survival search, params/README.md,
-# Search 6); stage `human` scores the gait card (pipeline/taga/gaitobjective.py: every check of
-# sources/gait-checks.yaml, the tracking term on NORMS.md's key points, survival first); stage
-# `robust` adds what issue 12 item 2 asks the walker to keep (the filter off, dt 0.10 and 0.16 ms,
-# u0 +-10 % with a speed that follows it, the backward push at three phases, the added weight)
-# over 20 s.
-source: 'choice: the sixth human-gait search of issue 12 item 2'
-model: ../models/taga1995-human-4-base.yaml
+# Stage `card` (20 s, the nominal walk) scores the gait card with the passive-limit share and the
+# cost of transport weighted far more than in search 6 (scales 0.01: 0.01 above the band costs
+# one unit, where search 6's 0.2 and 0.25 let generation 100 keep 0.26); stage `robust` adds
+# what issue 12 asks the walker to keep, over 40 s: the 15 kg on the pelvis from t = 5 s (the
+# shipped walker falls with it at 31 s, which search 6's 20 s runs could not see), the filter off,
+# u0 -10 % at dt 0.16 ms asking 1.05 m/s and u0 +10 % at dt 0.10 ms asking 1.35 m/s (speed
+# follows u0, thesis 2.4). The pushes are left to the 60 s check (params/README.md, Search 7):
+# generation 100 survives all 16.
+source: 'choice: the seventh human-gait search of issue 12'
+model: ../models/taga1995-human-5-base.yaml
 seed: 1
 population: 14
 stages:
-  - name: human
-    duration: 10.0
-    generations: 90
-    sigma0: 0.05
-    objective: {kind: gait, weights: {failed: 0.5, track: 2.0},
-                scales: {heel_loaded: 10.0, knee_extension_stop: 8.0, knee_swing_peak: 8.0, penetration: 0.005, vertical_force: 0.3}}
-    conditions: [{name: nominal}]
-  - name: robust
+  - name: card
     duration: 20.0
     generations: 12
-    sigma0: 0.02
+    sigma0: 0.015
     objective: {kind: gait, weights: {failed: 0.5, track: 2.0},
-                scales: {heel_loaded: 10.0, knee_extension_stop: 8.0, knee_swing_peak: 8.0, penetration: 0.005, vertical_force: 0.3}}
-    # speed follows u0 (thesis 2.4: it rises with u0): the u0 -10 % and +10 % conditions ask for
-    # 1.05 and 1.35 m/s where the nominal asks for 1.2; the backward push (the harder one) at three
-    # phases of a stride after t = 10 s; the added weight of issue 3
+                scales: {heel_loaded: 10.0, knee_extension_stop: 8.0, knee_swing_peak: 8.0, penetration: 0.005, vertical_force: 0.3,
+                         passive_limit_share: 0.01, cost_of_transport: 0.01}}
+    conditions: [{name: nominal}]
+  - name: robust
+    duration: 40.0
+    # planned 8; ended after 4 (global generations 13-16, 27 min of evaluation on 2 shared cores
+    # at load 5-8): generation 15's best met every check of the 60 s verification (params/README.md,
+    # Search 7); a stage's own budget may change, so this file reproduces that run
+    generations: 4
+    sigma0: 0.01
+    objective: {kind: gait, weights: {failed: 0.5, track: 2.0},
+                scales: {heel_loaded: 10.0, knee_extension_stop: 8.0, knee_swing_peak: 8.0, penetration: 0.005, vertical_force: 0.3,
+                         passive_limit_share: 0.01, cost_of_transport: 0.01}}
     conditions:
       - {name: nominal}
+      - {name: added-weight, files: [../scenarios/added-weight.yaml]}
       - {name: filter-off, set: {numerics.angular_velocity_filter.mode: 'off'}}
       - {name: u0-10%-dt0.16ms, scale: {neurons.u0: 0.9}, set: {numerics.dt: 1.6e-4}, target_speed: 1.05}
       - {name: u0+10%-dt0.10ms, scale: {neurons.u0: 1.1}, set: {numerics.dt: 1.0e-4}, target_speed: 1.35}
-      - {name: push-backward-10.0s, files: [../scenarios/push-backward.yaml], set: {schedule.0.at.time: 10.0}}
-      - {name: push-backward-10.43s, files: [../scenarios/push-backward.yaml], set: {schedule.0.at.time: 10.43}}
-      - {name: push-backward-10.86s, files: [../scenarios/push-backward.yaml], set: {schedule.0.at.time: 10.86}}
-      - {name: added-weight, files: [../scenarios/added-weight.yaml]}
 parameters:
   - {name: trunk_k, path: impedance.0.k, lower: 100.0, upper: 10000.0, log: true}
   - {name: trunk_b, path: impedance.0.b, lower: 3.0, upper: 500.0, log: true}
   - {name: stance_hip_k, paths: [impedance.1.k, impedance.2.k], lower: 300.0, upper: 20000.0, log: true}
   - {name: stance_hip_b, paths: [impedance.1.b, impedance.2.b], lower: 5.0, upper: 1000.0, log: true}
+  # new in search 7: the pelvis's anterior tilt the stance hip holds (pi/2 upright to 16 deg forward)
+  - {name: stance_pelvis_tilt, paths: [impedance.1.set, impedance.2.set], lower: 1.5707963267948966, upper: 1.85}
   - {name: stance_knee_k, paths: [impedance.3.k, impedance.4.k], lower: 20.0, upper: 5000.0, log: true}
   - {name: stance_knee_b, paths: [impedance.3.b, impedance.4.b], lower: 1.0, upper: 300.0, log: true}
   - {name: stance_knee_set, paths: [impedance.3.set, impedance.4.set], lower: -0.5, upper: 0.0}

@@ -5,7 +5,7 @@
 # coefficients. Bounds are in the parameter's units; `log: true` searches on a log scale;
 # `start` is where the search starts when it is not the model's value.
 # Paths with list indices (feedback.18.gain, impedance.1.k) refer to the rows of
-# params/models/taga1995-uncalibrated.yaml in the order they are written there.
+# params/archive/models/taga1995-uncalibrated.yaml in the order they are written there.
 #
 # The objective (pipeline/taga/objective.py, README "Calibration") is the mean over the
 # conditions of the weighted terms; a fall dominates every other term.

@@ -6,8 +6,8 @@
 # MODEL.md reconstructs; values come, in this order, from the thesis, from Taga 1991 where
 # the 1995 model kept the element, from Winter's anthropometric table for the body, or are
 # choices. This file is the calibration's starting point; `make calibrate` searches the free
-# coefficients of params/calibration/taga1995.free.yaml and wrote the first calibrated walker;
-# params/models/taga1995-first.yaml (that calibration) and taga1995-human-4-base.yaml (the
+# coefficients of params/archive/calibration/taga1995.free.yaml and wrote the first calibrated walker;
+# params/archive/models/taga1995-first.yaml (that calibration) and taga1995-human-4-base.yaml (the
 # shipped walker's structure) extend this file. Every value names its source.
 #
 # Bodies: 8 segments, each foot two parts joined by a fixed joint (thesis 3.4): the rear

@@ -1,6 +1,6 @@
 # The third human-gait search of issue 12 item 2 (`make calibrate CALIBRATION=` this file, pipeline/taga/calibrate.py): the free values of
 # taga1995-human.free.yaml, started at taga1995-human-2.yaml's, on the structure of
-# params/models/taga1995-human-3-base.yaml, which gives each knee muscle a term per phase of its
+# params/archive/models/taga1995-human-3-base.yaml, which gives each knee muscle a term per phase of its
 # leg (gated by the global states) beside human-2's fixed gain (ke_*: knee extensor, kf_*: knee flexor, kh_*: the knee flexor driven by the
 # hip flexor neuron; phases of the right leg: stance sg1-sg3, pre-swing sg4, early swing sg5, late
 # swing sg6; the left's mirrored) and frees the knee feedback gain (Taga 1991's a_k = 3, Feed5-8).

@@ -10,7 +10,7 @@
 # flexor neuron (a state-gated product term of the same polynomial), the coupling of hip and
 # knee flexion in pre-swing that human walking shows (NORMS.md: the knee flexes 0 -> 35-40 deg
 # from mid stance to toe off while the hip flexes). The start values reproduce human-2 exactly
-# (the phase terms 0; terms 5-6 of the flexors: the hip flexor neuron in pre-swing and early swing); params/calibration/taga1995-human-3.free.yaml
+# (the phase terms 0; terms 5-6 of the flexors: the hip flexor neuron in pre-swing and early swing); params/archive/calibration/taga1995-human-3.free.yaml
 # searches them.
 extends: taga1995-human-2.yaml
 

@@ -10,8 +10,8 @@
 # toward a target angle in space (a swing-leg placement as in SIMBICON, Yin, Loken and van de
 # Panne 2007, ACM Trans. Graph. 26(3):105), the knee is free in pre-swing, flexed in early swing
 # and extended for heel strike, the swing ankle dorsiflexed for clearance. Every value here is a
-# start value (see the sources) of params/calibration/taga1995-human-4.free.yaml (`make calibrate
-# CALIBRATION=params/calibration/taga1995-human-4.free.yaml`), which searches them all.
+# start value (see the sources) of params/archive/calibration/taga1995-human-4.free.yaml (`make calibrate
+# CALIBRATION=params/archive/calibration/taga1995-human-4.free.yaml`), which searches them all.
 #
 # Start-up (thesis 3.7): the 1118 N push and the stance-foot hold are the thesis's aids for its
 # walker; this structure starts from the initial posture and speed alone (the push's forward
@@ -71,7 +71,7 @@ impedance:
      joint: l_ankle, angle: joint, k: 145.51491713365706, b: 4.339467043405786, set: 0.6871375013876383, damping: constant, gate: {states: [3]}}
 
 set:
-  source: "choice: the start of params/calibration/taga1995-human-4.free.yaml, taken from a survival search on this structure (params/README.md, Search 6: CMA-ES, 14 candidates, 25 generations of 8 s runs scored by survival and a 1.2 m/s speed, from every impedance row a hand-set start, the muscles at 0.2 x Taga 1991): the muscle gains there were Taga 1991's (p_hf 15, p_he 85, p_kf 15, p_ke 15, the re-implementation's p_af 10, p_ae 124; the abdomen's 20: choice) times a searched common factor (0.039) and per-group factors; u0 and the start speed searched; the ground stiffer than Taga 1991's (100 kN/m per contact point: body weight on one point sinks 6 mm, where 10 kN/m lets it sink 6 cm); no start-up push and no stance hold (thesis 3.7's aids, see the header)"
+  source: "choice: the start of params/archive/calibration/taga1995-human-4.free.yaml, taken from a survival search on this structure (params/README.md, Search 6: CMA-ES, 14 candidates, 25 generations of 8 s runs scored by survival and a 1.2 m/s speed, from every impedance row a hand-set start, the muscles at 0.2 x Taga 1991): the muscle gains there were Taga 1991's (p_hf 15, p_he 85, p_kf 15, p_ke 15, the re-implementation's p_af 10, p_ae 124; the abdomen's 20: choice) times a searched common factor (0.039) and per-group factors; u0 and the start speed searched; the ground stiffer than Taga 1991's (100 kN/m per contact point: body weight on one point sinks 6 mm, where 10 kN/m lets it sink 6 cm); no start-up push and no stance hold (thesis 3.7's aids, see the header)"
   muscles.m01_rectus_abdominis.terms.0.gain: 0.7794232640443828
   muscles.m02_erector_spinae.terms.0.gain: 0.7794232640443828
   muscles.m03_r_hip_flexor.terms.0.gain: 4.322156307572847

@@ -1,8 +1,8 @@
-# Best candidate of the human-gait search (params/calibration/taga1995-human.free.yaml, seed 1, stage short, generation 14 (search 4, restarted from search 3 generation 73),
+# Best candidate of the human-gait search (params/archive/calibration/taga1995-human.free.yaml, seed 1, stage short, generation 14 (search 4, restarted from search 3 generation 73),
 # objective 23.8343: pipeline/taga/gaitobjective.py). Every value below is calibrated.
 extends: taga1995-human-base.yaml
 set:
-  source: "calibrated: params/calibration/taga1995-human.free.yaml, seed 1, stage short, generation 14 (search 4, restarted from search 3 generation 73)"
+  source: "calibrated: params/archive/calibration/taga1995-human.free.yaml, seed 1, stage short, generation 14 (search 4, restarted from search 3 generation 73)"
   neurons.u0: 0.6363059619949735
   muscles.m03_r_hip_flexor.terms.0.gain: 1.8184196865876308
   muscles.m05_l_hip_flexor.terms.0.gain: 1.8184196865876308
