@@ -299,6 +299,24 @@ HOOK(per_state)
     pb_reg(b, "dphi", p->dphi_const, 1, TG_NSTATE, TG_NSTATE, 0);
 }
 
+/* neurons.rhythmic_input.weights: each neuron's share of the drive, within -1..1 (after the
+ * K_LIST field that read them, one number for all or one per neuron) */
+HOOK(rin_weights)
+{
+    const ynode *w = yt_get(m, "weights");
+    for (int i = 0; w && i < b->p->nneuron && !b->failed; i++) {
+        if (fabs(b->p->rin_weight[i]) <= TG_MAX_RIN_WEIGHT) continue;
+        const ynode *at = w->kind == YT_SEQ ? w->items[i] : w;
+        char idx[24];
+        snprintf(idx, sizeof idx, "%d", i);
+        pb_push(b, "weights");
+        pb_fail(b, at, w->kind == YT_SEQ ? idx : NULL, "%s is out of range (allowed: %g to %g, the neuron's share "
+                "of the amplitude)", at->kind == YT_SCALAR ? at->text : "the value", -TG_MAX_RIN_WEIGHT,
+                TG_MAX_RIN_WEIGHT);
+        pb_pop(b);
+    }
+}
+
 HOOK(hold_feet)
 {
     for (int k = 0; k < 2 && !b->failed; k++)
@@ -502,6 +520,12 @@ static const pb_field WK[] = {
     { "sg1", K_MATRIX, P(wk[0]), .flags = F_OPT }, { "sg2", K_MATRIX, P(wk[1]), .flags = F_OPT },
     { "sg3", K_MATRIX, P(wk[2]), .flags = F_OPT }, { "sg4", K_MATRIX, P(wk[3]), .flags = F_OPT },
     { "sg5", K_MATRIX, P(wk[4]), .flags = F_OPT }, { "sg6", K_MATRIX, P(wk[5]), .flags = F_OPT }, { 0 } };
+static const pb_field RHYTHMIC_INPUT[] = {
+    { "amplitude", K_NUM, P(rin_amplitude), .lo = 0, .hi = TG_MAX_U0, .unit = "" },
+    { "period", K_NUM, P(rin_period), .lo = TG_MIN_RIN_PERIOD, .hi = TG_MAX_RIN_PERIOD, .unit = "s" },
+    { "phase", K_NUM, P(rin_phase), .lo = -2 * M_PI, .hi = 2 * M_PI, .unit = "rad" },
+    { "weights", K_LIST, P(rin_weight) },
+    { "weights", K_HOOK, .hook = rin_weights }, { 0 } };
 static const pb_field NEURONS[] = {
     { "names", K_HOOK, .hook = neuron_names },
     { "tau", K_LIST, P(tau), .range = R_POS, .group = TG_GROUP_TIME },
@@ -511,7 +535,9 @@ static const pb_field NEURONS[] = {
     { "feedback_scale", K_NUM, P(feedback_scale), .range = R_NONNEG, .group = TG_GROUP_FEEDBACK },
     { "w0", K_MATRIX, P(w0) },
     { "wk", K_MAP, .opts = "sg1 sg2 sg3 sg4 sg5 sg6", .sub = WK },
-    { "initial", K_MAP, .opts = "u v", .sub = NEURON_INITIAL }, { 0 } };
+    { "initial", K_MAP, .opts = "u v", .sub = NEURON_INITIAL },
+    { "rhythmic_input", K_MAP, P(rin_enabled), .flags = F_OPT, .opts = "amplitude period phase weights",
+      .sub = RHYTHMIC_INPUT }, { 0 } };
 static const pb_field FEED[] = {
     { "neuron", K_REF, AT(tg_feed, neuron), .range = REF_NEURON },
     { "gain", K_NUM, AT(tg_feed, gain) },
@@ -617,7 +643,7 @@ static const pb_field ROOT[] = {
     { "contacts", K_NAMED, ARR(tg_params, contact, ncontact, TG_MAX_CONTACT, "contact points"),
       .opts = "segment at along across radius foot", .sub = CONTACT },
     { "feet", K_MAP, .opts = "right left", .sub = FEET },
-    { "neurons", K_MAP, .opts = "names tau tau_prime beta u0 w0 wk initial feedback_scale", .sub = NEURONS },
+    { "neurons", K_MAP, .opts = "names tau tau_prime beta u0 w0 wk initial feedback_scale rhythmic_input", .sub = NEURONS },
     { "feedback", K_ROWS, ARR(tg_params, feed, nfeed, TG_MAX_FEED, "feedback rows"),
       .msg = "a feedback row is a mapping", .opts = "neuron gain feature segment joint ref rectify gate", .sub = FEED },
     { "muscles", K_NAMED, ARR(tg_params, muscle, nmuscle, TG_MAX_MUSCLE, "muscles"), .opts = "joints terms",

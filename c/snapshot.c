@@ -367,6 +367,12 @@ static const free_field LOAD_CHANGE[] = {
     FD("global_angle.per_state_from", per_state_from),
     FD("global_angle.per_state.phi", phi_const),
     FD("global_angle.per_state.dphi", dphi_const),
+    /* the rhythmic input (Taga 1995 Part II): a cycle goes on with the drive on */
+    FF("neurons.rhythmic_input", rin_enabled),
+    FD("neurons.rhythmic_input.amplitude", rin_amplitude),
+    FD("neurons.rhythmic_input.period", rin_period),
+    FD("neurons.rhythmic_input.phase", rin_phase),
+    FD("neurons.rhythmic_input.weights", rin_weight),
 };
 /* the start-up corrections of thesis 3.7: they may differ only if they have ended (correction_after) */
 static const free_field CORRECTIONS[] = {
@@ -409,6 +415,7 @@ static const char *free_fields_bad(const tg_params *p)
         { "world.gravity", offsetof(tg_params, grav_mode), 0, 1 },
         { "global_states.definition", offsetof(tg_params, states_def), 0, 1 },
         { "global_angle.sensed", offsetof(tg_params, phi_source), 0, 1 },
+        { "neurons.rhythmic_input", offsetof(tg_params, rin_enabled), 0, 1 },
         { "corrections.forces", offsetof(tg_params, nforce), 0, TG_MAX_FORCE },
         { "corrections.stance_hold", offsetof(tg_params, hold_enabled), 0, 1 },
         { "corrections.stance_hold.at", offsetof(tg_params, hold_contact[0]), 0, TG_MAX_CONTACT - 1 },

@@ -42,6 +42,9 @@
 #define TG_MIN_INERTIA 1e-9     /* a segment's inertia, given or derived, kg m^2 */
 #define TG_MAX_INERTIA 1e6
 #define TG_MAX_U0 1000.0        /* |neurons.u0| */
+#define TG_MIN_RIN_PERIOD 0.01  /* neurons.rhythmic_input.period, s */
+#define TG_MAX_RIN_PERIOD 1000.0
+#define TG_MAX_RIN_WEIGHT 1.0   /* |neurons.rhythmic_input.weights| */
 #define TG_MAX_POSITION 1e4     /* |initial.root.position|, m */
 #define TG_MAX_VELOCITY 100.0   /* |initial.root.velocity|, m/s */
 #define TG_MAX_ANGVEL 1000.0    /* |initial.angular_velocities|, rad/s */
@@ -234,6 +237,14 @@ typedef struct {
     double wk[TG_NSTATE][TG_MAX_NEURON][TG_MAX_NEURON];
     double u_init[TG_MAX_NEURON], v_init[TG_MAX_NEURON];
     double feedback_scale; /* S_i multiplied by F (thesis 4.7.2); 1 in the model files */
+    /* the rhythmic input of Taga 1995 Part II (neurons.rhythmic_input; absent: none): added to
+     * u0 for neuron i, d_i(t) = rin_weight_i * rin_amplitude * sin(2 pi t / rin_period + rin_phase),
+     * t the run's time (cpg.c) */
+    int rin_enabled;                  /* the block is in the files */
+    double rin_amplitude;             /* in the units of u0 (1), >= 0 */
+    double rin_period;                /* s */
+    double rin_phase;                 /* rad, at t = 0 */
+    double rin_weight[TG_MAX_NEURON]; /* each neuron's share of the drive, -1..1, [nneuron] */
 
     int nfeed;
     tg_feed feed[TG_MAX_FEED];

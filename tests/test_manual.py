@@ -143,13 +143,17 @@ def make_variables() -> set[str]:
 # ---- the parameter trees the paths are checked against -------------------------------------
 @pytest.fixture(scope="module")
 def trees(taga: Path) -> dict[str, dict]:
-    """The resolved parameters of both models and of every scenario, by file."""
+    """The resolved parameters of both models, of every scenario and of every optional input layer
+    (params/inputs/, on the 1995 model), by file."""
     out = {}
-    for f in [MODEL91, MODEL95, *sorted((ROOT / "params" / "scenarios").glob("*.yaml"))]:
-        p = subprocess.run([str(taga), "resolve", str(f)], capture_output=True, text=True, timeout=60, cwd=ROOT)
+    runs = [[f] for f in [MODEL91, MODEL95, *sorted((ROOT / "params" / "scenarios").glob("*.yaml"))]]
+    runs += [[MODEL95, f] for f in sorted((ROOT / "params" / "inputs").glob("*.yaml"))]
+    for files in runs:
+        p = subprocess.run([str(taga), "resolve", *map(str, files)], capture_output=True, text=True, timeout=60,
+                           cwd=ROOT)
         assert p.returncode == 0, p.stderr
         # the pipeline's one loader (libyaml under PyYAML's safe constructor): safe_load's tree, 9x faster
-        out[str(f.relative_to(ROOT))] = yamltext.load(p.stdout)
+        out[str(files[-1].relative_to(ROOT))] = yamltext.load(p.stdout)
     return out
 
 
