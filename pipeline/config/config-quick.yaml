@@ -67,3 +67,7 @@ durations:                      # seconds, per scenario, replacing the scenario'
   timestep: 3.0
 walkers: {published-corrected: params/models/taga1995-published-corrected.yaml}
 functions: {at: 4.0, after: 3.0}   # short: the pipeline's wiring, not the verdicts
+# the entrainment on the quick pipeline's one walker, from its cycle at 15 s (converged at 10.5 s): one
+# amplitude, three periods
+entrain: {walkers: [published-corrected], at: 15.0, duration: 12.0, ramp: 2.0, amplitudes: [0.1], ratios: [0.98, 1.0, 1.02],
+          onsets: [0.0], last: 5, tol: 0.01, spread: 0.01, phase_tol: 0.02}

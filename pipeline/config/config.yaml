@@ -44,6 +44,25 @@ cycle:
   at: 20.0
   load: [timestep-cycle, states-without-phi-cycle, no-global-angle-cycle, steady-cycle]
 
+# Part II's entrainment (rule entrain, pipeline/taga/entrain.py): from each walker's cycle at
+# `at` s the rhythmic input (params/inputs/rhythmic-input.yaml) ramped from 0 to each amplitude
+# (units of u0) over `ramp` s, its period each ratio times the walker's own stride, its phase at
+# `at` each of `onsets` (cycles), run `duration` s on. Locked (from every onset): walking at the
+# end, the last `last` strides' mean within `tol` of the period, their SD within `spread` of it,
+# the drive's phase at their strikes within `phase_tol` cycles of their mean.
+entrain:
+  walkers: [thesis-uncalibrated, published-corrected]
+  at: 20.0
+  duration: 40.0
+  ramp: 5.0
+  amplitudes: [0.025, 0.05, 0.1, 0.2, 0.4]
+  ratios: [0.94, 0.95, 0.96, 0.97, 0.98, 0.99, 1.0, 1.01, 1.02, 1.03, 1.04, 1.05, 1.06, 1.07, 1.08]
+  onsets: [0.0, 0.5]
+  last: 10
+  tol: 0.01
+  spread: 0.01
+  phase_tol: 0.02
+
 # Runs per pipeline job (pipeline/taga/batch.py): each step of the plan (a sweep's coarse grid or
 # its refinement, the single runs, ...) is dealt to ceil(runs / batch_size) jobs, and to at least
 # batch_jobs of them when it has that many runs, so that the cores share even a small step. Each

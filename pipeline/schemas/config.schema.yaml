@@ -93,6 +93,39 @@ properties:
     properties:
       at: {type: number, exclusiveMinimum: 0, maximum: 600, description: "seconds, > 0 and at most 600: the cycle state's time, where every scheduled change fires"}
       load: {$ref: "#/$defs/scenarios"}
+  entrain:
+    type: object
+    additionalProperties: false
+    required: [walkers, at, duration, ramp, amplitudes, ratios, onsets, last, tol, spread, phase_tol]
+    description: "Part II's entrainment (pipeline/taga/entrain.py, rule entrain): the rhythmic input ramped on at `at` from each walker's cycle, over amplitudes x periods (ratios of its stride)"
+    properties:
+      walkers:
+        type: array
+        minItems: 1
+        maxItems: 16
+        items: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "a name of `walkers:`"}
+      at: {type: number, exclusiveMinimum: 0, maximum: 600, description: "seconds, > 0 and at most 600: the cycle state's time, where the drive starts"}
+      duration: {$ref: "#/$defs/seconds"}
+      ramp: {type: number, minimum: 0, maximum: 600, description: "seconds, 0 to 600: the amplitude's ramp from 0"}
+      amplitudes:
+        type: array
+        minItems: 1
+        maxItems: 16
+        items: {type: number, exclusiveMinimum: 0, maximum: 1000, description: "units of u0, > 0 and at most 1000 (the simulator's bound)"}
+      ratios:
+        type: array
+        minItems: 1
+        maxItems: 64
+        items: {type: number, minimum: 0.1, maximum: 10, description: "the drive's period over the walker's stride, 0.1 to 10"}
+      onsets:
+        type: array
+        minItems: 1
+        maxItems: 16
+        items: {type: number, minimum: 0, maximum: 1, description: "cycles, 0 to 1: the drive's phase at `at`"}
+      last: {type: integer, minimum: 2, maximum: 1000, description: "strides judged at the end, 2 to 1000"}
+      tol: {type: number, exclusiveMinimum: 0, maximum: 1, description: "the mean stride's largest distance from the period, a fraction of it"}
+      spread: {type: number, exclusiveMinimum: 0, maximum: 1, description: "the strides' largest SD, a fraction of the period"}
+      phase_tol: {type: number, exclusiveMinimum: 0, maximum: 0.5, description: "cycles: the drive's phase at the strikes, the largest distance from their mean"}
   batch_size:
     allOf:
       - {$ref: "#/$defs/whole1"}
