@@ -34,6 +34,7 @@ from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, safej
 from pipeline.taga.runner import ROOT
 from pipeline.taga.trace import RunFileError, read_events, read_params, read_trace, survived
 from report import (
+    adaptability as AD,
     claims as C,
     figures as F,
     gaitcard as G,
@@ -781,8 +782,14 @@ def integrators_section(R: Results, cfg: dict, figs: Figures) -> Part:
                     "outcome": cv.get("outcome"), "speed": cv.get("mean_speed"), "period": cv.get("stride_period")}}})
 
 
+def adaptability_section(R: Results, cfg: dict) -> Part:
+    """Section 9, Taga's adaptability (Part II): entrainment by a rhythmic input (report/adaptability.py)."""
+    d = AD.section(R.res, cfg)
+    return Part(context=d["context"], numbers=d["numbers"])
+
+
 def provenance_section(R: Results, model: str) -> Part:
-    """Section 9, provenance, from the runs' own records (pipeline/taga/provenance.py, written
+    """Section 10, provenance, from the runs' own records (pipeline/taga/provenance.py, written
     when each run was made), never from the checkout or the clock of this build: the steady
     run's record, what differs between the runs' records, the model and its sources."""
     steady = R.run("steady") or {}
@@ -885,6 +892,7 @@ def section_table(cfg: dict, ref: dict, model: str) -> list[tuple[str, Callable[
             ("global_angle", lambda R, figs: global_angle_section(R)),
             ("timestep", lambda R, figs: timestep_section(R, cfg, figs)),
             ("integrators", lambda R, figs: integrators_section(R, cfg, figs)),
+            ("adaptability", lambda R, figs: adaptability_section(R, cfg)),
             ("provenance", lambda R, figs: provenance_section(R, model))]
 
 

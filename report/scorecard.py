@@ -356,6 +356,19 @@ def integrator_row(n: dict, substeps: int | None) -> Row | None:
                "" if ok is not False else "Euler's gait does not match CVODE's at the walker's sub-steps", "#integrators")
 
 
+def entrainment_row(n: dict) -> Row | None:
+    """Taga II: the step cycle is entrained by a rhythmic input to the oscillators (section 9)."""
+    e = n.get("entrainment")
+    if e is None:
+        return None
+    ok = e.get("verdict")
+    return row("entrainment", "a rhythmic input to the oscillators entrains the step cycle", "Taga II", "-", "yes",
+               e.get("best") or "-", "-", ok,
+               "some amplitude locks the stride to at least 3 periods of the grid from every start phase",
+               "" if ok is not False else "no amplitude of the grid locks the stride to a range of periods",
+               "#adaptability")
+
+
 def trend_row(rid: str, claim: str, source: str, pts: Sequence[tuple[float, float]] | None, unit: str, link: str) -> Row:
     if not pts:
         return row(rid, claim, source, "-", "yes (Part II)", "not measured", "-", None, "-",
@@ -379,6 +392,7 @@ def build(numbers: dict, ref: dict, slope_speeds: dict[str, list[tuple[float, fl
     rows += [r for r in (weight_row(numbers),) if r]
     rows += global_angle_rows(numbers) + timestep_rows(numbers)
     rows += [r for r in (integrator_row(numbers, substeps),) if r]
+    rows += [r for r in (entrainment_row(numbers),) if r]
     if extra:
         rows += extra(numbers)
     return rows

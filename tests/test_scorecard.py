@@ -4,13 +4,14 @@ its curve's shape, and the walkers' changes are computed from their resolved par
 from __future__ import annotations
 
 import copy
+import json
 import subprocess
 from pathlib import Path
 
 import pytest
 import yaml
 
-from report import build, scorecard as SC, walkerdiff as WD
+from report import adaptability as AD, build, scorecard as SC, walkerdiff as WD
 
 REF = yaml.safe_load((Path(__file__).resolve().parents[1] / "report" / "reference.yaml").read_text())
 
@@ -171,3 +172,24 @@ def test_the_first_page_lists_each_walkers_changes_from_its_runs(tmp_path, taga)
     assert c["from"] == "published" and c["n"] == 28
     assert c["words"] == ["neurons.tau.* (14) x1.04", "neurons.tau_prime.* (14) x1.04"]
     assert rows["published"]["changes"] == {}
+
+
+def test_the_entrainment_row_reads_the_locked_periods(tmp_path):
+    """Part II's entrainment (report/adaptability.py): an amplitude that locks the stride to at
+    least 3 periods of the grid holds the claim; locking only at the walker's own period does not."""
+
+    e = {"protocol": {"at": 20.0}, "walkers": {"w": {"undriven": {"mean": 1.1}, "amplitudes": [
+        {"amplitude": 0.05, "range": {"locked": [1.1], "min": 1.1, "max": 1.1}, "range_any": {}, "walks": [1.0, 1.1],
+         "runs": [{"period": 1.0}, {"period": 1.1}, {"period": 1.2}]}]}}}
+    (tmp_path / "entrain").mkdir()
+    (tmp_path / "entrain" / "entrain.json").write_text(json.dumps(e))
+    d = AD.section(tmp_path, {"entrain": {"walkers": ["w"]}})
+    n = numbers() | d["numbers"]
+    r = by_id(SC.build(n, REF))["entrainment"]
+    assert r["verdict"] is False and "locks to 1 period," in r["cycle"] and r["cause"]
+    e["walkers"]["w"]["amplitudes"][0]["range"] = {"locked": [1.0, 1.1, 1.2], "min": 1.0, "max": 1.2}
+    (tmp_path / "entrain" / "entrain.json").write_text(json.dumps(e))
+    r = by_id(SC.build(numbers() | AD.section(tmp_path, {"entrain": {"walkers": ["w"]}})["numbers"], REF))["entrainment"]
+    assert r["verdict"] is True and "0.91 to 1.09 of its stride" in r["cycle"]
+    assert AD.section(tmp_path, {})["numbers"] == {"entrainment": None}  # not configured: no row
+    assert "entrainment" not in by_id(SC.build(numbers() | {"entrainment": None}, REF))

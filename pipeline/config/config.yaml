@@ -56,8 +56,10 @@ entrain:
   at: 20.0
   duration: 40.0
   ramp: 5.0
-  amplitudes: [0.025, 0.05, 0.1, 0.2, 0.4]
-  ratios: [0.94, 0.95, 0.96, 0.97, 0.98, 0.99, 1.0, 1.01, 1.02, 1.03, 1.04, 1.05, 1.06, 1.07, 1.08]
+  # 132 runs of 40 s; the measurement that chose this grid also ran 0.025 (locks only at the own
+  # stride) and 0.4 (locks to 1.02-1.07 of the stride on the thesis walker, walks at 6 of 15 periods)
+  amplitudes: [0.05, 0.1, 0.2]
+  ratios: [0.96, 0.97, 0.98, 0.99, 1.0, 1.01, 1.02, 1.03, 1.04, 1.05, 1.06]
   onsets: [0.0, 0.5]
   last: 10
   tol: 0.01

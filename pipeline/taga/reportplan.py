@@ -33,7 +33,13 @@ def report_runs(cfg: dict) -> list[str]:
 def report_inputs(cfg: dict) -> list[str]:
     """Everything the report reads: the batches of its runs, the sweeps, the gait card, the walkers."""
     return (batch.manifests_of(cfg, report_runs(cfg)) + sweep_files(cfg) + gait_files(cfg) + stability_files(cfg)
-            + walker_files(cfg) + ([pconfig.cycle_files(cfg)[1]] if pconfig.cycle_at(cfg) is not None else []))
+            + walker_files(cfg) + ([pconfig.cycle_files(cfg)[1]] if pconfig.cycle_at(cfg) is not None else [])
+            + adaptability_files(cfg))
+
+
+def adaptability_files(cfg: dict) -> list[str]:
+    """What the report's adaptability section reads: the entrainment (rule entrain)."""
+    return [f"{cfg['results']}/entrain/entrain.json"] if cfg.get("entrain") else []
 
 
 def walker_files(cfg: dict) -> list[str]:
