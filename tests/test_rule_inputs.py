@@ -43,6 +43,10 @@ def test_each_rule_reads_its_model_and_what_it_extends_not_every_model(tmp_path,
         models = {f for f in inputs if f.startswith(MODELS)}
         if not models:
             continue
+        if rule == "entrain":  # Part II's entrainment runs its walkers (config entrain.walkers), each from its chain
+            want = {f for n in cfg["entrain"]["walkers"] for f in pconfig.extends_chain(pconfig.walkers(cfg)[n])}
+            assert models == want, (rule, sorted(models ^ want))
+            continue
         if rule == "walker_functions":
             assert models <= walkers, (rule, models - walkers)
             assert any(set(pconfig.extends_chain(m)) == models for m in pconfig.walkers(cfg).values()), models
