@@ -67,3 +67,12 @@ durations:                      # seconds, per scenario, replacing the scenario'
   timestep: 3.0
 walkers: {published-corrected: params/models/taga1995-published-corrected.yaml}
 functions: {at: 4.0, after: 3.0}   # short: the pipeline's wiring, not the verdicts
+# the atlas on tiny grids (its wiring, not its verdicts): pipeline/taga/atlas.py QUICK, fewer points
+atlas:
+  enabled: false
+  walkers: [published-corrected]
+  parts: [atlas]
+  jobs: 1
+  settings: {phases: 2, push_coarse: 400.0, push_fine: 200.0, push_checks: 0, slope_max: 2.0, slope_coarse: 2.0,
+             slope_fine: 2.0, mass_max: 10.0, mass_coarse: 10.0, mass_fine: 10.0, force_max: 100.0,
+             force_coarse: 100.0, force_fine: 100.0, u0_lo: 6.0, u0_hi: 6.0}

@@ -235,6 +235,31 @@ properties:
       after: {$ref: "#/$defs/seconds"}
       base_duration: {$ref: "#/$defs/seconds"}
       verdict: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "N, > 0 and <= 100000 (a push judged at every phase)"}
+  atlas:
+    type: object
+    description: "issue 31's adaptability atlas (pipeline/taga/atlas.py, pipeline/rules/atlas.smk)"
+    additionalProperties: false
+    required: [enabled, walkers, parts, jobs, settings]
+    properties:
+      enabled: {type: boolean, description: "false: no atlas rule is a target"}
+      walkers:
+        type: array
+        maxItems: 16
+        items: {type: string, pattern: "^[A-Za-z0-9_-]+$"}
+        description: "names of `walkers:` (at most 16; each atlas is a few thousand runs)"
+      parts:
+        type: array
+        minItems: 1
+        items: {enum: [atlas, causes, sensitivity]}
+      jobs:
+        allOf:
+          - {$ref: "#/$defs/whole1"}
+          - {maximum: 64, description: "simulator processes at once per atlas, at most 64"}
+      settings:
+        type: object
+        description: "values of pipeline/taga/atlas.py Settings on top of its defaults (the module refuses unknown keys)"
+        propertyNames: {pattern: "^[a-z_0-9]+$"}
+        additionalProperties: {type: [number, array]}
   floquet:
     type: object
     additionalProperties: false

@@ -9,6 +9,6 @@ checked by `make lint`; report/ sits on top of all three):
 - the analysis of runs: gait (the gait card), objective and gaitobjective (the calibration's
   objectives), sweep (stable intervals), sourcekinds (where each value comes from);
 - the pipeline and the calibration: pconfig (the config and its plan), stamps and validate (the
-  cache), cycle (the converged walk chapter 4 starts from), batch and run_one (the runs), search, sweep_step, pushmap, joints, regress, reportplan,
+  cache), cycle (the converged walk chapter 4 starts from), batch and run_one (the runs), search, sweep_step, pushmap, atlas, joints, regress, reportplan,
   provenance, calibrate, functions, scan1991, samerun.
 """

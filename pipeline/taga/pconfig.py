@@ -1,6 +1,7 @@
 """The pipeline's configuration: loading, checking (before any run), and the plan of runs."""
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
@@ -247,6 +248,8 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
                                             "(each is a run at every phase and direction)")
     if c.get("gait") is not None:
         scenario(c["gait"]["scenario"], "gait.scenario")
+    for w in (c.get("atlas") or {}).get("walkers") or []:
+        need(w in (c.get("walkers") or {}), f"atlas.walkers: '{w}' is not one of walkers")
 
 
 # ---- the plan -------------------------------------------------------------------------
@@ -444,6 +447,41 @@ def walkers(c: dict) -> dict[str, str]:
     """The shipped walkers whose function checks and gait cards the report's first page gives
     (config `walkers`: name -> model file), {} when the config has none."""
     return dict(c.get("walkers") or {})
+
+
+def atlas_walkers(c: dict) -> list[str]:
+    """The walkers whose adaptability atlas the pipeline makes (config `atlas`), [] when off."""
+    at = c.get("atlas") or {}
+    return list(at.get("walkers") or []) if at.get("enabled") else []
+
+
+def atlas_jobs(c: dict) -> int:
+    """The simulator processes one atlas runs at once (its Snakemake threads)."""
+    return int((c.get("atlas") or {}).get("jobs") or 1)
+
+
+def atlas_targets(c: dict) -> list[str]:
+    return [f"{c['results']}/atlas/{w}/atlas.json" for w in atlas_walkers(c)]
+
+
+def atlas_state(c: dict, name: str) -> list[str]:
+    """The main cycle state when the walker is the report's (rule cycle makes it), else []: the
+    atlas makes its own cycle state the same way."""
+    return [cycle_files(c)[0]] if cycle_at(c) is not None and walkers(c).get(name) == c["model"] else []
+
+
+def atlas_args(c: dict, name: str) -> str:
+    """The atlas's command-line options (pipeline/taga/atlas.py) but --model and --out."""
+    at = c["atlas"]
+    settings = dict(at["settings"])
+    if cycle_at(c) is not None:
+        settings["cycle_at"] = cycle_at(c)
+    args = [f"--walker {name}", f"--parts {','.join(at['parts'])}", f"--jobs {at['jobs']}",
+            "--settings '" + json.dumps(settings, sort_keys=True, separators=(",", ":")) + "'"]
+    args += [f"--state {s}" for s in atlas_state(c, name)]
+    if c.get("quick"):
+        args.append("--quick")
+    return " ".join(args)
 
 
 def extends_chain(model: str) -> list[str]:

@@ -1,0 +1,194 @@
+"""The adaptability atlas (pipeline/taga/atlas.py): its bisection and survival rule on fake
+runners (no simulation), and one small run of the whole atlas on the simulator."""
+from __future__ import annotations
+
+import json
+import math
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from pipeline.taga import atlas, yamltext
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def threshold(t: float, calls: list[float] | None = None):
+    """A fake runner: survives every magnitude below t."""
+    def probe(x: float) -> bool:
+        if calls is not None:
+            calls.append(x)
+        return x < t
+    return probe
+
+
+def test_survival_rule_is_the_stable_field():
+    assert atlas.survived({"stable": True, "outcome": "walking"})
+    assert not atlas.survived({"stable": False, "outcome": "walking"})
+    assert not atlas.survived({"stable": None, "outcome": "walking"})  # too short to judge: not survived
+    assert not atlas.survived({"outcome": "crashed"})
+    assert atlas.walking({"outcome": "walking"}) and not atlas.walking({"outcome": "fell"})
+    assert not atlas.walking({"outcome": "stalled"})
+
+
+@pytest.mark.parametrize("t", [3.0, 5.0, 52.0, 137.0, 199.0, 200.0, 201.0, 399.0])
+def test_edge_brackets_a_threshold_to_the_fine_step(t):
+    e = atlas.edge(threshold(t), 400.0, 50.0, 5.0, checks=3)
+    assert e["smallest_fatal"] is not None
+    assert e["largest_survived"] < t <= e["smallest_fatal"]
+    assert e["smallest_fatal"] - e["largest_survived"] <= 5.0 + 1e-9
+    assert e["monotone"]
+    # the checks above the edge (and the rest of the grid) were run and are fatal
+    if e["smallest_fatal"] < 400.0:
+        assert sum(1 for x, s in e["points"] if x > e["smallest_fatal"]) >= 1
+
+
+def test_edge_when_everything_survives_or_nothing():
+    e = atlas.edge(lambda x: True, 400.0, 50.0, 5.0, checks=3)
+    assert e["smallest_fatal"] is None and e["largest_survived"] == 400.0 and e["monotone"]
+    e = atlas.edge(lambda x: False, 400.0, 50.0, 5.0, checks=3)
+    assert e["largest_survived"] == 0.0 and e["smallest_fatal"] == 5.0
+
+
+def test_edge_flags_a_survival_above_the_fatal_force():
+    # fatal in a window 60-110 N only: the edge is found at 60, and the 150 N grid point survives again
+    def probe(x: float) -> bool:
+        return not (60.0 <= x < 110.0)
+    e = atlas.edge(probe, 400.0, 50.0, 5.0, checks=3)
+    assert e["largest_survived"] == 55.0 and e["smallest_fatal"] == 60.0
+    assert not e["monotone"]  # the grid points from 150 N survived above the edge
+    assert [150.0, True] in e["points"] and [400.0, True] in e["points"]
+
+
+def test_edge_runs_each_magnitude_once_and_few_of_them():
+    calls: list[float] = []
+    atlas.edge(threshold(137.0, calls), 400.0, 50.0, 5.0, checks=3)
+    assert len(calls) == len(set(calls))
+    assert len(calls) <= 8 + 4 + 3  # the 8 grid points, 4 bisections of 50 N to 5 N, 3 checks
+    assert set(atlas.grid(400.0, 50.0)) <= set(calls)
+
+
+def test_grid_includes_the_end():
+    assert atlas.grid(10.0, 1.0)[-1] == 10.0
+    assert atlas.grid(10.0, 3.0) == [3.0, 6.0, 9.0, 10.0]
+
+
+def test_walks_range_is_contiguous_around_the_base():
+    pts = [{"u0": u, "survived": s} for u, s in [(4.0, True), (5.0, False), (5.5, True), (6.0, True), (6.5, True),
+                                                 (7.0, False), (8.0, True)]]
+    assert atlas.walks_range(pts, 6.0) == [5.5, 6.5]
+    assert atlas.walks_range(pts, 5.0) is None
+
+
+def test_verdict_reads_the_point_at_the_force_first():
+    line = {"smallest_fatal": 50.0, "largest_survived": 45.0, "points": [[50.0, False], [200.0, True]]}
+    assert atlas.verdict(line, 200.0)          # survived at 200 N although 50 N is fatal
+    assert not atlas.verdict(line, 150.0)      # not run: by the edge
+    assert atlas.verdict({"smallest_fatal": None, "largest_survived": 400.0, "points": []}, 200.0)
+
+
+def test_directions_count_the_verdict_and_the_least():
+    st = atlas.Settings()
+    lines = {"forward-00": {"smallest_fatal": 65.0, "largest_survived": 60.0, "monotone": True},
+             "forward-01": {"smallest_fatal": None, "largest_survived": 400.0, "monotone": True},
+             "backward-00": {"smallest_fatal": 210.0, "largest_survived": 205.0, "monotone": False},
+             "backward-01": {"smallest_fatal": 65.0, "largest_survived": 60.0, "monotone": True}}
+    d = atlas.directions(lines, st)
+    assert d["forward"]["smallest_fatal"] == 65.0 and d["forward"]["at_phases"] == [0]
+    assert d["forward"]["survived_at_verdict"] == 1 and d["forward"]["monotone"]
+    assert d["backward"]["survived_at_verdict"] == 1 and not d["backward"]["monotone"]
+    assert d["forward"]["median_fatal"] == pytest.approx((65.0 + 400.0) / 2)
+
+
+def test_effect_and_rank():
+    st = atlas.Settings()
+    base = {"push": {"forward-00": 60.0, "backward-00": None}, "push_mean": 230.0, "push_min": 60.0,
+            "slope_up_deg": 1.0, "slope_down_deg": 2.0}
+    m = {"push": {"forward-00": 80.0, "backward-00": 100.0}, "push_mean": 90.0, "push_min": 80.0,
+         "slope_up_deg": 1.5, "slope_down_deg": 2.0}
+    e = atlas.effect(m, base, st)
+    assert e["push"] == {"forward-00": 20.0, "backward-00": -300.0} and e["slope_up_deg"] == 0.5
+    sens = [{"parameter": "a", "group": "g", "factor": 0.9, "effect": {"push_mean": 5.0, "slope_up_deg": 0.0, "slope_down_deg": 0.0}},
+            {"parameter": "a", "group": "g", "factor": 1.1, "effect": {"push_mean": -20.0, "slope_up_deg": 0.25, "slope_down_deg": 0.0}},
+            {"parameter": "b", "group": "g", "factor": 0.9, "effect": None},
+            {"parameter": "c", "group": "g", "factor": 0.9, "effect": {"push_mean": 1.0, "slope_up_deg": 0.0, "slope_down_deg": 0.0}}]
+    r = atlas.rank(sens, st)
+    assert [x["parameter"] for x in r] == ["b", "a", "c"]
+    assert r[0]["lost_cycle"] == [0.9] and r[1]["push_mean"] == 20.0
+
+
+def test_settings_refuse_unknown_keys():
+    assert atlas.settings_from({"push_fine": 10.0, "cheap_phases": [0, 8]}, False).cheap_phases == (0, 8)
+    with pytest.raises(SystemExit):
+        atlas.settings_from({"push_finest": 1.0}, False)
+
+
+def test_schedule_text_is_yaml_both_readers_read():
+    ch = [atlas.push_change(20.5, -65.0, atlas.Settings())]
+    assert yamltext.load(atlas._flow(ch)) == [{"name": "push", "at": {"time": 20.5}, "action": "force",
+                                               "segment": "hat", "at_point": "com", "force": [-65.0, 0.0],
+                                               "duration": 0.1}]
+
+
+def test_slope_refs_move_every_gravity_reference():
+    params = {"feedback": [{"feature": "angle", "ref": math.pi / 2}, {"feature": "joint_angle", "ref": 0.0},
+                           {"feature": "phi", "ref": math.pi / 2}],
+              "impedance": [{"joint": "r_hip", "angle": "segment", "set": 1.7}, {"joint": "abdomen", "angle": "joint", "set": 0.0}],
+              "global_states": {"phi_threshold": math.pi / 2}}
+    ch = atlas.slope_refs(params, 20.0, "phi")(0.05)
+    paths = {c["path"]: c["value"] for c in ch}
+    assert set(paths) == {"feedback.2.ref", "impedance.0.set", "global_states.phi_threshold"}
+    assert paths["impedance.0.set"] == pytest.approx(1.75) and all(c["at"]["time"] == 20.0 for c in ch)
+    paths = {c["path"]: c["value"] for c in atlas.slope_refs(params, 20.0, "segments")(-0.05)}
+    assert set(paths) == {"feedback.0.ref", "impedance.0.set"} and paths["feedback.0.ref"] == pytest.approx(math.pi / 2 - 0.05)
+
+
+@pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
+def test_quick_atlas_end_to_end(tmp_path):
+    """The whole atlas on tiny settings: from the published walker's cycle, every block present,
+    and a rerun served from the cache (no new run)."""
+    out = tmp_path / "a"
+    settings = json.dumps({"phases": 2, "push_coarse": 400.0, "push_fine": 200.0, "push_checks": 0,
+                           "slope_max": 2.0, "slope_coarse": 2.0, "slope_fine": 2.0, "mass_max": 10.0,
+                           "mass_coarse": 10.0, "mass_fine": 10.0, "force_max": 100.0, "force_coarse": 100.0,
+                           "force_fine": 100.0, "u0_lo": 6.0, "u0_hi": 6.0})
+    cmd = [sys.executable, "-m", "pipeline.taga.atlas", "--model", "params/models/taga1995-published-corrected.yaml",
+           "--out", str(out), "--quick", "--settings", settings, "--jobs", "2"]
+    subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)
+    a = json.loads((out / "atlas.json").read_text())
+    assert a["schema"] == atlas.SCHEMA and a["survival_rule"] == atlas.SURVIVAL_RULE
+    assert len(a["push"]["phases"]["times"]) == 2 and set(a["push"]["lines"]) == {"forward-00", "forward-01",
+                                                                                "backward-00", "backward-01"}
+    assert set(a["slope"]) == {"sudden-up", "sudden-down", "ramp-up", "ramp-down"}
+    assert {"limit_kg", "verdict_survived"} <= set(a["mass"]) and {"limit_n", "note"} <= set(a["force"])
+    assert a["u0"]["points"][0]["u0"] == 6.0 and a["u0"]["points"][0]["survived"]  # u0 set to its own value walks on
+    assert a["runs"]["new"] == a["runs"]["count"] > 0
+    shutil.rmtree(out / "cycle-run")
+    subprocess.run(cmd + ["--state", str(out / "cycle.state")], cwd=ROOT, check=True, capture_output=True, timeout=300)
+    b = json.loads((out / "atlas.json").read_text())
+    assert b["runs"]["new"] == 0 and b["push"] == a["push"]
+
+
+@pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
+@pytest.mark.parametrize("model", ["params/models/taga1995-published-corrected.yaml",
+                                   "params/models/taga1995-thesis-uncalibrated.yaml"])
+def test_every_cause_and_sensitivity_change_is_a_schedule_the_reader_takes(model):
+    """Each candidate cause and each +-10 % of the sensitivity is only numbers the model has:
+    `taga check` builds the model with its scheduled changes (no simulation)."""
+    from pipeline.taga import runner
+
+    params = runner.resolve([model])
+    specs = [c["changes"] for c in atlas.causes(params, 20.0)]
+    specs += [s["changes"] for s in atlas.sensitivity_specs(params, 20.0, 0.1)]
+    specs += [[atlas.push_change(20.0, 1.0, atlas.Settings())] + atlas.slope_refs(params, 20.0, w)(0.05)
+              for w in ("phi", "segments")]
+    names = {s["parameter"] for s in atlas.sensitivity_specs(params, 20.0, 0.1)}
+    assert {f"q{i}" for i in range(1, 9)} <= names and {f"pi{i}" for i in range(1, 8)} <= names
+    assert {"weights", "feedback", "impedance", "rhythmic", "time_constants", "global-angle rate terms (q7 + q8)",
+            "passive torques", "ground k", "ground b"} <= names
+    for sched in specs:
+        assert sched and len(sched) < atlas.MAX_CHANGES  # room for the push the measures add
+        runner.call(["check", model, atlas.STEADY, "--set", f"schedule={atlas._flow(sched)}"], cwd=ROOT)
