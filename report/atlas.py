@@ -76,8 +76,9 @@ def u0_figure(atlases: dict[str, dict], path: Path) -> Path:
         a1.plot(u, [p["mean_speed"] for p in pts], "o-", ms=3, label=w)
         a2.plot(u, [p["stride_period"] for p in pts], "o-", ms=3, label=w)
         fell = [p["u0"] for p in a["u0"]["points"] if not p["survived"]]
-        if fell:
-            a1.plot(fell, [a1.get_ylim()[0]] * len(fell), "x", ms=5, color=a1.lines[-1].get_color())
+        if fell:  # a rug along the bottom, in axes coordinates
+            a1.plot(fell, [0.03 + 0.04 * len(a1.lines) / 2] * len(fell), "x", ms=5, color=a1.lines[-1].get_color(),
+                    transform=a1.get_xaxis_transform())
     a1.set_xlabel("u0")
     a1.set_ylabel("mean speed (m/s)")
     a2.set_xlabel("u0")

@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.taga import atlas, yamltext
+from pipeline.taga import atlas, runner, yamltext
+from report import atlas as ratlas
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -166,10 +167,14 @@ def test_quick_atlas_end_to_end(tmp_path):
     assert {"limit_kg", "verdict_survived"} <= set(a["mass"]) and {"limit_n", "note"} <= set(a["force"])
     assert a["u0"]["points"][0]["u0"] == 6.0 and a["u0"]["points"][0]["survived"]  # u0 set to its own value walks on
     assert a["runs"]["new"] == a["runs"]["count"] > 0
+    # the cycle made again (its state's bytes differ: timing fields), and given as --state: all cached
     shutil.rmtree(out / "cycle-run")
-    subprocess.run(cmd + ["--state", str(out / "cycle.state")], cwd=ROOT, check=True, capture_output=True, timeout=300)
+    (out / "cycle.state").unlink()
+    subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)
     b = json.loads((out / "atlas.json").read_text())
     assert b["runs"]["new"] == 0 and b["push"] == a["push"]
+    subprocess.run(cmd + ["--state", str(out / "cycle.state")], cwd=ROOT, check=True, capture_output=True, timeout=300)
+    assert json.loads((out / "atlas.json").read_text())["runs"]["new"] == 0
 
 
 @pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
@@ -178,8 +183,6 @@ def test_quick_atlas_end_to_end(tmp_path):
 def test_every_cause_and_sensitivity_change_is_a_schedule_the_reader_takes(model):
     """Each candidate cause and each +-10 % of the sensitivity is only numbers the model has:
     `taga check` builds the model with its scheduled changes (no simulation)."""
-    from pipeline.taga import runner
-
     params = runner.resolve([model])
     specs = [c["changes"] for c in atlas.causes(params, 20.0)]
     specs += [s["changes"] for s in atlas.sensitivity_specs(params, 20.0, 0.1)]
@@ -192,3 +195,32 @@ def test_every_cause_and_sensitivity_change_is_a_schedule_the_reader_takes(model
     for sched in specs:
         assert sched and len(sched) < atlas.MAX_CHANGES  # room for the push the measures add
         runner.call(["check", model, atlas.STEADY, "--set", f"schedule={atlas._flow(sched)}"], cwd=ROOT)
+
+
+def test_report_section_from_atlas_dicts(tmp_path):
+    """report/atlas.py: figures and rows from atlas.json dicts (made up here, no simulation)."""
+    st = atlas.Settings(phases=2)
+    lines = {f"{d}-{i:02d}": {"phase": i / 2, "time": 20.0 + i, "largest_survived": 60.0, "smallest_fatal": 65.0,
+                              "monotone": i == 0, "points": [[50.0, True], [65.0, False]]}
+             for d in ("forward", "backward") for i in range(2)}
+    sl = {"limit_deg": 0.75, "smallest_fatal_deg": 1.0, "monotone": True, "points": []}
+    a = {"walker": "w", "survival_rule": atlas.SURVIVAL_RULE, "settings": {"push_max": 400.0},
+         "push": {"lines": lines, "directions": atlas.directions(lines, st)},
+         "slope": {k: sl for k in ("sudden-up", "sudden-down", "ramp-up", "ramp-down")},
+         "mass": {"limit_kg": 3.0, "verdict_survived": False}, "force": {"limit_n": 160.0, "verdict_survived": True},
+         "u0": {"points": [{"u0": 5.5, "survived": True, "mean_speed": 0.9, "stride_period": 1.2},
+                           {"u0": 6.0, "survived": True, "mean_speed": 1.0, "stride_period": 1.1},
+                           {"u0": 6.5, "survived": False, "mean_speed": None, "stride_period": None}], "walks": [5.5, 6.0]},
+         "baseline": {"measures": {"push_mean": 60.0}},
+         "causes": [{"cause": "c", "change": "x2", "measures": {"push_mean": 70.0, "push_min": 50.0, "slope_up_deg": 1.0,
+                                                                 "slope_down_deg": 1.0},
+                     "effect": {"push_mean": 10.0, "push_min": -5.0, "slope_up_deg": 0.25, "slope_down_deg": 0.0}}],
+         "sensitivity_ranked": [{"parameter": "q5", "group": "sensory", "push_mean": 12.0, "slope_deg": 0.5,
+                                 "lost_cycle": [], "by_factor": {"0.9": {"push_mean": -12.0, "slope_up_deg": 0.0,
+                                                                          "slope_down_deg": 0.5}}}]}
+    res = ratlas.section({"w": a}, tmp_path)
+    assert all(p.exists() and p.stat().st_size > 0 for p in res["figures"])
+    assert res["rows"][0]["w"] == "65 N at 0, 1/2" and "200 N" in res["rows"][0]["thesis"]
+    assert any(r["measure"].startswith("u0") and r["w"] == "u0 5.5-6; 0.90-1.00 m/s" for r in res["rows"])
+    assert res["causes"][0]["push_mean"] == "70 (+10)" and res["sensitivity"][0]["parameter"] == "q5"
+    assert "<table>" in res["html"]

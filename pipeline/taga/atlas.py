@@ -25,14 +25,16 @@ run: summary `outcome` is `walking` (not fallen, stalled or exploded) when the f
 `force_hold` s.
 
 Causes (item 3) and the sensitivity (item 2) change named parameters by scheduled `set`/`scale`
-changes at the state's time, let the walk settle `settle` s on the changed model (its gait must
-converge again, else the cause is recorded as `no cycle`), save that state and measure the
-cheap measures from it: the fatal push at 4 phases (0, 1/4, 1/2, 3/4 of the stride) both ways and
+changes from the state's time, ramped in over `change_ramp` s, let the walk settle `settle` s
+more on the changed model, save that state and measure the cheap measures from it (a walk that
+falls on the way has no measures; `cycle.converged` says whether its gait converged again by
+then, the limit-cycle rule): the fatal push at 4 phases (0, 1/4, 1/2, 3/4 of the stride) both ways and
 the sudden slope limits up and down. The baseline's cheap measures are made the same way with
 no change.
 
 Every run is cached on disk (DIR/cache/<sha256>.json, the hash of the simulator's version, the
-model files' and state's bytes and the run's arguments): a rerun costs only the runs not done.
+model files' bytes, how its state was made and the run's arguments): a rerun costs only the runs
+not done. A state given by --state must be the model's steady walk to cycle_at (rule cycle's).
 
 atlas.json (schema `taga-atlas/1`):
   schema, model, walker, survival_rule, settings{...}, cycle{state, time, converged_at,
@@ -112,7 +114,8 @@ class Settings:
     u0_lo: float = 3.0
     u0_hi: float = 9.0
     u0_step: float = 0.25
-    settle: float = 15.0           # s a cause's changed walk settles before its cheap measures
+    settle: float = 15.0           # s a cause's changed walk settles (after its ramp) before its cheap measures
+    change_ramp: float = 5.0       # s over which a cause's or a sensitivity's change is ramped in
     cheap_phases: tuple[int, ...] = (0, 4, 8, 12)
     cheap_push_coarse: float = 100.0
     cheap_slope_max: float = 6.0   # degrees: the cheap slope scan's end
@@ -123,7 +126,7 @@ class Settings:
 QUICK = Settings(horizon=8.0, phases=4, push_max=400.0, push_coarse=200.0, push_fine=50.0, push_checks=1,
                  slope_max=4.0, slope_coarse=2.0, slope_fine=1.0, mass_max=20.0, mass_coarse=10.0, mass_fine=5.0,
                  force_max=200.0, force_coarse=100.0, force_fine=50.0, force_hold=4.0, u0_lo=5.0, u0_hi=7.0,
-                 u0_step=1.0, settle=6.0, cheap_phases=(0, 2), cheap_push_coarse=200.0, cheap_slope_max=2.0)
+                 u0_step=1.0, settle=6.0, change_ramp=1.0, cheap_phases=(0, 2), cheap_push_coarse=200.0, cheap_slope_max=2.0)
 
 
 # --- the survival rule and the bisection (no simulation: tests/test_atlas.py drives them) -------
@@ -237,13 +240,17 @@ class Sim:
     to the state's own (`base`, e.g. a cause's), cached by its arguments."""
 
     def __init__(self, model: str, state: Path, t0: float, cache: Path, st: Settings,
-                 base: Sequence[dict] = (), counter: Counter | None = None):
+                 base: Sequence[dict] = (), counter: Counter | None = None, origin: Sequence[Any] = ()):
+        """`origin`: how the state was made, its cache identity (a saved state's bytes differ from
+        run to run, its timing fields: the state is keyed by what made it, not by its bytes). The
+        first is the model's steady walk to t0 (the cycle state, made here or by rule cycle)."""
         self.model, self.state, self.t0, self.cache, self.st = model, Path(state), float(t0), Path(cache), st
         self.base = list(base)
         self.counter = counter or Counter()
         self.cache.mkdir(parents=True, exist_ok=True)
         files = pconfig.extends_chain(model)
-        self._ident = {"version": version(), "model": [_sha(f) for f in files], "state": _sha(self.state)}
+        self.origin = list(origin) or [["steady walk to", self.t0]]
+        self._ident = {"version": version(), "model": [_sha(f) for f in files], "origin": self.origin}
 
     def key(self, changes: Sequence[dict], duration: float, stop_early: bool, save: bool = False) -> str:
         text = json.dumps({**self._ident, "schedule": self.base + list(changes), "duration": round(duration, 6),
@@ -278,16 +285,21 @@ class Sim:
         atomic.write_json(f, rec)
         return rec
 
-    def derive(self, changes: Sequence[dict], settle: float, where: Path) -> tuple["Sim | None", dict]:
-        """The walk with `changes` at t0, settled `settle` s and saved: a Sim from there (None when
-        it did not walk and converge again), and what its settle run said."""
+    def derive(self, changes: Sequence[dict], settle: float, where: Path, ramp: float = 0.0) -> tuple["Sim | None", dict]:
+        """The walk with `changes` from t0 (each ramped over `ramp` s), settled `settle` s after the
+        ramp and saved: a Sim from there (None when it fell, stalled or exploded), and what its
+        settle run said (`converged`: whether its gait converged again, the limit-cycle rule)."""
         where.parent.mkdir(parents=True, exist_ok=True)
-        rec = self.run(changes, self.t0 + settle, stop_early=False, save=where)
-        ok = rec.get("outcome") == "walking" and rec.get("converged") is True and where.exists()
+        ramped = [{**c, "ramp": ramp} if ramp > 0 and c.get("action") in ("set", "scale") else c for c in changes]
+        rec = self.run(ramped, self.t0 + ramp + settle, stop_early=False, save=where)
+        ok = rec.get("outcome") == "walking" and where.exists()
         info = {k: rec.get(k) for k in ("outcome", "converged", "converged_at", "mean_speed", "stride_period", "fall")}
+        info["ramp"] = ramp
         if not ok:
             return None, info
-        return Sim(self.model, where, self.t0 + settle, self.cache, self.st, self.base + list(changes), self.counter), info
+        t1 = self.t0 + ramp + settle
+        return Sim(self.model, where, t1, self.cache, self.st, self.base + ramped, self.counter,
+                   self.origin + [["then", ramped, "to", t1]]), info
 
 
 # --- the measures -------------------------------------------------------------------------------
@@ -541,14 +553,14 @@ def causes(params: dict, t: float) -> list[dict]:
     changes (scheduled at t)}; the slope's entry is measured by the slope alone (`slope_refs`)."""
     g = params["world"]["ground"]
     out: list[dict] = []
-    for f in (0.5, 2.0):
+    for f in (0.5, 0.75, 1.5, 2.0):
         out.append({"cause": "ground stiffness k_g", "change": f"k x{f:g} ({g['k'] * f:g} N/m)",
                     "changes": [change("kg", t, "world.ground.k", g["k"] * f)]})
-    for f in (0.5, 2.0):
+    for f in (0.5, 0.75, 1.25, 1.5, 2.0, 4.0):
         out.append({"cause": "ground damping b_g", "change": f"b x{f:g} ({g['b'] * f:g} N s/m)",
                     "changes": [change("bg", t, "world.ground.b", g["b"] * f)]})
     if g.get("model") == "spring" and float(g.get("ramp", 0)) > 0:
-        for r in (0.002, 0.005, 0.02):
+        for r in (0.002, 0.005, 0.02, 0.04):
             out.append({"cause": "ground gate (1 cm ramp)", "change": f"ramp {r * 100:g} cm",
                         "changes": [change("gate", t, "world.ground.ramp", r)]})
     hips = [i for i, r in enumerate(params["impedance"]) if r["joint"].endswith("hip") and r.get("angle") == "segment"]
@@ -632,14 +644,15 @@ def check_cycle(summary: dict, at: float) -> str | None:
 def measure_causes(sim: Sim, params: dict, out: Path, jobs: int, base: dict) -> list[dict]:
     res = []
     for k, c in enumerate(causes(params, sim.t0)):
-        d, info = sim.derive(c["changes"], sim.st.settle, out / "states" / f"cause-{k:02d}.state")
+        d, info = sim.derive(c["changes"], sim.st.settle, out / "states" / f"cause-{k:02d}.state", sim.st.change_ramp)
         m = cheap(d, jobs) if d else None
         res.append({"cause": c["cause"], "change": c["change"], "sets": [_flow(x) for x in c["changes"]],
                     "cycle": info, "measures": m, "effect": effect(m, base, sim.st) if d else None,
-                    "note": None if d else "the changed walk did not walk and converge again within settle s"})
+                    "note": ("the changed walk fell during its ramp or settle" if not d else
+                             None if info.get("converged") else "walking but not converged again after settle s")})
         print(f"atlas: cause {c['cause']} {c['change']}: {json.dumps(res[-1]['effect'])}", file=sys.stderr)
     # how the slope enters: gravity rotated (the model) against references measured from gravity
-    d0, _ = sim.derive([], sim.st.settle, out / "states" / "baseline.state")
+    d0, _ = sim.derive([], sim.st.settle, out / "states" / "baseline.state", sim.st.change_ramp)
     for which, what in (("phi", "the global angle's references (q5 rows) and the state threshold"),
                         ("segments", "the segment angles' references (q1, q3, q4, q6 rows)")):
         sl = slopes(d0, jobs, ("sudden-up", "sudden-down"), extra=slope_refs(params, d0.t0, which),
@@ -658,7 +671,7 @@ def measure_causes(sim: Sim, params: dict, out: Path, jobs: int, base: dict) -> 
 def measure_sensitivity(sim: Sim, params: dict, out: Path, jobs: int, base: dict) -> list[dict]:
     res = []
     for k, sp in enumerate(sensitivity_specs(params, sim.t0, sim.st.sensitivity_factor)):
-        d, info = sim.derive(sp["changes"], sim.st.settle, out / "states" / f"sens-{k:03d}.state")
+        d, info = sim.derive(sp["changes"], sim.st.settle, out / "states" / f"sens-{k:03d}.state", sim.st.change_ramp)
         m = cheap(d, jobs) if d else None
         res.append({"parameter": sp["parameter"], "group": sp["group"], "factor": sp["factor"], "cycle": info,
                     "measures": m, "effect": effect(m, base, sim.st) if d else None})
@@ -722,7 +735,7 @@ def build(model: str, out: Path, st: Settings, jobs: int = 2, state: Path | None
                                 "ending with it; survived = outcome walking then"}
         res["u0"] = u0_curve(sim, u0, jobs)
     if "causes" in parts or "sensitivity" in parts:
-        d0, info0 = sim.derive([], st.settle, out / "states" / "baseline.state")
+        d0, info0 = sim.derive([], st.settle, out / "states" / "baseline.state", st.change_ramp)
         base = cheap(d0, jobs) if d0 else {}
         res["baseline"] = {"cycle": info0, "measures": base}
         if "causes" in parts:
