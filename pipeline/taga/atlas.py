@@ -32,6 +32,12 @@ then, the limit-cycle rule): the fatal push at 4 phases (0, 1/4, 1/2, 3/4 of the
 the sudden slope limits up and down. The baseline's cheap measures are made the same way with
 no change.
 
+Caveats, measured: a sudden slope fires at the state's time, so its limit depends on the phase
+of the stride it meets (the unchanged published walker: 0.75 deg up from the 20 s state, 0.25 from
+the baseline's 40 s one): slope effects of a cause below about 0.5 deg are within that. The push
+edges are fragmented (lines not monotone in the force), so the 4-phase mean moves by tens of
+newtons for small changes; a line past push_max counts as push_max in the mean.
+
 Every run is cached on disk (DIR/cache/<sha256>.json, the hash of the simulator's version, the
 model files' bytes, how its state was made and the run's arguments): a rerun costs only the runs
 not done. A state given by --state must be the model's steady walk to cycle_at (rule cycle's).
