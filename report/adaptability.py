@@ -10,7 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from pipeline.taga import safejson
+from pipeline.taga import pconfig, safejson
+from report import atlas as A
 
 
 def load(path: Path) -> dict | None:
@@ -48,12 +49,74 @@ def entrainment_verdict(rows: list[dict], min_periods: int = 3) -> tuple[bool | 
     return len(best["locked"]) >= min_periods, text
 
 
-def section(res: Path, cfg: dict) -> dict[str, Any]:
-    """{"context", "numbers", "rows"}: the entrainment table and its verdict."""
+def atlas_summary(atlases: dict[str, dict]) -> dict[str, dict]:
+    """Per walker the atlas's headline numbers (numbers.json `atlas`, the scorecard's causes)."""
+    out = {}
+    for name, a in atlases.items():
+        dirs = (a.get("push") or {}).get("directions") or {}
+        out[name] = {
+            "push": {d: {k: v.get(k) for k in ("smallest_fatal", "at_phases", "median_fatal", "survived_at_verdict", "phases")}
+                     for d, v in dirs.items()},
+            "slope": {k: v.get("limit_deg") for k, v in (a.get("slope") or {}).items()},
+            "mass_kg": (a.get("mass") or {}).get("limit_kg"), "force_n": (a.get("force") or {}).get("limit_n"),
+            "u0": [[p["u0"], p["mean_speed"]] for p in (a.get("u0") or {}).get("points") or [] if p.get("survived")],
+            "lever": lever(a.get("causes") or []),
+        }
+    return out
+
+
+def lever(causes: list[dict]) -> dict | None:
+    """The tested cause whose change raised the mean fatal push most, with a converged cycle
+    left to push from: {"cause", "change", "push_mean", "least"} (N), None when none raised it."""
+    best = None
+    for c in causes:
+        eff = (c.get("effect") or {}).get("push_mean")
+        if eff is None or not (c.get("cycle") or {}).get("converged"):
+            continue
+        if best is None or eff > best["push_mean"]:
+            best = {"cause": c["cause"], "change": c["change"], "push_mean": eff,
+                    "least": (c.get("measures") or {}).get("push_min")}
+    return best if best and best["push_mean"] > 0 else None
+
+
+def atlas_cause(summary: dict[str, dict], name: str = "published-corrected") -> str:
+    """The scorecard's cause of the pushes, slopes and load: the printed model's own atlas."""
+    a = summary.get(name)
+    if not a:
+        return ""
+    fw, bw = (a["push"].get("forward") or {}), (a["push"].get("backward") or {})
+    n = (fw.get("survived_at_verdict") or 0) + (bw.get("survived_at_verdict") or 0)
+    tot = (fw.get("phases") or 0) + (bw.get("phases") or 0)
+    sl = a["slope"]
+    return (f"Taga's printed model ({name}) falls too: 200 N survived at {n} of {tot} phase-directions, least fatal push "
+            f"{fw.get('smallest_fatal')} N forward, {bw.get('smallest_fatal')} N backward; sudden slopes to "
+            f"+{sl.get('sudden-up')} / -{sl.get('sudden-down')} deg; pelvis mass to {a['mass_kg']} kg (section 9's atlas; "
+            "an independent simulation agrees, PUBLISHED.md 5.1)"
+            + (f"; of the causes tested, {a['lever']['cause']} {a['lever']['change']} raises its mean fatal push most "
+               f"(+{a['lever']['push_mean']:.0f} N, least {a['lever']['least']:.0f} N)" if a.get("lever") else ""))
+
+
+def section(res: Path, cfg: dict, figdir: Path | None = None) -> dict[str, Any]:
+    """{"context", "numbers", "figures"}: the entrainment table and its verdict, and the atlas of
+    each walker of config `atlas` whose atlas.json the pipeline made (its figures into figdir)."""
     e = load(res / "entrain" / "entrain.json") if cfg.get("entrain") else None
     rows = entrain_rows(e) if e else []
     verdict, best = entrainment_verdict(rows)
     proto = (e or {}).get("protocol") or {}
+    atlases = {}
+    for w in pconfig.atlas_walkers(cfg) if (cfg.get("atlas") or {}).get("enabled") else []:
+        a = load(res / "atlas" / w / "atlas.json")
+        if a:
+            atlases[w] = a
+    html, figures = "", []
+    if atlases and figdir is not None:
+        sec = A.section(atlases, figdir)
+        html = sec["html"].replace('src="atlas-', 'src="figures/atlas-')  # the figures folder beside index.html
+        figures = sec["figures"]
+    summary = atlas_summary(atlases)
     return {"context": {"entrain_rows": rows, "entrain_protocol": proto, "entrain_best": best,
-                        "entrain_verdict": verdict, "entrain_made": e is not None},
-            "numbers": {"entrainment": {"rows": rows, "verdict": verdict, "best": best, "protocol": proto} if e else None}}
+                        "entrain_verdict": verdict, "entrain_made": e is not None, "atlas_html": html,
+                        "atlas_walkers": list(atlases)},
+            "numbers": {"entrainment": {"rows": rows, "verdict": verdict, "best": best, "protocol": proto} if e else None,
+                        "atlas": summary or None},
+            "figures": figures}

@@ -782,9 +782,12 @@ def integrators_section(R: Results, cfg: dict, figs: Figures) -> Part:
                     "outcome": cv.get("outcome"), "speed": cv.get("mean_speed"), "period": cv.get("stride_period")}}})
 
 
-def adaptability_section(R: Results, cfg: dict) -> Part:
-    """Section 9, Taga's adaptability (Part II): entrainment by a rhythmic input (report/adaptability.py)."""
-    d = AD.section(R.res, cfg)
+def adaptability_section(R: Results, cfg: dict, figs: Figures) -> Part:
+    """Section 9, Taga's adaptability (Part II): entrainment by a rhythmic input, and the atlas of
+    pushes, slopes, loads and u0 with the causes tested (report/adaptability.py, report/atlas.py)."""
+    d = AD.section(R.res, cfg, figs.dir)
+    for f in d["figures"]:
+        figs.add(f.stem, f)
     return Part(context=d["context"], numbers=d["numbers"])
 
 
@@ -892,7 +895,7 @@ def section_table(cfg: dict, ref: dict, model: str) -> list[tuple[str, Callable[
             ("global_angle", lambda R, figs: global_angle_section(R)),
             ("timestep", lambda R, figs: timestep_section(R, cfg, figs)),
             ("integrators", lambda R, figs: integrators_section(R, cfg, figs)),
-            ("adaptability", lambda R, figs: adaptability_section(R, cfg)),
+            ("adaptability", lambda R, figs: adaptability_section(R, cfg, figs)),
             ("provenance", lambda R, figs: provenance_section(R, model))]
 
 
@@ -1002,7 +1005,8 @@ def build(argv: list[str] | None = None) -> int:
     parts = None if a.parts is None else a.parts if a.parts.is_absolute() else ROOT / a.parts
     context, numbers = merge(sections(R, cfg, ref, figs, a.model, parts))
     card = SC.build(numbers, ref, slope_speeds(R), robustness_edges(R, list((numbers.get("robustness") or {}))),
-                    substeps=(resolved(R, "steady").get("numerics") or {}).get("cpg_substeps"))
+                    substeps=(resolved(R, "steady").get("numerics") or {}).get("cpg_substeps"),
+                    atlas_cause=AD.atlas_cause(numbers.get("atlas") or {}))
     numbers = {"scorecard": {"rows": card, "tally": SC.tally(card)}} | numbers
     context.update(scorecard=card, scorecard_tally=SC.tally(card))
     dates = (context["provenance"]["all"] or {}).get("dates")  # of the runs, not of this build

@@ -374,9 +374,12 @@ def trend_row(rid: str, claim: str, source: str, pts: Sequence[tuple[float, floa
         return row(rid, claim, source, "-", "yes (Part II)", "not measured", "-", None, "-",
                    "not in this run's results (the adaptability section)", link)
     s = shape([p[0] for p in pts], [p[1] for p in pts])
-    ok = s["monotone"] is not None or (s["peak"] is not None and s["peak"] != s["first"])
-    return row(rid, claim, source, "-", "yes (Part II)", s["text"] + f" ({unit})", "-", ok,
-               "speed changes with the value over the range that walks, the shape described", "" if ok else "flat", link)
+    ys = [p[1] for p in pts]
+    spread = (max(ys) - min(ys)) / (sum(ys) / len(ys))
+    ok = len(pts) >= 3 and spread >= 0.05
+    return row(rid, claim, source, "-", "yes (Part II)", s["text"] + f" ({unit}; {len(pts)} walking points)", "-", ok,
+               "at least 3 walking values whose speeds span 5 % of their mean, the shape described",
+               "" if ok else f"the speeds span {spread * 100:.1f} % over {len(pts)} walking points", link)
 
 
 def build(numbers: dict, ref: dict, slope_speeds: dict[str, list[tuple[float, float]]] | None = None,
@@ -393,6 +396,9 @@ def build(numbers: dict, ref: dict, slope_speeds: dict[str, list[tuple[float, fl
     rows += global_angle_rows(numbers) + timestep_rows(numbers)
     rows += [r for r in (integrator_row(numbers, substeps),) if r]
     rows += [r for r in (entrainment_row(numbers),) if r]
+    for name, a in (numbers.get("atlas") or {}).items():  # Taga II's speed control by u0, per atlas walker
+        rows.append(trend_row(f"u0.{name}", f"u0 controls the speed ({name})", "Taga II",
+                              [tuple(p) for p in a.get("u0") or [] if p[1] is not None], "m/s against u0", "#adaptability"))
     if extra:
         rows += extra(numbers)
     return rows

@@ -262,7 +262,7 @@ joints:
   # ours but 0.00-1.66 on 0.2 (never running the unstable 0.02-0.11); each edge was confirmed by
   # its 60 s runs.
 
-# Issue 31: the adaptability atlas of these walkers (pipeline/taga/atlas.py, rule atlas): from each
+# Taga Part II's adaptability atlas of these walkers (pipeline/taga/atlas.py, rule atlas): from each
 # walker's cycle (the main cycle state for the report's walker), the smallest fatal push per phase
 # and direction, the slope limits, the added pelvis mass and downward force, speed against u0;
 # `causes` adds the candidate causes tested from the cycle, `sensitivity` each of Taga's groups and

@@ -1,4 +1,4 @@
-# Issue 31: the adaptability atlas of each walker of config `atlas.walkers` (pipeline/taga/atlas.py):
+# The adaptability atlas of each walker of config `atlas.walkers` (pipeline/taga/atlas.py):
 # <results>/atlas/<name>/atlas.json, its runs cached in <results>/atlas/<name>/cache/ (a rerun
 # redoes only the runs whose arguments changed). The report's walker starts from the main cycle
 # state (rule cycle); another walker's atlas makes its own the same way. Reruns when the walker's

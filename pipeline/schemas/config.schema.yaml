@@ -275,7 +275,7 @@ properties:
       verdict: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "N, > 0 and <= 100000 (a push judged at every phase)"}
   atlas:
     type: object
-    description: "issue 31's adaptability atlas (pipeline/taga/atlas.py, pipeline/rules/atlas.smk)"
+    description: "the adaptability atlas (pipeline/taga/atlas.py, pipeline/rules/atlas.smk)"
     additionalProperties: false
     required: [enabled, walkers, parts, jobs, settings]
     properties:

@@ -1,4 +1,4 @@
-"""The adaptability atlas (issue 31, items 1-3): where a walker stands against Taga's Part II
+"""The adaptability atlas: where a walker stands against Taga's Part II
 claims, measured from its converged cycle, and what moves it.
 
 From the walker's cycle state (the steady walk to `cycle.at` s, saved; its gait must have
@@ -555,7 +555,7 @@ def slope_refs(params: dict, t: float, which: str = "phi") -> Callable[[float], 
 
 
 def causes(params: dict, t: float) -> list[dict]:
-    """The candidate causes (issue 31 item 3) that are numbers the model has: each {cause, change,
+    """The candidate causes of the fragility that are numbers the model has: each {cause, change,
     changes (scheduled at t)}; the slope's entry is measured by the slope alone (`slope_refs`)."""
     g = params["world"]["ground"]
     out: list[dict] = []

@@ -38,8 +38,10 @@ def report_inputs(cfg: dict) -> list[str]:
 
 
 def adaptability_files(cfg: dict) -> list[str]:
-    """What the report's adaptability section reads: the entrainment (rule entrain)."""
-    return [f"{cfg['results']}/entrain/entrain.json"] if cfg.get("entrain") else []
+    """What the report's adaptability section reads: the entrainment (rule entrain) and the atlas
+    of each walker of config `atlas` when it is enabled (rule atlas)."""
+    out = [f"{cfg['results']}/entrain/entrain.json"] if cfg.get("entrain") else []
+    return out + (pconfig.atlas_targets(cfg) if (cfg.get("atlas") or {}).get("enabled") else [])
 
 
 def walker_files(cfg: dict) -> list[str]:
