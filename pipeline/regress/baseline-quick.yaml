@@ -1,5 +1,6 @@
 # Written by `make regress UPDATE=1`; tolerances are kept across updates.
-source: "regression baseline: `make regress QUICK=1 UPDATE=1` on the quick report (the corrected thesis walker, cycle at 15 s), 2026-12-24"
+source: 'regression baseline: `make regress QUICK=1 UPDATE=1` on the quick report
+  (the corrected thesis walker, cycle at 15 s), 2026-12-24'
 measures:
   cycle.converged_at:
     value: 14.41765
@@ -91,6 +92,69 @@ measures:
   robustness.rhythmic.low:
     value: 1.0
     tolerance: 0.005
+  scorecard.abdomen:
+    value: true
+    tolerance: 0.0
+  scorecard.entrainment:
+    value: false
+    tolerance: 0.0
+  scorecard.eq44:
+    value: null
+    tolerance: 0.0
+  scorecard.filter:
+    value: null
+    tolerance: 0.0
+  scorecard.floating:
+    value: false
+    tolerance: 0.0
+  scorecard.gait:
+    value: false
+    tolerance: 0.0
+  scorecard.gravity:
+    value: null
+    tolerance: 0.0
+  scorecard.gravity_modes:
+    value: null
+    tolerance: 0.0
+  scorecard.integrators:
+    value: false
+    tolerance: 0.0
+  scorecard.per_state:
+    value: null
+    tolerance: 0.0
+  scorecard.phi_shape:
+    value: true
+    tolerance: 0.0
+  scorecard.push.forward:
+    value: false
+    tolerance: 0.0
+  scorecard.push.map:
+    value: false
+    tolerance: 0.0
+  scorecard.robustness.feedback:
+    value: false
+    tolerance: 0.0
+  scorecard.robustness.rhythmic:
+    value: false
+    tolerance: 0.0
+  scorecard.slopes.progressive:
+    value: null
+    tolerance: 0.0
+  scorecard.slopes.sudden:
+    value: null
+    tolerance: 0.0
+  scorecard.speed_F:
+    value: true
+    tolerance: 0.0
+  scorecard.steady:
+    value: true
+    tolerance: 0.0
+  scorecard.timestep:
+    value: false
+    tolerance: 0.0
+  scorecard.weight:
+    value: false
+    tolerance: 0.0
   slopes.progressive-up.high:
     value: 0.0
     tolerance: 0.25

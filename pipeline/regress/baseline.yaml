@@ -176,6 +176,90 @@ measures:
   robustness.weights.low:
     value: 0.61
     tolerance: 0.005
+  scorecard.abdomen:
+    value: true
+    tolerance: 0.0
+  scorecard.entrainment:
+    value: true
+    tolerance: 0.0
+  scorecard.eq44:
+    value: true
+    tolerance: 0.0
+  scorecard.filter:
+    value: false
+    tolerance: 0.0
+  scorecard.floating:
+    value: false
+    tolerance: 0.0
+  scorecard.gait:
+    value: false
+    tolerance: 0.0
+  scorecard.gravity:
+    value: true
+    tolerance: 0.0
+  scorecard.gravity_modes:
+    value: false
+    tolerance: 0.0
+  scorecard.integrators:
+    value: true
+    tolerance: 0.0
+  scorecard.per_state:
+    value: true
+    tolerance: 0.0
+  scorecard.phi_shape:
+    value: true
+    tolerance: 0.0
+  scorecard.push.backward:
+    value: true
+    tolerance: 0.0
+  scorecard.push.forward:
+    value: false
+    tolerance: 0.0
+  scorecard.push.map:
+    value: false
+    tolerance: 0.0
+  scorecard.robustness.feedback:
+    value: false
+    tolerance: 0.0
+  scorecard.robustness.impedance:
+    value: false
+    tolerance: 0.0
+  scorecard.robustness.rhythmic:
+    value: false
+    tolerance: 0.0
+  scorecard.robustness.time_constants:
+    value: false
+    tolerance: 0.0
+  scorecard.robustness.weights:
+    value: true
+    tolerance: 0.0
+  scorecard.slopes.progressive:
+    value: false
+    tolerance: 0.0
+  scorecard.slopes.speed:
+    value: false
+    tolerance: 0.0
+  scorecard.slopes.sudden:
+    value: false
+    tolerance: 0.0
+  scorecard.speed_F:
+    value: true
+    tolerance: 0.0
+  scorecard.steady:
+    value: true
+    tolerance: 0.0
+  scorecard.timestep:
+    value: true
+    tolerance: 0.0
+  scorecard.u0.published-corrected:
+    value: true
+    tolerance: 0.0
+  scorecard.u0.thesis-uncalibrated:
+    value: true
+    tolerance: 0.0
+  scorecard.weight:
+    value: false
+    tolerance: 0.0
   slopes.progressive-down.high:
     value: 0.49999734949886415
     tolerance: 0.25

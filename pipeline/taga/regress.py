@@ -156,6 +156,8 @@ def collect(sweeps: list[Path], steady: Path, checker: validate.Checker | None =
 def tolerance_for(name: str) -> float:
     """A new measure's tolerance (a baseline keeps its own across updates)."""
     first, last = name.split(".", 1)[0], name.rsplit(".", 1)[-1]
+    if first in ("scorecard", "verdict"):  # a verdict: yes, no or not judged, no tolerance
+        return 0.0
     if first == "robustness":
         return DEFAULT_TOL["range"]
     if first == "steady":
