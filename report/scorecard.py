@@ -181,8 +181,8 @@ def slope_rows(n: dict, speeds: dict[str, list[tuple[float, float]]], atlas_caus
         v_dn = downs[-1] if downs else None
         # thesis 4.2.2: "the robot decreases its speed in downslope and increases it in upslope"
         ok = None if base is None or v_up is None or v_dn is None else v_up > base and v_dn < base
-        out.append(row("slopes.speed", "speed rises upslope and falls downslope", "thesis 4.2.2", "yes", "-", "-",
-                       f"level {_f(base)}, steepest up {_f(v_up)}, steepest down {_f(v_dn)} m/s (sudden, walking runs)", ok,
+        out.append(row("slopes.speed", "speed rises upslope and falls downslope", "thesis 4.2.2", "yes", "-",
+                       f"level {_f(base)}, steepest up {_f(v_up)}, steepest down {_f(v_dn)} m/s (sudden, walking runs)", "-", ok,
                        "the steepest walking slope's speed against level walking's",
                        "" if ok or ok is None else
                        f"here the walk {'slows' if v_up < base else 'speeds up'} upslope ({base:.2f} -> {v_up:.2f} m/s at "
