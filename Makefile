@@ -376,7 +376,8 @@ regress: deps build
 	@$(call LOCK,$(RESULTS)); start=$$(date +%s); \
 	$(PURGE) && echo "$(SNAKEMAKE) $(RESULTS)/regress/measures.json $(SNAKE_OPTS) $(FORCE)" && \
 	{ $(TAGA_ENV) $(PROGRESS) $(SNAKEMAKE) $(call argq,$(RESULTS)/regress/measures.json) $(SNAKE_OPTS) $(FORCE) || \
-	  { echo "regress: DRIFT: the pipeline stopped before its measures (its first error above; e.g. the walker no longer reaches its converged cycle)" >&2; exit 1; }; } && $(SETTLED) && \
+	  { echo "regress: DRIFT: the pipeline stopped before its measures (its first error above; e.g. the walker no longer reaches its converged cycle)" >&2; \
+	    if [ -s $(call argq,$(RESULTS)/cycle/cycle.log) ]; then sed 's/^/regress: /' $(call argq,$(RESULTS)/cycle/cycle.log) >&2; fi; exit 1; }; } && $(SETTLED) && \
 	$(PY) -m pipeline.taga.regress compare --measures $(call argq,$(RESULTS)/regress/measures.json) \
 	  --runs $(call argq,$(RESULTS)/runs) --since $$start \
 	  --baseline pipeline/regress/baseline$(if $(filter 1,$(QUICK)),-quick).yaml $(if $(filter 1,$(UPDATE)),--update)
