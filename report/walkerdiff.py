@@ -15,7 +15,9 @@ from typing import Any
 
 import yaml
 
-SKIP = {"source", "model"}  # the source tables, and the model's name and description
+# The source tables, at any depth, and the model's name and description (the top-level `model`;
+# a `model` inside a block, like world.ground.model, is a value)
+SOURCE, TOP = "source", "model"
 SIDE = re.compile(r"(^|\.)(l_|r_|left|right)")
 
 
@@ -23,7 +25,7 @@ def flatten(tree: Any, prefix: str = "") -> dict[str, Any]:
     out: dict[str, Any] = {}
     if isinstance(tree, dict):
         for k, v in tree.items():
-            if k in SKIP:
+            if k == SOURCE or (k == TOP and not prefix):
                 continue
             out.update(flatten(v, f"{prefix}{k}."))
     elif isinstance(tree, list):

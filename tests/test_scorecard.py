@@ -130,6 +130,8 @@ def test_walker_changes_skip_sources_merge_sides_and_carry_the_files_source():
     walker["feedback"][1]["w"] = 5.0
     ch = {c["path"]: c for c in WD.changes(base, walker)}
     assert set(ch) == {"world.ground.mu", "joints.l/r_knee.k", "joints.l_hip.k", "feedback.1.w"}
+    walker["world"]["ground"]["model"] = "spring"  # a block's own `model` is a value, unlike the top-level one
+    assert "world.ground.model" in {c["path"] for c in WD.changes(base, walker)}
     assert ch["world.ground.mu"] == {"path": "world.ground.mu", "was": 1.0, "now": 2.0, "source": "choice: above 1.2"}
     assert [g["block"] for g in WD.grouped(list(ch.values()))] == ["feedback", "joints.l/r_knee", "joints.l_hip", "world.ground"]
 
