@@ -17,7 +17,6 @@ import argparse
 import atexit
 import json
 import math
-import re
 import shutil
 import sys
 from dataclasses import dataclass, field
@@ -65,9 +64,8 @@ def num(x, fmt: str = "{:.3f}") -> str:
     if isinstance(x, bool):
         return "yes" if x else "no"
     out = fmt.format(x)
-    # no "-0.00": a value that rounds to zero is printed as zero, signed like +0.0 if asked
-    return fmt.format(0.0) if isinstance(x, float) and re.fullmatch(r"[-+]?[0.]*", re.sub(r"[^-+0-9.]", "", out) or "x") \
-        and re.search(r"[0-9]", out) else out
+    # no "-0.00": a value that rounds to zero is printed as zero (as +0.0 when a sign is asked)
+    return fmt.format(0.0) if isinstance(x, float) and out == fmt.format(-0.0) else out
 
 
 class Results:
@@ -190,6 +188,18 @@ def limits(R: Results, kind: str, names: list[str], transform) -> list[dict]:
     return rows
 
 
+def point_run(R: Results, p: dict) -> dict | None:
+    """A sweep point's summary, from its run folder's scenario and key under this results folder."""
+    run = Path(p["run"]) if p.get("run") else None
+    return R.run(run.parent.name, run.name) if run else None
+
+
+def fall_time(s: dict | None) -> float | None:
+    """When a run fell (summary.json fall.time), None when it did not."""
+    fall = (s or {}).get("fall")
+    return fall.get("time") if isinstance(fall, dict) else None
+
+
 def slope_speeds(R: Results) -> dict[str, list[tuple[float, float]]]:
     """The mean speed (m/s, its last measured strides) of every stable run of the sudden slope
     sweeps, against the slope in degrees: {"up": [...], "down": [...]}, for the scorecard."""
@@ -198,7 +208,7 @@ def slope_speeds(R: Results) -> dict[str, list[tuple[float, float]]]:
         sw = R.sweep("slopes", f"sudden-{way}")
         pts = []
         for p in (sw or {}).get("points") or []:
-            s = R.run(f"slope-sudden-{way}", Path(p["run"]).name) if p.get("stable") and p.get("run") else None
+            s = point_run(R, p) if p.get("stable") else None
             if s and s.get("mean_speed") is not None:
                 pts.append((math.degrees(p["value"]), s["mean_speed"]))
         out[way] = sorted(pts)
@@ -218,9 +228,9 @@ def robustness_edges(R: Results, groups: list[str]) -> dict[str, list[dict]]:
         above = [p for p in pts if p["value"] > iv[1] and not p.get("stable")][:1]
         rows = []
         for p in below + above:
-            s = R.run(f"robustness-{g.replace('_', '-')}", Path(p["run"]).name) if p.get("run") else None
+            s = point_run(R, p)
             f = fired(s) if s else None
-            end = ((s or {}).get("fall") or {}).get("time") if isinstance((s or {}).get("fall"), dict) else None
+            end = fall_time(s)
             rows.append({"value": p["value"], "outcome": p.get("outcome"),
                          "after": None if end is None or not f else end - f[0]})
         out[g] = rows
@@ -370,7 +380,7 @@ def feedback_speed(R: Results, fb_points: list[dict] | None, figs: Figures, ref:
     for p in fb_points:
         if not fb_iv[0] - 1e-9 <= p["value"] <= fb_iv[1] + 1e-9:
             continue
-        s = R.summary(Path(p["run"]) / "summary.json" if Path(p["run"]).is_absolute() else ROOT / p["run"] / "summary.json")
+        s = point_run(R, p)
         ch = (s or {}).get("changes") or [{}]
         after = (ch[0].get("after") or {}).get("mean_speed")
         if p["stable"] and after is not None:
@@ -379,22 +389,23 @@ def feedback_speed(R: Results, fb_points: list[dict] | None, figs: Figures, ref:
         return part
     sp = sorted(pts, key=lambda x: x["value"])
     rule = ((ref or {}).get("claims") or {}).get("speed_rises_with_F") or {"min_rho": 0.7, "min_points": 5}
-    verdict, tr = C.rises([p["value"] for p in sp], [p["speed"] for p in sp], rule["min_rho"], rule["min_points"])
+    _, tr = C.rises([p["value"] for p in sp], [p["speed"] for p in sp], rule["min_rho"], rule["min_points"])
+    sh = SC.shape([p["value"] for p in sp], [p["speed"] for p in sp])
+    verdict = SC.rises_to_peak(sh) if len(sp) >= rule["min_points"] else None
     figs.add("feedback_speed", F.speed_vs(pts, figs.dir / "fig4_21_speed_vs_F.png",
                                           "Mean speed after the change against the sensory factor F (4.7.2)", "F",
-                                          note=f"speed {SC.shape([p['value'] for p in sp], [p['speed'] for p in sp])['text']}; "
+                                          note=f"speed {sh['text']}; "
                                                f"Spearman rho = {num(tr['rho'], '{:+.2f}')} over {tr['n']} stable points"
                                                + ("" if verdict is not None else f" (fewer than {rule['min_points']}: undecided)")))
     part.numbers["feedback_speed"] = sp
     part.numbers["feedback_speed_trend"] = tr
-    sh = SC.shape([p["value"] for p in sp], [p["speed"] for p in sp])
     part.numbers["feedback_speed_shape"] = sh
     part.checks.append({"claim": "Within the stable range, mean speed increases with F", "section": "4.7.2",
                         "measure": f"over all {tr['n']} stable points, speed {sh['text']} (m/s against F); Spearman rank "
                                    f"correlation rho = {num(tr['rho'], '{:+.2f}')}, least-squares slope "
                                    f"{num(tr['slope'], '{:+.3f}')} m/s per unit F (it rises: no point 1 % below "
                                    "the highest before it up to the peak, the peak 1 % above the first; what it does after is said)",
-                        "verdict": SC.rises_to_peak(sh) if len(sp) >= rule["min_points"] else None})
+                        "verdict": verdict})
     return part
 
 
@@ -481,7 +492,7 @@ def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part
     for kind, name in pconfig.illustrated(cfg):  # a sweep's edge: the last surviving run, the first failure
         final = R.sweep(kind, name)
         runs = pconfig.illustrate_runs(cfg, kind, name, final) if final else []
-        scen = pconfig.sweep_runs(cfg, kind, name, [0.0])[0].split("/")[1]
+        scen = cfg[kind]["sweeps"][name]["scenario"]
         edges[scen] = []
         for run, which in zip(runs, ("last", "fail")):
             key = run.split("/")[2]
@@ -501,12 +512,11 @@ def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part
         head = f"{label[0].upper()}{label[1:]}: " if label else ""
         title = f"{head}{response_title(R, scen, key)}: {s.get('outcome')}"
         end = float(tr.t[-1])
-        png = fid
-        figs.add(f"resp_{fid}", F.response(tr, figs.dir / f"resp_{png}.png", title, 0.0, end, None, f,
+        figs.add(f"resp_{fid}", F.response(tr, figs.dir / f"resp_{fid}.png", title, 0.0, end, None, f,
                                            extra if tr.has(extra or "") else None, ylabel, scale))
         t0, t1, step = strip_window(s, f, end)
         if not fid.endswith("--fail"):  # the edge's failure: its response figure and player only
-            figs.add(f"strip_{fid}", strip_plot(tr, t0, t1, step, figs.dir / f"strip_{png}.png",
+            figs.add(f"strip_{fid}", strip_plot(tr, t0, t1, step, figs.dir / f"strip_{fid}.png",
                                                 f"{head}{response_title(R, scen, key)}: a walker every {step:g} s "
                                                 f"(times within the change in red)", mark=f))
             strips[fid] = {"from": t0, "to": t1, "every": step}
@@ -520,7 +530,7 @@ def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part
 
 def outcome_text(s: dict, f: tuple[float, float] | None) -> str:
     """A response figure's last words: whether its run walks on or falls, and when."""
-    fall = (s.get("fall") or {}).get("time") if isinstance(s.get("fall"), dict) else None
+    fall = fall_time(s)
     if s.get("outcome") == "walking":
         return "This run walks to its end" + (" and is stable." if s.get("stable") else ".")
     if fall is not None:

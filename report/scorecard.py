@@ -18,9 +18,14 @@ def _f(x: Any, fmt: str = "{:.3f}") -> str:
     return "-" if x is None else fmt.format(x)
 
 
+def _find(numbers: dict, match: Callable[[dict], bool]) -> dict | None:
+    """The first claim check of the sections (numbers["checks"]) that `match` accepts."""
+    return next((c for c in numbers.get("checks") or [] if match(c)), None)
+
+
 def _check(numbers: dict, prefix: str) -> dict | None:
-    """The first claim check of the sections (numbers["checks"]) whose claim starts with prefix."""
-    return next((c for c in numbers.get("checks") or [] if c["claim"].startswith(prefix)), None)
+    """The first claim check whose claim starts with prefix."""
+    return _find(numbers, lambda c: c["claim"].startswith(prefix))
 
 
 def shape(x: Sequence[float], y: Sequence[float], flat: float = 0.01) -> dict:
@@ -224,8 +229,7 @@ def push_rows(n: dict, atlas_cause: str) -> list[Row]:
         if not r["scenario"].startswith("push"):
             continue
         way = r["scenario"].split("-", 1)[1]
-        amp = _check(n, next((c["claim"] for c in n.get("checks") or [] if c["claim"].endswith("increases when released")
-                              and way in c["claim"]), "\0"))
+        amp = _find(n, lambda c: c["claim"].endswith("increases when released") and way in c["claim"])
         survived = r["stable"] is True
         out.append(row(f"push.{way}", f"200 N {way} at the cycle time: survived, the global angle's amplitude then grows",
                        "thesis 4.4.1", "survived; amplitude grows", "-",
@@ -242,7 +246,7 @@ def weight_row(n: dict) -> Row | None:
     r = next((r for r in n.get("perturbations") or [] if r["scenario"] == "added-weight"), None)
     if r is None:
         return None
-    c = _check(n, next((c["claim"] for c in n.get("checks") or [] if c["section"] == "4.4.2"), "\0"))
+    c = _find(n, lambda c: c["section"] == "4.4.2")
     survived = r["stable"] is True
     ok = survived and (c or {}).get("verdict") is True
     cause = ""
