@@ -10,12 +10,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from pipeline.taga import pconfig, safejson
+from pipeline.taga import pconfig, validate
 from report import atlas as A
 
-
-def load(path: Path) -> dict | None:
-    return safejson.read_object(path) if path.is_file() else None
+# A results file, None when there is none; a damaged one stops the report, named (InvalidSummary).
+load = validate.load_json
 
 
 def entrain_rows(e: dict) -> list[dict]:

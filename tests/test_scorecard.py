@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 import yaml
 
+from pipeline.taga import validate
 from report import adaptability as AD, build, scorecard as SC, walkerdiff as WD
 
 REF = yaml.safe_load((Path(__file__).resolve().parents[1] / "report" / "reference.yaml").read_text())
@@ -195,3 +196,11 @@ def test_the_entrainment_row_reads_the_locked_periods(tmp_path):
     assert r["verdict"] is True and "0.91 to 1.09 of its stride" in r["cycle"]
     assert AD.section(tmp_path, {})["numbers"] == {"entrainment": None, "atlas": None}  # not configured: no row
     assert "entrainment" not in by_id(SC.build(numbers() | {"entrainment": None}, REF))
+
+
+def test_a_damaged_entrainment_file_stops_the_report_naming_it(tmp_path):
+    """report/build.py's main turns InvalidSummary into one line naming the file, no traceback."""
+    (tmp_path / "entrain").mkdir()
+    (tmp_path / "entrain" / "entrain.json").write_text("{not json")
+    with pytest.raises(validate.InvalidSummary, match="entrain.json"):
+        AD.section(tmp_path, {"entrain": {"walkers": ["w"]}})
