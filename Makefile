@@ -82,7 +82,7 @@ help:
 	@echo "make test-fast [PYTEST_ARGS=...]   the C unit tests and pytest -m 'not slow' (the edit-compile-test loop)"
 	@echo "make test-c     the C unit tests alone (build/test_units)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python,"
-	@echo "                its imports layered and without cycles (lint-imports, pyproject.toml)"
+	@echo "                its imports layered and without cycles (lint-imports, pyproject.toml), mypy on pipeline/"
 	@echo "                and params/REFERENCE.md against the binary's output"
 	@echo "make params-doc  write params/REFERENCE.md, every parameter key, from the reader's own tables"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
@@ -214,8 +214,9 @@ test-c: $(BUILD)/test_units
 
 # The simulator's sources under gcc's static analyzer (-fanalyzer, every finding an error), the
 # module graph without cycles (tests/lint/cycles.py, from the symbols of the objects), ruff on the
-# Python (ruff.toml), and the Python's imports against pyproject.toml's contracts (import-linter:
-# its layers import only downwards, no circle among the modules of a package).
+# Python (ruff.toml), the Python's imports against pyproject.toml's contracts (import-linter:
+# its layers import only downwards, no circle among the modules of a package), and mypy on
+# pipeline/ (pyproject.toml, [tool.mypy]).
 PY_SOURCES := pipeline report tests bench
 lint: deps
 	$(MAKE) BUILD=build/lint OPT="-O1 -fanalyzer" build/lint/taga
@@ -224,6 +225,7 @@ lint: deps
 	  { cat build/lint/params-doc.diff; echo "make lint: $(PARAMS_DOC) is not what the reader's tables give: make params-doc" >&2; exit 1; }
 	$(VENV)/bin/ruff check $(PY_SOURCES)
 	$(VENV)/bin/lint-imports --no-cache
+	$(VENV)/bin/mypy
 
 # The parameter-file reference, written by the binary from the reader's own tables (c/paramsdoc.c);
 # `make lint` fails when the checked-in file differs from what the binary prints.

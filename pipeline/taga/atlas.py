@@ -373,7 +373,8 @@ def push_map(sim: Sim, ph: dict, jobs: int, phases: Iterable[int] | None = None,
              checks: int | None = None) -> dict:
     st = sim.st
     idx = list(phases) if phases is not None else list(range(st.phases))
-    tasks = {f"{d}-{i:02d}": (lambda t=ph["times"][i], s=sgn: edge(push_probe(sim, t, s), st.push_max,
+    # (the ignores: a lambda with default arguments, each task's values, is one mypy cannot type)
+    tasks: dict[str, Callable[[], Any]] = {f"{d}-{i:02d}": (lambda t=ph["times"][i], s=sgn: edge(push_probe(sim, t, s), st.push_max,  # type: ignore[misc]
                                                                    coarse or st.push_coarse, st.push_fine,
                                                                    st.push_checks if checks is None else checks))
              for d, sgn in (("forward", 1), ("backward", -1)) for i in idx}
@@ -436,7 +437,7 @@ def u0_curve(sim: Sim, base: float, jobs: int) -> dict:
                 "mean_speed": rec.get("mean_speed") if ok else None,
                 "stride_period": rec.get("stride_period") if ok else None,
                 "step_length": rec.get("step_length") if ok else None}
-    pts = list(parallel(jobs, {str(u): (lambda u=u: one(u)) for u in values}).values())
+    pts = list(parallel(jobs, {str(u): (lambda u=u: one(u)) for u in values}).values())  # type: ignore[misc]
     pts.sort(key=lambda p: p["u0"])
     return {"base": base, "points": pts, "walks": walks_range(pts, base)}
 
@@ -603,7 +604,7 @@ NOT_TESTABLE = [
 
 def sensitivity_specs(params: dict, t: float, factor: float) -> list[dict]:
     """Each of Taga's groups and named parameters scaled by 1 +- factor at t."""
-    specs: list[tuple[str, str, list[dict] | Callable[[float], list[dict]]]] = []
+    specs: list[tuple[str, str, Callable[..., list[dict]]]] = []
     for grp in ("weights", "feedback", "impedance", "rhythmic", "time_constants"):
         specs.append((grp, "group", lambda f, grp=grp: [group_change("g", t, grp, f)]))
     for q, rows in q_rows(params).items():
@@ -765,7 +766,7 @@ def settings_from(cfg: dict | None, quick: bool) -> Settings:
         bad = set(cfg) - known - {"enabled", "walkers", "parts"}
         if bad:
             raise SystemExit(f"atlas: unknown settings {sorted(bad)}")
-        vals = {k: (tuple(v) if isinstance(v, list) else v) for k, v in cfg.items() if k in known}
+        vals: dict[str, Any] = {k: (tuple(v) if isinstance(v, list) else v) for k, v in cfg.items() if k in known}
         st = replace(st, **vals)
     return st
 

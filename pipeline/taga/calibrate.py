@@ -218,15 +218,15 @@ def load_config(path: Path) -> Config:
         try:
             ang = fs["angles"]
             angles = grid(float(ang["from"]), float(ang["to"]), float(ang["step"]))
-            f = Finish(str(fs["name"]), str(fs["vector"]), float(fs["magnitude"]), angles,
-                       [str(r) for r in fs.get("replaces") or []])
+            fin = Finish(str(fs["name"]), str(fs["vector"]), float(fs["magnitude"]), angles,
+                         [str(r) for r in fs.get("replaces") or []])
         except (KeyError, TypeError, ValueError, ZeroDivisionError) as e:
             raise ConfigError(f"{path}: finish.{i}: needs name, vector, magnitude, angles {{from, to, step}} ({e})") from e
-        unknown = set(f.replaces) - names
+        unknown = set(fin.replaces) - names
         if unknown or not angles:
-            raise ConfigError(f"{path}: finish.{i} ({f.name}): replaces unknown parameters {sorted(unknown)}"
-                              if unknown else f"{path}: finish.{i} ({f.name}): no angles")
-        finish.append(f)
+            raise ConfigError(f"{path}: finish.{i} ({fin.name}): replaces unknown parameters {sorted(unknown)}"
+                              if unknown else f"{path}: finish.{i} ({fin.name}): no angles")
+        finish.append(fin)
     return Config(path, raw, model, free, int(raw.get("seed", 1)), int(raw.get("population", 16)), stages, finish)
 
 
@@ -317,6 +317,7 @@ def evaluate_sets(cfg: Config, st: Stage, base: dict[str, Any], model_tree: dict
                 break
             continue
         sets["run.duration"] = st.duration
+        assert st.targets is not None  # a stage without a gait objective has targets (load)
         try:
             s = run(files, sets)
             f, t = objective.score(s, st.targets)

@@ -185,7 +185,7 @@ def measure_walker(name: str, model: str, c: dict, jobs: int, work: Path) -> dic
 
     def one(a: float, T: float, onset: float) -> dict:
         extra = ["--load-state", str(state)]
-        more = [(PERIOD, T), (PHASE, drive_phase(at, T, onset))]
+        more: list[tuple[str, float | str]] = [(PERIOD, T), (PHASE, drive_phase(at, T, onset))]
         if a > 0:
             more.append(("schedule", schedule(at, a, ramp)))
         try:

@@ -109,7 +109,7 @@ import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import Any, Sequence
 
 import matplotlib.pyplot as plt
 import numpy as np
@@ -353,10 +353,10 @@ def body_height(params: dict) -> tuple[float | None, str]:
     if goal not in prev:
         return None, f"no chain of joints from {start} to {goal}"
     path = []
-    s: str | None = goal
-    while s is not None:
-        path.append(s)
-        s = prev[s]
+    node: str | None = goal
+    while node is not None:
+        path.append(node)
+        node = prev[node]
     foot = set()
     for side in ("right",):
         for name in foot_contacts(params, side).values():
@@ -415,10 +415,11 @@ def steps(run: Run, pos: dict[str, tuple[np.ndarray, np.ndarray, float]]) -> dic
     for side in SIDES:
         other = "left" if side == "right" else "right"
         td = heel_strikes(run.events, side)
-        if x[side] is None or x[other] is None or td.size == 0:
+        xs, xo = x[side], x[other]
+        if xs is None or xo is None or td.size == 0:
             out[side] = {"steps": td, "recontacts": np.array([])}
             continue
-        ahead = np.interp(td, t, x[side]) > np.interp(td, t, x[other])
+        ahead = np.interp(td, t, xs) > np.interp(td, t, xo)
         out[side] = {"steps": td[ahead], "recontacts": td[~ahead]}
     return out
 
@@ -481,7 +482,7 @@ def clean(x: Any) -> Any:
     return x
 
 
-def stat(values: list[float | None]) -> dict[str, Any]:
+def stat(values: Sequence[float | None]) -> dict[str, Any]:
     v = np.array([x for x in values if x is not None and math.isfinite(x)], dtype=float)
     if v.size == 0:
         return {"mean": None, "sd": None, "min": None, "max": None, "per_stride": list(values)}
@@ -489,7 +490,7 @@ def stat(values: list[float | None]) -> dict[str, Any]:
             "min": float(v.min()), "max": float(v.max()), "per_stride": list(values)}
 
 
-def timing_stat(values: list[float | None]) -> dict[str, Any]:
+def timing_stat(values: Sequence[float | None]) -> dict[str, Any]:
     """stat() of times within the cycle (%), as a circular mean: 99 % and 1 % average to 0 %,
     not to 50 % (the mean in [0, 100), the SD of the differences from it wrapped to +-50 %)."""
     v = np.array([x for x in values if x is not None and math.isfinite(x)], dtype=float)
@@ -588,7 +589,10 @@ def kinematics(run: Run, side: str, strides: list[tuple[float, float]],
             "curve": curve_stat(curves),
         }
         if joint == "knee":
-            stance_pk, swing_pk, swing_at, in_stop = [], [], [], []
+            stance_pk: list[float | None] = []
+            swing_pk: list[float | None] = []
+            swing_at: list[float | None] = []
+            in_stop: list[float | None] = []
             for (a, b), c in zip(strides, curves):
                 off = pct(liftoff_in(contacts, a, b), a, b)
                 if off is None:
@@ -649,7 +653,11 @@ def rollover_side(run: Run, side: str, strides: list[tuple[float, float]],
     t = run.trace.t
     L = loaded_masks(run, side)
     F = {p: run.trace[f"F_{n}_y"] for p, n in pts.items()}
-    first, flat, heel_off, toe_off, heel_share = [], [], [], [], []
+    first: list[str] = []
+    flat: list[float | None] = []
+    heel_off: list[float | None] = []
+    toe_off: list[float | None] = []
+    heel_share: list[float | None] = []
     for a, b in strides:
         lo = liftoff_in(contacts, a, b)
         end = lo if lo is not None else b
@@ -703,7 +711,7 @@ def penetration(run: Run, window: np.ndarray, strides: list[tuple[float, float]]
     ground (`spring`) the point's own depth, -y. `max_below_ground` is -y for either."""
     t = run.trace.t
     model = ((run.params.get("world") or {}).get("ground") or {}).get("model", "ode_contact")
-    pts = {}
+    pts: dict[str, dict[str, Any]] = {}
     for name, (_, y, r) in contact_positions(run).items():
         depth = (r if model == "ode_contact" else 0.0) - y
         pts[name] = {"radius": r, "max_depth": max(0.0, float(depth[window].max())),
@@ -823,7 +831,7 @@ def clearance(run: Run, side: str, strides: list[tuple[float, float]], contacts:
     if not ys:
         return {"mid_swing_min": stat([None] * len(strides))}
     low = np.min(ys, axis=0)
-    out = []
+    out: list[float | None] = []
     for a, b in strides:
         lo = liftoff_in(contacts, a, b)
         if lo is None:
@@ -1023,6 +1031,7 @@ def load_checks(path: Path = CHECKS_FILE) -> dict[str, Any]:
                                          and isinstance(bands, list) and len(bands) == 2):
             raise GaitInputError(f"{path}: checks.{i} ({c['id']}): band_by_speed needs speeds: [slow, free] "
                                  "and bands: [[lo, hi], [lo, hi]]")
+        assert isinstance(bands, list)  # one band, or band_by_speed's two (checked above)
         for b in bands:
             if not (isinstance(b, list) and len(b) == 2 and all(isinstance(x, (int, float)) for x in b) and b[0] <= b[1]):
                 raise GaitInputError(f"{path}: checks.{i} ({c['id']}): a band must be [lo, hi], both ends given, lo <= hi")
@@ -1167,7 +1176,7 @@ KEYPOINT_SD_DEG = 5.0      # NORMS.md's joint-angle key points are means, "SD ab
 
 
 def corridor(points: list[dict[str, Any]], unit: str, widen: float = 0.0, wrap: bool = True,
-             anchors: list[tuple[float, float]] = ()) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+             anchors: Sequence[tuple[float, float]] = ()) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """NORMS.md's band over the whole cycle from its key points: at each point's centre (% of the
     cycle) its range widened by `widen` each side, joined linearly between points (round the cycle
     when `wrap`), plus `anchors` (pct, value) where the band is one value (a foot's force in

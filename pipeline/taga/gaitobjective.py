@@ -147,8 +147,8 @@ def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration:
         cot = ((card.get("energetics") or {}).get("cost_of_transport") or {}).get("mean")
         t["cot"] = cot / 0.25 if cot is not None and math.isfinite(cot) else 3.0
         sh = [x.get("passive_share") for x in (card.get("torques") or {}).values() if isinstance(x, dict)]
-        sh = [x for x in sh if isinstance(x, (int, float)) and math.isfinite(x)]
-        t["passive"] = float(np.mean(sh)) if sh else 1.0
+        shares = [float(x) for x in sh if isinstance(x, (int, float)) and math.isfinite(x)]
+        t["passive"] = float(np.mean(shares)) if shares else 1.0
         t["track"] = track_term(card, checks) if weights.get("track", 0.0) else 0.0
         t["passed"] = len(gait.allowed_checks(checks)) - t["failed"]
     f = sum(weights.get(k, 0.0) * float(t[k]) for k in WEIGHTS)

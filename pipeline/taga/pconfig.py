@@ -469,7 +469,7 @@ def edge_values(points: list[dict]) -> list[float]:
 
 def illustrated(c: dict) -> list[tuple[str, str]]:
     """(kind, name) of the sweeps the report illustrates by their edge (config `illustrate`)."""
-    return [tuple(x.split("/", 1)) for x in c.get("illustrate") or []]  # type: ignore[misc]
+    return [tuple(x.split("/", 1)) for x in c.get("illustrate") or []]
 
 
 def edge_pair(final: dict) -> list[dict]:
@@ -551,7 +551,8 @@ def atlas_args(c: dict, name: str) -> str:
 
 def extends_chain(model: str) -> list[str]:
     """A model file and every file it extends (relative to the checkout): what a run of it reads."""
-    out, f = [], ROOT / model
+    out: list[str] = []
+    f = ROOT / model
     while f.is_file() and str(f) not in out and len(out) < 16:
         out.append(str(f))
         ext = (yamltext.load(f.read_text()) or {}).get("extends")
@@ -570,7 +571,8 @@ def gait_run(c: dict) -> str | None:
 
 def traced_runs(c: dict) -> list[str]:
     out = [f"runs/{s}/{k}" for s, keys in c["traced"].items() for k in keys if k != "*"]
-    return out + ([gait_run(c)] if gait_run(c) and gait_run(c) not in out else [])
+    g = gait_run(c)
+    return out + ([g] if g and g not in out else [])
 
 
 def traced(c: dict, scenario: str, key: str) -> bool:
@@ -699,13 +701,13 @@ def run_sets(c: dict, scenario: str, key: str) -> list[tuple[str, Any]]:
     judged = {"outcome.measure.stable_rule": st["rule"], "outcome.measure.horizon": st["horizon"]}
     duration = c["durations"].get(scenario)
     at = cycle_at(c)
-    if from_cycle(c, scenario) and not any(p.startswith("schedule.0.at") for p in paths):
+    if at is not None and from_cycle(c, scenario) and not any(p.startswith("schedule.0.at") for p in paths):
         # the change at the cycle's time, the run as long after it as the scenario's after its own
         sets.append(("schedule.0.at", f"{{time: {yamltext.number(at)}}}"))
         base = duration if duration is not None else info["duration"]
         if base is not None:
             duration = round(float(base) - float(info["at"] or 0.0) + at, 6)
-    if loads_cycle(c, scenario):  # judged from the state's time: the horizon after it
+    if at is not None and loads_cycle(c, scenario):  # judged from the state's time: the horizon after it
         duration = round(at + float(st["horizon"]), 6)
     if (info["schedule"] or loads_cycle(c, scenario)) and st["rule"] == "horizon" and st["stop_early"]:
         judged["outcome.stop_when_converged"] = "true"

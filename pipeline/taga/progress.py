@@ -16,7 +16,7 @@ import subprocess
 import sys
 import time
 from dataclasses import dataclass
-from typing import Callable, TextIO
+from typing import IO, Callable, TextIO
 
 STEPS = re.compile(r"^(\d+) of (\d+) steps \(\d+%\) done")
 
@@ -51,7 +51,7 @@ def fmt_minutes(s: float) -> str:
     return f"{s / 60:.0f} min" if s >= 90 else f"{s:.0f} s"
 
 
-def relay(src: TextIO, dst: TextIO, p: Progress) -> None:
+def relay(src: IO[str], dst: TextIO, p: Progress) -> None:
     for text in src:
         dst.write(text)
         extra = p.line(text)

@@ -106,9 +106,11 @@ def part_inputs(cfg: dict, part: str, read: batch.Reader | None = None) -> list[
     if part == "steady":
         return batch.manifests_of(cfg, ["runs/steady/default"])
     if part == "responses":
-        edges = [f"edge.{k}.{n}" for k, n in pconfig.illustrated(cfg)] if read is not None else []
-        return batch.manifests_of(cfg, pconfig.traced_runs(cfg)) + batch.manifests(cfg, edges, read) if edges else \
-            batch.manifests_of(cfg, pconfig.traced_runs(cfg))
+        traced = batch.manifests_of(cfg, pconfig.traced_runs(cfg))
+        if read is None:
+            return traced
+        edges = [f"edge.{k}.{n}" for k, n in pconfig.illustrated(cfg)]
+        return traced + batch.manifests(cfg, edges, read) if edges else traced
     if part == "timestep":
         return batch.manifests_of(cfg, pconfig.timestep_runs(cfg))
     raise ValueError(f"report: unknown part {part!r} (known: {', '.join(PARTS)})")

@@ -118,7 +118,7 @@ def problem(instance: Any, path: Path) -> str | None:
     return None if err is None else describe(err, load(path))
 
 
-def from_error(e: BaseException, path: Path) -> str | None:
+def from_error(e: BaseException | None, path: Path) -> str | None:
     """The line of a jsonschema error, or of an error raised while handling one (snakemake's
     WorkflowError from snakemake.utils.validate), else None."""
     seen = 0

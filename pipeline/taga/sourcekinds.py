@@ -102,7 +102,8 @@ def value_sources(model: Path) -> dict[str, Any]:
 def covering_source(tree: Any, path: str) -> tuple[str, str, str] | None:
     """The source text that covers a value: (the text's path, the text, the value's path below it)."""
     best = None
-    node, here = tree, []
+    node = tree
+    here: list[str] = []
     parts = path.split(".")
     for i, part in enumerate(parts):
         if isinstance(node, dict):

@@ -91,8 +91,10 @@ def cycle_content(cfg: dict) -> str:
     """What the cycle state is made of (rule cycle): the hashes of its two runs."""
     files = (cfg["model"], "params/scenarios/steady.yaml")
     sets = tuple((k, str(v)) for k, v in pconfig.cycle_sets(cfg))
+    at = pconfig.cycle_at(cfg)
+    assert at is not None, "cycle_content: the config has no cycle"
     longer = tuple(kv for kv in sets if kv[0] != "run.duration") + \
-        (("run.duration", str(pconfig.cycle_at(cfg) + pconfig.CYCLE_MEASURE_S)),)
+        (("run.duration", str(at + pconfig.CYCLE_MEASURE_S)),)
     return f"{file_hash(*files, sets)} {file_hash(*files, longer + (('run.trace_every', '0.005'),))}"
 
 

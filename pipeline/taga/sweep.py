@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
-from typing import Iterable, Sequence
+from typing import Any, Iterable, Sequence, TypeVar
 
 from . import safejson
 
@@ -17,7 +17,7 @@ def grid(lo: float, hi: float, step: float) -> list[float]:
     return [round(lo + i * step, 10) for i in range(n + 1)]
 
 
-def grid_problem(g: object, rb: dict, where: str) -> tuple[bool, str]:
+def grid_problem(g: Any, rb: dict, where: str) -> tuple[bool, str]:
     """(ok, message) for a robustness sweep's own coarse grid `where` ({lo, hi, step}): numbers,
     step > 0, containing the reference, lo and step on the fine grid (rb: config `robustness`)."""
     nums = isinstance(g, dict) and set(g) == {"lo", "hi", "step"} and all(
@@ -42,10 +42,13 @@ def refinement(coarse: Sequence[tuple[float, bool]], fine: float) -> list[float]
     return out
 
 
-def intervals(points: Iterable[tuple[float, bool]]) -> list[tuple[float, float]]:
+X = TypeVar("X", int, float)
+
+
+def intervals(points: Iterable[tuple[X, bool]]) -> list[tuple[X, X]]:
     """Maximal runs of stable points, as [lowest, highest] stable value."""
-    out: list[tuple[float, float]] = []
-    cur: list[float] | None = None
+    out: list[tuple[X, X]] = []
+    cur: list[X] | None = None
     for x, s in sorted(points):
         if s:
             cur = [x, x] if cur is None else [cur[0], x]

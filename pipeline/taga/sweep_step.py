@@ -24,6 +24,7 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import Any
 
 from . import atomic, naming, safejson, search, sweep, validate
 
@@ -58,7 +59,7 @@ def search_results(out: Path) -> list[dict]:
 def ends(coarse_values: list[float], points: list[tuple[float, bool]], containing, results: list[dict], line) -> dict:
     """Per side of the range containing the reference: whether it reached the coarse scan's end,
     and how the search beyond went (`failure`, `limit`) with the last value run there."""
-    out = {}
+    out: dict[str, Any] = {}
     if not coarse_values:
         return out
     idx = sorted(line.index(v) for v in coarse_values)

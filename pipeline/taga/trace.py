@@ -7,6 +7,7 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any, Mapping
 
 import numpy as np
 import pandas as pd
@@ -100,7 +101,7 @@ def read_params(run: str | Path) -> dict:
     return out
 
 
-def survived(summary: dict) -> float:
+def survived(summary: Mapping[str, Any]) -> float:
     """How long the walker lasted (s): until its fall, else the whole run."""
     fall = summary.get("fall")
     return float(fall["time"] if fall else summary.get("simulated_time") or 0.0)

@@ -31,7 +31,7 @@ import re
 import shutil
 import sys
 from pathlib import Path
-from typing import Any, Callable
+from typing import Any, Callable, Sequence
 
 from . import atomic, naming, pconfig, safejson, schemas, stamps
 from .runner import ROOT
@@ -166,7 +166,7 @@ class Checker:
         self.prime(paths)
         return [self.summary(p) for p in paths]
 
-    def prime(self, paths: list[str | Path]) -> None:
+    def prime(self, paths: Sequence[str | Path]) -> None:
         """Compute the hashes of these summaries' runs at once (stamps.prime)."""
 
         stamps.prime(self.cfg, [(Path(p).parent.parent.name, Path(p).parent.name) for p in paths])

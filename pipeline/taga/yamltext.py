@@ -39,7 +39,7 @@ class StrictLoader(yaml.SafeLoader):
         ev = self.peek_event()
         if isinstance(ev, yaml.AliasEvent):
             raise yaml.composer.ComposerError(None, None, f"an alias (*{ev.anchor}): anchors and aliases are not "
-                                              "allowed here", ev.start_mark)
+                                              "allowed here", ev.start_mark)  # type: ignore[arg-type]
         if getattr(ev, "anchor", None) is not None:
             raise yaml.composer.ComposerError(None, None, f"an anchor (&{ev.anchor}): anchors and aliases are not "
                                               "allowed here", ev.start_mark)
