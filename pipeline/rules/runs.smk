@@ -8,18 +8,6 @@
 # simulator is $TAGA_BIN (make passes its BUILD's), else build/taga; a run may take
 # run_timeout_s (config) before it is recorded as `timeout`.
 
-def _checkpoint(kind, name, stage):
-    """A sweep's checkpoint file (stage coarse: what to refine; range: its result; the push
-    map's phases, coarse): the kind's own rule pair (rules/sweeps.smk), or the push map's."""
-    if kind in pconfig.SWEEP_KINDS:
-        return getattr(checkpoints, f"sweep_{stage}").get(kind=kind, name=name).output[0]
-    return getattr(checkpoints, f"{kind}_{stage}").get(name=name).output[0]
-
-
-def _read(kind, name, stage):
-    return safejson.read_object(_checkpoint(kind, name, stage))  # the cache's bounded reader
-
-
 rule run:
     input:
         scenarios=lambda w: batch.scenario_files(CFG, w.batch, _read),

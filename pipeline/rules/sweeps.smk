@@ -8,14 +8,6 @@ SWEEP_CODE = stamps.code_hash(stamps.code_files("pipeline/taga/sweep_step.py"))
 SWEEP_KIND = "|".join(pconfig.SWEEP_KINDS)  # the {kind} of the rule pair below
 
 
-def _waits(*steps):
-    return lambda w: batch.manifests(CFG, [s.format(**dict(w.items())) for s in steps], _read)
-
-
-def _reads(*steps):
-    return lambda w: batch.summaries(CFG, [s.format(**dict(w.items())) for s in steps], _read)
-
-
 def _step(key):
     """A sweep step's argument of its kind (pconfig.sweep_step_args: axis, fine, reference)."""
     return lambda w: pconfig.sweep_step_args(CFG, w.kind, w.name)[key]
