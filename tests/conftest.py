@@ -12,6 +12,9 @@ import pytest
 from pipeline.taga.runner import taga_bin
 
 ROOT = Path(__file__).resolve().parents[1]
+# The package finds the project folder from $TAGA_ROOT, else from the current directory
+# (pipeline/taga/locate.py): this checkout, for every process a test starts in another folder.
+os.environ.setdefault("TAGA_ROOT", str(ROOT))
 
 MODEL91 = ROOT / "params" / "models" / "taga1991.yaml"
 MODEL95 = ROOT / "params" / "models" / "taga1995-human-card.yaml"

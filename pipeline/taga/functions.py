@@ -41,7 +41,6 @@ from . import atomic, gait as G, yamltext
 from .runner import TagaError, run, taga_bin
 from .trace import Trace, read_trace
 
-ROOT = Path(__file__).resolve().parents[2]
 KNOCKOUTS: dict[str, tuple[str, float]] = {
     "weights_x0": ("weights", 0.0),
     "sensory_x0": ("feedback", 0.0),

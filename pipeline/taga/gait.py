@@ -116,10 +116,10 @@ import numpy as np
 import yaml
 from matplotlib.patches import Rectangle
 
-from pipeline.taga import gaitinput, yamltext
+from pipeline.taga import gaitinput, locate, yamltext
 from pipeline.taga.trace import RunFileError, Trace, read_events, read_params, read_summary, read_trace
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = locate.root()
 CHECKS_FILE = ROOT / "params" / "sources" / "gait-checks.yaml"
 NPCT = 101                 # samples of a normalised cycle, 0..100 %
 LOAD_BW = 0.01             # a contact point is loaded above 1 % of body weight

@@ -7,7 +7,6 @@ own message: refused input (exit 2), output not written (exit 1), killed (a sign
 from __future__ import annotations
 
 import json
-import os
 import shutil
 import signal
 import subprocess
@@ -15,9 +14,9 @@ import tempfile
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence
 
-from . import safejson, yamltext
+from . import locate, safejson, yamltext
 
-ROOT = Path(__file__).resolve().parents[2]
+ROOT = locate.root()  # the project folder ($TAGA_ROOT, else the checkout at or above the current directory)
 
 
 def keep_interrupts() -> None:
@@ -35,8 +34,8 @@ def keep_interrupts() -> None:
 
 
 def taga_bin() -> Path:
-    """The simulator: $TAGA_BIN, else build/taga of this checkout."""
-    return Path(os.environ.get("TAGA_BIN", ROOT / "build" / "taga"))
+    """The simulator: $TAGA_BIN, else build/taga of the project folder (locate.py)."""
+    return locate.taga_bin()
 
 
 def set_args(sets: Mapping[str, Any] | Iterable[tuple[str, Any]]) -> list[str]:
