@@ -92,7 +92,7 @@ help:
 	@echo "make deps-system   the Debian packages alone;  make deps-python   the Python environment alone (.venv)"
 	@echo "make lock      remake requirements.lock (the runtime set, pinned) from requirements.txt"
 	@echo "make calibrate  CMA-ES calibration of the 1995 walker (CALIBRATION=params/archive/calibration/taga1995-human-5.free.yaml,"
-	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibrate;"
+	@echo "                CAL_ARGS='--until GEN' ends the search at a generation; see --help of pipeline.taga.calibration.calibrate;"
 	@echo "                the best of the folder searched (--out DIR in CAL_ARGS) is DIR/best.yaml, and goes to"
 	@echo "                CAL_APPLY=FILE when given)"
 	@echo "make stick RUN=DIR [EVERY=0.09]   stick figure of a run (DIR/stick.png)"
@@ -278,7 +278,7 @@ $(BUILD)/fuzz_params: $(LIB_OBJ) tests/fuzz/fuzz_params.c | $(DEPS_STAMP)
 $(BUILD)/fuzz_state: $(LIB_OBJ) tests/fuzz/fuzz_state.c | $(DEPS_STAMP)
 	$(CC) $(CFLAGS_ALL) -fsanitize=fuzzer $(LIB_OBJ) tests/fuzz/fuzz_state.c -o $@ $(PKG_LIBS)
 
-# The simulator of this BUILD, for the pipeline and the calibration (pipeline/taga/runner.py).
+# The simulator of this BUILD, for the pipeline and the calibration (pipeline/taga/client/runner.py).
 TAGA_ENV = TAGA_BIN=$(call argq,$(abspath $(BUILD)/taga))
 # An exclusive lock on a results folder for the recipe's whole life (flock(1) of util-linux,
 # on fd 9, which every process the recipe starts inherits): a second `make report`, `regress`
@@ -286,14 +286,14 @@ TAGA_ENV = TAGA_BIN=$(call argq,$(abspath $(BUILD)/taga))
 # (Snakemake's own lock cannot do it: any Snakemake of the checkout that finishes removes
 # .snakemake/locks.) $(1) is the folder.
 LOCK = mkdir -p "$(1)" && exec 9>"$(1)/.lock" && flock -n 9 || { echo "make $@: $(1) is in use by another make report, regress or calibrate (it holds $(1)/.lock); wait for it to end, or use another folder" >&2; exit 1; }
-# Before Snakemake: remove the summaries that fail their check (pipeline/taga/validate.py), so they are rerun.
-PURGE = $(TAGA_ENV) $(PY) -m pipeline.taga.validate purge --results $(call argq,$(RESULTS)) --quick $(QUICK) \
+# Before Snakemake: remove the summaries that fail their check (pipeline/taga/run/validate.py), so they are rerun.
+PURGE = $(TAGA_ENV) $(PY) -m pipeline.taga.run.validate purge --results $(call argq,$(RESULTS)) --quick $(QUICK) \
         $(if $(MODEL),--model $(call argq,$(MODEL)))
 # What the purge removed (and earlier purges, until made again: $(RESULTS)/.purged) is forced, so
 # that Snakemake makes it and what depends on it again: alone it does not remake a missing file
 # that no job it must run needs ("Nothing to be done"). After Snakemake, what exists is dropped.
 FORCE = $$(test -s $(call argq,$(RESULTS)/.purged) && echo --forcerun $$(cat $(call argq,$(RESULTS)/.purged)))
-SETTLED = $(PY) -m pipeline.taga.validate settled --results $(call argq,$(RESULTS)) --quick $(QUICK)
+SETTLED = $(PY) -m pipeline.taga.run.validate settled --results $(call argq,$(RESULTS)) --quick $(QUICK)
 
 # ---- calibration, figures, benchmarks --------------------------------------------------
 CALIBRATION ?= params/archive/calibration/taga1995-human-5.free.yaml
@@ -306,11 +306,11 @@ calibrate: deps build
 	@out=results/calibration/$$(basename $(call argq,$(CALIBRATION)) | cut -d. -f1); set -- $(CAL_ARGS); \
 	while [ $$# -gt 0 ]; do case "$$1" in --out) out="$$2"; shift;; --out=*) out="$${1#--out=}";; esac; shift; done; \
 	$(call LOCK,$$out); \
-	echo "$(PY) -m pipeline.taga.calibrate $(CALIBRATION) $(CAL_ARGS)"; \
-	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(call argq,$(CALIBRATION)) $(CAL_ARGS) && \
+	echo "$(PY) -m pipeline.taga.calibration.calibrate $(CALIBRATION) $(CAL_ARGS)"; \
+	$(TAGA_ENV) $(PY) -m pipeline.taga.calibration.calibrate $(call argq,$(CALIBRATION)) $(CAL_ARGS) && \
 	if [ -n $(call argq,$(CAL_APPLY)) ]; then \
-	echo "$(PY) -m pipeline.taga.calibrate $(CALIBRATION) --out $$out --apply $(CAL_APPLY)" && \
-	$(TAGA_ENV) $(PY) -m pipeline.taga.calibrate $(call argq,$(CALIBRATION)) --out "$$out" --apply $(call argq,$(CAL_APPLY)); fi
+	echo "$(PY) -m pipeline.taga.calibration.calibrate $(CALIBRATION) --out $$out --apply $(CAL_APPLY)" && \
+	$(TAGA_ENV) $(PY) -m pipeline.taga.calibration.calibrate $(call argq,$(CALIBRATION)) --out "$$out" --apply $(call argq,$(CAL_APPLY)); fi
 
 EVERY ?= 0.09
 stick: deps
@@ -319,12 +319,12 @@ stick: deps
 
 gait: deps
 	@[ -n "$(RUN)" ] || { echo "usage: make gait RUN=DIR [LAST=N] [FROM=T]" >&2; exit 2; }
-	$(PY) -m pipeline.taga.gait $(call argq,$(RUN)) $(if $(LAST),--last $(call argq,$(LAST))) \
+	$(PY) -m pipeline.taga.analysis.gait $(call argq,$(RUN)) $(if $(LAST),--last $(call argq,$(LAST))) \
 	  $(if $(FROM),--from $(call argq,$(FROM)))
 
 functions: deps build
 	@[ -n "$(MODEL)" ] || { echo "usage: make functions MODEL=params/models/X.yaml [AT=10] [AFTER=30]" >&2; exit 2; }
-	$(TAGA_ENV) $(PY) -m pipeline.taga.functions $(call argq,$(MODEL)) $(if $(AT),--at $(call argq,$(AT))) \
+	$(TAGA_ENV) $(PY) -m pipeline.taga.analysis.functions $(call argq,$(MODEL)) $(if $(AT),--at $(call argq,$(AT))) \
 	  $(if $(AFTER),--after $(call argq,$(AFTER))) --taga $(call argq,$(abspath $(BUILD)/taga))
 
 # BENCH: which sections of bench/RESULTS.md to measure (the simulator's speed, what the tests once

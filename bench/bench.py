@@ -33,8 +33,9 @@ import tempfile
 import time
 from pathlib import Path
 
-from pipeline.taga import pconfig, stamps
-from pipeline.taga.runner import ROOT, run, taga_bin
+from pipeline.taga import pconfig
+from pipeline.taga.client.runner import ROOT, run, taga_bin
+from pipeline.taga.run import stamps
 
 M91 = "params/models/taga1991.yaml"
 M95 = "params/models/taga1995-human-card.yaml"
@@ -158,7 +159,7 @@ def cost_section() -> str:
         fake = t / "sleeping-taga"
         fake.write_text(f'#!/bin/bash\n[ "$1" = run ] && exec sleep 60\nexec {shlex.quote(taga)} "$@"\n')
         fake.chmod(0o755)
-        p, wall, cpu = timed([py, "-m", "pipeline.taga.run_one", "--model", cfg["model"], "--scenario",
+        p, wall, cpu = timed([py, "-m", "pipeline.taga.run.run_one", "--model", cfg["model"], "--scenario",
                               "params/scenarios/robustness-feedback.yaml", "--out", str(t / "cache" / "run"),
                               *shlex.split(stamps.args(cfg, "robustness-feedback", key)), "--timeout", "1.5"],
                              env={**os.environ, "TAGA_BIN": str(fake)})

@@ -439,7 +439,7 @@ static const char *hash_line(const ynode *base, const char *line, size_t n, char
 
 /* Limits of --hash-each's input (c/README.md, "The command line"). The pipeline's lines are a JSON
  * list of a few PATH=VALUE texts, about 100 bytes, a few thousand per process at most
- * (pipeline/taga/stamps.py, one process per scenario); a line may carry --set values of up to
+ * (pipeline/taga/run/stamps.py, one process per scenario); a line may carry --set values of up to
  * YT_MAX_BYTES each, so it may be twice that long. Past a limit the input is refused (exit 2):
  * an endless line (/dev/zero) no longer grows the process without bound. */
 #define HASH_EACH_MAX_LINE (2 * (size_t)YT_MAX_BYTES)

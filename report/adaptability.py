@@ -1,6 +1,6 @@
 """The report's section "Taga's adaptability" (Taga 1995 Part II): the entrainment of the step
-cycle by a rhythmic input (pipeline/taga/entrain.py, <results>/entrain/entrain.json) and the
-atlas of where each walker stands against pushes, slopes, loads and u0 (pipeline/taga/atlas.py,
+cycle by a rhythmic input (pipeline/taga/sweeps/entrain.py, <results>/entrain/entrain.json) and the
+atlas of where each walker stands against pushes, slopes, loads and u0 (pipeline/taga/sweeps/atlas.py,
 <results>/atlas/<walker>/atlas.json), each beside what Taga and the thesis report.
 
 Every number is read from those files; a file that is missing leaves its part out, saying so.
@@ -10,7 +10,8 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any
 
-from pipeline.taga import pconfig, validate
+from pipeline.taga import pconfig
+from pipeline.taga.run import validate
 from report import atlas as A
 
 # A results file, None when there is none; a damaged one stops the report, named (InvalidSummary).

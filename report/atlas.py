@@ -1,4 +1,4 @@
-"""The report's "Taga's adaptability": figures and table rows from the atlas (pipeline/taga/atlas.py,
+"""The report's "Taga's adaptability": figures and table rows from the atlas (pipeline/taga/sweeps/atlas.py,
 results/atlas/<walker>/atlas.json), beside what Taga (1995 Part II) and the thesis report.
 
 `section(atlases, folder)` takes the atlas.json dicts by walker and returns {figures: [paths],

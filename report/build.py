@@ -29,9 +29,12 @@ import numpy as np
 import weasyprint
 import yaml
 
-from pipeline.taga import atomic, naming, pconfig, provenance, reportplan, safejson, sourcekinds, validate
-from pipeline.taga.runner import ROOT
-from pipeline.taga.trace import RunFileError, read_events, read_params, read_trace, survived
+from pipeline.taga import pconfig, reportplan
+from pipeline.taga.analysis import sourcekinds
+from pipeline.taga.client import atomic, naming, safejson
+from pipeline.taga.client.runner import ROOT
+from pipeline.taga.client.trace import RunFileError, read_events, read_params, read_trace, survived
+from pipeline.taga.run import provenance, validate
 from report import (
     adaptability as AD,
     claims as C,
@@ -75,7 +78,7 @@ class Results:
         self.runs: dict[Path, dict] = {}
 
     def summary(self, path: Path) -> dict | None:
-        """A run's summary, checked (pipeline/taga/validate.py); None when the run is absent."""
+        """A run's summary, checked (pipeline/taga/run/validate.py); None when the run is absent."""
         if not path.exists():
             return None
         if path not in self.runs:
@@ -802,7 +805,7 @@ def adaptability_section(R: Results, cfg: dict, figs: Figures) -> Part:
 
 
 def provenance_section(R: Results, model: str) -> Part:
-    """Section 10, provenance, from the runs' own records (pipeline/taga/provenance.py, written
+    """Section 10, provenance, from the runs' own records (pipeline/taga/run/provenance.py, written
     when each run was made), never from the checkout or the clock of this build: the steady
     run's record, what differs between the runs' records, the model and its sources."""
     steady = R.run("steady") or {}
@@ -879,7 +882,7 @@ def gait_section(R: Results, cfg: dict, figs: Figures) -> Part:
 
 
 def cycle_section(R: Results, cfg: dict, ref: dict) -> Part:
-    """The converged cycle chapter 4 starts from (pipeline/taga/cycle.py): its time, the phase of
+    """The converged cycle chapter 4 starts from (pipeline/taga/run/cycle.py): its time, the phase of
     its stride, the gait there, and the global angle's means per state beside the thesis's."""
     info = load(R.res / "cycle" / "cycle.json") if pconfig.cycle_at(cfg) is not None else None
     per = (info or {}).get("per_state") or {}

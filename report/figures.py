@@ -9,7 +9,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.patches import Rectangle
 
-from pipeline.taga.trace import Trace
+from pipeline.taga.client.trace import Trace
 from report.stick import draw, draw_spaced, save as stick_save
 
 plt.switch_backend("Agg")  # files only, whatever display the machine has

@@ -1,5 +1,5 @@
 """The report's "Does it walk like a person?": the gait card of the config's gait run (the
-steady walk traced finely, pipeline/taga/gait.py via rule gait), its checks with value, band
+steady walk traced finely, pipeline/taga/analysis/gait.py via rule gait), its checks with value, band
 and verdict, beside the human reference values the bands come from (params/sources/NORMS.md,
 as params/sources/gait-checks.yaml quotes them). Every number is read from the run's gait.json.
 """
@@ -9,8 +9,9 @@ import shutil
 from pathlib import Path
 from typing import Any
 
-from pipeline.taga import pconfig, safejson
-from pipeline.taga.gait import fmt_band, fmt_value, load_checks
+from pipeline.taga import pconfig
+from pipeline.taga.analysis.gait import fmt_band, fmt_value, load_checks
+from pipeline.taga.client import safejson
 from report import figures as F
 
 
@@ -33,7 +34,7 @@ def rows(card: dict[str, Any]) -> list[dict[str, Any]]:
 def walkers_side_by_side(walker_rows: list[dict[str, Any]]) -> dict[str, list[dict[str, Any]]]:
     """Each check (in the first card's order) with every shipped walker's value and verdict
     (None where a walker has no card), allowed and held-out checks apart;
-    from the walkers' cards as pipeline/taga/functions.py keeps them."""
+    from the walkers' cards as pipeline/taga/analysis/functions.py keeps them."""
     order: list[str] = []
     meta: dict[str, dict[str, Any]] = {}
     cells: dict[str, dict[str, dict[str, Any]]] = {}

@@ -14,8 +14,8 @@ from pathlib import Path
 from typing import Callable
 
 from pipeline.taga import joints
-from pipeline.taga.runner import ROOT
-from pipeline.taga.trace import RunFileError, read_events, read_params
+from pipeline.taga.client.runner import ROOT
+from pipeline.taga.client.trace import RunFileError, read_events, read_params
 
 OURS = "ball joints with a projection, merged feet"
 THESIS = "ODE hinges, a plane-2d joint, ODE fixed joints"

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from pipeline.taga.trace import Trace
+from pipeline.taga.client.trace import Trace
 from report.stick import nearest_rows
 
 FPS = 25  # frames per simulated second

@@ -2,7 +2,7 @@
 confirmations of every range's edges, the push-phase map and the gait's Floquet multipliers.
 
 Everything here is read from the pipeline's results: sweeps/KIND/NAME.json and NAME.confirm.json
-(pipeline/taga/search.py), sweeps/pushmap/map.json (pipeline/taga/pushmap.py) and
+(pipeline/taga/sweeps/search.py), sweeps/pushmap/map.json (pipeline/taga/sweeps/pushmap.py) and
 floquet/eps=E/floquet.json (`taga floquet`). `section()` returns the block's template context
 (report/templates/stability.html.j2), its numbers and its claims, which report/build.py's
 robustness section adds to its own.
@@ -14,7 +14,10 @@ from pathlib import Path
 
 import matplotlib.pyplot as plt
 
-from pipeline.taga import naming, pushmap, regress, validate
+from pipeline.taga import regress
+from pipeline.taga.client import naming
+from pipeline.taga.run import validate
+from pipeline.taga.sweeps import pushmap
 from report import figures as F
 
 plt.switch_backend("Agg")  # files only, whatever display the machine has

@@ -18,7 +18,7 @@ import matplotlib
 import matplotlib.pyplot as plt
 import numpy as np
 
-from pipeline.taga.trace import Trace, read_trace
+from pipeline.taga.client.trace import Trace, read_trace
 
 plt.switch_backend("Agg")  # files only, whatever display the machine has
 

@@ -9,11 +9,11 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.taga.runner import taga_bin
+from pipeline.taga.client.runner import taga_bin
 
 ROOT = Path(__file__).resolve().parents[1]
 # The package finds the project folder from $TAGA_ROOT, else from the current directory
-# (pipeline/taga/locate.py): this checkout, for every process a test starts in another folder.
+# (pipeline/taga/client/locate.py): this checkout, for every process a test starts in another folder.
 os.environ.setdefault("TAGA_ROOT", str(ROOT))
 
 MODEL91 = ROOT / "params" / "models" / "taga1991.yaml"

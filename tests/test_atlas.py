@@ -1,4 +1,4 @@
-"""The adaptability atlas (pipeline/taga/atlas.py): its bisection and survival rule on fake
+"""The adaptability atlas (pipeline/taga/sweeps/atlas.py): its bisection and survival rule on fake
 runners (no simulation), and one small run of the whole atlas on the simulator."""
 from __future__ import annotations
 
@@ -11,7 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.taga import atlas, runner, yamltext
+from pipeline.taga.client import runner, yamltext
+from pipeline.taga.sweeps import atlas
 from report import atlas as ratlas
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -156,7 +157,7 @@ def test_quick_atlas_end_to_end(tmp_path):
                            "slope_max": 2.0, "slope_coarse": 2.0, "slope_fine": 2.0, "mass_max": 10.0,
                            "mass_coarse": 10.0, "mass_fine": 10.0, "force_max": 100.0, "force_coarse": 100.0,
                            "force_fine": 100.0, "u0_lo": 6.0, "u0_hi": 6.0})
-    cmd = [sys.executable, "-m", "pipeline.taga.atlas", "--model", "params/models/taga1995-published-corrected.yaml",
+    cmd = [sys.executable, "-m", "pipeline.taga.sweeps.atlas", "--model", "params/models/taga1995-published-corrected.yaml",
            "--out", str(out), "--quick", "--settings", settings, "--jobs", "2"]
     subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)
     a = json.loads((out / "atlas.json").read_text())

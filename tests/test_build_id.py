@@ -16,8 +16,9 @@ from pathlib import Path
 import pytest
 from conftest import MODEL91, ROOT, SANITIZED
 
-from pipeline.taga import pconfig, stamps
-from pipeline.taga.runner import taga_bin
+from pipeline.taga import pconfig
+from pipeline.taga.client.runner import taga_bin
+from pipeline.taga.run import stamps
 
 PY = sys.executable
 
@@ -72,13 +73,13 @@ def test_a_build_with_other_flags_takes_no_state_nor_summary_of_another(tmp_path
     cfg = pconfig.load({"quick": "1", "results": str(res)})
     key = pconfig.naming.encode({"factor": 1.0})
     out = res / "runs" / "robustness-feedback" / key
-    r = subprocess.run([PY, "-m", "pipeline.taga.run_one", "--model", cfg["model"], "--scenario",
+    r = subprocess.run([PY, "-m", "pipeline.taga.run.run_one", "--model", cfg["model"], "--scenario",
                         "params/scenarios/robustness-feedback.yaml", "--out", str(out),
                         *shlex.split(stamps.args(cfg, "robustness-feedback", key))],
                        cwd=ROOT, capture_output=True, text=True, timeout=300, env={**os.environ, "TAGA_BIN": str(ours)})
     assert r.returncode == 0, r.stderr
     before = (out / "summary.json").read_bytes()
-    purge = [PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"]
+    purge = [PY, "-m", "pipeline.taga.run.validate", "purge", "--results", str(res), "--quick", "1"]
     keep = subprocess.run(purge, cwd=ROOT, capture_output=True, text=True, timeout=300,
                           env={**os.environ, "TAGA_BIN": str(ours)})
     assert keep.returncode == 0 and (out / "summary.json").read_bytes() == before, keep.stderr

@@ -18,8 +18,11 @@ from pathlib import Path
 import pytest
 from conftest import ROOT
 
-from pipeline.taga import atomic, batch, pconfig, run_one as run_one_mod, safejson, stamps, validate
-from pipeline.taga.runner import taga_bin
+from pipeline.taga import pconfig
+from pipeline.taga.client import atomic, safejson
+from pipeline.taga.client.runner import taga_bin
+from pipeline.taga.run import run_one as run_one_mod, stamps, validate
+from pipeline.taga.sweeps import batch
 
 PY = sys.executable
 RUNS = [("robustness-feedback", {"factor": 0.6}), ("robustness-feedback", {"factor": 1.0}),
@@ -28,7 +31,7 @@ RUNS = [("robustness-feedback", {"factor": 0.6}), ("robustness-feedback", {"fact
 
 def run_one(cfg: dict, res: Path, scenario: str, key: str, env: dict | None = None, extra: tuple = ()):
     """One run exactly as the pipeline's rule runs it (pipeline/rules/runs.smk)."""
-    cmd = [PY, "-m", "pipeline.taga.run_one", "--model", cfg["model"], "--scenario", f"params/scenarios/{scenario}.yaml",
+    cmd = [PY, "-m", "pipeline.taga.run.run_one", "--model", cfg["model"], "--scenario", f"params/scenarios/{scenario}.yaml",
            "--out", str(res / "runs" / scenario / key), *shlex.split(stamps.args(cfg, scenario, key)), *extra]
     return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300, env=env)
 
@@ -82,7 +85,7 @@ def test_sweep_step_refuses_an_invalid_summary_naming_it(res, damage):
     else:
         shutil.copy(other, bad)
     out = res / "sweeps" / "robustness" / "feedback.coarse.json"
-    p = subprocess.run([PY, "-m", "pipeline.taga.sweep_step", "coarse", "--axis", "factor", "--fine", "0.2", "--out",
+    p = subprocess.run([PY, "-m", "pipeline.taga.sweeps.sweep_step", "coarse", "--axis", "factor", "--fine", "0.2", "--out",
                         str(out), "--quick", "1", str(other), str(bad)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 2, p.stderr
     assert f"sweep_step: cannot go on: {bad}: " in p.stderr
@@ -97,7 +100,7 @@ def test_sweep_step_refuses_an_invalid_summary_naming_it(res, damage):
 def test_sweep_step_and_regress_accept_valid_summaries(res, tmp_path):
     a, b = summary(res, *RUNS[0]), summary(res, *RUNS[1])
     out = res / "sweeps" / "robustness" / "feedback.json"
-    p = subprocess.run([PY, "-m", "pipeline.taga.sweep_step", "final", "--axis", "factor", "--reference", "1.0", "--out",
+    p = subprocess.run([PY, "-m", "pipeline.taga.sweeps.sweep_step", "final", "--axis", "factor", "--reference", "1.0", "--out",
                         str(out), "--quick", "1", str(a), str(b)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     sw = json.loads(out.read_text())
@@ -128,7 +131,7 @@ def test_purge_removes_what_fails_its_check_and_keeps_the_rest(cfg, res):
     (res / "sweeps" / "slopes").mkdir(parents=True)
     (res / "sweeps" / "slopes" / "x.json").write_text('{"axis": "val')
     before = good.read_bytes()
-    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+    p = subprocess.run([PY, "-m", "pipeline.taga.run.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert f"validate: removing {bad}: not valid JSON" in p.stderr
@@ -226,11 +229,11 @@ def test_atomic_write_replaces_whole_or_not_at_all(tmp_path):
     assert (d / "index.html").read_text() == "new"
 
 
-# ---- the batch runner (pipeline/taga/batch.py): many runs in one job, each its own cached result ----
+# ---- the batch runner (pipeline/taga/sweeps/batch.py): many runs in one job, each its own cached result ----
 def batch_job(cfg: dict, res: Path, name: str, env: dict | None = None) -> tuple[subprocess.CompletedProcess, dict]:
     """One job of rule `run` exactly as the pipeline runs it (pipeline/rules/runs.smk)."""
     out = res / "batches" / f"{name}.json"
-    p = subprocess.run([PY, "-m", "pipeline.taga.batch", "--batch", name, "--out", str(out), "--results", str(res),
+    p = subprocess.run([PY, "-m", "pipeline.taga.sweeps.batch", "--batch", name, "--out", str(out), "--results", str(res),
                         "--quick", "1", "--model", cfg["model"]], cwd=ROOT, capture_output=True, text=True,
                        timeout=600, env=env)
     return p, (json.loads(out.read_text()) if out.exists() else {})
@@ -255,7 +258,7 @@ def test_every_run_of_the_plan_is_in_exactly_one_batch_and_a_step_shares_the_cor
     traced = "runs/slope-progressive-up/value=0.0349066"  # a traced run that is a point of a coarse grid
     assert batch.static_owners(full)[traced].startswith("coarse.slopes.progressive-up.")
     # a sweep's search names no batch: its jobs run their points one after the other
-    # (pipeline/taga/search.py), and what waits for it waits for their results, one per task
+    # (pipeline/taga/sweeps/search.py), and what waits for it waits for their results, one per task
     coarse = {"tasks": [{"task": "bisect", "a": 0, "b": 4, "stable_a": True}, {"task": "extend", "from": 32, "dir": 1}]}
     assert batch.step_runs(full, "fine.slopes.progressive-up", lambda k, n, s: coarse) == []
     assert batch.manifests(full, ["fine.slopes.progressive-up"], lambda k, n, s: coarse) == [
@@ -366,7 +369,7 @@ def test_a_run_whose_output_cannot_be_written_is_an_infrastructure_failure_and_r
     assert s["outcome"] == "infrastructure" and s["exit"] == 1 and s["stable"] is False, s
     assert "in use" in s["error"] or "lock" in s["error"], s["error"]
     assert validate.stale_reason(s, cfg["run_timeout_s"])
-    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(tmp_path), "--quick", "1"],
+    p = subprocess.run([PY, "-m", "pipeline.taga.run.validate", "purge", "--results", str(tmp_path), "--quick", "1"],
                        cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert "could not write its output" in p.stderr and not summary(tmp_path, sc, over).exists()
@@ -387,7 +390,7 @@ def test_purge_survives_a_summary_that_is_not_utf8_or_is_a_folder_and_lists_what
     kept = res / "batches" / "single.0.json"
     kept.write_text(json.dumps({"runs": [str(good.parent.relative_to(res))]}))
     before = good.read_bytes()
-    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+    p = subprocess.run([PY, "-m", "pipeline.taga.run.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert f"validate: removing {bin_}: not valid JSON" in p.stderr
@@ -397,13 +400,13 @@ def test_purge_survives_a_summary_that_is_not_utf8_or_is_a_folder_and_lists_what
     assert (res / ".purged").read_text().splitlines() == [str(manifest), str(res / "report" / "index.html")]
     # a purge that finds nothing keeps what is still missing; `settled` drops what exists again
     time.sleep(0.01)
-    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+    p = subprocess.run([PY, "-m", "pipeline.taga.run.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
                        capture_output=True, text=True)
     assert p.returncode == 0 and (res / ".purged").read_text().splitlines()[0] == str(manifest)
     manifest.write_text("{}")
     (res / "report").mkdir()
     (res / "report" / "index.html").write_text("made again")
-    p = subprocess.run([PY, "-m", "pipeline.taga.validate", "settled", "--results", str(res), "--quick", "1"], cwd=ROOT,
+    p = subprocess.run([PY, "-m", "pipeline.taga.run.validate", "settled", "--results", str(res), "--quick", "1"], cwd=ROOT,
                        capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     assert not (res / ".purged").exists()
@@ -412,7 +415,7 @@ def test_purge_survives_a_summary_that_is_not_utf8_or_is_a_folder_and_lists_what
 # ---- damaged cache files are invalid, never a traceback or a hang ----------
 def purge(res: Path) -> subprocess.CompletedProcess:
     # a hang guard, not a timing: a FIFO once blocked the purge forever
-    return subprocess.run([PY, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+    return subprocess.run([PY, "-m", "pipeline.taga.run.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
                           capture_output=True, text=True, timeout=120)
 
 

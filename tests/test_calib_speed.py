@@ -11,7 +11,9 @@ import pytest
 import yaml
 from conftest import MODEL95, ROOT, SANITIZED
 
-from pipeline.taga import gait, gaitobjective, yamltext
+from pipeline.taga.analysis import gait
+from pipeline.taga.calibration import gaitobjective
+from pipeline.taga.client import yamltext
 
 MODEL_H4 = ROOT / "params" / "archive" / "models" / "taga1995-human-4-base.yaml"
 

@@ -17,16 +17,16 @@ import pytest
 import yaml
 from conftest import ROOT, SANITIZED
 
-from pipeline.taga import calibrate as cal
-from pipeline.taga.calibrate import load_config
-from pipeline.taga.runner import taga_bin
-from pipeline.taga.sourcekinds import covering_source, overridden_sources
+from pipeline.taga.analysis.sourcekinds import covering_source, overridden_sources
+from pipeline.taga.calibration import calibrate as cal
+from pipeline.taga.calibration.calibrate import load_config
+from pipeline.taga.client.runner import taga_bin
 
 FREE = ROOT / "params" / "archive" / "calibration" / "taga1995.free.yaml"
 
 
 def calibrate(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(FREE), *args], cwd=ROOT,
+    return subprocess.run([sys.executable, "-m", "pipeline.taga.calibration.calibrate", str(FREE), *args], cwd=ROOT,
                           capture_output=True, text=True, timeout=600)
 
 
@@ -78,7 +78,7 @@ def test_tiny_gait_calibration_end_to_end(tmp_path, run_taga):
     """A stage of objective `kind: gait` (the human-gait searches): each candidate is
     scored by its gait card; a candidate that falls is not run under the stage's other conditions."""
     out = tmp_path / "cal"
-    p = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(HUMAN), "--out", str(out),
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.calibration.calibrate", str(HUMAN), "--out", str(out),
                         "--generations", "1", "--population", "4", "--duration", "6", "--jobs", "2"],
                        cwd=ROOT, capture_output=True, text=True, timeout=600)
     assert p.returncode == 0, p.stderr[-2000:]
@@ -98,7 +98,7 @@ def test_tiny_gait_calibration_end_to_end(tmp_path, run_taga):
     stage2 = [json.loads(r["terms"]) for r in evals if r["stage"] == "2"]
     assert any("filter-off" in t for t in stage2) or all(t["nominal"]["survival"] > 0 for t in stage2)
     model = tmp_path / "human.yaml"
-    a = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(HUMAN), "--out", str(out),
+    a = subprocess.run([sys.executable, "-m", "pipeline.taga.calibration.calibrate", str(HUMAN), "--out", str(out),
                         "--apply", str(model)], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert a.returncode == 0, a.stderr
     assert "calibrated: params/archive/calibration/taga1995-human-3.free.yaml, seed 1, generation" in model.read_text()
@@ -152,7 +152,7 @@ def test_calibration_resumes_after_a_kill(tmp_path):
     out = tmp_path / "cal"
     # the tiny search's 0.3 s per candidate (TINY): the kill and the resume are the generations' bookkeeping,
     # not the walk's (its 4 stages x 3 generations leave many to do after the first one saved)
-    args = [sys.executable, "-m", "pipeline.taga.calibrate", str(FREE), "--out", str(out), "--population", "4",
+    args = [sys.executable, "-m", "pipeline.taga.calibration.calibrate", str(FREE), "--out", str(out), "--population", "4",
             "--duration", "0.3", "--jobs", "2", "--generations", "3"]
     p = subprocess.Popen(args, cwd=ROOT, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     deadline = time.time() + 600  # a hang guard
@@ -174,7 +174,7 @@ def test_calibration_resumes_after_a_kill(tmp_path):
 def test_calibration_refuses_a_bad_file(tmp_path):
     bad = tmp_path / "bad.free.yaml"
     bad.write_text("model: ../nowhere.yaml\nparameters: []\nstages: []\n")
-    p = subprocess.run([sys.executable, "-m", "pipeline.taga.calibrate", str(bad)], cwd=ROOT, capture_output=True, text=True)
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.calibration.calibrate", str(bad)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 2 and "calibrate:" in p.stderr
 
 

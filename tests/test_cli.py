@@ -11,7 +11,7 @@ import time
 
 from conftest import MODEL91, MODEL95, MODEL95U, ROOT
 
-from pipeline.taga.runner import taga_bin
+from pipeline.taga.client.runner import taga_bin
 
 
 def test_help_answers(run_taga):

@@ -15,7 +15,9 @@ import yaml
 from conftest import ROOT
 from snakemake.utils import validate as snakemake_validate
 
-from pipeline.taga import pconfig, schemas, validate, yamltext
+from pipeline.taga import pconfig
+from pipeline.taga.client import schemas, yamltext
+from pipeline.taga.run import validate
 
 
 def shipped(quick: bool) -> dict:

@@ -1,4 +1,4 @@
-"""The pipeline's cycle (pipeline/taga/cycle.py, config `cycle`): the converged walk every chapter-4
+"""The pipeline's cycle (pipeline/taga/run/cycle.py, config `cycle`): the converged walk every chapter-4
 experiment starts from, refused when the gait has not converged by its time; the plan's runs on it."""
 from __future__ import annotations
 
@@ -7,7 +7,8 @@ import json
 import numpy as np
 import pytest
 
-from pipeline.taga import cycle, pconfig, stamps
+from pipeline.taga import pconfig
+from pipeline.taga.run import cycle, stamps
 
 
 def test_per_state_means_average_the_symmetric_states():

@@ -1,4 +1,4 @@
-"""The entrainment measure's locking rule on synthetic right heel strikes (pipeline/taga/entrain.py;
+"""The entrainment measure's locking rule on synthetic right heel strikes (pipeline/taga/sweeps/entrain.py;
 no simulation): frequency, spread and phase held over the last strides, and the range of periods
 locked on a grid."""
 from __future__ import annotations
@@ -7,7 +7,7 @@ import math
 
 import pytest
 
-from pipeline.taga import entrain
+from pipeline.taga.sweeps import entrain
 
 RULE = {"last": 10, "tol": 0.01, "spread": 0.01, "phase_tol": 0.05}
 SINCE = 25.0

@@ -1,4 +1,4 @@
-"""The function checks (pipeline/taga/functions.py) on synthetic cases with known answers, and
+"""The function checks (pipeline/taga/analysis/functions.py) on synthetic cases with known answers, and
 once end to end on the walking published model."""
 from __future__ import annotations
 
@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 from conftest import ROOT
 
-from pipeline.taga import functions as F
-from pipeline.taga.trace import Trace
+from pipeline.taga.analysis import functions as F
+from pipeline.taga.client.trace import Trace
 
 BASE = {"outcome": "walking", "stride_period": 1.2, "mean_speed": 1.0}
 
@@ -83,7 +83,7 @@ def test_stance_is_split_into_its_halves():
 @pytest.mark.slow  # the walker and its five knockouts, 8 s each: 2 s of CPU; left out of `make test-fast`
 def test_end_to_end_on_the_walking_published_model(taga, tmp_path):
     model = ROOT / "params" / "models" / "taga1995-published-corrected.yaml"
-    p = subprocess.run([sys.executable, "-m", "pipeline.taga.functions", str(model), "--at", "4", "--after", "4",
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.analysis.functions", str(model), "--at", "4", "--after", "4",
                         "--out", str(tmp_path), "--taga", str(taga)], cwd=ROOT, capture_output=True, text=True,
                        timeout=600)
     assert p.returncode == 0, p.stderr

@@ -1,4 +1,4 @@
-"""The gait card (pipeline/taga/gait.py): a posed synthetic walker with known answers, its
+"""The gait card (pipeline/taga/analysis/gait.py): a posed synthetic walker with known answers, its
 command line, and the card of a short real run of the 1995 walker."""
 from __future__ import annotations
 
@@ -18,7 +18,8 @@ import pytest
 import yaml
 from conftest import MODEL95, ROOT, SANITIZED
 
-from pipeline.taga import gait, gaitobjective
+from pipeline.taga.analysis import gait
+from pipeline.taga.calibration import gaitobjective
 
 # ---- the posed walker ---------------------------------------------------------------------
 T = 1.0                    # stride time (s)
@@ -646,7 +647,7 @@ def test_the_objective_scores_the_allowed_checks_only(posed):
 # ---- the command line -----------------------------------------------------------------------
 
 def cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pipeline.taga.gait", *args], capture_output=True, text=True,
+    return subprocess.run([sys.executable, "-m", "pipeline.taga.analysis.gait", *args], capture_output=True, text=True,
                           cwd=ROOT, timeout=300)
 
 

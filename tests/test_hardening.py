@@ -13,8 +13,8 @@ import pytest
 import yaml
 from conftest import MODEL91, MODEL95, ROOT
 
-from pipeline.taga import yamltext
-from pipeline.taga.runner import set_args
+from pipeline.taga.client import yamltext
+from pipeline.taga.client.runner import set_args
 
 DEEP = 30000
 
@@ -181,7 +181,7 @@ def test_hints(run_taga):
 
 
 def test_python_writes_what_c_reads(run_taga):
-    """The pipeline's --set values and calibrated files use pipeline.taga.yamltext."""
+    """The pipeline's --set values and calibrated files use pipeline.taga.client.yamltext."""
     for v in (1e-05, 2.5e-7, -1.25e-12, 0.1, -3.0, 7, 123456.789):
         args = set_args({"feedback.0.gain": v})
         c = c_numbers(run_taga, MODEL91, *args)

@@ -1,5 +1,5 @@
 """`taga resolve --hash-each`: the hashes of many runs from one process, each what `--hash`
-prints for that run; and the pipeline's cache check that uses it (pipeline/taga/stamps.py)."""
+prints for that run; and the pipeline's cache check that uses it (pipeline/taga/run/stamps.py)."""
 from __future__ import annotations
 
 import json
@@ -8,7 +8,9 @@ import subprocess
 import pytest
 from conftest import ROOT
 
-from pipeline.taga import pconfig, runner, stamps
+from pipeline.taga import pconfig
+from pipeline.taga.client import runner
+from pipeline.taga.run import stamps
 
 MODEL = "params/models/taga1995-human-card.yaml"
 SCEN = "params/scenarios/robustness-weights.yaml"

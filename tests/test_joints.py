@@ -8,7 +8,9 @@ import jinja2
 import pytest
 from conftest import ROOT
 
-from pipeline.taga import batch, joints, pconfig, reportplan, stamps
+from pipeline.taga import joints, pconfig, reportplan
+from pipeline.taga.run import stamps
+from pipeline.taga.sweeps import batch
 from report import build, joints as J
 
 THESIS_KEY = "fixed=joint+planar=hinge_plane2d"

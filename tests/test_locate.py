@@ -1,5 +1,5 @@
 """The package finds the project folder and the simulator from its configuration
-(pipeline/taga/locate.py), not from where its own files lie: $TAGA_ROOT, else the checkout at
+(pipeline/taga/client/locate.py), not from where its own files lie: $TAGA_ROOT, else the checkout at
 or above the current directory, else a one-line error; $TAGA_BIN, else build/taga there."""
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from pipeline.taga import locate
+from pipeline.taga.client import locate
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -16,7 +16,7 @@ ROOT = Path(__file__).resolve().parents[1]
 def where(tmp_path: Path, *, cwd: Path, **env: str) -> subprocess.CompletedProcess:
     """runner.ROOT and runner.taga_bin() as a fresh process sees them."""
     base = {k: v for k, v in os.environ.items() if k not in ("TAGA_ROOT", "TAGA_BIN")}
-    code = "from pipeline.taga import runner; print(runner.ROOT); print(runner.taga_bin())"
+    code = "from pipeline.taga.client import runner; print(runner.ROOT); print(runner.taga_bin())"
     return subprocess.run([sys.executable, "-c", code], cwd=cwd, env={**base, **env}, capture_output=True,
                           text=True, timeout=60)
 

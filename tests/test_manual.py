@@ -29,7 +29,7 @@ from pathlib import Path
 import pytest
 from conftest import MODEL91, MODEL95, ROOT, SANITIZED
 
-from pipeline.taga import yamltext
+from pipeline.taga.client import yamltext
 
 README = ROOT / "README.md"
 # The manual: the top README and the READMEs of the folders it points to for the rest.

@@ -1,7 +1,7 @@
 """Nothing moves: every scenario on both models gives the trace.csv, events.csv and summary.json
 physics recorded in tests/reference/fingerprints.json (6 s runs: the start-up and most scheduled
 changes). A change that must not change a result (a refactor, a faster step) keeps this test
-green; a deliberate change of the physics records the file again (`python -m pipeline.taga.samerun
+green; a deliberate change of the physics records the file again (`python -m pipeline.taga.run.samerun
 --new build/taga --record tests/reference/fingerprints.json --duration 6`) and says why in its
 commit. The record names the toolchain it was made with (compiler, libode, SUNDIALS): another
 toolchain may round differently, so there the test is skipped, saying which part differs."""
@@ -14,7 +14,7 @@ import sys
 import pytest
 from conftest import ROOT, SANITIZED
 
-from pipeline.taga import samerun
+from pipeline.taga.run import samerun
 
 FINGERPRINTS = ROOT / "tests" / "reference" / "fingerprints.json"
 
@@ -27,7 +27,7 @@ def test_every_scenario_gives_the_recorded_results(taga, params_read):
     why = samerun.other_toolchain(json.loads(FINGERPRINTS.read_text()), taga)
     if why:
         pytest.skip(f"{FINGERPRINTS.name}: {why}")
-    p = subprocess.run([sys.executable, "-m", "pipeline.taga.samerun", "--new", str(taga), "--against",
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.run.samerun", "--new", str(taga), "--against",
                         str(FINGERPRINTS)], cwd=ROOT, capture_output=True, text=True, timeout=1800)
     differing = [line for line in p.stdout.splitlines() if line.startswith("DIFFERS")]
     assert p.returncode == 0 and not differing, "\n".join(differing) or p.stderr

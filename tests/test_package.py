@@ -25,10 +25,20 @@ def layered_modules() -> list[str]:
     return [m.strip() for layer in c["layers"] for m in re.split(r"[:|]", layer)]
 
 
-def test_every_module_of_pipeline_taga_is_in_exactly_one_layer():
-    files = sorted(p.stem for p in (ROOT / "pipeline" / "taga").glob("*.py") if p.stem != "__init__")
+def test_every_module_and_subpackage_of_pipeline_taga_is_in_exactly_one_layer():
+    taga = ROOT / "pipeline" / "taga"
+    children = sorted([p.stem for p in taga.glob("*.py") if p.stem != "__init__"]
+                      + [p.parent.name for p in taga.glob("*/__init__.py")])
     layered = layered_modules()
-    assert sorted(layered) == files, "a module of pipeline/taga/ that no layer of pyproject.toml names, or one named twice"
+    assert sorted(layered) == children, \
+        "a module or subpackage of pipeline/taga/ that no layer of pyproject.toml names, or one named twice"
+
+
+def test_every_subpackage_is_installed_and_checked_for_cycles():
+    subs = sorted(f"pipeline.taga.{p.parent.name}" for p in (ROOT / "pipeline" / "taga").glob("*/__init__.py"))
+    assert set(subs) <= set(PYPROJECT["tool"]["setuptools"]["packages"]), subs
+    (acyclic,) = [c for c in CONTRACTS if c["type"] == "acyclic_siblings"]
+    assert set(subs) <= set(acyclic["ancestors"]), subs
 
 
 def lint_imports(*args: str, cwd=ROOT, env=None) -> subprocess.CompletedProcess:

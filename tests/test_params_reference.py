@@ -10,7 +10,7 @@ import re
 
 from conftest import ROOT
 
-from pipeline.taga import yamltext
+from pipeline.taga.client import yamltext
 
 REFERENCE = ROOT / "params" / "REFERENCE.md"
 

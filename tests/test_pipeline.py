@@ -18,8 +18,9 @@ import yaml
 from conftest import ROOT, SANITIZED
 from test_player import CHROMIUM, check_players
 
-from pipeline.taga import naming, pconfig, regress
-from pipeline.taga.runner import taga_bin
+from pipeline.taga import pconfig, regress
+from pipeline.taga.client import naming
+from pipeline.taga.client.runner import taga_bin
 
 pytestmark = [pytest.mark.skipif(SANITIZED, reason="the pipeline runs the plain build; its pieces are tested under the sanitizers"),
               pytest.mark.slow]  # minutes: the quick pipeline; left out of `make test-fast`
@@ -164,7 +165,7 @@ def test_the_stability_block_is_read_from_its_runs(quick):
 
 def test_crashed_runs_are_recorded(quick, tmp_path):
     d = tmp_path / "run"
-    p = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-m", "pipeline.taga.run_one", "--model",
+    p = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-m", "pipeline.taga.run.run_one", "--model",
                         "params/models/taga1991.yaml", "--scenario", "params/scenarios/added-weight.yaml",
                         "--key", "default", "--axes", "{}", "--out", str(d)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0
@@ -251,7 +252,7 @@ def test_a_damaged_summary_stops_the_report_naming_it_and_the_previous_report_st
     assert f"report: cannot go on: {bad}" in sm.stdout + sm.stderr
     assert {f: f.read_bytes() for f in (res / "report").rglob("*") if f.is_file()} == before
     # `make report` first removes what fails its check (validate purge), so Snakemake reruns it
-    q = subprocess.run([py, "-m", "pipeline.taga.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
+    q = subprocess.run([py, "-m", "pipeline.taga.run.validate", "purge", "--results", str(res), "--quick", "1"], cwd=ROOT,
                        capture_output=True, text=True)
     assert q.returncode == 0 and f"validate: removing {bad}" in q.stderr and not bad.exists()
 

@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 from conftest import ROOT
 
-from pipeline.taga.trace import Trace
+from pipeline.taga.client.trace import Trace
 from report import player as P
 
 CHROMIUM = shutil.which("chromium")

@@ -1,4 +1,4 @@
-"""The push-phase map's logic (pipeline/taga/pushmap.py) and the confirmed
+"""The push-phase map's logic (pipeline/taga/sweeps/pushmap.py) and the confirmed
 ranges the regression and the report take (pipeline/taga/regress.py, report/stability.py), on
 synthetic summaries: no simulator run."""
 from __future__ import annotations
@@ -6,7 +6,8 @@ from __future__ import annotations
 import cmath
 from pathlib import Path
 
-from pipeline.taga import pushmap, regress
+from pipeline.taga import regress
+from pipeline.taga.sweeps import pushmap
 from report import stability
 
 CFG = {"pushmap": {"scenario": "push-phase", "phases": 4, "step": 100.0, "max": 500.0, "fine": 5.0, "after": 12.0,

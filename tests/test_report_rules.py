@@ -1,7 +1,7 @@
 """The report's own rules, on synthetic data: the trend test that judges "speed rises with F"
-(report/claims.py), the runs' provenance records (pipeline/taga/provenance.py), the gait
+(report/claims.py), the runs' provenance records (pipeline/taga/run/provenance.py), the gait
 section's reading of a card (report/gaitcard.py), and what the report's and the sweeps'
-Snakemake rules are keyed on (pipeline/taga/stamps.py, reportplan.py)."""
+Snakemake rules are keyed on (pipeline/taga/run/stamps.py, reportplan.py)."""
 from __future__ import annotations
 
 import json
@@ -15,8 +15,10 @@ import pytest
 import yaml
 from conftest import MODEL91, ROOT
 
-from pipeline.taga import pconfig, provenance, reportplan, runner, stamps
-from pipeline.taga.trace import Trace
+from pipeline.taga import pconfig, reportplan
+from pipeline.taga.client import runner
+from pipeline.taga.client.trace import Trace
+from pipeline.taga.run import provenance, stamps
 from report import build, claims as C, gaitcard
 
 
@@ -68,7 +70,7 @@ def test_summarise_counts_what_differs_between_runs():
 
 def test_a_pipeline_run_records_its_provenance_beside_its_summary(tmp_path):
     out = tmp_path / "run"
-    p = subprocess.run([sys.executable, "-m", "pipeline.taga.run_one", "--model", str(MODEL91), "--scenario",
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.run.run_one", "--model", str(MODEL91), "--scenario",
                         "params/scenarios/steady.yaml", "--key", "duration=0.3", "--axes", '{"duration": "run.duration"}',
                         "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
@@ -132,12 +134,12 @@ def test_the_report_is_keyed_on_its_code_template_reference_and_config():
     code = reportplan.report_code(cfg)
     for f in ("report/build.py", "report/figures.py", "report/stick.py", "report/claims.py", "report/player.py",
               "report/gaitcard.py", "report/templates/report.html.j2", "report/templates/player.js",
-              "report/reference.yaml", "pipeline/taga/pconfig.py", "pipeline/taga/provenance.py", cfg["model"]):
+              "report/reference.yaml", "pipeline/taga/pconfig.py", "pipeline/taga/run/provenance.py", cfg["model"]):
         assert f in code, f
     assert reportplan.report_stamp(cfg) == reportplan.report_stamp(pconfig.load({"quick": "1"}))
     assert reportplan.report_stamp(cfg) != reportplan.report_stamp(pconfig.load({"quick": "0"}))  # the config counts
-    steps = stamps.code_files("pipeline/taga/sweep_step.py")
-    assert "pipeline/taga/sweep.py" in steps
+    steps = stamps.code_files("pipeline/taga/sweeps/sweep_step.py")
+    assert "pipeline/taga/analysis/sweep.py" in steps
     # the schemas validate.py checks summaries with are code too: a change to one redoes the steps
     assert {"pipeline/schemas/summary.schema.json", "pipeline/schemas/config.schema.yaml"} <= set(steps)
 

@@ -13,7 +13,7 @@ import pytest
 from conftest import ROOT, SANITIZED
 
 from pipeline.taga import pconfig
-from pipeline.taga.runner import taga_bin
+from pipeline.taga.client.runner import taga_bin
 
 pytestmark = pytest.mark.skipif(SANITIZED, reason="the DAG is the plain build's; nothing here runs the simulator")
 MODELS = "params/models/"

@@ -6,8 +6,9 @@ import csv
 import pytest
 from conftest import MODEL91, MODEL95, ROOT, SANITIZED
 
-from pipeline.taga import pconfig, yamltext
-from pipeline.taga.trace import read_params
+from pipeline.taga import pconfig
+from pipeline.taga.client import yamltext
+from pipeline.taga.client.trace import read_params
 
 SCENARIOS = sorted((ROOT / "params" / "scenarios").glob("*.yaml"))
 

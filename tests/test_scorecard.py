@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from pipeline.taga import validate
+from pipeline.taga.run import validate
 from report import adaptability as AD, build, scorecard as SC, walkerdiff as WD
 
 REF = yaml.safe_load((Path(__file__).resolve().parents[1] / "report" / "reference.yaml").read_text())

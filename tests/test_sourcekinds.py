@@ -5,7 +5,7 @@ from pathlib import Path
 
 from conftest import ROOT
 
-from pipeline.taga.sourcekinds import source_kinds, value_sources
+from pipeline.taga.analysis.sourcekinds import source_kinds, value_sources
 
 
 def write(p: Path, text: str) -> Path:

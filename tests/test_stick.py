@@ -7,7 +7,7 @@ import sys
 import pytest
 from conftest import MODEL91, ROOT
 
-from pipeline.taga.trace import read_trace
+from pipeline.taga.client.trace import read_trace
 from report.stick import frame_rows, reach, spaced_rows
 
 

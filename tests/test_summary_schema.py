@@ -1,7 +1,7 @@
 """summary.json against its schema (pipeline/schemas/summary.schema.json): every summary the
 simulator writes, for each outcome it gives cheaply, and the records run_one writes when it
 fails, pass it; a summary with a wrong type, a missing or unknown key, or a value out of range
-is refused by the pipeline's cache validation (pipeline/taga/validate.py), naming the key."""
+is refused by the pipeline's cache validation (pipeline/taga/run/validate.py), naming the key."""
 from __future__ import annotations
 
 import copy
@@ -12,8 +12,9 @@ import sys
 import pytest
 from conftest import MODEL91, ROOT
 
-from pipeline.taga import schemas, validate
-from pipeline.taga.runner import taga_bin
+from pipeline.taga.client import schemas
+from pipeline.taga.client.runner import taga_bin
+from pipeline.taga.run import validate
 
 PUBLISHED = ROOT / "params" / "models" / "taga1995-published.yaml"  # falls at 1.25 s as printed (README)
 PUSH = ROOT / "params" / "scenarios" / "push-forward.yaml"
@@ -39,7 +40,7 @@ def taga(*args, out) -> subprocess.CompletedProcess:
 
 
 def run_one(out, key: str, axes: dict, *extra: str) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pipeline.taga.run_one", "--model", str(MODEL91), "--scenario", str(STEADY),
+    return subprocess.run([sys.executable, "-m", "pipeline.taga.run.run_one", "--model", str(MODEL91), "--scenario", str(STEADY),
                            "--key", key, "--axes", json.dumps(axes), "--out", str(out), *extra], cwd=ROOT,
                           capture_output=True, text=True, timeout=120)
 

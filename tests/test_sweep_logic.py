@@ -1,4 +1,4 @@
-"""Direct tests of the sweep logic (pipeline/taga/sweep.py) on synthetic points: the grid, the
+"""Direct tests of the sweep logic (pipeline/taga/analysis/sweep.py) on synthetic points: the grid, the
 refinement between coarse neighbours that disagree, the stable intervals, the one containing the
 reference, and what counts as stable. No simulator run: each stability is given."""
 from __future__ import annotations
@@ -10,7 +10,9 @@ import random
 import pytest
 import yaml
 
-from pipeline.taga import pconfig, search, sweep, sweep_step
+from pipeline.taga import pconfig
+from pipeline.taga.analysis import sweep
+from pipeline.taga.sweeps import search, sweep_step
 
 FINE = 0.01
 
@@ -147,7 +149,7 @@ def test_a_scan_that_is_stable_at_its_end_reports_the_end():
     assert close(ivs, [(0.35, 2.0)])  # the upper end is the scan's (the report marks it "scan end")
 
 
-# ---- the search after the coarse grid (pipeline/taga/search.py) -------------
+# ---- the search after the coarse grid (pipeline/taga/sweeps/search.py) -------------
 LINE = search.Line(anchor=0.0, fine=0.01, step=10, lo=0, hi=400)  # factors 0 to 4 by 0.01, coarse 0.1
 
 

@@ -7,7 +7,9 @@ import sys
 
 from conftest import ROOT
 
-from pipeline.taga import batch, joints, pconfig, search, stamps
+from pipeline.taga import joints, pconfig
+from pipeline.taga.run import stamps
+from pipeline.taga.sweeps import batch, search
 
 
 def cfg(**over):
@@ -88,7 +90,7 @@ def test_solvers_step_compares_verdicts_point_by_point(run_taga, tmp_path):
     final = tmp_path / "final.json"
     final.write_text(json.dumps({"points": [{"value": 0.5, "stable": True}, {"value": 0.6, "stable": True}]}))
     out = tmp_path / "dense.json"
-    p = subprocess.run([sys.executable, "-m", "pipeline.taga.sweep_step", "solvers", "--axis", "factor", "--final",
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.sweeps.sweep_step", "solvers", "--axis", "factor", "--final",
                         str(final), "--out", str(out), *map(str, runs.values())], cwd=ROOT, capture_output=True,
                        text=True)
     assert p.returncode == 0, p.stderr
@@ -97,7 +99,7 @@ def test_solvers_step_compares_verdicts_point_by_point(run_taga, tmp_path):
         [(0.5, True, True, True), (0.6, True, False, False)]
     assert (res["agree"], res["compared"]) == (1, 2)
     # a sweep without an edge has no runs to check
-    p = subprocess.run([sys.executable, "-m", "pipeline.taga.sweep_step", "solvers", "--axis", "factor", "--final",
+    p = subprocess.run([sys.executable, "-m", "pipeline.taga.sweeps.sweep_step", "solvers", "--axis", "factor", "--final",
                         str(final), "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0 and json.loads(out.read_text())["compared"] == 0
 

@@ -9,7 +9,7 @@ import pytest
 from conftest import ROOT
 
 from pipeline.taga import pconfig
-from pipeline.taga.trace import read_params
+from pipeline.taga.client.trace import read_params
 
 # the shipped walkers, as the full pipeline's config names them (`walkers:`)
 WALKERS = sorted(set(pconfig.walkers(pconfig.load({"quick": "0"})).values()))

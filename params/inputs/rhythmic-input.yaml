@@ -11,7 +11,7 @@
 # A run switches it on by a scheduled `set` of amplitude, or where it goes on from a state:
 #     build/taga run MODEL params/inputs/rhythmic-input.yaml --load-state CYCLE \
 #         --set neurons.rhythmic_input.amplitude=0.5 --set neurons.rhythmic_input.period=1.1
-# (pipeline/taga/entrain.py measures the periods the step cycle locks to).
+# (pipeline/taga/sweeps/entrain.py measures the periods the step cycle locks to).
 neurons:
   rhythmic_input:
     source:

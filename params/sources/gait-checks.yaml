@@ -1,4 +1,4 @@
-# The gait card's checks and human reference bands (read by pipeline/taga/gait.py).
+# The gait card's checks and human reference bands (read by pipeline/taga/analysis/gait.py).
 # Checks: the first card's 19 and those a second revision added; each names where its band
 # comes from (NORMS.md: params/sources/NORMS.md, the textbook values of human walking; "choice"
 # where NORMS.md gives no number and the project chose one; "project choice" for a band the
@@ -16,7 +16,7 @@
 # widened by 5 % each side (choice). Timing within stance (% of stance): NORMS.md's ~25 %, ~75 %
 # and "mid stance" widened by 10 % each side, "early"/"late" stance read as its first/last 35 %
 # (choices).
-# `objective`: `allowed` (a calibration's gait objective may score it: pipeline/taga/gaitobjective.py)
+# `objective`: `allowed` (a calibration's gait objective may score it: pipeline/taga/calibration/gaitobjective.py)
 # or `held_out` (never scored by a calibration; `make calibrate` refuses a free file whose gait
 # objective names it): the first card's 19 checks, on which the human-card walker was calibrated,
 # are allowed; every check the second revision added is held out, so that a walker meets it untaught.

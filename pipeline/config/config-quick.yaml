@@ -72,7 +72,7 @@ functions: {at: 4.0, after: 3.0}   # short: the pipeline's wiring, not the verdi
 # amplitude, three periods
 entrain: {walkers: [published-corrected], at: 15.0, duration: 12.0, ramp: 2.0, amplitudes: [0.1], ratios: [0.98, 1.0, 1.02],
           onsets: [0.0], last: 5, tol: 0.01, spread: 0.01, phase_tol: 0.02}
-# the atlas on tiny grids (its wiring, not its verdicts): pipeline/taga/atlas.py QUICK, fewer points
+# the atlas on tiny grids (its wiring, not its verdicts): pipeline/taga/sweeps/atlas.py QUICK, fewer points
 atlas:
   enabled: false
   walkers: [published-corrected]

@@ -8,7 +8,7 @@
 # (params/HISTORY.md, "The thesis's walker"); the corrected one, whose contact values a search
 # found, stays among the walkers for comparison.
 # The walkers the project ships: the report's first page gives each one's origin, its
-# values by source, its function checks (knockouts from steady walking: pipeline/taga/functions.py,
+# values by source, its function checks (knockouts from steady walking: pipeline/taga/analysis/functions.py,
 # knocked out at functions.at s and judged functions.after s later) and its gait card.
 walkers:
   published: params/models/taga1995-published.yaml
@@ -45,7 +45,7 @@ cycle:
   at: 20.0
   load: [timestep-cycle, states-without-phi-cycle, no-global-angle-cycle, steady-cycle]
 
-# Part II's entrainment (rule entrain, pipeline/taga/entrain.py): from each walker's cycle at
+# Part II's entrainment (rule entrain, pipeline/taga/sweeps/entrain.py): from each walker's cycle at
 # `at` s the rhythmic input (params/inputs/rhythmic-input.yaml) ramped from 0 to each amplitude
 # (units of u0) over `ramp` s, its period each ratio times the walker's own stride, its phase at
 # `at` each of `onsets` (cycles), run `duration` s on. Locked (from every onset): walking at the
@@ -66,7 +66,7 @@ entrain:
   spread: 0.01
   phase_tol: 0.02
 
-# Runs per pipeline job (pipeline/taga/batch.py): each step of the plan (a sweep's coarse grid or
+# Runs per pipeline job (pipeline/taga/sweeps/batch.py): each step of the plan (a sweep's coarse grid or
 # its refinement, the single runs, ...) is dealt to ceil(runs / batch_size) jobs, and to at least
 # batch_jobs of them when it has that many runs, so that the cores share even a small step. Each
 # run is still its own simulator process and its own cached result; these only set how many
@@ -106,7 +106,7 @@ durations: {}
 # change stops early (`stop_early`) once its gait has converged (then judged stable early), once
 # the horizon has passed, or after a fall. Each edge of a range is confirmed by `confirm`-second
 # runs on either side, without the early stop; an inside point that fails moves the edge inward
-# by a fine step, at most `confirm_steps` times (pipeline/taga/search.py).
+# by a fine step, at most `confirm_steps` times (pipeline/taga/sweeps/search.py).
 stable:
   rule: horizon
   horizon: 30.0
@@ -149,7 +149,7 @@ trace_every: 0.01
 # each again with a trace (thesis Figs. 4.8-4.15: slopes and gravity), labelled in the report.
 illustrate: [slopes/progressive-up, slopes/sudden-up, gravity/increase, gravity/decrease]
 
-# The gait card of the report's "Does it walk like a person?" (pipeline/taga/gait.py, rule gait):
+# The gait card of the report's "Does it walk like a person?" (pipeline/taga/analysis/gait.py, rule gait):
 # the steady walk for `duration` s, traced every `trace_every` s (the card's 20 ms force
 # averages need 0.5 ms or finer: a 65 MB trace.csv for 20 s, about 150 MB of memory to read).
 gait: {scenario: steady, duration: 20.0, trace_every: 0.0005}
@@ -262,7 +262,7 @@ joints:
   # ours but 0.00-1.66 on 0.2 (never running the unstable 0.02-0.11); each edge was confirmed by
   # its 60 s runs.
 
-# Taga Part II's adaptability atlas of these walkers (pipeline/taga/atlas.py, rule atlas): from each
+# Taga Part II's adaptability atlas of these walkers (pipeline/taga/sweeps/atlas.py, rule atlas): from each
 # walker's cycle (the main cycle state for the report's walker), the smallest fatal push per phase
 # and direction, the slope limits, the added pelvis mass and downward force, speed against u0;
 # `causes` adds the candidate causes tested from the cycle, `sensitivity` each of Taga's groups and

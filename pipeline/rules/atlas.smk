@@ -1,4 +1,4 @@
-# The adaptability atlas of each walker of config `atlas.walkers` (pipeline/taga/atlas.py):
+# The adaptability atlas of each walker of config `atlas.walkers` (pipeline/taga/sweeps/atlas.py):
 # <results>/atlas/<name>/atlas.json, its runs cached in <results>/atlas/<name>/cache/ (a rerun
 # redoes only the runs whose arguments changed). The report's walker starts from the main cycle
 # state (rule cycle); another walker's atlas makes its own the same way. Reruns when the walker's
@@ -9,7 +9,7 @@ rule atlas:
         models=lambda w: pconfig.extends_chain(pconfig.walkers(CFG)[w.name]),
         state=lambda w: pconfig.atlas_state(CFG, w.name),
         taga=TAGA,
-        code="pipeline/taga/atlas.py",
+        code="pipeline/taga/sweeps/atlas.py",
     output: f"{RES}/atlas/{{name}}/atlas.json"
     params:
         out=lambda w: f"{RES}/atlas/{w.name}",
@@ -19,7 +19,7 @@ rule atlas:
     resources:
         mem_mb=600,
     shell:
-        "{PY} -m pipeline.taga.atlas --model {input.model} --out {params.out} {params.args} > {log} 2>&1"
+        "{PY} -m pipeline.taga.sweeps.atlas --model {input.model} --out {params.out} {params.args} > {log} 2>&1"
 
 
 rule atlas_all:

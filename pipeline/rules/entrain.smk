@@ -1,4 +1,4 @@
-# Part II's entrainment (Taga 1995 Part II; pipeline/taga/entrain.py): from each walker's
+# Part II's entrainment (Taga 1995 Part II; pipeline/taga/sweeps/entrain.py): from each walker's
 # converged cycle (config `entrain.walkers`, names of `walkers:`), the rhythmic input of
 # params/inputs/rhythmic-input.yaml ramped on at `entrain.at` over a grid of amplitudes and of
 # periods around the walker's stride; which periods the step cycle locks to, and where it still
@@ -12,14 +12,14 @@ rule entrain:
         layer="params/inputs/rhythmic-input.yaml",
         steady="params/scenarios/steady.yaml",
         taga=TAGA,
-        code=stamps.code_files("pipeline/taga/entrain.py"),
+        code=stamps.code_files("pipeline/taga/sweeps/entrain.py"),
     output: f"{RES}/entrain/entrain.json"
     params:
-        code=lambda w: stamps.code_hash(stamps.code_files("pipeline/taga/entrain.py"), CFG.get("entrain")),
+        code=lambda w: stamps.code_hash(stamps.code_files("pipeline/taga/sweeps/entrain.py"), CFG.get("entrain")),
         quick="1" if CFG.get("quick") else "0",
     log: f"{RES}/entrain/entrain.log"
     threads: 2
     resources:
         mem_mb=600,
     shell:
-        "{PY} -m pipeline.taga.entrain --out {output} --quick {params.quick} --jobs {threads} > {log} 2>&1"
+        "{PY} -m pipeline.taga.sweeps.entrain --out {output} --quick {params.quick} --jobs {threads} > {log} 2>&1"

@@ -45,7 +45,7 @@ rule regress:
     shell: "{PY} -m pipeline.taga.regress collect --sweeps {input.sweeps} --confirm {input.confirm} --steady {params.steady} --numbers {input.numbers} --out {output} {VALIDATE}"
 
 
-# The gait card of the steady walk (pipeline/taga/gait.py), for the report's "Does it walk
+# The gait card of the steady walk (pipeline/taga/analysis/gait.py), for the report's "Does it walk
 # like a person?": gait.json and gait.png beside the run's trace.
 if pconfig.gait_run(CFG):
     rule gait:
@@ -58,4 +58,4 @@ if pconfig.gait_run(CFG):
             code=reportplan.gait_stamp(),
         resources:
             mem_mb=600,
-        shell: "{PY} -m pipeline.taga.gait {params.run} > {params.run}/gait.log"
+        shell: "{PY} -m pipeline.taga.analysis.gait {params.run} > {params.run}/gait.log"

@@ -1,7 +1,7 @@
-# One job runs a batch of runs (pipeline/taga/batch.py): the runs of a step of the plan (a
+# One job runs a batch of runs (pipeline/taga/sweeps/batch.py): the runs of a step of the plan (a
 # sweep's coarse grid or refinement, the single runs, ...) dealt to a few batches, each run
 # its own taga process into runs/<scenario>/<key> with its own run.log, its failures recorded
-# in its summary.json (pipeline/taga/run_one.py). The job's output is the batch's manifest.
+# in its summary.json (pipeline/taga/run/run_one.py). The job's output is the batch's manifest.
 # It reruns when what feeds one of its runs changes: every run's parameter hash, the program
 # version and its arguments are params (make runs snakemake with --rerun-triggers params input
 # code, not mtime); it then redoes only the runs whose summary is not valid for them. The
@@ -26,7 +26,7 @@ rule run:
         mem_mb=300,
         runtime=lambda w: batch.runtime_min(CFG, w.batch, _read),
     shell:
-        "{PY} -m pipeline.taga.batch --batch {wildcards.batch} --out {output.manifest} --results {RES} {VALIDATE} 2> {log}"
+        "{PY} -m pipeline.taga.sweeps.batch --batch {wildcards.batch} --out {output.manifest} --results {RES} {VALIDATE} 2> {log}"
 
 
 # The prefix every run of a sweep shares: the scenario simulated once up to its scheduled
@@ -55,7 +55,7 @@ rule prefix:
         "--save-state {output.state} --save-state-at change 2> {log} || : > {output.state}"
 
 
-# The walker's converged cycle (config `cycle`, pipeline/taga/cycle.py): the unchanged walk to
+# The walker's converged cycle (config `cycle`, pipeline/taga/run/cycle.py): the unchanged walk to
 # cycle.at, saved there; it fails when the gait has not converged by then. The runs whose change
 # fires at cycle.at go on from it (the same runs as from t = 0), the `cycle.load` scenarios start
 # from it with their own numerics or states.
@@ -77,4 +77,4 @@ rule cycle:
         mem_mb=300,
         runtime=10,
     shell:
-        "{PY} -m pipeline.taga.cycle --out {params.out} {VALIDATE} 2> {log}"
+        "{PY} -m pipeline.taga.run.cycle --out {params.out} {VALIDATE} 2> {log}"

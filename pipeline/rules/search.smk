@@ -1,13 +1,13 @@
 # The searches after each sweep's coarse grid, the long confirmations of its edges, and the
-# push-phase map (pipeline/taga/search.py, pushmap.py). A search job runs the points of
+# push-phase map (pipeline/taga/sweeps/search.py, pushmap.py). A search job runs the points of
 # one task (a bisection of an edge, or an extension past a stable end of the scan) one after the
 # other, each its own cached run; the sweep's final step reads their results
 # (sweeps/KIND/NAME.search.J.json, one per task of the coarse checkpoint). The edges of the range
 # containing the reference are then confirmed by `stable.confirm`-second runs on either side
 # (sweeps/KIND/NAME.edge.lo|hi.json, merged into NAME.confirm.json).
 
-SEARCH_CODE = stamps.code_hash(stamps.code_files("pipeline/taga/search.py", "pipeline/taga/pushmap.py",
-                                                 "pipeline/taga/sweep_step.py"))
+SEARCH_CODE = stamps.code_hash(stamps.code_files("pipeline/taga/sweeps/search.py", "pipeline/taga/sweeps/pushmap.py",
+                                                 "pipeline/taga/sweeps/sweep_step.py"))
 
 
 rule sweep_search:
@@ -30,7 +30,7 @@ rule sweep_search:
         mem_mb=300,
         runtime=60,
     shell:
-        "{PY} -m pipeline.taga.search task --kind {wildcards.kind} --name {wildcards.name} --task {wildcards.task} "
+        "{PY} -m pipeline.taga.sweeps.search task --kind {wildcards.kind} --name {wildcards.name} --task {wildcards.task} "
         "--out {output} --results {RES} {VALIDATE} 2> {log}"
 
 
@@ -52,7 +52,7 @@ rule sweep_confirm:
         mem_mb=300,
         runtime=60,
     shell:
-        "{PY} -m pipeline.taga.search confirm --kind {wildcards.kind} --name {wildcards.name} --side {wildcards.side} "
+        "{PY} -m pipeline.taga.sweeps.search confirm --kind {wildcards.kind} --name {wildcards.name} --side {wildcards.side} "
         "--out {output} --results {RES} {VALIDATE} 2> {log}"
 
 
@@ -64,7 +64,7 @@ rule sweep_confirmed:
     wildcard_constraints:
         kind="[^./]+",
     params: code=SEARCH_CODE,
-    shell: "{PY} -m pipeline.taga.search merge --out {output} {input.lo} {input.hi}"
+    shell: "{PY} -m pipeline.taga.sweeps.search merge --out {output} {input.lo} {input.hi}"
 
 
 # The push-phase map: the phases from the unpushed walk, the grid of pushes, the bisections of
@@ -75,7 +75,7 @@ checkpoint pushmap_phases:
     params:
         base=lambda w: f"{RES}/{pushmap.base_run(CFG)}/summary.json",
         code=SEARCH_CODE,
-    shell: "{PY} -m pipeline.taga.pushmap phases --base {params.base} --out {output} {VALIDATE}"
+    shell: "{PY} -m pipeline.taga.sweeps.pushmap phases --base {params.base} --out {output} {VALIDATE}"
 
 
 checkpoint pushmap_coarse:
@@ -86,7 +86,7 @@ checkpoint pushmap_coarse:
     params:
         summaries=_reads("coarse.pushmap.{name}"),
         code=SEARCH_CODE,
-    shell: "{PY} -m pipeline.taga.pushmap coarse --phases {input.phases} --out {output} {VALIDATE} {params.summaries}"
+    shell: "{PY} -m pipeline.taga.sweeps.pushmap coarse --phases {input.phases} --out {output} {VALIDATE} {params.summaries}"
 
 
 rule pushmap_range:
@@ -96,7 +96,7 @@ rule pushmap_range:
         searches=lambda w: batch.search_outputs(CFG, "pushmap", w.name, _read),
     output: f"{RES}/sweeps/pushmap/{{name}}.json"
     params: code=SEARCH_CODE,
-    shell: "{PY} -m pipeline.taga.pushmap final --phases {input.phases} --coarse {input.coarse} --out {output} {VALIDATE} {input.searches}"
+    shell: "{PY} -m pipeline.taga.sweeps.pushmap final --phases {input.phases} --coarse {input.coarse} --out {output} {VALIDATE} {input.searches}"
 
 
 # The Floquet multipliers of the steady gait at each perturbation of config `floquet` (taga

@@ -1,10 +1,10 @@
 # Sweeps: a coarse grid (a checkpoint), then the search between coarse neighbours of different
 # stability (rules/search.smk); the stable intervals of each sweep in sweeps/<kind>/<name>.json. Each
-# step waits for the batches that run its runs (pipeline/taga/batch.py) and reads their summaries.
+# step waits for the batches that run its runs (pipeline/taga/sweeps/batch.py) and reads their summaries.
 
-# Each sweep step is keyed on its code (pipeline/taga/sweep_step.py and what it imports) by a
+# Each sweep step is keyed on its code (pipeline/taga/sweeps/sweep_step.py and what it imports) by a
 # param: a change to it redoes the steps (not their runs, which are keyed on their parameters).
-SWEEP_CODE = stamps.code_hash(stamps.code_files("pipeline/taga/sweep_step.py"))
+SWEEP_CODE = stamps.code_hash(stamps.code_files("pipeline/taga/sweeps/sweep_step.py"))
 SWEEP_KIND = "|".join(pconfig.SWEEP_KINDS)  # the {kind} of the rule pair below
 
 
@@ -27,7 +27,7 @@ checkpoint sweep_coarse:
         fine=_step("fine"),
         summaries=_reads("coarse.{kind}.{name}"),
         code=SWEEP_CODE,
-    shell: "{PY} -m pipeline.taga.sweep_step coarse --axis {params.axis} --fine {params.fine} --out {output} {VALIDATE} {params.summaries}"
+    shell: "{PY} -m pipeline.taga.sweeps.sweep_step coarse --axis {params.axis} --fine {params.fine} --out {output} {VALIDATE} {params.summaries}"
 
 
 checkpoint sweep_range:
@@ -40,7 +40,7 @@ checkpoint sweep_range:
         reference=_step("reference"),
         summaries=_reads("coarse.{kind}.{name}", "fine.{kind}.{name}"),
         code=SWEEP_CODE,
-    shell: "{PY} -m pipeline.taga.sweep_step final --axis {params.axis} --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
+    shell: "{PY} -m pipeline.taga.sweeps.sweep_step final --axis {params.axis} --reference {params.reference} --out {output} {VALIDATE} {params.summaries}"
 
 
 # The diagonal CVODE sweep's verdicts at its edges, again with the dense solver.
@@ -52,4 +52,4 @@ rule robustness_cvode_dense:
     params:
         summaries=_reads("dense.robustness-cvode.{name}"),
         code=SWEEP_CODE,
-    shell: "{PY} -m pipeline.taga.sweep_step solvers --axis factor --final {input.final} --out {output} {VALIDATE} {params.summaries}"
+    shell: "{PY} -m pipeline.taga.sweeps.sweep_step solvers --axis factor --final {input.final} --out {output} {VALIDATE} {params.summaries}"

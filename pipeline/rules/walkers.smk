@@ -1,4 +1,4 @@
-# The shipped walkers' function checks and gait cards (pipeline/taga/functions.py --gait), for
+# The shipped walkers' function checks and gait cards (pipeline/taga/analysis/functions.py --gait), for
 # the report's first page: <results>/walkers/<name>/functions.json, the baseline run and its card
 # in <results>/walkers/<name>/baseline/. Reruns when the walker's files (it and what it extends),
 # the simulator, the checks' code or the config's functions timing change.
@@ -16,5 +16,5 @@ rule walker_functions:
     resources:
         mem_mb=600,
     shell:
-        "{PY} -m pipeline.taga.functions {input.model} --at {CFG[functions][at]} --after {CFG[functions][after]} "
+        "{PY} -m pipeline.taga.analysis.functions {input.model} --at {CFG[functions][at]} --after {CFG[functions][after]} "
         "--out {params.out} --jobs 1 --gait --taga {TAGA} > {log} 2>&1"

@@ -1,7 +1,7 @@
 # The pipeline's config (pipeline/config/config.yaml, with config-quick.yaml's top-level keys on top
 # for QUICK=1), as JSON Schema (draft 2020-12, written in YAML). The Snakefile checks it with
 # snakemake.utils.validate, every other Python loader with the jsonschema library
-# (pipeline/taga/schemas.py, through pconfig.load and pconfig.check): the same file, the same
+# (pipeline/taga/client/schemas.py, through pconfig.load and pconfig.check): the same file, the same
 # messages (the key's path, what it is, the value found). What a schema cannot say stays in
 # pconfig.check: a scenario, model or walker file exists, a grid's hi > lo, a grid contains its
 # reference, a limit lies around its grid, fine <= step, a group named elsewhere is one of
@@ -97,7 +97,7 @@ properties:
     type: object
     additionalProperties: false
     required: [walkers, at, duration, ramp, amplitudes, ratios, onsets, last, tol, spread, phase_tol]
-    description: "Part II's entrainment (pipeline/taga/entrain.py, rule entrain): the rhythmic input ramped on at `at` from each walker's cycle, over amplitudes x periods (ratios of its stride)"
+    description: "Part II's entrainment (pipeline/taga/sweeps/entrain.py, rule entrain): the rhythmic input ramped on at `at` from each walker's cycle, over amplitudes x periods (ratios of its stride)"
     properties:
       walkers:
         type: array
@@ -275,7 +275,7 @@ properties:
       verdict: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "N, > 0 and <= 100000 (a push judged at every phase)"}
   atlas:
     type: object
-    description: "the adaptability atlas (pipeline/taga/atlas.py, pipeline/rules/atlas.smk)"
+    description: "the adaptability atlas (pipeline/taga/sweeps/atlas.py, pipeline/rules/atlas.smk)"
     additionalProperties: false
     required: [enabled, walkers, parts, jobs, settings]
     properties:
@@ -295,7 +295,7 @@ properties:
           - {maximum: 64, description: "simulator processes at once per atlas, at most 64"}
       settings:
         type: object
-        description: "values of pipeline/taga/atlas.py Settings on top of its defaults (the module refuses unknown keys)"
+        description: "values of pipeline/taga/sweeps/atlas.py Settings on top of its defaults (the module refuses unknown keys)"
         propertyNames: {pattern: "^[a-z_0-9]+$"}
         additionalProperties: {type: [number, array]}
   floquet:

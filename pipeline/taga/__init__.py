@@ -1,14 +1,20 @@
 """Python side of the Taga reproduction: running the simulator, calibration, pipeline steps.
 
-Three layers, each importing only those below it (pyproject.toml's import-linter contracts,
-checked by `make lint`; report/ sits on top of all three):
+Subpackages by role, in layers that import only those below them (pyproject.toml's
+import-linter contracts, checked by `make lint`; report/ sits on top of all of them):
 
-- the simulator's client: runner (every call of build/taga), trace (a run's files), atomic
-  (writes a reader never sees half of), naming (run folders), yamltext (YAML both sides read), safejson (the bounded reader of the
-  cache's JSON files);
-- the analysis of runs: gait (the gait card), objective and gaitobjective (the calibration's
-  objectives), sweep (stable intervals), sourcekinds (where each value comes from);
-- the pipeline and the calibration: pconfig (the config and its plan), stamps and validate (the
-  cache), cycle (the converged walk chapter 4 starts from), batch and run_one (the runs), search, sweep_step, pushmap, atlas, joints, regress, reportplan,
-  provenance, calibrate, functions, scan1991, samerun.
+- sweeps/ (the pipeline's steps and searches: batch and sweep_step, search, pushmap, atlas,
+  entrain, scan1991), calibration/ (calibrate, CMA-ES; objective and gaitobjective, its
+  objectives), and beside them reportplan (what the report's jobs wait for), regress and
+  progress;
+- run/: a run and its cache: run_one, validate (is a summary valid for its rule), stamps (the
+  runs' and the code's hashes), provenance, cycle (the converged walk chapter 4 starts from),
+  samerun (two builds, the same results);
+- pconfig (the pipeline's config and its plan) and joints (the thesis's joints' runs);
+- analysis/: gait (the gait card), gaitinput (what it needs of a run's files), functions (the
+  function checks), sweep (stable intervals), sourcekinds (where each value comes from);
+- client/: the simulator's client: runner (every call of build/taga), trace (a run's files),
+  locate (where the project's files are), atomic (writes a reader never sees half of), naming
+  (run folders), yamltext (YAML both sides read), safejson (the bounded reader of the cache's
+  JSON files), schemas (the config's and summary.json's contracts).
 """

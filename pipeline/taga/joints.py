@@ -18,8 +18,8 @@ from __future__ import annotations
 
 from typing import Callable
 
-from . import naming
-from .sweep import grid, grid_problem
+from .analysis.sweep import grid, grid_problem
+from .client import naming
 
 KIND = "robustness-joints"
 

@@ -11,9 +11,11 @@ from typing import Any, Callable
 
 import yaml
 
-from . import joints, naming, safejson, schemas, sweep, yamltext
-from .runner import ROOT
-from .sweep import grid
+from . import joints
+from .analysis import sweep
+from .analysis.sweep import grid
+from .client import naming, safejson, schemas, yamltext
+from .client.runner import ROOT
 
 CONFIG = "pipeline/config/config.yaml"
 QUICK = "pipeline/config/config-quick.yaml"
@@ -302,7 +304,7 @@ def sweeps(c: dict) -> list[tuple[str, str]]:
     return out
 
 
-# The steps of pipeline/taga/batch.py whose runs the plan knows before any checkpoint (besides
+# The steps of pipeline/taga/sweeps/batch.py whose runs the plan knows before any checkpoint (besides
 # each sweep's coarse.KIND.NAME), and whether a config has runs for each.
 STATIC_STEPS: dict[str, Callable[[dict], bool]] = {
     "single": lambda c: bool(c["single"]), "traced": lambda c: True, "timestep": lambda c: True,
@@ -378,7 +380,7 @@ SWEEP_KINDS = ("robustness", "slopes", "gravity", "robustness-cvode", joints.KIN
 
 
 def sweep_step_args(c: dict, kind: str, name: str) -> dict[str, Any]:
-    """What the sweep steps of a kind are given (pipeline/taga/sweep_step.py): the axis its runs
+    """What the sweep steps of a kind are given (pipeline/taga/sweeps/sweep_step.py): the axis its runs
     vary (`factor` for the robustness kinds, `value` for slopes and gravity), its fine step (a
     slope's in the radians of its runs, the others the config's own) and the reference its
     range contains."""
@@ -536,7 +538,7 @@ def atlas_state(c: dict, name: str) -> list[str]:
 
 
 def atlas_args(c: dict, name: str) -> str:
-    """The atlas's command-line options (pipeline/taga/atlas.py) but --model and --out."""
+    """The atlas's command-line options (pipeline/taga/sweeps/atlas.py) but --model and --out."""
     at = c["atlas"]
     settings = dict(at["settings"])
     if cycle_at(c) is not None:
@@ -564,7 +566,7 @@ def extends_chain(model: str) -> list[str]:
 
 def gait_run(c: dict) -> str | None:
     """The run whose gait card the report shows (config `gait`: a scenario, its duration and a
-    trace fine enough for pipeline/taga/gait.py), None when the config has none."""
+    trace fine enough for pipeline/taga/analysis/gait.py), None when the config has none."""
     g = c.get("gait")
     return run(g["scenario"], duration=g["duration"], trace=g["trace_every"]) if g else None
 
@@ -601,7 +603,7 @@ def cycle_at(c: dict) -> float | None:
 
 
 def cycle_files(c: dict) -> tuple[str, str]:
-    """The cycle state and its description (rule cycle, pipeline/taga/cycle.py)."""
+    """The cycle state and its description (rule cycle, pipeline/taga/run/cycle.py)."""
     return f"{c['results']}/cycle/cycle.state", f"{c['results']}/cycle/cycle.json"
 
 
@@ -616,7 +618,7 @@ def from_cycle(c: dict, scenario: str) -> bool:
     return cycle_at(c) is not None and bool(scenario_info(scenario)["schedule"]) and not loads_cycle(c, scenario)
 
 
-CYCLE_MEASURE_S = 10.0  # s past cycle.at the cycle's traced walk goes on (its per-state means, pipeline/taga/cycle.py)
+CYCLE_MEASURE_S = 10.0  # s past cycle.at the cycle's traced walk goes on (its per-state means, pipeline/taga/run/cycle.py)
 
 
 def cycle_sets(c: dict) -> list[tuple[str, Any]]:
@@ -652,7 +654,7 @@ def prefix_state(c: dict, scenario: str, key: str) -> list[str]:
 
 
 def confirmed_scenarios(c: dict) -> set[str]:
-    """The scenarios of the sweeps whose edges are confirmed by long runs (pipeline/taga/search.py):
+    """The scenarios of the sweeps whose edges are confirmed by long runs (pipeline/taga/sweeps/search.py):
     the robustness groups (also with the thesis's joints), the slopes and the gravity sweeps."""
     return ({c["robustness"]["groups"][g] for g in c["robustness"]["groups"]}
             | {sw["scenario"] for k in ("slopes", "gravity") for sw in c[k]["sweeps"].values()})

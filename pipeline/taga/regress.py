@@ -20,7 +20,7 @@ and those older (reused).
 `compare` prints measure, baseline, now and verdict, and exits 1 when any measure drifted past
 its tolerance (2 when the baseline cannot be read). --update rewrites the baseline's values
 from the measures (keeping the tolerances) after a deliberate change. `collect` checks the
-steady summary first (pipeline/taga/validate.py) and stops with exit 2 naming an invalid
+steady summary first (pipeline/taga/run/validate.py) and stops with exit 2 naming an invalid
 summary or sweep file.
 """
 from __future__ import annotations
@@ -32,7 +32,8 @@ from pathlib import Path
 
 import yaml
 
-from . import atomic, safejson, validate
+from .client import atomic, safejson
+from .run import validate
 
 STEADY = ["mean_speed", "stride_period", "step_length", "phi_amplitude", "dphi_mean", "cycles"]
 DEFAULT_TOL = {"range": 0.005, "mean_speed": 0.01, "stride_period": 0.01, "step_length": 0.01,
@@ -103,7 +104,7 @@ def made_since(runs: Path, since: float) -> tuple[int, int]:
 
 
 def confirmed_range(conf: dict, horizon_range: list | None) -> list | None:
-    """The range the long confirmations leave (pipeline/taga/search.py): each end is the edge's
+    """The range the long confirmations leave (pipeline/taga/sweeps/search.py): each end is the edge's
     confirmed value, or the horizon range's own end where there was nothing beyond it to confirm."""
     if not horizon_range:
         return None

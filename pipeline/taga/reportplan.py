@@ -7,8 +7,10 @@ PDF. The parts are under <results>/report-parts/ (NAME.json, figures in NAME/fig
 """
 from __future__ import annotations
 
-from . import batch, joints, pconfig, stamps
-from .runner import ROOT
+from . import joints, pconfig
+from .client.runner import ROOT
+from .run import stamps
+from .sweeps import batch
 
 
 def sweep_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gravity", "robustness-cvode",
@@ -19,7 +21,7 @@ def sweep_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gr
     if "robustness-cvode" in kinds:
         out += [f"{res}/sweeps/robustness-cvode/{g}.json" for g in cvode]
         out += [f"{res}/sweeps/robustness-cvode/{g}.dense.json" for g in cvode]
-    if joints.KIND in kinds:  # each range confirmed at its edges as ours are (pipeline/taga/search.py)
+    if joints.KIND in kinds:  # each range confirmed at its edges as ours are (pipeline/taga/sweeps/search.py)
         out += [f"{res}/sweeps/{joints.KIND}/{g}{x}.json" for g in joints.groups(cfg) for x in ("", ".confirm")]
     return out
 
@@ -49,7 +51,7 @@ def walker_files(cfg: dict) -> list[str]:
     return [f"{cfg['results']}/walkers/{n}/functions.json" for n in pconfig.walkers(cfg)]
 
 
-FUNCTIONS_CODE = ("pipeline/taga/functions.py", "pipeline/taga/gait.py", "params/sources/gait-checks.yaml")
+FUNCTIONS_CODE = ("pipeline/taga/analysis/functions.py", "pipeline/taga/analysis/gait.py", "params/sources/gait-checks.yaml")
 
 
 def functions_stamp(cfg: dict) -> str:
@@ -58,7 +60,7 @@ def functions_stamp(cfg: dict) -> str:
 
 
 def confirm_files(cfg: dict, kinds: tuple[str, ...] = ("robustness", "slopes", "gravity")) -> list[str]:
-    """The 60 s confirmations of every range's edges (pipeline/taga/search.py)."""
+    """The 60 s confirmations of every range's edges (pipeline/taga/sweeps/search.py)."""
     return plain_sweep_files(cfg, kinds, ".confirm")
 
 
@@ -86,7 +88,7 @@ def gait_files(cfg: dict) -> list[str]:
     return [f"{cfg['results']}/{run}/gait.json", f"{cfg['results']}/{run}/gait.png"] if run else []
 
 
-GAIT_CODE = ("pipeline/taga/gait.py", "params/sources/gait-checks.yaml")
+GAIT_CODE = ("pipeline/taga/analysis/gait.py", "params/sources/gait-checks.yaml")
 
 
 def gait_stamp() -> str:

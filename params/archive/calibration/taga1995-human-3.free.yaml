@@ -1,4 +1,4 @@
-# The third human-gait search (`make calibrate CALIBRATION=` this file, pipeline/taga/calibrate.py): the free values of
+# The third human-gait search (`make calibrate CALIBRATION=` this file, pipeline/taga/calibration/calibrate.py): the free values of
 # taga1995-human.free.yaml, started at taga1995-human-2.yaml's, on the structure of
 # params/archive/models/taga1995-human-3-base.yaml, which gives each knee muscle a term per phase of its
 # leg (gated by the global states) beside human-2's fixed gain (ke_*: knee extensor, kf_*: knee flexor, kh_*: the knee flexor driven by the

@@ -1,12 +1,12 @@
 # The sixth human-gait search (`make calibrate CALIBRATION=` this file,
-# pipeline/taga/calibrate.py) on params/archive/models/taga1995-human-4-base.yaml: Taga 1991's
+# pipeline/taga/calibration/calibrate.py) on params/archive/models/taga1995-human-4-base.yaml: Taga 1991's
 # oscillators and muscles on the 8-segment body with the impedance controller phased by the
 # global states (stance, pre-swing, early and late swing of each leg), the two-joint muscles
 # with one gain per phase. Left and right share every value. Paths with list indices refer to
 # the rows of taga1995-human-4-base.yaml (impedance) and taga1995-uncalibrated.yaml (feedback).
 #
 # The start (taga1995-human-4-base.yaml) already walks (a survival search, params/HISTORY.md,
-# Search 6); stage `human` scores the gait card (pipeline/taga/gaitobjective.py: every check of
+# Search 6); stage `human` scores the gait card (pipeline/taga/calibration/gaitobjective.py: every check of
 # sources/gait-checks.yaml, the tracking term on NORMS.md's key points, survival first); stage
 # `robust` adds what the walker must keep (the filter off, dt 0.10 and 0.16 ms,
 # u0 +-10 % with a speed that follows it, the backward push at three phases, the added weight)

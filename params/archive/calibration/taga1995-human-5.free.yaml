@@ -1,5 +1,5 @@
 # The seventh human-gait search (to mend the last two failures of the shipped walker,
-# params/HISTORY.md "Search 7"; `.venv/bin/python -m pipeline.taga.calibrate` this file) on
+# params/HISTORY.md "Search 7"; `.venv/bin/python -m pipeline.taga.calibration.calibrate` this file) on
 # params/archive/models/taga1995-human-5-base.yaml: generation 100 of taga1995-human-4.free.yaml (the
 # walker shipped on 2026-12-15) with the stance hip holding the pelvis at an anterior tilt. The
 # free values are search 6's 53 (the same bounds; left and right share each) plus that tilt.

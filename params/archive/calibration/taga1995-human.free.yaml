@@ -1,8 +1,8 @@
 # The human-gait search (`make calibrate CALIBRATION=` this file; searches 1-4
-# ran in pipeline/taga/gaitsearch.py, since folded into pipeline/taga/calibrate.py as stages of
+# ran in pipeline/taga/gaitsearch.py, since folded into pipeline/taga/calibration/calibrate.py as stages of
 # objective `kind: gait`): CMA-ES over the free coefficients of the 1995 walker on the structure of
 # params/archive/models/taga1995-human-base.yaml, scored by the gait card's checks
-# (pipeline/taga/gaitobjective.py: survival first, then every check of
+# (pipeline/taga/calibration/gaitobjective.py: survival first, then every check of
 # params/sources/gait-checks.yaml as its distance outside the band over a scale, the number of
 # failed checks, |speed - 1.2 m/s|, the mechanical cost of transport and the passive-limit
 # torque share). The search starts at the then shipped values (taga1995-first.yaml), with the shipped

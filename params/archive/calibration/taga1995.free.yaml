@@ -7,7 +7,7 @@
 # Paths with list indices (feedback.18.gain, impedance.1.k) refer to the rows of
 # params/archive/models/taga1995-uncalibrated.yaml in the order they are written there.
 #
-# The objective (pipeline/taga/objective.py, pipeline/README.md "Calibration") is the mean over the
+# The objective (pipeline/taga/calibration/objective.py, pipeline/README.md "Calibration") is the mean over the
 # conditions of the weighted terms; a fall dominates every other term.
 
 source: "choice: the first calibration's set-up"

@@ -1,5 +1,5 @@
 # Best candidate of the human-gait search (params/archive/calibration/taga1995-human.free.yaml, seed 1, stage short, generation 14 (search 4, restarted from search 3 generation 73),
-# objective 23.8343: pipeline/taga/gaitobjective.py). Every value below is calibrated.
+# objective 23.8343: pipeline/taga/calibration/gaitobjective.py). Every value below is calibrated.
 extends: taga1995-human-base.yaml
 set:
   source: "calibrated: params/archive/calibration/taga1995-human.free.yaml, seed 1, stage short, generation 14 (search 4, restarted from search 3 generation 73)"

@@ -14,7 +14,7 @@
 # top, the lumbar joint, is ahead of the hips), is a choice from single probes (20 s runs: 1.65
 # gives a hip passive share of 0.12, 1.70 0.03, 1.75 0); the search moves it. The trunk (HAT) is
 # still held upright by the abdomen's row, so the abdomen joint takes the tilt.
-# Search it: .venv/bin/python -m pipeline.taga.calibrate params/archive/calibration/taga1995-human-5.free.yaml
+# Search it: .venv/bin/python -m pipeline.taga.calibration.calibrate params/archive/calibration/taga1995-human-5.free.yaml
 extends: taga1995-human-4-base.yaml
 set:
   source: "calibrated: params/archive/calibration/taga1995-human-4.free.yaml, seed 1, generation 100"

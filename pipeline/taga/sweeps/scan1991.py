@@ -4,7 +4,7 @@ The 1991 model is to walk 20 s at u0 = 5.5 with the ankle gains p_af = 10,
 p_ae = 124; where our engine needs other values they are found by this scan. Each grid point
 is one 20 s run of params/models/taga1991.yaml with u0 and both sides' ankle gains set.
 
-    .venv/bin/python -m pipeline.taga.scan1991 --out results/scan1991.csv
+    .venv/bin/python -m pipeline.taga.sweeps.scan1991 --out results/scan1991.csv
 """
 from __future__ import annotations
 
@@ -16,9 +16,9 @@ import time
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from . import atomic
-from .runner import ROOT, run
-from .sweep import grid
+from ..analysis.sweep import grid
+from ..client import atomic
+from ..client.runner import ROOT, run
 
 MODEL = ROOT / "params" / "models" / "taga1991.yaml"
 FIELDS = ["u0", "p_af", "p_ae", "outcome", "simulated_time", "distance", "mean_speed",

@@ -2,11 +2,11 @@
 claims, measured from its converged cycle, and what moves it.
 
 From the walker's cycle state (the steady walk to `cycle.at` s, saved; its gait must have
-converged by then, as pipeline/taga/cycle.py requires) every measure is a bisection on one
+converged by then, as pipeline/taga/run/cycle.py requires) every measure is a bisection on one
 scheduled change added after the state's time (c/README.md, "State snapshots", "Schedule"):
 
 - push: the smallest fatal push per phase (16 phases of the first stride after the state, from
-  its first right heel strike, as pipeline/taga/pushmap.py) and direction, 0.1 s at the HAT's
+  its first right heel strike, as pipeline/taga/sweeps/pushmap.py) and direction, 0.1 s at the HAT's
   centre of mass; a coarse grid of `push_coarse` N up to `push_max`, the edge bisected to
   `push_fine` N, and a few forces above the edge run too: a line is `monotone` when every force
   below its smallest fatal one is survived and every one above is not;
@@ -60,7 +60,7 @@ A `measures` block: {push{"forward-00": smallest fatal N or null, ...}, push_mea
 slope_up_deg, slope_down_deg}; an `effect` block: the same keys, the change against the baseline
 (a push edge past push_max counts as push_max).
 
-    python -m pipeline.taga.atlas --model M --out DIR [--quick] [--state F] [--parts atlas,causes,sensitivity] [--jobs 2]
+    python -m pipeline.taga.sweeps.atlas --model M --out DIR [--quick] [--state F] [--parts atlas,causes,sensitivity] [--jobs 2]
 """
 from __future__ import annotations
 
@@ -79,8 +79,9 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
-from . import atomic, pconfig, safejson, yamltext
-from .runner import TagaError, resolve, run, version
+from .. import pconfig
+from ..client import atomic, safejson, yamltext
+from ..client.runner import TagaError, resolve, run, version
 
 SCHEMA = "taga-atlas/1"
 SURVIVAL_RULE = ("survived = summary.json `stable` is true: the project's stable rule `horizon` (c/README.md "

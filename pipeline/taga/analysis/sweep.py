@@ -7,7 +7,7 @@ import math
 from pathlib import Path
 from typing import Any, Iterable, Sequence, TypeVar
 
-from . import safejson
+from ..client import safejson
 
 
 def grid(lo: float, hi: float, step: float) -> list[float]:

@@ -10,7 +10,7 @@ Snakemake schedules tens of jobs instead of one per run; its output is a manifes
 `<results>/batches/STEP.J.json`, that lists its runs. Every run is still its own `taga`
 process with its own timeout, into its own folder `runs/<scenario>/<key>/` with its own
 run.log, and a failed or killed simulation is recorded in its summary.json as before
-(pipeline/taga/run_one.py, called here in one Python process for the whole batch).
+(pipeline/taga/run/run_one.py, called here in one Python process for the whole batch).
 
 The cache stays by content and per run: the rule's params are every run's parameter hash and
 arguments (stamps.content, stamps.args), so a changed parameter reruns its batch, and the
@@ -21,7 +21,7 @@ order above (a traced run that is also a point of a coarse grid belongs to the g
 step known later leaves out the runs an earlier step owns; its consumers then wait for those
 batches too.
 
-    python -m pipeline.taga.batch --batch STEP.J --out MANIFEST [--results DIR] [--quick 0|1] [--model M]
+    python -m pipeline.taga.sweeps.batch --batch STEP.J --out MANIFEST [--results DIR] [--quick 0|1] [--model M]
 
 Step names: `coarse.KIND.NAME`, `fine.KIND.NAME`, `dense.robustness-cvode.NAME` (KIND one of
 robustness, slopes, gravity, robustness-cvode, robustness-joints), `single`, `traced`, `timestep`,
@@ -29,7 +29,7 @@ robustness, slopes, gravity, robustness-cvode, robustness-joints), `single`, `tr
 `pushbase` (the unpushed walk of the push-phase map), `coarse.pushmap.map` (its grid, known once
 the phases are), `edge.KIND.NAME` (a slope or gravity sweep's last surviving run and first
 failure again with a trace, known once its range is: config `illustrate`). `fine.KIND.NAME` names no batch: a sweep's search after its coarse grid runs in
-search jobs (pipeline/taga/search.py, rule sweep_search), one per bisection or extension, whose
+search jobs (pipeline/taga/sweeps/search.py, rule sweep_search), one per bisection or extension, whose
 results list the runs they made.
 """
 from __future__ import annotations
@@ -45,11 +45,14 @@ import sys
 from pathlib import Path
 from typing import Callable, Iterable, Iterator
 
-from . import atomic, joints, pconfig, pushmap, run_one, safejson, stamps, validate
-from .runner import ROOT
+from .. import joints, pconfig
+from ..client import atomic, safejson
+from ..client.runner import ROOT
+from ..run import run_one, stamps, validate
+from . import pushmap
 
 # (kind, name, stage) -> the JSON of a sweep's checkpoint: stage "coarse" is
-# sweeps/KIND/NAME.coarse.json (what to search: pipeline/taga/search.py), "range" is
+# sweeps/KIND/NAME.coarse.json (what to search: pipeline/taga/sweeps/search.py), "range" is
 # sweeps/KIND/NAME.json, "phases" sweeps/pushmap/NAME.phases.json (the push-phase map's times).
 Reader = Callable[[str, str, str], dict]
 
@@ -76,7 +79,7 @@ def coarse_runs(cfg: dict, kind: str, name: str) -> list[str]:
 
 def search_outputs(cfg: dict, kind: str, name: str, read: Reader) -> list[str]:
     """The search jobs' results of a sweep (step `fine.KIND.NAME`): one per task of its coarse
-    checkpoint (a bisection or an extension, pipeline/taga/search.py), each listing its runs."""
+    checkpoint (a bisection or an extension, pipeline/taga/sweeps/search.py), each listing its runs."""
     return [f"{cfg['results']}/sweeps/{kind}/{name}.search.{j}.json" for j in range(len(read(kind, name, "coarse")["tasks"]))]
 
 

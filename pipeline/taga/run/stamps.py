@@ -9,8 +9,9 @@ import shlex
 from pathlib import Path
 from typing import Iterable
 
-from . import pconfig, schemas
-from .runner import ROOT, TagaError, hash_each, set_args, taga_bin
+from .. import pconfig
+from ..client import schemas
+from ..client.runner import ROOT, TagaError, hash_each, set_args, taga_bin
 
 # (binary, model, scenario, sets) -> "HASH VERSION", or the error of a run taga refused
 _HASHES: dict[tuple, str | pconfig.ConfigError] = {}
@@ -138,8 +139,19 @@ def _statements(body: list) -> Iterable[ast.stmt]:
                 yield from _statements(value)
 
 
+def _package(rel: str, level: int) -> str:
+    """The package a relative import of `level` dots names, from the module at `rel` under
+    pipeline/taga/ (`from .. import x` in pipeline/taga/run/stamps.py: pipeline.taga); ""
+    elsewhere (their relative imports are not followed)."""
+    parts = rel.split("/")[:-1]
+    if not rel.startswith("pipeline/taga/") or level > len(parts) - 1:
+        return ""
+    return ".".join(parts[:len(parts) - level + 1]) + "."
+
+
 def _imports(f: Path, rel: str) -> list[str]:
-    """The dotted names f imports (`import a.b`, `from . import x` as pipeline.taga.x beside it)."""
+    """The dotted names f imports (`import a.b`, `from . import x` as pipeline.taga.x beside it,
+    `from ..client import y` as pipeline.taga.client.y)."""
     text = f.read_bytes()
     key = (str(f), hashlib.sha256(text).hexdigest())
     if key not in _IMPORTS:
@@ -148,7 +160,7 @@ def _imports(f: Path, rel: str) -> list[str]:
             if isinstance(node, ast.Import):
                 names += [a.name for a in node.names]
             elif isinstance(node, ast.ImportFrom):
-                base = (("pipeline.taga." if f.parent.name == "taga" else "") if node.level else "") + (node.module or "")
+                base = (_package(rel, node.level) if node.level else "") + (node.module or "")
                 base = base.rstrip(".")
                 names += [f"{base}.{a.name}" if base else a.name for a in node.names] + ([base] if base else [])
         _IMPORTS[key] = names
@@ -157,7 +169,7 @@ def _imports(f: Path, rel: str) -> list[str]:
 
 # Data a module reads as part of what it does: the schemas that validate.py and pconfig.py
 # check with. A change to one is a change to the code that reads it.
-DATA = {"pipeline/taga/schemas.py": tuple(str(p.relative_to(ROOT)) for p in (schemas.CONFIG, schemas.SUMMARY))}
+DATA = {"pipeline/taga/client/schemas.py": tuple(str(p.relative_to(ROOT)) for p in (schemas.CONFIG, schemas.SUMMARY))}
 
 
 def code_files(*entries: str) -> list[str]:

@@ -1,10 +1,10 @@
 """A calibration objective built on the gait card: does the candidate walk like a person?
 
-    .venv/bin/python -m pipeline.taga.gaitobjective FILE... [--set PATH=VALUE]... [--duration S]
+    .venv/bin/python -m pipeline.taga.calibration.gaitobjective FILE... [--set PATH=VALUE]... [--duration S]
         [--out DIR] [--last N] [--from T] [--png]
 
 runs one candidate (`taga run`, trace every 1 ms), computes its gait card in-process
-(pipeline/taga/gait.py, the checks of params/sources/gait-checks.yaml) and prints the card's
+(pipeline/taga/analysis/gait.py, the checks of params/sources/gait-checks.yaml) and prints the card's
 checks and the objective's terms. `evaluate()` is what a search calls.
 
 Terms (all >= 0, lower is better):
@@ -25,7 +25,7 @@ Terms (all >= 0, lower is better):
             of the mean curve's distance from the key point's band inside its window, over 10 deg
             (a tracking term on the normalised joint curves, sources/METHODS.md); weight 0 unless set
 Weights: WEIGHTS below, scales: SCALES below; a calibration stage of `kind: gait`
-(pipeline/taga/calibrate.py) overrides either with its `weights:` and `scales:`.
+(pipeline/taga/calibration/calibrate.py) overrides either with its `weights:` and `scales:`.
 """
 from __future__ import annotations
 
@@ -42,9 +42,9 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import yaml
 
-from . import gait
-from .runner import TagaError, resolve, run, taga_bin
-from .trace import read_events, read_params, read_summary, read_trace, survived
+from ..analysis import gait
+from ..client.runner import TagaError, resolve, run, taga_bin
+from ..client.trace import read_events, read_params, read_summary, read_trace, survived
 
 # scales of the open-ended checks (the unit of the value; one scale = one unit of penalty)
 SCALES: dict[str, float] = {
@@ -222,7 +222,7 @@ def brief(card: dict | None, checks: dict) -> str:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m pipeline.taga.gaitobjective", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m pipeline.taga.calibration.gaitobjective", description=__doc__.split("\n\n")[0])
     ap.add_argument("files", nargs="+")
     ap.add_argument("--set", dest="sets", action="append", default=[], metavar="PATH=VALUE")
     ap.add_argument("--duration", type=float, default=20.0)

@@ -1,6 +1,6 @@
 """Function checks: is a walker Taga's model in what it does?
 
-    .venv/bin/python -m pipeline.taga.functions MODEL.yaml [--at 10] [--after 30] [--out DIR] [--jobs 2]
+    .venv/bin/python -m pipeline.taga.analysis.functions MODEL.yaml [--at 10] [--after 30] [--out DIR] [--jobs 2]
 
 From steady walking at --at seconds, each knockout alone, then --after seconds more:
 all neural connection weights x0 (w0 and every w^k), all sensory inputs x0, tau and tau' x0.01,
@@ -22,7 +22,7 @@ Extension is +T at hips, knees and ankles and -T at the trunk (the project's joi
 the thigh, the thigh, the foot and the HAT, clockwise by +T: c/README.md "Conventions").
 
 Writes DIR/functions.json and prints a table; the runs go to DIR/<name>/. With --gait, the gait
-card of the baseline's strides after the knockout time (pipeline/taga/gait.py, DIR/baseline/
+card of the baseline's strides after the knockout time (pipeline/taga/analysis/gait.py, DIR/baseline/
 gait.json and gait.png) when the baseline walks; its counts go into functions.json.
 """
 from __future__ import annotations
@@ -37,9 +37,10 @@ from typing import Any
 
 import numpy as np
 
-from . import atomic, gait as G, yamltext
-from .runner import TagaError, run, taga_bin
-from .trace import Trace, read_trace
+from ..client import atomic, yamltext
+from ..client.runner import TagaError, run, taga_bin
+from ..client.trace import Trace, read_trace
+from . import gait as G
 
 KNOCKOUTS: dict[str, tuple[str, float]] = {
     "weights_x0": ("weights", 0.0),
@@ -56,7 +57,7 @@ class FunctionsError(Exception):
 
 
 def scenario_text(group: str, factor: float, at: float) -> str:
-    return (f'source: "choice: a function check (pipeline/taga/functions.py)"\n'
+    return (f'source: "choice: a function check (pipeline/taga/analysis/functions.py)"\n'
             f"schedule:\n  - {{name: knockout, at: {{time: {yamltext.number(at)}}}, action: scale, group: {group}, "
             f"factor: {yamltext.number(factor)}}}\n")
 

@@ -2,7 +2,7 @@
 
 Taga 1995 Part II: "the step cycle could be entrained by a rhythmic input to the neural
 oscillators". For each walker (config `entrain.walkers`, names of `walkers:`), from its converged
-cycle (the steady scenario to `entrain.at` s, saved there, as pipeline/taga/cycle.py makes it),
+cycle (the steady scenario to `entrain.at` s, saved there, as pipeline/taga/run/cycle.py makes it),
 the rhythmic input of params/inputs/rhythmic-input.yaml (neurons.rhythmic_input: u0 + w_i A
 sin(2 pi t / T + phase) on the hip oscillators, left and right in antiphase) is ramped from 0
 to the amplitude A over `ramp` s from the cycle's time, with its period T set there, and the walk
@@ -21,9 +21,9 @@ walk from one that merely has a stride near T: a walk with no drive drifts 9 |T0
 cycle over the last 10 strikes, so it passes a phase_tol of 0.02 only within 0.44 % of its own
 stride T0, less than the grid's 1 % step (with 0.05 it would pass at 1 %, the grid's neighbours).
 
-    python -m pipeline.taga.entrain --out results/entrain/entrain.json [--quick 0|1] [--jobs N]
-    python -m pipeline.taga.entrain --out F --walker thesis-uncalibrated --amplitudes 0.1 0.2 --ratios 0.95 1 1.05
-    python -m pipeline.taga.entrain --out F --rejudge OLD.json     # the config's tolerances on OLD's numbers
+    python -m pipeline.taga.sweeps.entrain --out results/entrain/entrain.json [--quick 0|1] [--jobs N]
+    python -m pipeline.taga.sweeps.entrain --out F --walker thesis-uncalibrated --amplitudes 0.1 0.2 --ratios 0.95 1 1.05
+    python -m pipeline.taga.sweeps.entrain --out F --rejudge OLD.json     # the config's tolerances on OLD's numbers
 
 entrain.json: {source, input, protocol: {at, duration, ramp, amplitudes, ratios, onsets, last,
 tol, spread, phase_tol}, walkers: {NAME: {model, cycle: {at, state_time, converged_at,
@@ -45,8 +45,9 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 from typing import Any, Sequence
 
-from . import atomic, pconfig, safejson
-from .runner import ROOT, TagaError, run
+from .. import pconfig
+from ..client import atomic, safejson
+from ..client.runner import ROOT, TagaError, run
 
 LAYER = "params/inputs/rhythmic-input.yaml"
 STEADY = str(ROOT / "params/scenarios/steady.yaml")
@@ -150,7 +151,7 @@ def locked_range(rows: Sequence[dict]) -> dict:
 
 
 def schedule(at: float, amplitude: float, ramp: float) -> str:
-    return ("[{name: drive, source: 'choice: the entrainment measure (pipeline/taga/entrain.py)', "
+    return ("[{name: drive, source: 'choice: the entrainment measure (pipeline/taga/sweeps/entrain.py)', "
             f"at: {{time: {at!r}}}, action: set, path: {AMP}, value: {amplitude!r}, ramp: {ramp!r}}}]")
 
 

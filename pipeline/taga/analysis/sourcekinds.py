@@ -1,6 +1,6 @@
 """Where each value of a model comes from: the source of every number the resolved model holds.
 
-    .venv/bin/python -m pipeline.taga.sourcekinds params/models/taga1995-human-card.yaml [--list]
+    .venv/bin/python -m pipeline.taga.analysis.sourcekinds params/models/taga1995-human-card.yaml [--list]
 
 A model file may extend another (`extends:`) and override its values, by a mapping merged key
 by key, a list that replaces the whole list, or a `set:` block of dotted paths (README,
@@ -19,7 +19,7 @@ import sys
 from pathlib import Path
 from typing import Any, Sequence
 
-from . import yamltext
+from ..client import yamltext
 
 KINDS = ("thesis", "Taga 1995", "Taga 1991", "anthropometric", "choice", "calibrated")
 
@@ -141,7 +141,7 @@ def source_kinds(model: Path) -> dict[str, int]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m pipeline.taga.sourcekinds", description=__doc__.split("\n\n")[0])
+    ap = argparse.ArgumentParser(prog="python -m pipeline.taga.analysis.sourcekinds", description=__doc__.split("\n\n")[0])
     ap.add_argument("model", type=Path)
     ap.add_argument("--list", action="store_true", help="every value's path, kind and source text")
     a = ap.parse_args(argv)

@@ -2,7 +2,7 @@
 run is made, so that the report states it from the runs, not from the checkout or the clock
 at the time the report is built (the same results give the same report).
 
-    python -m pipeline.taga.provenance [--binary build/taga]     # prints the record
+    python -m pipeline.taga.run.provenance [--binary build/taga]     # prints the record
 
 The record: the UTC date of the run, the simulator (`taga --version`: version, ODE, SUNDIALS)
 and the compiler that built it (the binary's ELF `.comment` section), Python and the versions
@@ -25,7 +25,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from .runner import ROOT, TagaError, taga_bin, version
+from ..client.runner import ROOT, TagaError, taga_bin, version
 
 FILE = "provenance.json"
 

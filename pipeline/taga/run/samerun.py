@@ -2,9 +2,9 @@
 trace.csv (SHA-256), events.csv and summary.json physics (every field but the timing and
 version ones).
 
-    python -m pipeline.taga.samerun --ref OLD_TAGA --new NEW_TAGA [--duration S] [--set P=V]...
-    python -m pipeline.taga.samerun --new TAGA --record FILE [--duration S]
-    python -m pipeline.taga.samerun --new TAGA --against FILE
+    python -m pipeline.taga.run.samerun --ref OLD_TAGA --new NEW_TAGA [--duration S] [--set P=V]...
+    python -m pipeline.taga.run.samerun --new TAGA --record FILE [--duration S]
+    python -m pipeline.taga.run.samerun --new TAGA --against FILE
 
 A summary is compared field by field over the reference's fields (the recorded ones, or --ref's):
 a field the build under test adds (a new measure) is no movement, a field it lost or changed is.
@@ -33,9 +33,9 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from ..client.runner import ROOT, TagaError, call, version
+from ..client.trace import read_summary
 from .provenance import elf_comment
-from .runner import ROOT, TagaError, call, version
-from .trace import read_summary
 
 NOT_PHYSICS = {"wall_time", "real_time_factor", "step_cost_us", "version", "build", "state_saved", "state_loaded",
                "files"}

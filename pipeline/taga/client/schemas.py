@@ -20,7 +20,7 @@ import yaml
 from jsonschema import Draft202012Validator
 from jsonschema.exceptions import best_match
 
-DIR = Path(__file__).resolve().parent.parent / "schemas"
+DIR = Path(__file__).resolve().parents[2] / "schemas"
 CONFIG = DIR / "config.schema.yaml"
 SUMMARY = DIR / "summary.schema.json"
 

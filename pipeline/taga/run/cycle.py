@@ -11,7 +11,7 @@ converged strides from `converged_at` to the run's end (thesis 4.5's method, sym
 averaged), beside the thesis's constants. The outputs are the state
 and `cycle.json`; the rule's params are the runs' hashes, so a changed model makes both again.
 
-    python -m pipeline.taga.cycle --out DIR [--quick 0|1] [--model M]
+    python -m pipeline.taga.run.cycle --out DIR [--quick 0|1] [--model M]
 """
 from __future__ import annotations
 
@@ -21,9 +21,11 @@ from pathlib import Path
 
 import numpy as np
 
-from . import atomic, pconfig, validate
-from .runner import TagaError, run
-from .trace import RunFileError, read_trace
+from .. import pconfig
+from ..client import atomic
+from ..client.runner import TagaError, run
+from ..client.trace import RunFileError, read_trace
+from . import validate
 
 MEASURE_S = pconfig.CYCLE_MEASURE_S
 

@@ -12,10 +12,10 @@ params_hash, so that the pipeline's cache check (validate.py) accepts it. Every 
 leaves (the simulator's, once checked, or its own record) is sealed: its sha256 is written
 beside it (summary.json.sha256), and the cache trusts no summary whose bytes differ.
 
-    python -m pipeline.taga.run_one --model M --scenario S --key K --axes JSON --out DIR [--trace]
+    python -m pipeline.taga.run.run_one --model M --scenario S --key K --axes JSON --out DIR [--trace]
         [--timeout S] [--load-state FILE]... [--save-state FILE]
 
-The pipeline's batch runner (pipeline/taga/batch.py) calls main() in its own process for each
+The pipeline's batch runner (pipeline/taga/sweeps/batch.py) calls main() in its own process for each
 run of a batch, with the run's messages going to that run's run.log.
 """
 from __future__ import annotations
@@ -26,8 +26,10 @@ import sys
 from pathlib import Path
 from typing import TextIO
 
-from . import atomic, naming, pconfig, provenance, safejson, stamps, validate
-from .runner import TagaError, TagaTimeout, run
+from .. import pconfig
+from ..client import atomic, naming, safejson
+from ..client.runner import TagaError, TagaTimeout, run
+from . import provenance, stamps, validate
 
 
 def resolved_hash(files: list[str], sets: list) -> tuple[str | None, str | None]:

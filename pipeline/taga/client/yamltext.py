@@ -18,7 +18,7 @@ _LOOSE = re.compile(r"^[-+]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)[eE][-+]?[0-9]+$")
 
 # libyaml's parser under PyYAML's safe constructor and resolver: the same values as
 # yaml.safe_load, about 10x faster on a params.resolved.yaml; PyYAML built without libyaml falls
-# back to its own parser. The one loader of what build/taga writes (pipeline/taga/runner.py,
+# back to its own parser. The one loader of what build/taga writes (pipeline/taga/client/runner.py,
 # trace.py) and of the project's own YAML (models, scenarios, the config, the gait checks, the
 # calibration's free files); tests/test_hardening.py reads the raw files with safe_load too.
 LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)

@@ -1,6 +1,6 @@
 """CMA-ES calibration of a walker's free coefficients (`make calibrate`).
 
-    .venv/bin/python -m pipeline.taga.calibrate params/archive/calibration/taga1995.free.yaml
+    .venv/bin/python -m pipeline.taga.calibration.calibrate params/archive/calibration/taga1995.free.yaml
         [--out DIR] [--generations N] [--population N] [--jobs N] [--duration S] [--restart]
         [--until GEN] [--apply MODEL.yaml]
 
@@ -22,9 +22,9 @@ stage (or at global generation GEN with --until) the file's `finish` steps run o
 candidate: a scan of one vector's direction at a fixed magnitude (the thesis's 1118 N start-up
 force, whose direction the thesis does not give), scored by the conditions of the stage reached.
 A stage whose objective is `kind: gait` scores each candidate by its gait card instead
-(pipeline/taga/gaitobjective.py; a fall skips the stage's other conditions).
+(pipeline/taga/calibration/gaitobjective.py; a fall skips the stage's other conditions).
 --apply writes the best of DIR (--out) as the model file that ships. A damaged state stops
-with exit 2 naming the file. Every file is written through pipeline/taga/atomic.py (fsync,
+with exit 2 naming the file. Every file is written through pipeline/taga/client/atomic.py (fsync,
 rename); the logs are fsynced before the state that counts their rows.
 """
 from __future__ import annotations
@@ -48,11 +48,13 @@ import cma
 import numpy as np
 import yaml
 
-from . import atomic, gait, gaitobjective, objective, yamltext
-from .runner import ROOT, TagaError, resolve, run
-from .sourcekinds import overridden_sources
-from .sweep import grid
-from .trace import survived
+from ..analysis import gait
+from ..analysis.sourcekinds import overridden_sources
+from ..analysis.sweep import grid
+from ..client import atomic, yamltext
+from ..client.runner import ROOT, TagaError, resolve, run
+from ..client.trace import survived
+from . import gaitobjective, objective
 
 
 @dataclass
@@ -82,7 +84,7 @@ class Free:
 
 @dataclass
 class GaitSpec:
-    """A stage objective of `kind: gait`: the gait card's checks (pipeline/taga/gaitobjective.py),
+    """A stage objective of `kind: gait`: the gait card's checks (pipeline/taga/calibration/gaitobjective.py),
     with the stage's `weights`, `scales` and `target_speed` over gaitobjective's defaults."""
     weights: dict[str, float]
     scales: dict[str, float]
@@ -112,7 +114,7 @@ class GaitSpec:
 @dataclass
 class Stage:
     """One stage of the search: its run length, conditions, budget and starting step; scored by
-    `targets` (pipeline/taga/objective.py, `kind: walk`, the default) or by the gait card (`gait`)."""
+    `targets` (pipeline/taga/calibration/objective.py, `kind: walk`, the default) or by the gait card (`gait`)."""
     name: str
     duration: float
     generations: int

@@ -10,7 +10,7 @@ from typing import Any
 
 import numpy as np
 
-from .trace import Trace
+from ..client.trace import Trace
 
 LIMIT = 1e12  # the simulator's own bound on every number (c/README.md, "Limits")
 

@@ -1,11 +1,11 @@
 """Sweep steps the pipeline calls: `coarse` (what to search next) and `final` (the stable intervals).
 
-    python -m pipeline.taga.sweep_step coarse --axis factor --fine 0.01 --out X.json [--quick 0|1 --model M] SUMMARY...
-    python -m pipeline.taga.sweep_step final --axis factor --reference 1.0 --out Y.json [--quick 0|1 --model M] SUMMARY...
-    python -m pipeline.taga.sweep_step solvers --axis factor --final Y.json --out Z.json [...] SUMMARY...
+    python -m pipeline.taga.sweeps.sweep_step coarse --axis factor --fine 0.01 --out X.json [--quick 0|1 --model M] SUMMARY...
+    python -m pipeline.taga.sweeps.sweep_step final --axis factor --reference 1.0 --out Y.json [--quick 0|1 --model M] SUMMARY...
+    python -m pipeline.taga.sweeps.sweep_step solvers --axis factor --final Y.json --out Z.json [...] SUMMARY...
 
 The sweep's kind and name are those of its file (--out sweeps/KIND/NAME[.coarse].json). `coarse`
-writes the search's tasks (pipeline/taga/search.py: a bisection of every edge between coarse
+writes the search's tasks (pipeline/taga/sweeps/search.py: a bisection of every edge between coarse
 neighbours, an extension past an end whose last point is stable, toward the declared limit;
 --fine is the config's and only checked); `final` takes the points the search jobs ran
 (sweeps/KIND/NAME.search.J.json, one per task of the coarse file beside it) with the summaries
@@ -16,7 +16,7 @@ declared limit, or not at all).
 `solvers` puts the verdicts of the runs given (the same points with another CVODE linear
 solver) beside those of the sweep in --final, point by point.
 
-Every summary is checked first (pipeline/taga/validate.py, against the config --quick and
+Every summary is checked first (pipeline/taga/run/validate.py, against the config --quick and
 --model name): an invalid one stops the step with exit 2, naming the file.
 """
 from __future__ import annotations
@@ -26,7 +26,10 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from . import atomic, naming, safejson, search, sweep, validate
+from ..analysis import sweep
+from ..client import atomic, naming, safejson
+from ..run import validate
+from . import search
 
 
 def value_of(path: str, axis: str) -> float:

@@ -4,19 +4,19 @@ A run's summary.json is valid when it parses as a JSON object that its schema
 (pipeline/schemas/summary.schema.json) accepts, with the keys and types of its kind (a
 simulator's summary, or the record run_one writes when the simulator failed), and its
 `params_hash` and `version` equal the rule's (`taga resolve --hash` on the run's parameters,
-pipeline/taga/stamps.py). The sweep steps, the regression and the report load summaries
+pipeline/taga/run/stamps.py). The sweep steps, the regression and the report load summaries
 through `Checker.summary`, which raises InvalidSummary naming the file.
 
-    python -m pipeline.taga.validate purge --results DIR [--quick 0|1] [--model M]
+    python -m pipeline.taga.run.validate purge --results DIR [--quick 0|1] [--model M]
 
 removes every invalid summary under DIR/runs (and any sweep or measures file that is not a
-JSON object), and the manifest of every batch (DIR/batches, pipeline/taga/batch.py) one of
+JSON object), and the manifest of every batch (DIR/batches, pipeline/taga/sweeps/batch.py) one of
 whose runs has no summary left, so that Snakemake recomputes them; `make report` and `make
 regress` run it before Snakemake starts. It also removes the records of runs killed by a signal,
 that could not write their output (taga's exit 1) or that timed out (a wall-clock limit, met on a
 busy machine as well): all tried again, never a run's verdict. A summary whose sha256 is not the
 one run_one recorded beside it (summary.json.sha256) was edited after its run and is removed too.
-Every file is read by the bounded reader (pipeline/taga/safejson.py): a FIFO, a file too big, too
+Every file is read by the bounded reader (pipeline/taga/client/safejson.py): a FIFO, a file too big, too
 deeply nested or with a huge integer is invalid, never a hang or a traceback. A summary that is not
 UTF-8 or is a folder is removed like any invalid one. The rule outputs it removed are listed in
 DIR/.purged, which make passes to Snakemake's --forcerun, so that they and what depends on them
@@ -33,8 +33,10 @@ import sys
 from pathlib import Path
 from typing import Any, Callable, Sequence
 
-from . import atomic, naming, pconfig, safejson, schemas, stamps
-from .runner import ROOT
+from .. import pconfig
+from ..client import atomic, naming, safejson, schemas
+from ..client.runner import ROOT
+from . import stamps
 
 SIM_OUTCOMES = ("walking", "stalled", "fell", "exploded")  # a verdict; the schema also knows not_started
 FAIL_OUTCOMES = ("crashed", "killed", "timeout", "infrastructure")  # written by run_one, never by the simulator
@@ -312,7 +314,7 @@ def purge(results: Path, checker: Checker, log=print) -> list[Path]:
             log(f"validate: removing {p}: {why}")
             _remove(p)
             removed.append(p)
-    # a batch, a sweep's search job or an edge's confirmation (pipeline/taga/search.py) whose run
+    # a batch, a sweep's search job or an edge's confirmation (pipeline/taga/sweeps/search.py) whose run
     # is gone runs it again
     listing = sorted(results.glob("batches/*.json")) + sorted(results.glob("sweeps/*/*.search.*.json")) \
         + sorted(results.glob("sweeps/*/*.edge.*.json"))

@@ -8,12 +8,12 @@ the first right heel strike at or after `pushmap.after` (12 s) and after the gai
 (summary `converged_at`), and the next one, the stride; push k of K starts at strike + k/K
 stride. Every push run continues from the scenario's prefix saved at 12 s. On each direction's
 lines (a phase) whose first fatal magnitude on the grid is the smallest, the edge is bisected to
-`pushmap.fine` N (pipeline/taga/search.py): the smallest fatal push per direction. The thesis's
+`pushmap.fine` N (pipeline/taga/sweeps/search.py): the smallest fatal push per direction. The thesis's
 200 N (`pushmap.verdict`) is a grid magnitude, so its verdict is read at every phase.
 
-    python -m pipeline.taga.pushmap phases --base SUMMARY --out F [--quick 0|1 --model M]
-    python -m pipeline.taga.pushmap coarse --out F [...] SUMMARY...
-    python -m pipeline.taga.pushmap final --out F [...] SEARCH.json...
+    python -m pipeline.taga.sweeps.pushmap phases --base SUMMARY --out F [--quick 0|1 --model M]
+    python -m pipeline.taga.sweeps.pushmap coarse --out F [...] SUMMARY...
+    python -m pipeline.taga.sweeps.pushmap final --out F [...] SEARCH.json...
 """
 from __future__ import annotations
 
@@ -22,7 +22,8 @@ import math
 import sys
 from pathlib import Path
 
-from . import atomic, naming, safejson, validate
+from ..client import atomic, naming, safejson
+from ..run import validate
 
 
 def base_run(c: dict) -> str:

@@ -23,9 +23,9 @@ inside point does not survive, the edge moves inward by fine steps until a point
 Every function of the logic takes the runs as an oracle (n -> stable), so that the tests drive
 it on synthetic stabilities (tests/test_sweep_logic.py). The pipeline's jobs:
 
-    python -m pipeline.taga.search bisect|extend --kind K --name N --task J --out F [--results DIR] [--quick 0|1 --model M]
-    python -m pipeline.taga.search confirm --kind K --name N --side lo|hi --out F [...]
-    python -m pipeline.taga.search merge --out F EDGE.json...
+    python -m pipeline.taga.sweeps.search bisect|extend --kind K --name N --task J --out F [--results DIR] [--quick 0|1 --model M]
+    python -m pipeline.taga.sweeps.search confirm --kind K --name N --side lo|hi --out F [...]
+    python -m pipeline.taga.sweeps.search merge --out F EDGE.json...
 """
 from __future__ import annotations
 
@@ -37,9 +37,12 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable, Sequence
 
-from . import atomic, batch, naming, pconfig, pushmap, safejson, stamps, validate
-from .runner import ROOT, TagaError, resolve_hash
-from .sweep import intervals  # maximal stable runs, here of grid indices
+from .. import pconfig
+from ..analysis.sweep import intervals  # maximal stable runs, here of grid indices
+from ..client import atomic, naming, safejson
+from ..client.runner import ROOT, TagaError, resolve_hash
+from ..run import stamps, validate
+from . import batch, pushmap
 
 Oracle = Callable[[int], bool]
 

@@ -1,6 +1,6 @@
 """The gait card of a run: does it walk like a person?
 
-    python -m pipeline.taga.gait RUN_DIR [--last N] [--from T] [--checks FILE]
+    python -m pipeline.taga.analysis.gait RUN_DIR [--last N] [--from T] [--checks FILE]
     make gait RUN=DIR
 
 Reads RUN_DIR/trace.csv, events.csv, params.resolved.yaml (and summary.json when present, for
@@ -116,8 +116,9 @@ import numpy as np
 import yaml
 from matplotlib.patches import Rectangle
 
-from pipeline.taga import gaitinput, locate, yamltext
-from pipeline.taga.trace import RunFileError, Trace, read_events, read_params, read_summary, read_trace
+from pipeline.taga.analysis import gaitinput
+from pipeline.taga.client import locate, yamltext
+from pipeline.taga.client.trace import RunFileError, Trace, read_events, read_params, read_summary, read_trace
 
 ROOT = locate.root()
 CHECKS_FILE = ROOT / "params" / "sources" / "gait-checks.yaml"
@@ -1394,7 +1395,7 @@ def remove_card(run_dir: Path) -> list[str]:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="python -m pipeline.taga.gait", description=__doc__.split("\n\n")[0],
+    ap = argparse.ArgumentParser(prog="python -m pipeline.taga.analysis.gait", description=__doc__.split("\n\n")[0],
                                  epilog="Writes RUN_DIR/gait.json and RUN_DIR/gait.png; exit 2 on missing input.")
     ap.add_argument("run", metavar="RUN_DIR", help="a run folder (trace.csv, events.csv, params.resolved.yaml)")
     ap.add_argument("--last", type=int, default=None, metavar="N",

@@ -23,7 +23,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Mapping
 
-from .trace import survived
+from ..client.trace import survived
 
 TERMS = ["survival", "stalled", "speed", "period", "states", "upright", "joints", "torque", "flight"]
 
