@@ -10,7 +10,8 @@ from pathlib import Path
 from typing import Any
 
 from pipeline.taga import pconfig
-from pipeline.taga.analysis.gait import fmt_band, fmt_value, load_checks
+from pipeline.taga.analysis.bands import load_checks
+from pipeline.taga.analysis.figure import fmt_band, fmt_value
 from pipeline.taga.client import safejson
 from report import figures as F
 

@@ -11,7 +11,7 @@ import pytest
 import yaml
 from conftest import MODEL95, ROOT, SANITIZED
 
-from pipeline.taga.analysis import gait
+from pipeline.taga.analysis import bands, card as gaitcard
 from pipeline.taga.calibration import gaitobjective
 from pipeline.taga.client import yamltext
 
@@ -76,14 +76,14 @@ def test_libyaml_reads_the_resolved_parameters_as_pyyaml(run_taga):
 def test_the_cards_columns(run_taga):
     r = run_taga("run", str(MODEL_H4), "--duration", "0.05", "--trace-every", "0.001", "--quiet")
     assert r.code == 0, r.stderr
-    run = gait.load_run(r.out)
+    run = gaitcard.load_run(r.out)
     cols = gaitobjective.model_columns((str(MODEL_H4),), str(gaitobjective.taga_bin()))
-    assert list(cols) == gait.required_columns(run) == gait.columns_needed(run.params)
+    assert list(cols) == gaitcard.required_columns(run) == gaitcard.columns_needed(run.params)
     assert set(cols) < set(run.trace.columns) and len(cols) < len(run.trace.columns) / 2
 
 
 def evaluate(keep: Path | None) -> tuple[float, dict]:
-    checks = gait.load_checks()
+    checks = bands.load_checks()
     f, t, card = gaitobjective.evaluate([MODEL_H4], {}, 10.0, checks, keep=keep,
                                         weights={**gaitobjective.WEIGHTS, "track": 2.0})
     return f, t

@@ -18,7 +18,7 @@ import pytest
 import yaml
 from conftest import MODEL95, ROOT, SANITIZED
 
-from pipeline.taga.analysis import gait
+from pipeline.taga.analysis import bands, card as gaitcard, gait
 from pipeline.taga.calibration import gaitobjective
 
 # ---- the posed walker ---------------------------------------------------------------------
@@ -254,7 +254,7 @@ def test_strides_are_the_last_n_after_the_settle_time(posed):
     assert c["analysis"]["strides"]["right"] == [[3.0, 4.0], [4.0, 5.0], [5.0, 6.0], [6.0, 7.0]]
     assert c["analysis"]["strides"]["left"] == [[2.5, 3.5], [3.5, 4.5], [4.5, 5.5], [5.5, 6.5]]
     d, _ = posed
-    c2 = gait.gait_card(gait.load_run(d), last=2, t_from=1.0)
+    c2 = gaitcard.gait_card(gaitcard.load_run(d), last=2, t_from=1.0)
     assert c2["analysis"]["strides"]["right"] == [[5.0, 6.0], [6.0, 7.0]]
 
 
@@ -383,7 +383,7 @@ def test_filter_torque_read_when_the_trace_has_it(tmp_path):
         r.append("3.0" if i % 2 else "-3.0")
     with (d / "trace.csv").open("w", newline="") as fh:
         csv.writer(fh).writerows(rows)
-    c = gait.gait_card(gait.load_run(d))
+    c = gaitcard.gait_card(gaitcard.load_run(d))
     assert c["filter_torque"]["rms"]["hat"] == pytest.approx(3.0)
 
 
@@ -449,26 +449,26 @@ def fine_max(f, lo: float, hi: float) -> tuple[float, float]:
 
 
 def test_every_band_has_both_ends_a_source_and_an_objective():
-    checks = gait.load_checks()
+    checks = bands.load_checks()
     for c in checks["checks"]:
-        bands = [c["band"]] if "band" in c else c["band_by_speed"]["bands"]
-        assert all(lo is not None and hi is not None and lo <= hi for lo, hi in bands), c["id"]
+        its_bands = [c["band"]] if "band" in c else c["band_by_speed"]["bands"]
+        assert all(lo is not None and hi is not None and lo <= hi for lo, hi in its_bands), c["id"]
         assert c["source"] and c["objective"] in ("allowed", "held_out")
         if "NORMS" not in c["source"]:
             assert "issue" in c["source"] or "choice" in c["source"], c["id"]
-    held = gait.held_out_ids(checks)
+    held = bands.held_out_ids(checks)
     assert {"vertical_trough", "trunk_pitch_range", "thigh_peak_extension_in_space", "recontacts",
             "heel_off", "swing_clearance", "braking_peak", "hip_peak_flexion_timing"} <= held
-    assert len(gait.allowed_checks(checks)) == 19 and not held & {c["id"] for c in gait.allowed_checks(checks)}
+    assert len(bands.allowed_checks(checks)) == 19 and not held & {c["id"] for c in bands.allowed_checks(checks)}
 
 
 def test_a_speed_dependent_band_follows_the_speed():
     c = {"band_by_speed": {"speeds": [1.0, 1.35], "bands": [[90.0, 105.0], [100.0, 120.0]]}}
-    assert gait.band_at(c, 1.0) == [90.0, 105.0] and gait.band_at(c, 1.35) == [100.0, 120.0]
-    assert gait.band_at(c, 1.175) == pytest.approx([95.0, 112.5])
-    assert gait.band_at(c, 0.7) == [90.0, 105.0] and gait.band_at(c, 2.0) == [100.0, 120.0]
-    assert gait.band_at(c, None) == [90.0, 105.0]
-    assert gait.band_at({"band": [1, 2]}, 1.2) == [1.0, 2.0]
+    assert bands.band_at(c, 1.0) == [90.0, 105.0] and bands.band_at(c, 1.35) == [100.0, 120.0]
+    assert bands.band_at(c, 1.175) == pytest.approx([95.0, 112.5])
+    assert bands.band_at(c, 0.7) == [90.0, 105.0] and bands.band_at(c, 2.0) == [100.0, 120.0]
+    assert bands.band_at(c, None) == [90.0, 105.0]
+    assert bands.band_at({"band": [1, 2]}, 1.2) == [1.0, 2.0]
 
 
 @pytest.mark.parametrize("change, message", [
@@ -477,23 +477,23 @@ def test_a_speed_dependent_band_follows_the_speed():
     ({"band_by_speed": {"speeds": [1.0, 1.35], "bands": [[1, 2], [1, 2]]}}, "one of band, band_by_speed"),
 ])
 def test_a_bad_check_is_refused(tmp_path, change, message):
-    doc = yaml.safe_load(gait.CHECKS_FILE.read_text())
+    doc = yaml.safe_load(bands.CHECKS_FILE.read_text())
     doc["checks"][0].update(change)
     f = tmp_path / "checks.yaml"
     f.write_text(yaml.safe_dump(doc))
-    with pytest.raises(gait.GaitInputError, match=re.escape(message)):
-        gait.load_checks(f)
+    with pytest.raises(gaitcard.GaitInputError, match=re.escape(message)):
+        bands.load_checks(f)
     doc["checks"][0].pop("objective")
     f.write_text(yaml.safe_dump(doc))
-    with pytest.raises(gait.GaitInputError, match="needs 'objective'"):
-        gait.load_checks(f)
+    with pytest.raises(gaitcard.GaitInputError, match="needs 'objective'"):
+        bands.load_checks(f)
 
 
 def test_peak_timing_is_read_round_the_cycle():
-    s = gait.timing_stat([99.0, 1.0, 99.0, 1.0])
+    s = gaitcard.timing_stat([99.0, 1.0, 99.0, 1.0])
     assert s["mean"] == pytest.approx(0.0, abs=1e-9) or s["mean"] == pytest.approx(100.0, abs=1e-9)
     assert s["sd"] == pytest.approx(math.sqrt(4 / 3))
-    assert gait.timing_stat([40.0, 50.0])["mean"] == pytest.approx(45.0)
+    assert gaitcard.timing_stat([40.0, 50.0])["mean"] == pytest.approx(45.0)
 
 
 def test_the_human_like_walker_meets_every_held_out_check(human):
@@ -592,9 +592,9 @@ def test_loophole_a_re_contact_is_not_a_step(tmp_path):
     """A trailing foot that comes down again behind the other after its toe off was
     counted as a step (a stride's start); it is now a re-contact, and the check fails on it."""
     d = write_posed_run(tmp_path / "run", human=True, recontact=True)
-    run = gait.load_run(d)
-    touchdowns = gait.heel_strikes(run.events, "right")
-    old = gait.select_strides(touchdowns, 1.0, 7.2, 4)            # every touchdown a stride's start
+    run = gaitcard.load_run(d)
+    touchdowns = gaitcard.heel_strikes(run.events, "right")
+    old = gaitcard.select_strides(touchdowns, 1.0, 7.2, 4)            # every touchdown a stride's start
     assert np.mean([120 / (b - a) for a, b in old]) > 200
     c = gait.write_card(d, png=False)
     assert c["spatiotemporal"]["cadence"]["mean"] == pytest.approx(120.0, rel=1e-6)
@@ -636,9 +636,9 @@ def test_loophole_a_one_hump_force_with_an_impact_spike(tmp_path, posed):
 
 def test_the_objective_scores_the_allowed_checks_only(posed):
     _, c = posed
-    checks = gait.load_checks()
+    checks = bands.load_checks()
     total, failed, per = gaitobjective.check_terms(c, checks)
-    allowed = [x["id"] for x in gait.allowed_checks(checks)]
+    allowed = [x["id"] for x in bands.allowed_checks(checks)]
     assert list(per) == allowed
     assert failed == sum(not r["pass"] for r in c["checks"] if r["objective"] == "allowed")
     assert failed < sum(not r["pass"] for r in c["checks"])     # the held-out failures are not counted

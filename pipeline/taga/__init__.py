@@ -11,7 +11,8 @@ import-linter contracts, checked by `make lint`; report/ sits on top of all of t
   runs' and the code's hashes), provenance, cycle (the converged walk chapter 4 starts from),
   samerun (two builds, the same results);
 - pconfig (the pipeline's config and its plan) and joints (the thesis's joints' runs);
-- analysis/: gait (the gait card), gaitinput (what it needs of a run's files), functions (the
+- analysis/: the gait card (card: its measures, bands: its checks against human walking,
+  figure: gait.png, gait: the command), gaitinput (what it needs of a run's files), functions (the
   function checks), sweep (stable intervals), sourcekinds (where each value comes from);
 - client/: the simulator's client: runner (every call of build/taga), trace (a run's files),
   locate (where the project's files are), atomic (writes a reader never sees half of), naming

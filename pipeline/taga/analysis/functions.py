@@ -40,7 +40,7 @@ import numpy as np
 from ..client import atomic, yamltext
 from ..client.runner import TagaError, run, taga_bin
 from ..client.trace import Trace, read_trace
-from . import gait as G
+from . import bands, card as gaitcard, figure, gait
 
 KNOCKOUTS: dict[str, tuple[str, float]] = {
     "weights_x0": ("weights", 0.0),
@@ -178,15 +178,15 @@ def torque_joints(tr: Trace) -> list[str]:
 def gait_card(run: Path, t_from: float) -> dict[str, Any]:
     """The gait card of a run's strides from t_from: its counts and failed checks."""
     try:
-        card = G.write_card(run, None, t_from, G.CHECKS_FILE, png=True)
-    except G.GaitInputError as e:
+        card = gait.write_card(run, None, t_from, bands.CHECKS_FILE, png=True)
+    except gaitcard.GaitInputError as e:
         return {"made": False, "why": str(e)}
     return {"made": True, "passed": card["checks_passed"], "total": card["checks_total"],
             "failed": [c["label"] for c in card["checks"] if not c["pass"]],
             "verdict": card.get("verdict"), "verdict_line": card.get("verdict_line"),
             # each check's value and verdict, for the report's side-by-side card of the walkers
             "checks": [{"id": c["id"], "label": c["label"], "objective": c.get("objective"), "pass": c["pass"],
-                        "value": G.fmt_value(c["value"], c["band"]), "band": G.fmt_band(c["band"]), "unit": c["unit"]}
+                        "value": figure.fmt_value(c["value"], c["band"]), "band": figure.fmt_band(c["band"]), "unit": c["unit"]}
                        for c in card["checks"]]}
 
 

@@ -48,7 +48,7 @@ import cma
 import numpy as np
 import yaml
 
-from ..analysis import gait
+from ..analysis import bands
 from ..analysis.sourcekinds import overridden_sources
 from ..analysis.sweep import grid
 from ..client import atomic, yamltext
@@ -97,11 +97,11 @@ class GaitSpec:
         if extra:
             raise ValueError(f"objective (kind gait): unknown keys {sorted(extra)} (allowed: kind, weights, scales, target_speed)")
         w, sc = dict(cfg.get("weights") or {}), dict(cfg.get("scales") or {})
-        checks = gait.load_checks()
-        held = sorted(set(w) & gait.held_out_ids(checks)) + sorted(set(sc) & gait.held_out_ids(checks))
+        checks = bands.load_checks()
+        held = sorted(set(w) & bands.held_out_ids(checks)) + sorted(set(sc) & bands.held_out_ids(checks))
         if held:
             raise ValueError(f"objective (kind gait) names held-out checks {held}: a calibration may not score them "
-                             f"(objective: held_out in {gait.CHECKS_FILE.relative_to(ROOT)}: a test, never a target)")
+                             f"(objective: held_out in {bands.CHECKS_FILE.relative_to(ROOT)}: a test, never a target)")
         bad = sorted(set(w) - set(gaitobjective.WEIGHTS)) or sorted(set(sc) - set(gaitobjective.SCALES))
         if bad:
             raise ValueError(f"objective (kind gait): unknown terms or checks {bad} (weights: {sorted(gaitobjective.WEIGHTS)}; "

@@ -42,7 +42,7 @@ from typing import Any, Mapping, Sequence
 import numpy as np
 import yaml
 
-from ..analysis import gait
+from ..analysis import bands, card as gaitcard, figure
 from ..client.runner import TagaError, resolve, run, taga_bin
 from ..client.trace import read_events, read_params, read_summary, read_trace, survived
 
@@ -62,10 +62,10 @@ MIN_SPEED = 0.6
 TRACE_EVERY = 0.001
 
 
-def load_run(d: Path) -> gait.Run:
+def load_run(d: Path) -> gaitcard.Run:
     """A candidate's run as the card reads it, however short (trace.py's readers)."""
     summary = read_summary(d) if (d / "summary.json").is_file() else None
-    return gait.Run(d, read_trace(d), read_events(d), read_params(d), summary)
+    return gaitcard.Run(d, read_trace(d), read_events(d), read_params(d), summary)
 
 
 @functools.lru_cache(maxsize=32)
@@ -73,7 +73,7 @@ def model_columns(files: tuple[str, ...], binary: str) -> tuple[str, ...]:
     """The card's trace columns for a model and its scenario files (`taga resolve`, once per
     files): what a candidate's run writes (`taga run --trace-columns`). A candidate's sets change
     numbers, not which joints and contacts there are; `evaluate` checks the run's own columns."""
-    return tuple(gait.columns_needed(resolve(files, binary=Path(binary))))
+    return tuple(gaitcard.columns_needed(resolve(files, binary=Path(binary))))
 
 
 def violation(v: Any, band: list, scale: float) -> float:
@@ -93,15 +93,15 @@ def violation(v: Any, band: list, scale: float) -> float:
 def check_terms(card: dict, checks: dict, scales: Mapping[str, float] = SCALES) -> tuple[float, int, dict[str, float]]:
     """The allowed checks' violations (the held-out ones are not read)."""
     total, failed, per = 0.0, 0, {}
-    speed = gait.card_speed(card)
-    for c in gait.allowed_checks(checks):
-        vals = gait.lookup(card, c["value"])
-        band = gait.band_at(c, speed)
+    speed = bands.card_speed(card)
+    for c in bands.allowed_checks(checks):
+        vals = bands.lookup(card, c["value"])
+        band = bands.band_at(c, speed)
         if not vals:
             x = 3.0
         else:
             x = float(np.mean([violation(v, band, scales.get(c["id"], 1.0)) for v in vals.values()]))
-        ok = bool(vals) and all(gait.in_band(v, band) for v in vals.values())
+        ok = bool(vals) and all(bands.in_band(v, band) for v in vals.values())
         failed += not ok
         per[c["id"]] = round(x, 4)
         total += x
@@ -150,7 +150,7 @@ def score(summary: Mapping[str, Any], card: dict | None, checks: dict, duration:
         shares = [float(x) for x in sh if isinstance(x, (int, float)) and math.isfinite(x)]
         t["passive"] = float(np.mean(shares)) if shares else 1.0
         t["track"] = track_term(card, checks) if weights.get("track", 0.0) else 0.0
-        t["passed"] = len(gait.allowed_checks(checks)) - t["failed"]
+        t["passed"] = len(bands.allowed_checks(checks)) - t["failed"]
     f = sum(weights.get(k, 0.0) * float(t[k]) for k in WEIGHTS)
     return f, t
 
@@ -173,8 +173,8 @@ def card_columns(files: Sequence[str | Path]) -> tuple[str, ...] | None:
         return None
 
 
-def missing_columns(r: gait.Run) -> list[str]:
-    return [c for c in gait.required_columns(r) if not r.trace.has(c)]
+def missing_columns(r: gaitcard.Run) -> list[str]:
+    return [c for c in gaitcard.required_columns(r) if not r.trace.has(c)]
 
 
 def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: float, checks: dict,
@@ -201,8 +201,8 @@ def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: flo
                 if cols and missing_columns(r):
                     s = run_candidate(files, sets, tmp, duration, sync=False)
                     r = load_run(tmp)
-                card = gait.clean(gait.gait_card(r, last, t_from))
-            except (gait.GaitInputError, ValueError, IndexError, KeyError, ZeroDivisionError) as e:
+                card = gaitcard.clean(gaitcard.gait_card(r, last, t_from))
+            except (gaitcard.GaitInputError, ValueError, IndexError, KeyError, ZeroDivisionError) as e:
                 card = None
                 s = {**s, "card_error": str(e)[:200]}
         f, t = score(s, card, checks, duration, weights, target_speed, scales)
@@ -216,9 +216,9 @@ def evaluate(files: Sequence[str | Path], sets: Mapping[str, Any], duration: flo
 def brief(card: dict | None, checks: dict) -> str:
     if card is None:
         return "(no card)"
-    rows = gait.evaluate_checks(card, checks)
-    return "\n".join(f"{'pass' if r['pass'] else 'FAIL'}  {r['id']:24s} {gait.fmt_value(r['value'], r['band']):>26s}"
-                     f"  band {gait.fmt_band(r['band'])}" for r in rows)
+    rows = bands.evaluate_checks(card, checks)
+    return "\n".join(f"{'pass' if r['pass'] else 'FAIL'}  {r['id']:24s} {figure.fmt_value(r['value'], r['band']):>26s}"
+                     f"  band {figure.fmt_band(r['band'])}" for r in rows)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -234,7 +234,7 @@ def main(argv: list[str] | None = None) -> int:
     for s in a.sets:
         p, _, v = s.partition("=")
         sets[p] = yaml.safe_load(v)
-    checks = gait.load_checks()
+    checks = bands.load_checks()
     f, t, card = evaluate(a.files, sets, a.duration, checks, keep=a.out, last=a.last, t_from=a.t_from)
     print(brief(card, checks))
     print(json.dumps({"f": round(f, 3), **{k: (round(v, 3) if isinstance(v, float) else v) for k, v in t.items()}}))
