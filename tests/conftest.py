@@ -1,4 +1,5 @@
-"""Shared fixtures: the simulator binary and a runner for it."""
+"""Shared fixtures: the simulator binary and a runner for it (what else the tests share, the
+paths and models: helpers.py)."""
 from __future__ import annotations
 
 import fcntl
@@ -8,19 +9,13 @@ import subprocess
 from pathlib import Path
 
 import pytest
+from helpers import MODEL95, ROOT, Result, taga_runner
 
 from pipeline.taga.client.runner import taga_bin
 
-ROOT = Path(__file__).resolve().parents[1]
 # The package finds the project folder from $TAGA_ROOT, else from the current directory
 # (pipeline/taga/client/locate.py): this checkout, for every process a test starts in another folder.
 os.environ.setdefault("TAGA_ROOT", str(ROOT))
-
-MODEL91 = ROOT / "params" / "models" / "taga1991.yaml"
-MODEL95 = ROOT / "params" / "models" / "taga1995-human-card.yaml"
-MODEL95U = ROOT / "params" / "archive" / "models" / "taga1995-uncalibrated.yaml"
-# under the sanitizers every run is several times slower: tests shorten what they can
-SANITIZED = bool(os.environ.get("TAGA_SANITIZED"))
 
 
 def pytest_configure(config):
@@ -52,30 +47,6 @@ def taga() -> Path:
     return b
 
 
-class Result:
-    def __init__(self, proc: subprocess.CompletedProcess, out: Path | None):
-        self.code = proc.returncode
-        self.stdout = proc.stdout
-        self.stderr = proc.stderr
-        self.out = out
-
-    @property
-    def summary(self) -> dict:
-        return json.loads((self.out / "summary.json").read_text())
-
-
-def _runner(taga: Path, where: Path):
-    def _run(*args: str, out: str | Path | None = "run", timeout: float = 600) -> Result:
-        cmd = [str(taga), *map(str, args)]
-        outdir = None
-        if out is not None and args and args[0] == "run":
-            outdir = where / out
-            cmd += ["--out", str(outdir)]
-        proc = subprocess.run(cmd, capture_output=True, text=True, errors="backslashreplace", timeout=timeout, cwd=ROOT)
-        return Result(proc, outdir)
-    return _run
-
-
 @pytest.fixture(scope="session")
 def _params_lock(tmp_path_factory, request) -> Path:
     return _shared_dir(tmp_path_factory, request) / "params-edit.lock"
@@ -101,7 +72,7 @@ def params_edit(_params_lock: Path):
 
 @pytest.fixture
 def run_taga(taga: Path, tmp_path: Path, params_read):
-    return _runner(taga, tmp_path)
+    return taga_runner(taga, tmp_path)
 
 
 def _shared_dir(tmp_path_factory, request) -> Path:
@@ -134,7 +105,7 @@ def taga_once(taga: Path, tmp_path_factory, request):
         with open(shared / f"{name}.lock", "w") as lock:
             fcntl.flock(lock, fcntl.LOCK_EX)
             if not record.exists():
-                r = _runner(taga, shared)(*args, out=name, timeout=timeout)
+                r = taga_runner(taga, shared)(*args, out=name, timeout=timeout)
                 record.write_text(json.dumps({"code": r.code, "stdout": r.stdout, "stderr": r.stderr,
                                               "out": str(r.out) if r.out else None}))
             rec = json.loads(record.read_text())

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import pytest
-from conftest import MODEL91
+from helpers import MODEL91
 
 CASES = [
     ("unknown key", "segments:\n  hat:\n    masss: 40\n",

@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 
 import pytest
-from conftest import MODEL91, ROOT, SANITIZED
+from helpers import MODEL91, ROOT, SANITIZED
 
 from pipeline.taga import pconfig
 from pipeline.taga.client.runner import taga_bin

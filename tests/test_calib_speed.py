@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import MODEL95, ROOT, SANITIZED
+from helpers import MODEL95, ROOT, SANITIZED
 
 from pipeline.taga.analysis import bands, card as gaitcard
 from pipeline.taga.calibration import gaitobjective

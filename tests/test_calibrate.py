@@ -15,7 +15,7 @@ import time
 
 import pytest
 import yaml
-from conftest import ROOT, SANITIZED
+from helpers import ROOT, SANITIZED
 
 from pipeline.taga.analysis.sourcekinds import covering_source, overridden_sources
 from pipeline.taga.calibration import calibrate as cal

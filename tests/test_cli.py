@@ -9,7 +9,7 @@ import signal
 import subprocess
 import time
 
-from conftest import MODEL91, MODEL95, MODEL95U, ROOT
+from helpers import MODEL91, MODEL95, MODEL95U, ROOT
 
 from pipeline.taga.client.runner import taga_bin
 

@@ -12,7 +12,7 @@ import sys
 
 import pytest
 import yaml
-from conftest import ROOT
+from helpers import ROOT
 from snakemake.utils import validate as snakemake_validate
 
 from pipeline.taga import pconfig

@@ -7,7 +7,7 @@ import csv
 from pathlib import Path
 
 import pytest
-from conftest import MODEL91, ROOT, _runner
+from helpers import MODEL91, ROOT, taga_runner
 
 THESIS = ROOT / "params/models/taga1995-thesis-corrected.yaml"
 SCEN = ROOT / "params/scenarios"
@@ -20,7 +20,7 @@ def cycle(taga, tmp_path_factory) -> tuple[Path, float]:
     heel strike, outcome.stop_when_converged): the state and its time."""
     where = tmp_path_factory.mktemp("cycle")
     state = where / "cycle.state"
-    r = _runner(taga, where)("run", THESIS, *CYCLE_ARGS, "--save-state", state, out="cycle")
+    r = taga_runner(taga, where)("run", THESIS, *CYCLE_ARGS, "--save-state", state, out="cycle")
     assert r.code == 0, r.stderr
     s = r.summary
     assert s["stopped_early"]["reason"].startswith("converged")

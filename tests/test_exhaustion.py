@@ -10,7 +10,7 @@ import json
 import struct
 import subprocess
 
-from conftest import MODEL91
+from helpers import MODEL91
 
 KEYS = 75000  # about a 1 MiB file of `kL_N: 1` lines
 

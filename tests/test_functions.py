@@ -8,7 +8,7 @@ import sys
 
 import numpy as np
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 from pipeline.taga.analysis import functions as F
 from pipeline.taga.client.trace import Trace

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 import yaml
-from conftest import MODEL95, ROOT, SANITIZED
+from helpers import MODEL95, ROOT, SANITIZED
 
 from pipeline.taga.analysis import bands, card as gaitcard, gait
 from pipeline.taga.calibration import gaitobjective

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import MODEL91, MODEL95, ROOT
+from helpers import MODEL91, MODEL95, ROOT
 
 from pipeline.taga.client import yamltext
 from pipeline.taga.client.runner import set_args

@@ -6,7 +6,7 @@ import json
 import subprocess
 
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 from pipeline.taga import pconfig
 from pipeline.taga.client import runner

@@ -6,7 +6,7 @@ import json
 
 import jinja2
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 from pipeline.taga import joints, pconfig, reportplan
 from pipeline.taga.run import stamps

@@ -7,7 +7,7 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import MODEL91, MODEL95, SANITIZED
+from helpers import MODEL91, MODEL95, SANITIZED
 
 TIMING = {"wall_time", "real_time_factor", "step_cost_us", "version", "files"}
 

@@ -8,7 +8,7 @@ from __future__ import annotations
 import re
 import subprocess
 
-from conftest import ROOT
+from helpers import ROOT
 
 
 def phony_targets() -> set[str]:

@@ -27,7 +27,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
-from conftest import MODEL91, MODEL95, ROOT, SANITIZED
+from helpers import MODEL91, MODEL95, ROOT, SANITIZED
 
 from pipeline.taga.client import yamltext
 

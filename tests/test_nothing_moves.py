@@ -12,7 +12,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import ROOT, SANITIZED
+from helpers import ROOT, SANITIZED
 
 from pipeline.taga.run import samerun
 

@@ -13,7 +13,7 @@ import socket
 import subprocess
 
 import pytest
-from conftest import MODEL91, ROOT
+from helpers import MODEL91, ROOT
 
 SCEN = ROOT / "params" / "scenarios" / "push-forward.yaml"
 

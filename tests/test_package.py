@@ -11,7 +11,7 @@ import sys
 import tomllib
 
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 LINT_IMPORTS = ROOT / ".venv" / "bin" / "lint-imports"
 PYPROJECT = tomllib.loads((ROOT / "pyproject.toml").read_text())

@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-from conftest import ROOT
+from helpers import ROOT
 
 from pipeline.taga.client import yamltext
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 import csv
 
 import pytest
-from conftest import MODEL91, SANITIZED
+from helpers import MODEL91, SANITIZED
 from reference.taga1991_lagrange import simulate
 
 

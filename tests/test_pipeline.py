@@ -15,7 +15,7 @@ from pathlib import Path
 
 import pytest
 import yaml
-from conftest import ROOT, SANITIZED
+from helpers import ROOT, SANITIZED
 from test_player import CHROMIUM, check_players
 
 from pipeline.taga import pconfig, regress

@@ -12,7 +12,7 @@ from pathlib import Path
 import jinja2
 import numpy as np
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 from pipeline.taga.client.trace import Trace
 from report import player as P

@@ -13,7 +13,7 @@ import sys
 import numpy as np
 import pytest
 import yaml
-from conftest import MODEL91, ROOT
+from helpers import MODEL91, ROOT
 
 from pipeline.taga import pconfig, reportplan
 from pipeline.taga.client import runner

@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 import yaml
-from conftest import MODEL91, MODEL95U, SANITIZED
+from helpers import MODEL91, MODEL95U, SANITIZED
 
 
 def test_resolved_file_reproduces_the_trace(run_taga, tmp_path):

@@ -8,7 +8,7 @@ import csv
 import json
 
 import pytest
-from conftest import ROOT, _runner
+from helpers import ROOT, taga_runner
 
 MODEL = ROOT / "params/models/taga1995-thesis-uncalibrated.yaml"
 LAYER = ROOT / "params/inputs/rhythmic-input.yaml"
@@ -153,7 +153,7 @@ def state(taga, tmp_path_factory):
     """The report's walker without the block, saved at 2 s."""
     where = tmp_path_factory.mktemp("rin-state")
     st = where / "walk.state"
-    r = _runner(taga, where)("run", MODEL, "--duration", "2", "--no-trace", "--save-state", st, out="saved")
+    r = taga_runner(taga, where)("run", MODEL, "--duration", "2", "--no-trace", "--save-state", st, out="saved")
     assert r.code == 0, r.stderr
     return st
 

@@ -10,7 +10,7 @@ import re
 import subprocess
 
 import pytest
-from conftest import ROOT, SANITIZED
+from helpers import ROOT, SANITIZED
 
 from pipeline.taga import pconfig
 from pipeline.taga.client.runner import taga_bin

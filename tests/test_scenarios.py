@@ -4,7 +4,7 @@ from __future__ import annotations
 import csv
 
 import pytest
-from conftest import MODEL91, MODEL95, ROOT, SANITIZED
+from helpers import MODEL91, MODEL95, ROOT, SANITIZED
 
 from pipeline.taga import pconfig
 from pipeline.taga.client import yamltext

@@ -4,7 +4,7 @@ the change's file and line and what the reader says of it, exit 2, nothing writt
 from __future__ import annotations
 
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 PUBLISHED = ROOT / "params/models/taga1995-published.yaml"
 

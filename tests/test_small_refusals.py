@@ -14,7 +14,7 @@ import tempfile
 from pathlib import Path
 
 import pytest
-from conftest import MODEL91, ROOT
+from helpers import MODEL91, ROOT
 
 SHORT = ["--duration", "0.01", "--quiet"]
 

@@ -5,7 +5,7 @@ import json
 from pathlib import Path
 
 import pytest
-from conftest import MODEL91, MODEL95, ROOT
+from helpers import MODEL91, MODEL95, ROOT
 
 TIMING = ("wall_time", "real_time_factor", "step_cost_us")
 

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from conftest import ROOT
+from helpers import ROOT
 
 from pipeline.taga.analysis.sourcekinds import source_kinds, value_sources
 

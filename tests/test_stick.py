@@ -5,7 +5,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import MODEL91, ROOT
+from helpers import MODEL91, ROOT
 
 from pipeline.taga.client.trace import read_trace
 from report.stick import frame_rows, reach, spaced_rows

@@ -10,7 +10,7 @@ import subprocess
 import sys
 
 import pytest
-from conftest import MODEL91, ROOT
+from helpers import MODEL91, ROOT
 
 from pipeline.taga.client import schemas
 from pipeline.taga.client.runner import taga_bin

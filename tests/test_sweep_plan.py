@@ -5,7 +5,7 @@ import json
 import subprocess
 import sys
 
-from conftest import ROOT
+from helpers import ROOT
 
 from pipeline.taga import joints, pconfig
 from pipeline.taga.run import stamps

@@ -6,7 +6,7 @@ import csv
 import math
 
 import pytest
-from conftest import ROOT
+from helpers import ROOT
 
 from pipeline.taga import pconfig
 from pipeline.taga.client.trace import read_params
