@@ -1,4 +1,4 @@
-"""What the gait card (gait.py) needs of a run's files before it reads a stride of them: each
+"""What the gait card (card.py) needs of a run's files before it reads a stride of them: each
 problem one line naming the file, the line where there is one, and why (a
 repeated trace row gave a ZeroDivisionError, NaN in t or a reversed event time a traceback, and
 NaN, infinities or 1e308 were taken silently)."""
