@@ -1,7 +1,8 @@
 """The report's section "Taga's adaptability" (Taga 1995 Part II): the entrainment of the step
 cycle by a rhythmic input (pipeline/taga/entrain.py, <results>/entrain/entrain.json) and the
 atlas of where each walker stands against pushes, slopes, loads and u0 (pipeline/taga/atlas.py,
-<results>/atlas/<walker>/atlas.json), each beside what Taga and the thesis report.
+<results>/atlas/<walker>/atlas.json), each beside what Taga and the thesis report, and the search
+toward his adaptability within his own ranges (pipeline/taga/robust.py, report/robust.py).
 
 Every number is read from those files; a file that is missing leaves its part out, saying so.
 """
@@ -11,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from pipeline.taga import pconfig, validate
-from report import atlas as A
+from report import atlas as A, robust as R
 
 # A results file, None when there is none; a damaged one stops the report, named (InvalidSummary).
 load = validate.load_json
@@ -113,9 +114,11 @@ def section(res: Path, cfg: dict, figdir: Path | None = None) -> dict[str, Any]:
         html = sec["html"].replace('src="atlas-', 'src="figures/atlas-')  # the figures folder beside index.html
         figures = sec["figures"]
     summary = atlas_summary(atlases)
+    rb = load(res / "robust" / "robust.json") if (cfg.get("robust") or {}).get("enabled") else None
     return {"context": {"entrain_rows": rows, "entrain_protocol": proto, "entrain_best": best,
                         "entrain_verdict": verdict, "entrain_made": e is not None, "atlas_html": html,
-                        "atlas_walkers": list(atlases)},
+                        "atlas_walkers": list(atlases), "robust_html": R.html(rb) if rb else "",
+                        "robust_made": rb is not None},
             "numbers": {"entrainment": {"rows": rows, "verdict": verdict, "best": best, "protocol": proto} if e else None,
-                        "atlas": summary or None},
+                        "atlas": summary or None, "robust": R.summary(rb) if rb else None},
             "figures": figures}

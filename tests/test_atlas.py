@@ -224,3 +224,20 @@ def test_report_section_from_atlas_dicts(tmp_path):
     assert any(r["measure"].startswith("u0") and r["w"] == "u0 5.5-6; 0.90-1.00 m/s" for r in res["rows"])
     assert res["causes"][0]["push_mean"] == "70 (+10)" and res["sensitivity"][0]["parameter"] == "q5"
     assert "<table>" in res["html"]
+
+
+@pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
+def test_start_cause_measures_from_appendix_k_not_the_cycle(tmp_path):
+    """The start against the cycle: the cheap measures from the walk at start_at s after Taga's
+    initial state, beside the cycle's; a second call is all cache."""
+    st = atlas.QUICK
+    m = "params/models/taga1995-published-corrected.yaml"
+    state, _ = atlas.make_cycle(m, tmp_path, st)
+    sim = atlas.Sim(m, state, st.cycle_at, tmp_path / "cache", st)
+    base = atlas.cheap(sim, 2)
+    c = atlas.start_cause(sim, tmp_path, 2, base)
+    assert c["cause"] == "the start (Appendix K) against the cycle" and c["measures"] and c["effect"] is not None
+    assert (tmp_path / "states" / f"start-{st.start_at:g}.state").exists()
+    assert set(c["measures"]["push"]) == set(base["push"])
+    n = sim.counter.new
+    assert atlas.start_cause(sim, tmp_path, 2, base) == c and sim.counter.new == n

@@ -55,6 +55,8 @@ BAD = [
     (lambda c: c["atlas"].update(parts=["everything"]), "atlas.parts.0: 'everything' is not one of atlas, causes, sensitivity"),
     (lambda c: c["atlas"].update(jobs=0), "atlas.jobs: 0 is less than the minimum of 1"),
     (lambda c: c["atlas"].update(walkers=["nobody"]), "atlas.walkers: 'nobody' is not one of walkers"),
+    (lambda c: c["robust"].update(printed="nobody"), "robust.printed: 'nobody' is not one of walkers"),
+    (lambda c: c["robust"].update(max_evals=0), "robust.max_evals: 0 is less than the minimum of 1"),
     (lambda c: c["axes"].pop("fx"), "axes: missing key 'fx'"),
     (lambda c: c["axes"].update({"not a name": "run.duration"}), "axes: key 'not a name'"),
     (lambda c: c["extra_sets"].update(nodot=1), "extra_sets: key 'nodot'"),

@@ -47,7 +47,7 @@ def test_each_rule_reads_its_model_and_what_it_extends_not_every_model(tmp_path,
             want = {f for n in cfg["entrain"]["walkers"] for f in pconfig.extends_chain(pconfig.walkers(cfg)[n])}
             assert models == want, (rule, sorted(models ^ want))
             continue
-        if rule in ("walker_functions", "atlas"):  # a walker's own rule reads its own chain
+        if rule in ("walker_functions", "atlas", "robust"):  # a walker's own rule reads its own chain
             assert models <= walkers, (rule, models - walkers)
             assert any(set(pconfig.extends_chain(m)) == models for m in pconfig.walkers(cfg).values()), models
         else:

@@ -194,7 +194,7 @@ def test_the_entrainment_row_reads_the_locked_periods(tmp_path):
     (tmp_path / "entrain" / "entrain.json").write_text(json.dumps(e))
     r = by_id(SC.build(numbers() | AD.section(tmp_path, {"entrain": {"walkers": ["w"]}})["numbers"], REF))["entrainment"]
     assert r["verdict"] is True and "0.91 to 1.09 of its stride" in r["cycle"]
-    assert AD.section(tmp_path, {})["numbers"] == {"entrainment": None, "atlas": None}  # not configured: no row
+    assert AD.section(tmp_path, {})["numbers"] == {"entrainment": None, "atlas": None, "robust": None}  # not configured: no row
     assert "entrainment" not in by_id(SC.build(numbers() | {"entrainment": None}, REF))
 
 

@@ -81,3 +81,11 @@ atlas:
   settings: {phases: 2, push_coarse: 400.0, push_fine: 200.0, push_checks: 0, slope_max: 2.0, slope_coarse: 2.0,
              slope_fine: 2.0, mass_max: 10.0, mass_coarse: 10.0, mass_fine: 10.0, force_max: 100.0,
              force_coarse: 100.0, force_fine: 100.0, u0_lo: 6.0, u0_hi: 6.0}
+
+# the search toward Taga's adaptability, off here (its wiring is tests/test_robust.py's)
+robust:
+  enabled: false
+  walker: published-corrected
+  printed: published-corrected   # the quick config's one walker (the ranges then of its own values)
+  jobs: 1
+  max_evals: 4

@@ -270,6 +270,17 @@ joints:
 atlas:
   enabled: true
   walkers: [published-corrected, thesis-uncalibrated]
-  parts: [atlas, causes]
+  parts: [atlas, causes, sensitivity]
   jobs: 2
   settings: {}
+
+# The smallest change of Taga's own numbers toward his Part II adaptability (pipeline/taga/robust.py,
+# rule robust): named parameters of `walker`, each inside Taga's Part I robustness range of the
+# printed values of `printed` (a name of `walkers:`), searched from the walker's cycle, fewest moved
+# first, at most `max_evals` candidates; the best verified on checks the search never saw.
+robust:
+  enabled: true
+  walker: published-corrected
+  printed: published
+  jobs: 2
+  max_evals: 160

@@ -22,5 +22,25 @@ rule atlas:
         "{PY} -m pipeline.taga.atlas --model {input.model} --out {params.out} {params.args} > {log} 2>&1"
 
 
+# The search toward Taga's adaptability (pipeline/taga/robust.py): <results>/robust/robust.json,
+# its runs cached in <results>/robust/cache/. Reruns when its walkers, the simulator, its code or
+# the config's `robust` block change.
+rule robust:
+    input:
+        models=lambda w: pconfig.extends_chain(pconfig.walkers(CFG)[CFG["robust"]["walker"]]),
+        taga=TAGA,
+        code=["pipeline/taga/robust.py", "pipeline/taga/atlas.py"],
+    output: f"{RES}/robust/robust.json"
+    params:
+        out=f"{RES}/robust",
+        args=lambda w: pconfig.robust_args(CFG),
+    log: f"{RES}/robust.log"
+    threads: lambda w: int(CFG["robust"]["jobs"])
+    resources:
+        mem_mb=600,
+    shell:
+        "{PY} -m pipeline.taga.robust --out {params.out} {params.args} > {log} 2>&1"
+
+
 rule atlas_all:
     input: pconfig.atlas_targets(CFG)

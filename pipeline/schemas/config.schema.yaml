@@ -273,6 +273,20 @@ properties:
       after: {$ref: "#/$defs/seconds"}
       base_duration: {$ref: "#/$defs/seconds"}
       verdict: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "N, > 0 and <= 100000 (a push judged at every phase)"}
+  robust:
+    type: object
+    description: "the search toward Taga's adaptability (pipeline/taga/robust.py, pipeline/rules/atlas.smk)"
+    additionalProperties: false
+    required: [enabled, walker, printed, jobs, max_evals]
+    properties:
+      enabled: {type: boolean, description: "false: rule robust is no target"}
+      walker: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "a name of `walkers:`, the walker searched from"}
+      printed: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "a name of `walkers:`, the printed values the ranges are factors of"}
+      jobs:
+        allOf:
+          - {$ref: "#/$defs/whole1"}
+          - {maximum: 64, description: "simulator processes at once, at most 64"}
+      max_evals: {type: integer, minimum: 1, maximum: 10000, description: "candidates at most (each about 90 runs)"}
   atlas:
     type: object
     description: "the adaptability atlas (pipeline/taga/atlas.py, pipeline/rules/atlas.smk)"

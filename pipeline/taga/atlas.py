@@ -126,6 +126,7 @@ class Settings:
     cheap_push_coarse: float = 100.0
     cheap_slope_max: float = 6.0   # degrees: the cheap slope scan's end
     sensitivity_factor: float = 0.1
+    start_at: float = 5.0          # s after Appendix K's start: the start-up's measures (a cause), thesis 4.4's 3-5 s
     run_timeout: float = 600.0
 
 
@@ -668,10 +669,42 @@ def measure_causes(sim: Sim, params: dict, out: Path, jobs: int, base: dict) -> 
                     "from gravity's vertical (ref + slope, set with the slope) instead of from the slope's normal",
                     "sets": [_flow(slope_refs(params, d0.t0 if d0 else sim.t0, which)(0.0))], "cycle": None, "measures": m,
                     "effect": None if m is None else {k: round(m[k] - base[k], 3) for k in m}, "note": "slope measures only"})
+    res.append(start_cause(sim, out, jobs, base))
     for nt in NOT_TESTABLE:
         res.append({"cause": nt["cause"], "change": None, "sets": [], "cycle": None, "measures": None, "effect": None,
                     "note": "not tested: " + nt["why"]})
     return res
+
+
+def start_cause(sim: Sim, out: Path, jobs: int, base: dict) -> dict:
+    """The start (Appendix K) against the cycle: the cheap measures from the walk's state at
+    `start_at` s after Taga's initial state, where the thesis's experiments changed it, beside the
+    cycle's (the baseline). The start-up is still gathering speed then, so its own run to that time
+    may be `stalled` (below min_speed so far): that is a state to measure from, not a failure."""
+    st = sim.st
+    where = out / "states" / f"start-{st.start_at:g}.state"
+    rec = Sim(sim.model, sim.state, sim.t0, sim.cache, st, counter=sim.counter, origin=[["from Appendix K", 0.0]])
+    k = rec.key([], st.start_at, False, True) + "-start"
+    f = sim.cache / f"{k}.json"
+    if not (f.exists() and where.exists()):
+        where.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            s = run([sim.model, STEADY], [("run.duration", st.start_at)], timeout=st.run_timeout,
+                    extra=["--save-state", str(where) + ".part"])
+            Path(str(where) + ".part").replace(where)
+            atomic.write_json(f, record(s))
+        except TagaError as e:
+            atomic.write_json(f, {"outcome": "crashed", "error": str(e)[-400:]})
+    info = safejson.read_object(f)
+    d = Sim(sim.model, where, st.start_at, sim.cache, st, counter=sim.counter,
+            origin=[["steady walk to", st.start_at]]) if info.get("outcome") in ("walking", "stalled") and where.exists() else None
+    m = cheap(d, jobs) if d else None
+    return {"cause": "the start (Appendix K) against the cycle",
+            "change": f"the same measures {st.start_at:g} s after Taga's initial state (App. K), the start-up, "
+                      "instead of from the converged cycle",
+            "sets": [], "cycle": {k: info.get(k) for k in ("outcome", "converged", "converged_at", "mean_speed")},
+            "measures": m, "effect": effect(m, base, st) if d else None,
+            "note": "the start-up's measures; the walk has not converged by then" if d else "it does not walk to that time"}
 
 
 def measure_sensitivity(sim: Sim, params: dict, out: Path, jobs: int, base: dict) -> list[dict]:

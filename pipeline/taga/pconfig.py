@@ -285,6 +285,9 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
         scenario(c["gait"]["scenario"], "gait.scenario")
     for w in (c.get("atlas") or {}).get("walkers") or []:
         need(w in (c.get("walkers") or {}), f"atlas.walkers: '{w}' is not one of walkers")
+    for k in ("walker", "printed"):
+        w = (c.get("robust") or {}).get(k)
+        need(w is None or w in (c.get("walkers") or {}), f"robust.{k}: '{w}' is not one of walkers")
 
 
 # ---- the plan -------------------------------------------------------------------------
@@ -527,6 +530,19 @@ def atlas_jobs(c: dict) -> int:
 
 def atlas_targets(c: dict) -> list[str]:
     return [f"{c['results']}/atlas/{w}/atlas.json" for w in atlas_walkers(c)]
+
+
+def robust_targets(c: dict) -> list[str]:
+    """The search toward Taga's adaptability (rule robust) when config `robust` enables it."""
+    return [f"{c['results']}/robust/robust.json"] if (c.get("robust") or {}).get("enabled") else []
+
+
+def robust_args(c: dict) -> str:
+    """pipeline/taga/robust.py's options but --out."""
+    r, w = c["robust"], walkers(c)
+    args = [f"--model {w[r['walker']]}", f"--printed {w[r['printed']]}", f"--jobs {r['jobs']}",
+            f"--max-evals {r['max_evals']}"]
+    return " ".join(args + (["--quick"] if c.get("quick") else []))
 
 
 def atlas_state(c: dict, name: str) -> list[str]:

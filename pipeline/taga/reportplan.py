@@ -39,9 +39,10 @@ def report_inputs(cfg: dict) -> list[str]:
 
 def adaptability_files(cfg: dict) -> list[str]:
     """What the report's adaptability section reads: the entrainment (rule entrain) and the atlas
-    of each walker of config `atlas` when it is enabled (rule atlas)."""
+    of each walker of config `atlas` when it is enabled (rule atlas), and the search toward Taga's
+    adaptability when config `robust` enables it (rule robust)."""
     out = [f"{cfg['results']}/entrain/entrain.json"] if cfg.get("entrain") else []
-    return out + (pconfig.atlas_targets(cfg) if (cfg.get("atlas") or {}).get("enabled") else [])
+    return out + (pconfig.atlas_targets(cfg) if (cfg.get("atlas") or {}).get("enabled") else []) + pconfig.robust_targets(cfg)
 
 
 def walker_files(cfg: dict) -> list[str]:

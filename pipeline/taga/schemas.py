@@ -92,7 +92,7 @@ def describe(err: jsonschema.ValidationError, root: dict) -> str:
         allowed = sorted(err.schema.get("properties") or {})
         extra = sorted(k for k in inst if k not in allowed)
         more = f" and {len(extra) - 5} more" if len(extra) > 5 else ""
-        listed = ", ".join(allowed) if len(allowed) <= 30 else f"the {len(allowed)} keys of the schema"
+        listed = ", ".join(allowed) if len(allowed) <= 40 else f"the {len(allowed)} keys of the schema"
         msg = f"unknown key {', '.join(repr(k) for k in extra[:5])}{more} (allowed: {listed or 'none'})"
     elif v == "enum":
         msg = f"{inst!r} is not one of {', '.join(str(x) for x in err.validator_value)}"

@@ -1,0 +1,327 @@
+"""The smallest change of Taga's own numbers toward his adaptability (Taga 1995 Part II).
+
+Taga reports the walker surviving 200 N pushes, a load and slopes; the printed model, corrected
+only in its time constants (taga1995-published-corrected.yaml), falls at a 35-40 N push and a
+1 degree slope (the atlas, pipeline/taga/atlas.py). This search asks how far the printed model's
+own named parameters, each kept inside the robustness range Taga reports for its group (Part I
+p. 104: neural connections -50..+100 %, sensory inputs -15..+35 %, impedance -20..+50 %, the
+rhythmic controller and the time constants +-10 %), move it toward that adaptability.
+
+Every candidate is a set of factors, one per item: the connections (w0 and every w^k, the group
+`weights`), each sensory symbol q1..q8 (its feedback rows' gains), each impedance symbol pi1..pi7
+(its rows' k or b), the rhythmic gains (group `rhythmic`) and tau with tau' (group
+`time_constants`). The time constants' range is Taga's printed values' +-10 %: the corrected
+walker has used +4 % of it already, so its own factor lies in [0.9, 1.1] / 1.04.
+
+A candidate is run from the walker's cycle state, each change ramped in over `change_ramp` s and
+settled `settle` s (atlas.Sim.derive), then measured by the atlas's cheap measures (the smallest
+fatal push at 4 phases both ways, the sudden slope limits) and by 15 kg added at the pelvis.
+
+Hard constraints (a candidate breaking one is not scored): its gait converges again after the
+settle, and its speed and stride period lie within `tolerance` (5 %) of the walker's own.
+
+Objective (the issue's targets, each capped at its target so that no margin on one buys a
+shortfall on another; the search never sees the held-out checks below): the mean over the 8 push
+lines of min(fatal force, 200 N) / 200 N, plus min(slope limit, 3 deg) / 3 deg up and down, plus
+1 when 15 kg is survived: 4 when every cheap target holds. Ties: the larger mean fatal push.
+
+Search, fewest moved first: (1) every item alone on a grid of its range; (2) greedy: from the
+best single, add the item whose own best factor raises the score most, while one does; (3) each
+chosen item's factor moved to its grid neighbours once. The best is then verified by what the
+search never saw: 200 N both ways at all 16 phases, 15 kg, 3 degree slopes sudden and over a 5 s
+ramp both ways, and the knockouts (connections x0, sensory x0, tau x0.01: each must fall).
+
+    python -m pipeline.taga.robust --model M --out DIR [--state F] [--jobs 2] [--quick] [--max-evals N]
+
+Writes DIR/robust.json (schema `taga-robust/1`): model, settings, ranges, baseline, singles[],
+steps[], best{factors, record}, verify{...}, runs{count, new, cpu_s}.
+"""
+from __future__ import annotations
+
+import argparse
+import hashlib
+import json
+import os
+import statistics
+import sys
+import time
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any, Callable
+
+from . import atlas as A, atomic
+from .runner import resolve
+
+SCHEMA = "taga-robust/1"
+
+# Taga 1995 Part I p. 104's robustness ranges, as factors of the printed values (the issue's reading)
+RANGES: dict[str, tuple[float, float]] = {"connections": (0.5, 2.0), "sensory": (0.85, 1.35),
+                                          "impedance": (0.8, 1.5), "rhythmic": (0.9, 1.1), "time": (0.9, 1.1)}
+GRIDS: dict[str, tuple[float, ...]] = {"connections": (0.5, 0.7, 0.85, 1.15, 1.5, 2.0),
+                                       "sensory": (0.85, 0.925, 1.1, 1.2, 1.35),
+                                       "impedance": (0.8, 0.9, 1.15, 1.3, 1.5),
+                                       "rhythmic": (0.9, 0.95, 1.05, 1.1), "time": (0.9, 0.95, 1.0, 1.05, 1.1)}
+TARGET_PUSH = 200.0   # N, Taga 1995 Part II and thesis 4.4.1
+TARGET_SLOPE = 3.0    # degrees, the issue's "at least 3 degrees"
+TARGET_MASS = 15.0    # kg at the pelvis, thesis 4.4.2 read as a mass
+
+
+@dataclass(frozen=True)
+class Item:
+    name: str
+    kind: str           # a key of RANGES
+    base: float         # the walker's own factor against the printed value (1 but for tau: 1.04)
+    make: Callable[[float, float, str], list[dict]]  # (factor, time, name prefix) -> scheduled changes
+
+    def bounds(self) -> tuple[float, float]:
+        lo, hi = RANGES[self.kind]
+        return lo / self.base, hi / self.base
+
+    def grid(self) -> list[float]:
+        """The grid of printed-value factors, as the walker's own factors, without the walker itself."""
+        return [round(g / self.base, 6) for g in GRIDS[self.kind] if abs(g / self.base - 1.0) > 1e-6]
+
+
+def _prefixed(chs: list[dict], pre: str) -> list[dict]:
+    return [{**c, "name": f"{pre}{c['name']}"} for c in chs]
+
+
+def items(params: dict, printed: dict | None) -> list[Item]:
+    """The named published parameters the search may move (see the module's docstring)."""
+    tau_base = 1.0
+    if printed is not None:
+        r = {round(a / b, 9) for a, b in zip(params["neurons"]["tau"], printed["neurons"]["tau"])}
+        tau_base = r.pop() if len(r) == 1 else 1.0
+    out = [Item("connections (w0, w^k)", "connections", 1.0,
+                lambda f, t, p: [A.group_change(f"{p}g", t, "weights", f)]),
+           Item("rhythmic gains", "rhythmic", 1.0, lambda f, t, p: [A.group_change(f"{p}g", t, "rhythmic", f)]),
+           Item("tau and tau'", "time", tau_base, lambda f, t, p: [A.group_change(f"{p}g", t, "time_constants", f)])]
+    for q, rows in A.q_rows(params).items():
+        out.append(Item(q, "sensory", 1.0, lambda f, t, p, rows=rows: [
+            A.change(f"{p}{i}", t, f"feedback.{i}.gain", factor=f) for i in rows]))
+    for pi, paths in A.impedance_paths(params).items():
+        if paths:
+            out.append(Item(pi, "impedance", 1.0, lambda f, t, p, paths=paths: [
+                A.change(f"{p}{k}", t, x, factor=f) for k, x in enumerate(paths)]))
+    return out
+
+
+@dataclass(frozen=True)
+class Search:
+    tolerance: float = 0.05   # speed and stride period against the walker's own
+    max_evals: int = 160
+    greedy_top: int = 8       # the singles that enter the greedy step
+
+
+def score(rec: dict) -> tuple[float, float]:
+    """The objective (module docstring) and its tie-break, of a scored record."""
+    m = rec["measures"]
+    lines = [A.capped(v, 400.0) for v in m["push"].values()]
+    s = statistics.mean(min(v, TARGET_PUSH) / TARGET_PUSH for v in lines)
+    s += min(m["slope_up_deg"], TARGET_SLOPE) / TARGET_SLOPE + min(m["slope_down_deg"], TARGET_SLOPE) / TARGET_SLOPE
+    s += 1.0 if rec["mass_15kg"] else 0.0
+    return round(s, 6), m["push_mean"]
+
+
+class Evaluator:
+    """Each candidate (item name -> factor) run once from the walker's cycle, its record kept."""
+
+    def __init__(self, sim: A.Sim, its: list[Item], out: Path, jobs: int, own: dict, st: Search):
+        self.sim, self.items, self.out, self.jobs, self.own, self.st = sim, {i.name: i for i in its}, out, jobs, own, st
+        self.memo: dict[str, dict] = {}
+
+    def changes(self, cand: dict[str, float]) -> list[dict]:
+        chs: list[dict] = []
+        for k, (name, f) in enumerate(sorted(cand.items())):
+            chs += _prefixed(self.items[name].make(round(f, 6), self.sim.t0, f"r{k}"), "")
+        return chs
+
+    def __call__(self, cand: dict[str, float]) -> dict:
+        cand = {n: round(f, 6) for n, f in cand.items() if abs(f - 1.0) > 1e-9}
+        key = json.dumps(sorted(cand.items()))
+        if key in self.memo:
+            return self.memo[key]
+        rec: dict[str, Any] = {"factors": dict(sorted(cand.items())), "moved": len(cand)}
+        chs = self.changes(cand)
+        if len(chs) > A.MAX_CHANGES - 2:
+            rec.update(ok=False, why=f"{len(chs)} scheduled changes: more than a run may hold with a push")
+            self.memo[key] = rec
+            return rec
+        h = hashlib.sha256(key.encode()).hexdigest()[:16]
+        st = self.sim.st
+        d, info = self.sim.derive(chs, st.settle, self.out / "states" / f"{h}.state", st.change_ramp) if cand else (
+            self.sim.derive([], st.settle, self.out / "states" / "baseline.state", st.change_ramp))
+        rec["cycle"] = info
+        why = None
+        if d is None:
+            why = f"fell while the change ramped in or settled ({info.get('outcome')})"
+        elif not info.get("converged"):
+            why = "its gait did not converge again"
+        else:
+            for k in ("mean_speed", "stride_period"):
+                r = (info.get(k) or 0.0) / self.own[k] - 1.0
+                if abs(r) > self.st.tolerance:
+                    why = f"{k} {info.get(k):.4g} is {100 * r:+.1f} % from the walker's {self.own[k]:.4g}"
+                    break
+        if why or d is None:
+            rec.update(ok=False, why=why)
+        else:
+            rec["measures"] = A.cheap(d, self.jobs)
+            rec["mass_15kg"] = A.mass_probe(d)(TARGET_MASS)
+            rec["ok"] = "push" in rec["measures"]
+            if rec["ok"]:
+                rec["score"], rec["tie"] = score(rec)
+            else:
+                rec["why"] = rec["measures"].get("error")
+        self.memo[key] = rec
+        print(f"robust: {json.dumps(rec['factors'])}: " + (f"score {rec['score']} (push mean {rec['tie']})"
+              if rec.get("ok") else f"not scored: {rec.get('why')}"), file=sys.stderr, flush=True)
+        return rec
+
+    def sim_of(self, cand: dict[str, float]) -> A.Sim | None:
+        """The settled walk of a candidate already evaluated (its state is on disk, its runs cached)."""
+        cand = {n: round(f, 6) for n, f in cand.items() if abs(f - 1.0) > 1e-9}
+        key = json.dumps(sorted(cand.items()))
+        h = hashlib.sha256(key.encode()).hexdigest()[:16]
+        st = self.sim.st
+        where = self.out / "states" / (f"{h}.state" if cand else "baseline.state")
+        d, _ = self.sim.derive(self.changes(cand), st.settle, where, st.change_ramp)
+        return d
+
+
+def better(a: dict | None, b: dict | None) -> bool:
+    """Whether record a beats record b (unscored records lose)."""
+    if not a or not a.get("ok"):
+        return False
+    if not b or not b.get("ok"):
+        return True
+    return (a["score"], a["tie"]) > (b["score"], b["tie"])
+
+
+def search(ev: Evaluator, st: Search) -> dict:
+    evals = lambda: len(ev.memo)  # noqa: E731
+    base = ev({})
+    singles = []
+    for it in ev.items.values():
+        for f in it.grid():
+            if evals() >= st.max_evals:
+                break
+            singles.append({"item": it.name, "kind": it.kind, "factor": f, **ev({it.name: f})})
+    best_of: dict[str, dict] = {}
+    for s in singles:
+        if better(s, best_of.get(s["item"])):
+            best_of[s["item"]] = s
+    ranked = sorted((s for s in best_of.values() if better(s, base)), key=lambda s: (-s["score"], -s["tie"]))
+    steps: list[dict] = []
+    cur = dict(ranked[0]["factors"]) if ranked else {}
+    cur_rec = ev(cur) if cur else base
+    steps.append({"step": "best single" if cur else "no single beats the walker", "factors": dict(cur),
+                  "score": cur_rec.get("score"), "tie": cur_rec.get("tie")})
+    pool = [s["item"] for s in ranked[1:st.greedy_top]]
+    while pool and evals() < st.max_evals and (cur_rec.get("score") or 0) < 4.0:
+        tries = []
+        for name in pool:
+            if evals() >= st.max_evals:
+                break
+            tries.append((name, ev({**cur, name: best_of[name]["factor"]})))
+        good = [(n, r) for n, r in tries if better(r, cur_rec)]
+        if not good:
+            break
+        n, r = max(good, key=lambda nr: (nr[1]["score"], nr[1]["tie"]))
+        cur, cur_rec = dict(r["factors"]), r
+        pool.remove(n)
+        steps.append({"step": f"add {n}", "factors": dict(cur), "score": r["score"], "tie": r["tie"]})
+    for name in list(cur):
+        if evals() >= st.max_evals or (cur_rec.get("score") or 0) >= 4.0:
+            break
+        g = sorted(set(ev.items[name].grid()) | {1.0})
+        i = min(range(len(g)), key=lambda k: abs(g[k] - cur[name]))
+        for j in (i - 1, i + 1):
+            if 0 <= j < len(g) and evals() < st.max_evals:
+                r = ev({**cur, name: g[j]})
+                if better(r, cur_rec):
+                    cur, cur_rec = dict(r["factors"]), r
+                    steps.append({"step": f"move {name} to x{g[j]:g}", "factors": dict(cur), "score": r["score"],
+                                  "tie": r["tie"]})
+    return {"baseline": base, "singles": singles, "steps": steps, "best": {"factors": cur, "record": cur_rec}}
+
+
+def verify(ev: Evaluator, cand: dict[str, float], jobs: int) -> dict:
+    """The held-out checks of the best candidate (module docstring)."""
+    d = ev.sim_of(cand)
+    if d is None:
+        return {"walks": False}
+    st = d.st
+    ph = A.phase_times(d)
+    tasks: dict[str, Callable[[], Any]] = {}
+    for i, t in enumerate(ph["times"]):
+        for dname, sgn in (("forward", 1), ("backward", -1)):
+            tasks[f"{dname}-{i:02d}"] = (lambda t=t, sgn=sgn: A.push_probe(d, t, sgn)(TARGET_PUSH))
+    for kind, sign, ramp in (("sudden-up", 1, 0.0), ("sudden-down", -1, 0.0), ("ramp-up", 1, st.ramp), ("ramp-down", -1, st.ramp)):
+        tasks[kind] = (lambda sign=sign, ramp=ramp: A.slope_probe(d, sign, ramp)(TARGET_SLOPE))
+    tasks["mass"] = lambda: A.mass_probe(d)(TARGET_MASS)
+    for ko, (grp, f) in {"connections x0": ("weights", 0.0), "sensory x0": ("feedback", 0.0),
+                         "tau x0.01": ("time_constants", 0.01)}.items():
+        tasks[ko] = (lambda grp=grp, f=f: A.survived(d.run([A.group_change("ko", d.t0, grp, f)], d.t0 + st.horizon + 1.0)))
+    r = A.parallel(jobs, tasks)
+    push = {k: v for k, v in r.items() if k.startswith(("forward", "backward"))}
+    return {"walks": True, "phases": ph, "push_200": push,
+            "push_200_survived": {dn: sum(v for k, v in push.items() if k.startswith(dn)) for dn in ("forward", "backward")},
+            "push_200_lines": len(ph["times"]),
+            "slope_3deg": {k: r[k] for k in ("sudden-up", "sudden-down", "ramp-up", "ramp-down")},
+            "mass_15kg": r["mass"], "knockouts_fall": {k: not r[k] for k in ("connections x0", "sensory x0", "tau x0.01")}}
+
+
+def build(model: str, out: Path, jobs: int, state: Path | None, quick: bool, sst: Search,
+          printed: str | None) -> dict:
+    st = A.QUICK if quick else A.Settings()
+    out.mkdir(parents=True, exist_ok=True)
+    counter = A.Counter()
+    if state is None:
+        state, cyc = A.make_cycle(model, out, st)
+    else:
+        cyc = A.run([model, A.STEADY], [("run.duration", st.cycle_at)], timeout=st.run_timeout)
+    why = A.check_cycle(cyc, st.cycle_at)
+    if why:
+        raise SystemExit(f"robust: {model}: {why}: a search from there would measure the start-up")
+    sim = A.Sim(model, state, st.cycle_at, out / "cache", st, counter=counter)
+    params = resolve([model])
+    its = items(params, resolve([printed]) if printed else None)
+    c0, cpu0 = time.time(), os.times()
+    own0 = sim.derive([], st.settle, out / "states" / "baseline.state", st.change_ramp)[1]
+    own = {"mean_speed": own0["mean_speed"], "stride_period": own0["stride_period"]}
+    ev = Evaluator(sim, its, out, jobs, own, sst)
+    res: dict[str, Any] = {"schema": SCHEMA, "model": model, "printed": printed, "settings": asdict(st),
+                           "search": asdict(sst), "ranges": RANGES, "grids": GRIDS,
+                           "targets": {"push_n": TARGET_PUSH, "slope_deg": TARGET_SLOPE, "mass_kg": TARGET_MASS},
+                           "items": [{"name": i.name, "kind": i.kind, "base": i.base, "bounds": i.bounds()} for i in its],
+                           "own": own}
+    res.update(search(ev, sst))
+    res["verify"] = verify(ev, res["best"]["factors"], jobs) if res["best"]["factors"] else None
+    cpu1 = os.times()
+    res["runs"] = {"count": counter.count, "new": counter.new, "evaluations": len(ev.memo),
+                   "cpu_s": round((cpu1.children_user - cpu0.children_user) + (cpu1.children_system - cpu0.children_system), 1),
+                   "wall_s": round(time.time() - c0, 1)}
+    return res
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--model", required=True)
+    ap.add_argument("--printed", default=None, help="the printed walker the ranges are factors of (its tau)")
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--state", type=Path, help="the walker's cycle state (else made here)")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--quick", action="store_true")
+    ap.add_argument("--max-evals", type=int, default=Search.max_evals)
+    a = ap.parse_args(argv)
+    res = build(a.model, a.out, a.jobs, a.state, a.quick, Search(max_evals=a.max_evals), a.printed)
+    atomic.write_json(a.out / "robust.json", res)
+    b = res["best"]
+    print(f"robust: best {json.dumps(b['factors'])} score {b['record'].get('score')}; {res['runs']}; "
+          f"{a.out / 'robust.json'}", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

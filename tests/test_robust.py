@@ -1,0 +1,138 @@
+"""The search toward Taga's adaptability (pipeline/taga/robust.py): its items and ranges, its
+objective and its fewest-moved-first search on a fake evaluator (no simulation), the report's
+reading of its file, and one tiny run on the simulator."""
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from pipeline.taga import atlas, robust, runner
+from report import robust as rrobust
+
+ROOT = Path(__file__).resolve().parents[1]
+CORRECTED = "params/models/taga1995-published-corrected.yaml"
+PRINTED = "params/models/taga1995-published.yaml"
+
+
+def rec(pushes: list[float | None], up: float, down: float, mass: bool, factors: dict | None = None) -> dict:
+    push = {f"forward-{i:02d}": v for i, v in enumerate(pushes)}
+    vals = [400.0 if v is None else v for v in pushes]
+    r = {"ok": True, "factors": factors or {}, "mass_15kg": mass,
+         "measures": {"push": push, "push_mean": sum(vals) / len(vals), "push_min": min(vals),
+                      "slope_up_deg": up, "slope_down_deg": down}}
+    r["score"], r["tie"] = robust.score(r)
+    return r
+
+
+def test_score_caps_each_target_so_no_margin_buys_a_shortfall():
+    assert robust.score(rec([200.0] * 8, 3.0, 3.0, True))[0] == 4.0
+    assert robust.score(rec([None] * 8, 9.0, 9.0, True))[0] == 4.0      # past every target: still 4
+    assert robust.score(rec([100.0] * 8, 0.0, 0.0, False))[0] == 0.5
+    a, b = rec([400.0] * 4 + [0.0] * 4, 3.0, 3.0, True), rec([200.0] * 8, 3.0, 3.0, True)
+    assert a["score"] < b["score"] and a["tie"] == b["tie"]             # strong lines do not pay for fatal ones
+    assert robust.score(rec([200.0] * 8, 1.5, 3.0, True))[0] == 3.5
+
+
+def test_items_are_taga_named_parameters_inside_his_ranges():
+    params, printed = runner.resolve([CORRECTED]), runner.resolve([PRINTED])
+    its = {i.name: i for i in robust.items(params, printed)}
+    assert {f"q{k}" for k in range(1, 9)} <= set(its) and {f"pi{k}" for k in range(1, 8)} <= set(its)
+    assert {"connections (w0, w^k)", "rhythmic gains", "tau and tau'"} <= set(its)
+    tau = its["tau and tau'"]
+    assert tau.base == pytest.approx(1.04)  # the corrected walker has used +4 % of the printed +-10 %
+    lo, hi = tau.bounds()
+    assert lo * 1.04 == pytest.approx(0.9) and hi * 1.04 == pytest.approx(1.1)
+    assert all(abs(g - 1.0) > 1e-6 for g in tau.grid()) and min(tau.grid()) >= lo - 1e-9 and max(tau.grid()) <= hi + 1e-9
+    for it in its.values():
+        lo, hi = it.bounds()
+        assert all(lo - 1e-9 <= g <= hi + 1e-9 for g in it.grid()), it.name
+        assert robust.RANGES[it.kind] == (lo * it.base, hi * it.base) or abs(lo * it.base - robust.RANGES[it.kind][0]) < 1e-9
+    # without the printed file every factor is the walker's own
+    assert all(i.base == 1.0 for i in robust.items(params, None))
+
+
+class FakeEv:
+    """An evaluator whose score is a sum of per-item gains at their best factor (no simulation)."""
+
+    def __init__(self, gains: dict[str, dict[float, float]]):
+        self.items = {n: robust.Item(n, "sensory", 1.0, lambda f, t, p: []) for n in gains}
+        self.gains, self.memo = gains, {}
+
+    def __call__(self, cand: dict) -> dict:
+        key = json.dumps(sorted(cand.items()))
+        if key not in self.memo:
+            g = sum(self.gains[n].get(f, -1.0) for n, f in cand.items())
+            s = min(4.0, 1.0 + g)
+            self.memo[key] = {"ok": True, "factors": dict(cand), "score": s, "tie": s * 100}
+        return self.memo[key]
+
+
+def test_search_moves_fewest_first_and_keeps_only_what_helps():
+    grid = robust.Item("x", "sensory", 1.0, lambda f, t, p: []).grid()
+    hi, lo = grid[-1], grid[0]
+    ev = FakeEv({"a": {hi: 1.0}, "b": {lo: 0.5}, "c": {hi: -0.2}, "d": {}})
+    res = robust.search(ev, robust.Search(max_evals=200))
+    assert res["steps"][0]["step"] == "best single" and res["steps"][0]["factors"] == {"a": hi}
+    assert res["best"]["factors"] == {"a": hi, "b": lo}            # c and d never help, so never kept
+    assert res["best"]["record"]["score"] == 2.5
+    assert all(s["moved"] if "moved" in s else True for s in res["singles"])
+
+
+def test_search_respects_its_budget():
+    ev = FakeEv({n: {} for n in "abcdefgh"})
+    robust.search(ev, robust.Search(max_evals=7))
+    assert len(ev.memo) <= 8  # the budget, and the walker itself
+
+
+def test_report_reads_the_search(tmp_path):
+    r = {"model": CORRECTED, "targets": {"push_n": 200.0, "slope_deg": 3.0, "mass_kg": 15.0},
+         "items": [{"name": "q6", "kind": "sensory", "base": 1.0, "bounds": [0.85, 1.35]},
+                   {"name": "tau and tau'", "kind": "time", "base": 1.04, "bounds": [0.9 / 1.04, 1.1 / 1.04]}],
+         "baseline": rec([50.0] * 8, 0.25, 1.25, False),
+         "singles": [{"item": "q6", "kind": "sensory", "factor": 0.85, **rec([150.0] * 8, 1.0, 2.0, False)},
+                     {"item": "tau and tau'", "kind": "time", "factor": 0.961538, "ok": False,
+                      "why": "mean_speed 1.2 is +9.0 % from the walker's 1.1"}],
+         "steps": [{"step": "best single", "factors": {"q6": 0.85}, "score": 1.5, "tie": 150.0}],
+         "best": {"factors": {"q6": 0.85}, "record": rec([150.0] * 8, 1.0, 2.0, False)},
+         "verify": {"walks": True, "push_200_lines": 16, "push_200_survived": {"forward": 3, "backward": 16},
+                    "slope_3deg": {"sudden-up": False, "sudden-down": True, "ramp-up": True, "ramp-down": True},
+                    "mass_15kg": False, "knockouts_fall": {"connections x0": True, "sensory x0": True, "tau x0.01": True}},
+         "runs": {"evaluations": 3, "count": 200}}
+    s = rrobust.summary(r)
+    assert s["verify"]["reached"] is False and s["verify"]["push_200"]["forward"] == "3 of 16"
+    assert "push lines fatal at or below 200 N: 8 of 8 (least 150 N)" in s["binds"] and "15 kg at the pelvis falls" in s["binds"]
+    h = rrobust.html(r)
+    assert "not reached" in h and "q6 x0.85" in h and "speed or stride off by &gt; 5 %: 1" in h
+    assert rrobust.printed_factor(r, "tau and tau'", 0.961538) == pytest.approx(1.0, abs=1e-4)
+    r["verify"]["push_200_survived"]["forward"] = 16
+    r["verify"]["slope_3deg"]["sudden-up"] = True
+    r["verify"]["mass_15kg"] = True
+    assert rrobust.summary(r)["verify"]["reached"] is True
+
+
+@pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
+def test_every_item_at_its_range_ends_is_a_schedule_the_reader_takes():
+    params = runner.resolve([CORRECTED])
+    for it in robust.items(params, runner.resolve([PRINTED])):
+        for f in it.bounds():
+            sched = it.make(f, 20.0, "r0")
+            assert sched and len(sched) < atlas.MAX_CHANGES
+            runner.call(["check", CORRECTED, atlas.STEADY, "--set", f"schedule={atlas._flow(sched)}"], cwd=ROOT)
+
+
+@pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
+def test_quick_search_end_to_end(tmp_path):
+    out = tmp_path / "r"
+    cmd = [sys.executable, "-m", "pipeline.taga.robust", "--model", CORRECTED, "--printed", PRINTED, "--out", str(out),
+           "--quick", "--max-evals", "3", "--jobs", "2"]
+    subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)
+    r = json.loads((out / "robust.json").read_text())
+    assert r["schema"] == robust.SCHEMA and r["runs"]["evaluations"] <= 4 and r["baseline"]["factors"] == {}
+    assert r["baseline"]["ok"] and 0.0 <= r["baseline"]["score"] <= 4.0
+    assert "reached" not in json.dumps(r)  # the verdict is the report's reading, not the search's
+    subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)
+    assert json.loads((out / "robust.json").read_text())["runs"]["new"] == 0  # a rerun is all cache
