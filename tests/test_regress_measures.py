@@ -71,3 +71,21 @@ def test_a_flipped_slope_or_verdict_drifts_naming_the_measure(tmp_path, capsys):
     assert "regress: 1 runs recomputed, 1 reused" in out
     assert "2 of" in out and "slopes.progressive-up.high: 2.5 -> 8 (tolerance 0.25)" in out
     assert "verdict.4.2.the_robot_decreases_its_speed_in_downslope: False -> True" in out
+
+
+def test_the_atlas_and_the_search_are_measures_with_their_resolution():
+    n = {"atlas": {"published-corrected": {"push": {"forward": {"smallest_fatal": 35.0, "survived_at_verdict": 0}},
+                                           "slope": {"sudden-up": 0.75}, "mass_kg": 3.0, "force_n": 160.0}},
+         "robust": {"best": "q6 x0.85", "score": 2.4, "verify": {"reached": False, "push_200": {"forward": "3 of 16"}}}}
+    m = regress.numbers_measures(n)
+    w = "atlas.published-corrected"
+    assert m[f"{w}.push.forward.smallest_fatal"] == 35.0 and m[f"{w}.slope.sudden-up"] == 0.75
+    assert m[f"{w}.mass.limit_kg"] == 3.0 and m["robust.best"] == "q6 x0.85" and m["robust.verify.reached"] is False
+    tol = {k: regress.tolerance_for(k) for k in m}
+    assert tol[f"{w}.push.forward.smallest_fatal"] == 2.5 and tol[f"{w}.push.forward.survived_at_verdict"] == 0.0
+    assert tol[f"{w}.slope.sudden-up"] == 0.125 and tol[f"{w}.force.limit_n"] == 5.0 and tol["robust.score"] == 0.0
+    moved = copy.deepcopy(n)
+    moved["atlas"]["published-corrected"]["push"]["forward"]["smallest_fatal"] = 45.0
+    base = {"measures": {k: {"value": v, "tolerance": tol[k]} for k, v in m.items()}}
+    rows, ok = regress.compare(regress.numbers_measures(moved), base)
+    assert not ok and [r[0] for r in rows if r[4].startswith("DRIFT")] == [f"{w}.push.forward.smallest_fatal"]

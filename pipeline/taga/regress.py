@@ -85,7 +85,35 @@ def numbers_measures(n: dict) -> dict:
         m[f"verdict.{c.get('section', '-')}.{_slug(c.get('claim', ''))}"] = c.get("verdict")
     for r in (n.get("scorecard") or {}).get("rows") or []:  # the first page's verdicts (report/scorecard.py)
         m[f"scorecard.{r['id']}"] = r.get("verdict")
+    m.update(adaptability_measures(n))
     return m
+
+
+def adaptability_measures(n: dict) -> dict:
+    """Section 9's headline numbers: each walker's atlas (report/adaptability.py atlas_summary) and
+    the search toward Taga's adaptability (report/robust.py summary)."""
+    m: dict = {}
+    for w, a in (n.get("atlas") or {}).items():
+        for d, v in (a.get("push") or {}).items():
+            m[f"atlas.{w}.push.{d}.smallest_fatal"] = v.get("smallest_fatal")
+            m[f"atlas.{w}.push.{d}.survived_at_verdict"] = v.get("survived_at_verdict")
+        for k, v in (a.get("slope") or {}).items():
+            m[f"atlas.{w}.slope.{k}"] = v
+        m[f"atlas.{w}.mass.limit_kg"] = a.get("mass_kg")
+        m[f"atlas.{w}.force.limit_n"] = a.get("force_n")
+    r = n.get("robust")
+    if r:
+        m["robust.best"] = r.get("best")
+        m["robust.score"] = r.get("score")
+        v = r.get("verify") or {}
+        m["robust.verify.reached"] = v.get("reached")
+        for d, txt in (v.get("push_200") or {}).items():
+            m[f"robust.verify.push_200.{d}"] = txt
+    return m
+
+
+# an atlas measure's resolution by its third word: half the atlas's fine steps (pipeline/taga/atlas.py Settings)
+ATLAS_TOL = {"push": 2.5, "slope": 0.125, "mass": 0.5, "force": 5.0}
 
 
 def made_since(runs: Path, since: float) -> tuple[int, int]:
@@ -156,8 +184,11 @@ def collect(sweeps: list[Path], steady: Path, checker: validate.Checker | None =
 def tolerance_for(name: str) -> float:
     """A new measure's tolerance (a baseline keeps its own across updates)."""
     first, last = name.split(".", 1)[0], name.rsplit(".", 1)[-1]
-    if first in ("scorecard", "verdict"):  # a verdict: yes, no or not judged, no tolerance
+    if first in ("scorecard", "verdict", "robust"):  # a verdict, or the search's own result: exact
         return 0.0
+    if first == "atlas":
+        word = name.split(".")[2] if name.count(".") >= 2 else ""
+        return 0.0 if last == "survived_at_verdict" else ATLAS_TOL.get(word, 0.0)
     if first == "robustness":
         return DEFAULT_TOL["range"]
     if first == "steady":
