@@ -10,7 +10,8 @@ import html as H
 from typing import Any
 
 KINDS = {"connections": "neural connections", "sensory": "sensory input", "impedance": "impedance",
-         "rhythmic": "rhythmic controller", "time": "time constants"}
+         "rhythmic": "rhythmic controller", "time": "time constants", "ground": "ground (no range of Taga's)",
+         "passive": "passive torques (no range of Taga's)"}
 
 
 def _f(v: Any, nd: int = 3) -> str:
@@ -68,21 +69,29 @@ def verify_summary(v: dict | None) -> dict | None:
 def summary(r: dict) -> dict:
     b = r["best"]["record"]
     base = r["baseline"]
-    return {"model": r["model"], "best": factors_text(r, r["best"]["factors"]), "moved": len(r["best"]["factors"]),
+    out = {"model": r["model"], "best": factors_text(r, r["best"]["factors"]), "moved": len(r["best"]["factors"]),
             "score": b.get("score"), "baseline_score": base.get("score"),
             "push_mean": (b.get("measures") or {}).get("push_mean"),
             "baseline_push_mean": (base.get("measures") or {}).get("push_mean"),
             "binds": binds(b, r["targets"]), "verify": verify_summary(r.get("verify")),
             "evaluations": r["runs"]["evaluations"], "runs": r["runs"]["count"]}
+    by = r.get("beyond")
+    if by:
+        bb = by["best"]["record"]
+        out["beyond"] = {"best": factors_text(r, by["best"]["factors"]), "score": bb.get("score"),
+                         "push_mean": (bb.get("measures") or {}).get("push_mean"), "binds": binds(bb, r["targets"]),
+                         "verify": verify_summary(by.get("verify"))}
+    return out
 
 
-def single_rows(r: dict) -> list[dict]:
+def single_rows(r: dict, part: dict | None = None) -> list[dict]:
     """Per item its best factor alone, and how many of its grid points were not scored (why)."""
+    part = part or r
     by: dict[str, list[dict]] = {}
-    for s in r.get("singles") or []:
+    for s in part.get("singles") or []:
         by.setdefault(s["item"], []).append(s)
     rows = []
-    for it in r.get("items") or []:
+    for it in part.get("items") or []:
         pts = by.get(it["name"], [])
         scored = [p for p in pts if p.get("ok")]
         best = max(scored, key=lambda p: (p["score"], p["tie"])) if scored else None
@@ -96,7 +105,7 @@ def single_rows(r: dict) -> list[dict]:
         lo, hi = it["bounds"]
         rows.append({"item": it["name"], "kind": KINDS.get(it["kind"], it["kind"]),
                      "range": f"x{lo * it['base']:g} .. x{hi * it['base']:g}",
-                     "best": f"x{printed_factor(r, it['name'], best['factor']):g}" if best else "-",
+                     "best": f"x{best['factor'] * it['base']:g}" if best else "-",
                      "score": _f(best["score"]) if best else "-", "push_mean": _f(m.get("push_mean"), 1),
                      "push_min": _f(m.get("push_min"), 0),
                      "slopes": f"+{_f(m.get('slope_up_deg'))} / -{_f(m.get('slope_down_deg'))}" if m else "-",
@@ -132,16 +141,32 @@ def html(r: dict) -> str:
               "push": _f(x.get("tie"), 1)} for x in r.get("steps") or []]
     parts.append(_table(steps, [("step", "step"), ("factors", "factors (of the printed values)"), ("score", "score"),
                                 ("push", "mean fatal push (N)")]))
-    v = s["verify"]
+    parts.append(held_out(s["verify"], s["binds"], "the best"))
+    by = r.get("beyond")
+    if by:
+        b = s["beyond"]
+        parts.append("<h4>Beyond Taga's ranges (a separate step)</h4><p>The same search over numbers Taga gives no "
+                     f"robustness range for, from the best above: the best, {H.escape(b['best'])}, scores "
+                     f"{_f(b['score'])} (mean fatal push {_f(b['push_mean'], 1)} N).</p>")
+        parts.append(_table(single_rows(r, by), [("item", "item"), ("kind", "group"), ("best", "best added"),
+                                                 ("score", "score"), ("push_mean", "mean fatal push (N)"),
+                                                 ("push_min", "least (N)"), ("slopes", "sudden slopes (deg)"),
+                                                 ("mass", "15 kg"), ("unscored", "grid points not scored")]))
+        parts.append(held_out(b["verify"], b["binds"], "the best beyond the ranges"))
+    return "\n".join(p for p in parts if p)
+
+
+def held_out(v: dict | None, bind: list[str], what: str) -> str:
+    """The held-out checks' paragraph of a best candidate."""
     if v and v.get("walks"):
         sl = ", ".join(f"{k} {'walks' if ok else 'falls'}" for k, ok in v["slope_3deg"].items())
         ko = ", ".join(f"{k} {'falls' if ok else 'walks'}" for k, ok in v["knockouts_fall"].items())
-        parts.append(f"<p><b>Held out</b> (checks the search never saw), the best: 200 N survived forward at "
-                     f"{v['push_200']['forward']} phases, backward at {v['push_200']['backward']}; 3 deg slopes: {sl}; "
-                     f"15 kg {'walks' if v['mass_15kg'] else 'falls'}; knockouts: {ko}. "
-                     + ("Taga's adaptability is reached." if v["reached"] else
-                        "Taga's adaptability is not reached; what binds on the search's own measures: "
-                        + H.escape("; ".join(s["binds"]) or "nothing") + ".") + "</p>")
-    elif v is not None:
-        parts.append("<p>The best candidate's walk could not be remade for the held-out checks.</p>")
-    return "\n".join(parts)
+        return (f"<p><b>Held out</b> (checks the search never saw), {H.escape(what)}: 200 N survived forward at "
+                f"{v['push_200']['forward']} phases, backward at {v['push_200']['backward']}; 3 deg slopes: {sl}; "
+                f"15 kg {'walks' if v['mass_15kg'] else 'falls'}; knockouts: {ko}. "
+                + ("Taga's adaptability is reached." if v["reached"] else
+                   "Taga's adaptability is not reached; what binds on the search's own measures: "
+                   + H.escape("; ".join(bind) or "nothing") + ".") + "</p>")
+    if v is not None:
+        return f"<p>The walk of {H.escape(what)} could not be remade for the held-out checks.</p>"
+    return ""

@@ -82,6 +82,16 @@ def test_search_moves_fewest_first_and_keeps_only_what_helps():
     assert all(s["moved"] if "moved" in s else True for s in res["singles"])
 
 
+def test_the_step_beyond_starts_from_the_best_and_keeps_it():
+    grid = robust.Item("x", "sensory", 1.0, lambda f, t, p: []).grid()
+    ev = FakeEv({"a": {grid[-1]: 1.0}, "g": {grid[0]: 0.5}, "h": {}})
+    start = {"a": grid[-1]}
+    res = robust.search(ev, robust.Search(), ["g", "h"], start, budget=50)
+    assert all(s["factors"]["a"] == grid[-1] for s in res["singles"])   # every candidate keeps the start
+    assert res["best"]["factors"] == {"a": grid[-1], "g": grid[0]} and res["best"]["record"]["score"] == 2.5
+    assert all(s["item"] in ("g", "h") for s in res["singles"])
+
+
 def test_search_respects_its_budget():
     ev = FakeEv({n: {} for n in "abcdefgh"})
     robust.search(ev, robust.Search(max_evals=7))
@@ -128,10 +138,11 @@ def test_every_item_at_its_range_ends_is_a_schedule_the_reader_takes():
 def test_quick_search_end_to_end(tmp_path):
     out = tmp_path / "r"
     cmd = [sys.executable, "-m", "pipeline.taga.robust", "--model", CORRECTED, "--printed", PRINTED, "--out", str(out),
-           "--quick", "--max-evals", "3", "--jobs", "2"]
+           "--quick", "--max-evals", "3", "--beyond-evals", "2", "--jobs", "2"]
     subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)
     r = json.loads((out / "robust.json").read_text())
-    assert r["schema"] == robust.SCHEMA and r["runs"]["evaluations"] <= 4 and r["baseline"]["factors"] == {}
+    assert r["schema"] == robust.SCHEMA and r["runs"]["evaluations"] <= 4 + 3 and r["baseline"]["factors"] == {}
+    assert {i["kind"] for i in r["beyond"]["items"]} <= {"ground", "passive"} and len(r["beyond"]["singles"]) <= 2
     assert r["baseline"]["ok"] and 0.0 <= r["baseline"]["score"] <= 4.0
     assert "reached" not in json.dumps(r)  # the verdict is the report's reading, not the search's
     subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)

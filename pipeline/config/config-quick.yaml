@@ -89,3 +89,4 @@ robust:
   printed: published-corrected   # the quick config's one walker (the ranges then of its own values)
   jobs: 1
   max_evals: 4
+  beyond_evals: 0

@@ -284,3 +284,4 @@ robust:
   printed: published
   jobs: 2
   max_evals: 160
+  beyond_evals: 40             # the labelled step beyond Taga's ranges (the ground, the passive torques)

@@ -277,7 +277,7 @@ properties:
     type: object
     description: "the search toward Taga's adaptability (pipeline/taga/robust.py, pipeline/rules/atlas.smk)"
     additionalProperties: false
-    required: [enabled, walker, printed, jobs, max_evals]
+    required: [enabled, walker, printed, jobs, max_evals, beyond_evals]
     properties:
       enabled: {type: boolean, description: "false: rule robust is no target"}
       walker: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "a name of `walkers:`, the walker searched from"}
@@ -287,6 +287,7 @@ properties:
           - {$ref: "#/$defs/whole1"}
           - {maximum: 64, description: "simulator processes at once, at most 64"}
       max_evals: {type: integer, minimum: 1, maximum: 10000, description: "candidates at most (each about 90 runs)"}
+      beyond_evals: {type: integer, minimum: 0, maximum: 10000, description: "candidates of the labelled step beyond Taga's ranges, 0: none"}
   atlas:
     type: object
     description: "the adaptability atlas (pipeline/taga/atlas.py, pipeline/rules/atlas.smk)"

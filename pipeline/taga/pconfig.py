@@ -541,7 +541,7 @@ def robust_args(c: dict) -> str:
     """pipeline/taga/robust.py's options but --out."""
     r, w = c["robust"], walkers(c)
     args = [f"--model {w[r['walker']]}", f"--printed {w[r['printed']]}", f"--jobs {r['jobs']}",
-            f"--max-evals {r['max_evals']}"]
+            f"--max-evals {r['max_evals']}", f"--beyond-evals {r['beyond_evals']}"]
     return " ".join(args + (["--quick"] if c.get("quick") else []))
 
 

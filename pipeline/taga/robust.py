@@ -31,10 +31,16 @@ chosen item's factor moved to its grid neighbours once. The best is then verifie
 search never saw: 200 N both ways at all 16 phases, 15 kg, 3 degree slopes sudden and over a 5 s
 ramp both ways, and the knockouts (connections x0, sensory x0, tau x0.01: each must fall).
 
-    python -m pipeline.taga.robust --model M --out DIR [--state F] [--jobs 2] [--quick] [--max-evals N]
+Beyond his ranges, as a separate step labelled so (`beyond` in robust.json, at most
+`beyond_evals` candidates): the same search over the numbers Taga gives no range for (the
+ground's k, b and 1 cm gate, the passive joint torques, on the causes' grids), from the best
+within his ranges, and its best verified the same way.
+
+    python -m pipeline.taga.robust --model M --out DIR [--state F] [--jobs 2] [--quick] [--max-evals N] [--beyond-evals N]
 
 Writes DIR/robust.json (schema `taga-robust/1`): model, settings, ranges, baseline, singles[],
-steps[], best{factors, record}, verify{...}, runs{count, new, cpu_s}.
+steps[], best{factors, record}, verify{...}, beyond{baseline, singles[], steps[], best, verify,
+items}, runs{count, new, cpu_s}.
 """
 from __future__ import annotations
 
@@ -57,6 +63,9 @@ SCHEMA = "taga-robust/1"
 # Taga 1995 Part I p. 104's robustness ranges, as factors of the printed values (the issue's reading)
 RANGES: dict[str, tuple[float, float]] = {"connections": (0.5, 2.0), "sensory": (0.85, 1.35),
                                           "impedance": (0.8, 1.5), "rhythmic": (0.9, 1.1), "time": (0.9, 1.1)}
+# Beyond his ranges, a separate and labelled step: the numbers of the model for which Taga gives no
+# robustness range (the ground, the passive joint torques), on the causes' grids (pipeline/taga/atlas.py)
+BEYOND: dict[str, tuple[float, ...]] = {"ground": (0.5, 0.75, 1.5, 2.0, 4.0), "passive": (0.9, 1.1, 1.25)}
 GRIDS: dict[str, tuple[float, ...]] = {"connections": (0.5, 0.7, 0.85, 1.15, 1.5, 2.0),
                                        "sensory": (0.85, 0.925, 1.1, 1.2, 1.35),
                                        "impedance": (0.8, 0.9, 1.15, 1.3, 1.5),
@@ -74,12 +83,13 @@ class Item:
     make: Callable[[float, float, str], list[dict]]  # (factor, time, name prefix) -> scheduled changes
 
     def bounds(self) -> tuple[float, float]:
-        lo, hi = RANGES[self.kind]
+        g = BEYOND.get(self.kind)
+        lo, hi = (min(g), max(g)) if g else RANGES[self.kind]
         return lo / self.base, hi / self.base
 
     def grid(self) -> list[float]:
         """The grid of printed-value factors, as the walker's own factors, without the walker itself."""
-        return [round(g / self.base, 6) for g in GRIDS[self.kind] if abs(g / self.base - 1.0) > 1e-6]
+        return [round(g / self.base, 6) for g in GRIDS.get(self.kind) or BEYOND[self.kind] if abs(g / self.base - 1.0) > 1e-6]
 
 
 def _prefixed(chs: list[dict], pre: str) -> list[dict]:
@@ -106,11 +116,27 @@ def items(params: dict, printed: dict | None) -> list[Item]:
     return out
 
 
+def beyond_items(params: dict) -> list[Item]:
+    """The numbers without a range of Taga's (the labelled step beyond his ranges)."""
+    out = [Item(f"ground {p}", "ground", 1.0, lambda f, t, pre, p=p: [A.change(f"{pre}g", t, f"world.ground.{p}", factor=f)])
+           for p in ("k", "b")]
+    g = params["world"]["ground"]
+    if g.get("model") == "spring" and float(g.get("ramp", 0)) > 0:
+        out.append(Item("ground gate (ramp)", "ground", 1.0,
+                        lambda f, t, pre: [A.change(f"{pre}g", t, "world.ground.ramp", factor=f)]))
+    pp = A.passive_paths(params)
+    if pp and len(pp) < A.MAX_CHANGES // 2:
+        out.append(Item("passive torques", "passive", 1.0, lambda f, t, pre: [
+            A.change(f"{pre}{k}", t, x, factor=f) for k, x in enumerate(pp)]))
+    return out
+
+
 @dataclass(frozen=True)
 class Search:
     tolerance: float = 0.05   # speed and stride period against the walker's own
     max_evals: int = 160
     greedy_top: int = 8       # the singles that enter the greedy step
+    beyond_evals: int = 40    # the labelled step beyond Taga's ranges, on top
 
 
 def score(rec: dict) -> tuple[float, float]:
@@ -198,30 +224,35 @@ def better(a: dict | None, b: dict | None) -> bool:
     return (a["score"], a["tie"]) > (b["score"], b["tie"])
 
 
-def search(ev: Evaluator, st: Search) -> dict:
-    evals = lambda: len(ev.memo)  # noqa: E731
-    base = ev({})
+def search(ev: Evaluator, st: Search, names: list[str] | None = None, start: dict[str, float] | None = None,
+           budget: int | None = None) -> dict:
+    """Fewest moved first over the items `names` (all by default), from `start` (the walker)."""
+    first = len(ev.memo)
+    cap = budget if budget is not None else st.max_evals
+    evals = lambda: len(ev.memo) - first  # noqa: E731
+    start = dict(start or {})
+    base = ev(start)
     singles = []
-    for it in ev.items.values():
+    for it in (ev.items[n] for n in (names or list(ev.items))):
         for f in it.grid():
-            if evals() >= st.max_evals:
+            if evals() >= cap:
                 break
-            singles.append({"item": it.name, "kind": it.kind, "factor": f, **ev({it.name: f})})
+            singles.append({"item": it.name, "kind": it.kind, "factor": f, **ev({**start, it.name: f})})
     best_of: dict[str, dict] = {}
     for s in singles:
         if better(s, best_of.get(s["item"])):
             best_of[s["item"]] = s
     ranked = sorted((s for s in best_of.values() if better(s, base)), key=lambda s: (-s["score"], -s["tie"]))
     steps: list[dict] = []
-    cur = dict(ranked[0]["factors"]) if ranked else {}
-    cur_rec = ev(cur) if cur else base
-    steps.append({"step": "best single" if cur else "no single beats the walker", "factors": dict(cur),
+    cur = dict(ranked[0]["factors"]) if ranked else dict(start)
+    cur_rec = ev(cur)
+    steps.append({"step": "best single" if ranked else "no single beats the start", "factors": dict(cur),
                   "score": cur_rec.get("score"), "tie": cur_rec.get("tie")})
     pool = [s["item"] for s in ranked[1:st.greedy_top]]
-    while pool and evals() < st.max_evals and (cur_rec.get("score") or 0) < 4.0:
+    while pool and evals() < cap and (cur_rec.get("score") or 0) < 4.0:
         tries = []
         for name in pool:
-            if evals() >= st.max_evals:
+            if evals() >= cap:
                 break
             tries.append((name, ev({**cur, name: best_of[name]["factor"]})))
         good = [(n, r) for n, r in tries if better(r, cur_rec)]
@@ -231,13 +262,13 @@ def search(ev: Evaluator, st: Search) -> dict:
         cur, cur_rec = dict(r["factors"]), r
         pool.remove(n)
         steps.append({"step": f"add {n}", "factors": dict(cur), "score": r["score"], "tie": r["tie"]})
-    for name in list(cur):
-        if evals() >= st.max_evals or (cur_rec.get("score") or 0) >= 4.0:
+    for name in [n for n in cur if n not in start]:
+        if evals() >= cap or (cur_rec.get("score") or 0) >= 4.0:
             break
         g = sorted(set(ev.items[name].grid()) | {1.0})
         i = min(range(len(g)), key=lambda k: abs(g[k] - cur[name]))
         for j in (i - 1, i + 1):
-            if 0 <= j < len(g) and evals() < st.max_evals:
+            if 0 <= j < len(g) and evals() < cap:
                 r = ev({**cur, name: g[j]})
                 if better(r, cur_rec):
                     cur, cur_rec = dict(r["factors"]), r
@@ -287,17 +318,24 @@ def build(model: str, out: Path, jobs: int, state: Path | None, quick: bool, sst
     sim = A.Sim(model, state, st.cycle_at, out / "cache", st, counter=counter)
     params = resolve([model])
     its = items(params, resolve([printed]) if printed else None)
+    beyond = beyond_items(params)
     c0, cpu0 = time.time(), os.times()
     own0 = sim.derive([], st.settle, out / "states" / "baseline.state", st.change_ramp)[1]
     own = {"mean_speed": own0["mean_speed"], "stride_period": own0["stride_period"]}
-    ev = Evaluator(sim, its, out, jobs, own, sst)
+    ev = Evaluator(sim, its + beyond, out, jobs, own, sst)
     res: dict[str, Any] = {"schema": SCHEMA, "model": model, "printed": printed, "settings": asdict(st),
                            "search": asdict(sst), "ranges": RANGES, "grids": GRIDS,
                            "targets": {"push_n": TARGET_PUSH, "slope_deg": TARGET_SLOPE, "mass_kg": TARGET_MASS},
                            "items": [{"name": i.name, "kind": i.kind, "base": i.base, "bounds": i.bounds()} for i in its],
                            "own": own}
-    res.update(search(ev, sst))
+    res.update(search(ev, sst, [i.name for i in its]))
     res["verify"] = verify(ev, res["best"]["factors"], jobs) if res["best"]["factors"] else None
+    if sst.beyond_evals > 0 and beyond:
+        # beyond Taga's ranges, labelled apart: the ground's and the passive torques' factors added to the best
+        b = search(ev, sst, [i.name for i in beyond], res["best"]["factors"], sst.beyond_evals)
+        b["items"] = [{"name": i.name, "kind": i.kind, "base": i.base, "bounds": i.bounds()} for i in beyond]
+        b["verify"] = verify(ev, b["best"]["factors"], jobs) if b["best"]["factors"] != res["best"]["factors"] else None
+        res["beyond"] = b
     cpu1 = os.times()
     res["runs"] = {"count": counter.count, "new": counter.new, "evaluations": len(ev.memo),
                    "cpu_s": round((cpu1.children_user - cpu0.children_user) + (cpu1.children_system - cpu0.children_system), 1),
@@ -314,8 +352,10 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--max-evals", type=int, default=Search.max_evals)
+    ap.add_argument("--beyond-evals", type=int, default=Search.beyond_evals,
+                    help="candidates of the labelled step beyond Taga's ranges (0: none)")
     a = ap.parse_args(argv)
-    res = build(a.model, a.out, a.jobs, a.state, a.quick, Search(max_evals=a.max_evals), a.printed)
+    res = build(a.model, a.out, a.jobs, a.state, a.quick, Search(max_evals=a.max_evals, beyond_evals=a.beyond_evals), a.printed)
     atomic.write_json(a.out / "robust.json", res)
     b = res["best"]
     print(f"robust: best {json.dumps(b['factors'])} score {b['record'].get('score')}; {res['runs']}; "
