@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pytest
 
-from pipeline.taga import atlas, robust, runner
+from pipeline.taga import atlas, robust, robustwalker as W, runner
 from report import robust as rrobust
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -147,3 +147,34 @@ def test_quick_search_end_to_end(tmp_path):
     assert "reached" not in json.dumps(r)  # the verdict is the report's reading, not the search's
     subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)
     assert json.loads((out / "robust.json").read_text())["runs"]["new"] == 0  # a rerun is all cache
+
+
+def test_group_patterns_cover_their_numbers():
+    assert W.covered("impedance.3.k", "impedance.*.k") and not W.covered("impedance.3.b", "impedance.*.k")
+    assert W.covered("neurons.tau.4", "neurons.tau") and not W.covered("neurons.tau_prime.4", "neurons.tau")
+    assert not W.covered("neurons", "neurons.tau")
+
+
+@pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
+def test_the_best_as_a_walker_file_moves_exactly_its_numbers(tmp_path):
+    """The walker file of a search's best: the reader takes it, each moved number is the walker's
+    times its factor, every other number is the walker's."""
+    res = {"model": CORRECTED, "items": [{"name": "pi2", "kind": "impedance", "base": 1.0},
+                                         {"name": "q6", "kind": "sensory", "base": 1.0}],
+           "best": {"factors": {"pi2": 1.5, "q6": 0.925}, "record": {"score": 2.0, "measures": {"push_mean": 100.0}}},
+           "verify": {"push_200_survived": {"forward": 3, "backward": 10}, "push_200_lines": 16, "mass_15kg": True,
+                      "slope_3deg": {"sudden-up": False}}}
+    f = tmp_path / "robust.yaml"  # beside nothing: it extends the shipped walker by its absolute path
+    t = W.text(res, "robust.json", "zz-robust", False)
+    assert "\nextends: taga1995-published-corrected.yaml\n" in t
+    f.write_text(t.replace("\nextends: taga1995-published-corrected.yaml\n", f"\nextends: {ROOT / CORRECTED}\n"))
+    new = json.loads(runner.call(["resolve", str(f), "--numbers"], cwd=ROOT))
+    old = json.loads(runner.call(["resolve", CORRECTED, "--numbers"], cwd=ROOT))
+    params = runner.resolve([CORRECTED])
+    q6 = atlas.q_rows(params)["q6"]
+    moved = {f"feedback.{i}.gain" for i in q6} | set(atlas.impedance_paths(params)["pi2"])
+    for p, v in old.items():
+        if p in moved:
+            assert new[p] == pytest.approx(v * (1.5 if p.startswith("impedance") else 0.925), rel=1e-12), p
+        elif not p.startswith("model."):
+            assert new[p] == v, p
