@@ -161,6 +161,29 @@ def sensitivity_rows(atlases: dict[str, dict]) -> list[dict]:
     return out
 
 
+def _held(h: dict) -> dict:
+    if not h or not h.get("walks"):
+        return {"push_fw": "-", "push_bw": "-", "slopes": "the changed walk fell", "mass": "-"}
+    n = h["push_200_lines"]
+    walked = [k for k, ok in h["slope_3deg"].items() if ok]
+    return {"push_fw": f"{h['push_200_survived']['forward']} of {n}", "push_bw": f"{h['push_200_survived']['backward']} of {n}",
+            "slopes": ", ".join(walked) or "none", "mass": "walks" if h["mass_15kg"] else "falls"}
+
+
+def leader_rows(atlases: dict[str, dict]) -> list[dict]:
+    """The held-out checks of each walker and of its sensitivity's leaders (atlas.json `leaders`)."""
+    out = []
+    for w, a in atlases.items():
+        ld = a.get("leaders")
+        if not ld:
+            continue
+        out.append({"walker": w, "parameter": "the walker itself", "factor": "-", "gain": "-", **_held(ld["walker"])})
+        for r in ld["leaders"]:
+            out.append({"walker": w, "parameter": r["parameter"], "factor": f"x{r['factor']:g}",
+                        "gain": f"{r['push_mean_change']:+.0f}", **_held(r["held_out"])})
+    return out
+
+
 def _table(rows_: list[dict], cols: list[tuple[str, str]]) -> str:
     head = "".join(f"<th>{html.escape(t)}</th>" for _, t in cols)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(str(r.get(k, '')))}</td>" for k, _ in cols) + "</tr>" for r in rows_)
@@ -189,7 +212,14 @@ def section(atlases: dict[str, dict], folder: Path) -> dict:
                                 ("push_mean", "largest |change| of the mean fatal push (N)"),
                                 ("slope_deg", "largest |change| of a slope limit (deg)"),
                                 ("by_factor", "per factor"), ("lost_cycle", "no cycle at")]))
-    return {"figures": figs, "rows": r, "causes": c, "sensitivity": s, "html": "\n".join(parts)}
+    ld = leader_rows(atlases)
+    if ld:
+        parts.append("<p>The sensitivity's leaders at their better factor, on the checks the cheap measures leave out: "
+                     "200 N at each of 16 phases, 3 deg slopes up and down (sudden, and over a 5 s ramp), 15 kg at the pelvis.</p>")
+        parts.append(_table(ld, [("walker", "walker"), ("parameter", "parameter"), ("factor", "factor"),
+                                 ("gain", "change of the mean fatal push (N)"), ("push_fw", "200 N forward"),
+                                 ("push_bw", "200 N backward"), ("slopes", "3 deg slopes walked"), ("mass", "15 kg")]))
+    return {"figures": figs, "rows": r, "causes": c, "sensitivity": s, "leaders": ld, "html": "\n".join(parts)}
 
 
 if __name__ == "__main__":  # python -m report.atlas OUTDIR atlas.json...

@@ -217,8 +217,15 @@ def test_report_section_from_atlas_dicts(tmp_path):
                      "effect": {"push_mean": 10.0, "push_min": -5.0, "slope_up_deg": 0.25, "slope_down_deg": 0.0}}],
          "sensitivity_ranked": [{"parameter": "q5", "group": "sensory", "push_mean": 12.0, "slope_deg": 0.5,
                                  "lost_cycle": [], "by_factor": {"0.9": {"push_mean": -12.0, "slope_up_deg": 0.0,
-                                                                          "slope_down_deg": 0.5}}}]}
+                                                                          "slope_down_deg": 0.5}}}],
+         "leaders": {"walker": {"walks": True, "push_200_lines": 16, "push_200_survived": {"forward": 0, "backward": 2},
+                                "slope_3deg": {"sudden-up": False, "sudden-down": True, "ramp-up": False, "ramp-down": True},
+                                "mass_15kg": False},
+                     "leaders": [{"parameter": "weights", "group": "group", "factor": 0.9, "push_mean_change": 137.5,
+                                  "held_out": {"walks": False}}]}}
     res = ratlas.section({"w": a}, tmp_path)
+    assert [(r["parameter"], r["push_bw"], r["slopes"], r["mass"]) for r in res["leaders"]] == [
+        ("the walker itself", "2 of 16", "sudden-down, ramp-down", "falls"), ("weights", "-", "the changed walk fell", "-")]
     assert all(p.exists() and p.stat().st_size > 0 for p in res["figures"])
     assert res["rows"][0]["w"] == "65 N at 0, 1/2" and "200 N" in res["rows"][0]["thesis"]
     assert any(r["measure"].startswith("u0") and r["w"] == "u0 5.5-6; 0.90-1.00 m/s" for r in res["rows"])
@@ -241,3 +248,28 @@ def test_start_cause_measures_from_appendix_k_not_the_cycle(tmp_path):
     assert set(c["measures"]["push"]) == set(base["push"])
     n = sim.counter.new
     assert atlas.start_cause(sim, tmp_path, 2, base) == c and sim.counter.new == n
+
+
+def test_leaders_are_the_first_ranked_with_a_cycle_at_their_better_factor(monkeypatch, tmp_path):
+    """measure_leaders: the first `leaders` ranked parameters that kept a cycle, each at the factor
+    that raised the mean fatal push more, from the sensitivity's own states (no simulation here)."""
+    params = runner.resolve(["params/models/taga1995-published-corrected.yaml"])
+    derived: list[str] = []
+
+    class FakeSim:
+        st, t0 = atlas.Settings(leaders=2), 20.0
+
+        def derive(self, changes, settle, where, ramp):
+            derived.append(where.name)
+            return object(), {}
+    monkeypatch.setattr(atlas, "held_out", lambda d, jobs, knockouts=True: {"walks": True, "knockouts": knockouts})
+    ranked = [{"parameter": "rhythmic", "group": "group", "lost_cycle": [1.1, 0.9]},
+              {"parameter": "weights", "group": "group", "by_factor": {"0.9": {"push_mean": 137.5}, "1.1": {"push_mean": -57.5}}},
+              {"parameter": "q6", "group": "sensory", "by_factor": {"0.9": {"push_mean": -58.0}, "1.1": {"push_mean": 93.0}}},
+              {"parameter": "pi1", "group": "impedance", "by_factor": {"1.1": {"push_mean": 96.9}}}]
+    res = atlas.measure_leaders(FakeSim(), params, tmp_path, 1, ranked, object())
+    assert [(r["parameter"], r["factor"], r["push_mean_change"]) for r in res["leaders"]] == [("weights", 0.9, 137.5), ("q6", 1.1, 93.0)]
+    specs = atlas.sensitivity_specs(params, 20.0, 0.1)
+    want = [next(k for k, sp in enumerate(specs) if (sp["parameter"], sp["factor"]) == pf) for pf in (("weights", 0.9), ("q6", 1.1))]
+    assert derived == [f"sens-{k:03d}.state" for k in want]  # the sensitivity's own states: its runs cached
+    assert res["walker"] == {"walks": True, "knockouts": False} and all(r["held_out"]["knockouts"] is False for r in res["leaders"])

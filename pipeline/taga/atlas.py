@@ -54,8 +54,13 @@ atlas.json (schema `taga-atlas/1`):
   force{limit_n, smallest_fatal_n, monotone, points, hold_s, verdict_n, verdict_survived, note},
   u0{base, points[{u0, survived, outcome, mean_speed, stride_period, step_length}], walks[lo, hi]},
   causes[{cause, change, sets[], cycle{...} | null, measures{...} | null, effect{...} | null}],
-  sensitivity[{parameter, group, factor, measures, effect}],
+  sensitivity[{parameter, group, factor, measures, effect}], sensitivity_ranked[...],
+  leaders{walker: HELD, leaders[{parameter, group, factor, push_mean_change, held_out: HELD}]},
   runs{count, new, cpu_s}
+HELD (held_out): {walks, phases, push_200{line: survived}, push_200_survived{forward, backward},
+push_200_lines, slope_3deg{sudden-up, ...: survived}, mass_15kg, targets, knockouts_fall{...}}: the
+checks of Taga's adaptability the cheap measures leave out, at verdict_force, verdict_slope and
+verdict_mass.
 A `measures` block: {push{"forward-00": smallest fatal N or null, ...}, push_mean, push_min,
 slope_up_deg, slope_down_deg}; an `effect` block: the same keys, the change against the baseline
 (a push edge past push_max counts as push_max).
@@ -127,6 +132,8 @@ class Settings:
     cheap_slope_max: float = 6.0   # degrees: the cheap slope scan's end
     sensitivity_factor: float = 0.1
     start_at: float = 5.0          # s after Appendix K's start: the start-up's measures (a cause), thesis 4.4's 3-5 s
+    leaders: int = 3               # the sensitivity's leaders given the held-out checks (held_out) at their better factor
+    verdict_slope: float = 3.0     # degrees: the held-out checks' slopes, up and down, sudden and ramped
     run_timeout: float = 600.0
 
 
@@ -471,6 +478,35 @@ def cheap(sim: Sim, jobs: int, slope_extra: Callable[[float], list[dict]] | None
             "slope_up_deg": sl["sudden-up"]["limit_deg"], "slope_down_deg": sl["sudden-down"]["limit_deg"]}
 
 
+def held_out(d: Sim, jobs: int, knockouts: bool = True) -> dict:
+    """Taga's adaptability as verdicts from a walk's state: `verdict_force` both ways at every one
+    of `phases` phases, `verdict_slope` degrees up and down, sudden and over `ramp` s, `verdict_mass`
+    kg at the pelvis, and (knockouts) connections x0, sensory x0 and tau x0.01, each of which a
+    walker whose gait is Taga's does not survive."""
+    st = d.st
+    ph = phase_times(d)
+    tasks: dict[str, Callable[[], Any]] = {}
+    for i, t in enumerate(ph["times"]):
+        for dname, sgn in (("forward", 1), ("backward", -1)):
+            tasks[f"{dname}-{i:02d}"] = (lambda t=t, sgn=sgn: push_probe(d, t, sgn)(st.verdict_force))
+    for kind, sign, ramp in (("sudden-up", 1, 0.0), ("sudden-down", -1, 0.0), ("ramp-up", 1, st.ramp), ("ramp-down", -1, st.ramp)):
+        tasks[kind] = (lambda sign=sign, ramp=ramp: slope_probe(d, sign, ramp)(st.verdict_slope))
+    tasks["mass"] = lambda: mass_probe(d)(st.verdict_mass)
+    kos = {"connections x0": ("weights", 0.0), "sensory x0": ("feedback", 0.0), "tau x0.01": ("time_constants", 0.01)}
+    for ko, (grp, f) in (kos.items() if knockouts else ()):
+        tasks[ko] = (lambda grp=grp, f=f: survived(d.run([group_change("ko", d.t0, grp, f)], d.t0 + st.horizon + 1.0)))
+    r = parallel(jobs, tasks)
+    push = {k: v for k, v in r.items() if k.startswith(("forward", "backward"))}
+    out = {"walks": True, "phases": ph, "push_200": push,
+           "push_200_survived": {dn: sum(v for k, v in push.items() if k.startswith(dn)) for dn in ("forward", "backward")},
+           "push_200_lines": len(ph["times"]),
+           "slope_3deg": {k: r[k] for k in ("sudden-up", "sudden-down", "ramp-up", "ramp-down")},
+           "mass_15kg": r["mass"], "targets": {"push_n": st.verdict_force, "slope_deg": st.verdict_slope, "mass_kg": st.verdict_mass}}
+    if knockouts:
+        out["knockouts_fall"] = {k: not r[k] for k in kos}
+    return out
+
+
 def effect(m: dict | None, base: dict, st: Settings) -> dict | None:
     if not m or "push" not in m or "push" not in base:
         return None
@@ -718,6 +754,28 @@ def measure_sensitivity(sim: Sim, params: dict, out: Path, jobs: int, base: dict
     return res
 
 
+def measure_leaders(sim: Sim, params: dict, out: Path, jobs: int, ranked: list[dict], d0: "Sim | None") -> dict:
+    """The held-out checks (held_out) of the walker itself and of the sensitivity's first `leaders`
+    parameters whose changed walk kept a cycle, each at the factor that raised its mean fatal push
+    more: whether the cheap measures' gains carry over to every phase, the slopes and the load."""
+    st = sim.st
+    specs = {(sp["parameter"], sp["factor"]): (k, sp) for k, sp in enumerate(sensitivity_specs(params, sim.t0, st.sensitivity_factor))}
+    rows = []
+    for r in ranked:
+        if len(rows) >= st.leaders:
+            break
+        bf = r.get("by_factor") or {}
+        if not bf:
+            continue
+        best = max(bf, key=lambda x: bf[x]["push_mean"])
+        k, sp = specs[(r["parameter"], round(float(best), 4))]
+        d, _ = sim.derive(sp["changes"], st.settle, out / "states" / f"sens-{k:03d}.state", st.change_ramp)
+        rows.append({"parameter": r["parameter"], "group": r["group"], "factor": float(best),
+                     "push_mean_change": bf[best]["push_mean"],
+                     "held_out": held_out(d, jobs, knockouts=False) if d else {"walks": False}})
+    return {"walker": held_out(d0, jobs, knockouts=False) if d0 else {"walks": False}, "leaders": rows}
+
+
 def rank(sens: list[dict], st: Settings) -> list[dict]:
     """Each parameter's largest |change| of the mean fatal push and of the slope limits over +-factor
     (a lost cycle counts as the whole scan), largest first."""
@@ -783,6 +841,8 @@ def build(model: str, out: Path, st: Settings, jobs: int = 2, state: Path | None
             sens = measure_sensitivity(sim, params, out, jobs, base)
             res["sensitivity"] = sens
             res["sensitivity_ranked"] = rank(sens, st)
+            if st.leaders > 0:
+                res["leaders"] = measure_leaders(sim, params, out, jobs, res["sensitivity_ranked"], d0)
     cpu1 = os.times()
     cpu = (cpu1.children_user - cpu0.children_user) + (cpu1.children_system - cpu0.children_system)
     res["runs"] = {"count": counter.count, "new": counter.new, "cpu_s": round(cpu, 1),

@@ -278,29 +278,9 @@ def search(ev: Evaluator, st: Search, names: list[str] | None = None, start: dic
 
 
 def verify(ev: Evaluator, cand: dict[str, float], jobs: int) -> dict:
-    """The held-out checks of the best candidate (module docstring)."""
+    """The held-out checks of the best candidate (module docstring; atlas.held_out)."""
     d = ev.sim_of(cand)
-    if d is None:
-        return {"walks": False}
-    st = d.st
-    ph = A.phase_times(d)
-    tasks: dict[str, Callable[[], Any]] = {}
-    for i, t in enumerate(ph["times"]):
-        for dname, sgn in (("forward", 1), ("backward", -1)):
-            tasks[f"{dname}-{i:02d}"] = (lambda t=t, sgn=sgn: A.push_probe(d, t, sgn)(TARGET_PUSH))
-    for kind, sign, ramp in (("sudden-up", 1, 0.0), ("sudden-down", -1, 0.0), ("ramp-up", 1, st.ramp), ("ramp-down", -1, st.ramp)):
-        tasks[kind] = (lambda sign=sign, ramp=ramp: A.slope_probe(d, sign, ramp)(TARGET_SLOPE))
-    tasks["mass"] = lambda: A.mass_probe(d)(TARGET_MASS)
-    for ko, (grp, f) in {"connections x0": ("weights", 0.0), "sensory x0": ("feedback", 0.0),
-                         "tau x0.01": ("time_constants", 0.01)}.items():
-        tasks[ko] = (lambda grp=grp, f=f: A.survived(d.run([A.group_change("ko", d.t0, grp, f)], d.t0 + st.horizon + 1.0)))
-    r = A.parallel(jobs, tasks)
-    push = {k: v for k, v in r.items() if k.startswith(("forward", "backward"))}
-    return {"walks": True, "phases": ph, "push_200": push,
-            "push_200_survived": {dn: sum(v for k, v in push.items() if k.startswith(dn)) for dn in ("forward", "backward")},
-            "push_200_lines": len(ph["times"]),
-            "slope_3deg": {k: r[k] for k in ("sudden-up", "sudden-down", "ramp-up", "ramp-down")},
-            "mass_15kg": r["mass"], "knockouts_fall": {k: not r[k] for k in ("connections x0", "sensory x0", "tau x0.01")}}
+    return A.held_out(d, jobs) if d is not None else {"walks": False}
 
 
 def build(model: str, out: Path, jobs: int, state: Path | None, quick: bool, sst: Search,
