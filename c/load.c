@@ -5,7 +5,9 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+#include "groups.h"
 #include "grow.h"
 
 static void zero_lines(ynode *n);
@@ -55,6 +57,7 @@ void load_files_free(load_files *r)
     r->text = NULL;
     r->len = r->cap = 0;
     r->n = 0;
+    r->model[0] = 0;
 }
 
 /* path, read, into r (when r is not NULL): 0, or -1 when out of memory. */
@@ -83,29 +86,53 @@ static void join_rel(char *out, size_t n, const char *path, const char *rel)
     else snprintf(out, n, "%.*s/%s", (int)(slash - path), path, rel);
 }
 
-/* The default walker of a scenario at path: LOAD_WALKER_FILE in the folder above the
- * scenario's own (params/walker.yaml for params/scenarios/X.yaml), written as plainly as the
- * path allows ("../walker.yaml" for X.yaml, "walker.yaml" for scenarios/X.yaml). */
-static void default_walker_path(char *out, size_t n, const char *path)
+/* The file called name in the folder above the folder of the file at path, written as plainly
+ * as the path allows ("../walker.yaml" for X.yaml, "walker.yaml" for scenarios/X.yaml). */
+static void above_path(char *out, size_t n, const char *path, const char *name)
 {
     const char *slash = strrchr(path, '/');
     if (!slash) {
-        snprintf(out, n, "../%s", LOAD_WALKER_FILE);
+        snprintf(out, n, "../%s", name);
         return;
     }
-    size_t dlen = (size_t)(slash - path); /* the scenario's folder: path[0, dlen) */
+    size_t dlen = (size_t)(slash - path); /* the file's folder: path[0, dlen) */
     while (dlen > 0 && path[dlen - 1] == '/') dlen--;
     if (dlen == 0) { /* a file in / : its folder has no folder above */
-        snprintf(out, n, "/%s", LOAD_WALKER_FILE);
+        snprintf(out, n, "/%s", name);
         return;
     }
     size_t up = dlen; /* the start of the folder's last name */
     while (up > 0 && path[up - 1] != '/') up--;
     size_t last = dlen - up;
     if ((last == 1 && path[up] == '.') || (last == 2 && path[up] == '.' && path[up + 1] == '.'))
-        snprintf(out, n, "%.*s/../%s", (int)dlen, path, LOAD_WALKER_FILE);
-    else if (up == 0) snprintf(out, n, "%s", LOAD_WALKER_FILE);
-    else snprintf(out, n, "%.*s%s", (int)up, path, LOAD_WALKER_FILE);
+        snprintf(out, n, "%.*s/../%s", (int)dlen, path, name);
+    else if (up == 0) snprintf(out, n, "%s", name);
+    else snprintf(out, n, "%.*s%s", (int)up, path, name);
+}
+
+/* The default walker of a scenario at path: LOAD_WALKER_FILE in the folder above the
+ * scenario's own (params/walker.yaml for params/scenarios/X.yaml). */
+static void default_walker_path(char *out, size_t n, const char *path) { above_path(out, n, path, LOAD_WALKER_FILE); }
+
+void load_groups_path(char *out, size_t n, const char *model) { above_path(out, n, model, LOAD_GROUPS_FILE); }
+
+int load_groups(load_files *read, tg_groups *g, yt_error *err)
+{
+    char path[4096];
+    groups_none(g, "");
+    if (!read->model[0]) return 0;
+    load_groups_path(path, sizeof path, read->model);
+    if (access(path, F_OK)) { /* none: a change that names a group is refused, naming this path */
+        groups_none(g, path);
+        return 0;
+    }
+    if (groups_read(path, g, err)) {
+        char inner[YT_ERR_LEN];
+        snprintf(inner, sizeof inner, "%s", err->msg);
+        yt_fail(err, "%s (the groups file of %s: %s in the folder above its own)", inner, read->model, LOAD_GROUPS_FILE);
+        return -1;
+    }
+    return note_file(read, path, err);
 }
 
 static ynode *load_file(const char *path, int follow, int depth, load_files *read, yt_error *err);
@@ -185,6 +212,7 @@ static ynode *load_file(const char *path, int follow, int depth, load_files *rea
         return NULL;
     }
     if (follow && depth == 0 && !ext && !yt_get(t, "model")) return on_default_walker(t, path, read, err);
+    if (follow && !ext && read && !read->model[0]) snprintf(read->model, sizeof read->model, "%s", path);
     if (!follow || !ext) {
         /* a later layer keeps its set block for load_layers to apply on the merged tree */
         if (ext) yt_remove(t, "extends");

@@ -13,6 +13,7 @@
 #include "atomicfile.h"
 #include "cpg_cvode.h"
 #include "floquet.h"
+#include "groups.h"
 #include "grow.h"
 #include "load.h"
 #include "odeguard.h"
@@ -67,7 +68,7 @@ static const char *HELP =
     "           for each line, a JSON list of more PATH=VALUE texts, its hash and the version\n"
     "           as --hash prints them, or `error: MESSAGE` (the pipeline's cache check)\n"
     "  params-reference  every key of the parameter files with its kind, allowed values, range,\n"
-    "           unit and group, as Markdown from the reader's own tables (params/REFERENCE.md)\n"
+    "           and unit, as Markdown from the reader's own tables (params/REFERENCE.md)\n"
     "\n"
     "parameters, applied in this order:\n"
     "  FILE...             a model file (params/models/*.yaml), then scenario files\n"
@@ -346,6 +347,7 @@ static double now(void)
 typedef struct {
     tg_params *p;
     tg_registry *reg;
+    tg_groups *groups; /* the model's robustness groups (groups.h) */
     ynode *root;
     load_files read; /* every parameter file read: inputs no output may replace (outcheck.h) */
 } loaded;
@@ -356,6 +358,7 @@ static void unload(loaded *l)
     yt_free(l->root);
     free(l->p);
     free(l->reg);
+    free(l->groups);
 }
 
 /* Load, merge, bind. On failure prints the error and returns -1. */
@@ -363,16 +366,18 @@ static int load(const opts *o, loaded *l)
 {
     l->p = calloc(1, sizeof *l->p);
     l->reg = calloc(1, sizeof *l->reg);
+    l->groups = calloc(1, sizeof *l->groups);
     l->root = NULL;
     memset(&l->read, 0, sizeof l->read);
     yt_error err = { { 0 } };
-    if (!l->p || !l->reg) {
+    if (!l->p || !l->reg || !l->groups) {
         fprintf(stderr, "taga: out of memory\n");
         unload(l);
         return -1;
     }
     l->root = load_layers_read(o->nfiles, o->files, o->nsets, o->sets, &l->read, &err);
-    if (!l->root || params_bind(l->root, l->p, l->reg, &err) || schedule_check_values(l->root, l->p, l->reg, &err)) {
+    if (!l->root || load_groups(&l->read, l->groups, &err) || params_bind(l->root, l->groups, l->p, l->reg, &err) ||
+        schedule_check_values(l->root, l->p, l->reg, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         unload(l);
         return -1;
@@ -408,7 +413,8 @@ static int cmd_check(const opts *o)
 
 /* One line of --hash-each: its JSON list of PATH=VALUE texts applied to a copy of the files'
  * tree, bound (checked) and hashed; the hash, or NULL with msg. */
-static const char *hash_line(const ynode *base, const char *line, size_t n, char hash[65], char *msg, size_t cap)
+static const char *hash_line(const ynode *base, const tg_groups *groups, const char *line, size_t n, char hash[65],
+                             char *msg, size_t cap)
 {
     json_error_t je;
     json_t *sets = json_loadb(line, n, 0, &je);
@@ -425,7 +431,7 @@ static const char *hash_line(const ynode *base, const char *line, size_t n, char
         if (!set) snprintf(msg, cap, "item %zu is not a text PATH=VALUE", i + 1);
         else if (load_apply_set(root, set, &err)) snprintf(msg, cap, "%s", err.msg);
     }
-    if (!msg[0] && (params_bind(root, p, reg, &err) || schedule_check_values(root, p, reg, &err)))
+    if (!msg[0] && (params_bind(root, groups, p, reg, &err) || schedule_check_values(root, p, reg, &err)))
         snprintf(msg, cap, "%s", err.msg);
     if (!msg[0] && tree_hash(root, hash)) snprintf(msg, cap, "out of memory");
     for (char *c = msg; *c; c++)
@@ -474,9 +480,18 @@ static long read_line(FILE *in, char **line, size_t *cap)
 static int resolve_each(const opts *o)
 {
     yt_error err = { { 0 } };
-    ynode *base = load_layers(o->nfiles, o->files, o->nsets, o->sets, &err);
+    load_files read = { 0 };
+    tg_groups *groups = calloc(1, sizeof *groups);
+    ynode *base = groups ? load_layers_read(o->nfiles, o->files, o->nsets, o->sets, &read, &err) : NULL;
+    if (!groups) yt_fail(&err, "out of memory");
+    if (base && load_groups(&read, groups, &err)) {
+        yt_free(base);
+        base = NULL;
+    }
+    load_files_free(&read);
     if (!base) {
         fprintf(stderr, "taga: %s\n", err.msg);
+        free(groups);
         return 2;
     }
     FILE *in = stdin;
@@ -484,12 +499,14 @@ static int resolve_each(const opts *o)
     if (strcmp(o->hash_each, "-") && !stat(o->hash_each, &st) && S_ISDIR(st.st_mode)) {
         fprintf(stderr, "taga: --hash-each %s: cannot read: %s\n", o->hash_each, strerror(EISDIR));
         yt_free(base);
+        free(groups);
         return 2;
     }
     if (strcmp(o->hash_each, "-") && !(in = yt_open_regular(o->hash_each, &err))) {
         /* missing, a folder, a FIFO, a device: the input is wrong (exit 2), as for a parameter file */
         fprintf(stderr, "taga: --hash-each %s\n", err.msg);
         yt_free(base);
+        free(groups);
         return 2;
     }
     char *line = NULL, hash[65], msg[YT_ERR_LEN + 64];
@@ -507,7 +524,7 @@ static int resolve_each(const opts *o)
             rc = 2;
             break;
         }
-        if (hash_line(base, line, (size_t)n, hash, msg, sizeof msg)) printf("%s %s\n", hash, TAGA_VERSION);
+        if (hash_line(base, groups, line, (size_t)n, hash, msg, sizeof msg)) printf("%s %s\n", hash, TAGA_VERSION);
         else printf("error: --hash-each %s:%ld: %s\n", o->hash_each, lineno, msg);
     }
     if (n == -1)
@@ -522,6 +539,7 @@ static int resolve_each(const opts *o)
     free(line);
     if (in != stdin) fclose(in);
     yt_free(base);
+    free(groups);
     return fflush(stdout) ? 1 : rc;
 }
 

@@ -2,7 +2,7 @@
  *
  * Each block of the parameter files is a table of fields (pb_field, include/pbind.h): the key,
  * its kind, where the value goes (offsetof into the block's struct), its range or allowed
- * values, its registry group. pb_walk() reads a mapping by its table, in the table's order; a
+ * values. pb_walk() reads a mapping by its table, in the table's order; a
  * mapping of named entries (segments, joints, contacts, muscles) or a list of rows (feedback,
  * muscle terms, impedance, correcting forces, the schedule) by the table of one entry. What no
  * table says (an inertia from the shape, a joint's bodies by its type, which keys a scheduled
@@ -18,6 +18,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "groups.h"
 #include "paramsdoc.h"
 #include "pbind.h"
 
@@ -59,7 +60,7 @@ HOOK(seg_inertia)
             pb_fail(b, in, "inertia", "'%s' is not an inertia (allowed: a number > 0 in kg m^2, "
                     "cylinder = m(3r^2+L^2)/12, rod = mL^2/12)", in->text);
         sg->inertia = v;
-        pb_reg(b, "inertia", &sg->inertia, 1, 1, 1, 0);
+        pb_reg(b, "inertia", &sg->inertia, 1, 1, 1);
     }
     /* ODE needs a positive-definite inertia: refuse what it would abort on */
     if (!b->failed && !(sg->inertia >= TG_MIN_INERTIA && sg->inertia <= TG_MAX_INERTIA))
@@ -90,7 +91,7 @@ HOOK(joint_bodies)
 static int opt_num(pb_ctx *b, const ynode *m, const char *key, int range, double *dst)
 {
     if (!yt_get(m, key)) return 0;
-    pb_num(b, m, key, range, dst, 0);
+    pb_num(b, m, key, range, dst);
     return !b->failed;
 }
 
@@ -143,8 +144,8 @@ HOOK(limit_range)
     const ynode *lo = pb_child(b, m, "lower", YT_SCALAR, 1), *hi = pb_child(b, m, "upper", YT_SCALAR, 1);
     l->has_lower = lo && !yt_is_null(lo);
     l->has_upper = hi && !yt_is_null(hi);
-    if (l->has_lower) { l->lower = pb_num_node(b, lo, "lower", R_ANY); pb_reg(b, "lower", &l->lower, 1, 1, 1, 0); }
-    if (l->has_upper) { l->upper = pb_num_node(b, hi, "upper", R_ANY); pb_reg(b, "upper", &l->upper, 1, 1, 1, 0); }
+    if (l->has_lower) { l->lower = pb_num_node(b, lo, "lower", R_ANY); pb_reg(b, "lower", &l->lower, 1, 1, 1); }
+    if (l->has_upper) { l->upper = pb_num_node(b, hi, "upper", R_ANY); pb_reg(b, "upper", &l->upper, 1, 1, 1); }
     if (!b->failed && l->has_lower && l->has_upper && l->lower > l->upper)
         pb_fail(b, lo, "lower", "lower limit %g is above the upper limit %g", l->lower, l->upper);
 }
@@ -188,7 +189,7 @@ HOOK(feature)
     if (joint) ft->joint = pb_ref(b, m, "joint", REF_JOINT);
     else if (yt_get(m, "joint")) pb_fail(b, m, "joint", "this feature takes no joint");
     if (ft->kind == FEAT_ANGLE || ft->kind == FEAT_JOINT_ANGLE || ft->kind == FEAT_PHI)
-        pb_num(b, m, "ref", R_ANY, &ft->ref, 0);
+        pb_num(b, m, "ref", R_ANY, &ft->ref);
     else if (yt_get(m, "ref")) pb_fail(b, m, "ref", "this feature takes no reference (only angle, joint_angle and phi do)");
     ft->rect = (tg_rectify)opt_enum(b, m, "rectify", "no|above|below", RECT_NONE);
     if (!b->failed && ft->kind == FEAT_CONST && ft->rect != RECT_NONE)
@@ -232,13 +233,13 @@ HOOK(term_gain)
 {
     tg_term *tm = (tg_term *)base;
     tm->per_state = yt_get(m, "gain_per_state") != NULL;
-    if (!tm->per_state) { pb_num(b, m, "gain", R_ANY, &tm->gain[0], TG_GROUP_RHYTHMIC); return; }
+    if (!tm->per_state) { pb_num(b, m, "gain", R_ANY, &tm->gain[0]); return; }
     if (yt_get(m, "gain")) pb_fail(b, m, "gain", "give gain or gain_per_state, not both");
     const ynode *g = pb_child(b, m, "gain_per_state", YT_SEQ, 1);
     if (g && g->n != TG_NSTATE) pb_fail(b, g, "gain_per_state", "expected 6 gains (one per global state), found %zu", g->n);
     for (int q = 0; g && q < TG_NSTATE && !b->failed; q++)
         tm->gain[q] = pb_num_node(b, g->items[q], "gain_per_state", R_ANY);
-    pb_reg(b, "gain_per_state", tm->gain, 1, TG_NSTATE, TG_NSTATE, TG_GROUP_RHYTHMIC);
+    pb_reg(b, "gain_per_state", tm->gain, 1, TG_NSTATE, TG_NSTATE);
 }
 
 /* Which side of joint j segment seg hangs on: +1 body1, -1 body2, 0 neither (through the
@@ -296,8 +297,8 @@ HOOK(per_state)
         p->phi_const[k] = pb_num_node(b, a->items[k], "phi", R_ANY);
         p->dphi_const[k] = pb_num_node(b, d->items[k], "dphi", R_ANY);
     }
-    pb_reg(b, "phi", p->phi_const, 1, TG_NSTATE, TG_NSTATE, 0);
-    pb_reg(b, "dphi", p->dphi_const, 1, TG_NSTATE, TG_NSTATE, 0);
+    pb_reg(b, "phi", p->phi_const, 1, TG_NSTATE, TG_NSTATE);
+    pb_reg(b, "dphi", p->dphi_const, 1, TG_NSTATE, TG_NSTATE);
 }
 
 /* neurons.rhythmic_input.weights: each neuron's share of the drive, within -1..1 (after the
@@ -337,16 +338,11 @@ HOOK(seg_values)
     for (size_t k = 0; k < a->n && !b->failed; k++) {
         if (!strcmp(a->keys[k], "source")) continue;
         int s = pb_key_ref(b, a, k, REF_SEG);
-        if (s >= 0) pb_num(b, a, a->keys[k], R_ANY, &dst[s], 0);
+        if (s >= 0) pb_num(b, a, a->keys[k], R_ANY, &dst[s]);
         if (s >= 0 && f->unit) pb_bound(b, a, a->keys[k], dst[s], f->lo, f->hi, f->unit);
     }
     pb_pop(b);
 }
-
-/* Named groups of the robustness experiments (thesis 4.7): group k is bit 1 << k. */
-static const char GROUPS[] = "weights, feedback, impedance, rhythmic, time_constants";
-_Static_assert(TG_GROUP_WEIGHTS == 1 && TG_GROUP_FEEDBACK == 2 && TG_GROUP_IMPEDANCE == 4 && TG_GROUP_RHYTHMIC == 8
-               && TG_GROUP_TIME == 16, "GROUPS in the order of the bits");
 
 /* one scheduled change: which keys it takes follows its action */
 HOOK(change)
@@ -365,25 +361,27 @@ HOOK(change)
     const ynode *at = pb_map(b, m, "at", "time x", 1);
     pb_push(b, "at");
     if (at && yt_get(at, "time") && yt_get(at, "x")) pb_fail(b, at, "time", "give a time or an x, not both");
-    else if (at && yt_get(at, "x")) { c->at_x = 1; pb_num(b, at, "x", R_ANY, &c->at, 0); }
-    else if (at) pb_num(b, at, "time", R_NONNEG, &c->at, 0);
+    else if (at && yt_get(at, "x")) { c->at_x = 1; pb_num(b, at, "x", R_ANY, &c->at); }
+    else if (at) pb_num(b, at, "time", R_NONNEG, &c->at);
     pb_pop(b);
     c->ramp = 0;
-    if (yt_get(m, "ramp")) pb_num(b, m, "ramp", R_NONNEG, &c->ramp, 0);
+    if (yt_get(m, "ramp")) pb_num(b, m, "ramp", R_NONNEG, &c->ramp);
     if (act >= 4) snprintf(c->path, sizeof c->path, act == 4 ? "world.slope" : "world.g");
     const ynode *gp = yt_get(m, "group"), *pp = yt_get(m, "path");
-    if (act <= 1 && !!gp == !!pp) pb_fail(b, m, "path", "give a path or a group (one of: %s)", GROUPS);
+    char names[600];
+    groups_names(b->groups, names, sizeof names); /* the groups of the groups file (groups.h) */
+    if (act <= 1 && !!gp == !!pp) pb_fail(b, m, "path", "give a path or a group (one of: %s)", names);
     else if (act <= 1 && pp) {
         if (pp->kind != YT_SCALAR || strlen(pp->text) >= sizeof c->path) pb_fail(b, pp, "path", "a dotted parameter path");
         else snprintf(c->path, sizeof c->path, "%s", pp->text);
     } else if (act <= 1) {
-        int g = gp->kind == YT_SCALAR ? pb_word_index(GROUPS, gp->text) : -1;
-        if (g < 0) pb_fail(b, gp, "group", "'%s' is not a group (allowed: %s)", gp->text ? gp->text : "(null)", GROUPS);
+        int g = gp->kind == YT_SCALAR ? groups_find(b->groups, gp->text) : -1;
+        if (g < 0) pb_fail(b, gp, "group", "'%s' is not a group (allowed: %s)", gp->text ? gp->text : "(null)", names);
         else c->group = 1u << g;
     }
-    if (c->action == SCH_SET) pb_num(b, m, "value", act == 5 ? R_NONNEG : R_ANY, &c->value, 0);
+    if (c->action == SCH_SET) pb_num(b, m, "value", act == 5 ? R_NONNEG : R_ANY, &c->value);
     if (act == 5) pb_bound(b, m, "value", c->value, 0, TG_MAX_G, "m/s^2");
-    if (c->action == SCH_SCALE) pb_num(b, m, "factor", R_NONNEG, &c->value, 0);
+    if (c->action == SCH_SCALE) pb_num(b, m, "factor", R_NONNEG, &c->value);
     if (c->action == SCH_FORCE || c->action == SCH_ADD_MASS) {
         c->point.seg = pb_ref(b, m, "segment", REF_SEG);
         c->point.frac = c->point.seg >= 0 ? p->seg[c->point.seg].com : 0.5;
@@ -391,9 +389,9 @@ HOOK(change)
     if (c->action == SCH_FORCE) {
         if (yt_get(m, "at_point")) c->point.frac = pb_point_frac(b, m, "at_point", c->point.seg);
         pb_vec2(b, m, "force", c->force, 0, "");
-        pb_num(b, m, "duration", R_POS, &c->duration, 0);
+        pb_num(b, m, "duration", R_POS, &c->duration);
     }
-    if (c->action == SCH_ADD_MASS) pb_num(b, m, "mass", R_ANY, &c->value, 0);
+    if (c->action == SCH_ADD_MASS) pb_num(b, m, "mass", R_ANY, &c->value);
     const ynode *w = pp ? pp : gp ? gp : yt_get(m, "segment") ? yt_get(m, "segment") : m;
     int i = (int)(c - p->sched);
     if (b->reg && i >= 0 && i < TG_MAX_SCHED) {
@@ -529,11 +527,11 @@ static const pb_field RHYTHMIC_INPUT[] = {
     { "weights", K_HOOK, .hook = rin_weights }, { 0 } };
 static const pb_field NEURONS[] = {
     { "names", K_HOOK, .hook = neuron_names },
-    { "tau", K_LIST, P(tau), .range = R_POS, .group = TG_GROUP_TIME },
-    { "tau_prime", K_LIST, P(tau_prime), .range = R_POS, .group = TG_GROUP_TIME },
+    { "tau", K_LIST, P(tau), .range = R_POS },
+    { "tau_prime", K_LIST, P(tau_prime), .range = R_POS },
     { "beta", K_NUM, P(beta), .range = R_NONNEG },
     { "u0", K_NUM, P(u0), .lo = -TG_MAX_U0, .hi = TG_MAX_U0, .unit = "" },
-    { "feedback_scale", K_NUM, P(feedback_scale), .range = R_NONNEG, .group = TG_GROUP_FEEDBACK },
+    { "feedback_scale", K_NUM, P(feedback_scale), .range = R_NONNEG },
     { "w0", K_MATRIX, P(w0) },
     { "wk", K_MAP, .opts = "sg1 sg2 sg3 sg4 sg5 sg6", .sub = WK },
     { "initial", K_MAP, .opts = "u v", .sub = NEURON_INITIAL },
@@ -554,8 +552,8 @@ static const pb_field MUSCLE[] = {
       .opts = "neuron neurons gain gain_per_state gate", .sub = TERM }, { 0 } };
 static const pb_field IMPEDANCE[] = {
     { "joint", K_REF, AT(tg_impedance, joint), .range = REF_JOINT },
-    { "k", K_NUM, AT(tg_impedance, k), .group = TG_GROUP_IMPEDANCE },
-    { "b", K_NUM, AT(tg_impedance, b), .group = TG_GROUP_IMPEDANCE },
+    { "k", K_NUM, AT(tg_impedance, k) },
+    { "b", K_NUM, AT(tg_impedance, b) },
     { "set", K_NUM, AT(tg_impedance, set) },
     { "angle", K_ENUM, AT(tg_impedance, angle), .opts = "joint|segment" },
     { "segment", K_HOOK, .hook = imp_segment },
@@ -661,13 +659,12 @@ static const pb_field ROOT[] = {
     { "run", K_MAP, .opts = "duration trace_every", .sub = RUN }, { 0 } };
 
 const pb_field *params_table(void) { return ROOT; }
-const char *params_groups(void) { return GROUPS; }
 
-int params_bind(const ynode *root, tg_params *p, tg_registry *reg, yt_error *err)
+int params_bind(const ynode *root, const tg_groups *groups, tg_params *p, tg_registry *reg, yt_error *err)
 {
     memset(p, 0, sizeof *p);
     if (reg) reg->n = 0;
-    pb_ctx b = { .err = err, .reg = reg, .p = p };
+    pb_ctx b = { .err = err, .reg = reg, .groups = groups, .p = p };
     if (root->kind != YT_MAP) {
         pb_fail(&b, root, NULL, "a parameter file is a mapping of blocks");
         return -1;

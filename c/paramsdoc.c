@@ -2,7 +2,7 @@
  *
  * It walks the tables of c/params.c (params_table()) as pb_walk() reads a file: a block's keys
  * are the allowed keys of its mapping (a field's opts), each described by the field of that key
- * (its kind, allowed values, range and unit, group). A key the mapping allows that no table
+ * (its kind, allowed values, range and unit). A key the mapping allows that no table
  * field reads is read by a hook, code that the tables do not describe: it is listed as such.
  * Nothing here is typed by hand but the words for the kinds and ranges, so the reference
  * follows the reader when a table changes.
@@ -63,22 +63,6 @@ static void choices(FILE *out, const char *opts)
     }
 }
 
-/* The names of the groups in g: group k is bit 1 << k, the k-th word of params_groups(). */
-static void groups(FILE *out, unsigned g)
-{
-    int first = 1;
-    const char *s = params_groups();
-    for (unsigned k = 0; *s && k < 32; k++) {
-        size_t l = strcspn(s, " ,|");
-        if (g & (1u << k)) {
-            fprintf(out, "%s`%.*s`", first ? "" : ", ", (int)l, s);
-            first = 0;
-        }
-        s += l;
-        s += strspn(s, " ,|");
-    }
-}
-
 /* A number's bounds: the range of its kind, and lo..hi where the table gives a unit. */
 static void bounds(FILE *out, const pb_field *f)
 {
@@ -94,7 +78,7 @@ static void bounds(FILE *out, const pb_field *f)
     if (!shown) fprintf(out, "any");
 }
 
-/* One table row: | path | kind | allowed | unit | group |; f NULL: a key only code reads (hook, if
+/* One table row: | path | kind | allowed | unit |; f NULL: a key only code reads (hook, if
  * any, the hook at its key, whose table entry may still give a count or bounds). */
 static void row(FILE *out, const char *path, const pb_field *f, const pb_field *hook, int table_hooks)
 {
@@ -104,10 +88,9 @@ static void row(FILE *out, const char *path, const pb_field *f, const pb_field *
         fprintf(out, "%s | ", hook || table_hooks ? "read by code (c/params.c)" : "allowed; no table reads it");
         if (hook && hook->cap) fprintf(out, "a list of at most %d %s", hook->cap, hook->noun);
         else if (hook && hook->unit) fprintf(out, "%g to %g", hook->lo, hook->hi);
-        fprintf(out, " | %s | |\n", hook && hook->unit ? hook->unit : "");
+        fprintf(out, " | %s |\n", hook && hook->unit ? hook->unit : "");
         return;
     }
-    unsigned group = f->group;
     switch (f->kind) {
     case K_NUM:
         fprintf(out, "number | ");
@@ -133,7 +116,6 @@ static void row(FILE *out, const char *path, const pb_field *f, const pb_field *
     case K_MATRIX:
         fprintf(out, "neurons x neurons matrix%s | dense rows, or `{entries: [[to, from, weight], ...]}`",
                 f->flags & F_OPT ? " (optional: zero)" : "");
-        group |= TG_GROUP_WEIGHTS; /* every matrix is registered in the weights group (c/pbind.c) */
         break;
     case K_GATE:
         fprintf(out, "gate (absent: always) | `always`, `{contact: right\\|left}`, `{no_contact: right\\|left}`, "
@@ -141,9 +123,7 @@ static void row(FILE *out, const char *path, const pb_field *f, const pb_field *
         break;
     default: fprintf(out, "? | "); break;
     }
-    fprintf(out, "%s | %s | ", hooked ? "; further checks in code" : "", f->unit && f->unit[0] ? f->unit : "");
-    groups(out, group);
-    fprintf(out, " |\n");
+    fprintf(out, "%s | %s |\n", hooked ? "; further checks in code" : "", f->unit && f->unit[0] ? f->unit : "");
 }
 
 static void block(FILE *out, const char *path, const char *opts, const pb_field *t);
@@ -155,23 +135,23 @@ static void key(FILE *out, const char *path, const pb_field *f, const pb_field *
     if (!f) { row(out, path, NULL, hook, table_hooks); return; }
     switch (f->kind) {
     case K_MAP:
-        fprintf(out, "| `%s` | mapping%s | | | |\n", path, f->flags & F_OPT ? " (optional)" : "");
+        fprintf(out, "| `%s` | mapping%s | | |\n", path, f->flags & F_OPT ? " (optional)" : "");
         block(out, path, f->opts, f->sub);
         break;
     case K_NAMED:
     case K_ROWS:
         if (f->kind == K_NAMED) {
-            fprintf(out, "| `%s` | mapping of named entries | at most %d %s | | |\n", path, f->cap, f->noun);
+            fprintf(out, "| `%s` | mapping of named entries | at most %d %s | |\n", path, f->cap, f->noun);
             snprintf(sub, sizeof sub, "%s.NAME", path);
         } else {
-            fprintf(out, "| `%s` | list of entries | at most %d %s | | |\n", path, f->cap, f->noun);
+            fprintf(out, "| `%s` | list of entries | at most %d %s | |\n", path, f->cap, f->noun);
             snprintf(sub, sizeof sub, "%s.N", path);
         }
         if (f->opts) block(out, sub, f->opts, f->sub);
-        else fprintf(out, "| `%s` | read by code (c/params.c), not by a table | | | |\n", sub);
+        else fprintf(out, "| `%s` | read by code (c/params.c), not by a table | | |\n", sub);
         break;
     case K_POINT:
-        fprintf(out, "| `%s` | name | %s | | |\n", path, ref_text(REF_SEG));
+        fprintf(out, "| `%s` | name | %s | |\n", path, ref_text(REF_SEG));
         break;
     default: row(out, path, f, hook, table_hooks); break;
     }
@@ -195,7 +175,7 @@ static void block(FILE *out, const char *path, const char *opts, const pb_field 
             if (!f && !strcmp(word, "at")) {
                 const pb_field *p = field_of(t, "segment", &ph);
                 if (p && p->kind == K_POINT) {
-                    fprintf(out, "| `%s` | point | `top`, `bottom`, `com`, or a fraction 0 to 1 from the top | | |\n", sub);
+                    fprintf(out, "| `%s` | point | `top`, `bottom`, `com`, or a fraction 0 to 1 from the top | |\n", sub);
                     s += l;
                     s += strspn(s, " ");
                     continue;
@@ -221,13 +201,13 @@ int paramsdoc_write(FILE *out)
             "A path's `NAME` is an entry's name (a segment, a joint, ...), `N` a row's index from 0. Every\n"
             "mapping may also hold `source` (text, or a mapping from its keys to text). Every number is at\n"
             "most %g in magnitude. The unit is given where the table holds one (the keys with a bound);\n"
-            "the tables hold no unit for the others. The group is the robustness group that a scheduled\n"
-            "`scale` or `set` with `group:` changes, where the table gives it (the muscle terms' gains,\n"
-            "read by code, are in the group `rhythmic`). A key \"read by code\" is checked by a hook of\n"
-            "`c/params.c` that the tables do not describe; a key \"no table reads\" is allowed text.\n"
+            "the tables hold no unit for the others. A key \"read by code\" is checked by a hook of\n"
+            "`c/params.c` that the tables do not describe; a key \"no table reads\" is allowed text. The\n"
+            "robustness groups a scheduled `scale` or `set` with `group:` changes are not the tables':\n"
+            "`params/groups.yaml` says which paths each one covers.\n"
             "\n"
-            "| path | kind | allowed | unit | group |\n"
-            "|---|---|---|---|---|\n",
+            "| path | kind | allowed | unit |\n"
+            "|---|---|---|---|\n",
             TG_MAX_MAGNITUDE);
     for (const pb_field *f = params_table(); f->key; f++) {
         const pb_field *hook = NULL;

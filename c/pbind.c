@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "groups.h"
 #include "ynum.h"
 
 static void path_of(const pb_ctx *b, const char *key, char *out, size_t n)
@@ -146,7 +147,7 @@ void pb_bound(pb_ctx *b, const ynode *map, const char *key, double v, double lo,
             n && n->kind == YT_SCALAR ? n->text : "the value", lo, hi, unit[0] ? " " : "", unit);
 }
 
-void pb_reg(pb_ctx *b, const char *key, double *ptr, int rows, int cols, int stride, unsigned group)
+void pb_reg(pb_ctx *b, const char *key, double *ptr, int rows, int cols, int stride)
 {
     if (!b->reg || b->failed) return;
     if (b->reg->n >= TG_MAX_REG) {
@@ -159,16 +160,16 @@ void pb_reg(pb_ctx *b, const char *key, double *ptr, int rows, int cols, int str
     e->rows = rows;
     e->cols = cols;
     e->stride = stride;
-    e->group = (int)group;
+    e->group = (int)groups_mask(b->groups, e->path);
 }
 
-double pb_num(pb_ctx *b, const ynode *map, const char *key, int range, double *dst, unsigned group)
+double pb_num(pb_ctx *b, const ynode *map, const char *key, int range, double *dst)
 {
     const ynode *n = pb_child(b, map, key, YT_SCALAR, 1);
     if (!n) return 0;
     if (yt_is_null(n)) { pb_fail(b, n, key, "expected a number, found null"); return 0; }
     *dst = pb_num_node(b, n, key, range);
-    pb_reg(b, key, dst, 1, 1, 1, group);
+    pb_reg(b, key, dst, 1, 1, 1);
     return *dst;
 }
 
@@ -288,7 +289,7 @@ void pb_vec2(pb_ctx *b, const ynode *map, const char *key, double out[2], double
 }
 
 /* A list of exactly count numbers, or one number for all. */
-static void blist(pb_ctx *b, const ynode *map, const char *key, int count, double *dst, int range, unsigned group)
+static void blist(pb_ctx *b, const ynode *map, const char *key, int count, double *dst, int range)
 {
     const ynode *n = yt_get(map, key);
     char idx[24];
@@ -306,7 +307,7 @@ static void blist(pb_ctx *b, const ynode *map, const char *key, int count, doubl
         dst[i] = pb_num_node(b, n->items[i], idx, range);
     }
     pb_pop(b);
-    pb_reg(b, key, dst, 1, count, count, group);
+    pb_reg(b, key, dst, 1, count, count);
 }
 
 /* A matrix of the neurons: a dense list of N rows of N numbers, or {entries: [[to, from, w]]}
@@ -358,7 +359,7 @@ static void bmatrix(pb_ctx *b, const ynode *n, const char *key, double m[TG_MAX_
         pb_fail(b, n, NULL, "expected a matrix: a list of rows or {entries: [[to, from, weight], ...]}");
     }
     pb_pop(b);
-    pb_reg(b, key, &m[0][0], N, N, TG_MAX_NEURON, TG_GROUP_WEIGHTS);
+    pb_reg(b, key, &m[0][0], N, N, TG_MAX_NEURON);
 }
 
 /* always (or absent) | {contact: right|left} | {no_contact: right|left} | {states: [1..6]} */
@@ -444,7 +445,7 @@ static void field(pb_ctx *b, const ynode *map, const pb_field *f, char *base)
     const ynode *n;
     switch (f->kind) {
     case K_NUM:
-        pb_num(b, map, f->key, f->range, dst, f->group);
+        pb_num(b, map, f->key, f->range, dst);
         if (f->unit) pb_bound(b, map, f->key, *(double *)dst, f->lo, f->hi, f->unit);
         break;
     case K_INT: *(int *)dst = pb_int(b, map, f->key, (int)f->lo, (int)f->hi); break;
@@ -458,9 +459,9 @@ static void field(pb_ctx *b, const ynode *map, const pb_field *f, char *base)
         break;
     case K_VEC2:
         pb_vec2(b, map, f->key, dst, f->hi, f->unit);
-        if (f->flags & F_REG) pb_reg(b, f->key, dst, 1, 2, 2, 0);
+        if (f->flags & F_REG) pb_reg(b, f->key, dst, 1, 2, 2);
         break;
-    case K_LIST: blist(b, map, f->key, b->p->nneuron, dst, f->range, f->group); break;
+    case K_LIST: blist(b, map, f->key, b->p->nneuron, dst, f->range); break;
     case K_MATRIX:
         if ((n = yt_get(map, f->key))) bmatrix(b, n, f->key, dst);
         else if (!(f->flags & F_OPT)) pb_fail(b, map, f->key, "missing (required)");

@@ -3,7 +3,7 @@
  * Each change fires at a time, or when the root point (the hip) passes a distance x, and is
  * a step or a linear ramp over `ramp` seconds:
  *   set      a parameter path (a value, a list or matrix: every number under it) to a value
- *   scale    a path or a named group (weights, feedback, impedance, rhythmic, time_constants)
+ *   scale    a path or a named group (of the groups file, params/groups.yaml: groups.h)
  *            by a factor, from the values it had when it fired
  *   slope    world.slope (eq. 4.2);  gravity: world.g
  *   force    an external force at a point of a segment, for `duration` seconds
@@ -453,7 +453,7 @@ int schedule_check_values(const ynode *root, const tg_params *p, const tg_regist
             }
         }
         yt_error why = { { 0 } };
-        if (params_bind(tree, again, NULL, &why)) {
+        if (params_bind(tree, NULL, again, NULL, &why)) { /* no schedule: no group named */
             yt_fail(err, AT_FMT "schedule.%d (%s) sets %s to values the parameters refuse: %s", AT_ARGS(reg, i),
                     i, c->name, c->group ? "its group" : c->path, why.msg);
             goto done;

@@ -2,10 +2,14 @@
 #ifndef TAGA_LOAD_H
 #define TAGA_LOAD_H
 
+#include "params.h"
 #include "ytree.h"
 
 /* The file naming the default walker, the model a scenario alone runs on. */
 #define LOAD_WALKER_FILE "walker.yaml"
+/* The robustness groups (groups.h) of a model: this file in the folder above the model file's
+ * own (params/groups.yaml for params/models/X.yaml). */
+#define LOAD_GROUPS_FILE "groups.yaml"
 
 /* Files are merged in order. A first file with `extends: PATH` is layered on the file it
  * names (relative to its own folder), recursively; in later files `extends` is ignored, so
@@ -24,12 +28,21 @@ typedef struct {
     char *text;      /* the n paths, each ending in its NUL, one after the other */
     size_t len, cap; /* bytes of text used and allocated */
     int n;
+    char model[4096]; /* the model file: the one the first file's extends chain ends at (for a
+                       * scenario alone, the default walker's); "" before a load */
 } load_files;
 /* load_layers, also adding to *read (caller frees with load_files_free, also after a failure)
  * every file it read. */
 ynode *load_layers_read(int nfiles, char *const *files, int nsets, char *const *sets, load_files *read,
                         yt_error *err);
 void load_files_free(load_files *r);
+
+/* LOAD_GROUPS_FILE of the model file at model, into out. */
+void load_groups_path(char *out, size_t n, const char *model);
+/* The groups of the model file a load read (read->model): its LOAD_GROUPS_FILE, read and
+ * checked, and added to read. No model file, or no such file: no groups (g->file names the path
+ * looked for), and a change that names a group is refused. 0, or -1 with err. */
+int load_groups(load_files *read, tg_groups *g, yt_error *err);
 
 /* One "path=value" of --set applied to root (the value is YAML). 0 or -1 with err. */
 int load_apply_set(ynode *root, const char *set, yt_error *err);

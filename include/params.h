@@ -165,7 +165,7 @@ typedef struct {
     double at;
     double ramp;       /* seconds of linear ramp; 0 is a step */
     char path[96];     /* set / scale: a parameter path (or the prefix of several) */
-    unsigned group;    /* set / scale: a named group instead of a path */
+    unsigned group;    /* set / scale: a named group instead of a path (bit 1 << k of group k, groups.h) */
     double value;      /* set: the new value; scale: the factor; add_mass: kg */
     tg_point point;    /* force, add_mass */
     double force[2], duration;
@@ -308,15 +308,8 @@ typedef struct {
     char path[96];
     size_t off;             /* where the first number sits: its byte offset in tg_params */
     int rows, cols, stride; /* a scalar is 1 x 1; a list 1 x n; a matrix n x n */
-    int group;              /* bit set of TG_GROUP_* this value belongs to */
+    int group;              /* bit set of the robustness groups covering it (group k: bit 1 << k, groups.h) */
 } tg_reg_entry;
-
-/* Named groups of the robustness experiments (thesis 4.7). */
-#define TG_GROUP_WEIGHTS 1u   /* w0 and every w^k */
-#define TG_GROUP_FEEDBACK 2u  /* S_i, through feedback_scale */
-#define TG_GROUP_IMPEDANCE 4u /* every impedance k and b */
-#define TG_GROUP_RHYTHMIC 8u  /* every rhythmic force controller gain */
-#define TG_GROUP_TIME 16u     /* tau and tau' */
 
 typedef struct {
     size_t n;
@@ -327,8 +320,13 @@ typedef struct {
     char sched_at[TG_MAX_SCHED][160];
 } tg_registry;
 
-/* Bind the resolved tree. Returns 0, or -1 with err (file:line: path: problem). */
-int params_bind(const ynode *root, tg_params *p, tg_registry *reg, yt_error *err);
+/* The robustness groups of a groups file (groups.h). */
+typedef struct tg_groups tg_groups;
+
+/* Bind the resolved tree. groups (may be NULL: none) give each registry entry its groups and
+ * the names a scheduled change's `group:` may take. Returns 0, or -1 with err (file:line:
+ * path: problem). */
+int params_bind(const ynode *root, const tg_groups *groups, tg_params *p, tg_registry *reg, yt_error *err);
 
 int params_segment(const tg_params *p, const char *name);
 int params_joint(const tg_params *p, const char *name);

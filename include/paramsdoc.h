@@ -12,11 +12,10 @@
 
 /* The table of the top-level blocks of a parameter file (c/params.c), read-only. */
 const pb_field *params_table(void);
-/* The names of the robustness groups, group k (bit 1 << k) the k-th word. */
-const char *params_groups(void);
 
 /* Write the reference to out: every key of every block with its kind, allowed values, range,
- * unit (where the table holds one) and robustness group. 0, or -1 when out failed. */
+ * and unit (where the table holds one). 0, or -1 when out failed. The robustness groups are
+ * not the tables': they are data, params/groups.yaml (groups.h). */
 int paramsdoc_write(FILE *out);
 
 #endif

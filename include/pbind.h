@@ -4,7 +4,7 @@
  * pb_walk() reads a mapping by its table: for each field the value at its key, checked (type,
  * range, allowed values) and stored at base + off, base being the struct the table describes
  * (tg_params for a block, one tg_segment for a segment's mapping, ...). Every number read goes
- * into the registry (path -> address) with the group of its field.
+ * into the registry (path -> address) with the robustness groups whose paths cover it (groups.h).
  *
  * The first error stops the binding. It names the file and line, the parameter path (the keys
  * pushed so far, then the field's key), what was found and what is allowed.
@@ -23,6 +23,7 @@ typedef struct {
     const char *stack[16]; /* the path to the mapping being read */
     int depth;
     tg_registry *reg;      /* may be NULL */
+    const tg_groups *groups; /* the robustness groups (may be NULL: none) */
     tg_params *p;          /* the names read so far (segments, joints, neurons, contact points) */
 } pb_ctx;
 
@@ -40,7 +41,7 @@ typedef enum {
     K_REF,    /* int: the index of the name, of the ref_kind in range */
     K_POINT,  /* keys segment and at: the segment's index (int) at off, the fraction (double) at off2 */
     K_VEC2,   /* double[2], [x, y]: with hi > 0 each within -hi..hi; F_REG: registered */
-    K_LIST,   /* double[nneuron]: one number per neuron, or one for all: range, group */
+    K_LIST,   /* double[nneuron]: one number per neuron, or one for all: range */
     K_MATRIX, /* double[TG_MAX_NEURON][TG_MAX_NEURON], dense or {entries}; F_OPT: may be absent (zero) */
     K_GATE,   /* tg_gate: always, {contact|no_contact: right|left} or {states: [...]}; absent: always */
     K_MAP,    /* the mapping at key by the table sub (same base), its keys opts; F_OPT: may be absent,
@@ -64,7 +65,6 @@ struct pb_field {
     int range, flags;
     double lo, hi;
     const char *unit, *opts;
-    unsigned group; /* TG_GROUP_* of a number */
     const pb_field *sub;
     size_t size;
     int cap;
@@ -90,8 +90,8 @@ const ynode *pb_map(pb_ctx *b, const ynode *map, const char *key, const char *al
 int pb_parse_double(const ynode *n, double *out);
 double pb_num_node(pb_ctx *b, const ynode *n, const char *key, int range);
 void pb_bound(pb_ctx *b, const ynode *map, const char *key, double v, double lo, double hi, const char *unit);
-void pb_reg(pb_ctx *b, const char *key, double *ptr, int rows, int cols, int stride, unsigned group);
-double pb_num(pb_ctx *b, const ynode *map, const char *key, int range, double *dst, unsigned group);
+void pb_reg(pb_ctx *b, const char *key, double *ptr, int rows, int cols, int stride);
+double pb_num(pb_ctx *b, const ynode *map, const char *key, int range, double *dst);
 int pb_int(pb_ctx *b, const ynode *map, const char *key, int lo, int hi);
 int pb_bool(pb_ctx *b, const ynode *map, const char *key);
 int pb_enum(pb_ctx *b, const ynode *map, const char *key, const char *choices);

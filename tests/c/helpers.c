@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "check.h"
+#include "groups.h"
 #include "load.h"
 
 int load_params(const char *const *files, const char *const *sets, tg_params *p, tg_registry *reg,
@@ -13,10 +14,14 @@ int load_params(const char *const *files, const char *const *sets, tg_params *p,
     int nf = 0, ns = 0;
     while (files[nf]) nf++;
     while (sets && sets[ns]) ns++;
-    ynode *root = load_layers(nf, (char *const *)files, ns, (char *const *)sets, err);
-    if (!root) return -1;
-    int rc = params_bind(root, p, reg, err);
+    load_files read = { 0 };
+    tg_groups *groups = calloc(1, sizeof *groups);
+    ynode *root = groups ? load_layers_read(nf, (char *const *)files, ns, (char *const *)sets, &read, err) : NULL;
+    /* the model's groups file, as taga reads it (load.h) */
+    int rc = root && !load_groups(&read, groups, err) ? params_bind(root, groups, p, reg, err) : -1;
+    load_files_free(&read);
     yt_free(root);
+    free(groups);
     return rc;
 }
 

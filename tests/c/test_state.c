@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "check.h"
+#include "groups.h"
 #include "load.h"
 #include "odeguard.h"
 #include "params.h"
@@ -34,10 +35,16 @@ static int model_load(model *m, const char *duration)
     snprintf(dur, sizeof dur, "run.duration=%s", duration);
     char *sets[] = { "schedule.0.at.time=0.05", "schedule.0.factor=1.3", dur };
     yt_error err = { { 0 } };
-    m->root = load_layers(1, files, 3, sets, &err);
+    load_files read = { 0 };
+    tg_groups *groups = calloc(1, sizeof *groups);
+    m->root = load_layers_read(1, files, 3, sets, &read, &err);
     m->p = calloc(1, sizeof *m->p);
     m->reg = calloc(1, sizeof *m->reg);
-    if (!m->root || !m->p || !m->reg || params_bind(m->root, m->p, m->reg, &err)) {
+    int bad = !m->root || !m->p || !m->reg || !groups || load_groups(&read, groups, &err) ||
+              params_bind(m->root, groups, m->p, m->reg, &err);
+    load_files_free(&read);
+    free(groups);
+    if (bad) {
         fprintf(stderr, "test_state: %s\n", err.msg);
         return -1;
     }

@@ -5,13 +5,16 @@
  * layer is merged over the 1991 model (TAGA_FUZZ_BASE overrides), the sets are applied, the tree
  * is emitted and read back (the resolved file must reproduce the same tree), bound, and when it
  * binds, built and stepped under the ODE guard. Anything that passes the checks and still makes
- * ODE fail at set-up is a finding: the checks before ODE should have refused it.
+ * ODE fail at set-up is a finding: the checks before ODE should have refused it. The binding
+ * gives the registry the groups of the model's groups file (params/groups.yaml, as taga reads
+ * it); the layer is also read as a groups file itself (groups.c), the seeds holding the real one.
  */
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "groups.h"
 #include "load.h"
 #include "odeguard.h"
 #include "params.h"
@@ -26,6 +29,7 @@
 #define FUZZ_MAX_SETS 8
 
 static ynode *base;
+static tg_groups groups;
 
 int LLVMFuzzerInitialize(int *argc, char ***argv)
 {
@@ -35,7 +39,13 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     const char *path = getenv("TAGA_FUZZ_BASE") ? getenv("TAGA_FUZZ_BASE") : "params/models/taga1991.yaml";
     yt_error err = { { 0 } };
     char *files[] = { (char *)path };
-    base = load_layers(1, files, 0, NULL, &err);
+    load_files read = { 0 };
+    base = load_layers_read(1, files, 0, NULL, &read, &err);
+    if (base && load_groups(&read, &groups, &err)) {
+        yt_free(base);
+        base = NULL;
+    }
+    load_files_free(&read);
     if (!base) {
         fprintf(stderr, "fuzz_params: %s\n", err.msg);
         exit(1);
@@ -105,6 +115,22 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         rest = nl + 1;
     }
     yt_error err = { { 0 } };
+    ynode *as_groups = yt_parse_string(rest, "groups.yaml", 1, &err);
+    if (as_groups) {
+        static tg_groups g;
+        if (groups_from_tree(as_groups, &g, &err) == 0) {
+            char names[600];
+            groups_names(&g, names, sizeof names);
+            for (int k = 0; k < g.n; k++) /* every path of a group is covered by the group */
+                for (int i = 0; i < g.g[k].npath; i++)
+                    if (!(groups_mask(&g, g.g[k].path[i]) & (1u << k))) {
+                        fprintf(stderr, "fuzz_params: groups.%s: its path '%s' is not in the group\n", g.g[k].name,
+                                g.g[k].path[i]);
+                        abort();
+                    }
+        }
+        yt_free(as_groups);
+    }
     ynode *root = yt_clone(base);
     ynode *layer = yt_parse_string(rest, "fuzz.yaml", 1, &err);
     int ok = layer && load_merge_layer(root, layer, &err) == 0;
@@ -115,7 +141,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         tree_hash(root, hash);
         tg_params *p = calloc(1, sizeof *p);
         tg_registry *reg = calloc(1, sizeof *reg);
-        if (p && reg && params_bind(root, p, reg, &err) == 0 && schedule_check_values(root, p, reg, &err) == 0) {
+        if (p && reg && params_bind(root, &groups, p, reg, &err) == 0 && schedule_check_values(root, p, reg, &err) == 0) {
             tg_sim *s = odeguard_create(p, reg, &err);
             if (!s && strstr(err.msg, "ODE refused")) {
                 fprintf(stderr, "fuzz_params: passed the checks, then %s\n", err.msg);

@@ -24,6 +24,7 @@
 #include <jansson.h>
 #include <ode/ode.h>
 
+#include "groups.h"
 #include "load.h"
 #include "odeguard.h"
 #include "outcome.h"
@@ -93,10 +94,14 @@ static void bind_run(const char *path, char **sets, int nsets, tg_params **p, tg
 {
     char *files[] = { (char *)path };
     yt_error err = { { 0 } };
-    ynode *root = load_layers(1, files, nsets, sets, &err);
+    load_files read = { 0 };
+    static tg_groups groups; /* the model's groups file, as taga reads it (load.h) */
+    ynode *root = load_layers_read(1, files, nsets, sets, &read, &err);
     *p = calloc(1, sizeof **p);
     *r = calloc(1, sizeof **r);
-    if (!root || !*p || !*r || params_bind(root, *p, *r, &err) || !(*text = snapshot_compat_text(root))) {
+    int bad = !root || load_groups(&read, &groups, &err);
+    load_files_free(&read);
+    if (bad || !*p || !*r || params_bind(root, &groups, *p, *r, &err) || !(*text = snapshot_compat_text(root))) {
         fprintf(stderr, "fuzz_state: %s: %s\n", which, err.msg);
         exit(1);
     }
