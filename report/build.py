@@ -8,7 +8,8 @@ its runs are done), and the last job merges those parts (--parts) with the other
 without --parts every section is built here (pipeline/taga/reportplan.py).
 
 Every number in a table is read from the runs (summary.json, sweeps/*.json); the thesis's and
-Taga's values come from report/reference.yaml (copied, with their citation). The numbers of
+Taga's values come from report/reference.yaml and, for the robustness groups, params/groups.yaml
+(copied, with their citation). The numbers of
 every table are also written to <results>/report/numbers.json.
 """
 from __future__ import annotations
@@ -415,7 +416,8 @@ def robustness_section(R: Results, ref: dict, cfg: dict, figs: Figures) -> Part:
     if points:
         figs.add("robustness", F.stability(points, figs.dir / "fig4_7x_robustness.png",
                                            "Stable gait against the factor of each group (4.7.1-4.7.5)", "factor",
-                                           {g: (ref["robustness"][g]["thesis"], ref["robustness"][g]["taga"]) for g in points}))
+                                           {g: (r["thesis"], r["taga"]) for g in points
+                                            if (r := ref["robustness"].get(g) or {}).get("thesis") and r.get("taga")}))
     fb = feedback_speed(R, points.get("feedback"), figs, ref)
     # the stable rule, the edges' long confirmations, the push-phase map, the Floquet margin (report/stability.py)
     st_ctx, st_num, st_checks, st_figs = ST.section(R.res, cfg, figs.dir)
@@ -994,11 +996,17 @@ def main(argv: list[str] | None = None) -> int:
         return validate.fail("report", e)
 
 
+def reference() -> dict:
+    """The published values the report compares with: report/reference.yaml, and each robustness
+    group's row from params/groups.yaml (pconfig.robustness_references)."""
+    return yaml.safe_load((HERE / "reference.yaml").read_text()) | {"robustness": pconfig.robustness_references()}
+
+
 def build(argv: list[str] | None = None) -> int:
     """Every section's part (sections()), rendered into index.html, numbers.json and report.pdf."""
     a = parse_args(argv)
     res = a.results if a.results.is_absolute() else ROOT / a.results
-    ref = yaml.safe_load((HERE / "reference.yaml").read_text())
+    ref = reference()
     over = {"quick": "1" if a.quick else "0", "results": str(a.results)}
     cfg = pconfig.load(over | ({"model": a.model} if a.model else {}))
     a.model = cfg["model"]

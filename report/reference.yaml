@@ -4,12 +4,8 @@
 # params/sources/PUBLISHED.md 1.9, the taga1 column). Ranges are the multiplicative change of a
 # parameter group within which gait stays stable: [low, high] as factors (-11 % -> 0.89).
 source: "thesis chapter 4 and Taga 1995 Part II as quoted by it (params/sources/REFERENCE_RESULTS.md); taga1: Taga 1995 Part I p. 104 (params/sources/PUBLISHED.md)"
-robustness:
-  weights:        {section: "4.7.1", what: "neural connections (all w_ij)", thesis: [0.89, 1.11], taga: [0.75, 2.00], taga1: [0.50, 2.00]}
-  feedback:       {section: "4.7.2", what: "sensory inputs (S_i x F from t = 3 s)", thesis: [0.80, 1.50], taga: [0.85, 1.35], taga1: [0.85, 1.35]}
-  impedance:      {section: "4.7.3", what: "impedance parameters", thesis: [0.60, 1.20], taga: [0.80, 1.50], taga1: [0.80, 1.50]}
-  rhythmic:       {section: "4.7.4", what: "rhythmic force controller (p_1..p_18)", thesis: [0.50, 1.15], taga: [0.90, 1.10], taga1: [0.90, 1.10]}
-  time_constants: {section: "4.7.5", what: "neuron time constants (tau, tau')", thesis: [0.95, 1.10], taga: [0.90, 1.10], taga1: [0.90, 1.10]}
+# The robustness groups' ranges (thesis 4.7.1-4.7.5, Taga's Parts I and II) are each group's
+# `reference` in params/groups.yaml, beside the paths the group scales (build.reference()).
 # Thesis 4.5: the mean global angle and its rate per global state in its steady walking, the
 # symmetric states averaged (sg1 = sg4, sg2 = sg5, sg3 = sg6), rad and rad/s.
 per_state: {section: "4.5", phi: [1.7193, 1.4738, 1.7434], dphi: [1.3358, 1.2488, 1.1757]}

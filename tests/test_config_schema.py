@@ -107,9 +107,9 @@ def test_a_bad_value_is_refused_naming_its_key_and_what_is_allowed(change, msg):
     (lambda c: c["pushmap"].update(fine=200.0), "pushmap: fine <= step <= max"),
     (lambda c: c["integrators"].update(robustness_groups=["mass"]), "integrators.robustness_groups: 'mass' is not one of robustness.groups"),
     (lambda c: c.update(single=["steady", "no-such-scenario"]), "single: unknown scenario 'no-such-scenario'"),
-    # a robustness group the report has no thesis/Taga row for fails at load, not at the report's end
+    # a robustness group the report has no thesis/Taga row for (params/groups.yaml) fails at load, not at the report's end
     (lambda c: c["robustness"]["groups"].update(mass="robustness-weights"),
-     "robustness.groups.mass: no row 'mass' under robustness: in report/reference.yaml"),
+     "robustness.groups.mass: no group 'mass' with a `reference:` in params/groups.yaml"),
     (lambda c: c["gait"].update(scenario="nowhere"), "gait.scenario: unknown scenario 'nowhere'"),
     (lambda c: c["walkers"].update(x="params/models/none.yaml"), "walkers.x: 'params/models/none.yaml' is not a model file"),
     (lambda c: c.update(model="params/models/none.yaml"), "model: params/models/none.yaml does not exist"),

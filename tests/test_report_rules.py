@@ -132,7 +132,7 @@ def test_the_report_is_keyed_on_its_code_template_reference_and_config():
     code = reportplan.report_code(cfg)
     for f in ("report/build.py", "report/figures.py", "report/stick.py", "report/claims.py", "report/player.py",
               "report/gaitcard.py", "report/templates/report.html.j2", "report/templates/player.js",
-              "report/reference.yaml", "pipeline/taga/pconfig.py", "pipeline/taga/provenance.py", cfg["model"]):
+              "report/reference.yaml", "params/groups.yaml", "pipeline/taga/pconfig.py", "pipeline/taga/provenance.py", cfg["model"]):
         assert f in code, f
     assert reportplan.report_stamp(cfg) == reportplan.report_stamp(pconfig.load({"quick": "1"}))
     assert reportplan.report_stamp(cfg) != reportplan.report_stamp(pconfig.load({"quick": "0"}))  # the config counts
@@ -147,12 +147,14 @@ def test_a_change_to_a_file_changes_the_stamp_and_touching_it_does_not(tmp_path,
         shutil.copytree(ROOT / d, tmp_path / d, ignore=shutil.ignore_patterns("__pycache__", "*.smk"))
     (tmp_path / "params" / "sources").mkdir(parents=True)
     shutil.copy(ROOT / "params" / "sources" / "gait-checks.yaml", tmp_path / "params" / "sources")
+    shutil.copy(ROOT / "params" / "groups.yaml", tmp_path / "params")
     shutil.copytree(ROOT / "params" / "models", tmp_path / "params" / "models")
     monkeypatch.setattr(stamps, "ROOT", tmp_path)
     monkeypatch.setattr(runner, "ROOT", tmp_path)
     cfg = {"model": "params/models/taga1995-human-card.yaml", "quick": True}
     before = reportplan.report_stamp(cfg)
-    for f in ("report/build.py", "report/templates/report.html.j2", "report/reference.yaml", "report/stick.py"):
+    for f in ("report/build.py", "report/templates/report.html.j2", "report/reference.yaml", "params/groups.yaml",
+              "report/stick.py"):
         p = tmp_path / f
         text = p.read_text()
         p.touch()

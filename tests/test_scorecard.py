@@ -14,7 +14,7 @@ import yaml
 from pipeline.taga import validate
 from report import adaptability as AD, build, scorecard as SC, walkerdiff as WD
 
-REF = yaml.safe_load((Path(__file__).resolve().parents[1] / "report" / "reference.yaml").read_text())
+REF = build.reference()  # report/reference.yaml and the robustness groups' rows (params/groups.yaml)
 
 
 def numbers() -> dict:

@@ -196,10 +196,19 @@ def check(c: dict, origin: dict[str, str] | None = None, schema_check: Callable[
     cross_check(c, need)
 
 
+def robustness_references() -> dict[str, dict]:
+    """The row the report compares each robustness group with, from params/groups.yaml (the
+    simulator checks the file): its section, its words (`what`) and its published ranges
+    (thesis, taga, taga1: [low, high], those published), for each group with a `reference`."""
+    groups = (yaml.safe_load((ROOT / "params" / "groups.yaml").read_text(encoding="utf-8")) or {}).get("groups") or {}
+    return {name: {"section": g.get("section", ""), "what": g.get("meaning", name), **(g["reference"] or {})}
+            for name, g in groups.items() if isinstance(g, dict) and "reference" in g}
+
+
 def report_reference_groups() -> set[str]:
-    """The robustness groups report/reference.yaml gives the thesis's and Taga's ranges for."""
-    ref = yaml.safe_load((ROOT / "report" / "reference.yaml").read_text(encoding="utf-8")) or {}
-    return set((ref.get("robustness") or {}))
+    """The robustness groups params/groups.yaml gives a reference row for (the thesis's and
+    Taga's ranges the report compares with)."""
+    return set(robustness_references())
 
 
 def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
@@ -246,8 +255,8 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
         scenario(s, f"robustness.groups.{g}")
         # the report compares each group with the thesis's and Taga's range: without its row it
         # would fail at the end of a full pipeline, so say it now
-        need(g in rows, f"robustness.groups.{g}: no row '{g}' under robustness: in report/reference.yaml (the thesis's "
-                        f"and Taga's ranges the report compares with; rows: {', '.join(sorted(rows))})")
+        need(g in rows, f"robustness.groups.{g}: no group '{g}' with a `reference:` in params/groups.yaml (the thesis's "
+                        f"and Taga's ranges the report compares with, `{{}}` for none; rows: {', '.join(sorted(rows))})")
     grid_ok(rb["coarse"], "robustness.coarse", rb["reference"], "its reference")
     need(rb["fine"] <= rb["coarse"]["step"], "robustness.fine: between 0 and the coarse step")
     around(rb["limit"], rb["coarse"], "robustness.limit", "the coarse scan (where a range that reaches the scan's end stops)")

@@ -123,7 +123,7 @@ def part_files(cfg: dict) -> list[str]:
 # files it extends (the resolved model's sources are counted) and the config; the rules take them
 # as inputs and their hash as a param, so that changing any of them rebuilds the report (make
 # runs Snakemake with --rerun-triggers params, not mtime).
-REPORT_DATA = ("report/templates/*", "report/reference.yaml", "params/sources/gait-checks.yaml")
+REPORT_DATA = ("report/templates/*", "report/reference.yaml", "params/groups.yaml", "params/sources/gait-checks.yaml")
 
 
 def report_code(cfg: dict) -> list[str]:
