@@ -159,7 +159,7 @@ def cost_section() -> str:
         fake.write_text(f'#!/bin/bash\n[ "$1" = run ] && exec sleep 60\nexec {shlex.quote(taga)} "$@"\n')
         fake.chmod(0o755)
         p, wall, cpu = timed([py, "-m", "pipeline.taga.run_one", "--model", cfg["model"], "--scenario",
-                              "params/scenarios/robustness-feedback.yaml", "--out", str(t / "cache" / "run"),
+                              "params/thesis/robustness-feedback.yaml", "--out", str(t / "cache" / "run"),
                               *shlex.split(stamps.args(cfg, "robustness-feedback", key)), "--timeout", "1.5"],
                              env={**os.environ, "TAGA_BIN": str(fake)})
         row("a run past its 1.5 s timeout recorded", "test_cache.py::test_a_run_past_its_timeout_is_recorded_as_timeout",

@@ -111,7 +111,7 @@ static void above_path(char *out, size_t n, const char *path, const char *name)
 }
 
 /* The default walker of a scenario at path: LOAD_WALKER_FILE in the folder above the
- * scenario's own (params/walker.yaml for params/scenarios/X.yaml). */
+ * scenario's own (params/walker.yaml for params/thesis/X.yaml or params/scenarios/X.yaml). */
 static void default_walker_path(char *out, size_t n, const char *path) { above_path(out, n, path, LOAD_WALKER_FILE); }
 
 void load_groups_path(char *out, size_t n, const char *model) { above_path(out, n, model, LOAD_GROUPS_FILE); }

@@ -16,7 +16,7 @@
  * a scenario can be run on another model by naming that model first. A first file that is no
  * model (no `model:` block) and extends none is a scenario alone: it is layered on the default
  * walker, the model that LOAD_WALKER_FILE in the folder above its own names with its only key,
- * `extends:` (params/walker.yaml for params/scenarios/X.yaml). A file may hold a
+ * `extends:` (params/walker.yaml for params/thesis/X.yaml and params/scenarios/X.yaml). A file may hold a
  * `set:` block of dotted paths and values, applied once that file is merged (this is how one
  * entry of a list is changed). Then each of sets ("path=value", a YAML value) is applied.
  * Returns the merged tree or NULL with err. */

@@ -73,7 +73,7 @@ def test_a_build_with_other_flags_takes_no_state_nor_summary_of_another(tmp_path
     key = pconfig.naming.encode({"factor": 1.0})
     out = res / "runs" / "robustness-feedback" / key
     r = subprocess.run([PY, "-m", "pipeline.taga.run_one", "--model", cfg["model"], "--scenario",
-                        "params/scenarios/robustness-feedback.yaml", "--out", str(out),
+                        "params/thesis/robustness-feedback.yaml", "--out", str(out),
                         *shlex.split(stamps.args(cfg, "robustness-feedback", key))],
                        cwd=ROOT, capture_output=True, text=True, timeout=300, env={**os.environ, "TAGA_BIN": str(ours)})
     assert r.returncode == 0, r.stderr

@@ -18,7 +18,7 @@ from pathlib import Path
 import pytest
 from conftest import ROOT
 
-from pipeline.taga import atomic, batch, pconfig, run_one as run_one_mod, safejson, stamps, validate
+from pipeline.taga import atomic, batch, naming, pconfig, run_one as run_one_mod, safejson, stamps, validate
 from pipeline.taga.runner import taga_bin
 
 PY = sys.executable
@@ -28,7 +28,7 @@ RUNS = [("robustness-feedback", {"factor": 0.6}), ("robustness-feedback", {"fact
 
 def run_one(cfg: dict, res: Path, scenario: str, key: str, env: dict | None = None, extra: tuple = ()):
     """One run exactly as the pipeline's rule runs it (pipeline/rules/runs.smk)."""
-    cmd = [PY, "-m", "pipeline.taga.run_one", "--model", cfg["model"], "--scenario", f"params/scenarios/{scenario}.yaml",
+    cmd = [PY, "-m", "pipeline.taga.run_one", "--model", cfg["model"], "--scenario", naming.scenario_file(scenario),
            "--out", str(res / "runs" / scenario / key), *shlex.split(stamps.args(cfg, scenario, key)), *extra]
     return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300, env=env)
 

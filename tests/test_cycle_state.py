@@ -10,7 +10,7 @@ import pytest
 from conftest import MODEL91, ROOT, _runner
 
 THESIS = ROOT / "params/models/taga1995-thesis-corrected.yaml"
-SCEN = ROOT / "params/scenarios"
+SCEN = ROOT / "params/thesis"
 CYCLE_ARGS = ["--duration", "40", "--set", "outcome.stop_when_converged=true", "--no-trace"]
 
 

@@ -12,19 +12,23 @@ import pytest
 import yaml
 from conftest import MODEL91, ROOT
 
-from pipeline.taga import pconfig
+from pipeline.taga import naming, pconfig
 
 GROUPS = ROOT / "params" / "groups.yaml"
 THESIS_FIVE = ["weights", "feedback", "impedance", "rhythmic", "time_constants"]
 
 
-def copy_params(tmp_path: Path) -> Path:
-    """A copy of the models, the default walker and the groups file: tmp_path/params."""
+def copy_params(tmp_path: Path, scenarios: bool = False) -> Path:
+    """A copy of the models, the default walker and the groups file (and with scenarios, of
+    every scenario): tmp_path/params."""
     p = tmp_path / "params"
     shutil.copytree(ROOT / "params" / "models", p / "models")
     for f in ("walker.yaml", "groups.yaml"):
         shutil.copy(ROOT / "params" / f, p / f)
-    (p / "scenarios").mkdir()
+    if scenarios:
+        for d in naming.SCENARIO_DIRS:
+            shutil.copytree(ROOT / d, tmp_path / d)
+    (p / "scenarios").mkdir(exist_ok=True)
     return p
 
 
@@ -77,6 +81,28 @@ def test_a_new_group_is_a_groups_file_entry_and_a_scenario(run_taga, tmp_path):
     # the shipped files know no such group, and say which they know
     r = run_taga("run", MODEL91, scen, "--duration", "0.2", out="shipped")
     assert r.code == 2 and "'beta' is not a group (allowed: weights, feedback, impedance, rhythmic, time_constants)" in r.stderr
+
+
+def test_the_pipeline_sweeps_a_new_group_from_its_line_in_the_config(tmp_path, monkeypatch):
+    """The third file of a new group: its line under the config's robustness.groups, naming its
+    scenario; the config check wants the scenario and the group's `reference` (its published
+    ranges, `{}` for none) in the groups file."""
+    c = pconfig.load({"quick": "0", "results": "R"})
+    c["robustness"]["groups"]["beta"] = "robustness-beta"
+    p = copy_params(tmp_path, scenarios=True)
+    monkeypatch.setattr(pconfig, "ROOT", tmp_path)
+    monkeypatch.setattr(naming, "ROOT", tmp_path)
+    with pytest.raises(pconfig.ConfigError, match="robustness.groups.beta: unknown scenario 'robustness-beta'"):
+        pconfig.check(c)
+    (p / "scenarios" / "robustness-beta.yaml").write_text(scaling("beta", 1.0))
+    with pytest.raises(pconfig.ConfigError, match="robustness.groups.beta: no group 'beta' with a `reference:` in "
+                                                  "params/groups.yaml"):
+        pconfig.check(c)
+    with (p / "groups.yaml").open("a") as f:
+        f.write("  beta:\n    meaning: \"the neurons' adaptation (beta)\"\n    paths: [neurons.beta]\n    reference: {}\n")
+    pconfig.check(c)
+    assert pconfig.robustness_references()["beta"] == {"section": "", "what": "the neurons' adaptation (beta)"}
+    assert naming.scenario_file("robustness-beta") == "params/scenarios/robustness-beta.yaml"
 
 
 def test_a_path_pattern_covers_each_name_and_everything_under_it(run_taga, tmp_path):

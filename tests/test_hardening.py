@@ -69,7 +69,7 @@ BAD = [
     ([MODEL91], ["initial.root.position=[0, 1.0e+308]"], ["initial.root.position", "at most 1e+12"]),
     ([MODEL91], ["initial.root.position=[1.0e+6, 1]"], ["initial.root.position", "within -10000 to 10000 m"]),
     ([MODEL91], ["initial.root.velocity=[1.0e+5, 0]"], ["initial.root.velocity", "within -100 to 100 m/s"]),
-    ([MODEL91, ROOT / "params/scenarios/added-weight.yaml"], ["schedule.0.segment=hat", "schedule.0.mass=-48"],
+    ([MODEL91, ROOT / "params/thesis/added-weight.yaml"], ["schedule.0.segment=hat", "schedule.0.mass=-48"],
      ["schedule.0.mass", "-48 on hat (48 kg) would make its mass 0 kg", "within 1e-06 to 10000 kg"]),
     ([MODEL91], ["run.duration=1.0e+19"], ["run.duration", "at most 1e+12"]),
     ([MODEL91], ["run.duration=1.0e+6"], ["run.duration", "1e+10 steps", "at most 1e+09 steps" if False else "to 1e+09 steps"]),
@@ -109,7 +109,8 @@ def c_numbers(run_taga, *args) -> dict | None:
     return json.loads(r.stdout) if r.code == 0 else None
 
 
-PARAM_FILES = sorted((ROOT / "params").glob("models/*.yaml")) + sorted((ROOT / "params").glob("scenarios/*.yaml"))
+PARAM_FILES = (sorted((ROOT / "params").glob("models/*.yaml")) + sorted((ROOT / "params").glob("thesis/*.yaml"))
+               + sorted((ROOT / "params").glob("scenarios/*.yaml")))
 
 
 @pytest.mark.parametrize("path", PARAM_FILES, ids=[p.name for p in PARAM_FILES])

@@ -11,7 +11,7 @@ from conftest import ROOT
 from pipeline.taga import pconfig, runner, stamps
 
 MODEL = "params/models/taga1995-human-card.yaml"
-SCEN = "params/scenarios/robustness-weights.yaml"
+SCEN = "params/thesis/robustness-weights.yaml"
 RUNS = [[], ["schedule.0.factor=1.3"], ["schedule.0.factor=1.3", "outcome.measure.horizon=12", "run.duration=40"],
         ["numerics.planar=hinge_plane2d", "numerics.fixed_joints=joint", "schedule.0.factor=0.61"]]
 

@@ -146,7 +146,8 @@ def trees(taga: Path) -> dict[str, dict]:
     """The resolved parameters of both models, of every scenario and of every optional input layer
     (params/inputs/, on the 1995 model), by file."""
     out = {}
-    runs = [[f] for f in [MODEL91, MODEL95, *sorted((ROOT / "params" / "scenarios").glob("*.yaml"))]]
+    runs = [[f] for f in [MODEL91, MODEL95, *sorted((ROOT / "params" / "thesis").glob("*.yaml")),
+                          *sorted((ROOT / "params" / "scenarios").glob("*.yaml"))]]
     runs += [[MODEL95, f] for f in sorted((ROOT / "params" / "inputs").glob("*.yaml"))]
     for files in runs:
         p = subprocess.run([str(taga), "resolve", *map(str, files)], capture_output=True, text=True, timeout=60,

@@ -1,6 +1,6 @@
-"""Nothing moves: every scenario on both models gives the trace.csv, events.csv and summary.json
-physics recorded in tests/reference/fingerprints.json (6 s runs: the start-up and most scheduled
-changes). A change that must not change a result (a refactor, a faster step) keeps this test
+"""Nothing moves: every thesis scenario (params/thesis/) on both models gives the trace.csv,
+events.csv and summary.json physics recorded in tests/reference/fingerprints.json (6 s runs: the
+start-up and most scheduled changes). A change that must not change a result (a refactor, a faster step) keeps this test
 green; a deliberate change of the physics records the file again (`python -m pipeline.taga.samerun
 --new build/taga --record tests/reference/fingerprints.json --duration 6`) and says why in its
 commit. The record names the toolchain it was made with (compiler, libode, SUNDIALS): another
@@ -19,7 +19,7 @@ from pipeline.taga import samerun
 FINGERPRINTS = ROOT / "tests" / "reference" / "fingerprints.json"
 
 
-@pytest.mark.slow  # every scenario on both models, 6 s each: 17 s of CPU; left out of `make test-fast`
+@pytest.mark.slow  # every thesis scenario on both models, 6 s each: 17 s of CPU; left out of `make test-fast`
 @pytest.mark.skipif(SANITIZED, reason="the sanitizer build is checked by the other tests; this one compares results")
 def test_every_scenario_gives_the_recorded_results(taga, params_read):
     # params_read: held while samerun runs both models, so that a test editing params/ in place
@@ -31,7 +31,7 @@ def test_every_scenario_gives_the_recorded_results(taga, params_read):
                         str(FINGERPRINTS)], cwd=ROOT, capture_output=True, text=True, timeout=1800)
     differing = [line for line in p.stdout.splitlines() if line.startswith("DIFFERS")]
     assert p.returncode == 0 and not differing, "\n".join(differing) or p.stderr
-    # every scenario present, on each model, and each model alone: counted from the files
+    # every thesis scenario present, on each model, and each model alone: counted from the files
     n = len(samerun.cases(samerun.MODELS))
     assert f"{n} same, 0 differ" in p.stdout
 

@@ -15,7 +15,7 @@ import subprocess
 import pytest
 from conftest import MODEL91, ROOT
 
-SCEN = ROOT / "params" / "scenarios" / "push-forward.yaml"
+SCEN = ROOT / "params" / "thesis" / "push-forward.yaml"
 
 
 def taga_run(taga, cwd, *args, out="o"):

@@ -71,7 +71,8 @@ def documented(tree, rows: dict[str, str], path: str = "") -> list[str]:
 def test_every_key_of_the_shipped_files_is_in_the_reference(run_taga):
     rows = reference_rows(REFERENCE.read_text())
     assert {"world.g", "segments.NAME.mass", "feedback.N.gain", "muscles.NAME.terms.N.gate"} <= set(rows), sorted(rows)[:20]
-    files = [*sorted((ROOT / "params" / "models").glob("*.yaml")), *sorted((ROOT / "params" / "scenarios").glob("*.yaml"))]
+    files = [*sorted((ROOT / "params" / "models").glob("*.yaml")), *sorted((ROOT / "params" / "thesis").glob("*.yaml")),
+             *sorted((ROOT / "params" / "scenarios").glob("*.yaml"))]
     bad = {}
     for f in files:
         r = run_taga("resolve", f)

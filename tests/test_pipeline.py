@@ -165,7 +165,7 @@ def test_the_stability_block_is_read_from_its_runs(quick):
 def test_crashed_runs_are_recorded(quick, tmp_path):
     d = tmp_path / "run"
     p = subprocess.run([str(ROOT / ".venv" / "bin" / "python"), "-m", "pipeline.taga.run_one", "--model",
-                        "params/models/taga1991.yaml", "--scenario", "params/scenarios/added-weight.yaml",
+                        "params/models/taga1991.yaml", "--scenario", "params/thesis/added-weight.yaml",
                         "--key", "default", "--axes", "{}", "--out", str(d)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0
     s = json.loads((d / "summary.json").read_text())
@@ -306,7 +306,7 @@ def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_
             continue
         sets = [x for p, v in pconfig.run_sets(cfg, scenario, key) for x in ("--set", f"{p}={v}")]
         out = tmp_path / f"{scenario}-{checked}"
-        p = subprocess.run([str(taga_bin()), "run", cfg["model"], f"params/scenarios/{scenario}.yaml", *sets,
+        p = subprocess.run([str(taga_bin()), "run", cfg["model"], naming.scenario_file(scenario), *sets,
                             "--no-trace", "--quiet", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
         assert p.returncode == 0, p.stderr
         timing = {"wall_time", "real_time_factor", "step_cost_us", "state_loaded", "state_saved"}  # and where it began and ended
@@ -325,7 +325,7 @@ def test_sweep_runs_start_from_their_prefix_and_equal_runs_from_zero(quick, tmp_
         assert loaded["time"] > 3.0  # past the prefix (a change at t <= 3 s)
         sets = [x for p, v in pconfig.run_sets(cfg, scenario, key) for x in ("--set", f"{p}={v}")]
         out = tmp_path / f"long-{i}"
-        p = subprocess.run([str(taga_bin()), "run", cfg["model"], f"params/scenarios/{scenario}.yaml", *sets,
+        p = subprocess.run([str(taga_bin()), "run", cfg["model"], naming.scenario_file(scenario), *sets,
                             "--no-trace", "--quiet", "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
         assert p.returncode == 0, p.stderr
         a = {k: v for k, v in json.loads(summary.read_text()).items() if k not in timing}

@@ -69,7 +69,7 @@ def test_summarise_counts_what_differs_between_runs():
 def test_a_pipeline_run_records_its_provenance_beside_its_summary(tmp_path):
     out = tmp_path / "run"
     p = subprocess.run([sys.executable, "-m", "pipeline.taga.run_one", "--model", str(MODEL91), "--scenario",
-                        "params/scenarios/steady.yaml", "--key", "duration=0.3", "--axes", '{"duration": "run.duration"}',
+                        "params/thesis/steady.yaml", "--key", "duration=0.3", "--axes", '{"duration": "run.duration"}',
                         "--out", str(out)], cwd=ROOT, capture_output=True, text=True)
     assert p.returncode == 0, p.stderr
     rec = provenance.read(out)

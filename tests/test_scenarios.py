@@ -1,4 +1,6 @@
-"""Every experiment of the thesis as a scenario file, and the schedule that drives them."""
+"""Every experiment of the thesis as a scenario file (params/thesis/, as the thesis ran it; the
+others, from the converged cycle and the push-phase map, in params/scenarios/), and the schedule
+that drives them."""
 from __future__ import annotations
 
 import csv
@@ -6,23 +8,38 @@ import csv
 import pytest
 from conftest import MODEL91, MODEL95, ROOT, SANITIZED
 
-from pipeline.taga import pconfig, yamltext
+from pipeline.taga import naming, pconfig, yamltext
 from pipeline.taga.trace import read_params
 
-SCENARIOS = sorted((ROOT / "params" / "scenarios").glob("*.yaml"))
+THESIS = sorted((ROOT / "params" / "thesis").glob("*.yaml"))
+OTHERS = sorted((ROOT / "params" / "scenarios").glob("*.yaml"))
+SCENARIOS = THESIS + OTHERS
 
 
 def test_there_is_one_scenario_per_experiment():
-    names = {p.stem for p in SCENARIOS}
+    names = {p.stem for p in THESIS}
     for need in ("steady", "slope-progressive-up", "slope-progressive-down", "slope-sudden-up", "slope-sudden-down",
                  "gravity-increase", "gravity-decrease", "push-forward", "push-backward", "added-weight",
                  "states-without-phi", "no-global-angle", "timestep", "robustness-weights", "robustness-feedback",
                  "robustness-impedance", "robustness-rhythmic", "robustness-time-constants", "gravity-world",
                  "gravity-per-body"):
         assert need in names, need
-    for p in SCENARIOS:
+    for p in THESIS:
         head = p.read_text().splitlines()[0]
         assert head.startswith("# Thesis "), (p.name, head)
+
+
+def test_the_other_scenarios_say_what_they_follow_and_no_name_is_used_twice():
+    """A scenario that is not the thesis's experiment as written is not in params/thesis/, and its
+    first line does not claim it is (the shipped ones say which section they follow). The
+    pipeline names a scenario by its file's name, so one name is one file (pipeline/taga/naming.py)."""
+    assert OTHERS
+    for p in OTHERS:
+        head = p.read_text().splitlines()[0]
+        assert head.startswith("# ") and not head.startswith("# Thesis "), (p.name, head)
+    names = [p.stem for p in SCENARIOS]
+    assert len(names) == len(set(names)), sorted(n for n in names if names.count(n) > 1)
+    assert {naming.scenario_file(n) for n in names} == {str(p.relative_to(ROOT)) for p in SCENARIOS}
 
 
 @pytest.mark.parametrize("scenario", SCENARIOS, ids=[p.stem for p in SCENARIOS])
@@ -57,7 +74,7 @@ def test_a_scenario_names_no_model_and_alone_runs_on_the_reports_walker(run_taga
 def test_a_scenario_alone_without_its_default_walker_is_refused(run_taga, tmp_path):
     (tmp_path / "scenarios").mkdir()
     scen = tmp_path / "scenarios" / "steady.yaml"
-    scen.write_text((ROOT / "params" / "scenarios" / "steady.yaml").read_text())
+    scen.write_text((ROOT / "params" / "thesis" / "steady.yaml").read_text())
     r = run_taga("run", scen, "--duration", "0.1")
     assert r.code == 2
     assert (f"{scen}: names no model (no `model:` block, no `extends:`), so it runs on the default walker, but "
@@ -69,7 +86,7 @@ def test_a_scenario_alone_without_its_default_walker_is_refused(run_taga, tmp_pa
 
 @pytest.mark.parametrize("scenario", ["push-forward", "robustness-feedback", "slope-sudden-down", "timestep"])
 def test_scenarios_run_on_the_1991_model(run_taga, scenario):
-    r = run_taga("run", MODEL91, ROOT / "params" / "scenarios" / f"{scenario}.yaml", "--duration", "0.5", "--no-trace")
+    r = run_taga("run", MODEL91, ROOT / "params" / "thesis" / f"{scenario}.yaml", "--duration", "0.5", "--no-trace")
     assert r.code == 0, r.stderr
     assert r.summary["model"] == "taga1991"
 
@@ -115,7 +132,7 @@ def test_step_ramp_and_distance_trigger_fire_at_the_right_step(run_taga, tmp_pat
 @pytest.mark.parametrize("group", ["weights", "feedback", "impedance", "rhythmic", "time-constants"])
 def test_scale_of_one_reproduces_the_unscaled_run(run_taga, taga_once, group):
     dur = "1.5" if SANITIZED else "6"
-    scen = ROOT / "params" / "scenarios" / f"robustness-{group}.yaml"
+    scen = ROOT / "params" / "thesis" / f"robustness-{group}.yaml"
     a = taga_once("run", MODEL91, "--duration", dur)  # the unscaled run: one for every group
     b = run_taga("run", MODEL91, scen, "--duration", dur, "--set", "schedule.0.factor=1.0", out="scaled")
     assert a.code == b.code == 0
@@ -128,7 +145,7 @@ def test_scale_of_one_reproduces_the_unscaled_run(run_taga, taga_once, group):
 
 @pytest.mark.slow  # two runs: 1 s; left out of `make test-fast`
 def test_a_scale_changes_the_run(run_taga):
-    scen = ROOT / "params" / "scenarios" / "robustness-rhythmic.yaml"
+    scen = ROOT / "params" / "thesis" / "robustness-rhythmic.yaml"
     a = run_taga("run", MODEL91, "--duration", "6", "--no-trace", out="plain")
     b = run_taga("run", MODEL91, scen, "--duration", "6", "--no-trace", "--set", "schedule.0.factor=1.05", out="s")
     assert a.summary["distance"] != b.summary["distance"]

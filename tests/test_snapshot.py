@@ -50,7 +50,7 @@ def test_the_thesis_joints_split_and_share_a_prefix(run_taga, tmp_path):
     (not the projection's): split mid-stride, and saved before the change and continued into
     other factors, the runs are the runs never split."""
     # on the human-card walker, named (a scenario alone runs on the report's): its outcomes below
-    scen = [MODEL95, ROOT / "params/scenarios/robustness-rhythmic.yaml"]
+    scen = [MODEL95, ROOT / "params/thesis/robustness-rhythmic.yaml"]
     args = [*scen, "--duration", "6", "--trace-every", "0.005", *THESIS_JOINTS]
     full = run_taga("run", *args, out="full")
     assert full.code == 0, full.stderr
@@ -93,7 +93,7 @@ def test_shadow_and_scheduled_ramp(run_taga, tmp_path):
     """Euler's CVODE shadow, and a split in the middle of a slope ramp (the schedule writes
     into the parameters while it ramps: from 3 to 8 s; split at 4.2 s, the ramp still running at
     the end)."""
-    args = [MODEL95, ROOT / "params/scenarios/slope-progressive-up.yaml", "--duration", "5", "--set",
+    args = [MODEL95, ROOT / "params/thesis/slope-progressive-up.yaml", "--duration", "5", "--set",
             "numerics.cpg_shadow=cvode"]
     full = run_taga("run", *args, out="full")
     state = tmp_path / "s.state"
@@ -107,7 +107,7 @@ def test_shadow_and_scheduled_ramp(run_taga, tmp_path):
 @pytest.mark.slow  # a prefix and its sweep's runs: 1.5 s; left out of `make test-fast`
 def test_a_sweep_shares_its_prefix(run_taga, tmp_path):
     """Saved just before the change fires, the prefix continues into any factor of the sweep."""
-    scen = [MODEL95, ROOT / "params/scenarios/robustness-feedback.yaml"]
+    scen = [MODEL95, ROOT / "params/thesis/robustness-feedback.yaml"]
     state = tmp_path / "prefix.state"
     pre = run_taga("run", *scen, "--duration", "6", "--no-trace", "--save-state", state,
                    "--save-state-at", "change", out="pre")
@@ -135,7 +135,7 @@ def test_a_run_the_early_stop_ended_goes_on_into_a_longer_run(run_taga, tmp_path
     longer duration): that run from t = 0, bit for bit, its trace too (the stopped run's last
     row lay off the trace's grid). Loaded by a run with the stopped run's own rule, it stops at
     once and is the stopped run again."""
-    scen = [MODEL95, ROOT / "params/scenarios/robustness-weights.yaml"]
+    scen = [MODEL95, ROOT / "params/thesis/robustness-weights.yaml"]
     rule = ["--set", "outcome.measure.stable_rule=horizon", "--set", "schedule.0.factor=1.3"]
     cases = {  # the early stop's settings, the long run's; the stop's reason
         "horizon": (["--set", "outcome.measure.horizon=1.5", "--duration", "9", "--trace-every", "0.005"],
@@ -172,7 +172,7 @@ def test_a_run_the_early_stop_ended_goes_on_into_a_longer_run(run_taga, tmp_path
 
 
 def test_states_that_cannot_continue_are_refused(run_taga, tmp_path):
-    scen = [MODEL95, ROOT / "params/scenarios/robustness-feedback.yaml"]
+    scen = [MODEL95, ROOT / "params/thesis/robustness-feedback.yaml"]
     state = tmp_path / "prefix.state"
     assert run_taga("run", *scen, "--duration", "4", "--no-trace", "--save-state", state,
                     "--save-state-at", "change", out="pre").code == 0

@@ -16,8 +16,8 @@ from pipeline.taga import schemas, validate
 from pipeline.taga.runner import taga_bin
 
 PUBLISHED = ROOT / "params" / "models" / "taga1995-published.yaml"  # falls at 1.25 s as printed (README)
-PUSH = ROOT / "params" / "scenarios" / "push-forward.yaml"
-STEADY = ROOT / "params" / "scenarios" / "steady.yaml"
+PUSH = ROOT / "params" / "thesis" / "push-forward.yaml"
+STEADY = ROOT / "params" / "thesis" / "steady.yaml"
 QUIET = ("--no-trace", "--quiet")
 
 # name -> (the outcome the run is made for, taga's arguments)

@@ -12,7 +12,7 @@
 # below it, the calibrated values (and the stance hold's source as -human-4-base's set block gave
 # it). The same parameters (`build/taga resolve --hash`:
 # bb81e470e671...), so the same runs; model.name stays taga1995 for that reason.
-#   build/taga run params/models/taga1995-human-card.yaml params/scenarios/added-weight.yaml
+#   build/taga run params/models/taga1995-human-card.yaml params/thesis/added-weight.yaml
 source:
   feedback: "Taga 1991 for the leg oscillators (Feed1-Feed12 with a1-a8, MODEL.md: S_i as in 1991); choice
     for the abdomen and the global-angle rows (MODEL.md: Phi and dPhi/dt at the hip oscillators, the 1995

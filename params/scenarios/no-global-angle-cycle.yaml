@@ -1,5 +1,5 @@
-# Thesis 4.5, Fig. 4.19, from the converged cycle (the thesis's protocol, from the start, is
-# no-global-angle.yaml): the walk saved on its limit cycle goes on with the states of eq. 4.4 and
+# After thesis 4.5, Fig. 4.19, from the converged cycle (the thesis's protocol, from the start, is
+# params/thesis/no-global-angle.yaml): the walk saved on its limit cycle goes on with the states of eq. 4.4 and
 # the global angle and its velocity in the sensory input replaced by their mean per state (the
 # model's global_angle.per_state constants), from the state's time.
 #   build/taga run params/scenarios/no-global-angle-cycle.yaml --load-state results/cycle/cycle.state

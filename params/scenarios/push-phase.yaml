@@ -1,4 +1,4 @@
-# Thesis 4.4.1 (Fig. 4.16) at every phase: a push at the HAT's centre of mass for 0.1 s, its force and time
+# After thesis 4.4.1 (Fig. 4.16), at every phase: a push at the HAT's centre of mass for 0.1 s, its force and time
 # set by the pipeline's push-phase map (pipeline/config/config.yaml `pushmap`; pipeline/README.md, "Report and pipeline").
 #   build/taga run params/scenarios/push-phase.yaml --set schedule.0.force.0=-300.0 --set schedule.0.at.time=12.4
 schedule:

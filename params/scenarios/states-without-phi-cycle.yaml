@@ -1,5 +1,5 @@
-# Thesis 4.5, Fig. 4.18, from the converged cycle (the thesis's protocol, from the start, is
-# states-without-phi.yaml): the walk saved on its limit cycle goes on with the global states of
+# After thesis 4.5, Fig. 4.18, from the converged cycle (the thesis's protocol, from the start, is
+# params/thesis/states-without-phi.yaml): the walk saved on its limit cycle goes on with the global states of
 # eq. 4.4, by the feet alone; the sensory input still uses the measured global angle.
 #   build/taga run params/scenarios/states-without-phi-cycle.yaml --load-state results/cycle/cycle.state
 global_states:

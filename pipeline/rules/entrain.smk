@@ -10,7 +10,7 @@ rule entrain:
         models=lambda w: sorted({f for n in CFG["entrain"]["walkers"]
                                  for f in pconfig.extends_chain(pconfig.walkers(CFG)[n])}),
         layer="params/inputs/rhythmic-input.yaml",
-        steady="params/scenarios/steady.yaml",
+        steady="params/thesis/steady.yaml",
         taga=TAGA,
         code=stamps.code_files("pipeline/taga/entrain.py"),
     output: f"{RES}/entrain/entrain.json"

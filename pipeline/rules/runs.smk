@@ -47,7 +47,7 @@ rule run:
 # empty file, and its runs start from t = 0.
 rule prefix:
     input:
-        scenario="params/scenarios/{scenario}.yaml",
+        scenario=lambda w: naming.scenario_file(w.scenario),
         model=CFG["model"],
         models=MODEL_CHAIN,
         taga=TAGA,
@@ -73,7 +73,7 @@ rule prefix:
 # from it with their own numerics or states.
 rule cycle:
     input:
-        scenario="params/scenarios/steady.yaml",
+        scenario="params/thesis/steady.yaml",
         model=CFG["model"],
         models=MODEL_CHAIN,
         taga=TAGA,

@@ -30,7 +30,7 @@ $defs:
       - {maximum: 1, description: "seconds, at most 1 (a trace row at least every second; the simulator also needs it >= numerics.dt)"}
   whole1: {type: integer, minimum: 1, description: "a whole number >= 1"}
   name: {type: string, minLength: 1}
-  scenario: {type: string, minLength: 1, description: "a scenario of params/scenarios (its file name without .yaml)"}
+  scenario: {type: string, minLength: 1, description: "a scenario of params/thesis or params/scenarios (its file name without .yaml)"}
   scenarios: {type: array, maxItems: 256, items: {$ref: "#/$defs/scenario"}, description: "a list of at most 256 scenarios"}
   grid:
     type: object

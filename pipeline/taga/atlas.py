@@ -89,7 +89,7 @@ SURVIVAL_RULE = ("survived = summary.json `stable` is true: the project's stable
                  "once its gait has converged again is judged then, `stable_early`); for the sustained downward "
                  "force (a `force` action lasting `force_hold` s to the run's end, the simulator having no "
                  "constant-force action): summary `outcome` is `walking` when the force has lasted force_hold s")
-STEADY = "params/scenarios/steady.yaml"
+STEADY = "params/thesis/steady.yaml"
 
 
 @dataclass(frozen=True)

@@ -45,7 +45,7 @@ import sys
 from pathlib import Path
 from typing import Callable, Iterable, Iterator
 
-from . import atomic, joints, pconfig, pushmap, run_one, safejson, stamps, validate
+from . import atomic, joints, naming, pconfig, pushmap, run_one, safejson, stamps, validate
 from .runner import ROOT
 
 # (kind, name, stage) -> the JSON of a sweep's checkpoint: stage "coarse" is
@@ -199,7 +199,7 @@ def scenario_and_key(run: str) -> tuple[str, str]:
 
 # ---- what the rule gives a batch job ---------------------------------------------------------
 def scenario_files(cfg: dict, batch: str, read: Reader) -> list[str]:
-    return sorted({f"params/scenarios/{scenario_and_key(r)[0]}.yaml" for r in batch_runs(cfg, batch, read)})
+    return sorted({naming.scenario_file(scenario_and_key(r)[0]) for r in batch_runs(cfg, batch, read)})
 
 
 def prefix_states(cfg: dict, batch: str, read: Reader) -> list[str]:
@@ -234,7 +234,7 @@ def run_argv(cfg: dict, run: str) -> list[str]:
     """run_one's arguments for a run, exactly those the per-run rule gave it."""
 
     scenario, key = scenario_and_key(run)
-    return ["--model", cfg["model"], "--scenario", f"params/scenarios/{scenario}.yaml",
+    return ["--model", cfg["model"], "--scenario", naming.scenario_file(scenario),
             "--out", f"{cfg['results']}/{run}", "--timeout", str(cfg["run_timeout_s"]),
             *shlex.split(stamps.args(cfg, scenario, key))]
 

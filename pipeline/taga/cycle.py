@@ -66,7 +66,7 @@ def make(c: dict, out: Path) -> int:
     if at is None:
         print("cycle: the config has no `cycle` block", file=sys.stderr)
         return 2
-    files = [c["model"], "params/scenarios/steady.yaml"]
+    files = [c["model"], "params/thesis/steady.yaml"]
     sets = pconfig.cycle_sets(c)
     out.mkdir(parents=True, exist_ok=True)
     state = out / "cycle.state"

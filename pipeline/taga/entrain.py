@@ -49,7 +49,7 @@ from . import atomic, pconfig, safejson
 from .runner import ROOT, TagaError, run
 
 LAYER = "params/inputs/rhythmic-input.yaml"
-STEADY = str(ROOT / "params/scenarios/steady.yaml")
+STEADY = str(ROOT / "params/thesis/steady.yaml")
 AMP = "neurons.rhythmic_input.amplitude"
 PERIOD = "neurons.rhythmic_input.period"
 PHASE = "neurons.rhythmic_input.phase"

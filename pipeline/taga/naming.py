@@ -6,6 +6,26 @@ from __future__ import annotations
 
 from typing import Any, Mapping
 
+from .runner import ROOT
+
+# The scenarios, one name each: the thesis's experiments as it wrote them (params/thesis/) and
+# the others (params/scenarios/: from the converged cycle, the push-phase map).
+SCENARIO_DIRS = ("params/thesis", "params/scenarios")
+
+
+def scenario_file(scenario: str) -> str:
+    """The file of a scenario, relative to the project: in the first folder of SCENARIO_DIRS
+    that holds it (params/scenarios/ for one no folder holds)."""
+    for d in SCENARIO_DIRS:
+        if (ROOT / d / f"{scenario}.yaml").is_file():
+            return f"{d}/{scenario}.yaml"
+    return f"{SCENARIO_DIRS[-1]}/{scenario}.yaml"
+
+
+def scenario_names() -> set[str]:
+    """Every scenario's name (its file's, without .yaml)."""
+    return {p.stem for d in SCENARIO_DIRS for p in (ROOT / d).glob("*.yaml")}
+
 
 def fmt(v: Any) -> str:
     if isinstance(v, float):

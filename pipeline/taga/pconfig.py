@@ -217,7 +217,7 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     why = results_problem(c["results"])
     need(why is None, str(why))
     need((ROOT / c["model"]).exists(), f"model: {c['model']} does not exist")
-    scen = {p.stem for p in (ROOT / "params" / "scenarios").glob("*.yaml")}
+    scen = naming.scenario_names()
 
     def scenario(name: str, where: str) -> None:
         need(name in scen, f"{where}: unknown scenario '{name}' (known: {', '.join(sorted(scen))})")
@@ -734,7 +734,7 @@ def scenario_info(scenario: str) -> dict:
     """Whether a scenario file schedules a change, and its own run.duration (None: the model's)."""
     if scenario not in _SCEN:
         try:
-            d = yamltext.load((ROOT / "params" / "scenarios" / f"{scenario}.yaml").read_text()) or {}
+            d = yamltext.load((ROOT / naming.scenario_file(scenario)).read_text()) or {}
         except (OSError, yaml.YAMLError):
             d = {}
         sch = d.get("schedule") or []

@@ -73,7 +73,7 @@ def other_toolchain(recorded: dict, taga: Path) -> str | None:
 
 
 def cases(models: list[Path]) -> list[tuple[str, list[Path]]]:
-    scen = sorted((ROOT / "params" / "scenarios").glob("*.yaml"))
+    scen = sorted((ROOT / "params" / "thesis").glob("*.yaml"))  # the thesis's experiments as written
     out = [(m.stem, [m]) for m in models]
     for m in models:
         out += [(f"{m.stem}+{s.stem}", [m, s]) for s in scen]

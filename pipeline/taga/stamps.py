@@ -9,7 +9,7 @@ import shlex
 from pathlib import Path
 from typing import Iterable
 
-from . import pconfig, schemas
+from . import naming, pconfig, schemas
 from .runner import ROOT, TagaError, hash_each, set_args, taga_bin
 
 # (binary, model, scenario, sets) -> "HASH VERSION", or the error of a run taga refused
@@ -49,7 +49,7 @@ def file_hash(model: str, scenario: str, sets: tuple) -> str:
 
 
 def _file(scenario: str) -> str:
-    return f"params/scenarios/{scenario}.yaml"
+    return naming.scenario_file(scenario)
 
 
 def _sets(cfg: dict, scenario: str, key: str) -> tuple:
@@ -89,7 +89,7 @@ def content(cfg: dict, scenario: str, key: str) -> str:
 
 def cycle_content(cfg: dict) -> str:
     """What the cycle state is made of (rule cycle): the hashes of its two runs."""
-    files = (cfg["model"], "params/scenarios/steady.yaml")
+    files = (cfg["model"], "params/thesis/steady.yaml")
     sets = tuple((k, str(v)) for k, v in pconfig.cycle_sets(cfg))
     longer = tuple(kv for kv in sets if kv[0] != "run.duration") + \
         (("run.duration", str(pconfig.cycle_at(cfg) + pconfig.CYCLE_MEASURE_S)),)

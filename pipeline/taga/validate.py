@@ -147,7 +147,7 @@ class Checker:
         sc, key = d.parent.name, d.name
         if (sc, key) not in self._expected:
             exp = None
-            if (ROOT / "params" / "scenarios" / f"{sc}.yaml").exists():
+            if (ROOT / naming.scenario_file(sc)).exists():
                 try:
                     naming.sets(key, self.cfg["axes"])
                     words = stamps.run_hash(self.cfg, sc, key).split()

@@ -48,7 +48,7 @@ static void guard_step(void)
     tg_params *p = calloc(1, sizeof *p);
     tg_registry *reg = calloc(1, sizeof *reg);
     yt_error err = { { 0 } };
-    const char *files[] = { MODEL, "params/scenarios/added-weight.yaml", NULL };
+    const char *files[] = { MODEL, "params/thesis/added-weight.yaml", NULL };
     const char *sets[] = { "schedule.0.segment=hat", "schedule.0.at.time=0.001", NULL };
     CHECK(load_params(files, sets, p, reg, &err) == 0);
     p->sched[0].value = -2 * p->seg[0].mass;

@@ -207,7 +207,7 @@ static void default_walker(void)
     char walker[512];
     snprintf(walker, sizeof walker, "params/%s", ext->text);
     yt_free(w);
-    char *scen = "params/scenarios/steady.yaml";
+    char *scen = "params/thesis/steady.yaml";
     char alone[65], named[65], other[65];
     char *f1[] = { scen };
     char *f2[] = { walker, scen };

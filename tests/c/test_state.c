@@ -18,7 +18,7 @@
 #include "snapshot.h"
 
 #define MAGIC "taga-state 2\n"
-#define SCENARIO "params/scenarios/robustness-feedback.yaml"
+#define SCENARIO "params/thesis/robustness-feedback.yaml"
 
 typedef struct {
     ynode *root;

@@ -114,7 +114,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     (void)argv;
     dInitODE2(0);
     const char *path = getenv("TAGA_FUZZ_STATE_FILE") ? getenv("TAGA_FUZZ_STATE_FILE")
-                                                        : "params/scenarios/robustness-feedback.yaml";
+                                                        : "params/thesis/robustness-feedback.yaml";
     char *sets[] = { "schedule.0.at.time=0.05", "schedule.0.factor=1.3", "numerics.cpg_shadow=cvode",
                      "run.duration=0.3" };
     bind_run(path, sets, (int)(sizeof sets / sizeof sets[0]), &params, &reg, &compat, "the run");

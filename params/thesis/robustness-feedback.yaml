@@ -1,6 +1,6 @@
 # Thesis 4.7.2: robustness to the sensory inputs (every S_i multiplied by F), scaled suddenly by a factor once the gait is steady.
 # The factor is the parameter; "stable" in summary.json (c/README.md, "Outcome") says if it held:
-#   build/taga run params/scenarios/robustness-feedback.yaml --set schedule.0.factor=1.1
+#   build/taga run params/thesis/robustness-feedback.yaml --set schedule.0.factor=1.1
 schedule:
   - name: scale
     source: "thesis 4.7.2 (from t = 3 s) (at); group: thesis 4.7.2; factor: choice: the pipeline sweeps it"

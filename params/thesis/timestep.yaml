@@ -1,5 +1,5 @@
 # Thesis 4.6, Fig. 4.20: the same start with another time step. The step is the parameter:
-#   build/taga run params/scenarios/timestep.yaml --set numerics.dt=0.0002
+#   build/taga run params/thesis/timestep.yaml --set numerics.dt=0.0002
 numerics:
   source: "thesis 4.6 (the time step varied; 0.13 ms here)"
   dt: 1.3e-4

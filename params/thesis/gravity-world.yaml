@@ -1,6 +1,6 @@
 # Thesis 3.6.1, Fig. 3.6: gravity by ODE's world gravity (setGravity) instead of per-body
 # forces. The time step is the parameter; compare with gravity-per-body.yaml:
-#   build/taga run params/scenarios/gravity-world.yaml --set numerics.dt=0.001
+#   build/taga run params/thesis/gravity-world.yaml --set numerics.dt=0.001
 world:
   source: {gravity: "thesis 3.6.1 (dWorldSetGravity)"}
   gravity: world

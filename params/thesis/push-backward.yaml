@@ -1,5 +1,5 @@
 # Thesis 4.4.1, Fig. 4.16: 200 N for 0.1 s at the HAT's centre of mass, backward.
-#   build/taga run params/scenarios/push-backward.yaml
+#   build/taga run params/thesis/push-backward.yaml
 schedule:
   - name: push
     source: "thesis 4.4.1 (200 N backward) (force); duration: thesis 4.4.1 (0.1 s); at: choice: after steady walking is reached (from t = 5 s)"

@@ -1,6 +1,6 @@
 # Thesis 4.7.3: robustness to the impedance parameters (every k and b of the impedance controller), scaled suddenly by a factor once the gait is steady.
 # The factor is the parameter; "stable" in summary.json (c/README.md, "Outcome") says if it held:
-#   build/taga run params/scenarios/robustness-impedance.yaml --set schedule.0.factor=1.1
+#   build/taga run params/thesis/robustness-impedance.yaml --set schedule.0.factor=1.1
 schedule:
   - name: scale
     source: "thesis 4.7.3 (group); at: choice: after steady walking is reached, as 4.7.1; factor: choice: the pipeline sweeps it"

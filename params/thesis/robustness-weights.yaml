@@ -1,6 +1,6 @@
 # Thesis 4.7.1: robustness to the neural connections (all w0 and w^k), scaled suddenly by a factor once the gait is steady.
 # The factor is the parameter; "stable" in summary.json (c/README.md, "Outcome") says if it held:
-#   build/taga run params/scenarios/robustness-weights.yaml --set schedule.0.factor=1.1
+#   build/taga run params/thesis/robustness-weights.yaml --set schedule.0.factor=1.1
 schedule:
   - name: scale
     source: "thesis 4.7.1 (group); at: choice: after steady walking is reached (the 1.3 s hold and two strides; outcome.measure.settle_time is 4 s); factor: choice: the pipeline sweeps it"

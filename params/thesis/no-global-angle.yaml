@@ -1,6 +1,6 @@
 # Thesis 4.5, Fig. 4.19: states by eq. 4.4 and, from t = 2 s, the global angle and its velocity
 # in the sensory input replaced by their mean per state (thesis 4.5's constants).
-#   build/taga run params/scenarios/no-global-angle.yaml
+#   build/taga run params/thesis/no-global-angle.yaml
 global_states:
   source: "thesis 4.5, eq. 4.4"
   definition: eq4.4
