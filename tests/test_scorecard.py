@@ -9,7 +9,6 @@ import subprocess
 from pathlib import Path
 
 import pytest
-import yaml
 
 from pipeline.taga import validate
 from report import adaptability as AD, build, scorecard as SC, walkerdiff as WD
