@@ -160,7 +160,7 @@ void pb_reg(pb_ctx *b, const char *key, double *ptr, int rows, int cols, int str
     e->rows = rows;
     e->cols = cols;
     e->stride = stride;
-    e->group = (int)groups_mask(b->groups, e->path);
+    e->group = groups_mask(b->groups, e->path);
 }
 
 double pb_num(pb_ctx *b, const ynode *map, const char *key, int range, double *dst)

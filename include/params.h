@@ -308,7 +308,7 @@ typedef struct {
     char path[96];
     size_t off;             /* where the first number sits: its byte offset in tg_params */
     int rows, cols, stride; /* a scalar is 1 x 1; a list 1 x n; a matrix n x n */
-    int group;              /* bit set of the robustness groups covering it (group k: bit 1 << k, groups.h) */
+    unsigned group;         /* bit set of the robustness groups covering it (group k: bit 1 << k, groups.h) */
 } tg_reg_entry;
 
 typedef struct {

@@ -159,6 +159,8 @@ single: [steady, push-forward, push-backward, added-weight, states-without-phi, 
          states-without-phi-cycle, no-global-angle-cycle]
 
 # Thesis 4.7.1-4.7.5: the factor of each group, a coarse grid and then 1 % steps at every edge.
+# A group is one of params/groups.yaml (its paths and the published ranges the report compares
+# with), swept by its scenario (tests/README.md: a new group is these three files).
 robustness:
   groups:
     weights: robustness-weights
