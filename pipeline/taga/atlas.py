@@ -264,7 +264,11 @@ class Sim:
         self.cache.mkdir(parents=True, exist_ok=True)
         files = pconfig.extends_chain(model)
         self.origin = list(origin) or [["steady walk to", self.t0]]
-        self._ident = {"version": version(), "model": [_sha(f) for f in files], "origin": self.origin}
+        # the groups file a `group:` change scales by (groups.yaml in the folder above the model's,
+        # as the simulator finds it) is no parameter layer, so not in a run's hash: it is in the key
+        groups = Path(model).resolve().parent.parent / "groups.yaml"
+        self._ident = {"version": version(), "model": [_sha(f) for f in files], "origin": self.origin,
+                       "groups": _sha(groups) if groups.exists() else None}
 
     def key(self, changes: Sequence[dict], duration: float, stop_early: bool, save: bool = False) -> str:
         text = json.dumps({**self._ident, "schedule": self.base + list(changes), "duration": round(duration, 6),
