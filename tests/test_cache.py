@@ -19,7 +19,7 @@ import pytest
 from helpers import ROOT
 
 from pipeline.taga import pconfig
-from pipeline.taga.client import atomic, safejson
+from pipeline.taga.client import atomic, naming, safejson
 from pipeline.taga.client.runner import taga_bin
 from pipeline.taga.run import run_one as run_one_mod, stamps, validate
 from pipeline.taga.sweeps import batch
@@ -31,7 +31,7 @@ RUNS = [("robustness-feedback", {"factor": 0.6}), ("robustness-feedback", {"fact
 
 def run_one(cfg: dict, res: Path, scenario: str, key: str, env: dict | None = None, extra: tuple = ()):
     """One run exactly as the pipeline's rule runs it (pipeline/rules/runs.smk)."""
-    cmd = [PY, "-m", "pipeline.taga.run.run_one", "--model", cfg["model"], "--scenario", f"params/scenarios/{scenario}.yaml",
+    cmd = [PY, "-m", "pipeline.taga.run.run_one", "--model", cfg["model"], "--scenario", naming.scenario_file(scenario),
            "--out", str(res / "runs" / scenario / key), *shlex.split(stamps.args(cfg, scenario, key)), *extra]
     return subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=300, env=env)
 

@@ -9,12 +9,11 @@ import subprocess
 from pathlib import Path
 
 import pytest
-import yaml
 
 from pipeline.taga.run import validate
 from report import adaptability as AD, build, scorecard as SC, walkerdiff as WD
 
-REF = yaml.safe_load((Path(__file__).resolve().parents[1] / "report" / "reference.yaml").read_text())
+REF = build.reference()  # report/reference.yaml and the robustness groups' rows (params/groups.yaml)
 
 
 def numbers() -> dict:
@@ -194,7 +193,7 @@ def test_the_entrainment_row_reads_the_locked_periods(tmp_path):
     (tmp_path / "entrain" / "entrain.json").write_text(json.dumps(e))
     r = by_id(SC.build(numbers() | AD.section(tmp_path, {"entrain": {"walkers": ["w"]}})["numbers"], REF))["entrainment"]
     assert r["verdict"] is True and "0.91 to 1.09 of its stride" in r["cycle"]
-    assert AD.section(tmp_path, {})["numbers"] == {"entrainment": None, "atlas": None}  # not configured: no row
+    assert AD.section(tmp_path, {})["numbers"] == {"entrainment": None, "atlas": None, "robust": None}  # not configured: no row
     assert "entrainment" not in by_id(SC.build(numbers() | {"entrainment": None}, REF))
 
 

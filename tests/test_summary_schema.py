@@ -17,8 +17,8 @@ from pipeline.taga.client.runner import taga_bin
 from pipeline.taga.run import validate
 
 PUBLISHED = ROOT / "params" / "models" / "taga1995-published.yaml"  # falls at 1.25 s as printed (README)
-PUSH = ROOT / "params" / "scenarios" / "push-forward.yaml"
-STEADY = ROOT / "params" / "scenarios" / "steady.yaml"
+PUSH = ROOT / "params" / "thesis" / "push-forward.yaml"
+STEADY = ROOT / "params" / "thesis" / "steady.yaml"
 QUIET = ("--no-trace", "--quiet")
 
 # name -> (the outcome the run is made for, taga's arguments)

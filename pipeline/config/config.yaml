@@ -159,6 +159,8 @@ single: [steady, push-forward, push-backward, added-weight, states-without-phi, 
          states-without-phi-cycle, no-global-angle-cycle]
 
 # Thesis 4.7.1-4.7.5: the factor of each group, a coarse grid and then 1 % steps at every edge.
+# A group is one of params/groups.yaml (its paths and the published ranges the report compares
+# with), swept by its scenario (tests/README.md: a new group is these three files).
 robustness:
   groups:
     weights: robustness-weights
@@ -270,6 +272,18 @@ joints:
 atlas:
   enabled: true
   walkers: [published-corrected, thesis-uncalibrated]
-  parts: [atlas, causes]
+  parts: [atlas, causes, sensitivity]
   jobs: 2
   settings: {}
+
+# The smallest change of Taga's own numbers toward his Part II adaptability (pipeline/taga/sweeps/robust.py,
+# rule robust): named parameters of `walker`, each inside Taga's Part I robustness range of the
+# printed values of `printed` (a name of `walkers:`), searched from the walker's cycle, fewest moved
+# first, at most `max_evals` candidates; the best verified on checks the search never saw.
+robust:
+  enabled: true
+  walker: published-corrected
+  printed: published
+  jobs: 2
+  max_evals: 160
+  beyond_evals: 40             # the labelled step beyond Taga's ranges (the ground, the passive torques)

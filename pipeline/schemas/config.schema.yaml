@@ -30,7 +30,7 @@ $defs:
       - {maximum: 1, description: "seconds, at most 1 (a trace row at least every second; the simulator also needs it >= numerics.dt)"}
   whole1: {type: integer, minimum: 1, description: "a whole number >= 1"}
   name: {type: string, minLength: 1}
-  scenario: {type: string, minLength: 1, description: "a scenario of params/scenarios (its file name without .yaml)"}
+  scenario: {type: string, minLength: 1, description: "a scenario of params/thesis or params/scenarios (its file name without .yaml)"}
   scenarios: {type: array, maxItems: 256, items: {$ref: "#/$defs/scenario"}, description: "a list of at most 256 scenarios"}
   grid:
     type: object
@@ -273,6 +273,21 @@ properties:
       after: {$ref: "#/$defs/seconds"}
       base_duration: {$ref: "#/$defs/seconds"}
       verdict: {type: number, exclusiveMinimum: 0, maximum: 100000, description: "N, > 0 and <= 100000 (a push judged at every phase)"}
+  robust:
+    type: object
+    description: "the search toward Taga's adaptability (pipeline/taga/sweeps/robust.py, pipeline/rules/atlas.smk)"
+    additionalProperties: false
+    required: [enabled, walker, printed, jobs, max_evals, beyond_evals]
+    properties:
+      enabled: {type: boolean, description: "false: rule robust is no target"}
+      walker: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "a name of `walkers:`, the walker searched from"}
+      printed: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "a name of `walkers:`, the printed values the ranges are factors of"}
+      jobs:
+        allOf:
+          - {$ref: "#/$defs/whole1"}
+          - {maximum: 64, description: "simulator processes at once, at most 64"}
+      max_evals: {type: integer, minimum: 1, maximum: 10000, description: "candidates at most (each about 90 runs)"}
+      beyond_evals: {type: integer, minimum: 0, maximum: 10000, description: "candidates of the labelled step beyond Taga's ranges, 0: none"}
   atlas:
     type: object
     description: "the adaptability atlas (pipeline/taga/sweeps/atlas.py, pipeline/rules/atlas.smk)"

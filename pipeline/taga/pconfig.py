@@ -198,10 +198,19 @@ def check(c: dict, origin: dict[str, str] | None = None, schema_check: Callable[
     cross_check(c, need)
 
 
+def robustness_references() -> dict[str, dict]:
+    """The row the report compares each robustness group with, from params/groups.yaml (the
+    simulator checks the file): its section, its words (`what`) and its published ranges
+    (thesis, taga, taga1: [low, high], those published), for each group with a `reference`."""
+    groups = (yaml.safe_load((ROOT / "params" / "groups.yaml").read_text(encoding="utf-8")) or {}).get("groups") or {}
+    return {name: {"section": g.get("section", ""), "what": g.get("meaning", name), **(g["reference"] or {})}
+            for name, g in groups.items() if isinstance(g, dict) and "reference" in g}
+
+
 def report_reference_groups() -> set[str]:
-    """The robustness groups report/reference.yaml gives the thesis's and Taga's ranges for."""
-    ref = yaml.safe_load((ROOT / "report" / "reference.yaml").read_text(encoding="utf-8")) or {}
-    return set((ref.get("robustness") or {}))
+    """The robustness groups params/groups.yaml gives a reference row for (the thesis's and
+    Taga's ranges the report compares with)."""
+    return set(robustness_references())
 
 
 def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
@@ -210,7 +219,7 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
     why = results_problem(c["results"])
     need(why is None, str(why))
     need((ROOT / c["model"]).exists(), f"model: {c['model']} does not exist")
-    scen = {p.stem for p in (ROOT / "params" / "scenarios").glob("*.yaml")}
+    scen = naming.scenario_names()
 
     def scenario(name: str, where: str) -> None:
         need(name in scen, f"{where}: unknown scenario '{name}' (known: {', '.join(sorted(scen))})")
@@ -248,8 +257,8 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
         scenario(s, f"robustness.groups.{g}")
         # the report compares each group with the thesis's and Taga's range: without its row it
         # would fail at the end of a full pipeline, so say it now
-        need(g in rows, f"robustness.groups.{g}: no row '{g}' under robustness: in report/reference.yaml (the thesis's "
-                        f"and Taga's ranges the report compares with; rows: {', '.join(sorted(rows))})")
+        need(g in rows, f"robustness.groups.{g}: no group '{g}' with a `reference:` in params/groups.yaml (the thesis's "
+                        f"and Taga's ranges the report compares with, `{{}}` for none; rows: {', '.join(sorted(rows))})")
     grid_ok(rb["coarse"], "robustness.coarse", rb["reference"], "its reference")
     need(rb["fine"] <= rb["coarse"]["step"], "robustness.fine: between 0 and the coarse step")
     around(rb["limit"], rb["coarse"], "robustness.limit", "the coarse scan (where a range that reaches the scan's end stops)")
@@ -287,6 +296,9 @@ def cross_check(c: dict, need: Callable[[bool, str], None]) -> None:
         scenario(c["gait"]["scenario"], "gait.scenario")
     for w in (c.get("atlas") or {}).get("walkers") or []:
         need(w in (c.get("walkers") or {}), f"atlas.walkers: '{w}' is not one of walkers")
+    for k in ("walker", "printed"):
+        w = (c.get("robust") or {}).get(k)
+        need(w is None or w in (c.get("walkers") or {}), f"robust.{k}: '{w}' is not one of walkers")
 
 
 # ---- the plan -------------------------------------------------------------------------
@@ -531,6 +543,19 @@ def atlas_targets(c: dict) -> list[str]:
     return [f"{c['results']}/atlas/{w}/atlas.json" for w in atlas_walkers(c)]
 
 
+def robust_targets(c: dict) -> list[str]:
+    """The search toward Taga's adaptability (rule robust) when config `robust` enables it."""
+    return [f"{c['results']}/robust/robust.json"] if (c.get("robust") or {}).get("enabled") else []
+
+
+def robust_args(c: dict) -> str:
+    """pipeline/taga/sweeps/robust.py's options but --out."""
+    r, w = c["robust"], walkers(c)
+    args = [f"--model {w[r['walker']]}", f"--printed {w[r['printed']]}", f"--jobs {r['jobs']}",
+            f"--max-evals {r['max_evals']}", f"--beyond-evals {r['beyond_evals']}"]
+    return " ".join(args + (["--quick"] if c.get("quick") else []))
+
+
 def atlas_state(c: dict, name: str) -> list[str]:
     """The main cycle state when the walker is the report's (rule cycle makes it), else []: the
     atlas makes its own cycle state the same way."""
@@ -729,7 +754,7 @@ def scenario_info(scenario: str) -> dict:
     """Whether a scenario file schedules a change, and its own run.duration (None: the model's)."""
     if scenario not in _SCEN:
         try:
-            d = yamltext.load((ROOT / "params" / "scenarios" / f"{scenario}.yaml").read_text()) or {}
+            d = yamltext.load((ROOT / naming.scenario_file(scenario)).read_text()) or {}
         except (OSError, yaml.YAMLError):
             d = {}
         sch = d.get("schedule") or []

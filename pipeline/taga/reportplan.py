@@ -41,9 +41,10 @@ def report_inputs(cfg: dict) -> list[str]:
 
 def adaptability_files(cfg: dict) -> list[str]:
     """What the report's adaptability section reads: the entrainment (rule entrain) and the atlas
-    of each walker of config `atlas` when it is enabled (rule atlas)."""
+    of each walker of config `atlas` when it is enabled (rule atlas), and the search toward Taga's
+    adaptability when config `robust` enables it (rule robust)."""
     out = [f"{cfg['results']}/entrain/entrain.json"] if cfg.get("entrain") else []
-    return out + (pconfig.atlas_targets(cfg) if (cfg.get("atlas") or {}).get("enabled") else [])
+    return out + (pconfig.atlas_targets(cfg) if (cfg.get("atlas") or {}).get("enabled") else []) + pconfig.robust_targets(cfg)
 
 
 def walker_files(cfg: dict) -> list[str]:
@@ -127,7 +128,7 @@ def part_files(cfg: dict) -> list[str]:
 # files it extends (the resolved model's sources are counted) and the config; the rules take them
 # as inputs and their hash as a param, so that changing any of them rebuilds the report (make
 # runs Snakemake with --rerun-triggers params, not mtime).
-REPORT_DATA = ("report/templates/*", "report/reference.yaml", "params/sources/gait-checks.yaml")
+REPORT_DATA = ("report/templates/*", "report/reference.yaml", "params/groups.yaml", "params/sources/gait-checks.yaml")
 
 
 def report_code(cfg: dict) -> list[str]:

@@ -24,6 +24,7 @@
 #include <jansson.h>
 #include <ode/ode.h>
 
+#include "groups.h"
 #include "load.h"
 #include "odeguard.h"
 #include "outcome.h"
@@ -93,10 +94,14 @@ static void bind_run(const char *path, char **sets, int nsets, tg_params **p, tg
 {
     char *files[] = { (char *)path };
     yt_error err = { { 0 } };
-    ynode *root = load_layers(1, files, nsets, sets, &err);
+    load_files read = { 0 };
+    static tg_groups groups; /* the model's groups file, as taga reads it (load.h) */
+    ynode *root = load_layers_read(1, files, nsets, sets, &read, &err);
     *p = calloc(1, sizeof **p);
     *r = calloc(1, sizeof **r);
-    if (!root || !*p || !*r || params_bind(root, *p, *r, &err) || !(*text = snapshot_compat_text(root))) {
+    int bad = !root || load_groups(&read, &groups, &err);
+    load_files_free(&read);
+    if (bad || !*p || !*r || params_bind(root, &groups, *p, *r, &err) || !(*text = snapshot_compat_text(root))) {
         fprintf(stderr, "fuzz_state: %s: %s\n", which, err.msg);
         exit(1);
     }
@@ -109,7 +114,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     (void)argv;
     dInitODE2(0);
     const char *path = getenv("TAGA_FUZZ_STATE_FILE") ? getenv("TAGA_FUZZ_STATE_FILE")
-                                                        : "params/scenarios/robustness-feedback.yaml";
+                                                        : "params/thesis/robustness-feedback.yaml";
     char *sets[] = { "schedule.0.at.time=0.05", "schedule.0.factor=1.3", "numerics.cpg_shadow=cvode",
                      "run.duration=0.3" };
     bind_run(path, sets, (int)(sizeof sets / sizeof sets[0]), &params, &reg, &compat, "the run");

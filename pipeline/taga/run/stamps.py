@@ -10,7 +10,7 @@ from pathlib import Path
 from typing import Iterable
 
 from .. import pconfig
-from ..client import schemas
+from ..client import naming, schemas
 from ..client.runner import ROOT, TagaError, hash_each, set_args, taga_bin
 
 # (binary, model, scenario, sets) -> "HASH VERSION", or the error of a run taga refused
@@ -50,7 +50,7 @@ def file_hash(model: str, scenario: str, sets: tuple) -> str:
 
 
 def _file(scenario: str) -> str:
-    return f"params/scenarios/{scenario}.yaml"
+    return naming.scenario_file(scenario)
 
 
 def _sets(cfg: dict, scenario: str, key: str) -> tuple:
@@ -90,7 +90,7 @@ def content(cfg: dict, scenario: str, key: str) -> str:
 
 def cycle_content(cfg: dict) -> str:
     """What the cycle state is made of (rule cycle): the hashes of its two runs."""
-    files = (cfg["model"], "params/scenarios/steady.yaml")
+    files = (cfg["model"], "params/thesis/steady.yaml")
     sets = tuple((k, str(v)) for k, v in pconfig.cycle_sets(cfg))
     at = pconfig.cycle_at(cfg)
     assert at is not None, "cycle_content: the config has no cycle"

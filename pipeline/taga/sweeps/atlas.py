@@ -54,8 +54,13 @@ atlas.json (schema `taga-atlas/1`):
   force{limit_n, smallest_fatal_n, monotone, points, hold_s, verdict_n, verdict_survived, note},
   u0{base, points[{u0, survived, outcome, mean_speed, stride_period, step_length}], walks[lo, hi]},
   causes[{cause, change, sets[], cycle{...} | null, measures{...} | null, effect{...} | null}],
-  sensitivity[{parameter, group, factor, measures, effect}],
+  sensitivity[{parameter, group, factor, measures, effect}], sensitivity_ranked[...],
+  leaders{walker: HELD, leaders[{parameter, group, factor, push_mean_change, held_out: HELD}]},
   runs{count, new, cpu_s}
+HELD (held_out): {walks, phases, push_200{line: survived}, push_200_survived{forward, backward},
+push_200_lines, slope_3deg{sudden-up, ...: survived}, mass_15kg, targets, knockouts_fall{...}}: the
+checks of Taga's adaptability the cheap measures leave out, at verdict_force, verdict_slope and
+verdict_mass.
 A `measures` block: {push{"forward-00": smallest fatal N or null, ...}, push_mean, push_min,
 slope_up_deg, slope_down_deg}; an `effect` block: the same keys, the change against the baseline
 (a push edge past push_max counts as push_max).
@@ -90,7 +95,7 @@ SURVIVAL_RULE = ("survived = summary.json `stable` is true: the project's stable
                  "once its gait has converged again is judged then, `stable_early`); for the sustained downward "
                  "force (a `force` action lasting `force_hold` s to the run's end, the simulator having no "
                  "constant-force action): summary `outcome` is `walking` when the force has lasted force_hold s")
-STEADY = "params/scenarios/steady.yaml"
+STEADY = "params/thesis/steady.yaml"
 
 
 @dataclass(frozen=True)
@@ -127,6 +132,9 @@ class Settings:
     cheap_push_coarse: float = 100.0
     cheap_slope_max: float = 6.0   # degrees: the cheap slope scan's end
     sensitivity_factor: float = 0.1
+    start_at: float = 5.0          # s after Appendix K's start: the start-up's measures (a cause), thesis 4.4's 3-5 s
+    leaders: int = 3               # the sensitivity's leaders given the held-out checks (held_out) at their better factor
+    verdict_slope: float = 3.0     # degrees: the held-out checks' slopes, up and down, sudden and ramped
     run_timeout: float = 600.0
 
 
@@ -257,7 +265,11 @@ class Sim:
         self.cache.mkdir(parents=True, exist_ok=True)
         files = pconfig.extends_chain(model)
         self.origin = list(origin) or [["steady walk to", self.t0]]
-        self._ident = {"version": version(), "model": [_sha(f) for f in files], "origin": self.origin}
+        # the groups file a `group:` change scales by (groups.yaml in the folder above the model's,
+        # as the simulator finds it) is no parameter layer, so not in a run's hash: it is in the key
+        groups = Path(model).resolve().parent.parent / "groups.yaml"
+        self._ident = {"version": version(), "model": [_sha(f) for f in files], "origin": self.origin,
+                       "groups": _sha(groups) if groups.exists() else None}
 
     def key(self, changes: Sequence[dict], duration: float, stop_early: bool, save: bool = False) -> str:
         text = json.dumps({**self._ident, "schedule": self.base + list(changes), "duration": round(duration, 6),
@@ -472,6 +484,35 @@ def cheap(sim: Sim, jobs: int, slope_extra: Callable[[float], list[dict]] | None
             "slope_up_deg": sl["sudden-up"]["limit_deg"], "slope_down_deg": sl["sudden-down"]["limit_deg"]}
 
 
+def held_out(d: Sim, jobs: int, knockouts: bool = True) -> dict:
+    """Taga's adaptability as verdicts from a walk's state: `verdict_force` both ways at every one
+    of `phases` phases, `verdict_slope` degrees up and down, sudden and over `ramp` s, `verdict_mass`
+    kg at the pelvis, and (knockouts) connections x0, sensory x0 and tau x0.01, each of which a
+    walker whose gait is Taga's does not survive."""
+    st = d.st
+    ph = phase_times(d)
+    tasks: dict[str, Callable[[], Any]] = {}
+    for i, t in enumerate(ph["times"]):
+        for dname, sgn in (("forward", 1), ("backward", -1)):
+            tasks[f"{dname}-{i:02d}"] = (lambda t=t, sgn=sgn: push_probe(d, t, sgn)(st.verdict_force))  # type: ignore[misc]
+    for kind, sign, ramp in (("sudden-up", 1, 0.0), ("sudden-down", -1, 0.0), ("ramp-up", 1, st.ramp), ("ramp-down", -1, st.ramp)):
+        tasks[kind] = (lambda sign=sign, ramp=ramp: slope_probe(d, sign, ramp)(st.verdict_slope))  # type: ignore[misc]
+    tasks["mass"] = lambda: mass_probe(d)(st.verdict_mass)
+    kos = {"connections x0": ("weights", 0.0), "sensory x0": ("feedback", 0.0), "tau x0.01": ("time_constants", 0.01)}
+    for ko, (grp, f) in (kos.items() if knockouts else ()):
+        tasks[ko] = (lambda grp=grp, f=f: survived(d.run([group_change("ko", d.t0, grp, f)], d.t0 + st.horizon + 1.0)))  # type: ignore[misc]
+    r = parallel(jobs, tasks)
+    push = {k: v for k, v in r.items() if k.startswith(("forward", "backward"))}
+    out = {"walks": True, "phases": ph, "push_200": push,
+           "push_200_survived": {dn: sum(v for k, v in push.items() if k.startswith(dn)) for dn in ("forward", "backward")},
+           "push_200_lines": len(ph["times"]),
+           "slope_3deg": {k: r[k] for k in ("sudden-up", "sudden-down", "ramp-up", "ramp-down")},
+           "mass_15kg": r["mass"], "targets": {"push_n": st.verdict_force, "slope_deg": st.verdict_slope, "mass_kg": st.verdict_mass}}
+    if knockouts:
+        out["knockouts_fall"] = {k: not r[k] for k in kos}
+    return out
+
+
 def effect(m: dict | None, base: dict, st: Settings) -> dict | None:
     if not m or "push" not in m or "push" not in base:
         return None
@@ -670,10 +711,42 @@ def measure_causes(sim: Sim, params: dict, out: Path, jobs: int, base: dict) -> 
                     "from gravity's vertical (ref + slope, set with the slope) instead of from the slope's normal",
                     "sets": [_flow(slope_refs(params, d0.t0 if d0 else sim.t0, which)(0.0))], "cycle": None, "measures": m,
                     "effect": None if m is None else {k: round(m[k] - base[k], 3) for k in m}, "note": "slope measures only"})
+    res.append(start_cause(sim, out, jobs, base))
     for nt in NOT_TESTABLE:
         res.append({"cause": nt["cause"], "change": None, "sets": [], "cycle": None, "measures": None, "effect": None,
                     "note": "not tested: " + nt["why"]})
     return res
+
+
+def start_cause(sim: Sim, out: Path, jobs: int, base: dict) -> dict:
+    """The start (Appendix K) against the cycle: the cheap measures from the walk's state at
+    `start_at` s after Taga's initial state, where the thesis's experiments changed it, beside the
+    cycle's (the baseline). The start-up is still gathering speed then, so its own run to that time
+    may be `stalled` (below min_speed so far): that is a state to measure from, not a failure."""
+    st = sim.st
+    where = out / "states" / f"start-{st.start_at:g}.state"
+    rec = Sim(sim.model, sim.state, sim.t0, sim.cache, st, counter=sim.counter, origin=[["from Appendix K", 0.0]])
+    k = rec.key([], st.start_at, False, True) + "-start"
+    f = sim.cache / f"{k}.json"
+    if not (f.exists() and where.exists()):
+        where.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            s = run([sim.model, STEADY], [("run.duration", st.start_at)], timeout=st.run_timeout,
+                    extra=["--save-state", str(where) + ".part"])
+            Path(str(where) + ".part").replace(where)
+            atomic.write_json(f, record(s))
+        except TagaError as e:
+            atomic.write_json(f, {"outcome": "crashed", "error": str(e)[-400:]})
+    info = safejson.read_object(f)
+    d = Sim(sim.model, where, st.start_at, sim.cache, st, counter=sim.counter,
+            origin=[["steady walk to", st.start_at]]) if info.get("outcome") in ("walking", "stalled") and where.exists() else None
+    m = cheap(d, jobs) if d else None
+    return {"cause": "the start (Appendix K) against the cycle",
+            "change": f"the same measures {st.start_at:g} s after Taga's initial state (App. K), the start-up, "
+                      "instead of from the converged cycle",
+            "sets": [], "cycle": {k: info.get(k) for k in ("outcome", "converged", "converged_at", "mean_speed")},
+            "measures": m, "effect": effect(m, base, st) if d else None,
+            "note": "the start-up's measures; the walk has not converged by then" if d else "it does not walk to that time"}
 
 
 def measure_sensitivity(sim: Sim, params: dict, out: Path, jobs: int, base: dict) -> list[dict]:
@@ -685,6 +758,28 @@ def measure_sensitivity(sim: Sim, params: dict, out: Path, jobs: int, base: dict
                     "measures": m, "effect": effect(m, base, sim.st) if d else None})
         print(f"atlas: sensitivity {sp['parameter']} x{sp['factor']}: {json.dumps(res[-1]['effect'])}", file=sys.stderr)
     return res
+
+
+def measure_leaders(sim: Sim, params: dict, out: Path, jobs: int, ranked: list[dict], d0: "Sim | None") -> dict:
+    """The held-out checks (held_out) of the walker itself and of the sensitivity's first `leaders`
+    parameters whose changed walk kept a cycle, each at the factor that raised its mean fatal push
+    more: whether the cheap measures' gains carry over to every phase, the slopes and the load."""
+    st = sim.st
+    specs = {(sp["parameter"], sp["factor"]): (k, sp) for k, sp in enumerate(sensitivity_specs(params, sim.t0, st.sensitivity_factor))}
+    rows: list[dict] = []
+    for r in ranked:
+        if len(rows) >= st.leaders:
+            break
+        bf = r.get("by_factor") or {}
+        if not bf:
+            continue
+        best = max(bf, key=lambda x: bf[x]["push_mean"])
+        k, sp = specs[(r["parameter"], round(float(best), 4))]
+        d, _ = sim.derive(sp["changes"], st.settle, out / "states" / f"sens-{k:03d}.state", st.change_ramp)
+        rows.append({"parameter": r["parameter"], "group": r["group"], "factor": float(best),
+                     "push_mean_change": bf[best]["push_mean"],
+                     "held_out": held_out(d, jobs, knockouts=False) if d else {"walks": False}})
+    return {"walker": held_out(d0, jobs, knockouts=False) if d0 else {"walks": False}, "leaders": rows}
 
 
 def rank(sens: list[dict], st: Settings) -> list[dict]:
@@ -752,6 +847,8 @@ def build(model: str, out: Path, st: Settings, jobs: int = 2, state: Path | None
             sens = measure_sensitivity(sim, params, out, jobs, base)
             res["sensitivity"] = sens
             res["sensitivity_ranked"] = rank(sens, st)
+            if st.leaders > 0:
+                res["leaders"] = measure_leaders(sim, params, out, jobs, res["sensitivity_ranked"], d0)
     cpu1 = os.times()
     cpu = (cpu1.children_user - cpu0.children_user) + (cpu1.children_system - cpu0.children_system)
     res["runs"] = {"count": counter.count, "new": counter.new, "cpu_s": round(cpu, 1),

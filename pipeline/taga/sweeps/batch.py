@@ -46,7 +46,7 @@ from pathlib import Path
 from typing import Callable, Iterable, Iterator
 
 from .. import joints, pconfig
-from ..client import atomic, safejson
+from ..client import atomic, naming, safejson
 from ..client.runner import ROOT
 from ..run import run_one, stamps, validate
 from . import pushmap
@@ -202,7 +202,7 @@ def scenario_and_key(run: str) -> tuple[str, str]:
 
 # ---- what the rule gives a batch job ---------------------------------------------------------
 def scenario_files(cfg: dict, batch: str, read: Reader) -> list[str]:
-    return sorted({f"params/scenarios/{scenario_and_key(r)[0]}.yaml" for r in batch_runs(cfg, batch, read)})
+    return sorted({naming.scenario_file(scenario_and_key(r)[0]) for r in batch_runs(cfg, batch, read)})
 
 
 def prefix_states(cfg: dict, batch: str, read: Reader) -> list[str]:
@@ -237,7 +237,7 @@ def run_argv(cfg: dict, run: str) -> list[str]:
     """run_one's arguments for a run, exactly those the per-run rule gave it."""
 
     scenario, key = scenario_and_key(run)
-    return ["--model", cfg["model"], "--scenario", f"params/scenarios/{scenario}.yaml",
+    return ["--model", cfg["model"], "--scenario", naming.scenario_file(scenario),
             "--out", f"{cfg['results']}/{run}", "--timeout", str(cfg["run_timeout_s"]),
             *shlex.split(stamps.args(cfg, scenario, key))]
 

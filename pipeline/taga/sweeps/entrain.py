@@ -50,7 +50,7 @@ from ..client import atomic, safejson
 from ..client.runner import ROOT, TagaError, run
 
 LAYER = "params/inputs/rhythmic-input.yaml"
-STEADY = str(ROOT / "params/scenarios/steady.yaml")
+STEADY = str(ROOT / "params/thesis/steady.yaml")
 AMP = "neurons.rhythmic_input.amplitude"
 PERIOD = "neurons.rhythmic_input.period"
 PHASE = "neurons.rhythmic_input.phase"
