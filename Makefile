@@ -83,7 +83,7 @@ help:
 	@echo "make test-c     the C unit tests alone (build/test_units)"
 	@echo "make lint       gcc -fanalyzer on c/ (findings are errors), no call cycle between its modules, ruff on the Python,"
 	@echo "                its imports layered and without cycles (lint-imports, pyproject.toml), mypy on pipeline/"
-	@echo "                and params/REFERENCE.md against the binary's output"
+	@echo "                and report/, and params/REFERENCE.md against the binary's output"
 	@echo "make params-doc  write params/REFERENCE.md, every parameter key, from the reader's own tables"
 	@echo "make asan       the same under AddressSanitizer and UndefinedBehaviorSanitizer"
 	@echo "make fuzz [FUZZ_S=60] [FUZZ_SEED=1]   libFuzzer on the parameter reader, then on state files, for FUZZ_S"
@@ -216,7 +216,7 @@ test-c: $(BUILD)/test_units
 # module graph without cycles (tests/lint/cycles.py, from the symbols of the objects), ruff on the
 # Python (ruff.toml), the Python's imports against pyproject.toml's contracts (import-linter:
 # its layers import only downwards, no circle among the modules of a package), and mypy on
-# pipeline/ (pyproject.toml, [tool.mypy]).
+# pipeline/ and report/ (pyproject.toml, [tool.mypy]).
 PY_SOURCES := pipeline report tests bench
 lint: deps
 	$(MAKE) BUILD=build/lint OPT="-O1 -fanalyzer" build/lint/taga

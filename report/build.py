@@ -22,7 +22,7 @@ import shutil
 import sys
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Callable
+from typing import Any, Callable
 
 import jinja2
 import jinja2.meta
@@ -178,7 +178,7 @@ def robustness(R: Results, ref: dict, cfg_groups: list[str], kind: str = "robust
 def limits(R: Results, kind: str, names: list[str], transform) -> list[dict]:
     """The stable interval containing the unchanged value, and the limit on the swept side
     (the upper end for an increase or an upslope, the lower for a decrease or a downslope)."""
-    rows = []
+    rows: list[dict] = []
     for n in names:
         sw, _, iv = sweep_range(R, kind, n)  # the range the long runs at its edges confirmed
         if sw is None:
@@ -454,11 +454,11 @@ def slopes_gravity_section(R: Results, cfg: dict, figs: Figures) -> Part:
     """Section 3, slopes (4.2) and gravity (4.3): the limits of each sweep and their figures."""
     slope_rows = limits(R, "slopes", list(cfg["slopes"]["sweeps"]), math.degrees)
     grav_rows = limits(R, "gravity", list(cfg["gravity"]["sweeps"]), lambda v: v)
-    sl_pts = {n: R.sweep("slopes", n)["points"] for n in cfg["slopes"]["sweeps"] if R.sweep("slopes", n)}
+    sl_pts = {n: sw["points"] for n in cfg["slopes"]["sweeps"] if (sw := R.sweep("slopes", n))}
     if sl_pts:
         figs.add("slopes", F.stability(sl_pts, figs.dir / "fig4_9_slopes.png", "Stable gait against the slope (4.2)",
                                        "slope (degrees)", transform=math.degrees))
-    gr_pts = {n: R.sweep("gravity", n)["points"] for n in cfg["gravity"]["sweeps"] if R.sweep("gravity", n)}
+    gr_pts = {n: sw["points"] for n in cfg["gravity"]["sweeps"] if (sw := R.sweep("gravity", n))}
     if gr_pts:
         figs.add("gravity_sweep", F.stability(gr_pts, figs.dir / "fig4_14x_gravity.png",
                                               "Stable gait against the gravity reached (4.3)", "g (m/s^2)"))
@@ -492,7 +492,8 @@ def strip_window(s: dict, f: tuple[float, float] | None, end: float) -> tuple[fl
 def response_figures(R: Results, cfg: dict, figs: Figures, every: float) -> Part:
     """The response figures of the traced runs (sections 3 to 5): the change, Phi and dPhi/dt
     over the run, a strip of walkers around the change, and the run's animation (player.py)."""
-    scenes, strips, outcomes, edges = {}, {}, {}, {}
+    scenes, strips, outcomes = {}, {}, {}
+    edges: dict[str, list[dict]] = {}
     todo = [(scen, scen, key, "") for scen, keys in cfg["traced"].items() for key in keys if key != "*" and scen != "steady"]
     for kind, name in pconfig.illustrated(cfg):  # a sweep's edge: the last surviving run, the first failure
         final = R.sweep(kind, name)
@@ -573,6 +574,7 @@ def push_release_claim(R: Results, ref: dict, scen: str) -> dict | None:
     f = fired(s) if s else None
     if tr is None or not f:
         return None
+    assert s is not None  # f is None without a summary
     rule = ref["claims"].get("push_phi_amplitude_rises") or {"strides_before": 3, "strides_after": 2}
     r = C.amplitude_after_release(tr.t, tr["phi"], touchdowns(R.dir(scen)), f[0], rule["strides_before"], rule["strides_after"])
     fell = s.get("outcome") == "fell"  # a response claim is judged only on a run that survived
@@ -727,9 +729,9 @@ def timestep_section(R: Results, cfg: dict, figs: Figures) -> Part:
                  for m in dict.fromkeys(r["filter"] for r in all_cycle_rows)}
     for r in all_cycle_rows:  # the gait's change against the thesis's 0.13 ms, from the cycle
         r["speed_change"] = (r["speed"] / ref["speed"] - 1) if ref and ref.get("speed") and r.get("speed") else None
-    pairs = [same_results(R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "per_body"})),
-                          R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "world"}))) for d in tcfg["dt"]]
-    pairs = [x for x in pairs if x is not None]
+    same_or_none = [same_results(R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "per_body"})),
+                                 R.run(tcfg["scenario"], naming.encode({"dt": d, "gravity": "world"}))) for d in tcfg["dt"]]
+    pairs = [x for x in same_or_none if x is not None]
     same = {"compared": len(pairs), "same": sum(pairs)}  # time steps at which both gravity modes gave the same run
     part = Part(context={"timestep_rows": rows, "gravity_modes_same": same, "timestep_cycle_rows": all_cycle_rows,
                          "timestep_cycle_range": cycle_range, "timestep_cycle_filter": own,
@@ -823,7 +825,7 @@ def provenance_section(R: Results, model: str) -> Part:
 def walkers_section(R: Results, cfg: dict, figs: Figures) -> Part:
     """The first page: each shipped walker (config `walkers`), its origin, its values by source,
     its function checks and its gait card, from <results>/walkers/<name>/ (rule walker_functions)."""
-    rows = []
+    rows: list[dict[str, Any]] = []
     shipped = pconfig.walkers(cfg)
     trees = {name: read_params(R.res / "walkers" / name / "baseline")
              for name in shipped if (R.res / "walkers" / name / "baseline" / "params.resolved.yaml").is_file()}
@@ -966,8 +968,9 @@ def merge(parts: list[Part]) -> tuple[dict, dict]:
 def render(context: dict, template: str = "report.html.j2") -> str:
     """The report's HTML; every name the template uses must be in the context (a renamed key
     would otherwise print as empty)."""
-    env = jinja2.Environment(loader=jinja2.FileSystemLoader(HERE / "templates"), autoescape=True)
-    used = jinja2.meta.find_undeclared_variables(env.parse(env.loader.get_source(env, template)[0]))
+    loader = jinja2.FileSystemLoader(HERE / "templates")
+    env = jinja2.Environment(loader=loader, autoescape=True)
+    used = jinja2.meta.find_undeclared_variables(env.parse(loader.get_source(env, template)[0]))
     missing = used - context.keys()
     if missing:
         raise ValueError(f"{template} uses {sorted(missing)}, which no section gives")
@@ -1013,10 +1016,11 @@ def build(argv: list[str] | None = None) -> int:
     over = {"quick": "1" if a.quick else "0", "results": str(a.results)}
     cfg = pconfig.load(over | ({"model": a.model} if a.model else {}))
     a.model = cfg["model"]
-    R = Results(res, validate.Checker(cfg))
+    check = validate.Checker(cfg)
+    R = Results(res, check)
     if a.part:
         return build_part(R, cfg, ref, a.model, a.part, a.out)
-    R.check.prime(sorted(res.glob("runs/*/*/summary.json")))  # it reads nearly every run: their hashes at once
+    check.prime(sorted(res.glob("runs/*/*/summary.json")))  # it reads nearly every run: their hashes at once
     final = res / "report"
     atomic.recover_dir(final)
     out = res / "report.part"  # the previous report stays whole until this one is complete

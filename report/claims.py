@@ -64,12 +64,12 @@ def rises(x: Sequence[float], y: Sequence[float], min_rho: float, min_points: in
 
 def stride_amplitudes(t: Sequence[float], x: Sequence[float], strikes: Sequence[float]) -> list[tuple[float, float, float]]:
     """(start, end, half the peak-to-peak of x) of every stride between consecutive strikes."""
-    t, x = np.asarray(t, dtype=float), np.asarray(x, dtype=float)
+    ta, xa = np.asarray(t, dtype=float), np.asarray(x, dtype=float)
     out = []
     for a, b in zip(strikes, strikes[1:]):
-        sel = (t >= a) & (t < b)
+        sel = (ta >= a) & (ta < b)
         if sel.sum() >= 2:
-            out.append((float(a), float(b), float((x[sel].max() - x[sel].min()) / 2)))
+            out.append((float(a), float(b), float((xa[sel].max() - xa[sel].min()) / 2)))
     return out
 
 

@@ -146,7 +146,7 @@ def response(tr: Trace, path: Path, title: str, t0: float, t1: float, every: flo
 
 
 def stability(points: dict[str, list[dict]], path: Path, title: str, xlabel: str,
-              reference: dict[str, tuple[float, float]] | None = None, transform=lambda v: v) -> Path:
+              reference: dict[str, tuple[Sequence[float], Sequence[float]]] | None = None, transform=lambda v: v) -> Path:
     """Stable (filled) or not (open) against the swept value, one row per sweep."""
     names = list(points)
     fig, ax = plt.subplots(figsize=(8, 0.5 * len(names) + 1.0))

@@ -53,7 +53,7 @@ NEXT = {f"sg{i}": f"sg{i % 6 + 1}" for i in range(1, 7)}
 
 def compare(steady_ours: dict | None, steady_thesis: dict | None, ours_rows: list[dict],
             thesis_rows: list[dict], breaks: dict[tuple[str, str], int] | None = None,
-            at_one: dict[str, dict] | None = None) -> dict:
+            at_one: dict[str, dict | None] | None = None) -> dict:
     """The side-by-side numbers: steady measures, and per group both ranges and the edges' shift;
     `breaks` the thesis-joint steady walk's changes of state out of order (order_breaks),
     `at_one` per group the thesis-joint sweep's run at the factor 1 (verdict()), if any."""
@@ -162,7 +162,7 @@ def verdict(summary: dict | None) -> dict | None:
     return {k: summary.get(k) for k in ("outcome", "stable", "states_in_order", "state_order_violations", "flight_time")}
 
 
-def at_reference(R, points: list[dict], reference: float) -> dict | None:
+def at_reference(R, points: list[dict] | None, reference: float) -> dict | None:
     """verdict() of a sweep's run at the reference value, None when it has none."""
     for p in points or []:
         if abs(p["value"] - reference) < 1e-9:

@@ -186,15 +186,16 @@ def slope_rows(n: dict, speeds: dict[str, list[tuple[float, float]]], atlas_caus
         v_dn = downs[-1] if downs else None
         # thesis 4.2.2: "the robot decreases its speed in downslope and increases it in upslope"
         ok = None if base is None or v_up is None or v_dn is None else v_up > base and v_dn < base
+        cause = ""
+        if ok is False:  # then all three speeds are known
+            assert base is not None and v_up is not None and v_dn is not None
+            cause = (f"here the walk {'slows' if v_up < base else 'speeds up'} upslope ({base:.2f} -> {v_up:.2f} m/s at "
+                     f"{max(s for s, _ in pts):+.1f} deg) and {'speeds up' if v_dn > base else 'slows'} downslope "
+                     f"({v_dn:.2f} m/s at {min(s for s, _ in pts):+.1f} deg), as PUBLISHED.md 5.1's independent "
+                     "simulation found; the thesis's sentence says the reverse")
         out.append(row("slopes.speed", "speed rises upslope and falls downslope", "thesis 4.2.2", "yes", "-",
                        f"level {_f(base)}, steepest up {_f(v_up)}, steepest down {_f(v_dn)} m/s (sudden, walking runs)", "-", ok,
-                       "the steepest walking slope's speed against level walking's",
-                       "" if ok or ok is None else
-                       f"here the walk {'slows' if v_up < base else 'speeds up'} upslope ({base:.2f} -> {v_up:.2f} m/s at "
-                       f"{max(s for s, _ in pts):+.1f} deg) and {'speeds up' if v_dn > base else 'slows'} downslope "
-                       f"({v_dn:.2f} m/s at {min(s for s, _ in pts):+.1f} deg), as PUBLISHED.md 5.1's independent "
-                       "simulation found; the thesis's sentence says the reverse",
-                       "#slopes"))
+                       "the steepest walking slope's speed against level walking's", cause, "#slopes"))
     return out
 
 

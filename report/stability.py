@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from pathlib import Path
+from typing import Callable
 
 import matplotlib.pyplot as plt
 
@@ -42,11 +43,15 @@ def confirmed_range(horizon_range: list | None, conf: dict | None) -> tuple[list
     return out, held
 
 
-def confirmation_rows(res: Path, kind: str, names: list[str], transform=lambda v: v) -> list[dict]:
+def confirmation_rows(res: Path, kind: str, names: list[str],
+                      transform: Callable[[float], float] = lambda v: v) -> list[dict]:
     """One row per sweep: the horizon rule's range containing the reference, how each end of the
     scan was passed, the long runs at each edge, and the confirmed range (in `transform`'s units)."""
     rows = []
-    t = lambda v: None if v is None else transform(v)  # noqa: E731
+
+    def t(v: float | None) -> float | None:
+        return None if v is None else transform(v)
+
     for n in names:
         sw = _load(res / "sweeps" / kind / f"{n}.json")
         conf = _load(res / "sweeps" / kind / f"{n}.confirm.json")
@@ -54,7 +59,7 @@ def confirmation_rows(res: Path, kind: str, names: list[str], transform=lambda v
             continue
         iv = sw.get("containing_reference")
         rng, held = confirmed_range(iv, conf)
-        edges = {}
+        edges: dict[str, dict] = {}
         for e in (conf or {}).get("edges") or []:
             edges[e["side"]] = {"edge": [t(v) for v in e["edge"]] if e.get("edge") else None,
                                 "inside": [[t(v), s] for v, s in e.get("inside") or []],
@@ -64,8 +69,8 @@ def confirmation_rows(res: Path, kind: str, names: list[str], transform=lambda v
         for side, en in (sw.get("ends") or {}).items():
             ends[side] = {"reached": en.get("reached"), "scan_end": t(en.get("scan_end")), "limit": t(en.get("limit")),
                           "extended": en.get("extended"), "to": t(en.get("to"))}
-        lo_hi = sorted([t(v) for v in rng]) if rng else None
-        hz = sorted([t(v) for v in iv]) if iv else None
+        lo_hi = sorted([transform(v) for v in rng]) if rng else None  # a range's ends are numbers
+        hz = sorted([transform(v) for v in iv]) if iv else None
         outside_survived = any(e["outside"] and e["outside"][1] for e in edges.values())
         rows.append({"kind": kind, "name": n, "horizon_range": hz, "moved": bool(lo_hi and hz and lo_hi != hz),
                      "outside_survived": outside_survived,

@@ -71,12 +71,12 @@ def changes(base: dict, walker: dict) -> list[dict]:
     """Every path whose value differs between two resolved trees: {"path", "was", "now", "source"},
     left/right pairs merged, sorted by path."""
     a, b = flatten(base), flatten(walker)
-    raw = [{"path": p, "was": a.get(p), "now": b.get(p), "source": source_of(walker, p) if p in b else None}
+    raw: list[dict[str, Any]] = [{"path": p, "was": a.get(p), "now": b.get(p), "source": source_of(walker, p) if p in b else None}
            for p in sorted(set(a) | set(b)) if a.get(p) != b.get(p) or (p in a) != (p in b)]
     merged: dict[tuple, list[dict]] = {}
     for c in raw:
         merged.setdefault((sided(c["path"]), repr(c["was"]), repr(c["now"])), []).append(c)
-    out = []
+    out: list[dict] = []
     for (path, _, _), cs in merged.items():
         # one line for a left/right pair changed alike; a side changed alone keeps its own path
         out += [dict(cs[0], path=path)] if len(cs) == 2 and SIDE.search(cs[0]["path"]) else cs
