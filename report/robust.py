@@ -75,10 +75,11 @@ def summary(r: dict) -> dict:
             "baseline_push_mean": (base.get("measures") or {}).get("push_mean"),
             "binds": binds(b, r["targets"]), "verify": verify_summary(r.get("verify")),
             "evaluations": r["runs"]["evaluations"], "runs": r["runs"]["count"]}
-    by = r.get("beyond")
-    if by:
-        bb = by["best"]["record"]
-        out["beyond"] = {"best": factors_text(r, by["best"]["factors"]), "score": bb.get("score"),
+    for part in ("beyond", "starting"):
+        by = r.get(part)
+        if by:
+            bb = by["best"]["record"]
+            out[part] = {"best": factors_text(r, by["best"]["factors"]), "score": bb.get("score"),
                          "push_mean": (bb.get("measures") or {}).get("push_mean"), "binds": binds(bb, r["targets"]),
                          "verify": verify_summary(by.get("verify"))}
     return out
@@ -153,6 +154,20 @@ def html(r: dict) -> str:
                                                  ("push_min", "least (N)"), ("slopes", "sudden slopes (deg)"),
                                                  ("mass", "15 kg"), ("unscored", "grid points not scored")]))
         parts.append(held_out(b["verify"], b["binds"], "the best beyond the ranges"))
+    st = r.get("starting")
+    if st:
+        b = s["starting"]
+        refused = sum(1 for x in st.get("singles") or [] if "Appendix K" in str(x.get("why") or ""))
+        parts.append("<h4>Walking from Taga's start (Appendix K) as a constraint</h4><p>The best above does not walk "
+                     "from Taga's initial state, so it cannot be a walker file; the same search with that as a hard "
+                     f"constraint (the changes from t = 0, the gait converged by the cycle's time; {refused} single "
+                     f"changes refused by it): the best, {H.escape(b['best'])}, scores {_f(b['score'])} "
+                     f"(mean fatal push {_f(b['push_mean'], 1)} N).</p>")
+        steps = [{"step": x["step"], "factors": factors_text(r, x["factors"]), "score": _f(x.get("score")),
+                  "push": _f(x.get("tie"), 1)} for x in st.get("steps") or []]
+        parts.append(_table(steps, [("step", "step"), ("factors", "factors (of the printed values)"), ("score", "score"),
+                                    ("push", "mean fatal push (N)")]))
+        parts.append(held_out(b["verify"], b["binds"], "the best that walks from Appendix K"))
     return "\n".join(p for p in parts if p)
 
 

@@ -119,6 +119,12 @@ def test_report_reads_the_search(tmp_path):
     h = rrobust.html(r)
     assert "not reached" in h and "q6 x0.85" in h and "speed or stride off by &gt; 5 %: 1" in h
     assert rrobust.printed_factor(r, "tau and tau'", 0.961538) == pytest.approx(1.0, abs=1e-4)
+    r["starting"] = {"singles": [{"item": "tau and tau'", "ok": False, "why": "does not walk from Appendix K (outcome fell)"}],
+                     "steps": [{"step": "best single", "factors": {"q6": 0.85}, "score": 1.5, "tie": 150.0}],
+                     "best": {"factors": {"q6": 0.85}, "record": rec([150.0] * 8, 1.0, 2.0, False)}, "verify": None}
+    h = rrobust.html(r)
+    assert "Walking from Taga's start" in h and "1 single changes refused by it" in h
+    assert rrobust.summary(r)["starting"]["best"] == "q6 x0.85"
     r["verify"]["push_200_survived"]["forward"] = 16
     r["verify"]["slope_3deg"]["sudden-up"] = True
     r["verify"]["mass_15kg"] = True
@@ -139,10 +145,12 @@ def test_every_item_at_its_range_ends_is_a_schedule_the_reader_takes():
 def test_quick_search_end_to_end(tmp_path):
     out = tmp_path / "r"
     cmd = [sys.executable, "-m", "pipeline.taga.sweeps.robust", "--model", CORRECTED, "--printed", PRINTED, "--out", str(out),
-           "--quick", "--max-evals", "3", "--beyond-evals", "2", "--jobs", "2"]
+           "--quick", "--max-evals", "3", "--beyond-evals", "2", "--starting-evals", "2", "--jobs", "2"]
     subprocess.run(cmd, cwd=ROOT, check=True, capture_output=True, timeout=300)
     r = json.loads((out / "robust.json").read_text())
-    assert r["schema"] == robust.SCHEMA and r["runs"]["evaluations"] <= 4 + 3 and r["baseline"]["factors"] == {}
+    assert r["schema"] == robust.SCHEMA and r["runs"]["evaluations"] <= 4 + 3 + 4 and r["baseline"]["factors"] == {}
+    for rec in (r.get("starting") or {}).get("singles") or []:  # each candidate first walked from Appendix K
+        assert "start" in rec
     assert {i["kind"] for i in r["beyond"]["items"]} <= {"ground", "passive"} and len(r["beyond"]["singles"]) <= 2
     assert r["baseline"]["ok"] and 0.0 <= r["baseline"]["score"] <= 4.0
     assert "reached" not in json.dumps(r)  # the verdict is the report's reading, not the search's
@@ -166,7 +174,7 @@ def test_the_best_as_a_walker_file_moves_exactly_its_numbers(tmp_path):
            "verify": {"push_200_survived": {"forward": 3, "backward": 10}, "push_200_lines": 16, "mass_15kg": True,
                       "slope_3deg": {"sudden-up": False}}}
     f = tmp_path / "robust.yaml"  # beside nothing: it extends the shipped walker by its absolute path
-    t = W.text(res, "robust.json", "zz-robust", False)
+    t = W.text(res, "robust.json", "zz-robust", "main")
     assert "\nextends: taga1995-published-corrected.yaml\n" in t
     f.write_text(t.replace("\nextends: taga1995-published-corrected.yaml\n", f"\nextends: {ROOT / CORRECTED}\n"))
     new = json.loads(runner.call(["resolve", str(f), "--numbers"], cwd=ROOT))
@@ -179,3 +187,20 @@ def test_the_best_as_a_walker_file_moves_exactly_its_numbers(tmp_path):
             assert new[p] == pytest.approx(v * (1.5 if p.startswith("impedance") else 0.925), rel=1e-12), p
         elif not p.startswith("model."):
             assert new[p] == v, p
+
+
+@pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
+def test_walking_from_appendix_k_as_a_constraint(tmp_path):
+    """Taga's printed tau walks from the corrected walker's cycle but falls at 1.2 s from his
+    initial state: with `starts` it is refused before any measure; the walker itself passes."""
+    st = atlas.QUICK
+    state, _ = atlas.make_cycle(CORRECTED, tmp_path, st)
+    sim = atlas.Sim(CORRECTED, state, st.cycle_at, tmp_path / "cache", st)
+    its = robust.items(runner.resolve([CORRECTED]), runner.resolve([PRINTED]))
+    own = {"mean_speed": 1.0, "stride_period": 1.0}
+    ev = robust.Evaluator(sim, its, tmp_path, 2, own, robust.Search(tolerance=10.0), starts=True)
+    r = ev({"tau and tau'": round(1 / 1.04, 6)})
+    assert r["ok"] is False and r["why"].startswith("does not walk from Appendix K") and r["start"]["fall"]
+    assert "measures" not in r  # refused before the cycle's measures
+    assert ev.start({})["outcome"] == "walking"
+    assert ev.start({})["converged_at"] <= st.cycle_at

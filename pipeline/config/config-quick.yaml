@@ -90,3 +90,4 @@ robust:
   jobs: 1
   max_evals: 4
   beyond_evals: 0
+  starting_evals: 0

@@ -287,3 +287,4 @@ robust:
   jobs: 2
   max_evals: 160
   beyond_evals: 40             # the labelled step beyond Taga's ranges (the ground, the passive torques)
+  starting_evals: 160          # the search again, walking from Appendix K a constraint, when the best does not

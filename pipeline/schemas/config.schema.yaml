@@ -277,7 +277,7 @@ properties:
     type: object
     description: "the search toward Taga's adaptability (pipeline/taga/sweeps/robust.py, pipeline/rules/atlas.smk)"
     additionalProperties: false
-    required: [enabled, walker, printed, jobs, max_evals, beyond_evals]
+    required: [enabled, walker, printed, jobs, max_evals, beyond_evals, starting_evals]
     properties:
       enabled: {type: boolean, description: "false: rule robust is no target"}
       walker: {type: string, pattern: "^[A-Za-z0-9_-]+$", description: "a name of `walkers:`, the walker searched from"}
@@ -288,6 +288,7 @@ properties:
           - {maximum: 64, description: "simulator processes at once, at most 64"}
       max_evals: {type: integer, minimum: 1, maximum: 10000, description: "candidates at most (each about 90 runs)"}
       beyond_evals: {type: integer, minimum: 0, maximum: 10000, description: "candidates of the labelled step beyond Taga's ranges, 0: none"}
+      starting_evals: {type: integer, minimum: 0, maximum: 10000, description: "candidates of the search that must walk from Appendix K, 0: none"}
   atlas:
     type: object
     description: "the adaptability atlas (pipeline/taga/sweeps/atlas.py, pipeline/rules/atlas.smk)"

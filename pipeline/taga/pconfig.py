@@ -552,7 +552,7 @@ def robust_args(c: dict) -> str:
     """pipeline/taga/sweeps/robust.py's options but --out."""
     r, w = c["robust"], walkers(c)
     args = [f"--model {w[r['walker']]}", f"--printed {w[r['printed']]}", f"--jobs {r['jobs']}",
-            f"--max-evals {r['max_evals']}", f"--beyond-evals {r['beyond_evals']}"]
+            f"--max-evals {r['max_evals']}", f"--beyond-evals {r['beyond_evals']}", f"--starting-evals {r['starting_evals']}"]
     return " ".join(args + (["--quick"] if c.get("quick") else []))
 
 

@@ -110,6 +110,10 @@ def adaptability_measures(n: dict) -> dict:
         m["robust.verify.reached"] = v.get("reached")
         for d, txt in (v.get("push_200") or {}).items():
             m[f"robust.verify.push_200.{d}"] = txt
+        for part in ("beyond", "starting"):
+            if r.get(part):
+                m[f"robust.{part}.best"] = r[part].get("best")
+                m[f"robust.{part}.score"] = r[part].get("score")
     return m
 
 

@@ -31,6 +31,11 @@ chosen item's factor moved to its grid neighbours once. The best is then verifie
 search never saw: 200 N both ways at all 16 phases, 15 kg, 3 degree slopes sudden and over a 5 s
 ramp both ways, and the knockouts (connections x0, sensory x0, tau x0.01: each must fall).
 
+A walker file starts from Taga's initial state (Appendix K), which the search from the cycle does
+not ask: when the best does not walk from there, the search is made again (`starting` in
+robust.json, at most `starting_evals` candidates) with that as a hard constraint more, the
+changes at t = 0 and the gait converged by the cycle's time; its best is the walker file's.
+
 Beyond his ranges, as a separate step labelled so (`beyond` in robust.json, at most
 `beyond_evals` candidates): the same search over the numbers Taga gives no range for (the
 ground's k, b and 1 cm gate, the passive joint torques, on the causes' grids), from the best
@@ -40,7 +45,8 @@ within his ranges, and its best verified the same way.
 
 Writes DIR/robust.json (schema `taga-robust/1`): model, settings, ranges, baseline, singles[],
 steps[], best{factors, record}, verify{...}, beyond{baseline, singles[], steps[], best, verify,
-items}, runs{count, new, cpu_s}.
+items}, starting{the same as beyond, its records with start{outcome, converged_at, fall}},
+runs{count, new, cpu_s}.
 """
 from __future__ import annotations
 
@@ -55,8 +61,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-from ..client import atomic
-from ..client.runner import resolve
+from ..client import atomic, safejson
+from ..client.runner import TagaError, resolve, run
 from . import atlas as A
 
 SCHEMA = "taga-robust/1"
@@ -138,6 +144,7 @@ class Search:
     max_evals: int = 160
     greedy_top: int = 8       # the singles that enter the greedy step
     beyond_evals: int = 40    # the labelled step beyond Taga's ranges, on top
+    starting_evals: int = 160  # the search again when the best does not walk from Appendix K, with that as a constraint
 
 
 def score(rec: dict) -> tuple[float, float]:
@@ -153,9 +160,31 @@ def score(rec: dict) -> tuple[float, float]:
 class Evaluator:
     """Each candidate (item name -> factor) run once from the walker's cycle, its record kept."""
 
-    def __init__(self, sim: A.Sim, its: list[Item], out: Path, jobs: int, own: dict, st: Search):
+    def __init__(self, sim: A.Sim, its: list[Item], out: Path, jobs: int, own: dict, st: Search,
+                 starts: bool = False):
+        """`starts`: a hard constraint more, that the changed walker walks from Taga's initial state
+        (Appendix K): its changes at t = 0, its gait converged by the cycle's time."""
         self.sim, self.items, self.out, self.jobs, self.own, self.st = sim, {i.name: i for i in its}, out, jobs, own, st
+        self.starts = starts
         self.memo: dict[str, dict] = {}
+
+    def start(self, cand: dict[str, float]) -> dict:
+        """The changed walker from Appendix K to the cycle's time (its changes at t = 0), cached."""
+        chs = [{**c, "at": {"time": 0.0}} for c in self.changes(cand)]
+        sim = self.sim
+        k = sim.key(chs, sim.st.cycle_at, False) + "-from-K"
+        f = sim.cache / f"{k}.json"
+        if f.exists():
+            return safejson.read_object(f)
+        sets: list[tuple[str, Any]] = [("run.duration", sim.st.cycle_at)]
+        if chs:
+            sets.append(("schedule", A._flow(chs)))
+        try:
+            rec = A.record(run([sim.model, A.STEADY], sets, timeout=sim.st.run_timeout))
+        except TagaError as e:
+            rec = {"outcome": "crashed", "error": str(e)[-400:]}
+        atomic.write_json(f, rec)
+        return rec
 
     def changes(self, cand: dict[str, float]) -> list[dict]:
         chs: list[dict] = []
@@ -174,6 +203,15 @@ class Evaluator:
             rec.update(ok=False, why=f"{len(chs)} scheduled changes: more than a run may hold with a push")
             self.memo[key] = rec
             return rec
+        if self.starts:
+            s0 = self.start(cand)
+            rec["start"] = {k: s0.get(k) for k in ("outcome", "converged_at", "fall")}
+            conv = s0.get("converged_at")
+            if s0.get("outcome") != "walking" or conv is None or conv > self.sim.st.cycle_at:
+                rec.update(ok=False, why=f"does not walk from Appendix K (outcome {s0.get('outcome')}, converged at {conv})")
+                self.memo[key] = rec
+                print(f"robust: {json.dumps(rec['factors'])}: not scored: {rec['why']}", file=sys.stderr, flush=True)
+                return rec
         h = hashlib.sha256(key.encode()).hexdigest()[:16]
         st = self.sim.st
         d, info = self.sim.derive(chs, st.settle, self.out / "states" / f"{h}.state", st.change_ramp) if cand else (
@@ -317,6 +355,13 @@ def build(model: str, out: Path, jobs: int, state: Path | None, quick: bool, sst
         b["items"] = [{"name": i.name, "kind": i.kind, "base": i.base, "bounds": i.bounds()} for i in beyond]
         b["verify"] = verify(ev, b["best"]["factors"], jobs) if b["best"]["factors"] != res["best"]["factors"] else None
         res["beyond"] = b
+    if sst.starting_evals > 0 and res["best"]["factors"]:
+        s0 = Evaluator(sim, its, out, jobs, own, sst, starts=True)
+        if not s0(res["best"]["factors"]).get("ok"):
+            # the best does not walk from Taga's start: the same search, with that as a hard constraint
+            sr = search(s0, sst, [i.name for i in its], budget=sst.starting_evals)
+            sr["verify"] = verify(s0, sr["best"]["factors"], jobs) if sr["best"]["factors"] else None
+            res["starting"] = sr
     cpu1 = os.times()
     res["runs"] = {"count": counter.count, "new": counter.new, "evaluations": len(ev.memo),
                    "cpu_s": round((cpu1.children_user - cpu0.children_user) + (cpu1.children_system - cpu0.children_system), 1),
@@ -335,8 +380,11 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--max-evals", type=int, default=Search.max_evals)
     ap.add_argument("--beyond-evals", type=int, default=Search.beyond_evals,
                     help="candidates of the labelled step beyond Taga's ranges (0: none)")
+    ap.add_argument("--starting-evals", type=int, default=Search.starting_evals,
+                    help="candidates of the search that must walk from Appendix K, when the best does not (0: none)")
     a = ap.parse_args(argv)
-    res = build(a.model, a.out, a.jobs, a.state, a.quick, Search(max_evals=a.max_evals, beyond_evals=a.beyond_evals), a.printed)
+    res = build(a.model, a.out, a.jobs, a.state, a.quick, Search(max_evals=a.max_evals, beyond_evals=a.beyond_evals,
+                                                                   starting_evals=a.starting_evals), a.printed)
     atomic.write_json(a.out / "robust.json", res)
     b = res["best"]
     print(f"robust: best {json.dumps(b['factors'])} score {b['record'].get('score')}; {res['runs']}; "

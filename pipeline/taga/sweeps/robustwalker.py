@@ -2,7 +2,7 @@
 extended by a `set:` block of every moved value, each the walker's own times the factor found,
 its source `calibrated:` naming the search's file and each item's factor of the printed value.
 
-    python -m pipeline.taga.sweeps.robustwalker --from robust.json --out params/models/NAME.yaml [--name NAME] [--beyond]
+    python -m pipeline.taga.sweeps.robustwalker --from robust.json --out params/models/NAME.yaml [--name NAME] [--part main|beyond|starting]
 
 An item scaled as a group (`group:` of a scheduled change: the connections, the rhythmic gains,
 tau) is expanded to its numbers by params/groups.yaml's path patterns; an item of named rows
@@ -57,8 +57,12 @@ def moved_values(model: str, factors: dict[str, float], groups_file: Path) -> di
     return out
 
 
-def text(res: dict, src: str, name: str, beyond: bool) -> str:
-    part = res["beyond"] if beyond else res
+PARTS = {"main": "every factor inside his Part I ranges", "beyond": "its labelled step beyond his ranges",
+         "starting": "every factor inside his Part I ranges, walking from Appendix K a constraint"}
+
+
+def text(res: dict, src: str, name: str, which: str = "main") -> str:
+    part = res if which == "main" else res[which]
     factors = part["best"]["factors"]
     if not factors:
         raise SystemExit("robustwalker: the search's best is the walker itself: nothing to write")
@@ -71,8 +75,7 @@ def text(res: dict, src: str, name: str, beyond: bool) -> str:
     ver = part.get("verify") or {}
     push = ver.get("push_200_survived") or {}
     lines = [f"# {name}: {Path(model).name} with the change of Taga's own numbers that the search toward his",
-             "# Part II adaptability found (pipeline/taga/sweeps/robust.py" + (", its labelled step beyond his ranges" if beyond else
-                                                                       ", every factor inside his Part I ranges") + ").",
+             f"# Part II adaptability found (pipeline/taga/sweeps/robust.py, {PARTS[which]}).",
              f"# Moved: {what}.",
              f"# Measured by the search from the walker's cycle: score {rec.get('score')} of 4, mean fatal push "
              f"{(rec.get('measures') or {}).get('push_mean')} N over 4 phases both ways;",
@@ -92,11 +95,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--from", dest="src", required=True, type=Path)
     ap.add_argument("--out", required=True, type=Path)
     ap.add_argument("--name", default=None)
-    ap.add_argument("--beyond", action="store_true", help="the best of the step beyond Taga's ranges")
+    ap.add_argument("--part", choices=sorted(PARTS), default=None,
+                    help="whose best: the search (main), its step beyond the ranges, or the search that must walk "
+                         "from Appendix K (starting; the default when robust.json has it)")
     a = ap.parse_args(argv)
     res = safejson.read_object(a.src)
     name = a.name or a.out.stem
-    atomic.write_text(a.out, text(res, str(a.src), name, a.beyond))
+    which = a.part or ("starting" if res.get("starting") else "main")
+    atomic.write_text(a.out, text(res, str(a.src), name, which))
     print(f"robustwalker: {a.out}", file=sys.stderr)
     return 0
 
