@@ -80,8 +80,19 @@ def lever(causes: list[dict]) -> dict | None:
     return best if best and best["push_mean"] > 0 else None
 
 
-def atlas_cause(summary: dict[str, dict], name: str = "published-corrected") -> str:
-    """The scorecard's cause of the pushes, slopes and load: the printed model's own atlas."""
+def robust_cause(r: dict | None) -> str:
+    """The search within Taga's ranges in a clause: its best and the held-out 200 N count."""
+    v = (r or {}).get("verify") or {}
+    if not r or not v.get("walks"):
+        return ""
+    reached = "reaches it" if v.get("reached") else "does not reach it"
+    return (f"; within Taga's own ranges the best change found ({r['best']}) survives 200 N at "
+            f"{v['push_200']['forward']} phases forward and {v['push_200']['backward']} backward and {reached}")
+
+
+def atlas_cause(summary: dict[str, dict], name: str = "published-corrected", robust: dict | None = None) -> str:
+    """The scorecard's cause of the pushes, slopes and load: the printed model's own atlas, and
+    how far the search within Taga's ranges gets (report/robust.py summary)."""
     a = summary.get(name)
     if not a:
         return ""
@@ -94,7 +105,8 @@ def atlas_cause(summary: dict[str, dict], name: str = "published-corrected") -> 
             f"+{sl.get('sudden-up')} / -{sl.get('sudden-down')} deg; pelvis mass to {a['mass_kg']} kg (section 9's atlas; "
             "an independent simulation agrees, PUBLISHED.md 5.1)"
             + (f"; of the causes tested, {a['lever']['cause']} {a['lever']['change']} raises its mean fatal push most "
-               f"(+{a['lever']['push_mean']:.0f} N, least {a['lever']['least']:.0f} N)" if a.get("lever") else ""))
+               f"(+{a['lever']['push_mean']:.0f} N, least {a['lever']['least']:.0f} N)" if a.get("lever") else "")
+            + robust_cause(robust))
 
 
 def section(res: Path, cfg: dict, figdir: Path | None = None) -> dict[str, Any]:

@@ -1031,7 +1031,7 @@ def build(argv: list[str] | None = None) -> int:
     context, numbers = merge(sections(R, cfg, ref, figs, a.model, parts))
     card = SC.build(numbers, ref, slope_speeds(R), robustness_edges(R, list((numbers.get("robustness") or {}))),
                     substeps=(resolved(R, "steady").get("numerics") or {}).get("cpg_substeps"),
-                    atlas_cause=AD.atlas_cause(numbers.get("atlas") or {}))
+                    atlas_cause=AD.atlas_cause(numbers.get("atlas") or {}, robust=numbers.get("robust")))
     numbers = {"scorecard": {"rows": card, "tally": SC.tally(card)}} | numbers
     context.update(scorecard=card, scorecard_tally=SC.tally(card))
     dates = (context["provenance"]["all"] or {}).get("dates")  # of the runs, not of this build

@@ -12,7 +12,7 @@ import pytest
 
 from pipeline.taga.client import runner
 from pipeline.taga.sweeps import atlas, robust, robustwalker as W
-from report import robust as rrobust
+from report import adaptability as AD, robust as rrobust
 
 ROOT = Path(__file__).resolve().parents[1]
 CORRECTED = "params/models/taga1995-published-corrected.yaml"
@@ -204,3 +204,14 @@ def test_walking_from_appendix_k_as_a_constraint(tmp_path):
     assert "measures" not in r  # refused before the cycle's measures
     assert ev.start({})["outcome"] == "walking"
     assert ev.start({})["converged_at"] <= st.cycle_at
+
+
+def test_the_scorecard_cause_says_how_far_the_search_gets():
+    s = {"best": "q2 x1.35", "verify": {"walks": True, "reached": False, "push_200": {"forward": "4 of 16", "backward": "6 of 16"}}}
+    t = AD.robust_cause(s)
+    assert "best change found (q2 x1.35) survives 200 N at 4 of 16 phases forward and 6 of 16 backward" in t
+    assert t.endswith("does not reach it") and AD.robust_cause(None) == "" and AD.robust_cause({"verify": {"walks": False}}) == ""
+    a = {"published-corrected": {"push": {"forward": {"survived_at_verdict": 0, "phases": 16, "smallest_fatal": 35.0},
+                                          "backward": {"survived_at_verdict": 0, "phases": 16, "smallest_fatal": 40.0}},
+                                 "slope": {"sudden-up": 0.75, "sudden-down": 1.0}, "mass_kg": 3.0, "lever": None}}
+    assert AD.atlas_cause(a, robust=s).endswith(t) and t not in AD.atlas_cause(a)
