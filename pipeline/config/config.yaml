@@ -13,6 +13,7 @@
 walkers:
   published: params/models/taga1995-published.yaml
   published-corrected: params/models/taga1995-published-corrected.yaml
+  published-robust: params/models/taga1995-published-robust.yaml   # the search's best that walks from Appendix K (section 9)
   thesis: params/models/taga1995-thesis.yaml
   thesis-corrected: params/models/taga1995-thesis-corrected.yaml
   thesis-uncalibrated: params/models/taga1995-thesis-uncalibrated.yaml
