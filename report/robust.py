@@ -20,7 +20,8 @@ def _f(v: Any, nd: int = 3) -> str:
     if isinstance(v, bool):
         return "yes" if v else "no"
     if isinstance(v, float):
-        return f"{v:.{nd}f}".rstrip("0").rstrip(".")
+        t = f"{v:.{nd}f}"
+        return t.rstrip("0").rstrip(".") if "." in t else t  # 90 N stays 90 (no decimals to strip)
     return str(v)
 
 

@@ -215,3 +215,8 @@ def test_the_scorecard_cause_says_how_far_the_search_gets():
                                           "backward": {"survived_at_verdict": 0, "phases": 16, "smallest_fatal": 40.0}},
                                  "slope": {"sudden-up": 0.75, "sudden-down": 1.0}, "mass_kg": 3.0, "lever": None}}
     assert AD.atlas_cause(a, robust=s).endswith(t) and t not in AD.atlas_cause(a)
+
+
+def test_whole_newtons_keep_their_zeros():
+    assert rrobust._f(90.0, 0) == "90" and rrobust._f(50.0, 0) == "50" and rrobust._f(2.50, 3) == "2.5"
+    assert rrobust._f(None) == "-" and rrobust._f(True) == "yes"
