@@ -220,3 +220,13 @@ def test_the_scorecard_cause_says_how_far_the_search_gets():
 def test_whole_newtons_keep_their_zeros():
     assert rrobust._f(90.0, 0) == "90" and rrobust._f(50.0, 0) == "50" and rrobust._f(2.50, 3) == "2.5"
     assert rrobust._f(None) == "-" and rrobust._f(True) == "yes"
+
+
+def test_the_walker_file_never_replaces_what_it_reads(tmp_path):
+    src = tmp_path / "robust.json"
+    src.write_text(json.dumps({"model": CORRECTED, "best": {"factors": {"q6": 0.85}, "record": {}}}))
+    for out in (src, ROOT / CORRECTED, ROOT / PRINTED):
+        r = subprocess.run([sys.executable, "-m", "pipeline.taga.sweeps.robustwalker", "--from", str(src), "--out", str(out)],
+                           cwd=ROOT, capture_output=True, text=True, timeout=60)
+        assert r.returncode != 0 and "is a file this reads" in r.stderr, out
+    assert json.loads(src.read_text())["model"] == CORRECTED

@@ -18,6 +18,7 @@ from typing import Any
 
 import yaml
 
+from .. import pconfig
 from ..client import atomic, safejson, yamltext
 from ..client.runner import ROOT, call, resolve
 from . import robust as R
@@ -102,6 +103,9 @@ def main(argv: list[str] | None = None) -> int:
     res = safejson.read_object(a.src)
     name = a.name or a.out.stem
     which = a.part or ("starting" if res.get("starting") else "main")
+    reads = [a.src, *(ROOT / f for f in pconfig.extends_chain(res["model"]))]
+    if any(a.out.resolve() == Path(f).resolve() for f in reads):
+        raise SystemExit(f"robustwalker: --out {a.out} is a file this reads (the search's file or a walker it extends)")
     atomic.write_text(a.out, text(res, str(a.src), name, which))
     print(f"robustwalker: {a.out}", file=sys.stderr)
     return 0
