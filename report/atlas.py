@@ -28,14 +28,16 @@ CLAIMS = {
 VERDICT_N = 200.0
 
 
-def _fmt(v: Any, unit: str = "", nd: int = 2) -> str:
+def fmt(v: Any, unit: str = "", nd: int = 2) -> str:
+    """A value for a table: - for none, yes or no, a float to nd decimals without trailing zeros
+    (a whole number keeps its own: 90 stays 90), then the unit."""
     if v is None:
         return "-"
     if isinstance(v, bool):
         return "yes" if v else "no"
     if isinstance(v, float):
-        s = f"{v:.{nd}f}".rstrip("0").rstrip(".")
-        return f"{s}{unit}"
+        s = f"{v:.{nd}f}"
+        return (s.rstrip("0").rstrip(".") if "." in s else s) + unit
     return f"{v}{unit}"
 
 
@@ -101,25 +103,25 @@ def rows(atlases: dict[str, dict]) -> list[dict]:
 
     for d in ("forward", "backward"):
         add(f"push {d}: smallest fatal (N), phase", "push",
-            {w: (f"{_fmt(a['push']['directions'][d]['smallest_fatal'], ' N')} at "
+            {w: (f"{fmt(a['push']['directions'][d]['smallest_fatal'], ' N')} at "
                  f"{', '.join(str(i) for i in a['push']['directions'][d]['at_phases']) or '-'}/{a['push']['directions'][d]['phases']}")
              for w, a in atlases.items() if a.get("push")})
         add(f"push {d}: median fatal (N)", "push",
-            {w: _fmt(a["push"]["directions"][d]["median_fatal"], " N") for w, a in atlases.items() if a.get("push")})
+            {w: fmt(a["push"]["directions"][d]["median_fatal"], " N") for w, a in atlases.items() if a.get("push")})
         add(f"push {d}: phases surviving 200 N", "push",
             {w: f"{a['push']['directions'][d]['survived_at_verdict']} of {a['push']['directions'][d]['phases']}"
              for w, a in atlases.items() if a.get("push")})
         add(f"push {d}: survival monotone in force", "push",
-            {w: _fmt(a["push"]["directions"][d]["monotone"]) for w, a in atlases.items() if a.get("push")})
+            {w: fmt(a["push"]["directions"][d]["monotone"]) for w, a in atlases.items() if a.get("push")})
     for k, label in (("sudden-up", "slope up, sudden"), ("sudden-down", "slope down, sudden"),
                      ("ramp-up", "slope up, 5 s ramp"), ("ramp-down", "slope down, 5 s ramp")):
         add(f"{label}: largest walked (deg)", "slope",
-            {w: _fmt(a["slope"][k]["limit_deg"], " deg") for w, a in atlases.items() if a.get("slope")})
+            {w: fmt(a["slope"][k]["limit_deg"], " deg") for w, a in atlases.items() if a.get("slope")})
     add("added pelvis mass: largest (kg); 15 kg", "mass",
-        {w: f"{_fmt(a['mass']['limit_kg'], ' kg')}; 15 kg {'walks' if a['mass']['verdict_survived'] else 'falls'}"
+        {w: f"{fmt(a['mass']['limit_kg'], ' kg')}; 15 kg {'walks' if a['mass']['verdict_survived'] else 'falls'}"
          for w, a in atlases.items() if a.get("mass")})
     add("downward force on the pelvis: largest (N); 147.15 N", "mass",
-        {w: f"{_fmt(a['force']['limit_n'], ' N')}; 147 N {'walks' if a['force']['verdict_survived'] else 'falls'}"
+        {w: f"{fmt(a['force']['limit_n'], ' N')}; 147 N {'walks' if a['force']['verdict_survived'] else 'falls'}"
          for w, a in atlases.items() if a.get("force")})
     add("u0: range that walks; speed over it (m/s)", "u0", {w: _u0_text(a["u0"]) for w, a in atlases.items() if a.get("u0")})
     return out
@@ -184,7 +186,8 @@ def leader_rows(atlases: dict[str, dict]) -> list[dict]:
     return out
 
 
-def _table(rows_: list[dict], cols: list[tuple[str, str]]) -> str:
+def table(rows_: list[dict], cols: list[tuple[str, str]]) -> str:
+    """An HTML table of rows (dicts) by columns (key, heading), every cell escaped."""
     head = "".join(f"<th>{html.escape(t)}</th>" for _, t in cols)
     body = "".join("<tr>" + "".join(f"<td>{html.escape(str(r.get(k, '')))}</td>" for k, _ in cols) + "</tr>" for r in rows_)
     return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
@@ -198,17 +201,17 @@ def section(atlases: dict[str, dict], folder: Path) -> dict:
     walkers = list(atlases)
     rule = next(iter(atlases.values()))["survival_rule"] if atlases else ""
     parts = [f"<p>Survived: {html.escape(rule)}.</p>",
-             _table(r, [("measure", "measure"), *[(w, w) for w in walkers], ("taga", "Taga 1995 Part II"),
+             table(r, [("measure", "measure"), *[(w, w) for w in walkers], ("taga", "Taga 1995 Part II"),
                         ("thesis", "thesis")])]
     parts += [f'<img src="{html.escape(f.name)}" alt="{html.escape(f.stem)}">' for f in figs]
     if c:
-        parts.append(_table(c, [("walker", "walker"), ("cause", "cause"), ("change", "change"),
+        parts.append(table(c, [("walker", "walker"), ("cause", "cause"), ("change", "change"),
                                 ("push_mean", "mean fatal push, 4 phases x 2 (N, change)"),
                                 ("push_min", "least fatal push (N, change)"),
                                 ("slope_up", "sudden slope up (deg, change)"),
                                 ("slope_down", "sudden slope down (deg, change)"), ("note", "note")]))
     if s:
-        parts.append(_table(s, [("walker", "walker"), ("rank", "rank"), ("parameter", "parameter"), ("group", "group"),
+        parts.append(table(s, [("walker", "walker"), ("rank", "rank"), ("parameter", "parameter"), ("group", "group"),
                                 ("push_mean", "largest |change| of the mean fatal push (N)"),
                                 ("slope_deg", "largest |change| of a slope limit (deg)"),
                                 ("by_factor", "per factor"), ("lost_cycle", "no cycle at")]))
@@ -216,7 +219,7 @@ def section(atlases: dict[str, dict], folder: Path) -> dict:
     if ld:
         parts.append("<p>The sensitivity's leaders at their better factor, on the checks the cheap measures leave out: "
                      "200 N at each of 16 phases, 3 deg slopes up and down (sudden, and over a 5 s ramp), 15 kg at the pelvis.</p>")
-        parts.append(_table(ld, [("walker", "walker"), ("parameter", "parameter"), ("factor", "factor"),
+        parts.append(table(ld, [("walker", "walker"), ("parameter", "parameter"), ("factor", "factor"),
                                  ("gain", "change of the mean fatal push (N)"), ("push_fw", "200 N forward"),
                                  ("push_bw", "200 N backward"), ("slopes", "3 deg slopes walked"), ("mass", "15 kg")]))
     return {"figures": figs, "rows": r, "causes": c, "sensitivity": s, "leaders": ld, "html": "\n".join(parts)}

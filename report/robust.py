@@ -9,20 +9,15 @@ from __future__ import annotations
 import html as H
 from typing import Any
 
+from report import atlas as RA
+
 KINDS = {"connections": "neural connections", "sensory": "sensory input", "impedance": "impedance",
          "rhythmic": "rhythmic controller", "time": "time constants", "ground": "ground (no range of Taga's)",
          "passive": "passive torques (no range of Taga's)"}
 
 
 def _f(v: Any, nd: int = 3) -> str:
-    if v is None:
-        return "-"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    if isinstance(v, float):
-        t = f"{v:.{nd}f}"
-        return t.rstrip("0").rstrip(".") if "." in t else t  # 90 N stays 90 (no decimals to strip)
-    return str(v)
+    return RA.fmt(v, nd=nd)
 
 
 def printed_factor(r: dict, name: str, f: float) -> float:
@@ -118,12 +113,6 @@ def single_rows(r: dict, part: dict | None = None) -> list[dict]:
     return rows
 
 
-def _table(rows: list[dict], cols: list[tuple[str, str]]) -> str:
-    head = "".join(f"<th>{H.escape(t)}</th>" for _, t in cols)
-    body = "".join("<tr>" + "".join(f"<td>{H.escape(str(x.get(k, '')))}</td>" for k, _ in cols) + "</tr>" for x in rows)
-    return f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
-
-
 def html(r: dict) -> str:
     s = summary(r)
     t = r["targets"]
@@ -135,13 +124,13 @@ def html(r: dict) -> str:
              f"{s['evaluations']} candidates, {s['runs']} runs. The walker scores {_f(s['baseline_score'])} "
              f"(mean fatal push {_f(s['baseline_push_mean'], 1)} N); the best, {H.escape(s['best'])}, "
              f"{_f(s['score'])} (mean fatal push {_f(s['push_mean'], 1)} N).</p>"]
-    parts.append(_table(single_rows(r), [("item", "item"), ("kind", "group"), ("range", "Taga's range (printed values)"),
+    parts.append(RA.table(single_rows(r), [("item", "item"), ("kind", "group"), ("range", "Taga's range (printed values)"),
                                           ("best", "best alone"), ("score", "score"), ("push_mean", "mean fatal push (N)"),
                                           ("push_min", "least (N)"), ("slopes", "sudden slopes (deg)"),
                                           ("mass", "15 kg"), ("unscored", "grid points not scored"), ("points", "points")]))
     steps = [{"step": x["step"], "factors": factors_text(r, x["factors"]), "score": _f(x.get("score")),
               "push": _f(x.get("tie"), 1)} for x in r.get("steps") or []]
-    parts.append(_table(steps, [("step", "step"), ("factors", "factors (of the printed values)"), ("score", "score"),
+    parts.append(RA.table(steps, [("step", "step"), ("factors", "factors (of the printed values)"), ("score", "score"),
                                 ("push", "mean fatal push (N)")]))
     parts.append(held_out(s["verify"], s["binds"], "the best"))
     by = r.get("beyond")
@@ -150,7 +139,7 @@ def html(r: dict) -> str:
         parts.append("<h4>Beyond Taga's ranges (a separate step)</h4><p>The same search over numbers Taga gives no "
                      f"robustness range for, from the best above: the best, {H.escape(b['best'])}, scores "
                      f"{_f(b['score'])} (mean fatal push {_f(b['push_mean'], 1)} N).</p>")
-        parts.append(_table(single_rows(r, by), [("item", "item"), ("kind", "group"), ("best", "best added"),
+        parts.append(RA.table(single_rows(r, by), [("item", "item"), ("kind", "group"), ("best", "best added"),
                                                  ("score", "score"), ("push_mean", "mean fatal push (N)"),
                                                  ("push_min", "least (N)"), ("slopes", "sudden slopes (deg)"),
                                                  ("mass", "15 kg"), ("unscored", "grid points not scored")]))
@@ -166,7 +155,7 @@ def html(r: dict) -> str:
                      f"(mean fatal push {_f(b['push_mean'], 1)} N).</p>")
         steps = [{"step": x["step"], "factors": factors_text(r, x["factors"]), "score": _f(x.get("score")),
                   "push": _f(x.get("tie"), 1)} for x in st.get("steps") or []]
-        parts.append(_table(steps, [("step", "step"), ("factors", "factors (of the printed values)"), ("score", "score"),
+        parts.append(RA.table(steps, [("step", "step"), ("factors", "factors (of the printed values)"), ("score", "score"),
                                     ("push", "mean fatal push (N)")]))
         parts.append(held_out(b["verify"], b["binds"], "the best that walks from Appendix K"))
     return "\n".join(p for p in parts if p)

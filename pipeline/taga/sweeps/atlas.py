@@ -304,6 +304,32 @@ class Sim:
         atomic.write_json(f, rec)
         return rec
 
+    def start_run(self, changes: Sequence[dict], duration: float, save: Path | None = None) -> dict:
+        """The cached record of the walker's run from Taga's initial state (Appendix K) to
+        `duration` s, with `changes` at their own times; its state saved at the end to `save`."""
+        text = json.dumps({**self._ident, "origin": [["from Appendix K", 0.0]], "schedule": list(changes),
+                           "duration": round(duration, 6), "save": save is not None}, sort_keys=True)
+        f = self.cache / f"{hashlib.sha256(text.encode()).hexdigest()}.json"
+        if f.exists() and (save is None or save.exists()):
+            self.counter.add(False)
+            return safejson.read_object(f)
+        sets: list[tuple[str, Any]] = [("run.duration", round(duration, 6))]
+        if changes:
+            sets.append(("schedule", _flow(list(changes))))
+        extra = []
+        if save is not None:
+            save.parent.mkdir(parents=True, exist_ok=True)
+            extra = ["--save-state", str(save) + ".part"]
+        try:
+            rec = record(run([self.model, STEADY], sets, timeout=self.st.run_timeout, extra=extra))
+            if save is not None:
+                Path(str(save) + ".part").replace(save)
+        except TagaError as e:
+            rec = {"outcome": "crashed", "error": str(e)[-400:]}
+        self.counter.add(True)
+        atomic.write_json(f, rec)
+        return rec
+
     def derive(self, changes: Sequence[dict], settle: float, where: Path, ramp: float = 0.0) -> tuple["Sim | None", dict]:
         """The walk with `changes` from t0 (each ramped over `ramp` s), settled `settle` s after the
         ramp and saved: a Sim from there (None when it fell, stalled or exploded), and what its
@@ -644,32 +670,49 @@ NOT_TESTABLE = [
 ]
 
 
+GROUPS = ("weights", "feedback", "impedance", "rhythmic", "time_constants")
+
+
+@dataclass(frozen=True)
+class Named:
+    """One of Taga's groups or named parameters as scheduled changes: make(factor, time, prefix)
+    scales it by the factor at that time, each change named the prefix and its own tag."""
+    name: str
+    group: str  # group, sensory, impedance, passive or ground
+    make: Callable[[float, float, str], list[dict]]
+
+
+def named_items(params: dict) -> list[Named]:
+    """Taga's groups and named parameters of a walker: the sensitivity's items and the search's
+    (pipeline/taga/sweeps/robust.py)."""
+    out = [Named(g, "group", lambda f, t, p, g=g: [group_change(f"{p}g", t, g, f)]) for g in GROUPS]  # type: ignore[misc]
+    rows_of = dict(q_rows(params))
+    # the global-angle terms are q5 (phi) and q7, q8 (its rate): all 32 rows at once would leave no
+    # room for the push (MAX_CHANGES); the rate terms together here, q5 alone
+    rows_of["global-angle rate terms (q7 + q8)"] = rows_where(params, lambda r: r.get("feature") == "dphi")
+    for q, rows in rows_of.items():
+        out.append(Named(q, "sensory", lambda f, t, p, rows=rows: [  # type: ignore[misc]
+            change(f"{p}s{i}", t, f"feedback.{i}.gain", factor=f) for i in rows]))
+    for pi, paths in impedance_paths(params).items():
+        if paths:
+            out.append(Named(pi, "impedance", lambda f, t, p, paths=paths: [  # type: ignore[misc]
+                change(f"{p}i{k}", t, x, factor=f) for k, x in enumerate(paths)]))
+    pp = passive_paths(params)
+    out.append(Named("passive torques", "passive", lambda f, t, p: [
+        change(f"{p}p{k}", t, x, factor=f) for k, x in enumerate(pp)]))
+    ground = [(f"ground {x}", f"world.ground.{x}") for x in ("k", "b")]
+    g = params["world"]["ground"]
+    if g.get("model") == "spring" and float(g.get("ramp", 0)) > 0:
+        ground.append(("ground gate (ramp)", "world.ground.ramp"))
+    for name, path in ground:
+        out.append(Named(name, "ground", lambda f, t, p, path=path: [change(f"{p}gr", t, path, factor=f)]))  # type: ignore[misc]
+    return out
+
+
 def sensitivity_specs(params: dict, t: float, factor: float) -> list[dict]:
     """Each of Taga's groups and named parameters scaled by 1 +- factor at t."""
-    specs: list[tuple[str, str, Callable[..., list[dict]]]] = []
-    for grp in ("weights", "feedback", "impedance", "rhythmic", "time_constants"):
-        specs.append((grp, "group", lambda f, grp=grp: [group_change("g", t, grp, f)]))
-    for q, rows in q_rows(params).items():
-        specs.append((q, "sensory", lambda f, rows=rows: [change(f"s{i}", t, f"feedback.{i}.gain", factor=f) for i in rows]))
-    # the global-angle terms are q5 (phi) and q7, q8 (its rate): all 32 rows at once would leave no
-    # room for the push (MAX_CHANGES); the rate terms together here, q5 above
-    ga = rows_where(params, lambda r: r.get("feature") == "dphi")
-    specs.append(("global-angle rate terms (q7 + q8)", "sensory",
-                  lambda f: [change(f"s{i}", t, f"feedback.{i}.gain", factor=f) for i in ga]))
-    for p, paths in impedance_paths(params).items():
-        if paths:
-            specs.append((p, "impedance", lambda f, paths=paths: [change(f"i{k}", t, x, factor=f) for k, x in enumerate(paths)]))
-    pp = passive_paths(params)
-    specs.append(("passive torques", "passive", lambda f: [change(f"p{k}", t, x, factor=f) for k, x in enumerate(pp)]))
-    for p in ("k", "b"):
-        specs.append((f"ground {p}", "ground", lambda f, p=p: [change("gr", t, f"world.ground.{p}", factor=f)]))
-    if params["world"]["ground"].get("model") == "spring" and float(params["world"]["ground"].get("ramp", 0)) > 0:
-        specs.append(("ground gate (ramp)", "ground", lambda f: [change("gr", t, "world.ground.ramp", factor=f)]))
-    out = []
-    for name, grp, mk in specs:
-        for f in (1 - factor, 1 + factor):
-            out.append({"parameter": name, "group": grp, "factor": round(f, 4), "changes": mk(round(f, 4))})
-    return out
+    return [{"parameter": n.name, "group": n.group, "factor": round(f, 4), "changes": n.make(round(f, 4), t, "")}
+            for n in named_items(params) for f in (1 - factor, 1 + factor)]
 
 
 # --- the whole atlas ----------------------------------------------------------------------------
@@ -725,19 +768,7 @@ def start_cause(sim: Sim, out: Path, jobs: int, base: dict) -> dict:
     may be `stalled` (below min_speed so far): that is a state to measure from, not a failure."""
     st = sim.st
     where = out / "states" / f"start-{st.start_at:g}.state"
-    rec = Sim(sim.model, sim.state, sim.t0, sim.cache, st, counter=sim.counter, origin=[["from Appendix K", 0.0]])
-    k = rec.key([], st.start_at, False, True) + "-start"
-    f = sim.cache / f"{k}.json"
-    if not (f.exists() and where.exists()):
-        where.parent.mkdir(parents=True, exist_ok=True)
-        try:
-            s = run([sim.model, STEADY], [("run.duration", st.start_at)], timeout=st.run_timeout,
-                    extra=["--save-state", str(where) + ".part"])
-            Path(str(where) + ".part").replace(where)
-            atomic.write_json(f, record(s))
-        except TagaError as e:
-            atomic.write_json(f, {"outcome": "crashed", "error": str(e)[-400:]})
-    info = safejson.read_object(f)
+    info = sim.start_run([], st.start_at, save=where)
     d = Sim(sim.model, where, st.start_at, sim.cache, st, counter=sim.counter,
             origin=[["steady walk to", st.start_at]]) if info.get("outcome") in ("walking", "stalled") and where.exists() else None
     m = cheap(d, jobs) if d else None

@@ -61,8 +61,8 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 from typing import Any, Callable
 
-from ..client import atomic, safejson
-from ..client.runner import TagaError, resolve, run
+from ..client import atomic
+from ..client.runner import resolve
 from . import atlas as A
 
 SCHEMA = "taga-robust/1"
@@ -99,8 +99,9 @@ class Item:
         return [round(g / self.base, 6) for g in GRIDS.get(self.kind) or BEYOND[self.kind] if abs(g / self.base - 1.0) > 1e-6]
 
 
-def _prefixed(chs: list[dict], pre: str) -> list[dict]:
-    return [{**c, "name": f"{pre}{c['name']}"} for c in chs]
+# the search's names of the atlas's groups (atlas.named_items), each with its range's kind
+ROLE = {"weights": ("connections (w0, w^k)", "connections"), "rhythmic": ("rhythmic gains", "rhythmic"),
+        "time_constants": ("tau and tau'", "time")}
 
 
 def items(params: dict, printed: dict | None) -> list[Item]:
@@ -109,33 +110,21 @@ def items(params: dict, printed: dict | None) -> list[Item]:
     if printed is not None:
         r = {round(a / b, 9) for a, b in zip(params["neurons"]["tau"], printed["neurons"]["tau"])}
         tau_base = r.pop() if len(r) == 1 else 1.0
-    out = [Item("connections (w0, w^k)", "connections", 1.0,
-                lambda f, t, p: [A.group_change(f"{p}g", t, "weights", f)]),
-           Item("rhythmic gains", "rhythmic", 1.0, lambda f, t, p: [A.group_change(f"{p}g", t, "rhythmic", f)]),
-           Item("tau and tau'", "time", tau_base, lambda f, t, p: [A.group_change(f"{p}g", t, "time_constants", f)])]
-    for q, rows in A.q_rows(params).items():
-        out.append(Item(q, "sensory", 1.0, lambda f, t, p, rows=rows: [  # type: ignore[misc]
-            A.change(f"{p}{i}", t, f"feedback.{i}.gain", factor=f) for i in rows]))
-    for pi, paths in A.impedance_paths(params).items():
-        if paths:
-            out.append(Item(pi, "impedance", 1.0, lambda f, t, p, paths=paths: [  # type: ignore[misc]
-                A.change(f"{p}{k}", t, x, factor=f) for k, x in enumerate(paths)]))
+    out = []
+    for n in A.named_items(params):
+        if n.group == "group" and n.name in ROLE:
+            name, kind = ROLE[n.name]
+            out.append(Item(name, kind, tau_base if kind == "time" else 1.0, n.make))
+        elif (n.group == "sensory" and n.name.startswith("q")) or n.group == "impedance":
+            out.append(Item(n.name, n.group, 1.0, n.make))
     return out
 
 
 def beyond_items(params: dict) -> list[Item]:
-    """The numbers without a range of Taga's (the labelled step beyond his ranges)."""
-    out = [Item(f"ground {p}", "ground", 1.0, lambda f, t, pre, p=p: [A.change(f"{pre}g", t, f"world.ground.{p}", factor=f)])  # type: ignore[misc]
-           for p in ("k", "b")]
-    g = params["world"]["ground"]
-    if g.get("model") == "spring" and float(g.get("ramp", 0)) > 0:
-        out.append(Item("ground gate (ramp)", "ground", 1.0,
-                        lambda f, t, pre: [A.change(f"{pre}g", t, "world.ground.ramp", factor=f)]))
-    pp = A.passive_paths(params)
-    if pp and len(pp) < A.MAX_CHANGES // 2:
-        out.append(Item("passive torques", "passive", 1.0, lambda f, t, pre: [
-            A.change(f"{pre}{k}", t, x, factor=f) for k, x in enumerate(pp)]))
-    return out
+    """The numbers without a range of Taga's (the labelled step beyond his ranges); the passive
+    torques only when their changes leave room for the others'."""
+    return [Item(n.name, n.group, 1.0, n.make) for n in A.named_items(params)
+            if n.group == "ground" or (n.group == "passive" and 0 < len(n.make(1.0, 0.0, "")) < A.MAX_CHANGES // 2)]
 
 
 @dataclass(frozen=True)
@@ -168,33 +157,25 @@ class Evaluator:
         self.starts = starts
         self.memo: dict[str, dict] = {}
 
-    def start(self, cand: dict[str, float]) -> dict:
-        """The changed walker from Appendix K to the cycle's time (its changes at t = 0), cached."""
-        chs = [{**c, "at": {"time": 0.0}} for c in self.changes(cand)]
-        sim = self.sim
-        k = sim.key(chs, sim.st.cycle_at, False) + "-from-K"
-        f = sim.cache / f"{k}.json"
-        if f.exists():
-            return safejson.read_object(f)
-        sets: list[tuple[str, Any]] = [("run.duration", sim.st.cycle_at)]
-        if chs:
-            sets.append(("schedule", A._flow(chs)))
-        try:
-            rec = A.record(run([sim.model, A.STEADY], sets, timeout=sim.st.run_timeout))
-        except TagaError as e:
-            rec = {"outcome": "crashed", "error": str(e)[-400:]}
-        atomic.write_json(f, rec)
-        return rec
-
     def changes(self, cand: dict[str, float]) -> list[dict]:
         chs: list[dict] = []
         for k, (name, f) in enumerate(sorted(cand.items())):
-            chs += _prefixed(self.items[name].make(round(f, 6), self.sim.t0, f"r{k}"), "")
+            chs += self.items[name].make(round(f, 6), self.sim.t0, f"r{k}")
         return chs
 
-    def __call__(self, cand: dict[str, float]) -> dict:
+    def start(self, cand: dict[str, float]) -> dict:
+        """The changed walker from Appendix K to the cycle's time (its changes at t = 0), cached."""
+        return self.sim.start_run([{**c, "at": {"time": 0.0}} for c in self.changes(cand)], self.sim.st.cycle_at)
+
+    def _where(self, cand: dict[str, float]) -> tuple[dict[str, float], str, Path]:
+        """The candidate without unmoved items, its memo key and where its settled state is saved."""
         cand = {n: round(f, 6) for n, f in cand.items() if abs(f - 1.0) > 1e-9}
         key = json.dumps(sorted(cand.items()))
+        name = f"{hashlib.sha256(key.encode()).hexdigest()[:16]}.state" if cand else "baseline.state"
+        return cand, key, self.out / "states" / name
+
+    def __call__(self, cand: dict[str, float]) -> dict:
+        cand, key, where = self._where(cand)
         if key in self.memo:
             return self.memo[key]
         rec: dict[str, Any] = {"factors": dict(sorted(cand.items())), "moved": len(cand)}
@@ -212,10 +193,8 @@ class Evaluator:
                 self.memo[key] = rec
                 print(f"robust: {json.dumps(rec['factors'])}: not scored: {rec['why']}", file=sys.stderr, flush=True)
                 return rec
-        h = hashlib.sha256(key.encode()).hexdigest()[:16]
         st = self.sim.st
-        d, info = self.sim.derive(chs, st.settle, self.out / "states" / f"{h}.state", st.change_ramp) if cand else (
-            self.sim.derive([], st.settle, self.out / "states" / "baseline.state", st.change_ramp))
+        d, info = self.sim.derive(chs, st.settle, where, st.change_ramp)
         rec["cycle"] = info
         why = None
         if d is None:
@@ -245,13 +224,9 @@ class Evaluator:
 
     def sim_of(self, cand: dict[str, float]) -> A.Sim | None:
         """The settled walk of a candidate already evaluated (its state is on disk, its runs cached)."""
-        cand = {n: round(f, 6) for n, f in cand.items() if abs(f - 1.0) > 1e-9}
-        key = json.dumps(sorted(cand.items()))
-        h = hashlib.sha256(key.encode()).hexdigest()[:16]
+        cand, _, where = self._where(cand)
         st = self.sim.st
-        where = self.out / "states" / (f"{h}.state" if cand else "baseline.state")
-        d, _ = self.sim.derive(self.changes(cand), st.settle, where, st.change_ramp)
-        return d
+        return self.sim.derive(self.changes(cand), st.settle, where, st.change_ramp)[0]
 
 
 def better(a: dict | None, b: dict | None) -> bool:
