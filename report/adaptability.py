@@ -13,10 +13,21 @@ from typing import Any
 
 from pipeline.taga import pconfig
 from pipeline.taga.run import validate
+from pipeline.taga.sweeps.atlas import SCHEMA as ATLAS_SCHEMA
+from pipeline.taga.sweeps.robust import SCHEMA as ROBUST_SCHEMA
 from report import atlas as A, robust as R
 
 # A results file, None when there is none; a damaged one stops the report, named (InvalidSummary).
 load = validate.load_json
+
+
+def load_schema(p: Path, schema: str) -> dict | None:
+    """load, and a file that is JSON but not of its schema (its `schema` field) stops the report
+    the same way, named: a table built from it would fail on a missing key."""
+    d = load(p)
+    if d is not None and d.get("schema") != schema:
+        raise validate.InvalidSummary(p, f"schema {d.get('schema')!r}, not {schema!r}")
+    return d
 
 
 def entrain_rows(e: dict) -> list[dict]:
@@ -118,7 +129,7 @@ def section(res: Path, cfg: dict, figdir: Path | None = None) -> dict[str, Any]:
     proto = (e or {}).get("protocol") or {}
     atlases = {}
     for w in pconfig.atlas_walkers(cfg) if (cfg.get("atlas") or {}).get("enabled") else []:
-        a = load(res / "atlas" / w / "atlas.json")
+        a = load_schema(res / "atlas" / w / "atlas.json", ATLAS_SCHEMA)
         if a:
             atlases[w] = a
     html, figures = "", []
@@ -127,7 +138,7 @@ def section(res: Path, cfg: dict, figdir: Path | None = None) -> dict[str, Any]:
         html = sec["html"].replace('src="atlas-', 'src="figures/atlas-')  # the figures folder beside index.html
         figures = sec["figures"]
     summary = atlas_summary(atlases)
-    rb = load(res / "robust" / "robust.json") if (cfg.get("robust") or {}).get("enabled") else None
+    rb = load_schema(res / "robust" / "robust.json", ROBUST_SCHEMA) if (cfg.get("robust") or {}).get("enabled") else None
     return {"context": {"entrain_rows": rows, "entrain_protocol": proto, "entrain_best": best,
                         "entrain_verdict": verdict, "entrain_made": e is not None, "atlas_html": html,
                         "atlas_walkers": list(atlases), "robust_html": R.html(rb) if rb else "",

@@ -11,6 +11,7 @@ from pathlib import Path
 import pytest
 
 from pipeline.taga.client import runner
+from pipeline.taga.run import validate
 from pipeline.taga.sweeps import atlas, robust, robustwalker as W
 from report import adaptability as AD, robust as rrobust
 
@@ -224,9 +225,32 @@ def test_whole_newtons_keep_their_zeros():
 
 def test_the_walker_file_never_replaces_what_it_reads(tmp_path):
     src = tmp_path / "robust.json"
-    src.write_text(json.dumps({"model": CORRECTED, "best": {"factors": {"q6": 0.85}, "record": {}}}))
+    src.write_text(json.dumps({"schema": robust.SCHEMA, "model": CORRECTED, "best": {"factors": {"q6": 0.85}, "record": {}}}))
     for out in (src, ROOT / CORRECTED, ROOT / PRINTED):
         r = subprocess.run([sys.executable, "-m", "pipeline.taga.sweeps.robustwalker", "--from", str(src), "--out", str(out)],
                            cwd=ROOT, capture_output=True, text=True, timeout=60)
         assert r.returncode != 0 and "is a file this reads" in r.stderr, out
     assert json.loads(src.read_text())["model"] == CORRECTED
+
+
+@pytest.mark.parametrize("text, says", [('{"model": ', "not valid JSON"), ('{"model": "x"}', "not a search's file"),
+                                         ('{"schema": "taga-atlas/1", "model": "x", "best": {}}', "not a search's file"),
+                                         ('[1, 2]', "")])
+def test_a_damaged_search_file_is_one_line_not_a_traceback(tmp_path, text, says):
+    src = tmp_path / "robust.json"
+    src.write_text(text)
+    r = subprocess.run([sys.executable, "-m", "pipeline.taga.sweeps.robustwalker", "--from", str(src), "--out",
+                        str(tmp_path / "w.yaml")], cwd=ROOT, capture_output=True, text=True, timeout=60)
+    assert r.returncode != 0 and "Traceback" not in r.stderr and r.stderr.startswith("robustwalker: "), r.stderr
+    assert says in r.stderr and not (tmp_path / "w.yaml").exists()
+
+
+def test_the_report_names_a_search_or_atlas_file_of_another_schema(tmp_path):
+    (tmp_path / "robust").mkdir()
+    (tmp_path / "robust" / "robust.json").write_text(json.dumps({"schema": "something/1", "best": {}}))
+    with pytest.raises(validate.InvalidSummary, match="robust.json: schema 'something/1', not 'taga-robust/1'"):
+        AD.section(tmp_path, {"robust": {"enabled": True}})
+    (tmp_path / "atlas" / "w").mkdir(parents=True)
+    (tmp_path / "atlas" / "w" / "atlas.json").write_text(json.dumps({"walker": "w"}))
+    with pytest.raises(validate.InvalidSummary, match="atlas.json: schema None, not 'taga-atlas/1'"):
+        AD.section(tmp_path, {"atlas": {"enabled": True, "walkers": ["w"]}})

@@ -100,7 +100,15 @@ def main(argv: list[str] | None = None) -> int:
                     help="whose best: the search (main), its step beyond the ranges, or the search that must walk "
                          "from Appendix K (starting; the default when robust.json has it)")
     a = ap.parse_args(argv)
-    res = safejson.read_object(a.src)
+    try:
+        res = safejson.read_object(a.src)
+    except safejson.JsonFileError as e:
+        raise SystemExit(f"robustwalker: {e}") from None
+    if res.get("schema") != R.SCHEMA or not isinstance(res.get("best"), dict) or not isinstance(res.get("model"), str):
+        raise SystemExit(f"robustwalker: {a.src}: not a search's file (schema {R.SCHEMA}, with model and best)")
+    for part in ("beyond", "starting"):
+        if a.part == part and not isinstance(res.get(part), dict):
+            raise SystemExit(f"robustwalker: {a.src} has no `{part}` part")
     name = a.name or a.out.stem
     which = a.part or ("starting" if res.get("starting") else "main")
     reads = [a.src, *(ROOT / f for f in pconfig.extends_chain(res["model"]))]
