@@ -217,11 +217,14 @@ def section(atlases: dict[str, dict], folder: Path) -> dict:
                                 ("by_factor", "per factor"), ("lost_cycle", "no cycle at")]))
     ld = leader_rows(atlases)
     if ld:
+        st = next(iter(atlases.values()))["settings"]
+        n, sl, kg = fmt(st.get("verdict_force"), " N"), fmt(st.get("verdict_slope"), " deg"), fmt(st.get("verdict_mass"), " kg")
         parts.append("<p>The sensitivity's leaders at their better factor, on the checks the cheap measures leave out: "
-                     "200 N at each of 16 phases, 3 deg slopes up and down (sudden, and over a 5 s ramp), 15 kg at the pelvis.</p>")
+                     f"{n} at each of {st.get('phases')} phases, {sl} slopes up and down (sudden, and over a "
+                     f"{fmt(st.get('ramp'), ' s')} ramp), {kg} at the pelvis.</p>")
         parts.append(table(ld, [("walker", "walker"), ("parameter", "parameter"), ("factor", "factor"),
-                                 ("gain", "change of the mean fatal push (N)"), ("push_fw", "200 N forward"),
-                                 ("push_bw", "200 N backward"), ("slopes", "3 deg slopes walked"), ("mass", "15 kg")]))
+                                 ("gain", "change of the mean fatal push (N)"), ("push_fw", f"{n} forward"),
+                                 ("push_bw", f"{n} backward"), ("slopes", f"{sl} slopes walked"), ("mass", kg)]))
     return {"figures": figs, "rows": r, "causes": c, "sensitivity": s, "leaders": ld, "html": "\n".join(parts)}
 
 

@@ -57,6 +57,7 @@ def verify_summary(v: dict | None) -> dict | None:
         return {"walks": False}
     n = v.get("push_200_lines")
     return {"walks": True, "push_200": {d: f"{k} of {n}" for d, k in v["push_200_survived"].items()},
+            "targets": v["targets"],
             "slope_3deg": v["slope_3deg"], "mass_15kg": v["mass_15kg"], "knockouts_fall": v["knockouts_fall"],
             "reached": (all(k == n for k in v["push_200_survived"].values()) and all(v["slope_3deg"].values())
                         and bool(v["mass_15kg"]))}
@@ -96,7 +97,8 @@ def single_rows(r: dict, part: dict | None = None) -> list[dict]:
         for p in pts:
             if not p.get("ok"):
                 w = str(p.get("why") or "")
-                w = "speed or stride off by > 5 %" if "% from the walker" in w else w.split(" (")[0]
+                w = (f"speed or stride off by > {100 * r['search']['tolerance']:g} %" if "% from the walker" in w
+                     else w.split(" (")[0])
                 why[w] = why.get(w, 0) + 1
         m = (best or {}).get("measures") or {}
         lo, hi = it["bounds"]
@@ -116,18 +118,19 @@ def single_rows(r: dict, part: dict | None = None) -> list[dict]:
 def html(r: dict) -> str:
     s = summary(r)
     t = r["targets"]
+    lines = len(((r["baseline"].get("measures") or {}).get("push")) or {})
     parts = [f"<p>The search moves only named parameters of {H.escape(r['model'])}, each inside Taga's Part I range of the "
-             f"printed value, from its cycle; objective: the mean over 8 push lines of min(fatal, {t['push_n']:g} N) / "
+             f"printed value, from its cycle; objective: the mean over {lines} push lines of min(fatal, {t['push_n']:g} N) / "
              f"{t['push_n']:g} N, plus the slope limits up and down capped at {t['slope_deg']:g} deg, plus "
              f"{t['mass_kg']:g} kg survived (4 when every target holds); a candidate whose gait does not converge again "
-             "or whose speed or stride moves more than 5 % is not scored. "
+             f"or whose speed or stride moves more than {100 * r['search']['tolerance']:g} % is not scored. "
              f"{s['evaluations']} candidates, {s['runs']} runs. The walker scores {_f(s['baseline_score'])} "
              f"(mean fatal push {_f(s['baseline_push_mean'], 1)} N); the best, {H.escape(s['best'])}, "
              f"{_f(s['score'])} (mean fatal push {_f(s['push_mean'], 1)} N).</p>"]
     parts.append(RA.table(single_rows(r), [("item", "item"), ("kind", "group"), ("range", "Taga's range (printed values)"),
                                           ("best", "best alone"), ("score", "score"), ("push_mean", "mean fatal push (N)"),
                                           ("push_min", "least (N)"), ("slopes", "sudden slopes (deg)"),
-                                          ("mass", "15 kg"), ("unscored", "grid points not scored"), ("points", "points")]))
+                                          ("mass", f"{t['mass_kg']:g} kg"), ("unscored", "grid points not scored"), ("points", "points")]))
     steps = [{"step": x["step"], "factors": factors_text(r, x["factors"]), "score": _f(x.get("score")),
               "push": _f(x.get("tie"), 1)} for x in r.get("steps") or []]
     parts.append(RA.table(steps, [("step", "step"), ("factors", "factors (of the printed values)"), ("score", "score"),
@@ -142,7 +145,7 @@ def html(r: dict) -> str:
         parts.append(RA.table(single_rows(r, by), [("item", "item"), ("kind", "group"), ("best", "best added"),
                                                  ("score", "score"), ("push_mean", "mean fatal push (N)"),
                                                  ("push_min", "least (N)"), ("slopes", "sudden slopes (deg)"),
-                                                 ("mass", "15 kg"), ("unscored", "grid points not scored")]))
+                                                 ("mass", f"{t['mass_kg']:g} kg"), ("unscored", "grid points not scored")]))
         parts.append(held_out(b["verify"], b["binds"], "the best beyond the ranges"))
     st = r.get("starting")
     if st:
@@ -166,9 +169,10 @@ def held_out(v: dict | None, bind: list[str], what: str) -> str:
     if v and v.get("walks"):
         sl = ", ".join(f"{k} {'walks' if ok else 'falls'}" for k, ok in v["slope_3deg"].items())
         ko = ", ".join(f"{k} {'falls' if ok else 'walks'}" for k, ok in v["knockouts_fall"].items())
-        return (f"<p><b>Held out</b> (checks the search never saw), {H.escape(what)}: 200 N survived forward at "
-                f"{v['push_200']['forward']} phases, backward at {v['push_200']['backward']}; 3 deg slopes: {sl}; "
-                f"15 kg {'walks' if v['mass_15kg'] else 'falls'}; knockouts: {ko}. "
+        t = v["targets"]
+        return (f"<p><b>Held out</b> (checks the search never saw), {H.escape(what)}: {t['push_n']:g} N survived forward "
+                f"at {v['push_200']['forward']} phases, backward at {v['push_200']['backward']}; {t['slope_deg']:g} deg "
+                f"slopes: {sl}; {t['mass_kg']:g} kg {'walks' if v['mass_15kg'] else 'falls'}; knockouts: {ko}. "
                 + ("Taga's adaptability is reached." if v["reached"] else
                    "Taga's adaptability is not reached; what binds on the search's own measures: "
                    + H.escape("; ".join(bind) or "nothing") + ".") + "</p>")

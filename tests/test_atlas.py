@@ -205,7 +205,8 @@ def test_report_section_from_atlas_dicts(tmp_path):
                               "monotone": i == 0, "points": [[50.0, True], [65.0, False]]}
              for d in ("forward", "backward") for i in range(2)}
     sl = {"limit_deg": 0.75, "smallest_fatal_deg": 1.0, "monotone": True, "points": []}
-    a = {"walker": "w", "survival_rule": atlas.SURVIVAL_RULE, "settings": {"push_max": 400.0},
+    a = {"walker": "w", "survival_rule": atlas.SURVIVAL_RULE, "settings": {"push_max": 400.0, "verdict_force": 200.0, "phases": 16,
+                                                                       "verdict_slope": 3.0, "ramp": 5.0, "verdict_mass": 15.0},
          "push": {"lines": lines, "directions": atlas.directions(lines, st)},
          "slope": {k: sl for k in ("sudden-up", "sudden-down", "ramp-up", "ramp-down")},
          "mass": {"limit_kg": 3.0, "verdict_survived": False}, "force": {"limit_n": 160.0, "verdict_survived": True},
@@ -225,6 +226,7 @@ def test_report_section_from_atlas_dicts(tmp_path):
                      "leaders": [{"parameter": "weights", "group": "group", "factor": 0.9, "push_mean_change": 137.5,
                                   "held_out": {"walks": False}}]}}
     res = ratlas.section({"w": a}, tmp_path)
+    assert "200 N at each of 16 phases, 3 deg slopes up and down (sudden, and over a 5 s ramp), 15 kg" in res["html"]
     assert [(r["parameter"], r["push_bw"], r["slopes"], r["mass"]) for r in res["leaders"]] == [
         ("the walker itself", "2 of 16", "sudden-down, ramp-down", "falls"), ("weights", "-", "the changed walk fell", "-")]
     assert all(p.exists() and p.stat().st_size > 0 for p in res["figures"])

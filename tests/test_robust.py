@@ -110,7 +110,9 @@ def test_report_reads_the_search(tmp_path):
                       "why": "mean_speed 1.2 is +9.0 % from the walker's 1.1"}],
          "steps": [{"step": "best single", "factors": {"q6": 0.85}, "score": 1.5, "tie": 150.0}],
          "best": {"factors": {"q6": 0.85}, "record": rec([150.0] * 8, 1.0, 2.0, False)},
+         "search": {"tolerance": 0.05},
          "verify": {"walks": True, "push_200_lines": 16, "push_200_survived": {"forward": 3, "backward": 16},
+                    "targets": {"push_n": 200.0, "slope_deg": 3.0, "mass_kg": 15.0},
                     "slope_3deg": {"sudden-up": False, "sudden-down": True, "ramp-up": True, "ramp-down": True},
                     "mass_15kg": False, "knockouts_fall": {"connections x0": True, "sensory x0": True, "tau x0.01": True}},
          "runs": {"evaluations": 3, "count": 200}}
