@@ -18,7 +18,7 @@ from helpers import MODEL91, ROOT
 from pipeline.taga import pconfig, reportplan
 from pipeline.taga.client import runner
 from pipeline.taga.client.trace import Trace
-from pipeline.taga.run import provenance, stamps
+from pipeline.taga.run import provenance, run_one, stamps, validate
 from report import build, claims as C, gaitcard
 
 
@@ -77,6 +77,26 @@ def test_a_pipeline_run_records_its_provenance_beside_its_summary(tmp_path):
     rec = provenance.read(out)
     same = {k: v for k, v in provenance.collect().items() if k != "date"}  # (a run made at midnight UTC)
     assert {k: v for k, v in rec.items() if k != "date"} == same and (out / "summary.json").exists()
+
+
+@pytest.mark.parametrize("require_state", [False, True], ids=["walked", "crashed"])
+def test_a_run_is_sealed_only_after_its_provenance_is_written(tmp_path, monkeypatch, require_state):
+    """A pipeline interrupted between a run's seal and its provenance record left a summary the
+    cache trusts and no record: the resumed pipeline kept the run and the report found no
+    provenance for the steady walk. The seal is now the run's last write, walked or crashed."""
+    out = tmp_path / "run"
+    seen: list[bool] = []
+    real = validate.seal
+
+    def seal(path, data=None):
+        seen.append((out / provenance.FILE).is_file())
+        real(path, data)
+    monkeypatch.setattr(validate, "seal", seal)
+    extra = ["--require-state", "--load-state", str(tmp_path / "missing.state")] if require_state else []
+    assert run_one.main(["--model", str(MODEL91), "--scenario", "params/thesis/steady.yaml", "--key", "duration=0.2",
+                         "--axes", '{"duration": "run.duration"}', "--out", str(out), *extra]) == 0
+    outcome = json.loads((out / "summary.json").read_text())["outcome"]
+    assert (outcome == "crashed") == require_state and seen == [True]
 
 
 # ---- the gait section ---------------------------------------------------------------------

@@ -96,8 +96,10 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
                           f"{'trying the next' if state != states[-1] else 'running from t = 0'}", file=log)
             data = safejson.read_bytes(summary)
             validate.check(safejson.loads(data, summary), summary)
-            validate.seal(summary, data)  # the checksum the cache trusts it by
-            atomic.write_json(a.out / provenance.FILE, provenance.collect(), indent=1)  # where it was made
+            # where it was made, then the checksum the cache trusts the run by: the seal is the run's
+            # last write, so a run interrupted before it is run again, never kept without its record
+            atomic.write_json(a.out / provenance.FILE, provenance.collect(), indent=1)
+            validate.seal(summary, data)
             return 0
         except TagaTimeout as e:
             record = {"outcome": "timeout", "exit": None, "error": str(e), "timeout_s": e.timeout}
@@ -118,8 +120,8 @@ def main(argv: list[str] | None = None, log: TextIO | None = None) -> int:
     phash, version = resolved_hash(files, sets)
     record.update(stable=False, files=files, sets=[f"{p}={v}" for p, v in sets], params_hash=phash, version=version)
     atomic.write_json(summary, record, indent=2)
-    validate.seal(summary)
     atomic.write_json(a.out / provenance.FILE, provenance.collect(), indent=1)
+    validate.seal(summary)  # last, as above
     print(f"run_one: {a.scenario} {a.key}: {record['outcome']} ({record['exit']}): {record['error']}", file=log)
     return 0
 
