@@ -223,7 +223,7 @@ impedance:
 global_angle:
   source: {rate: "choice: the centre of gravity's angular velocity about the centre of pressure",
            rate_filter_tau: "choice: unfiltered", sensed: "choice: measured (unused: no neuron senses it in 1991)",
-           per_state_from: "choice (thesis 4.5 switches at 2 s: params/scenarios/no-global-angle.yaml)",
+           per_state_from: "choice (thesis 4.5 switches at 2 s: params/thesis/no-global-angle.yaml)",
            per_state: "thesis 4.5 (mean global angle and its velocity per state)"}
   rate: cog_velocity
   rate_filter_tau: 0.0

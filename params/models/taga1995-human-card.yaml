@@ -1104,7 +1104,7 @@ global_angle:
       the thesis's positive means of dPhi/dt, 4.5)"
     rate_filter_tau: "choice: unfiltered"
     sensed: "thesis 4.1 (the measured global angle)"
-    per_state_from: "choice (thesis 4.5 switches at 2 s: params/scenarios/no-global-angle.yaml)"
+    per_state_from: "choice (thesis 4.5 switches at 2 s: params/thesis/no-global-angle.yaml)"
     per_state: "thesis 4.5 (mean Phi and dPhi/dt per state, symmetric states averaged)"
   rate: cog_velocity
   rate_filter_tau: 0.0
