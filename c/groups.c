@@ -144,8 +144,9 @@ static int one_group(yt_error *err, const ynode *m, const char *name, int key_li
     }
     snprintf(where, sizeof where, "groups.%s.meaning", name);
     if (!meaning) return fail(err, &named, where, "missing (required): one line saying what the group is");
-    if (!text_ok(meaning) || strchr(meaning->text, '\n'))
-        return fail(err, meaning, where, "expected one line of text");
+    if (!text_ok(meaning) || strchr(meaning->text, '\n') || strlen(meaning->text) >= TG_GROUP_MEANING)
+        return fail(err, meaning, where, "expected one line of text (fewer than %d characters)", TG_GROUP_MEANING);
+    snprintf(g->meaning, sizeof g->meaning, "%s", meaning->text);
     snprintf(where, sizeof where, "groups.%s.section", name);
     if (section && !text_ok(section)) return fail(err, section, where, "expected text (e.g. \"4.7.1\")");
     snprintf(where, sizeof where, "groups.%s.source", name);
@@ -157,6 +158,7 @@ int groups_from_tree(const ynode *root, tg_groups *g, yt_error *err)
 {
     g->n = 0;
     snprintf(g->file, sizeof g->file, "%s", root->file ? root->file : "");
+    snprintf(g->origin, sizeof g->origin, "the groups of %s", root->file ? root->file : "a file");
     if (root->kind != YT_MAP) return fail(err, root, "groups", "a groups file is a mapping with `groups:`");
     if (allow(err, root, "(top level)", "groups, source")) return -1;
     const ynode *s = yt_get(root, "source");
@@ -191,6 +193,7 @@ int groups_read(const char *path, tg_groups *g, yt_error *err)
     int rc = groups_from_tree(t, g, err);
     yt_free(t);
     snprintf(g->file, sizeof g->file, "%s", path);
+    snprintf(g->origin, sizeof g->origin, "copied from %s: the groups this run's changes name", path);
     return rc;
 }
 
@@ -198,6 +201,7 @@ void groups_none(tg_groups *g, const char *looked_for)
 {
     g->n = 0;
     snprintf(g->file, sizeof g->file, "%s", looked_for ? looked_for : "");
+    g->origin[0] = 0;
 }
 
 int groups_find(const tg_groups *g, const char *name)

@@ -116,10 +116,27 @@ static void default_walker_path(char *out, size_t n, const char *path) { above_p
 
 void load_groups_path(char *out, size_t n, const char *model) { above_path(out, n, model, LOAD_GROUPS_FILE); }
 
-int load_groups(load_files *read, tg_groups *g, yt_error *err)
+int load_groups(load_files *read, ynode *root, tg_groups *g, yt_error *err)
 {
     char path[4096];
     groups_none(g, "");
+    const ynode *own = root && root->kind == YT_MAP ? yt_get(root, "groups") : NULL;
+    if (own) { /* a resolved file's own groups (load_groups_block): they stand for a groups file */
+        ynode *wrap = yt_new_map(own->file, own->line), *copy = yt_clone(own);
+        if (!wrap || !copy || yt_map_put(wrap, "groups", copy)) {
+            if (!wrap) yt_free(copy);
+            yt_free(wrap);
+            yt_fail(err, "out of memory reading the groups of %s", own->file ? own->file : "the file");
+            return -1;
+        }
+        int rc = groups_from_tree(wrap, g, err);
+        yt_free(wrap);
+        if (rc) return -1;
+        const ynode *src = own->n ? yt_get(own->items[0], "source") : NULL; /* where the file's came from */
+        if (src && src->kind == YT_SCALAR) snprintf(g->origin, sizeof g->origin, "%s", src->text);
+        yt_remove(root, "groups");
+        return 0;
+    }
     if (!read->model[0]) return 0;
     load_groups_path(path, sizeof path, read->model);
     if (access(path, F_OK)) { /* none: a change that names a group is refused, naming this path */
@@ -300,16 +317,76 @@ ynode *load_layers_read(int nfiles, char *const *files, int nsets, char *const *
     return root;
 }
 
-int tree_hash(const ynode *root, char out[65])
+/* The bit set of the groups a change of the tree names (a `group:` key with a group's name). */
+static unsigned groups_named(const ynode *n, const tg_groups *g, int depth)
+{
+    unsigned bits = 0;
+    if (!n || depth > YT_MAX_DEPTH) return 0;
+    for (size_t i = 0; i < n->n; i++) {
+        const ynode *c = n->items[i];
+        if (n->kind == YT_MAP && !strcmp(n->keys[i], "group") && c->kind == YT_SCALAR) {
+            int k = groups_find(g, c->text);
+            if (k >= 0) bits |= 1u << k;
+        }
+        bits |= groups_named(c, g, depth + 1);
+    }
+    return bits;
+}
+
+int tree_hash(const ynode *root, const tg_groups *g, char out[65])
 {
     size_t len;
     char *text = yt_emit_string(root, 0, &len);
     if (!text) return -1;
     unsigned char md[EVP_MAX_MD_SIZE];
     unsigned int mdlen = 0;
-    int ok = EVP_Digest(text, len, md, &mdlen, EVP_sha256(), NULL);
+    EVP_MD_CTX *ctx = EVP_MD_CTX_new();
+    int ok = ctx && EVP_DigestInit_ex(ctx, EVP_sha256(), NULL) && EVP_DigestUpdate(ctx, text, len);
     free(text);
+    /* the paths of each group a change names, as the groups file gives them: an edited group
+     * is another run (a tree that names none hashes as its text alone) */
+    unsigned bits = g ? groups_named(root, g, 0) : 0;
+    for (int k = 0; ok && bits && k < g->n; k++) {
+        if (!(bits & (1u << k))) continue;
+        char line[TG_NAME + 32];
+        int m = snprintf(line, sizeof line, "\n# group %s:", g->g[k].name);
+        ok = EVP_DigestUpdate(ctx, line, (size_t)m);
+        for (int j = 0; ok && j < g->g[k].npath; j++)
+            ok = EVP_DigestUpdate(ctx, " ", 1) && EVP_DigestUpdate(ctx, g->g[k].path[j], strlen(g->g[k].path[j]));
+    }
+    ok = ok && EVP_DigestFinal_ex(ctx, md, &mdlen);
+    EVP_MD_CTX_free(ctx);
     if (!ok) return -1;
     for (unsigned int i = 0; i < mdlen && i < 32; i++) snprintf(out + 2 * i, 3, "%02x", md[i]);
+    return 0;
+}
+
+static ynode *quoted(const char *text)
+{
+    ynode *n = yt_new_scalar(text, NULL, 0);
+    if (n) n->quoted = 1;
+    return n;
+}
+
+int load_groups_block(const ynode *root, const tg_groups *g, ynode **out)
+{
+    *out = NULL;
+    unsigned bits = g ? groups_named(root, g, 0) : 0;
+    if (!bits) return 0;
+    ynode *block = yt_new_map(NULL, 0);
+    for (int k = 0; block && k < g->n; k++) {
+        if (!(bits & (1u << k))) continue;
+        ynode *one = yt_new_map(NULL, 0), *paths = yt_new_seq(NULL, 0);
+        for (int j = 0; paths && j < g->g[k].npath; j++)
+            if (yt_seq_push(paths, quoted(g->g[k].path[j]))) { yt_free(paths); paths = NULL; }
+        if (!one || yt_map_put(one, "paths", paths) || yt_map_put(one, "meaning", quoted(g->g[k].meaning)) ||
+            yt_map_put(one, "source", quoted(g->origin)) || yt_map_put(block, g->g[k].name, one)) {
+            if (!one) yt_free(paths);
+            yt_free(block);
+            return -1;
+        }
+    }
+    if (!block) return -1;
+    *out = block;
     return 0;
 }

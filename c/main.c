@@ -377,13 +377,23 @@ static int load(const opts *o, loaded *l)
         return -1;
     }
     l->root = load_layers_read(o->nfiles, o->files, o->nsets, o->sets, &l->read, &err);
-    if (!l->root || load_groups(&l->read, l->groups, &err) || params_bind(l->root, l->groups, l->p, l->reg, &err) ||
+    if (!l->root || load_groups(&l->read, l->root, l->groups, &err) || params_bind(l->root, l->groups, l->p, l->reg, &err) ||
         schedule_check_values(l->root, l->p, l->reg, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
         unload(l);
         return -1;
     }
     return 0;
+}
+
+/* The groups the tree's changes name, put back into it as its `groups:` block (load_groups_block)
+ * for the resolved file, which then reproduces the run without a groups file. 0, or -1 when out
+ * of memory. After the hash: the hash already holds the groups' paths (tree_hash). */
+static int attach_groups(loaded *l)
+{
+    ynode *block;
+    if (load_groups_block(l->root, l->groups, &block)) return -1;
+    return block ? yt_map_put(l->root, "groups", block) : 0;
 }
 
 /* The model built in ODE: the checks only a world can make (e.g. connectivity). */
@@ -434,7 +444,7 @@ static const char *hash_line(const ynode *base, const tg_groups *groups, const c
     }
     if (!msg[0] && (params_bind(root, groups, p, reg, &err) || schedule_check_values(root, p, reg, &err)))
         snprintf(msg, cap, "%s", err.msg);
-    if (!msg[0] && tree_hash(root, hash)) snprintf(msg, cap, "out of memory");
+    if (!msg[0] && tree_hash(root, groups, hash)) snprintf(msg, cap, "out of memory");
     for (char *c = msg; *c; c++)
         if (*c == '\n') *c = ' ';
     json_decref(sets);
@@ -485,7 +495,7 @@ static int resolve_each(const opts *o)
     tg_groups *groups = calloc(1, sizeof *groups);
     ynode *base = groups ? load_layers_read(o->nfiles, o->files, o->nsets, o->sets, &read, &err) : NULL;
     if (!groups) yt_fail(&err, "out of memory");
-    if (base && load_groups(&read, groups, &err)) {
+    if (base && load_groups(&read, base, groups, &err)) {
         yt_free(base);
         base = NULL;
     }
@@ -552,12 +562,12 @@ static int cmd_resolve(const opts *o)
     int rc;
     if (o->hash) {
         char hash[65];
-        rc = tree_hash(l.root, hash) ? 1 : 0;
+        rc = tree_hash(l.root, l.groups, hash) ? 1 : 0;
         if (!rc) printf("%s %s\n", hash, TAGA_VERSION);
     } else if (o->numbers) {
         rc = yn_dump_numbers(stdout, l.root) ? 1 : 0;
     } else {
-        rc = yt_emit_file(stdout, l.root, 1) ? 1 : 0;
+        rc = attach_groups(&l) ? (fprintf(stderr, "taga: out of memory\n"), 1) : yt_emit_file(stdout, l.root, 1) ? 1 : 0;
     }
     unload(&l);
     return rc;
@@ -679,7 +689,7 @@ static int cmd_floquet(const opts *o)
     yt_error err = { { 0 } };
     char hash[65], *compat = NULL, *text = NULL;
     json_t *out = NULL;
-    if (tree_hash(l.root, hash) || !(compat = snapshot_compat_text(l.root)) || !(out = json_object())) {
+    if (tree_hash(l.root, l.groups, hash) || !(compat = snapshot_compat_text(l.root)) || !(out = json_object())) {
         fprintf(stderr, "taga: out of memory\n");
         rc = 1;
         goto done;
@@ -751,7 +761,7 @@ static int cmd_run(const opts *o)
     tg_dump dump = { 0 };
     tg_output out;
     char hash[65];
-    if (tree_hash(l.root, hash)) {
+    if (tree_hash(l.root, l.groups, hash)) {
         fprintf(stderr, "taga: out of memory\n");
         rc = 1;
         goto done;
@@ -849,6 +859,9 @@ static int cmd_run(const opts *o)
         rc = 1;
     } else if (dump_close(&dump, 1, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);
+        rc = 1;
+    } else if (attach_groups(&l)) {
+        fprintf(stderr, "taga: out of memory\n");
         rc = 1;
     } else if (output_finish(&out, s, l.root, sum, &err)) {
         fprintf(stderr, "taga: %s\n", err.msg);

@@ -12,6 +12,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "groups.h"
 #include "params.h"
 
 
@@ -215,5 +216,15 @@ int paramsdoc_write(FILE *out)
         if (g ? g != f : hook != f) continue; /* a key read twice is listed once */
         key(out, f->key, g, hook, 1);
     }
+    /* not the tables': what load_groups reads from a file's own `groups:` block (groups.c) */
+    fprintf(out,
+            "| `groups` | mapping of named entries | a resolved file's copy of the groups its changes name, read in "
+            "place of `params/groups.yaml` (`c/README.md`, \"Scheduled changes\") | |\n"
+            "| `groups.NAME.paths` | list | 1 to %d parameter paths, `*` for any one name or index, each fewer than "
+            "%d characters | |\n"
+            "| `groups.NAME.meaning` | text | one line, fewer than %d characters | |\n"
+            "| `groups.NAME.section` | text | optional | |\n"
+            "| `groups.NAME.reference` | mapping | optional: `thesis`, `taga`, `taga1`, each [low, high] | |\n",
+            TG_MAX_GROUP_PATHS, TG_GROUP_PATH, TG_GROUP_MEANING);
     return ferror(out) || fflush(out) ? -1 : 0;
 }

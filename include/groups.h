@@ -21,17 +21,20 @@
 #define TG_MAX_GROUPS 32      /* the bits of a change's group and of a registry entry's */
 #define TG_MAX_GROUP_PATHS 16 /* paths of one group */
 #define TG_GROUP_PATH 96      /* a path's length, as a registry entry's (tg_reg_entry.path) */
+#define TG_GROUP_MEANING 200  /* a meaning's length */
 
 typedef struct {
     char name[TG_NAME];
     int npath;
     char path[TG_MAX_GROUP_PATHS][TG_GROUP_PATH];
+    char meaning[TG_GROUP_MEANING];
 } tg_group;
 
 struct tg_groups { /* tg_groups (params.h) */
     int n;
     tg_group g[TG_MAX_GROUPS];
     char file[512]; /* the file read, or looked for when there is none; "" when not known */
+    char origin[640]; /* the source a resolved file's groups block gives them (load_groups_block) */
 };
 
 /* Read and check the groups file at path into g. 0, or -1 with err (file:line: key: problem,

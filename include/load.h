@@ -39,17 +39,25 @@ void load_files_free(load_files *r);
 
 /* LOAD_GROUPS_FILE of the model file at model, into out. */
 void load_groups_path(char *out, size_t n, const char *model);
-/* The groups of the model file a load read (read->model): its LOAD_GROUPS_FILE, read and
- * checked, and added to read. No model file, or no such file: no groups (g->file names the path
- * looked for), and a change that names a group is refused. 0, or -1 with err. */
-int load_groups(load_files *read, tg_groups *g, yt_error *err);
+/* The groups of a load: the tree's own top-level `groups:` block when it has one (a resolved
+ * file's, load_groups_block: read as a groups file's `groups:`, then removed from root), else the
+ * LOAD_GROUPS_FILE of the model file the load read (read->model), read, checked and added to
+ * read. No block, no model file, no such file: no groups (g->file names the path looked for),
+ * and a change that names a group is refused. 0, or -1 with err. */
+int load_groups(load_files *read, ynode *root, tg_groups *g, yt_error *err);
 
 /* One "path=value" of --set applied to root (the value is YAML). 0 or -1 with err. */
 int load_apply_set(ynode *root, const char *set, yt_error *err);
 /* A later layer (consumed: its extends ignored, its set block applied) merged into root. */
 int load_merge_layer(ynode *root, ynode *layer, yt_error *err);
 
-/* SHA-256 of the tree without its `source` keys, as 64 hex digits. */
-int tree_hash(const ynode *root, char out[65]);
+/* SHA-256 of the tree without its `source` keys, and of the paths of each group of g (may be
+ * NULL) that a change of the tree names, as 64 hex digits: an edit of a group's paths in the
+ * groups file changes the hash of every run that scales it, and of no other run. */
+int tree_hash(const ynode *root, const tg_groups *g, char out[65]);
+/* The groups of g that a change of root names, as a `groups:` block (paths, meaning, a source
+ * naming g's file) into *out, NULL when none is named: what params.resolved.yaml carries so that
+ * it reproduces its run alone. 0, or -1 when out of memory. */
+int load_groups_block(const ynode *root, const tg_groups *g, ynode **out);
 
 #endif

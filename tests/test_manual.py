@@ -222,7 +222,8 @@ def test_every_option_of_the_synopses_is_accepted(taga):
 
 # ---- README.md ------------------------------------------------------------------------------
 def test_every_parameter_path_in_the_readme_exists(trees):
-    blocks = set().union(*(t.keys() for t in trees.values())) - {"source"}
+    # `groups` is a resolved file's copy of the groups its changes name, not a block of parameters
+    blocks = set().union(*(t.keys() for t in trees.values())) - {"source", "groups"}
     spans = " ".join(re.findall(r"`([^`]*)`", manual_text()))
     paths = dotted_paths(spans, blocks)
     assert len(paths) > 10, paths

@@ -18,7 +18,7 @@ int load_params(const char *const *files, const char *const *sets, tg_params *p,
     tg_groups *groups = calloc(1, sizeof *groups);
     ynode *root = groups ? load_layers_read(nf, (char *const *)files, ns, (char *const *)sets, &read, err) : NULL;
     /* the model's groups file, as taga reads it (load.h) */
-    int rc = root && !load_groups(&read, groups, err) ? params_bind(root, groups, p, reg, err) : -1;
+    int rc = root && !load_groups(&read, root, groups, err) ? params_bind(root, groups, p, reg, err) : -1;
     load_files_free(&read);
     yt_free(root);
     free(groups);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include "check.h"
+#include "groups.h"
 #include "helpers.h"
 #include "load.h"
 
@@ -95,17 +96,17 @@ static void layering_and_hash(void)
     ynode *b = load_layers(1, files, 2, sets, &err);
     CHECK(a && b);
     char ha[65], hb[65], hc[65];
-    tree_hash(a, ha);
-    tree_hash(b, hb);
+    tree_hash(a, NULL, ha);
+    tree_hash(b, NULL, hb);
     CHECK(strcmp(ha, hb) == 0); /* the same values give the same hash, however layered */
     ynode *c = load_layers(1, files, 0, NULL, &err);
-    tree_hash(c, hc);
+    tree_hash(c, NULL, hc);
     CHECK(strcmp(ha, hc) != 0);
     /* a source changes nothing that runs, so it does not change the hash */
     char *sets2[] = { "neurons.u0=7.0", "run.duration=3.0", "world.source=choice: changed" };
     ynode *d = load_layers(1, files, 3, sets2, &err);
     char hd[65];
-    tree_hash(d, hd);
+    tree_hash(d, NULL, hd);
     CHECK(strcmp(ha, hd) == 0);
     yt_free(a);
     yt_free(b);
@@ -180,7 +181,7 @@ static void hash_of(int n, char **files, char out[65], yt_error *err)
 {
     out[0] = 0;
     ynode *t = load_layers(n, files, 0, NULL, err);
-    if (t) tree_hash(t, out);
+    if (t) tree_hash(t, NULL, out);
     yt_free(t);
 }
 
@@ -277,6 +278,62 @@ static void default_walker(void)
     rmdir(dir);
 }
 
+/* The groups text parsed into g (0) or -1. */
+static int groups_of(const char *text, tg_groups *g)
+{
+    yt_error err = { { 0 } };
+    ynode *t = yt_parse_string(text, "groups.yaml", 1, &err);
+    int rc = t ? groups_from_tree(t, g, &err) : -1;
+    yt_free(t);
+    return rc;
+}
+
+/* A run's hash holds the paths of the groups its changes name, and only theirs; the resolved
+ * file carries them as its own `groups:` block, which a load reads in place of a groups file. */
+static void groups_in_hash_and_resolved_block(void)
+{
+    tg_groups *a = calloc(4, sizeof *a), *b = a + 1, *c = a + 2, *back = a + 3;
+    CHECK(a != NULL);
+    if (!a) return;
+    CHECK(!groups_of("groups:\n  g1: {paths: [neurons.u0], meaning: one}\n  g2: {paths: [neurons.tau], meaning: two}\n", a));
+    CHECK(!groups_of("groups:\n  g1: {paths: [neurons.u0, neurons.tau], meaning: one}\n"
+                     "  g2: {paths: [neurons.tau], meaning: two}\n", b)); /* g1 edited */
+    CHECK(!groups_of("groups:\n  g1: {paths: [neurons.u0], meaning: one}\n  g2: {paths: [neurons.b], meaning: two}\n", c));
+    yt_error err = { { 0 } };
+    ynode *t = yt_parse_string("schedule:\n  - {action: scale, group: g1, factor: 1.1}\n", "s.yaml", 1, &err);
+    ynode *u = yt_parse_string("schedule:\n  - {action: scale, path: neurons.u0, factor: 1.1}\n", "s.yaml", 1, &err);
+    CHECK(t && u);
+    if (!t || !u) { yt_free(t); yt_free(u); free(a); return; }
+    char ha[65], hb[65], hc[65], hn[65], ua[65], un[65];
+    CHECK(!tree_hash(t, a, ha) && !tree_hash(t, b, hb) && !tree_hash(t, c, hc) && !tree_hash(t, NULL, hn));
+    CHECK(strcmp(ha, hb) != 0); /* the named group's paths edited: another run */
+    CHECK(strcmp(ha, hc) == 0); /* another group's: the same run */
+    CHECK(strcmp(ha, hn) != 0);
+    CHECK(!tree_hash(u, a, ua) && !tree_hash(u, NULL, un) && strcmp(ua, un) == 0); /* names none: its text alone */
+    ynode *blk = (ynode *)1;
+    CHECK(load_groups_block(u, a, &blk) == 0 && blk == NULL);
+    CHECK(load_groups_block(t, a, &blk) == 0 && blk && blk->n == 1 && !strcmp(blk->keys[0], "g1"));
+    ynode *r = yt_clone(t);
+    CHECK(r && blk && !yt_map_put(r, "groups", blk));
+    load_files read = { 0 };
+    CHECK(r && !load_groups(&read, r, back, &err));
+    CHECK(back->n == 1 && !strcmp(back->g[0].name, "g1") && back->g[0].npath == 1 &&
+          !strcmp(back->g[0].path[0], "neurons.u0") && !strcmp(back->g[0].meaning, "one"));
+    CHECK(r && !yt_get(r, "groups")); /* read, then taken out of the tree it binds */
+    char hr[65];
+    CHECK(r && !tree_hash(r, back, hr) && strcmp(hr, ha) == 0); /* the resolved file: the run's own hash */
+    yt_free(r);
+    /* a damaged block is refused as a groups file's would be, naming its key */
+    ynode *bad = yt_parse_string("groups:\n  g1: {paths: [], meaning: one}\n", "resolved.yaml", 1, &err);
+    CHECK(bad && load_groups(&read, bad, back, &err) == -1 && strstr(err.msg, "groups.g1.paths") &&
+          strstr(err.msg, "resolved.yaml:2"));
+    yt_free(bad);
+    load_files_free(&read);
+    yt_free(t);
+    yt_free(u);
+    free(a);
+}
+
 void tests_parser(void)
 {
     run_test("parser: key index of a mapping", key_index);
@@ -286,4 +343,5 @@ void tests_parser(void)
     run_test("parser: a scenario alone runs on the default walker", default_walker);
     run_test("parser: --set overrides", set_overrides);
     run_test("parser: layering and hash", layering_and_hash);
+    run_test("parser: a change's groups in the hash and the resolved file", groups_in_hash_and_resolved_block);
 }

@@ -40,7 +40,7 @@ static int model_load(model *m, const char *duration)
     m->root = load_layers_read(1, files, 3, sets, &read, &err);
     m->p = calloc(1, sizeof *m->p);
     m->reg = calloc(1, sizeof *m->reg);
-    int bad = !m->root || !m->p || !m->reg || !groups || load_groups(&read, groups, &err) ||
+    int bad = !m->root || !m->p || !m->reg || !groups || load_groups(&read, m->root, groups, &err) ||
               params_bind(m->root, groups, m->p, m->reg, &err);
     load_files_free(&read);
     free(groups);

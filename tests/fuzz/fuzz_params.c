@@ -41,7 +41,7 @@ int LLVMFuzzerInitialize(int *argc, char ***argv)
     char *files[] = { (char *)path };
     load_files read = { 0 };
     base = load_layers_read(1, files, 0, NULL, &read, &err);
-    if (base && load_groups(&read, &groups, &err)) {
+    if (base && load_groups(&read, base, &groups, &err)) {
         yt_free(base);
         base = NULL;
     }
