@@ -98,6 +98,33 @@ static void roundtrip(const ynode *root)
     yt_free(back);
 }
 
+/* The groups block a run writes into its resolved file (load_groups_block), read back as taga
+ * reads that file: the same groups, and the same hash, or the resolved file is another run. */
+static void resolved_groups(const ynode *root, const tg_groups *g, const char hash[65])
+{
+    static tg_groups back;
+    ynode *block = NULL, *copy = yt_clone(root);
+    if (!copy || load_groups_block(root, g, &block) || !block) {
+        yt_free(block);
+        yt_free(copy);
+        return; /* out of memory, or no group named */
+    }
+    yt_error err = { { 0 } };
+    load_files none = { 0 };
+    char again[65];
+    size_t len;
+    char *text = yt_map_put(copy, "groups", block) ? NULL : yt_emit_string(copy, 1, &len); /* as written */
+    ynode *file = text ? yt_parse_string(text, "params.resolved.yaml", 1, &err) : NULL;
+    if (text && (!file || load_groups(&none, file, &back, &err) || tree_hash(file, &back, again) || strcmp(again, hash))) {
+        fprintf(stderr, "fuzz_params: the resolved file's groups give another run: %s\n", err.msg);
+        abort();
+    }
+    load_files_free(&none);
+    yt_free(file);
+    free(text);
+    yt_free(copy);
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
     char *text = malloc(size + 1);
@@ -135,13 +162,23 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     ynode *layer = yt_parse_string(rest, "fuzz.yaml", 1, &err);
     int ok = layer && load_merge_layer(root, layer, &err) == 0;
     for (int i = 0; ok && i < nsets; i++) ok = load_apply_set(root, sets[i], &err) == 0;
+    /* a layer's own `groups:` block stands for the groups file, as in taga (load_groups) */
+    static tg_groups own;
+    const tg_groups *gs = &groups;
+    if (ok && yt_get(root, "groups")) {
+        load_files none = { 0 };
+        ok = load_groups(&none, root, &own, &err) == 0;
+        load_files_free(&none);
+        gs = &own;
+    }
     if (ok) {
         roundtrip(root);
         char hash[65];
-        tree_hash(root, hash);
+        tree_hash(root, gs, hash);
+        resolved_groups(root, gs, hash);
         tg_params *p = calloc(1, sizeof *p);
         tg_registry *reg = calloc(1, sizeof *reg);
-        if (p && reg && params_bind(root, &groups, p, reg, &err) == 0 && schedule_check_values(root, p, reg, &err) == 0) {
+        if (p && reg && params_bind(root, gs, p, reg, &err) == 0 && schedule_check_values(root, p, reg, &err) == 0) {
             tg_sim *s = odeguard_create(p, reg, &err);
             if (!s && strstr(err.msg, "ODE refused")) {
                 fprintf(stderr, "fuzz_params: passed the checks, then %s\n", err.msg);

@@ -99,7 +99,7 @@ static void bind_run(const char *path, char **sets, int nsets, tg_params **p, tg
     ynode *root = load_layers_read(1, files, nsets, sets, &read, &err);
     *p = calloc(1, sizeof **p);
     *r = calloc(1, sizeof **r);
-    int bad = !root || load_groups(&read, &groups, &err);
+    int bad = !root || load_groups(&read, root, &groups, &err);
     load_files_free(&read);
     if (bad || !*p || !*r || params_bind(root, &groups, *p, *r, &err) || !(*text = snapshot_compat_text(root))) {
         fprintf(stderr, "fuzz_state: %s: %s\n", which, err.msg);
