@@ -287,3 +287,21 @@ def test_readme_example_runs_as_written(block, taga, tmp_path):
             assert (home / out / "summary.json").exists(), f"{no}: `{cmd}` wrote no {out}/summary.json"
         for path in re.findall(r"\bruns/[\w./-]*\w", comment):
             assert (home / path).exists(), f"{no}: `{cmd}` did not write {path}, as its comment says"
+
+
+# ---- length -----------------------------------------------------------------------------------
+README_WORDS = 7000  # the bound the house set for every README together (the parameter reference is not one)
+
+
+def test_the_readmes_together_stay_short():
+    """The READMEs were cut to 6,934 words and grew back past 7,000 in the commits after, unseen:
+    the bound is now a test. Every README.md in git's index, words split at white space."""
+    files = subprocess.run(["git", "ls-files", "*README.md", "README.md"], cwd=ROOT, capture_output=True, text=True,
+                           check=True).stdout.split()
+    if not files:
+        pytest.skip("not a git checkout: no index to list the READMEs from")
+    counts = {f: len((ROOT / f).read_text().split()) for f in files if (ROOT / f).is_file()}
+    assert "README.md" in counts and "c/README.md" in counts, sorted(counts)
+    total = sum(counts.values())
+    assert total <= README_WORDS, f"the READMEs hold {total} words (at most {README_WORDS}): " + \
+        ", ".join(f"{f} {n}" for f, n in sorted(counts.items(), key=lambda kv: -kv[1]))
