@@ -219,7 +219,7 @@ int paramsdoc_write(FILE *out)
     /* not the tables': what load_groups reads from a file's own `groups:` block (groups.c) */
     fprintf(out,
             "| `groups` | mapping of named entries | a resolved file's copy of the groups its changes name, read in "
-            "place of `params/groups.yaml` (`c/README.md`, \"Scheduled changes\") | |\n"
+            "place of `params/groups.yaml` (`c/README.md`, \"Schedule\") | |\n"
             "| `groups.NAME.paths` | list | 1 to %d parameter paths, `*` for any one name or index, each fewer than "
             "%d characters | |\n"
             "| `groups.NAME.meaning` | text | one line, fewer than %d characters | |\n"

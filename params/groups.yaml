@@ -1,5 +1,5 @@
 # The robustness groups: which numbers a scheduled `scale` or `set` with `group: NAME` changes
-# (c/README.md, "Scheduled changes"). The simulator reads this file for every model of
+# (c/README.md, "Schedule"). The simulator reads this file for every model of
 # params/models/ (the groups file of a model is groups.yaml in the folder above the model
 # file's own: include/load.h) and gives every number the groups whose paths cover it; a
 # change's group must be one of these names.
