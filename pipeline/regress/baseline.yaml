@@ -1,7 +1,68 @@
 # Written by `make regress UPDATE=1`; tolerances are kept across updates.
 source: 'regression baseline: `make regress UPDATE=1` on the full report of the uncalibrated
-  thesis walker, 2026-12-24 (results of 727 runs)'
+  thesis walker, 2026-12-24 (results of 727 runs); the atlas and search measures added by
+  `make regress UPDATE=1` on the full report of commit 987546f, 2026-12-24 (769 runs)'
 measures:
+  atlas.published-corrected.force.limit_n:
+    value: 160.0
+    tolerance: 5.0
+  atlas.published-corrected.mass.limit_kg:
+    value: 3.0
+    tolerance: 0.5
+  atlas.published-corrected.push.backward.smallest_fatal:
+    value: 40.0
+    tolerance: 2.5
+  atlas.published-corrected.push.backward.survived_at_verdict:
+    value: 0
+    tolerance: 0.0
+  atlas.published-corrected.push.forward.smallest_fatal:
+    value: 35.0
+    tolerance: 2.5
+  atlas.published-corrected.push.forward.survived_at_verdict:
+    value: 0
+    tolerance: 0.0
+  atlas.published-corrected.slope.ramp-down:
+    value: 1.5
+    tolerance: 0.125
+  atlas.published-corrected.slope.ramp-up:
+    value: 0.25
+    tolerance: 0.125
+  atlas.published-corrected.slope.sudden-down:
+    value: 1.0
+    tolerance: 0.125
+  atlas.published-corrected.slope.sudden-up:
+    value: 0.75
+    tolerance: 0.125
+  atlas.thesis-uncalibrated.force.limit_n:
+    value: 120.0
+    tolerance: 5.0
+  atlas.thesis-uncalibrated.mass.limit_kg:
+    value: 21.0
+    tolerance: 0.5
+  atlas.thesis-uncalibrated.push.backward.smallest_fatal:
+    value: 100.0
+    tolerance: 2.5
+  atlas.thesis-uncalibrated.push.backward.survived_at_verdict:
+    value: 2
+    tolerance: 0.0
+  atlas.thesis-uncalibrated.push.forward.smallest_fatal:
+    value: 55.0
+    tolerance: 2.5
+  atlas.thesis-uncalibrated.push.forward.survived_at_verdict:
+    value: 0
+    tolerance: 0.0
+  atlas.thesis-uncalibrated.slope.ramp-down:
+    value: 0.75
+    tolerance: 0.125
+  atlas.thesis-uncalibrated.slope.ramp-up:
+    value: 1.25
+    tolerance: 0.125
+  atlas.thesis-uncalibrated.slope.sudden-down:
+    value: 0.75
+    tolerance: 0.125
+  atlas.thesis-uncalibrated.slope.sudden-up:
+    value: 1.25
+    tolerance: 0.125
   cycle.converged_at:
     value: 18.86274
     tolerance: 0.01
@@ -116,6 +177,33 @@ measures:
   pushmap.forward.verdict_survived:
     value: 0
     tolerance: 2.5
+  robust.best:
+    value: q2 x1.35; tau and tau' x1
+    tolerance: 0.0
+  robust.beyond.best:
+    value: q2 x1.35; tau and tau' x1
+    tolerance: 0.0
+  robust.beyond.score:
+    value: 2.825
+    tolerance: 0.0
+  robust.score:
+    value: 2.825
+    tolerance: 0.0
+  robust.starting.best:
+    value: pi2 x1.5; q2 x1.1
+    tolerance: 0.0
+  robust.starting.score:
+    value: 2.636458
+    tolerance: 0.0
+  robust.verify.push_200.backward:
+    value: 6 of 16
+    tolerance: 0.0
+  robust.verify.push_200.forward:
+    value: 4 of 16
+    tolerance: 0.0
+  robust.verify.reached:
+    value: false
+    tolerance: 0.0
   robustness.feedback.high:
     value: 1.22
     tolerance: 0.005
