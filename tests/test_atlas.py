@@ -276,3 +276,32 @@ def test_leaders_are_the_first_ranked_with_a_cycle_at_their_better_factor(monkey
     want = [next(k for k, sp in enumerate(specs) if (sp["parameter"], sp["factor"]) == pf) for pf in (("weights", 0.9), ("q6", 1.1))]
     assert derived == [f"sens-{k:03d}.state" for k in want]  # the sensitivity's own states: its runs cached
     assert res["walker"] == {"walks": True, "knockouts": False} and all(r["held_out"]["knockouts"] is False for r in res["leaders"])
+
+
+@pytest.mark.skipif(not (ROOT / "build" / "taga").exists(), reason="needs build/taga")
+def test_the_atlas_cache_follows_the_groups_paths_not_the_files_comments(tmp_path, monkeypatch):
+    """The atlas's and the search's cache keyed on the groups file's bytes: a comment or a
+    meaning edited there redid every cached run (about an hour on 2 cores). Only a group's paths
+    change a run, so only they are in the key; a file that does not read as groups is keyed by
+    its bytes, without a traceback here (the simulator refuses it, naming its line)."""
+    text = (ROOT / "params" / "groups.yaml").read_text()
+    assert "paths: [neurons.feedback_scale]" in text and 'meaning: "sensory inputs' in text
+    f = tmp_path / "groups.yaml"
+
+    def paths(t: str) -> dict | str:
+        f.write_text(t)
+        return atlas.group_paths(f)
+    same = paths(text)
+    assert isinstance(same, dict) and same["feedback"] == ["neurons.feedback_scale"] and len(same) >= 5
+    assert paths("# a new comment\n" + text.replace('meaning: "sensory inputs', 'meaning: "the sensory inputs')) == same
+    assert paths(text.replace("paths: [neurons.feedback_scale]", "paths: [neurons.feedback_scale, neurons.u0]")) != same
+    for bad in ("groups: [not, a, mapping\n", "groups: [a, b]\n", "groups: {g: {meaning: x}}\n", "\xff"):
+        assert isinstance(paths(bad), str)
+    # and the runs' key holds them
+    model = "params/models/taga1995-published-corrected.yaml"
+    change = [{"action": "scale", "group": "feedback", "factor": 1.1, "at": {"time": 20.5}}]
+    keys = []
+    for g in ({"feedback": ["neurons.feedback_scale"]}, {"feedback": ["neurons.u0"]}):
+        monkeypatch.setattr(atlas, "group_paths", lambda _p, g=g: g)
+        keys.append(atlas.Sim(model, tmp_path / "cycle.state", 20.0, tmp_path / "cache", atlas.QUICK).key(change, 5.0, True))
+    assert keys[0] != keys[1]

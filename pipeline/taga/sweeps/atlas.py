@@ -84,6 +84,8 @@ from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
+import yaml
+
 from .. import pconfig
 from ..client import atomic, safejson, yamltext
 from ..client.runner import TagaError, resolve, run, version
@@ -223,6 +225,17 @@ def _sha(path: str | Path) -> str:
     return hashlib.sha256(Path(path).read_bytes()).hexdigest()
 
 
+def group_paths(path: Path) -> dict[str, Any] | str:
+    """What a groups file changes in a run: each group's paths (its comments, meanings and
+    reference ranges change no run, so no cached run is redone for them). A file that does not
+    read as groups: its SHA-256 (the simulator refuses it, naming its line, on the first run)."""
+    try:
+        groups = yamltext.load(path.read_text()).get("groups")
+        return {str(k): v["paths"] for k, v in groups.items()}
+    except (yaml.YAMLError, AttributeError, KeyError, TypeError, UnicodeDecodeError):
+        return _sha(path)
+
+
 KEEP = ("outcome", "fall", "stable", "stable_early", "mean_speed", "stride_period", "step_length", "converged",
         "converged_at", "simulated_time", "phi_amplitude", "dphi_mean", "state_saved")
 
@@ -266,10 +279,10 @@ class Sim:
         files = pconfig.extends_chain(model)
         self.origin = list(origin) or [["steady walk to", self.t0]]
         # the groups file a `group:` change scales by (groups.yaml in the folder above the model's,
-        # as the simulator finds it) is no parameter layer, so not in a run's hash: it is in the key
+        # as the simulator finds it) is no layer of the model's files: its groups' paths are in the key
         groups = Path(model).resolve().parent.parent / "groups.yaml"
         self._ident = {"version": version(), "model": [_sha(f) for f in files], "origin": self.origin,
-                       "groups": _sha(groups) if groups.exists() else None}
+                       "groups": group_paths(groups) if groups.exists() else None}
 
     def key(self, changes: Sequence[dict], duration: float, stop_early: bool, save: bool = False) -> str:
         text = json.dumps({**self._ident, "schedule": self.base + list(changes), "duration": round(duration, 6),
