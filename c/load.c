@@ -377,11 +377,14 @@ int load_groups_block(const ynode *root, const tg_groups *g, ynode **out)
     for (int k = 0; block && k < g->n; k++) {
         if (!(bits & (1u << k))) continue;
         ynode *one = yt_new_map(NULL, 0), *paths = yt_new_seq(NULL, 0);
-        for (int j = 0; paths && j < g->g[k].npath; j++)
-            if (yt_seq_push(paths, quoted(g->g[k].path[j]))) { yt_free(paths); paths = NULL; }
-        if (!one || yt_map_put(one, "paths", paths) || yt_map_put(one, "meaning", quoted(g->g[k].meaning)) ||
-            yt_map_put(one, "source", quoted(g->origin)) || yt_map_put(block, g->g[k].name, one)) {
-            if (!one) yt_free(paths);
+        int bad = !one || !paths;
+        for (int j = 0; !bad && j < g->g[k].npath; j++) bad = yt_seq_push(paths, quoted(g->g[k].path[j])) != 0;
+        if (bad) yt_free(paths);
+        /* yt_map_put frees a value it could not put: one's children are one's, one is block's */
+        bad = bad || yt_map_put(one, "paths", paths) || yt_map_put(one, "meaning", quoted(g->g[k].meaning)) ||
+              yt_map_put(one, "source", quoted(g->origin));
+        if (bad) yt_free(one);
+        if (bad || yt_map_put(block, g->g[k].name, one)) {
             yt_free(block);
             return -1;
         }
