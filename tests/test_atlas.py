@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import math
+import os
 import shutil
 import subprocess
 import sys
@@ -297,6 +298,11 @@ def test_the_atlas_cache_follows_the_groups_paths_not_the_files_comments(tmp_pat
     assert paths(text.replace("paths: [neurons.feedback_scale]", "paths: [neurons.feedback_scale, neurons.u0]")) != same
     for bad in ("groups: [not, a, mapping\n", "groups: [a, b]\n", "groups: {g: {meaning: x}}\n", "\xff"):
         assert isinstance(paths(bad), str)
+    f.write_bytes(b"\xff\xfe not utf-8")
+    assert isinstance(atlas.group_paths(f), str)
+    f.unlink()
+    os.mkfifo(f)  # in the file's place: refused at once, not read (which would wait for a writer)
+    assert atlas.group_paths(f).startswith("unreadable: ")
     # and the runs' key holds them
     model = "params/models/taga1995-published-corrected.yaml"
     change = [{"action": "scale", "group": "feedback", "factor": 1.1, "at": {"time": 20.5}}]

@@ -228,12 +228,17 @@ def _sha(path: str | Path) -> str:
 def group_paths(path: Path) -> dict[str, Any] | str:
     """What a groups file changes in a run: each group's paths (its comments, meanings and
     reference ranges change no run, so no cached run is redone for them). A file that does not
-    read as groups: its SHA-256 (the simulator refuses it, naming its line, on the first run)."""
+    read as groups: its SHA-256, or why it cannot be read (the simulator refuses it, naming its
+    line, on the first run). Read by the bounded reader: a FIFO in its place does not block."""
     try:
-        groups = yamltext.load(path.read_text()).get("groups")
+        data = safejson.read_bytes(path, 1 << 20)  # the simulator's own limit of a parameter file
+    except safejson.JsonFileError as e:
+        return f"unreadable: {e.reason}"
+    try:
+        groups = yamltext.load(data.decode()).get("groups")
         return {str(k): v["paths"] for k, v in groups.items()}
     except (yaml.YAMLError, AttributeError, KeyError, TypeError, UnicodeDecodeError):
-        return _sha(path)
+        return hashlib.sha256(data).hexdigest()
 
 
 KEEP = ("outcome", "fall", "stable", "stable_early", "mean_speed", "stride_period", "step_length", "converged",
